@@ -1,0 +1,47 @@
+# gearmodel: one command builds the book, one runs the tests (both set up the venv).
+#   make book        venv + jupytext -> papermill -> jupyter-book build (HTML in _build/html)
+#   make book QUICK=1   the same at reduced resolution, into _build/quick (book/ untouched)
+#   make test        venv + unit tests + nbval on book/*.ipynb + sources/outputs drift check
+#   make bench       the speed benchmark (bench/run.py)
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+export GEARMODEL_CACHE ?= $(CURDIR)/.cache/gearmodel
+export NUMBA_CACHE_DIR ?= $(CURDIR)/.cache/numba
+export TQDM_DISABLE = 1
+export PYDEVD_DISABLE_FILE_VALIDATION = 1
+
+NOTEBOOKS := $(sort $(wildcard notebooks/*.py))
+QUICK ?=
+
+.PHONY: venv test unit nbval book bench clean clean-cache
+
+venv: $(STAMP)
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps -e .
+	$(PY) -m ipykernel install --sys-prefix --name python3 > /dev/null
+	touch $(STAMP)
+
+unit: venv
+	$(PY) -m pytest -q tests
+
+nbval: venv
+	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
+	    --nbval-cell-timeout=3000 book/*.ipynb
+
+test: unit nbval
+
+book: venv
+	$(PY) tools/build_book.py $(if $(QUICK),--quick,)
+
+bench: venv
+	$(PY) bench/run.py
+
+clean:
+	rm -rf _build
+
+clean-cache:
+	$(PY) -m gearmodel cache clear

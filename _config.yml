@@ -1,0 +1,25 @@
+title: "gearmodel: a reproduction of a braiding-machine gear model"
+author: gearmodel developers
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, .venv, notebooks, "**.ipynb_checkpoints", "*.src.ipynb", .cache]
+
+execute:
+  execute_notebooks: "off"
+
+parse:
+  myst_enable_extensions: [amsmath, dollarmath, colon_fence, deflist]
+
+html:
+  use_search_button: true
+  use_repository_button: false
+  home_page_in_navbar: true
+
+sphinx:
+  config:
+    html_show_copyright: false
+    mathjax_path: "mathjax/tex-chtml.js"
+    html_static_path: ["_static"]
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    numfig: true

@@ -1,0 +1,21 @@
+format: jb-book
+root: intro
+parts:
+  - caption: The model
+    numbered: true
+    chapters:
+      - file: 00_model
+  - caption: Results (the paper's section 3)
+    numbered: true
+    chapters:
+      - file: 01_baseline
+      - file: 02_temperature
+      - file: 03_coulomb
+      - file: 04_smoothed
+      - file: 05_perturbation
+  - caption: Confronting the paper
+    numbered: true
+    chapters:
+      - file: 06_numerics
+      - file: 07_verification
+      - file: 08_scorecard

@@ -1,0 +1,160 @@
+"""Experimental numba variants of the gear RK4 loop, for the benchmark only.
+
+Nothing here changes gearmodel: every variant is rebuilt at run time from the *current*
+source of gearmodel (``py_func`` of its dispatchers), with only the compile options or the
+call structure changed, so a variant always computes what gearmodel computes.
+
+* ``rhs_numpy_errors``: ``gear_rhs`` compiled with ``error_model="numpy"`` (all its other
+  options copied from ``gearmodel.gear.gear_rhs``). With numba's default
+  ``error_model="python"`` each of the float divisions in ``gear_rhs`` gets a
+  ZeroDivisionError branch; with those raise paths numba's reference-count pruning does
+  not fire, and the compiled ``gear_rhs`` keeps an ``NRT_incref``/``NRT_decref`` pair
+  (atomic operations) on each of its three array arguments: 24 atomics per RK4 step.
+* ``advance_copy``: a copy of ``_advance`` used to run the variant right-hand sides (so
+  the benchmark never adds bench-made specialisations to gearmodel's own kernels).
+* ``make_global_advance(rhs)``: the same RK4 loop with ``rhs`` a closure constant instead
+  of a first-class argument, so numba's ``inline="always"`` inlines it at IR level.
+* ``sweep_run_strided`` / ``sweep_strided``: the bifurcation sweep kernel with ``prange``
+  over strided slices of the rows, so the static, contiguous per-thread split of
+  ``prange`` gets a balanced mix of cheap (high omega, few steps per period) and costly
+  (low omega) rows.
+
+The variants are cached on disk only when ``NUMBA_CACHE_DIR`` is set (bench/run.py sets it
+to bench/_build/numba_cache), so importing this module never writes into gearmodel/.
+"""
+
+import os
+import types
+
+import numba
+import numpy as np
+from numba import njit
+
+import gearmodel as gm
+from gearmodel import layout as L
+from gearmodel.dynamics import _rk4, _sweep
+
+OK = _rk4.OK
+
+
+def _clone(f, name):
+    """Returns a new function object with ``f``'s code and globals, named ``name``."""
+    g = types.FunctionType(f.__code__, f.__globals__, name, f.__defaults__, f.__closure__)
+    g.__qualname__ = name
+    g.__doc__ = f.__doc__
+    return g
+
+
+def _options(dispatcher, **changes):
+    """Returns the target options of ``dispatcher`` with ``changes``; cached on disk
+    (bench/run.py points NUMBA_CACHE_DIR at bench/_build/numba_cache)."""
+    opts = dict(dispatcher.targetoptions)
+    opts.pop("nopython", None)            # implied by njit
+    opts["cache"] = bool(os.environ.get("NUMBA_CACHE_DIR"))   # never into gearmodel/
+    opts.update(changes)
+    return opts
+
+
+#: gear_rhs with error_model="numpy" (everything else as in gearmodel)
+rhs_numpy_errors = njit(**_options(gm.gear_rhs, error_model="numpy"))(
+    _clone(gm.gear_rhs.py_func, "gear_rhs_numpy_errors"))
+
+#: a copy of _advance (same options), for the variant right-hand sides
+advance_copy = njit(**_options(_rk4._advance))(_clone(_rk4._advance.py_func,
+                                                      "advance_copy"))
+
+
+def make_global_advance(rhs, **changes):
+    """Returns ``adv(x, p, t0, h, i_start, i_end, noise, noise_offset, bound, w)``: the loop
+    of ``_advance`` / ``_rk4_step`` with ``rhs`` called as a global (closure constant).
+
+    An IR-inlined ``rhs`` is compiled with the *loop's* options, not its own, so
+    ``changes`` (e.g. ``error_model="numpy"``) are applied to the loop and the step.
+    """
+    check = _rk4._check
+    load_noise = _rk4._load_noise
+    step_opts = _options(_rk4._rk4_step, **changes)
+    adv_opts = _options(_rk4._advance, **changes)
+
+    @njit(**step_opts)
+    def step(t, h, x, p, w):
+        n = x.shape[0]
+        k1 = w[0]
+        k2 = w[1]
+        k3 = w[2]
+        k4 = w[3]
+        xt = w[4]
+        rhs(t, x, p, k1)
+        hh = 0.5 * h
+        for j in range(n):
+            xt[j] = x[j] + hh * k1[j]
+        rhs(t + hh, xt, p, k2)
+        for j in range(n):
+            xt[j] = x[j] + hh * k2[j]
+        rhs(t + hh, xt, p, k3)
+        for j in range(n):
+            xt[j] = x[j] + h * k3[j]
+        rhs(t + h, xt, p, k4)
+        h6 = h / 6.0
+        for j in range(n):
+            x[j] = x[j] + h6 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+
+    @njit(**adv_opts)
+    def advance_global(x, p, t0, h, i_start, i_end, noise, noise_offset, bound, w):
+        for i in range(i_start, i_end):
+            load_noise(p, noise, i - i_start, noise_offset)
+            step(t0 + i * h, h, x, p, w)
+            st = check(x, bound)
+            if st != OK:
+                return st
+        return OK
+
+    return advance_global
+
+
+def _sweep_run_strided(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bound, S,
+                       K, status, out):
+    """``gearmodel.dynamics._sweep._sweep_run`` with one change: ``prange`` runs over
+    ``nc = number of threads`` strided slices (rows c, c + nc, ...) instead of over the
+    rows, so the static split hands every thread the same mix of cheap and costly rows.
+    Each row still reads and writes only its own slots: results are bitwise the same."""
+    nv = X.shape[0]
+    n = X.shape[1]
+    nc = min(nv, numba.get_num_threads())
+    for c in numba.prange(nc):
+        w = np.empty((5, n))
+        for j in range(c, nv, nc):
+            if status[j] != OK:
+                continue
+            k, st = _rk4._run(rhs, X[j], P[j], t0, H[j], i_start, i_end, noise[j],
+                              noise_offset, bound, S[j], K[j], out[j], w)
+            K[j] = k
+            status[j] = st
+
+
+# not cacheable (numba: "uses dynamic globals"), so compiled on every run
+sweep_run_strided = njit(**_options(_sweep._sweep_run, cache=False))(
+    _clone(_sweep_run_strided, "sweep_run_strided"))
+
+
+def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, rhs=None):
+    """Returns ``(points, status)`` as ``gm.bifurcation(p, omegas, n_transient, n_points)``
+    (unperturbed ``p`` only) but computed by :data:`sweep_run_strided`; ``rhs`` defaults to
+    ``gearmodel.gear_rhs``."""
+    if p.perturbed:
+        raise ValueError("sweep_strided is for the unperturbed model")
+    rhs = gm.gear_rhs if rhs is None else rhs
+    omegas = np.asarray(omegas, dtype=np.float64)
+    nv = omegas.size
+    sched = [gm.dynamics.schedule(T, h_max, n_transient, n_points, p.sampling)
+             for T in 2.0 * np.pi / omegas]
+    H = np.array([s[0] for s in sched])
+    S = np.ascontiguousarray(np.stack([s[1] for s in sched]))
+    X = np.ascontiguousarray(np.repeat(gm.PAPER_X0[None, :], nv, axis=0))
+    P = np.ascontiguousarray(np.stack([p.pack(w) for w in omegas]))
+    out = np.empty((nv, S.shape[1], X.shape[1]))
+    K = np.zeros(nv, dtype=np.int64)
+    status = np.zeros(nv, dtype=np.int64)
+    sweep_run_strided(rhs, X, P, 0.0, H, 0, int(S.max()), np.zeros((nv, 0, 1)), L.NOISE0,
+                      p.bound, S, K, status, out)
+    return out, status

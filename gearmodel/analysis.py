@@ -1,0 +1,69 @@
+"""Summaries of sweep results that chapters and the scorecard share: regime intervals,
+transitions, the fit of the paper's frequency axis, and interval statistics."""
+
+from collections import Counter
+
+import numpy as np
+
+
+def labels(regimes):
+    """Returns the display labels ("period-4", "chaotic", ...) of a list of Regimes."""
+    return [str(r) for r in regimes]
+
+
+def segments(omega, regimes):
+    """Returns ``[(w_start, w_end, label), ...]``: runs of equal labels along ``omega``."""
+    labs = labels(regimes)
+    out = []
+    start = 0
+    for j in range(1, len(labs) + 1):
+        if j == len(labs) or labs[j] != labs[start]:
+            out.append((float(omega[start]), float(omega[j - 1]), labs[start]))
+            start = j
+    return out
+
+
+def first(omega, regimes, predicate):
+    """Returns the first frequency whose Regime satisfies ``predicate`` (or NaN)."""
+    for w, r in zip(omega, regimes):
+        if predicate(r):
+            return float(w)
+    return float("nan")
+
+
+def first_period(omega, regimes, n):
+    """Returns the first frequency with a period-n orbit (NaN if none)."""
+    return first(omega, regimes, lambda r: r.period == n)
+
+
+def composition(omega, regimes, lo, hi):
+    """Returns a Counter of the regime labels of the frequencies in [lo, hi]
+    (``omega`` on the same axis as lo, hi), and the number of frequencies."""
+    w = np.asarray(omega)
+    sel = [r for wj, r in zip(w, regimes) if lo <= wj <= hi]
+    return Counter(labels(sel)), len(sel)
+
+
+def describe_composition(counter, n, top=4):
+    """Returns e.g. "chaotic 62%, quasi-periodic 20%, period-9 8% (of 150)"."""
+    if n == 0:
+        return "no grid point in the interval"
+    parts = [f"{k} {100 * c / n:.0f}%" for k, c in counter.most_common(top)]
+    rest = n - sum(c for _, c in counter.most_common(top))
+    if rest:
+        parts.append(f"other {100 * rest / n:.0f}%")
+    return ", ".join(parts) + f" (of {n})"
+
+
+def fraction(omega, regimes, lo, hi, predicate):
+    """Returns the fraction of frequencies in [lo, hi] whose Regime satisfies
+    ``predicate`` (NaN if the interval holds no grid point)."""
+    w = np.asarray(omega)
+    sel = [predicate(r) for wj, r in zip(w, regimes) if lo <= wj <= hi]
+    return float(np.mean(sel)) if sel else float("nan")
+
+
+def chaotic_band(omega, regimes):
+    """Returns (first, last) frequency classified chaotic (NaNs if none)."""
+    w = [float(x) for x, r in zip(omega, regimes) if r.label == "chaotic"]
+    return (w[0], w[-1]) if w else (float("nan"), float("nan"))

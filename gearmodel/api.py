@@ -1,0 +1,293 @@
+"""The gear model's analyses: each a function of a :class:`GearParams` and the mesh
+frequency ``omega`` (the dimensionless w_h*), built on the generic engine.
+
+Counts of time are in mesh periods T = 2 pi / omega (``n_periods``, ``n_transient``); the
+RK4 step is ``h = T / ceil(T / h_max)`` in the default "exact" sampling mode, or ``h_max``
+itself in the paper-literal "nearest" mode (``GearParams.sampling``).
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _validate as v
+from . import dynamics as dyn
+from . import layout as L
+from .dynamics.classify import classify
+from .gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness
+from .params import PAPER_X0, GearParams
+from .perturbation import Perturbation, root_sequence
+
+#: the bifurcation diagrams plot x10 = delta' (note 21)
+X10 = 9
+#: periodicity is judged on (x9, x10) = (delta, delta'), in backlash units. The eccentric
+#: forcing at w/z makes the exact period z*T; its imprint on x9, x10 at the section is
+#: below 2e-5 backlash widths in the periodic regimes, so these tolerances see period-1.
+CLASSIFY = dict(components=(8, 9), rtol=1e-3, atol=1e-4, max_period=32)
+
+
+# --------------------------------------------------------------------------------------
+# checks
+def _params(p):
+    if not isinstance(p, GearParams):
+        raise TypeError(f"p must be a GearParams (e.g. GearParams.paper()), got "
+                        f"{type(p).__name__}")
+    return p
+
+
+def _omega(omega, name="omega"):
+    w = v.positive(name, omega)
+    return w
+
+
+def _x0(x0):
+    return PAPER_X0.copy() if x0 is None else v.state("x0", x0, 10)
+
+
+def _step(p, omega, h_max):
+    """Returns (h, steps per period as a float) for one mesh frequency."""
+    T = 2.0 * np.pi / omega
+    h_max = v.positive("h_max", h_max)
+    if h_max > T:
+        raise ValueError(f"h_max must be <= the mesh period 2*pi/omega = {T:.6g}, "
+                         f"got {h_max!r}")
+    if p.sampling == "exact":
+        n = int(np.ceil(T / h_max - 1e-12))
+        return T / n, float(n)
+    return h_max, T / h_max
+
+
+# --------------------------------------------------------------------------------------
+# single trajectories
+def simulate(p, omega, n_periods, h_max=0.05, seed=None, x0=None, every=1, t0=0.0):
+    """Returns a :class:`gearmodel.dynamics.Trajectory` (``.t``, ``.x`` (n, 10),
+    ``.status``) over ``n_periods`` mesh periods from time ``t0``, sampled every
+    ``every`` RK4 steps.
+
+    ``seed`` (None, int or SeedSequence) seeds the random perturbations, if any.
+    """
+    p = _params(p)
+    omega = _omega(omega)
+    n_periods = v.integer("n_periods", n_periods, 1)
+    every = v.integer("every", every, 1)
+    seed = v.seed("seed", seed)
+    t0 = v.finite_real("t0", t0)
+    x = _x0(x0)
+    h, nper = _step(p, omega, h_max)
+    n_steps = int(round(n_periods * nper))
+    noise = None if not p.perturbed else Perturbation(p, h, root_sequence(seed), t0=t0)
+    return dyn.integrate(gear_rhs, x, p.pack(omega), h, n_steps, t0=t0, every=every,
+                         bound=p.bound, noise=noise, noise_offset=L.NOISE0)
+
+
+def portrait(p, omega, n_transient, n_periods=20, n_points=100, h_max=0.05, seed=None,
+             x0=None):
+    """Returns ``(trajectory, section)`` for a phase portrait and Poincare map: the
+    section is :func:`poincare` (``n_points`` samples after ``n_transient`` periods), the
+    trajectory the ``n_periods`` periods that follow its first point (a perturbed one is
+    driven by child 1 of ``SeedSequence(seed)``, the section by child 0)."""
+    p = _params(p)
+    omega = _omega(omega)
+    seed = v.seed("seed", seed)
+    kids = root_sequence(seed).spawn(2)
+    section = poincare(p, omega, n_transient, n_points, h_max, kids[0], x0)
+    h, nper = _step(p, omega, h_max)
+    start = section[0] if np.all(np.isfinite(section[0])) else _x0(x0)
+    t0 = n_transient * int(round(nper)) * h if p.sampling == "exact" else \
+        round(n_transient * nper) * h
+    tr = simulate(p, omega, n_periods, h_max, kids[1], start, t0=t0)
+    return tr, section
+
+
+def poincare(p, omega, n_transient, n_points, h_max=0.05, seed=None, x0=None):
+    """Returns the (n_points, 10) stroboscopic samples at t = k T, k = n_transient, ...
+    (NaN from a divergence on; check ``np.isnan``). ``p.sampling`` picks exact or
+    nearest-step sampling."""
+    p = _params(p)
+    omega = _omega(omega)
+    seed = v.seed("seed", seed)
+    x = _x0(x0)
+    T = 2.0 * np.pi / omega
+    _step(p, omega, h_max)
+    h, _ = dyn.schedule(T, h_max, n_transient, n_points, p.sampling)
+    noise = Perturbation(p, h, root_sequence(seed)) if p.perturbed else None
+    tr = dyn.stroboscopic(gear_rhs, x, p.pack(omega), T, n_transient, n_points, h_max,
+                          mode=p.sampling, bound=p.bound, noise=noise,
+                          noise_offset=L.NOISE0)
+    return tr.x
+
+
+# --------------------------------------------------------------------------------------
+# sweeps
+@dataclass(frozen=True)
+class Bifurcation:
+    """Stroboscopic samples over a grid of mesh frequencies.
+
+    omega (n,), points (n, n_points, 10), status (list of n strings), h (n,) step used,
+    params (dict), settings (dict: n_transient, n_points, h_max, seed entropy).
+    """
+    omega: np.ndarray
+    points: np.ndarray
+    status: list
+    h: np.ndarray
+    params: dict
+    settings: dict = field(default_factory=dict)
+
+    @property
+    def diverged(self):
+        """Boolean (n,) mask of the frequencies whose trajectory diverged."""
+        return np.array([s != "ok" for s in self.status])
+
+    def regimes(self, lyapunov=None, **kw):
+        """Returns a list of :class:`gearmodel.dynamics.Regime`, one per frequency.
+
+        ``lyapunov`` (n,) separates chaos from quasi-periodicity. Keywords override
+        :data:`CLASSIFY` (``components``: the states tested, default (x9, x10)).
+        """
+        return [regime(self.points[j], self.status[j],
+                       None if lyapunov is None else lyapunov[j], **kw)
+                for j in range(self.omega.size)]
+
+
+def regime(points, status="ok", lyapunov=None, **kw):
+    """Returns the :class:`gearmodel.dynamics.Regime` of one gear Poincare sequence
+    (n_points, 10), judged on the states and tolerances of :data:`CLASSIFY`."""
+    opts = dict(CLASSIFY)
+    opts.update(kw)
+    comps = list(opts.pop("components"))
+    pts = np.asarray(points)[:, comps]
+    return classify(pts, status, lyapunov, **opts)
+
+
+def _seeds(seed, n):
+    root = root_sequence(seed)
+    return root, root.spawn(n)
+
+
+def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None):
+    """Returns a :class:`Bifurcation`: for every mesh frequency in ``omegas`` (increasing),
+    the stroboscopic samples k = n_transient, ..., n_transient + n_points - 1, from the same
+    initial state ``x0`` (the paper's by default; no continuation, note 22).
+
+    Parallel over frequencies (numba prange); bitwise independent of the thread count.
+    Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
+    """
+    p = _params(p)
+    omegas = v.grid("omegas", omegas)
+    if np.any(omegas <= 0):
+        raise ValueError("omegas must be > 0")
+    seed = v.seed("seed", seed)
+    x = _x0(x0)
+    for w in omegas:
+        _step(p, w, h_max)
+    periods = 2.0 * np.pi / omegas
+    P = np.stack([p.pack(w) for w in omegas])
+    root, kids = _seeds(seed, omegas.size)
+    noises = None
+    if p.perturbed:
+        hs = [dyn.schedule(T, h_max, n_transient, n_points, p.sampling)[0] for T in periods]
+        noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)]
+    pts, status, H = dyn.sweep_stroboscopic(gear_rhs, x, P, periods, n_transient, n_points,
+                                            h_max, mode=p.sampling, bound=p.bound,
+                                            noises=noises, noise_offset=L.NOISE0)
+    settings = dict(n_transient=int(n_transient), n_points=int(n_points),
+                    h_max=float(h_max), seed_entropy=str(root.entropy))
+    return Bifurcation(omegas, pts, status, H, p.to_dict(), settings)
+
+
+def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
+                 x0=None, renorm_periods=1, d0=1e-8):
+    """Returns the maximal Lyapunov exponent (per unit dimensionless time) at ``omega``.
+
+    Benettin's two-trajectory method (no Jacobian, valid for the non-smooth model); the
+    companion starts after ``n_transient`` periods, the average runs over ``n_periods``,
+    renormalising every ``renorm_periods`` mesh periods. NaN if the trajectory diverges.
+    """
+    curve = lyapunov_curve(p, [omega], n_transient, n_periods, h_max, seed, x0,
+                           renorm_periods, d0)
+    return float(curve.lam[0])
+
+
+@dataclass(frozen=True)
+class LyapunovCurve:
+    """omega (n,), lam (n,) maximal exponents (NaN where diverged), status, settings."""
+    omega: np.ndarray
+    lam: np.ndarray
+    status: list
+    params: dict
+    settings: dict = field(default_factory=dict)
+
+
+def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
+                   x0=None, renorm_periods=1, d0=1e-8):
+    """Returns a :class:`LyapunovCurve`: :func:`max_lyapunov` at every frequency of
+    ``omegas``, parallel over frequencies. Child j of ``SeedSequence(seed)`` drives the
+    perturbations of frequency j (both trajectories see the same noise)."""
+    p = _params(p)
+    omegas = v.grid("omegas", omegas)
+    if np.any(omegas <= 0):
+        raise ValueError("omegas must be > 0")
+    n_transient = v.integer("n_transient", n_transient, 0)
+    n_periods = v.integer("n_periods", n_periods, 1)
+    renorm_periods = v.integer("renorm_periods", renorm_periods, 1)
+    d0 = v.positive("d0", d0)
+    seed = v.seed("seed", seed)
+    x = _x0(x0)
+    steps = [_step(p, w, h_max) for w in omegas]
+    H = np.array([s[0] for s in steps])
+    nper = np.array([s[1] for s in steps])
+    I_acc = np.rint(n_transient * nper).astype(np.int64)
+    NS = np.maximum(1, np.rint(n_periods * nper)).astype(np.int64)
+    R = np.maximum(1, np.rint(renorm_periods * nper)).astype(np.int64)
+    P = np.stack([p.pack(w) for w in omegas])
+    root, kids = _seeds(seed, omegas.size)
+    noises = [Perturbation(p, h, s) for h, s in zip(H, kids)] if p.perturbed else None
+    lam, status = dyn.sweep_max_lyapunov(gear_rhs, x, P, H, I_acc, NS, R, d0=d0,
+                                         bound=p.bound, noises=noises,
+                                         noise_offset=L.NOISE0)
+    settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
+                    renorm_periods=renorm_periods, seed_entropy=str(root.entropy))
+    return LyapunovCurve(omegas, lam, status, p.to_dict(), settings)
+
+
+def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, x0=None,
+                      renorm_periods=1):
+    """Returns the ten Lyapunov exponents at ``omega`` (QR method on the variational
+    equations with :func:`gearmodel.gear.gear_jac`; unperturbed model only). Their sum
+    equals the time average of the Jacobian's trace."""
+    p = _params(p)
+    if p.perturbed:
+        raise ValueError("lyapunov_spectrum is for the unperturbed model: set every sigma_* "
+                         "to 0")
+    omega = _omega(omega)
+    n_transient = v.integer("n_transient", n_transient, 0)
+    n_periods = v.integer("n_periods", n_periods, 1)
+    x = _x0(x0)
+    h, nper = _step(p, omega, h_max)
+    return dyn.lyapunov_spectrum(gear_rhs, gear_jac, x, p.pack(omega), h,
+                                 int(round(n_transient * nper)),
+                                 int(round(n_periods * nper)),
+                                 renorm_time=renorm_periods * 2 * np.pi / omega,
+                                 bound=p.bound)
+
+
+# --------------------------------------------------------------------------------------
+# forcing laws, for plots (figs 21 and 31)
+def friction_trace(p, omega, t):
+    """Returns mu(t), the friction coefficient of ``p.friction`` at times ``t`` (figs 21,
+    31), for the unperturbed mesh phase omega * t."""
+    p = _params(p)
+    omega = _omega(omega)
+    t = np.asarray(t, dtype=np.float64)
+    pk = p.pack(omega)
+    return np.array([friction_coefficient(ti, omega * ti, pk) for ti in t.ravel()]
+                    ).reshape(t.shape)
+
+
+def stiffness_trace(p, omega, t):
+    """Returns the mesh stiffness ratio eta(t) at times ``t`` (unperturbed phase)."""
+    p = _params(p)
+    omega = _omega(omega)
+    pk = p.pack(omega)
+    t = np.asarray(t, dtype=np.float64)
+    return np.array([mesh_stiffness(omega * ti, pk) for ti in t.ravel()]).reshape(t.shape)

@@ -1,0 +1,170 @@
+"""On-disk cache of heavy results (bifurcation data, exponent curves).
+
+Format: one ``<key>.npz`` holding the arrays and one ``<key>.json`` holding what produced
+them (kind, parameters, sweep settings, code version) and the SHA-256 of the ``.npz``
+bytes. ``.npz`` + JSON was chosen over NetCDF because it needs nothing beyond numpy, loads
+in milliseconds and stays readable by any tool (the JSON is plain text).
+
+The key is the SHA-256 of the kind, the parameters, the frequency grid, the settings and
+the code version (a hash of every source file of the package), so changing any of them
+recomputes. Writes are atomic (a temporary file in the same folder, then ``os.replace``;
+the JSON, which marks the entry valid, is written last). An entry whose checksum,
+parameters or code version does not match is recomputed with a warning, never served.
+
+The folder is ``$GEARMODEL_CACHE`` or ``~/.cache/gearmodel``; :func:`clear` empties it.
+"""
+
+import hashlib
+import json
+import os
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from . import api
+from .params import GearParams
+
+_CODE_VERSION = None
+
+
+def directory():
+    """Returns the cache folder (created if missing): $GEARMODEL_CACHE or ~/.cache/gearmodel."""
+    d = Path(os.environ.get("GEARMODEL_CACHE", Path.home() / ".cache" / "gearmodel"))
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def code_version():
+    """Returns a SHA-256 (16 hex digits) of the package's source files."""
+    global _CODE_VERSION
+    if _CODE_VERSION is None:
+        h = hashlib.sha256()
+        root = Path(__file__).parent
+        for f in sorted(root.rglob("*.py")):
+            h.update(f.relative_to(root).as_posix().encode())
+            h.update(f.read_bytes())
+        _CODE_VERSION = h.hexdigest()[:16]
+    return _CODE_VERSION
+
+
+def clear():
+    """Removes every cache entry; returns the number of files removed."""
+    n = 0
+    for f in directory().glob("*"):
+        if f.suffix in (".npz", ".json", ".tmp"):
+            f.unlink()
+            n += 1
+    return n
+
+
+def _sha(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _atomic_write(path, write):
+    d = path.parent
+    fd, tmp = tempfile.mkstemp(dir=d, prefix=path.name + ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _key(meta):
+    return hashlib.sha256(json.dumps(meta, sort_keys=True).encode()).hexdigest()[:24]
+
+
+def _load(key, meta):
+    try:
+        npz = directory() / f"{key}.npz"
+        js = directory() / f"{key}.json"
+    except OSError:
+        return None          # no usable folder: a miss (the store will say why)
+    if not js.exists():
+        return None
+    try:
+        stored = json.loads(js.read_text())
+        if stored.get("meta") != meta:
+            raise ValueError("parameters or code version differ")
+        if not npz.exists() or _sha(npz) != stored.get("sha256"):
+            raise ValueError("checksum mismatch")
+        with np.load(npz, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except Exception as exc:  # any unreadable entry is recomputed, never served
+        warnings.warn(f"gearmodel cache entry {key} is invalid ({exc}); recomputing",
+                      RuntimeWarning, stacklevel=3)
+        return None
+
+
+def _store(key, meta, arrays):
+    try:
+        npz = directory() / f"{key}.npz"
+        js = directory() / f"{key}.json"
+        _atomic_write(npz, lambda fh: np.savez(fh, **arrays))
+        body = json.dumps({"meta": meta, "sha256": _sha(npz)}, indent=1, sort_keys=True)
+        _atomic_write(js, lambda fh: fh.write(body.encode()))
+    except OSError as exc:
+        where = os.environ.get("GEARMODEL_CACHE", "~/.cache/gearmodel")
+        warnings.warn(f"could not write the gearmodel cache in {where} ({exc}); "
+                      "the result is returned uncached", RuntimeWarning, stacklevel=3)
+
+
+def _meta(kind, p, omegas, settings):
+    if not isinstance(p, GearParams):
+        raise TypeError(f"p must be a GearParams, got {type(p).__name__}")
+    om = np.asarray(omegas, dtype=np.float64)
+    return dict(kind=kind, params=p.to_dict(), settings=settings, code=code_version(),
+                omegas=hashlib.sha256(om.tobytes()).hexdigest(), n_omegas=int(om.size))
+
+
+def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None):
+    """Returns :func:`gearmodel.bifurcation` (same arguments), from the cache when an
+    identical computation is stored. ``seed`` must be reproducible (not None) for a
+    perturbed model to be cached."""
+    if p.perturbed and seed is None:
+        return api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0)
+    settings = dict(n_transient=int(n_transient), n_points=int(n_points),
+                    h_max=float(h_max), seed=None if seed is None else int(seed),
+                    x0=None if x0 is None else [float(v) for v in x0])
+    meta = _meta("bifurcation", p, omegas, settings)
+    key = _key(meta)
+    hit = _load(key, meta)
+    if hit is not None:
+        return api.Bifurcation(hit["omega"], hit["points"], list(hit["status"]), hit["h"],
+                               p.to_dict(), json.loads(str(hit["settings"])))
+    b = api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0)
+    _store(key, meta, dict(omega=b.omega, points=b.points, status=np.array(b.status),
+                           h=b.h, settings=np.array(json.dumps(b.settings))))
+    return b
+
+
+def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
+                   x0=None, renorm_periods=1, d0=1e-8):
+    """Returns :func:`gearmodel.lyapunov_curve` (same arguments), cached like
+    :func:`bifurcation`."""
+    if p.perturbed and seed is None:
+        return api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
+                                  renorm_periods, d0)
+    settings = dict(n_transient=int(n_transient), n_periods=int(n_periods),
+                    h_max=float(h_max), seed=None if seed is None else int(seed),
+                    x0=None if x0 is None else [float(v) for v in x0],
+                    renorm_periods=int(renorm_periods), d0=float(d0))
+    meta = _meta("lyapunov_curve", p, omegas, settings)
+    key = _key(meta)
+    hit = _load(key, meta)
+    if hit is not None:
+        return api.LyapunovCurve(hit["omega"], hit["lam"], list(hit["status"]), p.to_dict(),
+                                 json.loads(str(hit["settings"])))
+    c = api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
+                           renorm_periods, d0)
+    _store(key, meta, dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
+                           settings=np.array(json.dumps(c.settings))))
+    return c

@@ -1,0 +1,268 @@
+"""The paper's 22 claims (B1 ... X1) and the computed verdict on each.
+
+Verdicts: "reproduced", "reproduced qualitatively", "not reproduced", "not checkable".
+The rules are the same for every claim of a kind and are stated in :data:`RULES`; the
+evidence string says what the model computes. Intervals are on the paper's axis
+w = omega_ref * w_h*, with omega_ref fitted to claim B1/B2's first transition (so B1's
+boundary agrees by construction, which the evidence says).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import analysis, study
+from .api import X10
+
+R, Q, N, U = ("reproduced", "reproduced qualitatively", "not reproduced", "not checkable")
+
+RULES = {
+    "interval": "the fraction f of grid frequencies in the paper's interval that show the "
+                "claimed regime: f >= 0.7 reproduced; 0.25 <= f < 0.7, or the regime "
+                "filling >= 5 consecutive grid points within 25 axis units of the "
+                "interval, reproduced qualitatively; otherwise not reproduced",
+    "exponent": "the fraction of frequencies with lambda <= threshold below the paper's "
+                "boundary (f_below) and with lambda > threshold above it (f_above): both "
+                ">= 0.7 reproduced; both >= 0.4 reproduced qualitatively; otherwise not",
+    "divergence": "divergence = a trajectory leaving |x_i| <= bound or turning non-finite; "
+                  "the claim is reproduced if >= 70% of the interval diverges",
+}
+
+
+@dataclass(frozen=True)
+class Verdict:
+    id: str
+    section: str
+    claim: str
+    verdict: str
+    evidence: str
+
+
+def _matches(label_pred):
+    return label_pred
+
+
+def _is_period(n):
+    return lambda r: r.period == n
+
+
+def _is_label(lab):
+    return lambda r: r.label == lab
+
+
+def _periodic(r):
+    return r.period > 0
+
+
+def _nearby_band(w, regimes, lo, hi, pred, margin=25.0, run=5):
+    best = cur = 0
+    for wj, r in zip(w, regimes):
+        if lo - margin <= wj <= hi + margin and pred(r):
+            cur += 1
+            best = max(best, cur)
+        else:
+            cur = 0
+    return best >= run
+
+
+def interval_claim(d, lo, hi, pred, what):
+    """Returns (verdict, evidence) for "the regime is ``what`` for lo < w < hi"."""
+    w = d.paper_omega
+    f = analysis.fraction(w, d.regimes, lo, hi, pred)
+    comp, n = analysis.composition(w, d.regimes, lo, hi)
+    ev = f"{what} at {100 * f:.0f}% of w in [{lo:g}, {hi:g}]; model: " + \
+        analysis.describe_composition(comp, n)
+    if f >= 0.7:
+        return R, ev
+    if f >= 0.25 or _nearby_band(w, d.regimes, lo, hi, pred):
+        return Q, ev
+    return N, ev
+
+
+def exponent_claim(d, boundary, lo=None, hi=None):
+    """Returns (verdict, evidence) for "lambda <= ~0 below ``boundary``, > 0 above"."""
+    w = d.paper_omega
+    lam = d.curve.lam
+    lo = w[0] if lo is None else lo
+    hi = w[-1] if hi is None else hi
+    thr = study.CHAOS_THRESHOLD
+    below = (w >= lo) & (w < boundary) & np.isfinite(lam)
+    above = (w > boundary) & (w <= hi) & np.isfinite(lam)
+    fb = float(np.mean(lam[below] <= thr)) if below.any() else float("nan")
+    fa = float(np.mean(lam[above] > thr)) if above.any() else float("nan")
+    first_pos = w[np.argmax(lam > thr)] if np.any(lam > thr) else float("nan")
+    ev = (f"lambda <= {thr:g} at {100 * fb:.0f}% of w < {boundary:g}, lambda > {thr:g} at "
+          f"{100 * fa:.0f}% of {boundary:g} < w <= {hi:.0f}; first positive exponent at "
+          f"w = {first_pos:.1f}")
+    if fb >= 0.7 and fa >= 0.7:
+        return R, ev
+    if fb >= 0.4 and fa >= 0.4:
+        return Q, ev
+    return N, ev
+
+
+def divergence_claim(d, lo, hi=None):
+    w = d.paper_omega
+    hi = w[-1] if hi is None else hi
+    sel = (w >= lo) & (w <= hi)
+    div = d.bif.diverged
+    f = float(np.mean(div[sel])) if sel.any() else float("nan")
+    comp, n = analysis.composition(w, d.regimes, lo, hi)
+    ev = (f"{div[sel].sum()} of {sel.sum()} frequencies in [{lo:g}, {hi:.0f}] diverge "
+          f"({div.sum()} on the whole grid); model: {analysis.describe_composition(comp, n)}")
+    return (R if f >= 0.7 else N), ev
+
+
+def _count_changes(d, lo, hi):
+    w = d.paper_omega
+    sel = [(wj, r) for wj, r in zip(w, d.regimes) if lo <= wj <= hi]
+    nd = [r.n_distinct for _, r in sel]
+    return len(set(nd)), nd
+
+
+def evaluate(quick=False, sections=None):
+    """Returns the list of :class:`Verdict` of the paper's ``sections`` ("3.1", "3.2",
+    "3.3", "3.4", "4"; all 22 claims by default), computing or loading every sweep."""
+    want = (lambda sec: True) if sections is None else (lambda sec: sec in sections)
+    S = study.settings(quick)
+    ST = study.settings(quick, "tpass")
+    base = study.diagram("baseline", S)
+    ref, _ = study.fit_omega_ref(base)
+    get = lambda case, s=S: study.diagram(case, s, omega_ref=ref)  # noqa: E731
+    base = get("baseline")
+    out = []
+
+    def add(cid, sec, text, res):
+        out.append(Verdict(cid, sec, text, res[0], res[1]))
+
+    # 3.1 baseline ------------------------------------------------------------------------
+    if want('3.1'):
+        w4 = analysis.first_period(base.paper_omega, base.regimes, 4)
+        add("B1", "3.1", "one periodic point (period-1) for w < 163.3",
+            (lambda v: (v[0], v[1] + f"; the first period-4 orbit is at w = {w4:.1f}, used to "
+                        f"fit omega_ref = {ref:.2f} (agreement of this boundary is by "
+                        "construction)"))(interval_claim(base, base.paper_omega[0], 163.3,
+                                                         _is_label("period-1"), "period-1")))
+        add("B2", "3.1", "four periodic points for 163.3 < w < 186.5",
+            interval_claim(base, 163.3, 186.5, _is_period(4), "period-4"))
+        k, nd = _count_changes(base, 186.5, 190)
+        add("B3", "3.1", "the number of periodic points changes for 186.5 < w < 190",
+            ((R if k > 1 else N) if nd else U,
+             f"{k} different point counts among {len(nd)} grid frequencies: {sorted(set(nd))}"))
+        add("B4", "3.1", "nine periodic points for 190 < w < 213",
+            interval_claim(base, 190, 213, _is_period(9), "period-9"))
+        add("B5", "3.1", "chaos for 213 < w < 240",
+            interval_claim(base, 213, 240, _is_label("chaotic"), "chaos"))
+        add("B6", "3.1", "limit cycle (quasi-periodic) for 240 < w < 264.7",
+            interval_claim(base, 240, 264.7, _is_label("quasi-periodic"), "quasi-periodic"))
+        add("B7", "3.1", "divergence for w > 264.7", divergence_claim(base, 264.7))
+        add("B8", "3.1", "max LE <= ~0 for w < 213, > 0 above", exponent_claim(base, 213))
+
+    # 3.2 k_w --------------------------------------------------------------------------------
+    if want('3.2'):
+        kw = get("kw_0.248")
+        a0 = np.nanmax(np.abs(base.bif.points[:, :, X10]))
+        a1 = np.nanmax(np.abs(kw.bif.points[:, :, X10]))
+        c0, _ = analysis.chaotic_band(base.paper_omega, base.regimes)
+        c1, _ = analysis.chaotic_band(kw.paper_omega, kw.regimes)
+        ok = (a1 > a0) + (c1 < c0)
+        add("K1", "3.2", "k_w = 0.248: larger x10 amplitude than k_w = 0; chaos from w ~ 200",
+            (R if ok == 2 and abs(c1 - 200) < 10 else (Q if ok == 2 else N),
+             f"max |x10| {a1:.2f} vs {a0:.2f} (k_w = 0); first chaos at w = {c1:.1f} vs "
+             f"{c0:.1f} (k_w = 0); paper: ~200 vs 213"))
+        r1 = interval_claim(kw, 200, 215, _is_label("chaotic"), "chaos")
+        r2 = interval_claim(kw, 215, 240, _is_label("quasi-periodic"), "quasi-periodic")
+        r3 = divergence_claim(kw, 239, 241)
+        worst = max((r1[0], r2[0], r3[0]), key=[R, Q, N, U].index)
+        add("K2", "3.2", "k_w = 0.248: chaos 200-215, limit cycle 215-240, divergence at 240",
+            (worst, f"{r1[1]} | {r2[1]} | {r3[1]}"))
+        kw32 = get("kw_0.32")
+        lam = kw32.curve.lam
+        f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
+        add("K3", "3.2", "k_w >= 0.32: chaotic (max LE > 0) everywhere",
+            (R if f >= 0.7 else (Q if f >= 0.4 else N),
+             f"lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid (k_w = 0.32 as an "
+             "amplitude)"))
+
+    # 3.3 friction ---------------------------------------------------------------------------
+    if want('3.3'):
+        co = get("coulomb")
+        add("C1", "3.3", "Coulomb friction periodic for 0.05 < t < 0.0581 and w < 210",
+            interval_claim(get("coulomb_t0.054", ST), co.paper_omega[0], 210, _periodic,
+                           "periodic (t = 0.054)"))
+        parts = [interval_claim(co, co.paper_omega[0], 163.3, _is_label("period-1"), "period-1"),
+                 interval_claim(co, 163.3, 186.5, _is_period(4), "period-4"),
+                 interval_claim(co, 190, 203, _is_period(9), "period-9"),
+                 interval_claim(co, 210, 230, _is_label("quasi-periodic"), "quasi-periodic"),
+                 interval_claim(co, 230, 272, _is_period(13), "period-13"),
+                 divergence_claim(co, 272)]
+        counts = {v: sum(p[0] == v for p in parts) for v in (R, Q, N)}
+        add("C2", "3.3", "Coulomb: period-1 < 163.3; 4 points 163.3-186.5; 9 points 190-203; "
+            "finite 203-210; limit cycle 210-230; 13 points 230-272; divergence >= 272",
+            (R if counts[R] == len(parts) else (Q if counts[N] <= 2 else N),
+             " | ".join(p[1] for p in parts)))
+        add("C3", "3.3", "Coulomb: max LE <= ~0 for w < 210, > 0 above", exponent_claim(co, 210))
+        ct = get("coulomb_t0.0795", ST)
+        lam = ct.curve.lam
+        f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
+        add("C4", "3.3", "Coulomb, t in [0.0581, 0.1009]: max LE > 0 (chaos)",
+            (R if f >= 0.7 else (Q if f >= 0.4 else N),
+             f"t = 0.0795: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid"))
+        sm = get("smoothed")
+        parts = [interval_claim(sm, sm.paper_omega[0], 163.3, _is_label("period-1"), "period-1"),
+                 interval_claim(sm, 163.3, 182, _is_period(4), "period-4"),
+                 interval_claim(sm, 190, 201, _is_period(9), "period-9"),
+                 interval_claim(sm, 201, 229, _is_label("quasi-periodic"), "quasi-periodic"),
+                 interval_claim(sm, 229, 272, _is_period(13), "period-13"),
+                 divergence_claim(sm, 272)]
+        counts = {v: sum(p[0] == v for p in parts) for v in (R, Q, N)}
+        add("S1", "3.3", "smoothed Coulomb: period-1 < 163.3; 4 points 163.3-182; 9 points "
+            "190-201; limit cycle 201-229; 13 points 229-272; divergence > 272",
+            (R if counts[R] == len(parts) else (Q if counts[N] <= 2 else N),
+             " | ".join(p[1] for p in parts)))
+        add("S2", "3.3", "smoothed Coulomb: max LE <= ~0 for w < 201, > 0 above",
+            exponent_claim(sm, 201))
+        st = get("smoothed_t0.0759", ST)
+        lam = st.curve.lam
+        f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
+        add("S3", "3.3", "smoothed Coulomb, t in [0.0597, 0.0921]: max LE > 0 (chaos)",
+            (R if f >= 0.7 else (Q if f >= 0.4 else N),
+             f"t = 0.0759: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid"))
+
+    # 3.4 perturbations ------------------------------------------------------------------------
+    if want('3.4'):
+        from . import perturbation_study as ps
+        r1 = ps.compare_sections(quick, ref)
+        worst = max(r1, key=lambda x: x["shift"])
+        add("R1", "3.4", "small perturbations leave the dynamics qualitatively as in figs 7-12",
+            (R if worst["shift"] < 0.1 else (Q if worst["shift"] < 0.3 else N),
+             "; ".join(f"w = {x['w_paper']:.0f}: {x['regime']} -> spread {x['shift']:.3f} of "
+                       "the attractor size" for x in r1)))
+        sp = ps.spectra(quick, ref)
+        same = sp["same_peaks"]
+        more = sp["fluct_perturbed"] > sp["fluct_clean"]
+        add("R2", "3.4", "spectra of x10 with and without perturbation have the same trend; "
+            "more fluctuation with perturbation",
+            (R if same and more else (Q if same or more else N),
+             f"top peaks {sp['peaks_clean']} vs {sp['peaks_perturbed']} (1/time); "
+             f"fluctuation of log-PSD {sp['fluct_clean']:.2f} vs {sp['fluct_perturbed']:.2f}"))
+        lo = ps.structure(quick, "sigmaF_0.01")
+        hi = ps.structure(quick, "sigmaF_0.12")
+        add("R3", "3.4", "delta_F* ~ N(0, 0.12^2): the bifurcation structure disappears",
+            (R if hi >= 0.5 else (Q if hi >= 0.2 else N),
+             f"noise spread / structure size: {lo:.2f} (sd 0.01), {hi:.2f} (sd 0.12)"))
+
+    # 4 conclusion -------------------------------------------------------------------------------
+    if want('4'):
+        c0p, _ = analysis.chaotic_band(base.paper_omega, base.regimes)
+        rel = abs(c0p - 213) / 213
+        add("X1", "4", "safe operating limit w < 213 (the text's unit conversions disagree)",
+            (R if rel < 0.05 else (Q if rel < 0.15 else N),
+             f"first chaotic frequency w = {c0p:.1f} ({100 * rel:.0f}% from 213); the "
+             "conversions 25561.25 r/s, 302.5 r/s, 1.815e3 r/min are not checkable"))
+    return out
+
+
+def tally(verdicts):
+    """Returns {verdict: count} over the four verdict kinds."""
+    return {v: sum(x.verdict == v for x in verdicts) for v in (R, Q, N, U)}

@@ -1,0 +1,119 @@
+"""One figure style for the whole book, and the plots every chapter shares.
+
+Every frequency axis is the paper's (w = omega_ref * w_h*) with w_h* on a secondary axis;
+diverged frequencies are marked, never silently dropped.
+"""
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .api import X10
+from .layout import STATE_NAMES
+
+STYLE = {
+    "figure.figsize": (7.5, 3.4), "figure.dpi": 110, "savefig.dpi": 110,
+    "font.size": 9.5, "axes.titlesize": 10, "axes.labelsize": 9.5, "legend.fontsize": 8.5,
+    "axes.grid": True, "grid.alpha": 0.25, "axes.spines.top": False,
+    "axes.spines.right": False, "lines.linewidth": 1.0, "figure.constrained_layout.use": True,
+}
+COLORS = {"period-1": "#1f77b4", "period-n": "#2ca02c", "quasi-periodic": "#ff7f0e",
+          "chaotic": "#d62728", "aperiodic": "#9467bd", "diverged": "#000000"}
+SYMBOLS = {i: s for i, s in enumerate([r"$x_1=y_p$", r"$x_2=\dot y_p$", r"$x_3=x_p$",
+                                       r"$x_4=\dot x_p$", r"$x_5=y_g$", r"$x_6=\dot y_g$",
+                                       r"$x_7=x_g$", r"$x_8=\dot x_g$", r"$x_9=\delta$",
+                                       r"$x_{10}=\dot\delta$"])}
+OMEGA_LABEL = r"paper axis $\omega = \omega_{ref}\,\omega_h^*$"
+
+
+def use():
+    """Applies the book's matplotlib style."""
+    mpl.rcParams.update(STYLE)
+
+
+def _secondary(ax, omega_ref):
+    sec = ax.secondary_xaxis("top", functions=(lambda w: w / omega_ref,
+                                               lambda w: w * omega_ref))
+    sec.set_xlabel(r"$\omega_h^*$ (dimensionless mesh frequency)")
+    return sec
+
+
+def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=None):
+    """Plots stroboscopic samples of ``component`` against the paper's axis; marks
+    diverged frequencies with red ticks at the bottom. Returns the number diverged."""
+    w = bif.omega * omega_ref
+    y = bif.points[:, :, component]
+    ax.plot(np.repeat(w, y.shape[1]), y.ravel(), linestyle="none", marker=".",
+            ms=size * 4, color=color, rasterized=True)
+    bad = bif.diverged
+    if bad.any():
+        lo = np.nanmin(y) if np.isfinite(y).any() else 0.0
+        ax.plot(w[bad], np.full(bad.sum(), lo), "|", color="red", ms=8,
+                label=f"diverged ({bad.sum()})")
+        ax.legend(loc="upper left")
+    ax.set_xlabel(OMEGA_LABEL)
+    ax.set_ylabel(SYMBOLS[component] + " at $t = kT$")
+    ax.set_xlim(w[0], w[-1])
+    _secondary(ax, omega_ref)
+    if title:
+        ax.set_title(title)
+    return int(bad.sum())
+
+
+def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
+    """Plots the maximal exponent against the paper's axis (NaN = diverged, marked)."""
+    w = curve.omega * omega_ref
+    ax.plot(w, curve.lam, "-", color="#333333", lw=0.8)
+    ax.axhline(0.0, color="k", lw=0.6)
+    if threshold is not None:
+        ax.axhline(threshold, color="#d62728", lw=0.6, ls="--",
+                   label=f"chaos threshold {threshold:g}")
+        ax.legend(loc="upper left")
+    bad = ~np.isfinite(curve.lam)
+    if bad.any():
+        ax.plot(w[bad], np.zeros(bad.sum()), "x", color="red", label="diverged")
+    ax.set_xlabel(OMEGA_LABEL)
+    ax.set_ylabel(r"$\lambda_{max}$ (per unit time)")
+    ax.set_xlim(w[0], w[-1])
+    _secondary(ax, omega_ref)
+    if title:
+        ax.set_title(title)
+
+
+def regime_strip(ax, omega, regimes, omega_ref):
+    """Draws a colour strip of the regime labels along the paper's axis."""
+    w = np.asarray(omega) * omega_ref
+    edges = np.concatenate(([w[0]], 0.5 * (w[1:] + w[:-1]), [w[-1]]))
+    for j, r in enumerate(regimes):
+        ax.axvspan(edges[j], edges[j + 1], color=COLORS[r.label], lw=0)
+    ax.set_yticks([])
+    ax.set_xlim(w[0], w[-1])
+    handles = [mpl.patches.Patch(color=c, label=k) for k, c in COLORS.items()
+               if any(r.label == k for r in regimes)]
+    ax.legend(handles=handles, ncol=len(handles), loc="upper center",
+              bbox_to_anchor=(0.5, -0.35), frameon=False)
+
+
+def phase_and_poincare(traj, section, title, i=8, j=9):
+    """Returns a figure: (a) the phase trajectory x_i-x_j of ``traj`` (a Trajectory),
+    (b) the Poincare section points (n, 10) in the same plane."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.1))
+    x = traj.x[np.all(np.isfinite(traj.x), axis=1)]
+    a.plot(x[:, i], x[:, j], "-", lw=0.4, color="#1f77b4")
+    a.set_xlabel(SYMBOLS[i])
+    a.set_ylabel(SYMBOLS[j])
+    a.set_title("(a) phase trajectory")
+    s = section[np.all(np.isfinite(section), axis=1)]
+    b.plot(s[:, i], s[:, j], ".", ms=3, color="#d62728")
+    b.set_xlabel(SYMBOLS[i])
+    b.set_ylabel(SYMBOLS[j])
+    b.set_title(f"(b) Poincaré map ({len(s)} points)")
+    if len(s) < len(section):
+        b.text(0.5, 0.5, "diverged", transform=b.transAxes, ha="center", color="red")
+    fig.suptitle(title)
+    return fig
+
+
+def state_label(i):
+    """Returns the plain name of state i (0-based)."""
+    return STATE_NAMES[i]

@@ -1,0 +1,170 @@
+"""The paper study: the named parameter cases of every chapter and the sweep settings,
+defined once so that chapters and the scorecard share (cached) results.
+
+A case is a :class:`GearParams` plus the largest step it needs; a :class:`Settings` holds
+the frequency grid and the transient/averaging lengths. ``diagram(case, settings)``
+returns the bifurcation data, the exponent curve and the regimes, computed once and then
+read from the cache (:mod:`gearmodel.cache`).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import analysis
+from . import cache
+from .params import GearParams
+
+#: the paper's axis value of the first transition period-1 -> 4 points (claim B1/B2)
+PAPER_FIRST_PERIOD4 = 163.3
+#: exponents above this (per unit time) count as chaos; below it (and not periodic) as
+#: quasi-periodic. Finite-time estimates of a zero exponent over 1000 mesh periods scatter
+#: by a few 1e-4 here, the weakest chaos in the baseline is ~5e-3.
+CHAOS_THRESHOLD = 2e-3
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Frequency grid (w_h*) and sweep lengths (in mesh periods)."""
+    w_min: float = 1.0
+    w_max: float = 3.1
+    n_omega: int = 1051
+    n_transient: int = 2000
+    n_points: int = 64
+    lyap_transient: int = 1000
+    lyap_periods: int = 1000
+    h_max: float = 0.05
+    seed: int = 20240611
+
+    @property
+    def omegas(self):
+        return np.linspace(self.w_min, self.w_max, self.n_omega)
+
+    def coarser(self, factor):
+        """Returns settings with ``factor`` times fewer frequencies."""
+        return Settings(self.w_min, self.w_max, (self.n_omega - 1) // factor + 1,
+                        self.n_transient, self.n_points, self.lyap_transient,
+                        self.lyap_periods, self.h_max, self.seed)
+
+
+FULL = Settings()
+QUICK = Settings(n_omega=106, n_transient=600, n_points=32, lyap_transient=300,
+                 lyap_periods=300)
+#: the sensitivity sweeps of the readings: a third of the frequencies, shorter runs
+SENS_FULL = Settings(n_omega=351, n_transient=1500, n_points=48, lyap_transient=500,
+                     lyap_periods=600)
+SENS_QUICK = Settings(n_omega=71, n_transient=400, n_points=24, lyap_transient=200,
+                      lyap_periods=200)
+#: sweeps that resolve a friction passage time t of 0.05-0.1 (h <= t/10)
+TPASS_FULL = Settings(n_omega=211, n_transient=1000, n_points=40, lyap_transient=300,
+                      lyap_periods=400)
+TPASS_QUICK = Settings(n_omega=36, n_transient=300, n_points=20, lyap_transient=100,
+                       lyap_periods=150)
+
+
+def settings(quick=False, kind="main"):
+    """Returns the Settings of a sweep kind ("main", "sensitivity", "tpass")."""
+    table = {"main": (FULL, QUICK), "sensitivity": (SENS_FULL, SENS_QUICK),
+             "tpass": (TPASS_FULL, TPASS_QUICK)}
+    return table[kind][1 if quick else 0]
+
+
+_P = GearParams.paper()
+_PP = GearParams.paper_perturbed()
+
+#: name -> (description, params, h_max or None for the settings' own)
+CASES = {
+    "baseline": ("no perturbation, k_w = 0 (fig. 6)", _P, None),
+    "kw_0.248": ("k_w = 0.248 as an amplitude (fig. 13)", _P.replace(k_w=0.248), None),
+    "kw_0.32": ("k_w = 0.32 as an amplitude (fig. 20)", _P.replace(k_w=0.32), None),
+    "kw_0.248_phase": ("k_w = 0.248 as a phase (literal formula)",
+                       _P.replace(k_w=0.248, kw_mode="phase"), None),
+    "kw_0.32_phase": ("k_w = 0.32 as a phase (literal formula)",
+                      _P.replace(k_w=0.32, kw_mode="phase"), None),
+    "coulomb": ("Coulomb friction, mu0 = 0.05, switching with the mesh (fig. 22)",
+                _P.replace(friction="coulomb"), None),
+    "coulomb_t0.054": ("Coulomb, passage time t = 0.054 (middle of [0.05, 0.0581])",
+                       _P.replace(friction="coulomb", t_pass=0.054), 0.0054),
+    "coulomb_t0.0795": ("Coulomb, passage time t = 0.0795 (middle of [0.0581, 0.1009], "
+                        "fig. 30)", _P.replace(friction="coulomb", t_pass=0.0795), 0.00795),
+    "coulomb_mu0.991": ("Coulomb with the literal S_avg = 0.991 as mu0",
+                        _P.replace(friction="coulomb", mu0=0.991), None),
+    "smoothed": ("smoothed Coulomb, mu0 = 0.05, kappa = 50 (fig. 32)",
+                 _P.replace(friction="smoothed"), None),
+    "smoothed_t0.0549": ("smoothed Coulomb, t = 0.0549 (middle of [0.05, 0.0597])",
+                         _P.replace(friction="smoothed", t_pass=0.0549), 0.00549),
+    "smoothed_t0.0759": ("smoothed Coulomb, t = 0.0759 (middle of [0.0597, 0.0921], "
+                         "fig. 39)", _P.replace(friction="smoothed", t_pass=0.0759),
+                         0.00759),
+    "perturbed": ("all section-3.4 perturbations", _PP, None),
+    "sigmaF_0.01": ("section-3.4 perturbations with delta_F* ~ N(0, 0.01^2) (fig. 47)",
+                    _PP.replace(sigma_F=0.01), None),
+    "sigmaF_0.12": ("section-3.4 perturbations with delta_F* ~ N(0, 0.12^2) (fig. 48)",
+                    _PP.replace(sigma_F=0.12), None),
+    "bearing_0.8": ("bearing stiffness ratio 0.8", _P.replace(bearing=0.8), None),
+    "bearing_1.5": ("bearing stiffness ratio 1.5", _P.replace(bearing=1.5), None),
+    "ev_0.5": ("e_v* = 0.5 (= e_v / b_c)", _P.replace(e_v=0.5), None),
+    "mesh_mean_1.0": ("mean mesh stiffness ratio 1.0", _P.replace(eta_h=1.0), None),
+    "literal_signs": ("signs and eccentric factors as printed",
+                      _P.replace(mesh_sign="literal", eccentric="literal"), None),
+    "nearest": ("fixed h = 0.05, nearest-step sampling (the paper's literal scheme)",
+                _P.replace(sampling="nearest"), None),
+}
+
+
+@dataclass(frozen=True)
+class Diagram:
+    """A case's bifurcation data, exponent curve and regimes on one grid."""
+    case: str
+    bif: object
+    curve: object
+    regimes: list
+    omega_ref: float
+
+    @property
+    def paper_omega(self):
+        return self.bif.omega * self.omega_ref
+
+
+def case_params(case):
+    """Returns the GearParams of a named case (ValueError for an unknown name)."""
+    if case not in CASES:
+        raise ValueError(f"unknown case {case!r}; known: {', '.join(CASES)}")
+    return CASES[case][1]
+
+
+def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=None):
+    """Returns the :class:`Diagram` of ``case`` under Settings ``s`` (cached).
+
+    ``n_transient`` overrides the transient; ``params`` overrides the case's parameters;
+    ``omega_ref`` defaults to the fitted :func:`omega_ref`.
+    """
+    _, p, h = CASES[case]
+    p = params if params is not None else p
+    h = h or s.h_max
+    ntr = s.n_transient if n_transient is None else n_transient
+    seed = s.seed if p.perturbed else None
+    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed)
+    curve = None
+    lam = None
+    if lyapunov:
+        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h,
+                                     seed)
+        lam = curve.lam
+    regimes = bif.regimes(lam, chaos_threshold=CHAOS_THRESHOLD)
+    return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
+
+
+def fit_omega_ref(d):
+    """Returns (omega_ref, w_h*): the scale mapping the diagram's first period-4 orbit
+    onto the paper's 163.3 (claims B1/B2). Without a period-4 orbit on the grid (a coarse
+    grid can miss the narrow window) the default ``GearParams.omega_ref`` and NaN."""
+    w4 = analysis.first_period(d.bif.omega, d.regimes, 4)
+    if not np.isfinite(w4):
+        return GearParams().omega_ref, w4
+    return PAPER_FIRST_PERIOD4 / w4, w4
+
+
+def omega_ref(quick=False):
+    """Returns the omega_ref fitted on the paper-setting baseline diagram (cached)."""
+    return fit_omega_ref(diagram("baseline", settings(quick), lyapunov=True))[0]

@@ -1,0 +1,130 @@
+"""The gear analyses: bad inputs, determinism, threads, seeds and divergence."""
+
+import numba
+import numpy as np
+import pytest
+
+import gearmodel as gm
+from gearmodel.perturbation import Perturbation, root_sequence
+
+P = gm.GearParams.paper()
+
+
+@pytest.mark.parametrize("call,exc,message", [
+    (lambda: gm.simulate(P, -1.0, 10), ValueError, "omega must be > 0"),
+    (lambda: gm.simulate(P, float("nan"), 10), ValueError, "omega must be finite"),
+    (lambda: gm.simulate(P, 1.0, 0), ValueError, "n_periods must be an integer >= 1"),
+    (lambda: gm.simulate(P, 1.0, 2.5), TypeError, "n_periods must be an integer"),
+    (lambda: gm.simulate(P, 1.0, 10, h_max=0.0), ValueError, "h_max must be > 0"),
+    (lambda: gm.simulate(P, 1.0, 10, h_max=7.0), ValueError, "h_max must be <= the mesh"),
+    (lambda: gm.simulate(P, 1.0, 10, x0=[0.0] * 9), ValueError, r"x0 must have shape \(10,\)"),
+    (lambda: gm.simulate(P, 1.0, 10, x0=[np.nan] * 10), ValueError, "x0 must be finite"),
+    (lambda: gm.simulate(P, 1.0, 10, seed=1.5), TypeError, "seed must be None"),
+    (lambda: gm.simulate(P, 1.0, 10, seed=-3), ValueError, "seed must be a non-negative"),
+    (lambda: gm.simulate({"k_w": 0}, 1.0, 10), TypeError, "p must be a GearParams"),
+    (lambda: gm.poincare(P, 1.0, 10, 0), ValueError, "n_points must be an integer >= 1"),
+    (lambda: gm.poincare(P, 1.0, -1, 5), ValueError, "n_transient must be an integer >= 0"),
+    (lambda: gm.bifurcation(P, [], 10, 5), ValueError, "omegas must be a non-empty"),
+    (lambda: gm.bifurcation(P, [1.0, 0.9], 10, 5), ValueError, "strictly increasing"),
+    (lambda: gm.bifurcation(P, [0.0, 1.0], 10, 5), ValueError, "omegas must be > 0"),
+    (lambda: gm.bifurcation(P, [[1.0, 2.0]], 10, 5), ValueError, "1-D grid"),
+    (lambda: gm.lyapunov_curve(P, [1.0], 10, 0), ValueError, "n_periods must be"),
+    (lambda: gm.max_lyapunov(P, 1.0, 10, 10, d0=0), ValueError, "d0 must be > 0"),
+    (lambda: gm.lyapunov_spectrum(gm.GearParams.paper_perturbed(), 1.0), ValueError,
+     "unperturbed"),
+])
+def test_bad_inputs_raise_clear_errors(call, exc, message):
+    with pytest.raises(exc, match=message):
+        call()
+
+
+def test_bifurcation_row_equals_a_single_poincare_call():
+    oms = np.array([0.9, 1.85, 2.3])
+    b = gm.bifurcation(P, oms, 50, 8)
+    for j, w in enumerate(oms):
+        assert np.array_equal(b.points[j], gm.poincare(P, w, 50, 8))
+
+
+def test_results_do_not_depend_on_the_thread_count():
+    oms = np.linspace(1.0, 2.6, 9)
+    pp = gm.GearParams.paper_perturbed()
+    old = numba.get_num_threads()
+    try:
+        out = {}
+        for n in (1, min(2, numba.config.NUMBA_NUM_THREADS)):
+            numba.set_num_threads(n)
+            b = gm.bifurcation(pp, oms, 40, 6, seed=11)
+            c = gm.lyapunov_curve(P, oms, 40, 40)
+            out[n] = (b.points, c.lam)
+    finally:
+        numba.set_num_threads(old)
+    a, b2 = out.values()
+    assert np.array_equal(a[0], b2[0], equal_nan=True)
+    assert np.array_equal(a[1], b2[1], equal_nan=True)
+
+
+def test_same_seed_same_result_different_seed_different_result():
+    pp = gm.GearParams.paper_perturbed()
+    a = gm.poincare(pp, 1.7, 30, 10, seed=5)
+    b = gm.poincare(pp, 1.7, 30, 10, seed=5)
+    c = gm.poincare(pp, 1.7, 30, 10, seed=6)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+    # and the unperturbed run differs from both
+    assert not np.array_equal(a, gm.poincare(P, 1.7, 30, 10))
+
+
+def test_a_seed_sequence_is_not_consumed():
+    ss = np.random.SeedSequence(99)
+    pp = gm.GearParams.paper_perturbed()
+    b1 = gm.bifurcation(pp, [1.0, 2.0], 20, 4, seed=ss)
+    b2 = gm.bifurcation(pp, [1.0, 2.0], 20, 4, seed=ss)
+    assert np.array_equal(b1.points, b2.points)
+    assert b1.settings["seed_entropy"] == "99"
+
+
+def test_noise_stream_does_not_depend_on_the_block_size():
+    pp = gm.GearParams.paper_perturbed()
+    whole = Perturbation(pp, 0.05, root_sequence(3)).block(0, 1000)
+    src = Perturbation(pp, 0.05, root_sequence(3))
+    parts = np.concatenate([src.block(a, b) for a, b in [(0, 7), (7, 500), (500, 1000)]])
+    assert np.array_equal(whole, parts)
+    assert np.all(whole[:, :10].std(axis=0) > 0)
+    with pytest.raises(RuntimeError, match="in order"):
+        src.block(0, 10)
+
+
+def test_per_run_noise_is_constant_over_the_run():
+    pp = gm.GearParams.paper_perturbed(noise_mode="per_run")
+    blk = Perturbation(pp, 0.05, root_sequence(1)).block(0, 50)
+    assert np.all(blk == blk[0]) and np.any(blk[0] != 0)
+
+
+def test_noise_variances_match_the_sigmas():
+    pp = gm.GearParams.paper_perturbed(sigma_F=0.12)
+    blk = Perturbation(pp, 0.05, root_sequence(8)).block(0, 200000)
+    assert blk[:, 8].std() == pytest.approx(0.12, rel=0.01)
+    assert blk[:, 9].std() == pytest.approx(5e-5, rel=0.01)
+
+
+def test_divergence_is_a_result_not_a_crash():
+    # a bound inside the attractor of some frequencies makes those rows "diverge"
+    # (start both on the w = 1.0 orbit, whose |x_i| stay below 1.36; at 2.3 they reach 1.6)
+    x0 = gm.poincare(P, 1.0, 2000, 1)[0]
+    p = P.replace(bound=1.5)
+    b = gm.bifurcation(p, [1.0, 2.3], 200, 10, x0=x0)
+    assert b.status[0] == "ok"
+    assert b.status[1] == "diverged (bound)"
+    assert np.isnan(b.points[1]).all()
+    assert [r.label for r in b.regimes()] == ["period-1", "diverged"]
+    assert np.isnan(gm.max_lyapunov(p, 2.3, 200, 100, x0=x0))
+
+
+def test_nearest_step_sampling_turns_period_one_into_many_points():
+    w = 1.2
+    exact = gm.poincare(P, w, 1500, 40)
+    near = gm.poincare(P.replace(sampling="nearest"), w, 1500, 40)
+    r_exact = gm.regime(exact)
+    r_near = gm.regime(near)
+    assert r_exact.label == "period-1"
+    assert r_near.label != "period-1"

@@ -1,0 +1,79 @@
+"""Builds the book: notebooks/*.py --jupytext--> .ipynb --papermill--> book/*.ipynb
+--jupyter-book--> _build/html.
+
+    python tools/build_book.py              execute every chapter at full resolution
+    python tools/build_book.py --quick      reduced resolution, into _build/quick (book/ untouched)
+    python tools/build_book.py --only 01_baseline   re-execute one chapter, then build
+    python tools/build_book.py --no-execute build the HTML from the committed book/*.ipynb
+
+Heavy results are cached ($GEARMODEL_CACHE), so a rebuild only recomputes what changed.
+"""
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import jupytext
+import papermill
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def execute(src, out_dir, quick):
+    nb = jupytext.read(src)
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    nb.metadata.setdefault("language_info", {"name": "python"})
+    tmp = out_dir / (src.stem + ".src.ipynb")
+    jupytext.write(nb, tmp)
+    t = time.time()
+    papermill.execute_notebook(str(tmp), str(out_dir / (src.stem + ".ipynb")),
+                               parameters={"quick": True} if quick else {},
+                               cwd=str(out_dir), kernel_name="python3", progress_bar=False,
+                               request_save_on_cell_execute=False)
+    tmp.unlink()
+    return time.time() - t
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="reduced resolution")
+    ap.add_argument("--no-execute", action="store_true", help="do not run the notebooks")
+    ap.add_argument("--only", action="append", default=[], help="chapter(s) to execute")
+    args = ap.parse_args()
+    os.environ.setdefault("GEARMODEL_CACHE", str(ROOT / ".cache" / "gearmodel"))
+    os.environ.setdefault("TQDM_DISABLE", "1")
+    src_dir = ROOT / "book"
+    out = ROOT
+    if args.quick:
+        src_dir = ROOT / "_build" / "quick-src"
+        if src_dir.exists():
+            shutil.rmtree(src_dir)
+        shutil.copytree(ROOT / "book", src_dir)
+        out = ROOT / "_build" / "quick"
+    timings = {}
+    if not args.no_execute:
+        for src in sorted((ROOT / "notebooks").glob("*.py")):
+            if args.only and src.stem not in args.only:
+                continue
+            print(f"executing {src.name} ...", flush=True)
+            timings[src.stem] = execute(src, src_dir, args.quick)
+            print(f"  {timings[src.stem]:.0f} s", flush=True)
+    cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(src_dir),
+           "--config", str(ROOT / "_config.yml"), "--toc", str(ROOT / "_toc.yml"),
+           "--path-output", str(out), "-W", "-n", "--keep-going"]
+    t = time.time()
+    subprocess.run(cmd, check=True)
+    for name, sec in timings.items():
+        print(f"{name:28s} {sec:7.0f} s")
+    print(f"{'jupyter-book build':28s} {time.time() - t:7.0f} s")
+    print(f"HTML: {out / '_build' / 'html' / 'index.html'}")
+
+
+if __name__ == "__main__":
+    main()
