@@ -54,7 +54,7 @@ C_SRC = HERE / "gear_rk4.c"
 TIMER = "time.process_time (CPU time of the process; C: CLOCK_PROCESS_CPUTIME_ID)"
 
 FULL = dict(n_time=2_000_000, rounds=5, n_check=100_000, n_check_var=20_000,
-            ivp_periods=100, ivp_repeats=3, sweep=(150, 50), sweep_rounds=3)
+            ivp_periods=100, ivp_repeats=3, sweep=(60, 20), sweep_rounds=6)
 QUICK = dict(n_time=300_000, rounds=3, n_check=100_000, n_check_var=20_000,
              ivp_periods=20, ivp_repeats=2, sweep=(20, 10), sweep_rounds=2)
 
@@ -555,7 +555,8 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
     add(f"**Target >= {TARGET_THREADS}x on 2 threads: "
         f"{'MET' if sp >= TARGET_THREADS else 'MISSED'}** as shipped ({sp:.2f}x; rounds: "
         f"{', '.join(f'{r:.2f}' for r in sweep['scaling']['2'])}); strided variant "
-        f"{med(sweep['scaling']['2s']):.2f}x. prange splits the 400 rows into one contiguous "
+        f"{med(sweep['scaling']['2s']):.2f}x (rounds: "
+        f"{', '.join(f'{r:.2f}' for r in sweep['scaling']['2s'])}). prange splits the 400 rows into one contiguous "
         f"block per thread, and a row costs ceil(T/h_max) steps per period: "
         f"{math.ceil(2 * math.pi / 0.8 / H_MAX)} at omega = 0.8 but "
         f"{math.ceil(2 * math.pi / 3.0 / H_MAX)} at omega = 3.0, so the first thread gets "

@@ -36,13 +36,21 @@ def directory():
     return d
 
 
+#: the modules whose code determines computed numbers (plots, summaries and the book's
+#: helpers are left out, so editing them does not invalidate results)
+COMPUTATIONAL = ("api.py", "gear.py", "layout.py", "params.py", "perturbation.py",
+                 "_validate.py", "dynamics")
+
+
 def code_version():
-    """Returns a SHA-256 (16 hex digits) of the package's source files."""
+    """Returns a SHA-256 (16 hex digits) of the computational source files."""
     global _CODE_VERSION
     if _CODE_VERSION is None:
         h = hashlib.sha256()
         root = Path(__file__).parent
-        for f in sorted(root.rglob("*.py")):
+        files = [f for f in root.rglob("*.py")
+                 if f.relative_to(root).parts[0] in COMPUTATIONAL]
+        for f in sorted(files):
             h.update(f.relative_to(root).as_posix().encode())
             h.update(f.read_bytes())
         _CODE_VERSION = h.hexdigest()[:16]

@@ -165,7 +165,7 @@ def evaluate(quick=False, sections=None):
         a1 = np.nanmax(np.abs(kw.bif.points[:, :, X10]))
         c0, _ = analysis.chaotic_band(base.paper_omega, base.regimes)
         c1, _ = analysis.chaotic_band(kw.paper_omega, kw.regimes)
-        ok = (a1 > a0) + (c1 < c0)
+        ok = int(a1 > a0) + int(c1 < c0)
         add("K1", "3.2", "k_w = 0.248: larger x10 amplitude than k_w = 0; chaos from w ~ 200",
             (R if ok == 2 and abs(c1 - 200) < 10 else (Q if ok == 2 else N),
              f"max |x10| {a1:.2f} vs {a0:.2f} (k_w = 0); first chaos at w = {c1:.1f} vs "
@@ -175,7 +175,7 @@ def evaluate(quick=False, sections=None):
         r3 = divergence_claim(kw, 239, 241)
         worst = max((r1[0], r2[0], r3[0]), key=[R, Q, N, U].index)
         add("K2", "3.2", "k_w = 0.248: chaos 200-215, limit cycle 215-240, divergence at 240",
-            (worst, f"{r1[1]} | {r2[1]} | {r3[1]}"))
+            (worst, f"{r1[1]}; {r2[1]}; {r3[1]}"))
         kw32 = get("kw_0.32")
         lam = kw32.curve.lam
         f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
@@ -200,7 +200,7 @@ def evaluate(quick=False, sections=None):
         add("C2", "3.3", "Coulomb: period-1 < 163.3; 4 points 163.3-186.5; 9 points 190-203; "
             "finite 203-210; limit cycle 210-230; 13 points 230-272; divergence >= 272",
             (R if counts[R] == len(parts) else (Q if counts[N] <= 2 else N),
-             " | ".join(p[1] for p in parts)))
+             "; ".join(p[1] for p in parts)))
         add("C3", "3.3", "Coulomb: max LE <= ~0 for w < 210, > 0 above", exponent_claim(co, 210))
         ct = get("coulomb_t0.0795", ST)
         lam = ct.curve.lam
@@ -219,7 +219,7 @@ def evaluate(quick=False, sections=None):
         add("S1", "3.3", "smoothed Coulomb: period-1 < 163.3; 4 points 163.3-182; 9 points "
             "190-201; limit cycle 201-229; 13 points 229-272; divergence > 272",
             (R if counts[R] == len(parts) else (Q if counts[N] <= 2 else N),
-             " | ".join(p[1] for p in parts)))
+             "; ".join(p[1] for p in parts)))
         add("S2", "3.3", "smoothed Coulomb: max LE <= ~0 for w < 201, > 0 above",
             exponent_claim(sm, 201))
         st = get("smoothed_t0.0759", ST)
@@ -266,3 +266,10 @@ def evaluate(quick=False, sections=None):
 def tally(verdicts):
     """Returns {verdict: count} over the four verdict kinds."""
     return {v: sum(x.verdict == v for x in verdicts) for v in (R, Q, N, U)}
+
+
+def markdown(verdicts):
+    """Returns a Markdown table of verdicts (id, claim, verdict, evidence)."""
+    from .plotting import table
+    return table([(v.id, v.claim, f"**{v.verdict}**", v.evidence) for v in verdicts],
+                 ("id", "the paper's claim", "verdict", "what the model computes"))

@@ -129,8 +129,9 @@ class GearParams:
                        "note 18", kind="choice", allowed=SAMPLING_MODES)
     bound: float = _f(1e6, "divergence bound on |x_i| (in backlash units)", "note 24",
                       minimum=0)
-    omega_ref: float = _f(100.0, "paper axis / w_h*: w_paper = omega_ref * w_h*",
-                          "note 23: fitted in the book; see gearmodel.axis", minimum=0)
+    omega_ref: float = _f(97.43, "paper axis / w_h*: w_paper = omega_ref * w_h*",
+                          "note 23: fitted in the baseline chapter (first period-4 orbit "
+                          "onto the paper's 163.3); see gearmodel.axis", minimum=0)
 
     # ------------------------------------------------------------------------------------
     def __post_init__(self):

@@ -117,3 +117,18 @@ def phase_and_poincare(traj, section, title, i=8, j=9):
 def state_label(i):
     """Returns the plain name of state i (0-based)."""
     return STATE_NAMES[i]
+
+
+def caption(number, text):
+    """Returns a Markdown caption "**Figure N.** text" to display under a figure."""
+    from IPython.display import Markdown
+    return Markdown(f"**Figure {number}.** {text}")
+
+
+def table(rows, header):
+    """Returns a Markdown table of ``rows`` (sequences of cells) under ``header``."""
+    from IPython.display import Markdown
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for r in rows:
+        lines.append("| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |")
+    return Markdown("\n".join(lines))

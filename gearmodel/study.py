@@ -56,8 +56,8 @@ SENS_FULL = Settings(n_omega=351, n_transient=1500, n_points=48, lyap_transient=
 SENS_QUICK = Settings(n_omega=71, n_transient=400, n_points=24, lyap_transient=200,
                       lyap_periods=200)
 #: sweeps that resolve a friction passage time t of 0.05-0.1 (h <= t/10)
-TPASS_FULL = Settings(n_omega=211, n_transient=1000, n_points=40, lyap_transient=300,
-                      lyap_periods=400)
+TPASS_FULL = Settings(n_omega=141, n_transient=600, n_points=32, lyap_transient=200,
+                      lyap_periods=300)
 TPASS_QUICK = Settings(n_omega=36, n_transient=300, n_points=20, lyap_transient=100,
                        lyap_periods=150)
 
@@ -139,9 +139,9 @@ def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=Non
     ``n_transient`` overrides the transient; ``params`` overrides the case's parameters;
     ``omega_ref`` defaults to the fitted :func:`omega_ref`.
     """
-    _, p, h = CASES[case]
+    _, p, _ = CASES[case]
     p = params if params is not None else p
-    h = h or s.h_max
+    h = step(case, s, p)
     ntr = s.n_transient if n_transient is None else n_transient
     seed = s.seed if p.perturbed else None
     bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed)
@@ -168,3 +168,33 @@ def fit_omega_ref(d):
 def omega_ref(quick=False):
     """Returns the omega_ref fitted on the paper-setting baseline diagram (cached)."""
     return fit_omega_ref(diagram("baseline", settings(quick), lyapunov=True))[0]
+
+
+def readings(p, s=None, h_max=None):
+    """Returns a one-line statement of the consequential readings of ``p`` (and sweep
+    lengths of ``s``), for figure captions."""
+    bits = [f"k_w = {p.k_w:g} ({p.kw_mode})",
+            f"bearing ratios {p.eta_px:g}/{p.eta_py:g}/{p.eta_gx:g}/{p.eta_gy:g}",
+            f"e_v* = {p.e_v:g}", f"mean mesh stiffness {p.eta_h:g}",
+            f"friction {p.friction}" + (f" (mu0 = {p.mu0:g}" + (
+                f", t = {p.t_pass:g})" if p.t_pass > 0 else ", synchronous with the mesh)")
+                if p.friction != "none" else ""),
+            f"signs {p.mesh_sign}, eccentric {p.eccentric}",
+            f"{p.sampling} sampling"]
+    if p.perturbed:
+        bits.append(f"perturbed ({p.noise_mode}; sd of delta_F* {p.sigma_F:g})")
+    if s is not None:
+        bits.append(f"h <= {h_max or s.h_max:g}, {s.n_transient} transient periods, "
+                    f"{s.n_points} points, {s.n_omega} frequencies")
+    return "; ".join(bits)
+
+
+def step(case, s, p=None):
+    """Returns the step bound of a case under settings ``s``: the case's own, or the
+    settings', and never more than a tenth of a friction passage time."""
+    p = CASES[case][1] if p is None else p
+    h = CASES[case][2] or s.h_max
+    return min(h, p.t_pass / 10) if p.t_pass > 0 else h
+
+
+case_h = step

@@ -1,0 +1,148 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Baseline: the system without perturbation (section 3.1, figures 6–12)
+#
+# The paper's first result: the bifurcation diagram of $x_{10}=\dot\delta$ against its
+# frequency axis $\omega$ (figure 6a), the maximal Lyapunov exponent (6b), and phase
+# trajectories with Poincaré maps at six frequencies (figures 7–12). Everything here is
+# computed with the paper's values and the recommended readings of the model page; the
+# frequency axis is the paper's $\omega = \omega_{ref}\,\omega_h^*$ with $\omega_{ref}$
+# fitted below.
+
+# %% tags=["parameters"]
+quick = False          # True: a coarse grid and short runs, for a fast look
+k_w = 0.0              # temperature term of the mesh stiffness
+bearing = 1.1          # bearing stiffness ratio (not given in the paper; model note 4)
+e_v = 0.05             # transmission error amplitude e_v*
+sampling = "exact"     # "exact" (h = T/ceil(T/0.05)) or "nearest" (fixed h, as printed)
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+
+import gearmodel as gm
+from gearmodel import analysis, claims, plotting, study
+
+plotting.use()
+p = gm.GearParams.paper(k_w=k_w, bearing=bearing, e_v=e_v, sampling=sampling)
+S = study.settings(quick)
+SS = study.settings(quick, "sensitivity")
+
+# %% [markdown]
+# ## The frequency axis
+#
+# The paper never says how its $\omega$ relates to the dimensionless mesh frequency
+# $\omega_h^*$ of equations (10)–(19) (model note 23). We compute in $\omega_h^*$ and map
+# the axis linearly: $\omega_{ref}$ is fitted so that the model's first period-4 orbit
+# (the paper's "four periodic points", claim B2) falls on the paper's 163.3. One number is
+# fitted; every other boundary is then a prediction.
+
+# %%
+ref = study.omega_ref(quick)
+d = study.diagram("baseline", S, params=p, omega_ref=ref)
+fit_here, w4 = study.fit_omega_ref(d)
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"omega_ref = {ref:.2f}: the paper's 163.3 <-> w_h* = {163.3 / ref:.3f}")
+print(f"first period-4 orbit with these parameters at w_h* = {w4:.3f}"
+      f" (paper axis {w4 * ref:.1f})")
+print(f"default GearParams.omega_ref = {p.omega_ref:.2f}")
+
+# %% [markdown]
+# ## Figure 6: bifurcation diagram and maximal Lyapunov exponent
+
+# %%
+fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
+plotting.bifurcation(a, d.bif, ref, title="(a) bifurcation diagram of $x_{10}$")
+plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
+                  threshold=study.CHAOS_THRESHOLD)
+plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plt.show()
+plotting.caption("6", "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
+                 "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's initial "
+                 "state; (b) maximal Lyapunov exponent (Benettin); bottom: regime by "
+                 "frequency. No perturbation, k_w = 0. Readings: " + study.readings(p, S))
+
+# %% [markdown]
+# The regimes the model finds, interval by interval on the paper's axis (the first 60 runs
+# of equal labels along the grid):
+
+# %%
+segs = analysis.segments(d.paper_omega, d.regimes)
+rows = [(f"{lo:.1f}", f"{hi:.1f}", lab) for lo, hi, lab in segs]
+plotting.table(rows[:60], ("from w", "to w", "regime"))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+print(f"first and last chaotic frequency: w = {lo:.1f}, {hi:.1f}")
+print(f"diverged frequencies: {int(d.bif.diverged.sum())} of {d.bif.omega.size}")
+for wp in (110, 170, 200, 232, 243, 265):
+    j = int(np.argmin(np.abs(d.paper_omega - wp)))
+    print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
+
+# %% [markdown]
+# ## Figures 7–12: phase trajectories and Poincaré maps
+#
+# Each figure shows (a) 20 mesh periods of the trajectory in the $(x_9, x_{10})$ plane after
+# the transient and (b) 100 successive stroboscopic samples.
+
+# %%
+for fig_no, wp in zip(range(7, 13), (110, 170, 200, 232, 243, 265)):
+    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
+    plotting.phase_and_poincare(tr, sec, f"w = {wp} (w_h* = {wp / ref:.3f})")
+    plt.show()
+    display(plotting.caption(fig_no, f"w = {wp} without random perturbation: {gm.regime(sec)}"
+                             f" ({tr.status}). Readings: " + study.readings(p)))
+
+# %% [markdown]
+# ## Sensitivity to the readings that matter most
+#
+# The bearing stiffness ratios are not given in the paper (note 4); the transmission error
+# amplitude is listed as 0.05 but $e_v/b_c = 0.5$ (note 10); the mean mesh stiffness ratio
+# may be 1.1 or 1.0 (note 3); the printed signs (note 2, 8). Each panel is the baseline
+# diagram with one reading changed (a coarser grid).
+
+# %%
+cases = ["baseline", "bearing_0.8", "bearing_1.5", "ev_0.5", "mesh_mean_1.0",
+         "literal_signs"]
+fig, axes = plt.subplots(len(cases), 1, figsize=(7.5, 2.0 * len(cases)), sharex=True)
+summary = []
+for ax, case in zip(axes, cases):
+    dd = study.diagram(case, SS, omega_ref=ref)
+    plotting.bifurcation(ax, dd.bif, ref, size=0.2)
+    ax.set_title(study.CASES[case][0], fontsize=9)
+    ax.set_xlabel("")
+    lo_c, hi_c = analysis.chaotic_band(dd.paper_omega, dd.regimes)
+    summary.append((case, f"{analysis.first_period(dd.paper_omega, dd.regimes, 4):.1f}",
+                    f"{lo_c:.1f}", f"{hi_c:.1f}", int(dd.bif.diverged.sum())))
+axes[-1].set_xlabel(plotting.OMEGA_LABEL)
+plt.show()
+plotting.caption("6 (sensitivity)", "The diagram of figure 6(a) under other readings of "
+                 "the paper's gaps, on the same fitted axis.")
+
+# %%
+plotting.table(summary, ("case", "first period-4", "first chaos", "last chaos", "diverged"))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for row in summary:
+    print(*row)
+
+# %% [markdown]
+# ## The paper's claims for this section
+
+# %%
+claims.markdown(claims.evaluate(quick, sections=("3.1",)))

@@ -1,0 +1,143 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Coulomb tooth friction (section 3.3, figures 21–30)
+#
+# Eq. (6): $f(t) = S_{avg}\,\mathrm{sign}\big((\alpha_C-\alpha_A) - \mathrm{mod}(\Omega_p t,
+# \alpha_D-\alpha_A)\big)$, the friction coefficient reversing at the pitch point. The paper
+# leaves $\Omega_p$ defined only through "the time $t$ when the meshing point passes through
+# a base pitch", and quotes results "for $0.05 < t < 0.0581$". Our default makes the
+# reversal synchronous with the mesh, one base pitch per mesh period (note 15); the
+# passage-time reading, $\Omega_p = (\alpha_D-\alpha_A)/t$, is a labelled sensitivity
+# (note 16), integrated with a step of $t/10$ so that the switching is resolved.
+# $S_{avg} = 0.991$ "µm" is a roughness, not a coefficient: $\mu_0 = 0.05$ by default
+# (note 13); the literal value is shown below. One effective tooth pair carries the friction
+# force $\mu(t) W$, $W$ the normal mesh force (note 14).
+
+# %% tags=["parameters"]
+quick = False
+mu0 = 0.05             # friction coefficient (S_avg = 0.991 read literally: see below)
+t_pass = 0.0           # 0: synchronous with the mesh; > 0: base-pitch passage time
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+
+import gearmodel as gm
+from gearmodel import analysis, claims, plotting, study
+
+plotting.use()
+p = gm.GearParams.paper(friction="coulomb", mu0=mu0, t_pass=t_pass)
+S = study.settings(quick)
+SS = study.settings(quick, "sensitivity")
+ST = study.settings(quick, "tpass")
+ref = study.omega_ref(quick)
+
+# %% [markdown]
+# ## Figure 21: the friction coefficient in time
+
+# %%
+w = 200 / ref
+T = 2 * np.pi / w
+t = np.linspace(0, 3 * T, 3001)
+fig, ax = plt.subplots(figsize=(7.5, 2.8))
+ax.plot(t / T, gm.friction_trace(p, w, t), label="synchronous with the mesh")
+ax.plot(t / T, gm.friction_trace(p.replace(t_pass=0.054), w, t), lw=0.5, alpha=0.7,
+        label="passage time t = 0.054")
+ax.set_xlabel("time / mesh period")
+ax.set_ylabel(r"$\mu(t)$")
+ax.legend(loc="lower right")
+plt.show()
+plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}, at w = 200: "
+                 "positive over the approach (22.6 % of the base pitch), negative after the "
+                 "pitch point.")
+
+# %% [markdown]
+# ## Figure 22: bifurcation diagram and exponent
+
+# %%
+d = study.diagram("coulomb", S, params=p, omega_ref=ref)
+fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
+plotting.bifurcation(a, d.bif, ref, title="(a) bifurcation diagram, Coulomb friction")
+plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
+                  threshold=study.CHAOS_THRESHOLD)
+plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plt.show()
+plotting.caption("22", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with "
+                 "Coulomb friction. Readings: " + study.readings(p, S))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+print(f"chaos from w = {lo:.1f} to {hi:.1f}; diverged {int(d.bif.diverged.sum())}")
+for wp in (110, 174, 192, 206, 220, 237, 273):
+    j = int(np.argmin(np.abs(d.paper_omega - wp)))
+    print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
+
+# %% [markdown]
+# ## Figures 23–29: phase trajectories and Poincaré maps
+
+# %%
+for fig_no, wp in zip(range(23, 30), (110, 174, 192, 206, 220, 237, 273)):
+    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
+    plotting.phase_and_poincare(tr, sec, f"w = {wp}, Coulomb friction")
+    plt.show()
+    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, Coulomb model: {gm.regime(sec)} "
+                             f"({tr.status})."))
+
+# %% [markdown]
+# ## Figure 30: passage time in $[0.0581, 0.1009]$
+#
+# Read as a passage time, $t = 0.0795$ (the middle of the interval) makes the friction
+# reverse about 40 times per mesh period at $\omega_h^* \approx 2$; the step is $t/10$.
+
+# %%
+d30 = study.diagram("coulomb_t0.0795", ST, omega_ref=ref)
+fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 5.6), height_ratios=[3, 2])
+plotting.bifurcation(a, d30.bif, ref, title="(a) bifurcation diagram, t = 0.0795", size=0.3)
+plotting.lyapunov(b, d30.curve, ref, title="(b) maximal Lyapunov exponent",
+                  threshold=study.CHAOS_THRESHOLD)
+plt.show()
+plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings: "
+                 + study.readings(study.case_params("coulomb_t0.0795"), ST,
+                                  study.step("coulomb_t0.0795", ST)))
+
+# %% [markdown]
+# ## Sensitivity: the passage time in $[0.05, 0.0581]$ and the literal $S_{avg}$
+
+# %%
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.6), sharex=True)
+rows = []
+for ax, (case, s) in zip(axes, (("coulomb_t0.054", ST), ("coulomb_mu0.991", SS))):
+    dd = study.diagram(case, s, omega_ref=ref)
+    plotting.bifurcation(ax, dd.bif, ref, size=0.3)
+    ax.set_title(study.CASES[case][0], fontsize=9)
+    lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
+    per = np.mean([r.period > 0 for r in dd.regimes])
+    rows.append((case, f"{lo:.1f}", f"{hi:.1f}", f"{per:.2f}", int(dd.bif.diverged.sum())))
+plt.show()
+plotting.caption("22 (sensitivity)", "Figure 22(a) with the passage-time reading t = 0.054 "
+                 "and with mu0 = 0.991.")
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print("case, first chaos, last chaos, periodic fraction, diverged")
+for row in rows:
+    print(*row)
+
+# %% [markdown]
+# ## The paper's claims (Coulomb)
+
+# %%
+claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",))
+                 if v.id.startswith("C")])

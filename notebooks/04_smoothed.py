@@ -1,0 +1,131 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Smoothed Coulomb tooth friction (section 3.3, figures 31–39)
+#
+# Eq. (7): $f(t) = \frac{2S_{avg}}{\pi}\arctan(\kappa x(t)) + x(t)\,\frac{2S_{avg}\sigma}
+# {\pi[1+\kappa^2x^2(t)]}$ with $x(t) = R_p\big((\alpha_C-\alpha_A) - \mathrm{mod}(\Omega_p t,
+# \alpha_D-\alpha_A)\big)$. The paper gives $\kappa$ only as "between 20 and 100" and
+# $\sigma$ as "the overlap ratio": $\kappa = 50$, $\sigma = 1.6$ (note 14). With $R_p = 0.06$
+# as printed, $\kappa x$ stays below 1 in magnitude, so the law is far smoother than a
+# square wave: the friction is a sawtooth-like wave of amplitude about $0.6\,\mu_0$.
+
+# %% tags=["parameters"]
+quick = False
+mu0 = 0.05
+kappa = 50.0
+t_pass = 0.0
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+
+import gearmodel as gm
+from gearmodel import analysis, claims, plotting, study
+
+plotting.use()
+p = gm.GearParams.paper(friction="smoothed", mu0=mu0, kappa=kappa, t_pass=t_pass)
+S = study.settings(quick)
+ST = study.settings(quick, "tpass")
+ref = study.omega_ref(quick)
+
+# %% [markdown]
+# ## Figure 31: the friction coefficient in time
+
+# %%
+w = 200 / ref
+T = 2 * np.pi / w
+t = np.linspace(0, 3 * T, 3001)
+fig, ax = plt.subplots(figsize=(7.5, 2.8))
+for k in (kappa, 500.0, 5e4):
+    ax.plot(t / T, gm.friction_trace(p.replace(kappa=k), w, t), label=f"kappa = {k:g}")
+ax.plot(t / T, gm.friction_trace(p.replace(friction="coulomb"), w, t), "k:", lw=0.7,
+        label="Coulomb")
+ax.set_xlabel("time / mesh period")
+ax.set_ylabel(r"$\mu(t)$")
+ax.legend(loc="lower right", ncol=4)
+plt.show()
+plotting.caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, "
+                 "R_p = 0.06, sigma = 1.6, at w = 200; larger kappa tends to the Coulomb law.")
+
+# %% [markdown]
+# ## Figure 32: bifurcation diagram and exponent
+
+# %%
+d = study.diagram("smoothed", S, params=p, omega_ref=ref)
+fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
+plotting.bifurcation(a, d.bif, ref, title="(a) bifurcation diagram, smoothed Coulomb")
+plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
+                  threshold=study.CHAOS_THRESHOLD)
+plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plt.show()
+plotting.caption("32", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with the "
+                 "smoothed Coulomb law. Readings: " + study.readings(p, S))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+print(f"chaos from w = {lo:.1f} to {hi:.1f}; diverged {int(d.bif.diverged.sum())}")
+for wp in (110, 174, 192, 210, 230, 273):
+    j = int(np.argmin(np.abs(d.paper_omega - wp)))
+    print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
+
+# %% [markdown]
+# ## Figures 33–38: phase trajectories and Poincaré maps
+
+# %%
+for fig_no, wp in zip(range(33, 39), (110, 174, 192, 210, 230, 273)):
+    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
+    plotting.phase_and_poincare(tr, sec, f"w = {wp}, smoothed Coulomb")
+    plt.show()
+    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, smoothed Coulomb model: "
+                             f"{gm.regime(sec)} ({tr.status})."))
+
+# %% [markdown]
+# ## Figure 39: passage time in $[0.0597, 0.0921]$
+
+# %%
+d39 = study.diagram("smoothed_t0.0759", ST, omega_ref=ref)
+fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 5.6), height_ratios=[3, 2])
+plotting.bifurcation(a, d39.bif, ref, title="(a) bifurcation diagram, t = 0.0759", size=0.3)
+plotting.lyapunov(b, d39.curve, ref, title="(b) maximal Lyapunov exponent",
+                  threshold=study.CHAOS_THRESHOLD)
+plt.show()
+plotting.caption("39", "Smoothed Coulomb friction with passage time t = 0.0759. Readings: "
+                 + study.readings(study.case_params("smoothed_t0.0759"), ST,
+                                  study.step("smoothed_t0.0759", ST)))
+
+# %% [markdown]
+# ## Sensitivity: passage time in $[0.05, 0.0597]$
+
+# %%
+d5 = study.diagram("smoothed_t0.0549", ST, omega_ref=ref)
+fig, ax = plt.subplots(figsize=(7.5, 2.6))
+plotting.bifurcation(ax, d5.bif, ref, size=0.3, title=study.CASES["smoothed_t0.0549"][0])
+plt.show()
+plotting.caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading t = 0.0549.")
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for name, dd in (("t = 0.0549", d5), ("t = 0.0759", d39)):
+    lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
+    frac = np.mean(dd.curve.lam[np.isfinite(dd.curve.lam)] > study.CHAOS_THRESHOLD)
+    print(f"{name}: chaos from w = {lo:.1f} to {hi:.1f}, lambda > threshold at "
+          f"{100 * frac:.0f}% of the grid")
+
+# %% [markdown]
+# ## The paper's claims (smoothed Coulomb)
+
+# %%
+claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",))
+                 if v.id.startswith("S")])

@@ -1,0 +1,122 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Random perturbations (section 3.4, figures 40–48)
+#
+# The paper adds $\delta_{px}, \delta_{py}, \delta_{gx}, \delta_{gy}$ (bearing damping),
+# $\delta_{ch1-3}$ (mesh damping), $\delta_\varepsilon$ (stiffness ratio),
+# $\delta_F^* \sim N(0, 0.001^2)$ (load) and $\delta_{\omega h}^* \sim N(0, 0.00005^2)$
+# (frequency), but gives the standard deviation of the first eight only implicitly: we use
+# 0.001 for each (note 17). A fresh value is drawn for every RK4 step and held over it, from
+# a seeded `numpy` generator, outside the numba kernels; the frequency perturbation
+# integrates into the mesh phase. The noise is therefore tied to the step size: halving $h$
+# doubles the number of independent draws per unit time.
+
+# %% tags=["parameters"]
+quick = False
+seed = 20240611
+sigma_F_small = 0.01   # figure 47
+sigma_F_large = 0.12   # figure 48
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+
+import gearmodel as gm
+from gearmodel import claims, plotting, study
+from gearmodel import perturbation_study as ps
+
+plotting.use()
+p = gm.GearParams.paper_perturbed()
+clean = gm.GearParams.paper()
+S = study.settings(quick)
+ref = study.omega_ref(quick)
+
+# %% [markdown]
+# ## Figures 40–44: phase trajectories and Poincaré maps with perturbation
+
+# %%
+for fig_no, wp in zip(range(40, 45), ps.SECTION_OMEGAS):
+    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100, seed=seed)
+    _, sec0 = gm.portrait(clean, wp / ref, S.n_transient, 20, 100)
+    fig = plotting.phase_and_poincare(tr, sec, f"w = {wp} with random perturbation")
+    fig.axes[1].plot(sec0[:, 8], sec0[:, 9], "k+", ms=6, label="without perturbation")
+    fig.axes[1].legend(loc="best")
+    plt.show()
+    display(plotting.caption(fig_no, f"w = {wp} with random perturbation (red), the "
+                             f"unperturbed section (black +). Readings: "
+                             + study.readings(p)))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for row in ps.compare_sections(quick, ref):
+    print(f"w = {row['w_paper']:.0f}: {row['regime']:15s} perturbed points lie "
+          f"{row['shift']:.3f} of the orbit size from the clean section")
+
+# %% [markdown]
+# ## Figures 45 and 46: power spectra of $x_{10}$ at $\omega = 175$
+#
+# The paper's "sampling frequency 1000" has no unit we can map (its time scale
+# $\omega_n$ is not recoverable, note 11); we sample every RK4 step, i.e. at $1/h$ per unit
+# dimensionless time, and give frequencies in cycles per unit time.
+
+# %%
+sp = ps.spectra(quick, ref)
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
+for ax, name, no in zip(axes, ("perturbed", "clean"), ("45", "46")):
+    ax.semilogy(sp[f"f_{name}"], sp[f"psd_{name}"], lw=0.6)
+    ax.set_ylabel("PSD of $x_{10}$")
+    ax.set_title(f"Figure {no}: {'with' if name == 'perturbed' else 'without'} perturbation")
+    ax.set_xlim(0, 3)
+axes[-1].set_xlabel("frequency (cycles per unit dimensionless time)")
+plt.show()
+plotting.caption("45 and 46", "Power spectral density of $x_{10}$ at w = 175 (Hann-windowed "
+                 "periodogram of 256 mesh periods after the transient), with (top) and "
+                 "without (bottom) random perturbation.")
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print("peaks without perturbation:", sp["peaks_clean"])
+print("peaks with perturbation:   ", sp["peaks_perturbed"])
+print(f"fluctuation of log10 PSD: {sp['fluct_clean']:.2f} without, "
+      f"{sp['fluct_perturbed']:.2f} with perturbation")
+
+# %% [markdown]
+# ## Figures 47 and 48: load perturbation $\delta_F^*$
+
+# %%
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 6.0), sharex=True)
+spread = {}
+for ax, case, no in zip(axes, ("sigmaF_0.01", "sigmaF_0.12"), ("47", "48")):
+    pc = study.case_params(case).replace(sigma_F=sigma_F_small if no == "47"
+                                         else sigma_F_large)
+    dd = study.diagram(case, S, lyapunov=False, omega_ref=ref, params=pc)
+    plotting.bifurcation(ax, dd.bif, ref, size=0.2,
+                         title=f"Figure {no}: delta_F* ~ N(0, {pc.sigma_F:g}^2)")
+    ax.set_xlabel("")
+axes[-1].set_xlabel(plotting.OMEGA_LABEL)
+plt.show()
+plotting.caption("47 and 48", "Bifurcation diagrams of $x_{10}$ with all section-3.4 "
+                 "perturbations and the load perturbation raised. Readings: "
+                 + study.readings(study.case_params("sigmaF_0.12"), S))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for case in ("sigmaF_0.01", "sigmaF_0.12"):
+    print(f"{case}: noise spread / structure size = {ps.structure(quick, case):.3f}")
+
+# %% [markdown]
+# ## The paper's claims for this section
+
+# %%
+claims.markdown(claims.evaluate(quick, sections=("3.4",)))

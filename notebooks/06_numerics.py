@@ -1,0 +1,135 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Where the paper's numbers can come from
+#
+# The paper integrates "with step size t = 0.05", says nothing of its transient or of how
+# it samples the section, uses a friction "coefficient" of 0.991, and reports divergence.
+# This chapter shows what each of these does to the diagrams, so that a reader can judge
+# which of the paper's features are dynamics and which are numerics.
+
+# %% tags=["parameters"]
+quick = False
+short_transient = 50      # mesh periods: a plausible "short" transient
+w_demo = 110.0            # paper axis value for the sampling demonstration
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+
+import gearmodel as gm
+from gearmodel import analysis, plotting, study
+
+plotting.use()
+S = study.settings(quick)
+SS = study.settings(quick, "sensitivity")
+ref = study.omega_ref(quick)
+p = gm.GearParams.paper()
+
+# %% [markdown]
+# ## Fixed step 0.05 with nearest-step sampling
+#
+# The mesh period $T = 2\pi/\omega_h^*$ is not a multiple of 0.05. A code that steps with
+# $h = 0.05$ and takes the state at the step nearest to each $kT$ samples a slightly
+# different phase of the orbit every period: a period-1 orbit then shows as a cloud of
+# "periodic points" whose number depends on $\omega$ through $T/h$.
+
+# %%
+w = w_demo / ref
+exact = gm.poincare(p, w, S.n_transient, 100)
+near = gm.poincare(p.replace(sampling="nearest"), w, S.n_transient, 100)
+fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.0))
+a.plot(exact[:, 8], exact[:, 9], "o", ms=4)
+a.set_title(f"exact sampling: {gm.regime(exact)}")
+b.plot(near[:, 8], near[:, 9], ".", ms=3, color="tab:red")
+b.set_title(f"nearest step of h = 0.05: {gm.regime(near).n_distinct} distinct points")
+for ax in (a, b):
+    ax.set_xlabel(plotting.SYMBOLS[8])
+    ax.set_ylabel(plotting.SYMBOLS[9])
+plt.show()
+plotting.caption("N1", f"The same period-1 orbit at w = {w_demo:g}, sampled exactly at t = kT "
+                 "(left) and at the nearest step of a fixed h = 0.05 (right).")
+
+# %%
+dn = study.diagram("nearest", SS, omega_ref=ref)
+de = study.diagram("baseline", SS, omega_ref=ref)
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.6), sharex=True)
+plotting.bifurcation(axes[0], de.bif, ref, size=0.2, title="exact sampling")
+plotting.bifurcation(axes[1], dn.bif, ref, size=0.2,
+                     title="fixed h = 0.05, nearest-step sampling")
+axes[0].set_xlabel("")
+plt.show()
+plotting.caption("N2", "Figure 6(a) computed with exact and with nearest-step sampling.")
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"w = {w_demo:g}: exact {gm.regime(exact)}; nearest-step "
+      f"{gm.regime(near).n_distinct} distinct points")
+for name, dd in (("exact", de), ("nearest", dn)):
+    per1 = np.mean([r.label == "period-1" for r in dd.regimes])
+    print(f"{name:8s} period-1 at {100 * per1:.0f}% of the grid")
+
+# %% [markdown]
+# ## A short transient
+#
+# The slowest mode of the model decays at about 0.003 per unit time (the largest exponent
+# of the period-1 orbits), i.e. by a factor $e$ in roughly 50 mesh periods at
+# $\omega_h^* \approx 1$. A transient of a few tens of periods leaves bands of points that
+# look like "many periodic points" or a "limit cycle".
+
+# %%
+dt = study.diagram("baseline", SS, lyapunov=False, n_transient=short_transient,
+                   omega_ref=ref)
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.6), sharex=True)
+plotting.bifurcation(axes[0], de.bif, ref, size=0.2,
+                     title=f"{SS.n_transient} transient periods")
+plotting.bifurcation(axes[1], dt.bif, ref, size=0.2,
+                     title=f"{short_transient} transient periods")
+axes[0].set_xlabel("")
+plt.show()
+plotting.caption("N3", "Figure 6(a) with a long and with a short transient.")
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+regs = dt.bif.regimes()
+per1 = np.mean([r.label == "period-1" for r in regs])
+print(f"{short_transient} transient periods: period-1 at {100 * per1:.0f}% of the grid")
+
+# %% [markdown]
+# ## The literal friction coefficient and divergence
+#
+# With $\mu_0 = 0.991$ (the roughness read as a coefficient) the friction force is of the
+# order of the mesh force itself. Divergence — a state leaving $|x_i| \le 10^6$ or turning
+# non-finite — is counted on every diagram of this book:
+
+# %%
+rows = []
+for case, s in (("baseline", S), ("kw_0.248", S), ("kw_0.32", S), ("coulomb", S),
+                ("smoothed", S), ("coulomb_mu0.991", SS), ("nearest", SS),
+                ("literal_signs", SS)):
+    dd = study.diagram(case, s, omega_ref=ref)
+    rows.append((case, dd.bif.omega.size, int(dd.bif.diverged.sum()),
+                 f"{np.nanmax(np.abs(dd.bif.points)):.2f}"))
+plotting.table(rows, ("case", "frequencies", "diverged", "max |x_i| at the section"))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for row in rows:
+    print(*row)
+
+# %% [markdown]
+# A damped system with bounded forcing and piecewise-linear restoring forces stays bounded
+# (its energy is dissipated faster than the forcing can feed it once the amplitude exceeds
+# the dead zones), so "divergence" in the paper's sense does not appear with any reading we
+# implemented; what the paper calls "divergent and uncontrollable" alongside a positive
+# exponent is chaos.

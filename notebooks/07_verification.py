@@ -1,0 +1,157 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Numerical verification
+#
+# Every number in this book comes from the same fixed-step RK4 kernel. Here it is checked:
+# convergence in the step size, agreement with an adaptive high-order integrator, Lyapunov
+# exponents of textbook systems against published values, an invariant of the gear
+# model's spectrum, and the exponent against the bifurcation diagram. The unit tests
+# (`tests/`) assert the same properties.
+
+# %% tags=["parameters"]
+quick = False
+w_periodic = 1.2          # w_h*: a period-1 regime in which no dead-zone kink is crossed
+w_chaotic = 2.3           # w_h*: a chaotic regime
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy.integrate import solve_ivp
+
+import gearmodel as gm
+from gearmodel import dynamics as dyn
+from gearmodel import plotting, study
+from gearmodel.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
+
+plotting.use()
+p = gm.GearParams.paper()
+ref = study.omega_ref(quick)
+
+# %% [markdown]
+# ## Convergence in the step size
+#
+# Poincaré samples over 20 periods from a point on the orbit (smooth: no kink crossed) and
+# from the paper's initial state (every coordinate starts inside its dead zone, so kinks are
+# crossed during the transient), against a reference with $h_{max} = 0.05/16$.
+
+# %%
+x_orbit = gm.poincare(p, w_periodic, 1500, 1)[0]
+hs = np.array([0.05, 0.025, 0.0125])
+rows = []
+for name, x0 in (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0)):
+    ref_pts = gm.poincare(p, w_periodic, 0, 21, h_max=0.05 / 16, x0=x0)
+    errs = np.array([np.max(np.abs(gm.poincare(p, w_periodic, 0, 21, h_max=h, x0=x0)
+                                   - ref_pts)) for h in hs])
+    orders = np.log2(errs[:-1] / errs[1:])
+    rows.append((name, errs, orders))
+fig, ax = plt.subplots(figsize=(5.5, 3.4))
+for name, errs, _ in rows:
+    ax.loglog(hs, errs, "o-", label=name)
+ax.loglog(hs, rows[0][1][0] * (hs / hs[0]) ** 4, "k:", label="slope 4")
+ax.set_xlabel("$h_{max}$")
+ax.set_ylabel("max error of the samples")
+ax.legend()
+plt.show()
+plotting.caption("V1", f"Step-size convergence of the Poincaré samples at w_h* = {w_periodic}.")
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for name, errs, orders in rows:
+    print(f"{name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
+          f"orders {' '.join(f'{o:.1f}' for o in orders)}")
+
+# %% [markdown]
+# ## Cross-check against scipy's DOP853
+
+# %%
+T = 2 * np.pi / w_periodic
+pk = p.pack(w_periodic)
+
+
+def f(t, x):
+    out = np.empty(10)
+    gm.gear_rhs.py_func(t, x, pk, out)
+    return out
+
+
+sol = solve_ivp(f, (0, 20 * T), x_orbit, method="DOP853", rtol=1e-10, atol=1e-12,
+                max_step=0.05, t_eval=np.arange(21) * T)
+ours = gm.poincare(p, w_periodic, 0, 21, h_max=0.0125, x0=x_orbit)
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
+      f"{np.max(np.abs(sol.y.T - ours)):.0e}")
+
+# %% [markdown]
+# ## Exponents of textbook systems
+#
+# Lorenz ($\sigma = 10$, $\rho = 28$, $\beta = 8/3$): $\lambda_1 \approx 0.9056$, the sum is
+# exactly $-(\sigma + 1 + \beta) = -13.667$ (Sprott 2003). A linear system: the exponents
+# are the real parts of the eigenvalues. Lorenz at $\rho = 20$ has stable fixed points.
+
+# %%
+L = np.array([10.0, 28.0, 8.0 / 3.0])
+lam_b = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], L, 0.01, 5000, 200000)
+spec = dyn.lyapunov_spectrum(lorenz_rhs, lorenz_jac, [1.0, 1.0, 1.0], L, 0.01, 5000, 200000)
+A = np.array([[-0.5, 2.0, 0.3], [0.0, -1.0, 1.0], [0.0, 0.0, -2.0]])
+lin = dyn.lyapunov_spectrum(linear_rhs, linear_jac, [1.0, 1.0, 1.0], A.ravel(), 0.01, 0,
+                            50000)
+stable = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], np.array([10.0, 20.0, 8 / 3]), 0.01,
+                          20000, 50000)
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"Lorenz, Benettin: lambda_1 = {lam_b:.3f} (published 0.906)")
+print(f"Lorenz, QR: {spec[0]:.3f} {spec[1]:.3f} {spec[2]:.2f}, sum {spec.sum():.3f} "
+      f"(exact -13.667)")
+print(f"linear system: {' '.join(f'{v:.3f}' for v in lin)} (exact -0.500 -1.000 -2.000)")
+print(f"Lorenz rho = 20: lambda_max = {stable:.3f} (<= 0)")
+
+# %% [markdown]
+# ## The gear model's spectrum
+#
+# The gear model is piecewise linear, so the variational equations exist almost everywhere
+# and the QR method applies. The sum of the exponents equals the time average of the
+# Jacobian's trace, $-2\sum\gamma = -0.14$ without friction.
+
+# %%
+gspec_p = gm.lyapunov_spectrum(p, w_periodic, 300, 600)
+gspec_c = gm.lyapunov_spectrum(p, w_chaotic, 1000, 3000)
+lam_c = gm.max_lyapunov(p, w_chaotic, 1000, 3000)
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"w_h* = {w_periodic}: largest {gspec_p[0]:+.4f}, sum {gspec_p.sum():.4f}")
+print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Benettin), "
+      f"sum {gspec_c.sum():.4f}")
+
+# %% [markdown]
+# ## The exponent against the bifurcation diagram
+#
+# Where the diagram shows a finite set of points the exponent must be negative; where it
+# shows a cloud, positive (chaos) or about zero (quasi-periodicity). The table counts the
+# grid frequencies of figure 6 by regime and sign of the exponent.
+
+# %%
+d = study.diagram("baseline", study.settings(quick), omega_ref=ref)
+periodic = np.array([r.period > 0 for r in d.bif.regimes()])
+lam = d.curve.lam
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"periodic frequencies: {periodic.sum()}, of which lambda < 0: "
+      f"{np.sum(periodic & (lam < 0))}")
+print(f"aperiodic frequencies: {(~periodic).sum()}, of which lambda > "
+      f"{study.CHAOS_THRESHOLD:g}: {np.sum(~periodic & (lam > study.CHAOS_THRESHOLD))}")

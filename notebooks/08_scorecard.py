@@ -1,0 +1,45 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Scorecard: every claim of the paper against the model
+#
+# One row per claim of the paper (B1 … X1). The verdicts are computed, not typed: each row
+# runs (or reads from the cache) the sweeps of its chapter and applies the rule of its kind.
+# Intervals are on the paper's axis $\omega = \omega_{ref}\,\omega_h^*$ with $\omega_{ref}$
+# fitted to claim B1/B2's boundary only.
+
+# %% tags=["parameters"]
+quick = False
+
+# %%
+from gearmodel import claims, plotting
+
+verdicts = claims.evaluate(quick)
+
+# %% [markdown]
+# ## The rules
+
+# %%
+plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
+
+# %% [markdown]
+# ## The claims
+
+# %%
+claims.markdown(verdicts)
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for v in verdicts:
+    print(f"{v.id}: {v.verdict}")
+print(claims.tally(verdicts))
