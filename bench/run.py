@@ -53,10 +53,14 @@ BOUND = 1e6
 C_SRC = HERE / "gear_rk4.c"
 TIMER = "time.process_time (CPU time of the process; C: CLOCK_PROCESS_CPUTIME_ID)"
 
-FULL = dict(n_time=2_000_000, rounds=5, n_check=100_000, n_check_var=20_000,
-            ivp_periods=100, ivp_repeats=3, sweep=(60, 20), sweep_rounds=6)
-QUICK = dict(n_time=300_000, rounds=3, n_check=100_000, n_check_var=20_000,
-             ivp_periods=20, ivp_repeats=2, sweep=(20, 10), sweep_rounds=2)
+FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
+            ivp_periods=100, ivp_repeats=3, sweep=(120, 40), sweep_rounds=6,
+            variants=("base", "rhs_other", "global", "global_numpy_errors"),
+            sweeps=("1", "2", "2s"))
+# --quick skips the variants that are slow to compile (~10 s each for the IR-inlined loops)
+QUICK = dict(n_time=200_000, rounds=3, n_check=100_000, n_check_var=20_000,
+             ivp_periods=10, ivp_repeats=2, sweep=(15, 5), sweep_rounds=2,
+             variants=("base", "rhs_other"), sweeps=("1", "2", "2s"))
 
 #: tolerances of the correctness checks
 TOL_RHS = 1e-12       # max |C - numba| / (1 + |numba|_inf) of one right-hand side
@@ -67,7 +71,12 @@ TARGET_C = 1.2        # numba within 1.2x of C
 TARGET_THREADS = 1.8  # speed-up on 2 threads
 
 
-def log(msg=""):
+_T0 = time.perf_counter()
+
+
+def log(msg="", stamp=True):
+    if stamp and msg:
+        msg = f"[{time.perf_counter() - _T0:5.1f} s] {msg}"
     print(msg, flush=True)
 
 
@@ -100,6 +109,19 @@ def loadavg():
         return "%.2f %.2f %.2f" % os.getloadavg()
     except OSError:
         return "n/a"
+
+
+def machine_busy():
+    """Returns the machine-wide busy CPU seconds so far (all processes, from /proc/stat),
+    or NaN where /proc/stat is not available."""
+    try:
+        with open("/proc/stat") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+    except (OSError, ValueError):
+        return float("nan")
+    idle = v[3] + (v[4] if len(v) > 4 else 0)           # idle + iowait
+    busy = sum(v[:8]) - idle                            # user..steal, guest is in user
+    return busy / os.sysconf("SC_CLK_TCK")
 
 
 # ---------------------------------------------------------------------------------------
@@ -182,8 +204,8 @@ def numba_runner(kind, p, h):
     if kind == "base":
         return lambda x, n: _rk4._advance(gm.gear_rhs, x, p, 0.0, h, 0, n, NOISE, L.NOISE0,
                                           BOUND, w)
-    if kind == "numpy_errors":
-        return lambda x, n: V.advance_copy(V.rhs_numpy_errors, x, p, 0.0, h, 0, n, NOISE,
+    if kind == "rhs_other":
+        return lambda x, n: V.advance_copy(V.rhs_other_errors, x, p, 0.0, h, 0, n, NOISE,
                                            L.NOISE0, BOUND, w)
     if kind == "global":
         adv = V.make_global_advance(gm.gear_rhs)
@@ -194,12 +216,18 @@ def numba_runner(kind, p, h):
     return lambda x, n: adv(x, p, 0.0, h, 0, n, NOISE, L.NOISE0, BOUND, w)
 
 
+LOOP_ERROR_MODEL = V.error_model(_rk4._advance)
 VARIANTS = [
-    ("base", "numba: gearmodel `_advance(gear_rhs, ...)` as shipped"),
-    ("global", "numba variant: RK4 loop calls gear_rhs as a global (IR-inlined)"),
-    ("numpy_errors", "numba variant: gear_rhs with error_model='numpy' (first-class)"),
-    ("global_numpy_errors", "numba variant: global gear_rhs + error_model='numpy' loop"),
+    ("base", f"numba: gearmodel `_advance(gear_rhs, ...)` as shipped (gear_rhs "
+             f"error_model='{V.SHIPPED_ERROR_MODEL}')"),
+    ("rhs_other", f"numba variant: gear_rhs with error_model='{V.OTHER_ERROR_MODEL}' "
+                  f"(first-class, loop as shipped)"),
+    ("global", f"numba variant: RK4 loop calls gear_rhs as a global (IR-inlined; loop "
+               f"error_model='{LOOP_ERROR_MODEL}')"),
 ]
+if LOOP_ERROR_MODEL != "numpy":
+    VARIANTS.append(("global_numpy_errors",
+                     "numba variant: global gear_rhs + error_model='numpy' loop"))
 
 
 def llvm_functions(dispatcher):
@@ -231,8 +259,8 @@ def diagnostics():
     reference-count calls sit in the rhs and in the loop."""
     rows = []
     specs = [("base", _rk4._advance, "gearmodel.dynamics._rk4._advance", "gear_rhs"),
-             ("numpy_errors", V.advance_copy, "gearmodel.dynamics._rk4.advance_copy",
-              "gear_rhs_numpy_errors")]
+             ("rhs_other", V.advance_copy, "gearmodel.dynamics._rk4.advance_copy",
+              V.RHS_OTHER_NAME)]
     for kind, disp, loop_name, rhs_name in specs:
         funcs = llvm_functions(disp)
         loop = funcs.get(loop_name)
@@ -326,14 +354,17 @@ def time_numba(fn, n):
 def time_kernels(exe, cfg):
     _, _, h = step_of(OMEGA)
     p = gm.GearParams.paper().pack(OMEGA)
-    runners = {k: numba_runner(k, p.copy(), h) for k, _ in VARIANTS}
+    runners = {k: numba_runner(k, p.copy(), h) for k, _ in VARIANTS if k in cfg["variants"]}
     for fn in runners.values():            # warm up: compile
         fn(gm.PAPER_X0.copy(), 10)
-    keys = ["C", "C_inline"] + [k for k, _ in VARIANTS]
+    keys = ["C", "C_inline"] + list(runners)
     cpu = {k: [] for k in keys}
     wall = {k: [] for k in keys}
     final = {}
     n = cfg["n_time"]
+    t = os.times()
+    b0, own0, w0 = machine_busy(), t.user + t.system + t.children_user + \
+        t.children_system, time.perf_counter()
     for r in range(cfg["rounds"]):
         order = keys[r % len(keys):] + keys[:r % len(keys)]   # rotate the order
         for k in order:
@@ -350,7 +381,10 @@ def time_kernels(exe, cfg):
             final[k] = x
         log(f"  round {r + 1}/{cfg['rounds']}: " + ", ".join(
             f"{k} {cpu[k][-1]:.0f}" for k in keys) + " ns/step")
-    return cpu, wall, final, h
+    t = os.times()
+    own = t.user + t.system + t.children_user + t.children_system - own0
+    other = max(0.0, machine_busy() - b0 - own) / (time.perf_counter() - w0)
+    return cpu, wall, final, h, other
 
 
 def time_ivp(cfg):
@@ -382,9 +416,8 @@ SWEEP_CONFIGS = [
     # key, threads, label, how
     ("1", 1, "gm.bifurcation as shipped, 1 thread", "shipped"),
     ("2", 2, "gm.bifurcation as shipped, 2 threads", "shipped"),
-    ("2s", 2, "variant: prange over strided rows, 2 threads", "strided"),
-    ("1n", 1, "variant: strided + gear_rhs error_model='numpy', 1 thread", "strided_np"),
-    ("2n", 2, "variant: strided + gear_rhs error_model='numpy', 2 threads", "strided_np"),
+    ("2s", 2, "variant: prange over strided rows (`bench/variants.py`), 2 threads",
+     "strided"),
 ]
 
 
@@ -400,25 +433,25 @@ def time_sweep(cfg):
         if how == "shipped":
             res = gm.bifurcation(params, a, b, c)
             return res.points, tuple(res.status)
-        rhs = V.rhs_numpy_errors if how == "strided_np" else None
-        pts, st = V.sweep_strided(params, a, b, c, rhs=rhs)
+        pts, st = V.sweep_strided(params, a, b, c)
         return pts, tuple(_rk4.STATUS_NAMES[int(v)] for v in st)
 
+    configs = [c for c in SWEEP_CONFIGS if c[0] in cfg["sweeps"] and c[1] <= nthreads_max]
     numba.set_num_threads(min(2, nthreads_max))
-    for how in ("shipped", "strided", "strided_np"):      # warm up: compile / load cache
+    for how in dict.fromkeys(c[3] for c in configs):    # warm up: compile / load cache
         run(how, omegas[:8], 2, 2)
-    runs = {k: [] for k, *_ in SWEEP_CONFIGS}
+    runs = {k: [] for k, *_ in configs}
     ref = ref_status = None
     identical = statuses_identical = True
     for r in range(cfg["sweep_rounds"]):
-        for key, nt, _, how in SWEEP_CONFIGS:
-            if nt > nthreads_max:
-                continue
+        for key, nt, _, how in configs:
             numba.set_num_threads(nt)
-            c0, w0 = time.process_time(), time.perf_counter()
+            b0, c0, w0 = machine_busy(), time.process_time(), time.perf_counter()
             pts, status = run(how, omegas, n_tr, n_pts)
-            c1, w1 = time.process_time(), time.perf_counter()
-            runs[key].append((w1 - w0, (c1 - c0) / (w1 - w0)))
+            b1, c1, w1 = machine_busy(), time.process_time(), time.perf_counter()
+            # (wall s, own CPU use in cores, other processes' CPU use in cores)
+            runs[key].append((w1 - w0, (c1 - c0) / (w1 - w0),
+                              max(0.0, (b1 - b0) - (c1 - c0)) / (w1 - w0)))
             if ref is None:
                 ref, ref_status = pts, status
             else:
@@ -433,16 +466,23 @@ def time_sweep(cfg):
     bound = n.sum() / max(n[:half].sum(), n[half:].sum())
 
     def ratios(num, den):
+        if num not in runs or den not in runs:
+            return None
         return [a[0] / b[0] for a, b in zip(runs[num], runs[den])]
+
+    def best_ratio(num, den):
+        if num not in runs or den not in runs:
+            return None
+        return min(a[0] for a in runs[num]) / min(b[0] for b in runs[den])
 
     return dict(runs=runs, identical=identical, statuses_identical=statuses_identical,
                 static_bound=float(bound), sizes=(n_tr, n_pts),
                 n_nan=int(np.isnan(ref).any(axis=(1, 2)).sum()),
                 layer=numba.threading_layer(), nthreads_max=nthreads_max,
                 steps=int(n.sum() * (n_tr + n_pts)),
-                scaling={"1": None, "2": ratios("1", "2"), "2s": ratios("1", "2s"),
-                         "1n": None, "2n": ratios("1n", "2n")},
-                vs_shipped={k: ratios("1", k) for k in runs})
+                scaling={"1": None, "2": ratios("1", "2"), "2s": ratios("1", "2s")},
+                best={"1": None, "2": best_ratio("1", "2"), "2s": best_ratio("1", "2s")},
+                configs=configs)
 
 
 # ---------------------------------------------------------------------------------------
@@ -453,7 +493,7 @@ def med(v):
 
 def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, ivp, sweep,
            diag, load0, load1):
-    cpu, wall, final, h = kern
+    cpu, wall, final, h, other = kern
     c_med = med(cpu["C"])
     out = []
     add = out.append
@@ -471,14 +511,16 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
     add("")
     add(f"Timer: {TIMER}. Median of {cfg['rounds']} rounds of {cfg['n_time']:,} steps "
         f"(order rotated each round); wall-clock median and CPU min-max shown too. "
-        f"Ratio = ns/step / ns/step of the C row (the reference).")
+        f"Ratio = ns/step / ns/step of the C row (the reference). Other processes used "
+        f"{other:.2f} cores on average during these rounds (of {env['nproc']}).")
     add("")
     add("| implementation | ns/step | ratio vs C | wall ns/step | min-max ns/step | "
         "final state vs shipped numba |")
     add("|---|---:|---:|---:|---:|---|")
     rows = [("C: `bench/gear_rk4.c`, gcc -O3 -march=native (reference)", "C"),
             ("C, same file with -DGEAR_INLINE (gear_rhs forced inline)", "C_inline")]
-    rows += [(label, k) for k, label in VARIANTS]
+    ran = [k for k, _ in VARIANTS if k in cpu]
+    rows += [(dict(VARIANTS)[k], k) for k in ran]
     for label, k in rows:
         m = med(cpu[k])
         d = float(np.max(np.abs(final[k] - final["base"])))
@@ -497,11 +539,15 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
         f"against a DOP853 reference (rtol 1e-11): RK45 is off by {ivp['err_ivp'][0]:.1e}, "
         f"the RK4 of h = {h:.4g} by {ivp['err_rk4'][0]:.1e} (max abs).")
     add("")
+    skipped = [k for k, _ in VARIANTS if k not in cpu]
+    if skipped:
+        add(f"Skipped in --quick (slow to compile): {', '.join(skipped)}.")
+        add("")
     base = med(cpu["base"]) / c_med
-    best_k = min((k for k, _ in VARIANTS), key=lambda k: med(cpu[k]))
+    best_k = min(ran, key=lambda k: med(cpu[k]))
     add(f"**Target numba <= {TARGET_C}x C: {'MET' if base <= TARGET_C else 'MISSED'}** "
         f"as shipped ({base:.2f}x). Variants: " + ", ".join(
-            f"{k} {med(cpu[k]) / c_med:.2f}x" for k, _ in VARIANTS if k != "base") +
+            f"{k} {med(cpu[k]) / c_med:.2f}x" for k in ran if k != "base") +
         f"; C with gear_rhs inlined: {med(cpu['C_inline']) / c_med:.2f}x "
         f"(best numba variant vs inlined C: "
         f"{med(cpu[best_k]) / med(cpu['C_inline']):.2f}x).")
@@ -534,35 +580,39 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
         f"{sweep['sizes'][0]}, {sweep['sizes'][1]})`")
     add("")
     add(f"One process; every round runs the rows below in order, switching with "
-        f"`numba.set_num_threads` (1, 2, 2, 1, 2); {cfg['sweep_rounds']} rounds; wall time "
-        f"(time.perf_counter); {sweep['steps']:,} RK4 steps per sweep. Speed-ups are medians "
-        f"of per-round ratios.")
+        f"`numba.set_num_threads` ({', '.join(str(c[1]) for c in sweep['configs'])}); "
+        f"{cfg['sweep_rounds']} rounds; wall time "
+        f"(time.perf_counter); {sweep['steps']:,} RK4 steps per sweep. Speed-up = 1-thread "
+        f"time / time, median of the per-round ratios; \"best\" is the ratio of the minimum "
+        f"times, which interference can only lengthen (on 1 thread the strided kernel runs "
+        f"the rows in the shipped order). CPU use is in cores (CPU s / wall s): our process, "
+        f"and every other process on the machine (from /proc/stat) during the same run.")
     add("")
-    add("| configuration | wall s | speed-up vs shipped 1 thread | 2-thread scaling of "
-        "the same code | CPU use (CPU s / wall s) |")
-    add("|---|---:|---:|---:|---:|")
-    for key, _, label, _ in SWEEP_CONFIGS:
-        if not sweep["runs"][key]:
-            continue
-        w = med([a for a, _ in sweep["runs"][key]])
-        u = med([b for _, b in sweep["runs"][key]])
+    add("| configuration | wall s (median) | speed-up vs 1 thread | speed-up, best times | "
+        "own CPU use | other processes' CPU use |")
+    add("|---|---:|---:|---:|---:|---:|")
+    for key, _, label, _ in sweep["configs"]:
+        w = med([r[0] for r in sweep["runs"][key]])
+        u = med([r[1] for r in sweep["runs"][key]])
+        o = med([r[2] for r in sweep["runs"][key]])
         sc = sweep["scaling"][key]
-        scaling = f"{med(sc):.2f}" if sc else "-"
-        add(f"| {label} | {w:.2f} | {med(sweep['vs_shipped'][key]):.2f} | {scaling} | "
-            f"{u:.2f} |")
+        sp_med = f"{med(sc):.2f}" if sc else "1.00"
+        sp_best = f"{sweep['best'][key]:.2f}" if sc else "1.00"
+        add(f"| {label} | {w:.2f} | {sp_med} | {sp_best} | {u:.2f} | {o:.2f} |")
     add("")
     sp = med(sweep["scaling"]["2"])
+    ss = sweep["scaling"]["2s"]
     add(f"**Target >= {TARGET_THREADS}x on 2 threads: "
         f"{'MET' if sp >= TARGET_THREADS else 'MISSED'}** as shipped ({sp:.2f}x; rounds: "
         f"{', '.join(f'{r:.2f}' for r in sweep['scaling']['2'])}); strided variant "
-        f"{med(sweep['scaling']['2s']):.2f}x (rounds: "
-        f"{', '.join(f'{r:.2f}' for r in sweep['scaling']['2s'])}). prange splits the 400 rows into one contiguous "
-        f"block per thread, and a row costs ceil(T/h_max) steps per period: "
+        f"{med(ss):.2f}x (rounds: {', '.join(f'{r:.2f}' for r in ss)}). "
+        f"prange splits the 400 rows into one contiguous block per thread, and a row costs ceil(T/h_max) steps per period: "
         f"{math.ceil(2 * math.pi / 0.8 / H_MAX)} at omega = 0.8 but "
         f"{math.ceil(2 * math.pi / 3.0 / H_MAX)} at omega = 3.0, so the first thread gets "
         f"{1 / sweep['static_bound']:.0%} of the work and the split caps the 2-thread "
-        f"speed-up at {sweep['static_bound']:.2f}x even on idle cores. A CPU use well below "
-        f"2 on a 2-thread row means the process did not get two full cores (or a thread idled).")
+        f"speed-up at {sweep['static_bound']:.2f}x even on idle cores. When other processes use "
+        f"CPU during a 2-thread run, the two threads did not have two cores to themselves and "
+        f"the ratio understates the scaling.")
     add("")
     add(f"Results bitwise identical across all rows and rounds (1 and 2 threads, shipped and "
         f"variants; np.array_equal with equal_nan=True): **{sweep['identical']}**; statuses "
@@ -613,7 +663,7 @@ def main(argv=None):
     text = report(env, cfg, args.quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern,
                   ivp, sweep, diag, load0, load1)
     log("")
-    log(text)
+    log(text, stamp=False)
     elapsed = time.perf_counter() - t_start
     log("")
     log(f"total benchmark time: {elapsed:.0f} s")

@@ -4,12 +4,13 @@ Nothing here changes gearmodel: every variant is rebuilt at run time from the *c
 source of gearmodel (``py_func`` of its dispatchers), with only the compile options or the
 call structure changed, so a variant always computes what gearmodel computes.
 
-* ``rhs_numpy_errors``: ``gear_rhs`` compiled with ``error_model="numpy"`` (all its other
-  options copied from ``gearmodel.gear.gear_rhs``). With numba's default
-  ``error_model="python"`` each of the float divisions in ``gear_rhs`` gets a
+* ``rhs_other_errors``: ``gear_rhs`` compiled with the *other* error model than gearmodel
+  uses (all its other options copied from ``gearmodel.gear.gear_rhs``). With numba's
+  default ``error_model="python"`` each float division in ``gear_rhs`` gets a
   ZeroDivisionError branch; with those raise paths numba's reference-count pruning does
   not fire, and the compiled ``gear_rhs`` keeps an ``NRT_incref``/``NRT_decref`` pair
   (atomic operations) on each of its three array arguments: 24 atomics per RK4 step.
+  ``error_model="numpy"`` removes them (gearmodel switched to it during this work).
 * ``advance_copy``: a copy of ``_advance`` used to run the variant right-hand sides (so
   the benchmark never adds bench-made specialisations to gearmodel's own kernels).
 * ``make_global_advance(rhs)``: the same RK4 loop with ``rhs`` a closure constant instead
@@ -19,11 +20,10 @@ call structure changed, so a variant always computes what gearmodel computes.
   ``prange`` gets a balanced mix of cheap (high omega, few steps per period) and costly
   (low omega) rows.
 
-The variants are cached on disk only when ``NUMBA_CACHE_DIR`` is set (bench/run.py sets it
-to bench/_build/numba_cache), so importing this module never writes into gearmodel/.
+The variants are compiled in every process (never cached), so importing this module never
+writes into gearmodel/.
 """
 
-import os
 import types
 
 import numba
@@ -46,18 +46,30 @@ def _clone(f, name):
 
 
 def _options(dispatcher, **changes):
-    """Returns the target options of ``dispatcher`` with ``changes``; cached on disk
-    (bench/run.py points NUMBA_CACHE_DIR at bench/_build/numba_cache)."""
+    """Returns the target options of ``dispatcher`` with ``changes``, uncached."""
     opts = dict(dispatcher.targetoptions)
     opts.pop("nopython", None)            # implied by njit
-    opts["cache"] = bool(os.environ.get("NUMBA_CACHE_DIR"))   # never into gearmodel/
+    # numba does not reuse cached code of functions taking a first-class function (a new
+    # dispatcher type in every process), so the variants are never cached: caching would
+    # only pile up files
+    opts["cache"] = False
     opts.update(changes)
     return opts
 
 
-#: gear_rhs with error_model="numpy" (everything else as in gearmodel)
-rhs_numpy_errors = njit(**_options(gm.gear_rhs, error_model="numpy"))(
-    _clone(gm.gear_rhs.py_func, "gear_rhs_numpy_errors"))
+def error_model(dispatcher):
+    """Returns the error model a dispatcher is compiled with ("python" is numba's default)."""
+    return dispatcher.targetoptions.get("error_model", "python")
+
+
+#: the error model of gearmodel's gear_rhs, and the other one
+SHIPPED_ERROR_MODEL = error_model(gm.gear_rhs)
+OTHER_ERROR_MODEL = "python" if SHIPPED_ERROR_MODEL == "numpy" else "numpy"
+
+#: gear_rhs with the other error model (everything else as in gearmodel)
+RHS_OTHER_NAME = f"gear_rhs_{OTHER_ERROR_MODEL}_errors"
+rhs_other_errors = njit(**_options(gm.gear_rhs, error_model=OTHER_ERROR_MODEL))(
+    _clone(gm.gear_rhs.py_func, RHS_OTHER_NAME))
 
 #: a copy of _advance (same options), for the variant right-hand sides
 advance_copy = njit(**_options(_rk4._advance))(_clone(_rk4._advance.py_func,
@@ -132,8 +144,7 @@ def _sweep_run_strided(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bo
             status[j] = st
 
 
-# not cacheable (numba: "uses dynamic globals"), so compiled on every run
-sweep_run_strided = njit(**_options(_sweep._sweep_run, cache=False))(
+sweep_run_strided = njit(**_options(_sweep._sweep_run))(
     _clone(_sweep_run_strided, "sweep_run_strided"))
 
 

@@ -67,3 +67,14 @@ def chaotic_band(omega, regimes):
     """Returns (first, last) frequency classified chaotic (NaNs if none)."""
     w = [float(x) for x, r in zip(omega, regimes) if r.label == "chaotic"]
     return (w[0], w[-1]) if w else (float("nan"), float("nan"))
+
+
+def chaos_onset(omega, regimes, window=10, share=0.5):
+    """Returns the onset of sustained chaos: the first frequency that is chaotic and from
+    which at least ``share`` of the next ``window`` grid frequencies are chaotic (isolated
+    chaotic points inside quasi-periodic bands do not count). NaN if none."""
+    chaotic = np.array([r.label == "chaotic" for r in regimes])
+    for j in np.flatnonzero(chaotic):
+        if chaotic[j:j + window].mean() >= share and j + window <= chaotic.size:
+            return float(np.asarray(omega)[j])
+    return float("nan")

@@ -38,10 +38,6 @@ class Verdict:
     evidence: str
 
 
-def _matches(label_pred):
-    return label_pred
-
-
 def _is_period(n):
     return lambda r: r.period == n
 
@@ -113,6 +109,26 @@ def divergence_claim(d, lo, hi=None):
     return (R if f >= 0.7 else N), ev
 
 
+def chaos_everywhere_claim(d, label):
+    """Returns (verdict, evidence) for "max LE > 0 (chaos) over the whole range"."""
+    lam = d.curve.lam
+    f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
+    return (R if f >= 0.7 else (Q if f >= 0.4 else N),
+            f"{label}: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid")
+
+
+def sequence_claim(d, intervals, divergence_from):
+    """Returns (verdict, evidence) for a claimed sequence of regimes: ``intervals`` is a
+    list of (lo, hi, predicate, what); the sequence ends in divergence above
+    ``divergence_from``. Reproduced if every part is, qualitatively if at most two parts
+    are not reproduced."""
+    parts = [interval_claim(d, lo, hi, pred, what) for lo, hi, pred, what in intervals]
+    parts.append(divergence_claim(d, divergence_from))
+    n_bad = sum(v == N for v, _ in parts)
+    verdict = R if all(v == R for v, _ in parts) else (Q if n_bad <= 2 else N)
+    return verdict, "; ".join(ev for _, ev in parts)
+
+
 def _count_changes(d, lo, hi):
     w = d.paper_omega
     sel = [(wj, r) for wj, r in zip(w, d.regimes) if lo <= wj <= hi]
@@ -163,26 +179,21 @@ def evaluate(quick=False, sections=None):
         kw = get("kw_0.248")
         a0 = np.nanmax(np.abs(base.bif.points[:, :, X10]))
         a1 = np.nanmax(np.abs(kw.bif.points[:, :, X10]))
-        c0, _ = analysis.chaotic_band(base.paper_omega, base.regimes)
-        c1, _ = analysis.chaotic_band(kw.paper_omega, kw.regimes)
+        c0 = analysis.chaos_onset(base.paper_omega, base.regimes)
+        c1 = analysis.chaos_onset(kw.paper_omega, kw.regimes)
         ok = int(a1 > a0) + int(c1 < c0)
         add("K1", "3.2", "k_w = 0.248: larger x10 amplitude than k_w = 0; chaos from w ~ 200",
             (R if ok == 2 and abs(c1 - 200) < 10 else (Q if ok == 2 else N),
-             f"max |x10| {a1:.2f} vs {a0:.2f} (k_w = 0); first chaos at w = {c1:.1f} vs "
-             f"{c0:.1f} (k_w = 0); paper: ~200 vs 213"))
+             f"max |x10| {a1:.2f} vs {a0:.2f} (k_w = 0); onset of sustained chaos at "
+             f"w = {c1:.1f} vs {c0:.1f} (k_w = 0); paper: ~200 vs 213"))
         r1 = interval_claim(kw, 200, 215, _is_label("chaotic"), "chaos")
         r2 = interval_claim(kw, 215, 240, _is_label("quasi-periodic"), "quasi-periodic")
         r3 = divergence_claim(kw, 239, 241)
         worst = max((r1[0], r2[0], r3[0]), key=[R, Q, N, U].index)
         add("K2", "3.2", "k_w = 0.248: chaos 200-215, limit cycle 215-240, divergence at 240",
             (worst, f"{r1[1]}; {r2[1]}; {r3[1]}"))
-        kw32 = get("kw_0.32")
-        lam = kw32.curve.lam
-        f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
         add("K3", "3.2", "k_w >= 0.32: chaotic (max LE > 0) everywhere",
-            (R if f >= 0.7 else (Q if f >= 0.4 else N),
-             f"lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid (k_w = 0.32 as an "
-             "amplitude)"))
+            chaos_everywhere_claim(get("kw_0.32"), "k_w = 0.32 as an amplitude"))
 
     # 3.3 friction ---------------------------------------------------------------------------
     if want('3.3'):
@@ -190,44 +201,29 @@ def evaluate(quick=False, sections=None):
         add("C1", "3.3", "Coulomb friction periodic for 0.05 < t < 0.0581 and w < 210",
             interval_claim(get("coulomb_t0.054", ST), co.paper_omega[0], 210, _periodic,
                            "periodic (t = 0.054)"))
-        parts = [interval_claim(co, co.paper_omega[0], 163.3, _is_label("period-1"), "period-1"),
-                 interval_claim(co, 163.3, 186.5, _is_period(4), "period-4"),
-                 interval_claim(co, 190, 203, _is_period(9), "period-9"),
-                 interval_claim(co, 210, 230, _is_label("quasi-periodic"), "quasi-periodic"),
-                 interval_claim(co, 230, 272, _is_period(13), "period-13"),
-                 divergence_claim(co, 272)]
-        counts = {v: sum(p[0] == v for p in parts) for v in (R, Q, N)}
-        add("C2", "3.3", "Coulomb: period-1 < 163.3; 4 points 163.3-186.5; 9 points 190-203; "
-            "finite 203-210; limit cycle 210-230; 13 points 230-272; divergence >= 272",
-            (R if counts[R] == len(parts) else (Q if counts[N] <= 2 else N),
-             "; ".join(p[1] for p in parts)))
+        add("C2", "3.3", "Coulomb: period-1 < 163.3; 4 points 163.3-186.5; 9 points "
+            "190-203; finite 203-210; limit cycle 210-230; 13 points 230-272; divergence "
+            ">= 272",
+            sequence_claim(co, [(co.paper_omega[0], 163.3, _is_label("period-1"), "period-1"),
+                                (163.3, 186.5, _is_period(4), "period-4"),
+                                (190, 203, _is_period(9), "period-9"),
+                                (210, 230, _is_label("quasi-periodic"), "quasi-periodic"),
+                                (230, 272, _is_period(13), "period-13")], 272))
         add("C3", "3.3", "Coulomb: max LE <= ~0 for w < 210, > 0 above", exponent_claim(co, 210))
-        ct = get("coulomb_t0.0795", ST)
-        lam = ct.curve.lam
-        f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
         add("C4", "3.3", "Coulomb, t in [0.0581, 0.1009]: max LE > 0 (chaos)",
-            (R if f >= 0.7 else (Q if f >= 0.4 else N),
-             f"t = 0.0795: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid"))
+            chaos_everywhere_claim(get("coulomb_t0.0795", ST), "t = 0.0795"))
         sm = get("smoothed")
-        parts = [interval_claim(sm, sm.paper_omega[0], 163.3, _is_label("period-1"), "period-1"),
-                 interval_claim(sm, 163.3, 182, _is_period(4), "period-4"),
-                 interval_claim(sm, 190, 201, _is_period(9), "period-9"),
-                 interval_claim(sm, 201, 229, _is_label("quasi-periodic"), "quasi-periodic"),
-                 interval_claim(sm, 229, 272, _is_period(13), "period-13"),
-                 divergence_claim(sm, 272)]
-        counts = {v: sum(p[0] == v for p in parts) for v in (R, Q, N)}
         add("S1", "3.3", "smoothed Coulomb: period-1 < 163.3; 4 points 163.3-182; 9 points "
             "190-201; limit cycle 201-229; 13 points 229-272; divergence > 272",
-            (R if counts[R] == len(parts) else (Q if counts[N] <= 2 else N),
-             "; ".join(p[1] for p in parts)))
+            sequence_claim(sm, [(sm.paper_omega[0], 163.3, _is_label("period-1"), "period-1"),
+                                (163.3, 182, _is_period(4), "period-4"),
+                                (190, 201, _is_period(9), "period-9"),
+                                (201, 229, _is_label("quasi-periodic"), "quasi-periodic"),
+                                (229, 272, _is_period(13), "period-13")], 272))
         add("S2", "3.3", "smoothed Coulomb: max LE <= ~0 for w < 201, > 0 above",
             exponent_claim(sm, 201))
-        st = get("smoothed_t0.0759", ST)
-        lam = st.curve.lam
-        f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
         add("S3", "3.3", "smoothed Coulomb, t in [0.0597, 0.0921]: max LE > 0 (chaos)",
-            (R if f >= 0.7 else (Q if f >= 0.4 else N),
-             f"t = 0.0759: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid"))
+            chaos_everywhere_claim(get("smoothed_t0.0759", ST), "t = 0.0759"))
 
     # 3.4 perturbations ------------------------------------------------------------------------
     if want('3.4'):
@@ -254,11 +250,12 @@ def evaluate(quick=False, sections=None):
 
     # 4 conclusion -------------------------------------------------------------------------------
     if want('4'):
-        c0p, _ = analysis.chaotic_band(base.paper_omega, base.regimes)
+        c0p = analysis.chaos_onset(base.paper_omega, base.regimes)
         rel = abs(c0p - 213) / 213
         add("X1", "4", "safe operating limit w < 213 (the text's unit conversions disagree)",
             (R if rel < 0.05 else (Q if rel < 0.15 else N),
-             f"first chaotic frequency w = {c0p:.1f} ({100 * rel:.0f}% from 213); the "
+             f"onset of sustained chaos at w = {c0p:.1f} ({100 * rel:.0f}% from 213; first "
+             f"chaotic point {analysis.chaotic_band(base.paper_omega, base.regimes)[0]:.1f}); the "
              "conversions 25561.25 r/s, 302.5 r/s, 1.815e3 r/min are not checkable"))
     return out
 

@@ -33,19 +33,19 @@ from . import layout as L
 _TWO_PI = 2.0 * math.pi
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def dead_zone(u):
     """Returns f(u) of eq. (2) with half-width 1: u - 1 above 1, u + 1 below -1, else 0."""
     return u - min(1.0, max(-1.0, u))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def dead_zone_slope(u):
     """Returns f'(u): 1 outside the dead zone, 0 inside (the kinks at |u| = 1 count as 0)."""
     return 1.0 if abs(u) > 1.0 else 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def friction_coefficient(t, theta, p):
     """Returns mu(t): 0, the Coulomb law (eq. 6) or the smoothed Coulomb law (eq. 7)."""
     law = p[L.FRICTION]
@@ -77,7 +77,7 @@ def friction_coefficient(t, theta, p):
                                     + xs * p[L.SIGMA_C] / (1.0 + kx * kx))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def mesh_stiffness(theta, p):
     """Returns the time-varying mesh stiffness ratio eta(t) (eta_11 = eta_22 = eta_33)."""
     eps = p[L.EPS] + p[L.D_EPS]
@@ -86,14 +86,14 @@ def mesh_stiffness(theta, p):
     return p[L.ETA_H] * (1.0 - eps * math.cos(theta + p[L.K_W]))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def mesh_phase(t, p):
     """Returns (theta, W2): the perturbed mesh phase and the squared perturbed frequency."""
     w = p[L.OMEGA] + p[L.D_OMEGA]
     return w * t + p[L.PHI], w * w
 
 
-@njit(cache=True, inline="always", fastmath={"contract"})
+@njit(cache=True, inline="always", fastmath={"contract"}, error_model="numpy")
 def gear_rhs(t, x, p, out):
     """Writes dx/dt of the gear model (eqs. 10-19, readings from ``p``) into ``out``."""
     theta, w2 = mesh_phase(t, p)
@@ -134,7 +134,7 @@ def gear_rhs(t, x, p, out):
     out[9] = d10
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def gear_jac(t, x, p, J):
     """Writes the Jacobian d(dx/dt)/dx of :func:`gear_rhs` into the 10x10 array ``J``.
 

@@ -132,3 +132,30 @@ def table(rows, header):
     for r in rows:
         lines.append("| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |")
     return Markdown("\n".join(lines))
+
+
+def diagram_figure(d, omega_ref, title, threshold=None, strip=True):
+    """Returns the standard two-panel figure of a :class:`gearmodel.study.Diagram`:
+    (a) the bifurcation diagram of x10, (b) the maximal exponent, and a regime strip."""
+    rows = 3 if strip else 2
+    ratios = [3, 2, 0.35][:rows]
+    fig, axes = plt.subplots(rows, 1, figsize=(7.5, 7.2 if strip else 5.6),
+                             height_ratios=ratios)
+    bifurcation(axes[0], d.bif, omega_ref, title=f"(a) {title}", size=0.15 if strip else 0.3)
+    lyapunov(axes[1], d.curve, omega_ref, title="(b) maximal Lyapunov exponent",
+             threshold=threshold)
+    if strip:
+        regime_strip(axes[2], d.bif.omega, d.regimes, omega_ref)
+    return fig
+
+
+def small_multiples(diagrams, titles, omega_ref):
+    """Returns a figure of one bifurcation panel per diagram, sharing the axis."""
+    fig, axes = plt.subplots(len(diagrams), 1, figsize=(7.5, 2.1 * len(diagrams) + 0.4),
+                             sharex=True, squeeze=False)
+    for ax, d, t in zip(axes[:, 0], diagrams, titles):
+        bifurcation(ax, d.bif, omega_ref, size=0.25)
+        ax.set_title(t, fontsize=9)
+        ax.set_xlabel("")
+    axes[-1, 0].set_xlabel(OMEGA_LABEL)
+    return fig

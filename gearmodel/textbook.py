@@ -16,14 +16,14 @@ import math
 from numba import njit
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def lorenz_rhs(t, x, p, out):
     out[0] = p[0] * (x[1] - x[0])
     out[1] = x[0] * (p[1] - x[2]) - x[1]
     out[2] = x[0] * x[1] - p[2] * x[2]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def lorenz_jac(t, x, p, J):
     J[0, 0] = -p[0]
     J[0, 1] = p[0]
@@ -36,7 +36,7 @@ def lorenz_jac(t, x, p, J):
     J[2, 2] = -p[2]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def linear_rhs(t, x, p, out):
     n = x.shape[0]
     for i in range(n):
@@ -46,7 +46,7 @@ def linear_rhs(t, x, p, out):
         out[i] = s
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def linear_jac(t, x, p, J):
     n = x.shape[0]
     for i in range(n):
@@ -54,13 +54,13 @@ def linear_jac(t, x, p, J):
             J[i, j] = p[i * n + j]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def harmonic_rhs(t, x, p, out):
     out[0] = x[1]
     out[1] = -p[0] * p[0] * x[0]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def forced_oscillator_rhs(t, x, p, out):
     out[0] = x[1]
     out[1] = -2.0 * p[0] * x[1] - x[0] + p[1] * math.cos(p[2] * t)

@@ -64,11 +64,7 @@ print(f"default GearParams.omega_ref = {p.omega_ref:.2f}")
 # ## Figure 6: bifurcation diagram and maximal Lyapunov exponent
 
 # %%
-fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
-plotting.bifurcation(a, d.bif, ref, title="(a) bifurcation diagram of $x_{10}$")
-plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
-plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plotting.diagram_figure(d, ref, "bifurcation diagram of $x_{10}$", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("6", "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
                  "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's initial "
@@ -118,17 +114,13 @@ for fig_no, wp in zip(range(7, 13), (110, 170, 200, 232, 243, 265)):
 # %%
 cases = ["baseline", "bearing_0.8", "bearing_1.5", "ev_0.5", "mesh_mean_1.0",
          "literal_signs"]
-fig, axes = plt.subplots(len(cases), 1, figsize=(7.5, 2.0 * len(cases)), sharex=True)
+diagrams = [study.diagram(case, SS, omega_ref=ref) for case in cases]
+plotting.small_multiples(diagrams, [study.CASES[c][0] for c in cases], ref)
 summary = []
-for ax, case in zip(axes, cases):
-    dd = study.diagram(case, SS, omega_ref=ref)
-    plotting.bifurcation(ax, dd.bif, ref, size=0.2)
-    ax.set_title(study.CASES[case][0], fontsize=9)
-    ax.set_xlabel("")
+for case, dd in zip(cases, diagrams):
     lo_c, hi_c = analysis.chaotic_band(dd.paper_omega, dd.regimes)
     summary.append((case, f"{analysis.first_period(dd.paper_omega, dd.regimes, 4):.1f}",
                     f"{lo_c:.1f}", f"{hi_c:.1f}", int(dd.bif.diverged.sum())))
-axes[-1].set_xlabel(plotting.OMEGA_LABEL)
 plt.show()
 plotting.caption("6 (sensitivity)", "The diagram of figure 6(a) under other readings of "
                  "the paper's gaps, on the same fitted axis.")

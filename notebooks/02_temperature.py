@@ -50,11 +50,7 @@ d_large = study.diagram("kw_0.32", S, params=p_large, omega_ref=ref)
 # ## Figure 13: $k_w = 0.248$
 
 # %%
-fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
-plotting.bifurcation(a, d.bif, ref, title=f"(a) bifurcation diagram, k_w = {k_w:g}")
-plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
-plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plotting.diagram_figure(d, ref, f"bifurcation diagram, k_w = {k_w:g}", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("13", f"Bifurcation diagram of $x_{{10}}$ (a) and maximal exponent (b) with "
                  f"k_w = {k_w:g}. Readings: " + study.readings(p, S))
@@ -84,11 +80,8 @@ for fig_no, wp in zip(range(14, 20), (110, 170, 192, 214, 234, 240)):
 # ## Figure 20: $k_w = 0.32$
 
 # %%
-fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
-plotting.bifurcation(a, d_large.bif, ref, title=f"(a) bifurcation diagram, k_w = {k_w_large:g}")
-plotting.lyapunov(b, d_large.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
-plotting.regime_strip(c, d_large.bif.omega, d_large.regimes, ref)
+plotting.diagram_figure(d_large, ref, f"bifurcation diagram, k_w = {k_w_large:g}",
+                        study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}. Readings: "
                  + study.readings(p_large, S))
@@ -101,12 +94,11 @@ plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}. Readings: "
 # initial state sees the shift (coexisting attractors can then be picked differently).
 
 # %%
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.4), sharex=True)
+phase_cases = ("kw_0.248_phase", "kw_0.32_phase")
+diagrams = [study.diagram(case, SS, omega_ref=ref) for case in phase_cases]
+plotting.small_multiples(diagrams, [study.CASES[c][0] for c in phase_cases], ref)
 rows = []
-for ax, case in zip(axes, ("kw_0.248_phase", "kw_0.32_phase")):
-    dd = study.diagram(case, SS, omega_ref=ref)
-    plotting.bifurcation(ax, dd.bif, ref, size=0.2)
-    ax.set_title(study.CASES[case][0], fontsize=9)
+for case, dd in zip(phase_cases, diagrams):
     lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
     rows.append((case, f"{lo:.1f}", f"{hi:.1f}",
                  f"{np.mean(dd.curve.lam > study.CHAOS_THRESHOLD):.2f}"))

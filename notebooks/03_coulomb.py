@@ -67,11 +67,7 @@ plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}, 
 
 # %%
 d = study.diagram("coulomb", S, params=p, omega_ref=ref)
-fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
-plotting.bifurcation(a, d.bif, ref, title="(a) bifurcation diagram, Coulomb friction")
-plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
-plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plotting.diagram_figure(d, ref, "bifurcation diagram, Coulomb friction", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("22", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with "
                  "Coulomb friction. Readings: " + study.readings(p, S))
@@ -103,10 +99,8 @@ for fig_no, wp in zip(range(23, 30), (110, 174, 192, 206, 220, 237, 273)):
 
 # %%
 d30 = study.diagram("coulomb_t0.0795", ST, omega_ref=ref)
-fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 5.6), height_ratios=[3, 2])
-plotting.bifurcation(a, d30.bif, ref, title="(a) bifurcation diagram, t = 0.0795", size=0.3)
-plotting.lyapunov(b, d30.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
+plotting.diagram_figure(d30, ref, "bifurcation diagram, t = 0.0795", study.CHAOS_THRESHOLD,
+                        strip=False)
 plt.show()
 plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings: "
                  + study.readings(study.case_params("coulomb_t0.0795"), ST,
@@ -116,12 +110,11 @@ plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings:
 # ## Sensitivity: the passage time in $[0.05, 0.0581]$ and the literal $S_{avg}$
 
 # %%
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.6), sharex=True)
+sens = (("coulomb_t0.054", ST), ("coulomb_mu0.991", SS))
+diagrams = [study.diagram(case, s, omega_ref=ref) for case, s in sens]
+plotting.small_multiples(diagrams, [study.CASES[c][0] for c, _ in sens], ref)
 rows = []
-for ax, (case, s) in zip(axes, (("coulomb_t0.054", ST), ("coulomb_mu0.991", SS))):
-    dd = study.diagram(case, s, omega_ref=ref)
-    plotting.bifurcation(ax, dd.bif, ref, size=0.3)
-    ax.set_title(study.CASES[case][0], fontsize=9)
+for (case, _), dd in zip(sens, diagrams):
     lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
     per = np.mean([r.period > 0 for r in dd.regimes])
     rows.append((case, f"{lo:.1f}", f"{hi:.1f}", f"{per:.2f}", int(dd.bif.diverged.sum())))

@@ -63,11 +63,7 @@ plotting.caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p
 
 # %%
 d = study.diagram("smoothed", S, params=p, omega_ref=ref)
-fig, (a, b, c) = plt.subplots(3, 1, figsize=(7.5, 7.2), height_ratios=[3, 2, 0.35])
-plotting.bifurcation(a, d.bif, ref, title="(a) bifurcation diagram, smoothed Coulomb")
-plotting.lyapunov(b, d.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
-plotting.regime_strip(c, d.bif.omega, d.regimes, ref)
+plotting.diagram_figure(d, ref, "bifurcation diagram, smoothed Coulomb", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("32", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with the "
                  "smoothed Coulomb law. Readings: " + study.readings(p, S))
@@ -96,10 +92,8 @@ for fig_no, wp in zip(range(33, 39), (110, 174, 192, 210, 230, 273)):
 
 # %%
 d39 = study.diagram("smoothed_t0.0759", ST, omega_ref=ref)
-fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 5.6), height_ratios=[3, 2])
-plotting.bifurcation(a, d39.bif, ref, title="(a) bifurcation diagram, t = 0.0759", size=0.3)
-plotting.lyapunov(b, d39.curve, ref, title="(b) maximal Lyapunov exponent",
-                  threshold=study.CHAOS_THRESHOLD)
+plotting.diagram_figure(d39, ref, "bifurcation diagram, t = 0.0759", study.CHAOS_THRESHOLD,
+                        strip=False)
 plt.show()
 plotting.caption("39", "Smoothed Coulomb friction with passage time t = 0.0759. Readings: "
                  + study.readings(study.case_params("smoothed_t0.0759"), ST,

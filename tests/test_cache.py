@@ -78,6 +78,7 @@ def test_unwritable_folder_warns_and_still_returns(tmp_path, monkeypatch):
     assert b.points.shape == (2, 5, 10)
 
 
+@pytest.mark.slow
 def test_a_write_killed_midway_leaves_no_valid_entry(_tmp_cache):
     # a child process starts writing a large entry and is killed with SIGKILL while
     # the temporary file is being written; the next reader must not see an entry

@@ -19,6 +19,7 @@ def _strobe(h_max, x0, n=20):
     return gm.poincare(P, W, 0, n + 1, h_max=h_max, x0=x0)
 
 
+@pytest.mark.slow
 def test_poincare_samples_converge_with_order_four():
     x0 = _on_orbit()
     ref = _strobe(0.003125, x0)
@@ -27,6 +28,7 @@ def test_poincare_samples_converge_with_order_four():
     assert np.all(np.abs(orders - 4) < 0.3), (errs, orders)
 
 
+@pytest.mark.slow
 def test_order_drops_when_kinks_are_crossed():
     # from the paper's initial state every coordinate starts inside its dead zone: the
     # kinks make the error no longer smooth in h; we only require first-order
@@ -38,6 +40,7 @@ def test_order_drops_when_kinks_are_crossed():
     assert np.log2(errs[0] / errs[2]) / 2 > 1.0
 
 
+@pytest.mark.slow
 def test_agrees_with_scipy_dop853():
     x0 = _on_orbit()
     T = 2 * np.pi / W

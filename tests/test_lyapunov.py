@@ -12,11 +12,13 @@ LAMBDA1 = 0.9056          # Sprott (2003), table A.1
 SUM = -(10.0 + 1.0 + 8.0 / 3.0)
 
 
+@pytest.mark.slow
 def test_lorenz_maximal_exponent_benettin():
     lam = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], LORENZ, 0.01, 5000, 200000)
     assert lam == pytest.approx(LAMBDA1, rel=0.03)
 
 
+@pytest.mark.slow
 def test_lorenz_spectrum_qr():
     spec = dyn.lyapunov_spectrum(lorenz_rhs, lorenz_jac, [1.0, 1.0, 1.0], LORENZ, 0.01,
                                  5000, 200000)
@@ -25,6 +27,7 @@ def test_lorenz_spectrum_qr():
     assert spec.sum() == pytest.approx(SUM, rel=0.005)
 
 
+@pytest.mark.slow
 def test_lorenz_stable_setting_has_no_positive_exponent():
     # rho = 20 < 24.74: the fixed points C+- are stable attractors
     p = np.array([10.0, 20.0, 8.0 / 3.0])
@@ -54,6 +57,7 @@ def test_gear_spectrum_sum_equals_the_mean_trace():
     assert spec[0] < 0
 
 
+@pytest.mark.slow
 def test_gear_benettin_agrees_with_the_linearised_flow():
     p = gm.GearParams.paper()
     # periodic: the two slowest exponents (-0.0028, -0.0029) are nearly degenerate, so

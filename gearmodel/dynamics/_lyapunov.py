@@ -26,7 +26,7 @@ from ._rk4 import OK, _check, _load_noise, _rk4_step
 _FLUSH = 1e-200
 
 
-@njit(cache=False)
+@njit(cache=False, error_model="numpy")
 def _benettin(rhs, x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, noise,
               noise_offset, bound, acc, w):
     """Returns the status after advancing over the steps ``[i_start, min(i_end, i_stop))``.
@@ -77,7 +77,7 @@ def _benettin(rhs, x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, no
     return OK
 
 
-@njit(cache=False, inline="always", fastmath={"contract"})
+@njit(cache=False, inline="always", fastmath={"contract"}, error_model="numpy")
 def _jq(jac, t, x, p, J, Q, out):
     # out = J(t, x) @ Q, written without temporaries
     jac(t, x, p, J)
@@ -91,7 +91,7 @@ def _jq(jac, t, x, p, J, Q, out):
             out[a, b] = s
 
 
-@njit(cache=False, fastmath={"contract"})
+@njit(cache=False, fastmath={"contract"}, error_model="numpy")
 def _rk4_tangent_step(rhs, jac, t, h, x, Q, p, w, W, J):
     """Advances the state ``x`` and the tangent matrix ``Q`` by one RK4 step in place.
 
@@ -131,7 +131,7 @@ def _rk4_tangent_step(rhs, jac, t, h, x, Q, p, w, W, J):
                                       + W[3, a, b])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _gram_schmidt(Q, acc):
     """Orthonormalises the columns of ``Q`` in place (modified Gram-Schmidt) and adds
     log of each column's norm (the diagonal of R) to ``acc``."""
@@ -159,7 +159,7 @@ def _gram_schmidt(Q, acc):
                 Q[a, b] = 1.0 if a == b else 0.0
 
 
-@njit(cache=False)
+@njit(cache=False, error_model="numpy")
 def _qr_spectrum(rhs, jac, x, Q, p, t0, h, i_start, i_end, renorm, noise, noise_offset,
                  bound, acc, w, W, J):
     """Returns the status after a segment of the QR method.

@@ -15,6 +15,9 @@ a test) makes every later save of that index fail ("underlying object has vanish
 Binding the function as a global instead makes the code uncacheable ("dynamic globals").
 So each process compiles its kernels once, about 5 s per kernel and right-hand side.
 
+Every kernel uses numba's ``error_model="numpy"`` (no Python division-by-zero checks in
+the hot loop, which cost a quarter of the step time; the results are bitwise the same).
+
 Random perturbations are never drawn here: a caller passes a ``noise`` block with one row
 per step of the segment; before step ``i`` the row is copied into ``p[noise_offset:]``, so
 the right-hand side sees it as ordinary parameters, held over the whole step.
@@ -31,7 +34,7 @@ OUT_OF_BOUND = 2  # some |x_i| exceeded the divergence bound
 STATUS_NAMES = {OK: "ok", NONFINITE: "diverged (non-finite)", OUT_OF_BOUND: "diverged (bound)"}
 
 
-@njit(cache=False, inline="always", fastmath={"contract"})
+@njit(cache=False, inline="always", fastmath={"contract"}, error_model="numpy")
 def _rk4_step(rhs, t, h, x, p, w):
     """Advances ``x`` in place by one RK4 step of size ``h`` from time ``t``.
 
@@ -59,7 +62,7 @@ def _rk4_step(rhs, t, h, x, p, w):
         x[j] = x[j] + h6 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _check(x, bound):
     """Returns the status of a state: OK, NONFINITE or OUT_OF_BOUND."""
     for j in range(x.shape[0]):
@@ -71,7 +74,7 @@ def _check(x, bound):
     return OK
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _load_noise(p, noise, row, noise_offset):
     # a zero-row noise block means "no perturbation": p is left as it is
     if noise.shape[0] > 0:
@@ -79,7 +82,7 @@ def _load_noise(p, noise, row, noise_offset):
             p[noise_offset + j] = noise[row, j]
 
 
-@njit(cache=False)
+@njit(cache=False, error_model="numpy")
 def _run(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, samples, k, out, w):
     """Returns ``(k, status)`` after advancing ``x`` from step ``i_start`` to ``i_end``.
 
@@ -113,7 +116,7 @@ def _run(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, samples, 
     return k, OK
 
 
-@njit(cache=False)
+@njit(cache=False, error_model="numpy")
 def _advance(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, w):
     """Returns the status after advancing ``x`` in place from step ``i_start`` to ``i_end``."""
     for i in range(i_start, i_end):

@@ -12,7 +12,7 @@ from ._lyapunov import _benettin
 from ._rk4 import OK, _run
 
 
-@njit(cache=False, parallel=True)
+@njit(cache=False, parallel=True, error_model="numpy")
 def _sweep_run(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bound, S, K,
                status, out):
     """Fills ``out[j]`` with the samples ``S[j]`` of row ``j``; updates ``X``, ``K``,
@@ -29,7 +29,7 @@ def _sweep_run(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bound, S, 
         status[j] = st
 
 
-@njit(cache=False, parallel=True)
+@njit(cache=False, parallel=True, error_model="numpy")
 def _sweep_benettin(rhs, X, Y, P, t0, H, i_start, i_end, I_acc, I_stop, R, d0, noise,
                     noise_offset, bound, status, acc):
     """Advances row ``j``'s fiducial ``X[j]`` and companion ``Y[j]`` over a segment,
