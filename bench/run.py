@@ -56,11 +56,11 @@ TIMER = "time.process_time (CPU time of the process; C: CLOCK_PROCESS_CPUTIME_ID
 FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
             ivp_periods=100, ivp_repeats=3, sweep=(120, 40), sweep_rounds=6,
             variants=("base", "rhs_other", "global", "global_numpy_errors"),
-            sweeps=("1", "2", "2s"))
+            sweeps=("1", "2", "2s", "2p"))
 # --quick skips the variants that are slow to compile (~10 s each for the IR-inlined loops)
 QUICK = dict(n_time=200_000, rounds=3, n_check=100_000, n_check_var=20_000,
              ivp_periods=10, ivp_repeats=2, sweep=(15, 5), sweep_rounds=2,
-             variants=("base", "rhs_other"), sweeps=("1", "2", "2s"))
+             variants=("base", "rhs_other"), sweeps=("1", "2", "2s", "2p"))
 
 #: tolerances of the correctness checks
 TOL_RHS = 1e-12       # max |C - numba| / (1 + |numba|_inf) of one right-hand side
@@ -418,6 +418,8 @@ SWEEP_CONFIGS = [
     ("2", 2, "gm.bifurcation as shipped, 2 threads", "shipped"),
     ("2s", 2, "variant: prange over strided rows (`bench/variants.py`), 2 threads",
      "strided"),
+    ("2p", 2, "variant: strided rows + thread-private state copy, 2 threads",
+     "strided_private"),
 ]
 
 
@@ -433,7 +435,7 @@ def time_sweep(cfg):
         if how == "shipped":
             res = gm.bifurcation(params, a, b, c)
             return res.points, tuple(res.status)
-        pts, st = V.sweep_strided(params, a, b, c)
+        pts, st = V.sweep_strided(params, a, b, c, private=how == "strided_private")
         return pts, tuple(_rk4.STATUS_NAMES[int(v)] for v in st)
 
     configs = [c for c in SWEEP_CONFIGS if c[0] in cfg["sweeps"] and c[1] <= nthreads_max]
@@ -480,8 +482,8 @@ def time_sweep(cfg):
                 n_nan=int(np.isnan(ref).any(axis=(1, 2)).sum()),
                 layer=numba.threading_layer(), nthreads_max=nthreads_max,
                 steps=int(n.sum() * (n_tr + n_pts)),
-                scaling={"1": None, "2": ratios("1", "2"), "2s": ratios("1", "2s")},
-                best={"1": None, "2": best_ratio("1", "2"), "2s": best_ratio("1", "2s")},
+                scaling={k: (ratios("1", k) if k != "1" else None) for k in runs},
+                best={k: (best_ratio("1", k) if k != "1" else None) for k in runs},
                 configs=configs)
 
 
@@ -601,11 +603,13 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
         add(f"| {label} | {w:.2f} | {sp_med} | {sp_best} | {u:.2f} | {o:.2f} |")
     add("")
     sp = med(sweep["scaling"]["2"])
-    ss = sweep["scaling"]["2s"]
+    variants = "; ".join(
+        f"{k} {med(sweep['scaling'][k]):.2f}x (rounds: "
+        f"{', '.join(f'{r:.2f}' for r in sweep['scaling'][k])})"
+        for k in sweep["runs"] if k not in ("1", "2"))
     add(f"**Target >= {TARGET_THREADS}x on 2 threads: "
         f"{'MET' if sp >= TARGET_THREADS else 'MISSED'}** as shipped ({sp:.2f}x; rounds: "
-        f"{', '.join(f'{r:.2f}' for r in sweep['scaling']['2'])}); strided variant "
-        f"{med(ss):.2f}x (rounds: {', '.join(f'{r:.2f}' for r in ss)}). "
+        f"{', '.join(f'{r:.2f}' for r in sweep['scaling']['2'])}); variants: {variants}. "
         f"prange splits the 400 rows into one contiguous block per thread, and a row costs ceil(T/h_max) steps per period: "
         f"{math.ceil(2 * math.pi / 0.8 / H_MAX)} at omega = 0.8 but "
         f"{math.ceil(2 * math.pi / 3.0 / H_MAX)} at omega = 3.0, so the first thread gets "

@@ -18,7 +18,8 @@ call structure changed, so a variant always computes what gearmodel computes.
 * ``sweep_run_strided`` / ``sweep_strided``: the bifurcation sweep kernel with ``prange``
   over strided slices of the rows, so the static, contiguous per-thread split of
   ``prange`` gets a balanced mix of cheap (high omega, few steps per period) and costly
-  (low omega) rows.
+  (low omega) rows; ``sweep_run_strided_private`` also integrates a thread-private copy
+  of each row's state (no false sharing between neighbouring rows).
 
 The variants are compiled in every process (never cached), so importing this module never
 writes into gearmodel/.
@@ -129,7 +130,9 @@ def _sweep_run_strided(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bo
     """``gearmodel.dynamics._sweep._sweep_run`` with one change: ``prange`` runs over
     ``nc = number of threads`` strided slices (rows c, c + nc, ...) instead of over the
     rows, so the static split hands every thread the same mix of cheap and costly rows.
-    Each row still reads and writes only its own slots: results are bitwise the same."""
+    Each row still reads and writes only its own slots: results are bitwise the same.
+    Neighbouring rows now run at the same time on different threads, and the state X[j]
+    (80 bytes) is updated in place every step: rows j and j + 1 share a cache line."""
     nv = X.shape[0]
     n = X.shape[1]
     nc = min(nv, numba.get_num_threads())
@@ -144,17 +147,42 @@ def _sweep_run_strided(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bo
             status[j] = st
 
 
+def _sweep_run_strided_private(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset,
+                               bound, S, K, status, out):
+    """:func:`_sweep_run_strided`, but each thread integrates a private copy of the state
+    (copied in before and out after the row), so the per-step writes never touch a cache
+    line shared with another thread's row (no false sharing). Bitwise the same results."""
+    nv = X.shape[0]
+    n = X.shape[1]
+    nc = min(nv, numba.get_num_threads())
+    for c in numba.prange(nc):
+        w = np.empty((5, n))
+        x = np.empty(n)
+        for j in range(c, nv, nc):
+            if status[j] != OK:
+                continue
+            for a in range(n):
+                x[a] = X[j, a]
+            k, st = _rk4._run(rhs, x, P[j], t0, H[j], i_start, i_end, noise[j],
+                              noise_offset, bound, S[j], K[j], out[j], w)
+            for a in range(n):
+                X[j, a] = x[a]
+            K[j] = k
+            status[j] = st
+
+
 sweep_run_strided = njit(**_options(_sweep._sweep_run))(
     _clone(_sweep_run_strided, "sweep_run_strided"))
+sweep_run_strided_private = njit(**_options(_sweep._sweep_run))(
+    _clone(_sweep_run_strided_private, "sweep_run_strided_private"))
 
 
-def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, rhs=None):
+def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
     """Returns ``(points, status)`` as ``gm.bifurcation(p, omegas, n_transient, n_points)``
-    (unperturbed ``p`` only) but computed by :data:`sweep_run_strided`; ``rhs`` defaults to
-    ``gearmodel.gear_rhs``."""
+    (unperturbed ``p`` only) but computed by :data:`sweep_run_strided` (or
+    :data:`sweep_run_strided_private` if ``private``)."""
     if p.perturbed:
         raise ValueError("sweep_strided is for the unperturbed model")
-    rhs = gm.gear_rhs if rhs is None else rhs
     omegas = np.asarray(omegas, dtype=np.float64)
     nv = omegas.size
     sched = [gm.dynamics.schedule(T, h_max, n_transient, n_points, p.sampling)
@@ -166,6 +194,7 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, rhs=None):
     out = np.empty((nv, S.shape[1], X.shape[1]))
     K = np.zeros(nv, dtype=np.int64)
     status = np.zeros(nv, dtype=np.int64)
-    sweep_run_strided(rhs, X, P, 0.0, H, 0, int(S.max()), np.zeros((nv, 0, 1)), L.NOISE0,
-                      p.bound, S, K, status, out)
+    kernel = sweep_run_strided_private if private else sweep_run_strided
+    kernel(gm.gear_rhs, X, P, 0.0, H, 0, int(S.max()), np.zeros((nv, 0, 1)), L.NOISE0,
+           p.bound, S, K, status, out)
     return out, status

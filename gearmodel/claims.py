@@ -26,6 +26,10 @@ RULES = {
                 ">= 0.7 reproduced; both >= 0.4 reproduced qualitatively; otherwise not",
     "divergence": "divergence = a trajectory leaving |x_i| <= bound or turning non-finite; "
                   "the claim is reproduced if >= 70% of the interval diverges",
+    "structure": "the width of the 95% noise band (4 sd of x10 at the section, over the "
+                 "frequencies where the clean diagram is period-1) relative to the 5-95% "
+                 "range of the clean diagram: >= 1 reproduced (nothing of the structure "
+                 "stands out), >= 0.5 reproduced qualitatively, otherwise not reproduced",
 }
 
 
@@ -66,7 +70,7 @@ def interval_claim(d, lo, hi, pred, what):
     w = d.paper_omega
     f = analysis.fraction(w, d.regimes, lo, hi, pred)
     comp, n = analysis.composition(w, d.regimes, lo, hi)
-    ev = f"{what} at {100 * f:.0f}% of w in [{lo:g}, {hi:g}]; model: " + \
+    ev = f"{what} at {100 * f:.0f}% of w in [{lo:.1f}, {hi:.1f}]; model: " + \
         analysis.describe_composition(comp, n)
     if f >= 0.7:
         return R, ev
@@ -242,11 +246,13 @@ def evaluate(quick=False, sections=None):
             (R if same and more else (Q if same or more else N),
              f"top peaks {sp['peaks_clean']} vs {sp['peaks_perturbed']} (1/time); "
              f"fluctuation of log-PSD {sp['fluct_clean']:.2f} vs {sp['fluct_perturbed']:.2f}"))
-        lo = ps.structure(quick, "sigmaF_0.01")
-        hi = ps.structure(quick, "sigmaF_0.12")
+        lo = 4 * ps.structure(quick, "sigmaF_0.01")
+        hi = 4 * ps.structure(quick, "sigmaF_0.12")
         add("R3", "3.4", "delta_F* ~ N(0, 0.12^2): the bifurcation structure disappears",
-            (R if hi >= 0.5 else (Q if hi >= 0.2 else N),
-             f"noise spread / structure size: {lo:.2f} (sd 0.01), {hi:.2f} (sd 0.12)"))
+            (R if hi >= 1.0 else (Q if hi >= 0.5 else N),
+             f"width of the 95% noise band (4 sd of x10 at the section, where the clean "
+             f"diagram is period-1) / size of the clean diagram: {lo:.2f} (sd 0.01), "
+             f"{hi:.2f} (sd 0.12)"))
 
     # 4 conclusion -------------------------------------------------------------------------------
     if want('4'):

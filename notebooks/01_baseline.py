@@ -84,6 +84,7 @@ plotting.table(rows[:60], ("from w", "to w", "regime"))
 # NBVAL_CHECK_OUTPUT
 lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
 print(f"first and last chaotic frequency: w = {lo:.1f}, {hi:.1f}")
+print(f"onset of sustained chaos: w = {analysis.chaos_onset(d.paper_omega, d.regimes):.1f}")
 print(f"diverged frequencies: {int(d.bif.diverged.sum())} of {d.bif.omega.size}")
 for wp in (110, 170, 200, 232, 243, 265):
     j = int(np.argmin(np.abs(d.paper_omega - wp)))
