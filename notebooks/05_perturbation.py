@@ -80,7 +80,7 @@ for ax, name, no in zip(axes, ("perturbed", "clean"), ("45", "46")):
     ax.set_xlim(0, 3)
 axes[-1].set_xlabel("frequency (cycles per unit dimensionless time)")
 plt.show()
-plotting.caption("45 and 46", "Power spectral density of $x_{10}$ at w = 175 (Hann-windowed "
+plotting.caption("45 (top) and Figure 46 (bottom)", "Power spectral density of $x_{10}$ at w = 175 (Hann-windowed "
                  "periodogram of 256 mesh periods after the transient), with (top) and "
                  "without (bottom) random perturbation.")
 
@@ -106,7 +106,7 @@ for ax, case, no in zip(axes, ("sigmaF_0.01", "sigmaF_0.12"), ("47", "48")):
     ax.set_xlabel("")
 axes[-1].set_xlabel(plotting.OMEGA_LABEL)
 plt.show()
-plotting.caption("47 and 48", "Bifurcation diagrams of $x_{10}$ with all section-3.4 "
+plotting.caption("47 (top) and Figure 48 (bottom)", "Bifurcation diagrams of $x_{10}$ with all section-3.4 "
                  "perturbations and the load perturbation raised. Readings: "
                  + study.readings(study.case_params("sigmaF_0.12"), S))
 
