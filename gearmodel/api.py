@@ -14,6 +14,7 @@ from . import _validate as v
 from . import dynamics as dyn
 from . import layout as L
 from .dynamics.classify import classify
+from .dynamics.integrate import step_size
 from .gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness
 from .params import PAPER_X0, GearParams
 from .perturbation import Perturbation, root_sequence
@@ -51,10 +52,7 @@ def _step(p, omega, h_max):
     if h_max > T:
         raise ValueError(f"h_max must be <= the mesh period 2*pi/omega = {T:.6g}, "
                          f"got {h_max!r}")
-    if p.sampling == "exact":
-        n = int(np.ceil(T / h_max - 1e-12))
-        return T / n, float(n)
-    return h_max, T / h_max
+    return step_size(T, h_max, p.sampling)
 
 
 # --------------------------------------------------------------------------------------
@@ -108,8 +106,7 @@ def poincare(p, omega, n_transient, n_points, h_max=0.05, seed=None, x0=None):
     seed = v.seed("seed", seed)
     x = _x0(x0)
     T = 2.0 * np.pi / omega
-    _step(p, omega, h_max)
-    h, _ = dyn.schedule(T, h_max, n_transient, n_points, p.sampling)
+    h, _ = _step(p, omega, h_max)
     noise = Perturbation(p, h, root_sequence(seed)) if p.perturbed else None
     tr = dyn.stroboscopic(gear_rhs, x, p.pack(omega), T, n_transient, n_points, h_max,
                           mode=p.sampling, bound=p.bound, noise=noise,
@@ -178,15 +175,11 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
         raise ValueError("omegas must be > 0")
     seed = v.seed("seed", seed)
     x = _x0(x0)
-    for w in omegas:
-        _step(p, w, h_max)
+    hs = [_step(p, w, h_max)[0] for w in omegas]
     periods = 2.0 * np.pi / omegas
     P = np.stack([p.pack(w) for w in omegas])
     root, kids = _seeds(seed, omegas.size)
-    noises = None
-    if p.perturbed:
-        hs = [dyn.schedule(T, h_max, n_transient, n_points, p.sampling)[0] for T in periods]
-        noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)]
+    noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)] if p.perturbed else None
     pts, status, H = dyn.sweep_stroboscopic(gear_rhs, x, P, periods, n_transient, n_points,
                                             h_max, mode=p.sampling, bound=p.bound,
                                             noises=noises, noise_offset=L.NOISE0)

@@ -133,46 +133,61 @@ def _meta(kind, p, omegas, settings):
                 omegas=hashlib.sha256(om.tobytes()).hexdigest(), n_omegas=int(om.size))
 
 
+def _cached(kind, p, omegas, settings, compute, arrays, rebuild):
+    """Returns ``compute()``, or its stored copy when an identical ``kind`` computation
+    (parameters, grid, settings, code version) is in the cache. ``arrays(result)`` gives
+    the arrays to store, ``rebuild(stored)`` the result from them."""
+    meta = _meta(kind, p, omegas, settings)
+    key = _key(meta)
+    hit = _load(key, meta)
+    if hit is not None:
+        return rebuild(hit)
+    result = compute()
+    _store(key, meta, arrays(result))
+    return result
+
+
+def _settings(seed, x0, **kw):
+    return dict(kw, seed=None if seed is None else int(seed),
+                x0=None if x0 is None else [float(v) for v in x0])
+
+
 def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None):
     """Returns :func:`gearmodel.bifurcation` (same arguments), from the cache when an
     identical computation is stored. ``seed`` must be reproducible (not None) for a
     perturbed model to be cached."""
-    if p.perturbed and seed is None:
+    def compute():
         return api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0)
-    settings = dict(n_transient=int(n_transient), n_points=int(n_points),
-                    h_max=float(h_max), seed=None if seed is None else int(seed),
-                    x0=None if x0 is None else [float(v) for v in x0])
-    meta = _meta("bifurcation", p, omegas, settings)
-    key = _key(meta)
-    hit = _load(key, meta)
-    if hit is not None:
-        return api.Bifurcation(hit["omega"], hit["points"], list(hit["status"]), hit["h"],
-                               p.to_dict(), json.loads(str(hit["settings"])))
-    b = api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0)
-    _store(key, meta, dict(omega=b.omega, points=b.points, status=np.array(b.status),
-                           h=b.h, settings=np.array(json.dumps(b.settings))))
-    return b
+
+    if p.perturbed and seed is None:
+        return compute()
+    return _cached(
+        "bifurcation", p, omegas,
+        _settings(seed, x0, n_transient=int(n_transient), n_points=int(n_points),
+                  h_max=float(h_max)),
+        compute,
+        lambda b: dict(omega=b.omega, points=b.points, status=np.array(b.status), h=b.h,
+                       settings=np.array(json.dumps(b.settings))),
+        lambda z: api.Bifurcation(z["omega"], z["points"], list(z["status"]), z["h"],
+                                  p.to_dict(), json.loads(str(z["settings"]))))
 
 
 def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
                    x0=None, renorm_periods=1, d0=1e-8):
     """Returns :func:`gearmodel.lyapunov_curve` (same arguments), cached like
     :func:`bifurcation`."""
-    if p.perturbed and seed is None:
+    def compute():
         return api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
                                   renorm_periods, d0)
-    settings = dict(n_transient=int(n_transient), n_periods=int(n_periods),
-                    h_max=float(h_max), seed=None if seed is None else int(seed),
-                    x0=None if x0 is None else [float(v) for v in x0],
-                    renorm_periods=int(renorm_periods), d0=float(d0))
-    meta = _meta("lyapunov_curve", p, omegas, settings)
-    key = _key(meta)
-    hit = _load(key, meta)
-    if hit is not None:
-        return api.LyapunovCurve(hit["omega"], hit["lam"], list(hit["status"]), p.to_dict(),
-                                 json.loads(str(hit["settings"])))
-    c = api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
-                           renorm_periods, d0)
-    _store(key, meta, dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
-                           settings=np.array(json.dumps(c.settings))))
-    return c
+
+    if p.perturbed and seed is None:
+        return compute()
+    return _cached(
+        "lyapunov_curve", p, omegas,
+        _settings(seed, x0, n_transient=int(n_transient), n_periods=int(n_periods),
+                  h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0)),
+        compute,
+        lambda c: dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
+                       settings=np.array(json.dumps(c.settings))),
+        lambda z: api.LyapunovCurve(z["omega"], z["lam"], list(z["status"]), p.to_dict(),
+                                    json.loads(str(z["settings"]))))

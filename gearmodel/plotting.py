@@ -9,7 +9,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .api import X10
-from .layout import STATE_NAMES
 
 STYLE = {
     "figure.figsize": (7.5, 3.4), "figure.dpi": 110, "savefig.dpi": 110,
@@ -113,10 +112,6 @@ def phase_and_poincare(traj, section, title, i=8, j=9):
     fig.suptitle(title)
     return fig
 
-
-def state_label(i):
-    """Returns the plain name of state i (0-based)."""
-    return STATE_NAMES[i]
 
 
 def caption(number, text):

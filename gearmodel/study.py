@@ -11,12 +11,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import analysis
-from . import cache
+from . import analysis, axis, cache
 from .params import GearParams
 
-#: the paper's axis value of the first transition period-1 -> 4 points (claim B1/B2)
-PAPER_FIRST_PERIOD4 = 163.3
 #: exponents above this (per unit time) count as chaos; below it (and not periodic) as
 #: quasi-periodic. Finite-time estimates of a zero exponent over 1000 mesh periods scatter
 #: by a few 1e-4 here, the weakest chaos in the baseline is ~5e-3.
@@ -162,7 +159,7 @@ def fit_omega_ref(d):
     w4 = analysis.first_period(d.bif.omega, d.regimes, 4)
     if not np.isfinite(w4):
         return GearParams().omega_ref, w4
-    return PAPER_FIRST_PERIOD4 / w4, w4
+    return axis.fit_omega_ref(w4), w4
 
 
 def omega_ref(quick=False):
@@ -196,5 +193,3 @@ def step(case, s, p=None):
     h = CASES[case][2] or s.h_max
     return min(h, p.t_pass / 10) if p.t_pass > 0 else h
 
-
-case_h = step

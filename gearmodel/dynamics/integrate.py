@@ -54,10 +54,20 @@ def schedule(period, h_max, n_transient, n_points, mode="exact"):
     n_points = v.integer("n_points", n_points, 1)
     v.choice("mode", mode, ("exact", "nearest"))
     k = np.arange(n_transient, n_transient + n_points, dtype=np.int64)
+    h, per_period = step_size(period, h_max, mode)
+    if mode == "exact":
+        return h, k * int(per_period)
+    return h, np.rint(k * per_period).astype(np.int64)
+
+
+def step_size(period, h_max, mode="exact"):
+    """Returns ``(h, steps per period)``: ``h = period / ceil(period / h_max)`` and an
+    integer count in "exact" mode, ``h = h_max`` and ``period / h_max`` in "nearest" mode.
+    The arguments are assumed valid (see :func:`schedule`)."""
     if mode == "exact":
         n = int(np.ceil(period / h_max - 1e-12))
-        return period / n, k * n
-    return h_max, np.rint(k * (period / h_max)).astype(np.int64)
+        return period / n, float(n)
+    return h_max, period / h_max
 
 
 @dataclass(frozen=True)
