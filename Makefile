@@ -2,6 +2,8 @@
 #   make book        venv + jupytext -> papermill -> jupyter-book build (HTML in _build/html)
 #   make book QUICK=1   the same at reduced resolution, into _build/quick (book/ untouched)
 #   make test        venv + unit tests + nbval on book/*.ipynb + sources/outputs drift check
+#                    + the browser tests
+#   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
 PYTHON ?= python3
 VENV   := .venv
@@ -15,7 +17,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION = 1
 NOTEBOOKS := $(sort $(wildcard notebooks/*.py))
 QUICK ?=
 
-.PHONY: venv test unit nbval book bench clean clean-cache
+.PHONY: venv test unit nbval browser book bench clean clean-cache
 
 venv: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml
@@ -26,13 +28,21 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 unit: venv
-	$(PY) -m pytest -q tests
+	$(PY) -m pytest -q tests --ignore=tests/browser
 
 nbval: venv
 	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
 	    --nbval-cell-timeout=3000 book/*.ipynb
 
-test: unit nbval
+# the HTML is built from the committed book/*.ipynb with warnings as errors (-W); Chromium
+# is Debian's (CI runs as root); Playwright never downloads a browser
+browser: venv
+	$(PY) tools/build_book.py --no-execute
+	command -v chromium > /dev/null || apt-get install -y chromium \
+	    || (apt-get update && apt-get install -y chromium)
+	$(PY) -m pytest -q tests/browser
+
+test: unit nbval browser
 
 book: venv
 	$(PY) tools/build_book.py $(if $(QUICK),--quick,)

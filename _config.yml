@@ -20,6 +20,11 @@ sphinx:
   config:
     html_show_copyright: false
     mathjax_path: "mathjax/tex-chtml.js"
-    html_static_path: ["_static"]
+    html_static_path: ["_assets"]
     suppress_warnings: ["mystnb.unknown_mime_type"]
     numfig: true
+    # without a default the theme's light/dark switch logs "invalid theme mode"
+    html_context:
+      default_mode: auto
+    # Markdown outputs (figure captions, tables) are parsed as MyST: their maths renders
+    nb_render_markdown_format: myst

@@ -19,3 +19,7 @@ parts:
       - file: 06_numerics
       - file: 07_verification
       - file: 08_scorecard
+  - caption: Beyond the paper
+    numbered: true
+    chapters:
+      - file: 09_maps

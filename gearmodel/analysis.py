@@ -78,3 +78,20 @@ def chaos_onset(omega, regimes, window=10, share=0.5):
         if chaotic[j:j + window].mean() >= share and j + window <= chaotic.size:
             return float(np.asarray(omega)[j])
     return float("nan")
+
+
+def map_onsets(omega, rmap, window=10, share=0.5):
+    """Returns (chaos (m,), divergence (m,)): per row of a RegimeMap, the onset of
+    sustained chaos (:func:`chaos_onset`, on the axis ``omega``) and the first diverged
+    frequency (NaN where none)."""
+    from .dynamics.classify import Regime
+    chaos = np.full(rmap.values.size, np.nan)
+    div = np.full(rmap.values.size, np.nan)
+    w = np.asarray(omega)
+    for i, row in enumerate(rmap.code):
+        regs = [Regime(rmap.labels[c], 0, 0) for c in row]
+        chaos[i] = chaos_onset(w, regs, window, share)
+        bad = np.flatnonzero(rmap.diverged[i])
+        if bad.size:
+            div[i] = float(w[bad[0]])
+    return chaos, div

@@ -12,7 +12,9 @@ import numpy as np
 
 from . import _validate as v
 from . import dynamics as dyn
+from . import ensemble
 from . import layout as L
+from .dynamics._rk4 import STATUS_NAMES
 from .dynamics.classify import classify
 from .dynamics.integrate import step_size
 from .gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness
@@ -156,18 +158,38 @@ def regime(points, status="ok", lyapunov=None, **kw):
     return classify(pts, status, lyapunov, **opts)
 
 
+#: sweep engines: "direct" evaluates the forcing at every stage (any model; the book's
+#: default), "ensemble" advances lanes of frequencies on tabulated forcing
+#: (:mod:`gearmodel.ensemble`; unperturbed, mesh-synchronous models), "auto" takes the
+#: ensemble when the model allows it and the direct path otherwise
+ENGINES = ("direct", "ensemble", "auto")
+
+
+def _engine(p, engine):
+    """Returns True when the sweep should run on the ensemble engine."""
+    v.choice("engine", engine, ENGINES)
+    why = ensemble.supported(p)
+    if engine == "ensemble" and why is not None:
+        raise ValueError(f"engine 'ensemble' cannot run this model: {why}; use "
+                         f"engine='direct' or 'auto'")
+    return engine != "direct" and why is None
+
+
 def _seeds(seed, n):
     root = root_sequence(seed)
     return root, root.spawn(n)
 
 
-def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None):
+def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None,
+                engine="direct"):
     """Returns a :class:`Bifurcation`: for every mesh frequency in ``omegas`` (increasing),
     the stroboscopic samples k = n_transient, ..., n_transient + n_points - 1, from the same
     initial state ``x0`` (the paper's by default; no continuation, note 22).
 
     Parallel over frequencies (numba prange); bitwise independent of the thread count.
     Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
+    ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run unperturbed models on tabulated
+    forcing, several times faster and equal to "direct" to rounding.
     """
     p = _params(p)
     omegas = v.grid("omegas", omegas)
@@ -176,6 +198,15 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     seed = v.seed("seed", seed)
     x = _x0(x0)
     hs = [_step(p, w, h_max)[0] for w in omegas]
+    if _engine(p, engine):
+        n_transient = v.integer("n_transient", n_transient, 0)
+        n_points = v.integer("n_points", n_points, 1)
+        pts, codes, H = ensemble.section(p, omegas, n_transient, n_points, h_max, x,
+                                         p.bound)
+        settings = dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
+                        seed_entropy=None, engine="ensemble")
+        return Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H,
+                           p.to_dict(), settings)
     periods = 2.0 * np.pi / omegas
     P = np.stack([p.pack(w) for w in omegas])
     root, kids = _seeds(seed, omegas.size)
@@ -184,7 +215,7 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
                                             h_max, mode=p.sampling, bound=p.bound,
                                             noises=noises, noise_offset=L.NOISE0)
     settings = dict(n_transient=int(n_transient), n_points=int(n_points),
-                    h_max=float(h_max), seed_entropy=str(root.entropy))
+                    h_max=float(h_max), seed_entropy=str(root.entropy), engine="direct")
     return Bifurcation(omegas, pts, status, H, p.to_dict(), settings)
 
 
@@ -212,10 +243,11 @@ class LyapunovCurve:
 
 
 def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
-                   x0=None, renorm_periods=1, d0=1e-8):
+                   x0=None, renorm_periods=1, d0=1e-8, engine="direct"):
     """Returns a :class:`LyapunovCurve`: :func:`max_lyapunov` at every frequency of
     ``omegas``, parallel over frequencies. Child j of ``SeedSequence(seed)`` drives the
-    perturbations of frequency j (both trajectories see the same noise)."""
+    perturbations of frequency j (both trajectories see the same noise). ``engine`` as
+    for :func:`bifurcation` (the ensemble renormalises every mesh period)."""
     p = _params(p)
     omegas = v.grid("omegas", omegas)
     if np.any(omegas <= 0):
@@ -227,6 +259,16 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
     seed = v.seed("seed", seed)
     x = _x0(x0)
     steps = [_step(p, w, h_max) for w in omegas]
+    if engine == "ensemble" and renorm_periods != 1:
+        raise ValueError("engine 'ensemble' renormalises every mesh period: "
+                         "renorm_periods must be 1")
+    if _engine(p, engine) and renorm_periods == 1:
+        lam, codes = ensemble.max_lyapunov(p, omegas, n_transient, n_periods, h_max, x, d0,
+                                           p.bound)
+        settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
+                        renorm_periods=1, seed_entropy=None, engine="ensemble")
+        return LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in codes],
+                             p.to_dict(), settings)
     H = np.array([s[0] for s in steps])
     nper = np.array([s[1] for s in steps])
     I_acc = np.rint(n_transient * nper).astype(np.int64)
@@ -239,7 +281,8 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
                                          bound=p.bound, noises=noises,
                                          noise_offset=L.NOISE0)
     settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
-                    renorm_periods=renorm_periods, seed_entropy=str(root.entropy))
+                    renorm_periods=renorm_periods, seed_entropy=str(root.entropy),
+                    engine="direct")
     return LyapunovCurve(omegas, lam, status, p.to_dict(), settings)
 
 

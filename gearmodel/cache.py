@@ -39,7 +39,7 @@ def directory():
 #: the modules whose code determines computed numbers (plots, summaries and the book's
 #: helpers are left out, so editing them does not invalidate results)
 COMPUTATIONAL = ("api.py", "gear.py", "layout.py", "params.py", "perturbation.py",
-                 "_validate.py", "dynamics")
+                 "_validate.py", "dynamics", "maps.py", "ensemble.py")
 
 
 def code_version():
@@ -133,17 +133,30 @@ def _meta(kind, p, omegas, settings):
                 omegas=hashlib.sha256(om.tobytes()).hexdigest(), n_omegas=int(om.size))
 
 
+def lookup(kind, p, omegas, settings):
+    """Returns the stored arrays (dict) of the ``kind`` computation of ``p`` on the grid
+    ``omegas`` with ``settings`` (a JSON-able dict) at this code version, or None when
+    there is no valid entry (an invalid one is reported with a warning)."""
+    meta = _meta(kind, p, omegas, settings)
+    return _load(_key(meta), meta)
+
+
+def store(kind, p, omegas, settings, arrays):
+    """Stores ``arrays`` (dict of numpy arrays) as the ``kind`` computation of ``p`` on
+    ``omegas`` with ``settings``; atomic, so concurrent writers of one entry are safe."""
+    meta = _meta(kind, p, omegas, settings)
+    _store(_key(meta), meta, arrays)
+
+
 def _cached(kind, p, omegas, settings, compute, arrays, rebuild):
     """Returns ``compute()``, or its stored copy when an identical ``kind`` computation
     (parameters, grid, settings, code version) is in the cache. ``arrays(result)`` gives
     the arrays to store, ``rebuild(stored)`` the result from them."""
-    meta = _meta(kind, p, omegas, settings)
-    key = _key(meta)
-    hit = _load(key, meta)
+    hit = lookup(kind, p, omegas, settings)
     if hit is not None:
         return rebuild(hit)
     result = compute()
-    _store(key, meta, arrays(result))
+    store(kind, p, omegas, settings, arrays(result))
     return result
 
 
@@ -152,19 +165,20 @@ def _settings(seed, x0, **kw):
                 x0=None if x0 is None else [float(v) for v in x0])
 
 
-def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None):
+def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None,
+                engine="direct"):
     """Returns :func:`gearmodel.bifurcation` (same arguments), from the cache when an
     identical computation is stored. ``seed`` must be reproducible (not None) for a
     perturbed model to be cached."""
     def compute():
-        return api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0)
+        return api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0, engine)
 
     if p.perturbed and seed is None:
         return compute()
     return _cached(
         "bifurcation", p, omegas,
         _settings(seed, x0, n_transient=int(n_transient), n_points=int(n_points),
-                  h_max=float(h_max)),
+                  h_max=float(h_max), engine=str(engine)),
         compute,
         lambda b: dict(omega=b.omega, points=b.points, status=np.array(b.status), h=b.h,
                        settings=np.array(json.dumps(b.settings))),
@@ -173,19 +187,20 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
 
 
 def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
-                   x0=None, renorm_periods=1, d0=1e-8):
+                   x0=None, renorm_periods=1, d0=1e-8, engine="direct"):
     """Returns :func:`gearmodel.lyapunov_curve` (same arguments), cached like
     :func:`bifurcation`."""
     def compute():
         return api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
-                                  renorm_periods, d0)
+                                  renorm_periods, d0, engine)
 
     if p.perturbed and seed is None:
         return compute()
     return _cached(
         "lyapunov_curve", p, omegas,
         _settings(seed, x0, n_transient=int(n_transient), n_periods=int(n_periods),
-                  h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0)),
+                  h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0),
+                  engine=str(engine)),
         compute,
         lambda c: dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
                        settings=np.array(json.dumps(c.settings))),

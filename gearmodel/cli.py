@@ -2,6 +2,8 @@
 
     gearmodel bifurcation --w-min 1.0 --w-max 3.1 --n 400 --k_w 0.248 -o kw.npz
     gearmodel lyapunov --w-min 1.0 --w-max 3.1 --n 200 --friction coulomb -o le.npz
+    gearmodel map --axis k_w --values 0:0.4:21 --n 106 -o kw_map.npz [--scheduler tcp://h:8786]
+    gearmodel figure 13 -o fig13.npz [--quick]
     gearmodel cache path | clear
 
 Every model parameter of :class:`GearParams` is an option (``--help`` lists them with their
@@ -40,6 +42,11 @@ def _sweep_options(ap, n_default):
     ap.add_argument("--seed", type=int, default=None, help="seed of the perturbations")
     ap.add_argument("-o", "--output", required=True, help="output .npz (a .png beside it)")
     ap.add_argument("--no-cache", action="store_true", help="do not use the results cache")
+    ap.add_argument("--engine", choices=("direct", "ensemble", "auto"), default="direct",
+                    help="direct: forcing evaluated every stage (any model, default); "
+                         "ensemble: lanes of frequencies on tabulated forcing (unperturbed, "
+                         "mesh-synchronous models; several times faster); auto: ensemble "
+                         "when the model allows it")
     _param_options(ap)
 
 
@@ -55,6 +62,29 @@ def build_parser():
     _sweep_options(ly, 200)
     ly.add_argument("--n-transient", type=int, default=1000, help="transient periods (1000)")
     ly.add_argument("--n-periods", type=int, default=1000, help="averaging periods (1000)")
+    m = sub.add_parser("map", help="2-D regime and exponent map over w_h* and one parameter")
+    _sweep_options(m, 106)
+    m.add_argument("--axis", required=True,
+                   help="the second parameter: k_w, mu0, bearing or any real model parameter")
+    m.add_argument("--values", required=True,
+                   help="its values: start:stop:count (evenly spaced) or a,b,c")
+    m.add_argument("--n-transient", type=int, default=1000, help="transient periods (1000)")
+    m.add_argument("--n-points", type=int, default=48, help="section points (48)")
+    m.add_argument("--lyap-transient", type=int, default=500,
+                   help="exponent transient periods (500)")
+    m.add_argument("--lyap-periods", type=int, default=600,
+                   help="exponent averaging periods (600)")
+    m.add_argument("--scheduler", default=None,
+                   help="serial, local (a LocalCluster, the default) or a dask scheduler "
+                        "address tcp://host:port; default $GEARMODEL_SCHEDULER or local")
+    m.add_argument("--workers", type=int, default=None,
+                   help="worker processes of a local cluster (default: one per core)")
+    f = sub.add_parser("figure", help="one of the paper's figures 4-48, recomputed with the "
+                                      "book's parameters (.npz + PNG)")
+    f.add_argument("number", type=int, help="the paper's figure number (4-48)")
+    f.add_argument("-o", "--output", required=True, help="output .npz (a .png beside it)")
+    f.add_argument("--quick", action="store_true",
+                   help="the book's reduced resolution (minutes instead of tens of minutes)")
     c = sub.add_parser("cache", help="the results cache")
     c.add_argument("action", choices=("path", "clear"))
     return ap
@@ -90,6 +120,20 @@ def _save(out, p, data, plot):
     print(f"wrote {out} and {out.with_suffix('.png')}")
 
 
+def _values(text):
+    """Returns the --values grid: "start:stop:count" or "a,b,c"."""
+    try:
+        if ":" in text:
+            a, b, n = text.split(":")
+            if int(n) < 1:
+                raise ValueError
+            return np.linspace(float(a), float(b), int(n))
+        return np.array([float(x) for x in text.split(",")])
+    except ValueError:
+        raise ValueError(f"--values must be start:stop:count or a comma list of numbers, "
+                         f"got {text!r}") from None
+
+
 def main(argv=None):
     ap = build_parser()
     args = ap.parse_args(argv)
@@ -108,6 +152,8 @@ def _dispatch(args):
         else:
             print(f"removed {cache.clear()} files from {cache.directory()}")
         return 0
+    if args.command == "figure":
+        return _figure(args)
     p = _params(args)
     out = _output(args.output)
     if args.n < 1:
@@ -116,18 +162,56 @@ def _dispatch(args):
         raise ValueError(f"need 0 < --w-min < --w-max, got {args.w_min}, {args.w_max}")
     omegas = np.linspace(args.w_min, args.w_max, args.n)
     src = api if args.no_cache else cache
+    if args.command == "map":
+        return _map(args, p, omegas, out)
     if args.command == "bifurcation":
         b = src.bifurcation(p, omegas, args.n_transient, args.n_points, args.h_max,
-                            args.seed)
+                            args.seed, engine=args.engine)
         _save(out, p, dict(omega=b.omega, points=b.points, status=np.array(b.status),
                            meta=dict(settings=b.settings)),
               lambda ax: plotting.bifurcation(ax, b, p.omega_ref))
     else:
         c = src.lyapunov_curve(p, omegas, args.n_transient, args.n_periods, args.h_max,
-                               args.seed)
+                               args.seed, engine=args.engine)
         _save(out, p, dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
                            meta=dict(settings=c.settings)),
               lambda ax: plotting.lyapunov(ax, c, p.omega_ref))
+    return 0
+
+
+def _figure(args):
+    import matplotlib
+    matplotlib.use("Agg")
+
+    from . import figures
+    out = _output(args.output)
+    if args.number not in figures.numbers():
+        raise ValueError(f"figure must be one of {figures.numbers()[0]}-"
+                         f"{figures.numbers()[-1]} (1-3 are photographs), got {args.number}")
+    fig, data = figures.make(args.number, args.quick)
+    meta = data.pop("meta")
+    np.savez(out, meta=np.array(json.dumps(meta)), **data)
+    fig.savefig(out.with_suffix(".png"))
+    print(f"wrote {out} and {out.with_suffix('.png')}")
+    return 0
+
+
+def _map(args, p, omegas, out):
+    from . import maps, plotting
+    s = maps.MapSettings(args.n_transient, args.n_points, args.lyap_transient,
+                         args.lyap_periods, args.h_max, seed=args.seed, engine=args.engine)
+    m = maps.regime_map(p, args.axis, _values(args.values), omegas, s,
+                        scheduler=args.scheduler, use_cache=not args.no_cache,
+                        n_workers=args.workers)
+    data = m.arrays()
+    meta = json.loads(str(data.pop("meta")))
+    meta.pop("params")
+
+    def plot(ax):
+        plotting.regime_map(ax, m, p.omega_ref, args.axis,
+                            title=f"regime over w and {args.axis}")
+    _save(out, p, dict(data, meta=meta), plot)
+    print(", ".join(f"{k} {v}" for k, v in m.counts().items() if v))
     return 0
 
 

@@ -154,3 +154,54 @@ def small_multiples(diagrams, titles, omega_ref):
         ax.set_xlabel("")
     axes[-1, 0].set_xlabel(OMEGA_LABEL)
     return fig
+
+
+def _map_edges(x):
+    x = np.asarray(x, dtype=np.float64)
+    if x.size == 1:
+        return np.array([x[0] - 0.5, x[0] + 0.5])
+    mid = 0.5 * (x[1:] + x[:-1])
+    return np.concatenate(([2 * x[0] - mid[0]], mid, [2 * x[-1] - mid[-1]]))
+
+
+def _map_axes(ax, omega_ref, ylabel, title):
+    ax.set_xlabel(OMEGA_LABEL)
+    ax.set_ylabel(ylabel)
+    ax.grid(False)
+    _secondary(ax, omega_ref)
+    if title:
+        ax.set_title(title)
+
+
+def regime_map(ax, rmap, omega_ref, ylabel, title=None):
+    """Draws a :class:`gearmodel.maps.RegimeMap` as a categorical image over the paper's
+    axis (columns) and the map's parameter (rows); diverged points are black and counted
+    in the legend. Returns the number of diverged points."""
+    labels = list(rmap.labels)
+    cmap = mpl.colors.ListedColormap([COLORS[k] for k in labels])
+    norm = mpl.colors.BoundaryNorm(np.arange(len(labels) + 1) - 0.5, len(labels))
+    ax.pcolormesh(_map_edges(rmap.omega * omega_ref), _map_edges(rmap.values), rmap.code,
+                  cmap=cmap, norm=norm, rasterized=True)
+    counts = rmap.counts()
+    handles = [mpl.patches.Patch(color=COLORS[k], label=f"{k} ({counts[k]})")
+               for k in labels if counts[k]]
+    ax.legend(handles=handles, ncol=min(len(handles), 5), loc="upper center",
+              bbox_to_anchor=(0.5, -0.22), frameon=False)
+    _map_axes(ax, omega_ref, ylabel, title)
+    return counts["diverged"]
+
+
+def exponent_map(ax, rmap, omega_ref, ylabel, title=None, vmax=None):
+    """Draws the maximal exponent of a RegimeMap (diverging colours around 0; diverged
+    points black) and returns the colour mesh (for a colour bar)."""
+    lam = np.ma.masked_invalid(rmap.lam)
+    if vmax is None:
+        finite = np.isfinite(rmap.lam)
+        vmax = float(np.max(np.abs(rmap.lam[finite]))) if finite.any() else 1.0
+    cmap = mpl.colormaps["RdBu_r"].copy()
+    cmap.set_bad("black")
+    mesh = ax.pcolormesh(_map_edges(rmap.omega * omega_ref), _map_edges(rmap.values), lam,
+                         cmap=cmap, norm=mpl.colors.TwoSlopeNorm(0.0, -vmax, vmax),
+                         rasterized=True)
+    _map_axes(ax, omega_ref, ylabel, title)
+    return mesh

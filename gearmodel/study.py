@@ -193,3 +193,53 @@ def step(case, s, p=None):
     h = CASES[case][2] or s.h_max
     return min(h, p.t_pass / 10) if p.t_pass > 0 else h
 
+
+
+# --------------------------------------------------------------------------------------
+# two-parameter regime maps (chapter 9)
+@dataclass(frozen=True)
+class MapCase:
+    """A regime map: the axis, its values, the base parameters, and what it is for."""
+    axis: str
+    values: tuple
+    params: GearParams
+    label: str
+    what: str
+
+
+MAPS = {
+    "k_w": MapCase("k_w", tuple(np.round(np.linspace(0.0, 0.4, 21), 4)), _P,
+                   r"$k_w$", "the temperature term of the mesh stiffness (conclusion 2)"),
+    "mu0": MapCase("mu0", tuple(np.round(np.linspace(0.0, 0.2, 21), 4)),
+                   _P.replace(friction="coulomb"), r"$\mu_0$ (Coulomb)",
+                   "the mean friction coefficient, Coulomb law synchronous with the mesh "
+                   "(conclusion 3)"),
+    "bearing": MapCase("bearing", tuple(np.round(np.linspace(0.5, 2.0, 16), 4)), _P,
+                       "bearing stiffness ratio",
+                       "the four bearing stiffness ratios together (not given in the "
+                       "paper; 1.1 assumed elsewhere, note 4)"),
+}
+#: the maps run on the ensemble engine (equal to the direct path to rounding, several
+#: times faster on grids this fine: bench/)
+MAP_FULL = dict(omegas=(1.0, 3.1, 281), values_every=1)
+MAP_QUICK = dict(omegas=(1.0, 3.1, 36), values_every=4)
+
+
+def map_settings(quick=False):
+    """Returns (omegas, MapSettings, values stride) of the chapter-9 maps."""
+    from .maps import MapSettings
+    cfg = MAP_QUICK if quick else MAP_FULL
+    s = MapSettings(n_transient=300, n_points=24, lyap_transient=100, lyap_periods=200,
+                    engine="auto") if quick else MapSettings(engine="auto")
+    return np.linspace(*cfg["omegas"]), s, cfg["values_every"]
+
+
+def regime_map(name, quick=False, scheduler=None):
+    """Returns the :class:`gearmodel.maps.RegimeMap` of the named map (cached by rows)."""
+    from . import maps
+    if name not in MAPS:
+        raise ValueError(f"unknown map {name!r}; known: {', '.join(MAPS)}")
+    mc = MAPS[name]
+    omegas, s, every = map_settings(quick)
+    values = np.array(mc.values)[::every]
+    return maps.regime_map(mc.params, mc.axis, values, omegas, s, scheduler=scheduler)

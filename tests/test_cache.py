@@ -6,6 +6,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import warnings
 
 import numpy as np
 import pytest
@@ -103,3 +104,36 @@ def test_a_write_killed_midway_leaves_no_valid_entry(_tmp_cache):
     assert not list(_tmp_cache.glob("*.npz")) and not list(_tmp_cache.glob("*.json"))
     assert list(_tmp_cache.glob("*.tmp"))            # only the orphaned temporary
     assert cache._load("k" * 24, {"x": 1}) is None
+
+
+def test_concurrent_writers_of_one_entry_never_expose_a_bad_one(_tmp_cache):
+    # two processes store the same entry over and over (as two workers computing the
+    # same row would) while this process reads it: every read must be a miss or the
+    # valid entry, never a truncated file (which _load would report with a warning)
+    code = textwrap.dedent(f"""
+        import sys, numpy as np
+        sys.path.insert(0, {os.getcwd()!r})
+        from gearmodel import cache
+        arrays = dict(a=np.arange(200000, dtype=np.float64))
+        print("ready", flush=True)
+        for _ in range(150):
+            cache._store("c" * 24, {{"x": 1}}, arrays)
+    """)
+    env = dict(os.environ, GEARMODEL_CACHE=str(_tmp_cache))
+    procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, env=env)
+             for _ in range(2)]
+    for pr in procs:
+        assert pr.stdout.readline().strip() == b"ready"
+    reads = hits = 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")               # an invalid entry fails the test
+        while any(pr.poll() is None for pr in procs):
+            z = cache._load("c" * 24, {"x": 1})
+            reads += 1
+            if z is not None:
+                hits += 1
+                assert np.array_equal(z["a"], np.arange(200000, dtype=np.float64))
+    assert all(pr.wait() == 0 for pr in procs)
+    assert reads > 10 and hits > 0
+    z = cache._load("c" * 24, {"x": 1})
+    assert z is not None and not list(_tmp_cache.glob("*.tmp"))

@@ -15,6 +15,7 @@ ROOT = Path(__file__).resolve().parent.parent
     ("02_temperature", {"k_w": float("nan")}, "k_w must be finite"),
     ("03_coulomb", {"mu0": -1.0}, "mu0 must be >= 0"),
     ("01_baseline", {"sampling": "foo"}, "sampling must be one of"),
+    ("09_maps", {"scheduler": "threads"}, "scheduler must be"),
 ])
 def test_invalid_parameter_fails_early(tmp_path, chapter, params, message):
     nb = jupytext.read(ROOT / "notebooks" / f"{chapter}.py")

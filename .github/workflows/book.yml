@@ -7,14 +7,13 @@ on:
 jobs:
   test:
     runs-on: ubuntu-latest
+    # Debian with root, as on our CI machines: `make browser` installs Debian's chromium
+    # with apt (Ubuntu's chromium is a snap, which a job cannot install)
+    container: python:3.11-bookworm
     timeout-minutes: 120
     steps:
       - uses: actions/checkout@v4
-      - uses: actions/setup-python@v5
-        with:
-          python-version: "3.11"
-      - run: make test
-      - run: .venv/bin/python tools/build_book.py --no-execute
+      - run: make test      # unit tests, nbval of the book, HTML build (-W), browser tests
       - uses: actions/upload-pages-artifact@v3
         with:
           path: _build/html

@@ -1,0 +1,86 @@
+"""Running independent tasks (rows of a regime map) in this process or on a
+dask.distributed cluster, with the same results either way.
+
+``scheduler`` is "serial" (this process; numba threads parallelise inside a task),
+"local" (a :class:`distributed.LocalCluster` of worker processes on 127.0.0.1, one per
+core, each task single-threaded), the address of a running scheduler
+(``tcp://host:8786``), or a :class:`distributed.Client`. ``None`` takes
+``$GEARMODEL_SCHEDULER`` and otherwise "local".
+
+Numba is warmed on every worker before the tasks start (the rhs kernels are compiled per
+process, ~10 s). A worker that dies has its task rerun elsewhere by the scheduler; the
+caller stores every finished task as it arrives, so even a lost client resumes from the
+cache.
+"""
+
+import contextlib
+import os
+
+from . import _validate as v
+
+
+def resolve(scheduler):
+    """Returns the scheduler to use: "serial", "local", an address string or a Client."""
+    if scheduler is None:
+        scheduler = os.environ.get("GEARMODEL_SCHEDULER") or "local"
+    if isinstance(scheduler, str):
+        if scheduler in ("serial", "local") or "://" in scheduler:
+            return scheduler
+        raise ValueError(f"scheduler must be 'serial', 'local', a scheduler address such as "
+                         f"'tcp://127.0.0.1:8786' or a distributed.Client; got {scheduler!r}")
+    from distributed import Client
+    if isinstance(scheduler, Client):
+        return scheduler
+    raise TypeError(f"scheduler must be a string or a distributed.Client, got "
+                    f"{type(scheduler).__name__}")
+
+
+@contextlib.contextmanager
+def client(scheduler, n_workers=None):
+    """Yields a connected :class:`distributed.Client` for a non-serial ``scheduler``
+    (creating, and afterwards closing, a LocalCluster for "local")."""
+    from distributed import Client, LocalCluster
+    if isinstance(scheduler, Client):
+        yield scheduler
+        return
+    if scheduler == "local":
+        n = v.integer("n_workers", n_workers, 1) if n_workers is not None else \
+            max(1, os.cpu_count() or 1)
+        # one single-threaded worker process per core: numba's own threads would
+        # oversubscribe the cores; results do not depend on the thread count
+        with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                          host="127.0.0.1", dashboard_address=None,
+                          env={"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}) as lc, \
+                Client(lc) as c:
+            yield c
+        return
+    import dask
+    # dask's own connect timeout (30 s unless configured, e.g. by
+    # DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT=5s)
+    with Client(scheduler, timeout=dask.config.get("distributed.comm.timeouts.connect")) as c:
+        yield c
+
+
+def run(tasks, fn, scheduler, on_result, warm=None, n_workers=None):
+    """Runs ``fn(*args)`` for every ``(index, args)`` of ``tasks`` and calls
+    ``on_result(index, result)`` as each finishes (in completion order for a cluster).
+
+    ``warm()`` is run once on every worker first (numba compilation)."""
+    scheduler = resolve(scheduler)
+    tasks = list(tasks)
+    if not tasks:
+        return
+    if scheduler == "serial":
+        for i, args in tasks:
+            on_result(i, fn(*args))
+        return
+    from distributed import as_completed
+    with client(scheduler, n_workers) as c:
+        if warm is not None:
+            c.run(warm)
+        futures = {}
+        for i, args in tasks:
+            futures[c.submit(fn, *args, pure=False, key=f"gearmodel-task-{i}-"
+                             f"{os.getpid()}-{id(tasks)}")] = i
+        for fut in as_completed(futures):
+            on_result(futures[fut], fut.result())

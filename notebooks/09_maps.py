@@ -1,0 +1,168 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Beyond the paper: regime maps and the safe operating region
+#
+# The paper's conclusions (1)–(3) are design rules — keep $\omega < 213$, keep
+# $k_w < 0.32$, mind the friction — but its evidence is one-dimensional cuts: a
+# bifurcation diagram over $\omega$ at a few values of the other parameter. A designer of
+# the braiding machine wants the region of the plane where the gear pair runs on a
+# periodic orbit. This chapter computes it over three planes: $\omega$ × $k_w$,
+# $\omega$ × $\mu_0$ (Coulomb friction) and $\omega$ × the bearing stiffness ratio.
+#
+# **Method.** Every point is the paper's own analysis at that pair of parameters, from
+# the paper's initial state (no continuation): the stroboscopic section after a
+# transient, classified as period-$n$ / quasi-periodic / chaotic with the maximal
+# Lyapunov exponent (Benettin), or *diverged* when the state leaves $|x_i| \le 10^6$
+# (black on every map, and counted). The sweep lengths are shorter than the 1-D chapters'
+# (stated under each figure), so a point near a boundary may be classified differently
+# from the same point in chapters 1–4. One row of a map is one task for
+# `dask.distributed` (a `LocalCluster` of worker processes on this machine by default;
+# set `GEARMODEL_SCHEDULER=tcp://host:8786` or the `scheduler` parameter to use a
+# cluster) and one cache entry, so an interrupted map resumes where it stopped and the
+# result is bitwise the same as a computation in one process (the test suite checks
+# both). The maps run on the ensemble engine (`engine="auto"`, `gearmodel.ensemble`):
+# lanes of frequencies advanced together on tabulated mesh-synchronous forcing, equal to
+# the direct evaluation of chapters 1–4 to rounding (tests/test_ensemble.py) and several
+# times faster (bench/RESULTS.md). The same maps come from the command line:
+# `python -m gearmodel map --axis k_w --values 0:0.4:21 --engine auto -o kw.npz`.
+
+# %% tags=["parameters"]
+quick = False
+scheduler = None          # None: $GEARMODEL_SCHEDULER, else a LocalCluster
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import Markdown
+
+from gearmodel import analysis, plotting, study
+
+plotting.use()
+omegas, MS, _ = study.map_settings(quick)
+maps = {name: study.regime_map(name, quick, scheduler) for name in study.MAPS}
+ref = study.omega_ref(quick)
+settings_text = (f"{omegas.size} frequencies w_h* = {omegas[0]:g}–{omegas[-1]:g}; "
+                 f"{MS.n_transient} transient periods, {MS.n_points} section points; "
+                 f"exponent over {MS.lyap_periods} periods after {MS.lyap_transient}; "
+                 f"chaos when lambda > {MS.chaos_threshold:g}")
+
+
+def show(name):
+    m, mc = maps[name], study.MAPS[name]
+    chaos, div = analysis.map_onsets(omegas * ref, m)
+    fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4), sharex=True)
+    plotting.regime_map(a, m, ref, mc.label, title=f"(a) regime over w and {mc.label}")
+    a.plot(chaos, m.values, "w^", ms=4, mec="k", mew=0.5, label="onset of sustained chaos")
+    mesh = plotting.exponent_map(b, m, ref, mc.label, title="(b) maximal Lyapunov exponent")
+    fig.colorbar(mesh, ax=b, label=r"$\lambda_{max}$")
+    b.plot(chaos, m.values, "k^", ms=4, mfc="none", mew=0.7)
+    a.set_xlabel("")
+    plt.show()
+    return chaos, div
+
+
+# %% [markdown]
+# ## Temperature term $k_w$
+#
+# Conclusion (2) of the paper: "with $k_w \ge 0.32$ the system always exhibits chaos;
+# $k_w$ must be kept below 0.32". The map shows the regime at every $k_w$ from 0 to 0.4
+# ($k_w$ read as an amplitude of the mesh stiffness, note 12 on the model page).
+
+# %%
+chaos_kw, div_kw = show("k_w")
+plotting.caption("M1", f"Regime (a) and maximal exponent (b) over the paper's axis and "
+                 f"k_w; white triangles: the onset of sustained chaos of each row. "
+                 f"{settings_text}. Black: diverged.")
+
+# %% [markdown]
+# ## Mean friction coefficient $\mu_0$ (Coulomb law)
+#
+# Conclusion (3) is about the passage time $t$ of the friction law; the amplitude of the
+# friction itself, $\mu_0$, is a reading of ours (0.05, note 16). The map shows how much
+# the diagrams depend on it, from no friction ($\mu_0 = 0$) to four times the default.
+
+# %%
+chaos_mu, div_mu = show("mu0")
+plotting.caption("M2", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
+                 f"Coulomb mean friction coefficient mu0 (friction switching with the "
+                 f"mesh). {settings_text}.")
+
+# %% [markdown]
+# ## Bearing stiffness ratio
+#
+# The paper gives no bearing stiffness (we assume the ratio 1.1 of the mesh, note 4).
+# This map shows what that unlisted number decides.
+
+# %%
+chaos_b, div_b = show("bearing")
+plotting.caption("M3", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
+                 f"bearing stiffness ratio (all four bearings). {settings_text}.")
+
+# %% [markdown]
+# ## The safe operating limit, row by row
+#
+# For each row: the onset of sustained chaos (the first chaotic frequency from which at
+# least half of the next ten are chaotic, as for claim X1 in the scorecard) and the first
+# diverged frequency, on the paper's axis.
+
+# %%
+rows = []
+for name, (ch, dv) in (("k_w", (chaos_kw, div_kw)), ("mu0", (chaos_mu, div_mu)),
+                       ("bearing", (chaos_b, div_b))):
+    m = maps[name]
+    for val, c, d, fr in zip(m.values, ch, dv, m.fraction("chaotic")):
+        rows.append((name, f"{val:g}", f"{c:.1f}" if np.isfinite(c) else "none",
+                     f"{d:.1f}" if np.isfinite(d) else "none", f"{100 * fr:.0f}%"))
+plotting.table(rows, ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
+                      "chaotic share of the row"))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for name, m in maps.items():
+    c = m.counts()
+    print(f"{name}: {m.values.size} x {m.omega.size} points; " + ", ".join(
+        f"{k} {v}" for k, v in c.items() if v))
+kw = maps["k_w"]
+hi = kw.values >= 0.32 - 1e-12
+print(f"k_w >= 0.32: chaotic share {100 * kw.fraction('chaotic')[hi].mean():.0f}%, "
+      f"periodic share {100 * kw.fraction('period-1', 'period-n')[hi].mean():.0f}%")
+print(f"k_w = 0 row: onset of sustained chaos at w = {chaos_kw[0]:.1f} (the paper: 213)")
+finite = np.isfinite(chaos_kw)
+print(f"onset over k_w: min {np.min(chaos_kw[finite]):.1f}, max {np.max(chaos_kw[finite]):.1f}")
+
+# %%
+kw = maps["k_w"]
+hi = kw.values >= 0.32 - 1e-12
+share_hi = kw.fraction("chaotic")[hi].mean()
+per_hi = kw.fraction("period-1", "period-n")[hi].mean()
+lo_rows = kw.values < 0.32 - 1e-12
+Markdown(f"""
+## What the maps say about the paper's safe-speed claim
+
+* **X1 ($\\omega < 213$ is safe).** In the $k_w = 0$ row the onset of sustained chaos is at
+  $\\omega = {chaos_kw[0]:.1f}$ (the scorecard's finer 1-D sweep gives the value of claim X1).
+  Over the $k_w$ map the onset moves between {np.nanmin(chaos_kw):.1f} and
+  {np.nanmax(chaos_kw):.1f}; over the bearing map between {np.nanmin(chaos_b):.1f} and
+  {np.nanmax(chaos_b):.1f}; over the friction map between {np.nanmin(chaos_mu):.1f} and
+  {np.nanmax(chaos_mu):.1f}. A single speed limit is therefore only as good as the
+  parameters it was computed at, and the bearing stiffness, which the paper does not give,
+  moves it by {np.nanmax(chaos_b) - np.nanmin(chaos_b):.0f} units of the paper's axis.
+* **Conclusion (2) ($k_w \\ge 0.32$ always chaotic).** In the rows $k_w \\ge 0.32$,
+  {100 * share_hi:.0f}% of the frequencies are chaotic and {100 * per_hi:.0f}% periodic
+  (rows below 0.32: {100 * kw.fraction('chaotic')[lo_rows].mean():.0f}% chaotic), so
+  the model {'supports' if share_hi >= 0.7 else 'does not support'} "always chaos" above
+  the threshold.
+* Divergence: {sum(m.counts()['diverged'] for m in maps.values())} of
+  {sum(m.code.size for m in maps.values())} map points diverge.
+""")

@@ -1,0 +1,94 @@
+"""The ensemble engine (tabulated forcing, lanes of frequencies) against the direct path."""
+
+import numba
+import numpy as np
+import pytest
+
+import gearmodel as gm
+from gearmodel import ensemble
+
+P = gm.GearParams.paper()
+OMS = np.linspace(1.0, 3.1, 40)
+
+CASES = {
+    "paper": P,
+    "coulomb": P.replace(friction="coulomb"),
+    "smoothed": P.replace(friction="smoothed"),
+    "kw_phase": P.replace(k_w=0.248, kw_mode="phase"),
+    "kw_amplitude": P.replace(k_w=0.32),
+    "literal_eccentric": P.replace(eccentric="literal"),
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_section_equals_the_direct_path_to_rounding(name):
+    # the only differences: the phase pi q / N is exact (direct: w * (i h), rounded) and
+    # no FMA contraction; over 30 periods they stay at the 1e-12 level
+    p = CASES[name]
+    a = gm.bifurcation(p, OMS, 22, 8, engine="direct")
+    b = gm.bifurcation(p, OMS, 22, 8, engine="ensemble")
+    assert np.array_equal(a.h, b.h) and a.status == b.status
+    scale = 1.0 + np.max(np.abs(a.points))
+    assert np.max(np.abs(a.points - b.points)) / scale < 1e-11
+
+
+def test_results_do_not_depend_on_block_fill_or_threads():
+    ref = ensemble.section(P, OMS, 30, 6, 0.05, gm.PAPER_X0, 1e6)[0]
+    for lanes in (1, 3, 5):
+        assert np.array_equal(ensemble.section(P, OMS, 30, 6, 0.05, gm.PAPER_X0, 1e6,
+                                               lanes=lanes)[0], ref)
+    lam = ensemble.max_lyapunov(P, OMS, 20, 30, 0.05, gm.PAPER_X0, 1e-8, 1e6)[0]
+    old = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = ensemble.section(P, OMS, 30, 6, 0.05, gm.PAPER_X0, 1e6)[0]
+        lam1 = ensemble.max_lyapunov(P, OMS, 20, 30, 0.05, gm.PAPER_X0, 1e-8, 1e6)[0]
+    finally:
+        numba.set_num_threads(old)
+    assert np.array_equal(one, ref) and np.array_equal(lam1, lam)
+    lam3 = ensemble.max_lyapunov(P, OMS, 20, 30, 0.05, gm.PAPER_X0, 1e-8, 1e6, lanes=3)[0]
+    assert np.array_equal(lam3, lam)
+
+
+def test_exponents_match_the_direct_path():
+    a = gm.lyapunov_curve(P, OMS, 50, 100, engine="direct")
+    b = gm.lyapunov_curve(P, OMS, 50, 100, engine="ensemble")
+    assert a.status == b.status
+    # the renormalised separation starts at 1e-8, so rounding differences of 1e-16 in
+    # the states show at ~1e-8 relative in the exponent
+    assert np.max(np.abs(a.lam - b.lam)) < 1e-6
+
+
+def test_sampling_from_the_start_and_one_point():
+    a = gm.bifurcation(P, OMS[:5], 0, 3, engine="direct")
+    b = gm.bifurcation(P, OMS[:5], 0, 3, engine="ensemble")
+    assert np.array_equal(b.points[:, 0], a.points[:, 0])        # the initial state
+    assert np.max(np.abs(a.points - b.points)) < 1e-12
+
+
+def test_divergence_is_flagged_like_the_direct_path():
+    lit = P.replace(mesh_sign="literal", eccentric="literal")
+    a = gm.bifurcation(lit, OMS[::8], 200, 4, engine="direct")
+    b = gm.bifurcation(lit, OMS[::8], 200, 4, engine="ensemble")
+    assert a.status == b.status and any(s != "ok" for s in b.status)
+    assert np.array_equal(np.isnan(a.points), np.isnan(b.points))
+    la = gm.lyapunov_curve(lit, OMS[::8], 50, 50, engine="direct").lam
+    lb = gm.lyapunov_curve(lit, OMS[::8], 50, 50, engine="ensemble").lam
+    assert np.array_equal(np.isnan(la), np.isnan(lb))
+
+
+def test_unsupported_models_are_refused_or_fall_back():
+    pp = gm.GearParams.paper_perturbed()
+    assert "perturbations" in ensemble.supported(pp)
+    assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is not None
+    assert ensemble.supported(P.replace(sampling="nearest")) is not None
+    assert ensemble.supported(P.replace(z1=20.5)) is not None
+    with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
+        gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="ensemble")
+    auto = gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="auto")
+    direct = gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="direct")
+    assert np.array_equal(auto.points, direct.points)
+    with pytest.raises(ValueError, match="engine must be one of"):
+        gm.bifurcation(P, OMS[:3], 5, 2, engine="simd")
+    with pytest.raises(ValueError, match="renorm_periods must be 1"):
+        gm.lyapunov_curve(P, OMS[:3], 5, 5, renorm_periods=2, engine="ensemble")
