@@ -20,6 +20,10 @@ call structure changed, so a variant always computes what gearmodel computes.
   ``prange`` gets a balanced mix of cheap (high omega, few steps per period) and costly
   (low omega) rows; ``sweep_run_strided_private`` also integrates a thread-private copy
   of each row's state (no false sharing between neighbouring rows).
+* ``EnsembleVariant(**changes)``: ``gearmodel.ensemble`` with its block kernel compiled
+  with changed options, e.g. ``_nrt=False`` (no reference counting: numba's refcount
+  pruning leaves atomic NRT_incref/NRT_decref calls in the time loop of
+  ``_block_section``, one pair per array argument of the IR-inlined ``_step``/``_check``).
 
 The variants are compiled in every process (never cached), so importing this module never
 writes into gearmodel/.
@@ -198,3 +202,48 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
     kernel(gm.gear_rhs, X, P, 0.0, H, 0, int(S.max()), np.zeros((nv, 0, 1)), L.NOISE0,
            p.bound, S, K, status, out)
     return out, status
+
+
+# ---------------------------------------------------------------------------------------
+# ensemble engine (gearmodel.ensemble)
+class EnsembleVariant:
+    """``gearmodel.ensemble`` with ``_block_section`` (and the parallel ``_sweep_section``
+    that calls it) rebuilt from gearmodel's current source with ``changes`` applied to the
+    options of ``_block_section`` (uncached; the IR-inlined helpers are gearmodel's own,
+    compiled with the block kernel's options, so only the changes differ).
+
+    ``_nrt=False`` (a private numba option: no reference counting) is what the
+    benchmark measures: the block kernel allocates nothing, and numba's refcount pruning
+    leaves an NRT_incref/NRT_decref pair per array argument of the IR-inlined ``_step``
+    and ``_check`` in the time loop (atomic operations, every RK4 step of every block).
+    ``section(...)`` has the signature of ``gearmodel.ensemble.section``.
+    """
+
+    def __init__(self, **changes):
+        from gearmodel import ensemble as E
+        g = dict(E.__dict__)
+        self.block = njit(**_options(E._block_section, **changes))(
+            types.FunctionType(E._block_section.py_func.__code__, g, "_block_section"))
+        g["_block_section"] = self.block
+        self.sweep = njit(**_options(E._sweep_section))(
+            types.FunctionType(E._sweep_section.py_func.__code__, g, "_sweep_section"))
+        g["_sweep_section"] = self.sweep
+        self.section = types.FunctionType(E.section.__code__, g, "section",
+                                          E.section.__defaults__)
+
+    def block_llvm(self, p):
+        """Returns the optimised LLVM IR of the block kernel, compiling it (on a tiny
+        problem) if the sweep has not been run yet."""
+        from gearmodel import ensemble as E
+        if not self.block.signatures:
+            plan = E._Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
+            nl = E.LANES
+            out = np.full((4, 1, 10), np.nan)
+            self.block(0, plan.blocks, plan.block_n[0], plan.mesh[0], plan.e1[0],
+                       plan.e2[0], plan.W2, plan.H, plan.c, plan.c_p, plan.literal,
+                       plan.z1, plan.z2, gm.PAPER_X0.copy(), 1, 1, p.bound, out,
+                       np.zeros(4, dtype=np.int64), np.empty(10 * nl), np.empty(5 * nl),
+                       np.empty(nl, dtype=np.int64), np.empty(10 * nl), np.empty(10 * nl),
+                       np.empty(10 * nl), np.empty(10 * nl), np.empty(10 * nl),
+                       np.empty(2 * nl))
+        return self.block.inspect_llvm(self.block.signatures[-1])

@@ -268,7 +268,10 @@ def _buffers():
             np.empty(10 * L8), np.empty(10 * L8))
 
 
-@njit(cache=True, error_model="numpy")
+# _nrt=False: the block loop allocates nothing, and without numba's reference counting
+# the arrays passed to the inlined step helpers cost no incref/decref calls per step
+# (44% of the time in perf; bench/RESULTS.md: 1.57x, bitwise identical)
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _block_section(b, blocks, N, mesh, e1, e2, W2s, Hs, c, c_p, lit, z1, z2, X0,
                    n_transient, n_points, bound, out, status_out, X, A, st, k1, k2, k3, k4,
                    xt, acc_s):
@@ -310,7 +313,10 @@ def _sweep_section(blocks, block_n, tab_index, mesh_t, e1_t, e2_t, W2s, Hs, c, c
 _FLUSH = 1e-200
 
 
-@njit(cache=True, error_model="numpy")
+# _nrt=False: the block loop allocates nothing, and without numba's reference counting
+# the arrays passed to the inlined step helpers cost no incref/decref calls per step
+# (44% of the time in perf; bench/RESULTS.md: 1.57x, bitwise identical)
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _block_benettin(b, blocks, N, mesh, e1, e2, W2s, Hs, c, c_p, lit, z1, z2, X0,
                     n_transient, n_periods, d0, bound, lam, status_out, X, Y, A, st, acc,
                     k1, k2, k3, k4, xt, acc_s):
