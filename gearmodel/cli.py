@@ -185,9 +185,6 @@ def _figure(args):
 
     from . import figures
     out = _output(args.output)
-    if args.number not in figures.numbers():
-        raise ValueError(f"figure must be one of {figures.numbers()[0]}-"
-                         f"{figures.numbers()[-1]} (1-3 are photographs), got {args.number}")
     fig, data = figures.make(args.number, args.quick)
     meta = data.pop("meta")
     np.savez(out, meta=np.array(json.dumps(meta)), **data)

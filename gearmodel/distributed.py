@@ -78,9 +78,6 @@ def run(tasks, fn, scheduler, on_result, warm=None, n_workers=None):
     with client(scheduler, n_workers) as c:
         if warm is not None:
             c.run(warm)
-        futures = {}
-        for i, args in tasks:
-            futures[c.submit(fn, *args, pure=False, key=f"gearmodel-task-{i}-"
-                             f"{os.getpid()}-{id(tasks)}")] = i
+        futures = {c.submit(fn, *args, pure=False): i for i, args in tasks}
         for fut in as_completed(futures):
             on_result(futures[fut], fut.result())

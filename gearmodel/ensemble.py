@@ -31,6 +31,7 @@ from numba import get_num_threads, njit, prange
 
 from . import layout as L
 from .dynamics._rk4 import NONFINITE, OK, OUT_OF_BOUND
+from .dynamics.integrate import step_size
 from .gear import friction_coefficient, mesh_stiffness
 
 #: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
@@ -389,8 +390,10 @@ class _Plan:
 
     def __init__(self, p, omegas, h_max, lanes=LANES):
         T = 2.0 * np.pi / omegas
-        Ns = np.ceil(T / h_max - 1e-12).astype(np.int64)
-        self.H = T / Ns
+        # the direct path's step rule, so both engines take the same steps
+        steps = [step_size(t, h_max) for t in T]
+        Ns = np.array([int(n) for _, n in steps], dtype=np.int64)
+        self.H = np.array([h for h, _ in steps])
         self.W2 = omegas * omegas
         blocks, block_n = [], []
         for N in sorted(set(Ns.tolist()), reverse=True):    # costly blocks first
