@@ -64,7 +64,7 @@ FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
             sweeps=("1", "2", "2s", "2p"),
             # ensemble part: (n_transient, n_points) of the throughput sweeps, rounds, C
             # scalar steps and scipy periods per round, thread-scaling sweeps and rounds,
-            # the `_nrt=False` variant and the IR diagnostics (~30 s of compiling)
+            # the `_nrt=True` variant and the IR diagnostics (~30 s of compiling)
             ens_sizes=(15, 6), ens_rounds=7, ens_c_steps=500_000, ens_ivp_periods=30,
             ens_thr_bif=(40, 20), ens_thr_lyap=(10, 20), ens_thr_rounds=5,
             ens_variant=True)
@@ -513,7 +513,7 @@ ENS_CHECK = (20, 8, 64)       # n_transient, n_points, omegas in [1.0, 3.1] of t
 ENS_LANES_CHECK = (1, 3, 8)   # gearmodel.ensemble.section(..., lanes=k)
 TARGET_ENS = 5.0              # ensemble sweep per core >= 5x the scalar C loop
 TOL_ENS_DIRECT = 1e-9         # max |ensemble - direct| (and libmvec C - direct) of a point
-TOL_ENS_C = 1e-10             # max |C tabulated - numba ensemble| (expected: bitwise)
+TOL_ENS_C = 1e-10             # max |C tabulated - numba ensemble| (rounding)
 QUIET = 0.1                   # other processes' CPU use (cores) of a "quiet" round
 
 #: C builds of gear_ensemble.c: key -> (extra gcc flags, libraries, label)
@@ -655,19 +655,30 @@ def ens_rows(cfg):
                                  "tabulated forcing), 1 thread")]
         if g == "fine" and cfg["ens_variant"]:
             rows.append((f"ens_nonrt_{g}", g, "numba variant: ensemble block kernel with "
-                                              "`_nrt=False` (`bench/variants.py`)"))
+                                              "numba's reference counting (`_nrt=True`, "
+                                              "`bench/variants.py`)"))
         rows.append((f"ctab_{g}", g, "C SIMD: `gear_ensemble.c`, " + ENS_BUILDS["tab"][2]))
         if g == "fine":
             rows += [(f"ctab256_{g}", g, "C SIMD: " + ENS_BUILDS["tab256"][2]),
                      (f"ctab_numba_{g}", g, "C SIMD: " + ENS_BUILDS["tab_numba"][2])]
         rows += [(f"cmvec0_{g}", g, "C SIMD: " + ENS_BUILDS["mvec"][2] + ", blocks of "
-                                    "equal N (as the ensemble)"),
+                                    "equal N (the earlier numba plan)"),
                  (f"cmvec1_{g}", g, "C SIMD: " + ENS_BUILDS["mvec"][2] + ", blocks of 8 "
                                     "consecutive omegas (any N)")]
     rows += [("C", None, "C scalar: `gear_rk4.c` (per-step forcing, omega = 1.5; reference)"),
              ("ivp", None, "scipy solve_ivp RK45 (rtol 1e-6, atol 1e-9), plain-Python RHS, "
                            "omega = 1.5 (per step-span)")]
     return rows
+
+
+#: row-key prefix of a C build -> (build key, grouping); longest prefixes first
+C_ROW_BUILDS = (("ctab_numba_", ("tab_numba", 0)), ("ctab256_", ("tab256", 0)),
+                ("ctab_", ("tab", 0)), ("cmvec0_", ("mvec", 0)), ("cmvec1_", ("mvec", 1)))
+
+
+def c_build_of(key):
+    """Returns (build key, grouping) of a C row of the throughput table, else None."""
+    return next((b for prefix, b in C_ROW_BUILDS if key.startswith(prefix)), None)
 
 
 def time_ensemble(cexe, ens_exe, variant, cfg):
@@ -815,7 +826,7 @@ def check_ensemble(ens_exe, variant, cfg):
             direct.points, c["status"], st_dir, TOL_ENS_DIRECT)
     if variant is not None:
         pts, st, _ = variant.section(params, om, n_tr, n_pts, H_MAX, gm.PAPER_X0, BOUND)
-        row("numba variant `_nrt=False` vs numba ensemble (shipped)", pts, ens.points, st,
+        row("numba variant `_nrt=True` vs numba ensemble (shipped)", pts, ens.points, st,
             st_ens, 0.0)
     # bitwise independence of the block fill and of the thread count
     ref = ref_st = None
@@ -973,10 +984,10 @@ def ens_diagnostics(variant):
     params = gm.GearParams.paper()
     copy = V.EnsembleVariant()
     rows = []
-    for label, v in (("numba ensemble `_block_section` (copy with gearmodel's options)",
-                      copy), ("numba variant `_nrt=False`", variant)):
+    for label, v in (("numba ensemble `_section_blocks` (copy with gearmodel's options, "
+                       "`_nrt=False`)", copy), ("numba variant `_nrt=True`", variant)):
         rows.append((label, loop_refops(v.block_llvm(params),
-                                          "_ZN9gearmodel8ensemble14_block_section")))
+                                          "_ZN9gearmodel8ensemble15_section_blocks")))
     return rows
 
 
@@ -1042,8 +1053,10 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
             lf = sf = "1"
             lane_s = f"{lane_m:.0f}"
         else:
-            if key.startswith("cmvec1_"):
-                pl = tp["c_plans"][("mvec", 1, g)]
+            c_key = c_build_of(key)
+            if c_key is not None:
+                # a C build: its own block plan (equal N or consecutive omegas)
+                pl = tp["c_plans"][(c_key[0], c_key[1], g)]
                 lf_v = ENS_GRIDS[[x[0] for x in ENS_GRIDS].index(g)][3] / (LANES * pl[0])
                 sf_v = pl[2] / pl[1]
             else:
@@ -1062,11 +1075,9 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
     add(f"Of the ensemble rows, building the plan and the forcing tables "
         f"(`gearmodel.ensemble._Plan`, timed alone in the same rounds) takes "
         f"{plan_ms['fine']:.0f} ms on the fine grid ({share['fine']:.0%} of the sweep) and "
-        f"{plan_ms['coarse']:.0f} ms on the coarse grid ({share['coarse']:.0%}): the two "
-        f"eccentric tables hold 2 N z entries each (z1 = {params.z1:g}, z2 = "
-        f"{params.z2:g}; one sin/cos pair per entry) against 2 N for the mesh table, all "
-        f"padded to the largest N, and a sweep this short pays for them once per distinct "
-        f"N.")
+        f"{plan_ms['coarse']:.0f} ms on the coarse grid ({share['coarse']:.0%}): one "
+        f"table of 2 N rows (7 numbers, 5 sin/cos) per distinct N, the eccentric angle "
+        f"theta / z from a z-row coarse table by the addition theorem.")
     add("")
     sp = {g: c_med / med(tp["cpu"][f"ens_{g}"]) for g, *_ in ENS_GRIDS}
     spc = c_med / med(tp["cpu"]["ctab_fine"])
@@ -1079,7 +1090,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
         f"numba ensemble / C SIMD tabulated = "
         f"{med(tp['cpu']['ens_fine']) / med(tp['cpu']['ctab_fine']):.2f} (fine grid, "
         f"ns/step/omega)" + (
-            f"; the `_nrt=False` variant: "
+            f"; the `_nrt=True` variant: "
             f"{med(tp['cpu']['ens_nonrt_fine']) / med(tp['cpu']['ctab_fine']):.2f}"
             if "ens_nonrt_fine" in tp["cpu"] else "") + ".")
     add("")
@@ -1129,9 +1140,11 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
         add(f"| {label} | {d:.2e} | {bw} | {st} | {tol:g} |")
     add("")
     add(f"The ensemble differs from the direct path only by the exactly computed phase "
-        f"(pi q / N instead of the rounded w (i h)) and by not contracting a*b + c into "
-        f"FMAs; the C tabulated builds use the same tables and expressions without FMA, "
-        f"hence bitwise agreement; libmvec's sin/cos are not correctly rounded (<= 4 ulp). "
+        f"(pi q / N instead of the rounded w (i h)), the eccentric sin/cos by the addition "
+        f"theorem, and by not contracting a*b + c into FMAs; the C tabulated builds "
+        f"(`gear_ensemble.c`) keep the earlier equal-N kernel with 2 N z eccentric tables, "
+        f"so they agree with the numba ensemble to rounding, not bitwise; libmvec's sin/cos "
+        f"are not correctly rounded (<= 4 ulp). "
         f"{chk['nan']} of {ENS_CHECK[2]} omegas diverged.")
     if chk["lyap"] is not None:
         add(f"Maximal Lyapunov exponent (n_transient {ENS_CHECK[0]}, n_periods "
@@ -1204,7 +1217,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
             add(f"| {label} | {r[0]} / {r[1]} | {r[2]} | {r[3]} |" if r else
                 f"| {label} | n/a | n/a | n/a |")
         add("")
-        ratio_v = (med(tp["cpu"]["ens_fine"]) / med(tp["cpu"]["ens_nonrt_fine"])
+        ratio_v = (med(tp["cpu"]["ens_nonrt_fine"]) / med(tp["cpu"]["ens_fine"])
                    if "ens_nonrt_fine" in tp["cpu"] else float("nan"))
         add(f"`_step` and `_check` are inlined at numba-IR level (`inline=\"always\"`) and "
             f"take the lane buffers as arrays; numba increfs every array argument of an "
@@ -1214,9 +1227,10 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
             f"So every RK4 step of every block runs an atomic increment for each array "
             f"argument of `_step` (the loop header's increfs) and of `_check`, and as many "
             f"atomic decrements (NRT_incref/NRT_decref are calls to lock-prefixed "
-            f"read-modify-writes, which also serialise the pipeline). Compiling the block kernel without "
-            f"reference counting (`_nrt=False`; it allocates nothing) is bitwise identical "
-            f"and {ratio_v:.2f}x faster here. The rest of the gap is code generation: "
+            f"read-modify-writes, which also serialise the pipeline). The shipped block "
+            f"kernel is compiled without reference counting (`_nrt=False`; it allocates "
+            f"nothing): bitwise identical to the `_nrt=True` variant and {ratio_v:.2f}x "
+            f"faster here. The rest of the gap is code generation: "
             f"the lane count `nl = X.shape[0] // 10` is a run-time value and the buffers may "
             f"alias, so every lane loop gets run-time checks and a scalar remainder, and "
             f"LLVM's tuning for this CPU prefers 256-bit vectors; the C build with the same "
@@ -1432,7 +1446,7 @@ def run_ensemble_part(env, cfg, quick, exe):
     log("ensemble: building bench/gear_ensemble.c ...")
     ens_exe = build_ensemble_c()
     layout_bad = c_layout(ens_exe["tab"]["exe"])
-    variant = V.EnsembleVariant(_nrt=False) if cfg["ens_variant"] else None
+    variant = V.EnsembleVariant(_nrt=True) if cfg["ens_variant"] else None
     log("ensemble: agreement and bitwise checks ...")
     chk = check_ensemble(ens_exe, variant, cfg)
     log("ensemble: timing the sweeps (1 thread, interleaved rounds) ...")
@@ -1459,11 +1473,12 @@ def run_ensemble_part(env, cfg, quick, exe):
         failures.append("ensemble sweep results depend on the thread count")
     for g, *_ in ENS_GRIDS:
         pl = tp["plans"][g]
+        # the C equal-N grouping packs blocks differently from the numba plan (blocks of
+        # mixed N); both must take the same real steps
         for (key, grouping, gg), cp in tp["c_plans"].items():
-            if gg == g and grouping == 0 and (cp[0], cp[1], cp[2]) != \
-                    (pl["blocks"], pl["computed"], pl["real"]):
-                failures.append(f"C block plan ({key}, {g} grid) differs from "
-                                f"gearmodel.ensemble._Plan: {cp} vs {pl}")
+            if gg == g and cp[2] != pl["real"]:
+                failures.append(f"C block plan ({key}, {g} grid) takes other steps than "
+                                f"gearmodel.ensemble._Plan: {cp[2]} vs {pl['real']}")
     return text, failures
 
 

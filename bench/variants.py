@@ -207,27 +207,25 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
 # ---------------------------------------------------------------------------------------
 # ensemble engine (gearmodel.ensemble)
 class EnsembleVariant:
-    """``gearmodel.ensemble`` with ``_block_section`` (and the parallel ``_sweep_section``
-    that calls it) rebuilt from gearmodel's current source with ``changes`` applied to the
-    options of ``_block_section`` (uncached; the IR-inlined helpers are gearmodel's own,
-    compiled with the block kernel's options, so only the changes differ).
+    """``gearmodel.ensemble`` with its block kernel ``_section_blocks`` rebuilt from
+    gearmodel's current source with ``changes`` applied to its options (uncached; the
+    IR-inlined helpers are gearmodel's own, compiled with the block kernel's options, so
+    only the changes differ). ``section(...)`` has the signature of
+    ``gearmodel.ensemble.section`` and runs on the same Python threads.
 
-    ``_nrt=False`` (a private numba option: no reference counting) is what the
-    benchmark measures: the block kernel allocates nothing, and numba's refcount pruning
-    leaves an NRT_incref/NRT_decref pair per array argument of the IR-inlined ``_step``
-    and ``_check`` in the time loop (atomic operations, every RK4 step of every block).
-    ``section(...)`` has the signature of ``gearmodel.ensemble.section``.
+    ``_nrt=True`` (numba's reference counting, which the shipped kernel turns off with the
+    private option ``_nrt=False``) is what the benchmark measures: the block kernel
+    allocates nothing, and with reference counting numba's refcount pruning leaves an
+    NRT_incref/NRT_decref pair per array argument of the IR-inlined ``_step`` and
+    ``_check`` in the time loop (atomic operations, every RK4 step of every block).
     """
 
     def __init__(self, **changes):
         from gearmodel import ensemble as E
         g = dict(E.__dict__)
-        self.block = njit(**_options(E._block_section, **changes))(
-            types.FunctionType(E._block_section.py_func.__code__, g, "_block_section"))
-        g["_block_section"] = self.block
-        self.sweep = njit(**_options(E._sweep_section))(
-            types.FunctionType(E._sweep_section.py_func.__code__, g, "_sweep_section"))
-        g["_sweep_section"] = self.sweep
+        self.block = njit(**_options(E._section_blocks, **changes))(
+            types.FunctionType(E._section_blocks.py_func.__code__, g, "_section_blocks"))
+        g["_section_blocks"] = self.block
         self.section = types.FunctionType(E.section.__code__, g, "section",
                                           E.section.__defaults__)
 
@@ -239,11 +237,6 @@ class EnsembleVariant:
             plan = E._Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
             nl = E.LANES
             out = np.full((4, 1, 10), np.nan)
-            self.block(0, plan.blocks, plan.block_n[0], plan.mesh[0], plan.e1[0],
-                       plan.e2[0], plan.W2, plan.H, plan.c, plan.c_p, plan.literal,
-                       plan.z1, plan.z2, gm.PAPER_X0.copy(), 1, 1, p.bound, out,
-                       np.zeros(4, dtype=np.int64), np.empty(10 * nl), np.empty(5 * nl),
-                       np.empty(nl, dtype=np.int64), np.empty(10 * nl), np.empty(10 * nl),
-                       np.empty(10 * nl), np.empty(10 * nl), np.empty(10 * nl),
-                       np.empty(2 * nl))
+            self.block(0, 1, *plan.args(), gm.PAPER_X0.copy(), 1, 1, p.bound, out,
+                       np.zeros(4, dtype=np.int64), *E._buffers())
         return self.block.inspect_llvm(self.block.signatures[-1])

@@ -175,6 +175,14 @@ def _engine(p, engine):
     return engine != "direct" and why is None
 
 
+def engine_used(p, engine, renorm_periods=1):
+    """Returns the engine ("direct" or "ensemble") a sweep of ``p`` with ``engine`` runs
+    on (ValueError as the sweeps raise it); the cache keys results by it, so "auto" and
+    the engine it picks share entries."""
+    p = _params(p)
+    return "ensemble" if _engine(p, engine) and renorm_periods == 1 else "direct"
+
+
 def _seeds(seed, n):
     root = root_sequence(seed)
     return root, root.spawn(n)

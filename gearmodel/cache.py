@@ -178,7 +178,7 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     return _cached(
         "bifurcation", p, omegas,
         _settings(seed, x0, n_transient=int(n_transient), n_points=int(n_points),
-                  h_max=float(h_max), engine=str(engine)),
+                  h_max=float(h_max), engine=api.engine_used(p, engine)),
         compute,
         lambda b: dict(omega=b.omega, points=b.points, status=np.array(b.status), h=b.h,
                        settings=np.array(json.dumps(b.settings))),
@@ -200,7 +200,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
         "lyapunov_curve", p, omegas,
         _settings(seed, x0, n_transient=int(n_transient), n_periods=int(n_periods),
                   h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0),
-                  engine=str(engine)),
+                  engine=api.engine_used(p, engine, renorm_periods)),
         compute,
         lambda c: dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
                        settings=np.array(json.dumps(c.settings))),

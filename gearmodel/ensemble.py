@@ -1,33 +1,39 @@
 """Ensemble sweeps of the gear model: lanes of mesh frequencies advanced in lock-step with
-the mesh-synchronous forcing read from tables.
+the forcing read from tables.
 
-Method. With the step ``h_j = T_j / N`` of frequency ``w_j`` (``T_j = 2 pi / w_j``, the
-same ``N = ceil(T_j / h_max)`` as the direct path), the RK4 stage times ``t = q h_j / 2``
-put the mesh phase at ``theta = w_j t = pi q / N`` for *every* frequency with that ``N``.
-So the stiffness ratio, the friction coefficient (friction synchronous with the mesh), the
-transmission-error sine and the eccentric sines/cosines (periods ``z1 T``, ``z2 T``) are the
-same numbers at the same stage for all of them: they are tabulated once per ``N`` (2N
-half-step phases; 2N z entries for the eccentric terms) and only the factor ``w_j^2``
-differs per lane. Frequencies with equal ``N`` are grouped into blocks of :data:`LANES`
-lanes stored structure-of-arrays in flat buffers (component j of lane l at j LANES + l),
-so the inner loops over lanes have no branches (dead zones are selects), no calls and no
-run-time alias checks, and LLVM vectorises them (AVX2/AVX-512 here); blocks run in
-parallel (``prange`` over strided blocks, sorted by cost). This is the CPU analogue of the
-ensemble kernels of GPU ODE solvers (Utkarsh et al. 2024, DiffEqGPU).
+Method. With the step ``h_j = T_j / N_j`` of frequency ``w_j`` (``T_j = 2 pi / w_j``, the
+same ``N_j = ceil(T_j / h_max)`` as the direct path), the RK4 stage times ``t = q h_j / 2``
+put the mesh phase at ``theta = w_j t = pi q / N_j``: the stiffness ratio, the friction
+coefficient (when synchronous with the mesh), the transmission-error sine and the
+eccentric sines/cosines are functions of the integer q alone. They are tabulated once per
+distinct N (2N rows; the eccentric angle ``theta / z = 2 pi u / z + pi q' / (N z)``, u the
+number of whole mesh periods mod z, from a z-row coarse table and a 2N-row fine one by the
+addition theorem) and only the factor ``w_j^2`` differs per lane. Frequencies sorted by N
+fill blocks of :data:`LANES` lanes stored structure-of-arrays in flat buffers (component j
+of lane l at j LANES + l); each lane keeps its own N, phase index and schedule, so a
+block may mix frequencies of different N (a coarse grid has one N per frequency) and runs
+until its slowest lane is done. The forcing of a stage is gathered lane by lane; the
+right-hand side and the RK4 update then run over the lanes with no branches (dead zones
+are selects), no calls and no run-time alias checks, and LLVM vectorises them (AVX2 /
+AVX-512). Friction with its own passage time is evaluated per lane from the lane's time,
+as the direct path does. Blocks, sorted by cost, run on Python threads over nogil
+kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
+al. 2024, DiffEqGPU).
 
 Differences from the direct path (:func:`gearmodel.bifurcation`): the phase is exact
-(``pi q / N``) instead of the rounded ``w * (i h)``, and no FMA contraction is used (so a
-lane's arithmetic does not depend on its position in a vectorised loop). Results are
-therefore equal to the direct path to rounding (tests and bench/ measure it), and bitwise
-independent of the block size and the thread count. Requires an unperturbed model, integer
-tooth numbers, friction synchronous with the mesh (``t_pass = 0``) and "exact" sampling;
+(``pi q / N``) instead of the rounded ``w * (i h)``, the eccentric terms come from the
+addition theorem, and no FMA contraction is used (so a lane's arithmetic does not depend
+on its position in a vectorised loop). Results are therefore equal to the direct path to
+rounding (tests and bench/ measure it), and bitwise independent of the block fill and the
+thread count. Requires an unperturbed model, integer tooth numbers and "exact" sampling;
 :func:`supported` says why not otherwise, and the API falls back to the direct path.
 """
 
 import math
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-from numba import get_num_threads, njit, prange
+from numba import get_num_threads, njit
 
 from . import layout as L
 from .dynamics._rk4 import NONFINITE, OK, OUT_OF_BOUND
@@ -47,8 +53,6 @@ def supported(p):
     """Returns None if the ensemble path can run ``p``, else the reason it cannot."""
     if p.perturbed:
         return "random perturbations break the periodicity of the forcing"
-    if p.friction != "none" and p.t_pass > 0:
-        return "friction with its own passage time t is not synchronous with the mesh"
     if p.sampling != "exact":
         return "nearest-step sampling has no integer number of steps per period"
     if p.z1 != round(p.z1) or p.z2 != round(p.z2) or p.z1 < 1 or p.z2 < 1:
@@ -74,23 +78,29 @@ def constants(p):
 
 
 @njit(cache=True, error_model="numpy")
-def _tables(p, N, z1, z2, mesh, e1, e2):
-    """Fills the forcing tables of ``N`` steps per mesh period: ``mesh[q]`` = (eta, mu,
-    sin theta) at theta = pi q / N, q < 2N; ``e1[r]`` = (sin, cos)(theta / z1) for
-    r < 2 N z1, ``e2`` likewise for z2."""
+def _tables(p, N, z1, z2, rows):
+    """Fills the 2N forcing rows of ``N`` steps per mesh period at the half-step phases
+    theta = pi q / N, q < 2N: (eta, mu, sin theta, sin, cos of pi q / (N z1), sin, cos of
+    pi q / (N z2)). The eccentric angle theta / z of the step after m whole mesh periods
+    is 2 pi u / z + pi q / (N z) with u = m mod z, so the coarse table of :func:`_coarse`
+    and these fine angles give it by the addition theorem (2N + z rows, not 2N z)."""
     for q in range(2 * N):
         th = math.pi * q / N
-        mesh[q, 0] = mesh_stiffness(th, p)
-        mesh[q, 1] = friction_coefficient(0.0, th, p)
-        mesh[q, 2] = math.sin(th)
-    for r in range(2 * N * z1):
-        a = math.pi * r / (N * z1)
-        e1[r, 0] = math.sin(a)
-        e1[r, 1] = math.cos(a)
-    for r in range(2 * N * z2):
-        a = math.pi * r / (N * z2)
-        e2[r, 0] = math.sin(a)
-        e2[r, 1] = math.cos(a)
+        rows[q, 0] = mesh_stiffness(th, p)
+        rows[q, 1] = friction_coefficient(0.0, th, p)
+        rows[q, 2] = math.sin(th)
+        a1 = math.pi * q / (N * z1)
+        a2 = math.pi * q / (N * z2)
+        rows[q, 3] = math.sin(a1)
+        rows[q, 4] = math.cos(a1)
+        rows[q, 5] = math.sin(a2)
+        rows[q, 6] = math.cos(a2)
+
+
+def _coarse(z):
+    """Returns the (z, 2) table of (sin, cos)(2 pi u / z), u < z."""
+    a = 2.0 * np.pi * np.arange(z) / z
+    return np.ascontiguousarray(np.stack([np.sin(a), np.cos(a)], axis=1))
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -109,20 +119,80 @@ def _dz(u):
 L8 = LANES
 # rows of the per-lane constant buffer A
 A1S, A1C, A2R, AER, HR = range(5)
+# rows of the per-lane forcing buffer F (one stage's forcing of every lane)
+F_ETA, F_MU, F_STH, F_S1, F_C1, F_S2, F_C2 = range(7)
+NF = 7
+# rows of the per-lane integer buffer I: steps per period, first table row, the even
+# half-step phase index q = 2 i mod 2N, whole periods mod z1 and mod z2, next event step,
+# samples taken
+I_N, I_OFF, I_Q, I_U1, I_U2, I_NEXT, I_K = range(7)
+NI = 7
+#: status of a lane whose frequency has finished (its result is written; no more checks)
+DONE = -1
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _rhs(X, K, A, qm, r1, r2, mesh, e1, e2, c):
-    """Writes dX/dt of every lane into K at the half-step phase indices ``qm`` (mesh
-    table), ``r1``, ``r2`` (eccentric tables): the expressions and their order are those
-    of :func:`gearmodel.gear.gear_rhs`."""
-    eta = mesh[qm, 0]
-    mu = mesh[qm, 1]
-    sth = mesh[qm, 2]
-    s1 = e1[r1, 0]
-    c1 = e1[r1, 1]
-    s2 = e2[r2, 0]
-    c2 = e2[r2, 1]
+def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac):
+    """Writes the forcing of every lane at the half-step phase 2 i + dq (dq = 0, 1, 2)
+    into F[fo:]: a gather from each lane's table rows, the eccentric angle by the addition
+    theorem, and the passage-time friction (``tpass``) at the lane's own time
+    ``i h + frac h``, the time the direct path gives :func:`gearmodel.gear.friction_coefficient`."""
+    for l in range(L8):
+        n2 = 2 * I[I_N * L8 + l]
+        q = I[I_Q * L8 + l] + dq
+        u1 = I[I_U1 * L8 + l]
+        u2 = I[I_U2 * L8 + l]
+        if q >= n2:
+            q -= n2
+            u1 = u1 + 1 if u1 + 1 < z1 else 0
+            u2 = u2 + 1 if u2 + 1 < z2 else 0
+        r = I[I_OFF * L8 + l] + q
+        F[fo + F_ETA * L8 + l] = rows[r, 0]
+        F[fo + F_MU * L8 + l] = rows[r, 1]
+        F[fo + F_STH * L8 + l] = rows[r, 2]
+        su, cu, sv, cv = g1[u1, 0], g1[u1, 1], rows[r, 3], rows[r, 4]
+        F[fo + F_S1 * L8 + l] = su * cv + cu * sv
+        F[fo + F_C1 * L8 + l] = cu * cv - su * sv
+        su, cu, sv, cv = g2[u2, 0], g2[u2, 1], rows[r, 5], rows[r, 6]
+        F[fo + F_S2 * L8 + l] = su * cv + cu * sv
+        F[fo + F_C2 * L8 + l] = cu * cv - su * sv
+    if tpass:
+        for l in range(L8):
+            h = A[HR * L8 + l]
+            t = 0.0 + i * h
+            if frac == 0.5:
+                t = t + 0.5 * h
+            elif frac == 1.0:
+                t = t + h
+            F[fo + F_MU * L8 + l] = friction_coefficient(t, 0.0, pk)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A):
+    """The forcing of the three stage phases of step ``i`` (F rows 0, 1, 2 of NF L8)."""
+    _forcing(F, 0, I, 0, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0)
+    _forcing(F, NF * L8, I, 1, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5)
+    _forcing(F, 2 * NF * L8, I, 2, rows, g1, g2, z1, z2, tpass, pk, i, A, 1.0)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _advance_phase(I, z1, z2):
+    """Moves every lane's phase indices on by one step (two half-steps)."""
+    for l in range(L8):
+        q = I[I_Q * L8 + l] + 2
+        if q >= 2 * I[I_N * L8 + l]:
+            q = 0
+            u1 = I[I_U1 * L8 + l] + 1
+            u2 = I[I_U2 * L8 + l] + 1
+            I[I_U1 * L8 + l] = u1 if u1 < z1 else 0
+            I[I_U2 * L8 + l] = u2 if u2 < z2 else 0
+        I[I_Q * L8 + l] = q
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _rhs(X, K, A, F, fo, c):
+    """Writes dX/dt of every lane into K with the lanes' forcing F[fo:]: the expressions
+    and their order are those of :func:`gearmodel.gear.gear_rhs`."""
     # constants into locals, read once outside the lane loop
     g_h3 = c[C_GH3]
     sm = c[C_SM]
@@ -142,14 +212,16 @@ def _rhs(X, K, A, qm, r1, r2, mesh, e1, e2, c):
         x8 = X[7 * L8 + l]
         x9 = X[8 * L8 + l]
         x10 = X[9 * L8 + l]
-        fh = eta * _dz(x9)
-        ff = mu * (fh + 2.0 * g_h3 * x10)
+        fh = F[fo + F_ETA * L8 + l] * _dz(x9)
+        ff = F[fo + F_MU * L8 + l] * (fh + 2.0 * g_h3 * x10)
         d2 = (-2.0 * gpy * x2 - epy * _dz(x1) - 2.0 * gh1 * x10 + sm * fh - fpy
-              - A[A1S * L8 + l] * s1)
-        d4 = -2.0 * gpx * x4 - epx * _dz(x3) + ff - fpx - A[A1C * L8 + l] * c1
+              - A[A1S * L8 + l] * F[fo + F_S1 * L8 + l])
+        d4 = (-2.0 * gpx * x4 - epx * _dz(x3) + ff - fpx
+              - A[A1C * L8 + l] * F[fo + F_C1 * L8 + l])
         d6 = (-2.0 * ggy * x6 - egy * _dz(x5) + 2.0 * gh2 * x10 + fh + fgy
-              + A[A2R * L8 + l] * s2)
-        d8 = -2.0 * ggx * x8 - egx * _dz(x7) - ff + fgx + A[A2R * L8 + l] * c2
+              + A[A2R * L8 + l] * F[fo + F_S2 * L8 + l])
+        d8 = (-2.0 * ggx * x8 - egx * _dz(x7) - ff + fgx
+              + A[A2R * L8 + l] * F[fo + F_C2 * L8 + l])
         K[l] = x2
         K[L8 + l] = d2
         K[2 * L8 + l] = x4
@@ -159,39 +231,27 @@ def _rhs(X, K, A, qm, r1, r2, mesh, e1, e2, c):
         K[6 * L8 + l] = x8
         K[7 * L8 + l] = d8
         K[8 * L8 + l] = x10
-        K[9 * L8 + l] = (d2 - d6 - 2.0 * g_h3 * x10 - fh + f0 + A[AER * L8 + l] * sth + df
-                         + ff)
+        K[9 * L8 + l] = (d2 - d6 - 2.0 * g_h3 * x10 - fh + f0
+                         + A[AER * L8 + l] * F[fo + F_STH * L8 + l] + df + ff)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _wrap(q, n):
-    return q - n if q >= n else q
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _step(X, i, A, N, z1, z2, mesh, e1, e2, c, k1, k2, k3, k4, xt):
-    """One RK4 step of every lane from step index ``i`` (stage phases 2i, 2i+1, 2i+2)."""
-    n = X.shape[0]
-    nl = n // 10
-    # table indices of the three stage phases (one integer division each per step)
-    q0 = (2 * i) % (2 * N)
-    r0 = (2 * i) % (2 * N * z1)
-    s0 = (2 * i) % (2 * N * z2)
-    qa, ra, sa = _wrap(q0 + 1, 2 * N), _wrap(r0 + 1, 2 * N * z1), _wrap(s0 + 1, 2 * N * z2)
-    qb, rb, sb = _wrap(q0 + 2, 2 * N), _wrap(r0 + 2, 2 * N * z1), _wrap(s0 + 2, 2 * N * z2)
-    _rhs(X, k1, A, q0, r0, s0, mesh, e1, e2, c)
+def _step(X, A, F, c, k1, k2, k3, k4, xt):
+    """One RK4 step of every lane with the stage forcing F (see _stage_forcing)."""
+    nl = X.shape[0] // 10
+    _rhs(X, k1, A, F, 0, c)
     for j in range(10):
         for l in range(nl):
             xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k1[j * L8 + l]
-    _rhs(xt, k2, A, qa, ra, sa, mesh, e1, e2, c)
+    _rhs(xt, k2, A, F, NF * L8, c)
     for j in range(10):
         for l in range(nl):
             xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k2[j * L8 + l]
-    _rhs(xt, k3, A, qa, ra, sa, mesh, e1, e2, c)
+    _rhs(xt, k3, A, F, NF * L8, c)
     for j in range(10):
         for l in range(nl):
             xt[j * L8 + l] = X[j * L8 + l] + A[HR * L8 + l] * k3[j * L8 + l]
-    _rhs(xt, k4, A, qb, rb, sb, mesh, e1, e2, c)
+    _rhs(xt, k4, A, F, 2 * NF * L8, c)
     for j in range(10):
         for l in range(nl):
             m = j * L8 + l
@@ -228,7 +288,7 @@ def _check(X, status, bound, scr):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _block_setup(b, blocks, W2s, Hs, c_p, X0, A, X, lit):
+def _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit):
     for l in range(L8):
         j = blocks[b, l]
         w2 = W2s[j]
@@ -238,107 +298,132 @@ def _block_setup(b, blocks, W2s, Hs, c_p, X0, A, X, lit):
         A[A1S * L8 + l] = c_p[0] * w2 / c_p[2] if lit else a1c
         A[A2R * L8 + l] = c_p[1] * w2 / (c_p[3] * c_p[3])
         A[AER * L8 + l] = c_p[4] * w2
+        I[I_N * L8 + l] = Ns[j]
+        I[I_OFF * L8 + l] = offs[j]
+        I[I_Q * L8 + l] = 0
+        I[I_U1 * L8 + l] = 0
+        I[I_U2 * L8 + l] = 0
+        I[I_K * L8 + l] = 0
         for k in range(10):
             X[k * L8 + l] = X0[k]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _store(X, blocks, b, out, k, st):
-    for l in range(L8):
-        j = blocks[b, l]
-        if l > 0 and blocks[b, l - 1] == j:
-            continue
-        for q in range(10):
-            out[j, k, q] = X[q * L8 + l] if st[l] == OK else np.nan
+def _first(blocks, b, l):
+    """True for the first lane of block ``b`` holding its frequency (a padded block
+    repeats its last frequency: computed, written once)."""
+    return l == 0 or blocks[b, l - 1] != blocks[b, l]
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _write_status(blocks, b, st, status_out):
-    for l in range(L8):
-        j = blocks[b, l]
-        if l == 0 or blocks[b, l - 1] != j:
-            status_out[j] = st[l]
+# The block kernels. _nrt=False: the block loop allocates nothing (the buffers come from
+# the caller), and without numba's reference counting the arrays passed to the inlined
+# helpers cost no incref/decref calls per step (44% of the time in perf;
+# bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
+# (_threads), which unlike a numba prange lets numba cache them on disk, so a new process
+# does not recompile them (about 25 s per process otherwise).
+@njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
+def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit, z1,
+                    z2, tpass, pk, X0, n_transient, n_points, bound, out, status_out, X, A,
+                    st, acc_s, k1, k2, k3, k4, xt, F, I, Y, acc):
+    """Stroboscopic samples of the frequencies of blocks first, first + stride, ...:
+    ``out[j, k]`` = state after (n_transient + k) N_j steps (``out`` is NaN-filled by the
+    caller); ``status_out[j]``. ``blocks`` (nb, LANES) holds frequency indices (a padded
+    block repeats its last index; only first occurrences are written). Lanes may have
+    different N: each samples every N of its own steps and is done after
+    (n_transient + n_points - 1) N of them; a block runs until its last lane is done."""
+    for b in range(first, blocks.shape[0], stride):
+        _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        st[:] = OK
+        total = 0
+        for l in range(L8):
+            N = I[I_N * L8 + l]
+            total = max(total, (n_transient + n_points - 1) * N)
+            I[I_NEXT * L8 + l] = n_transient * N
+        for i in range(total + 1):
+            # samples due after i steps, lane by lane
+            for l in range(L8):
+                if i != I[I_NEXT * L8 + l] or st[l] == DONE:
+                    continue
+                k = I[I_K * L8 + l]
+                j = blocks[b, l]
+                if _first(blocks, b, l) and st[l] == OK:
+                    for q in range(10):
+                        out[j, k, q] = X[q * L8 + l]
+                I[I_K * L8 + l] = k + 1
+                I[I_NEXT * L8 + l] += I[I_N * L8 + l]
+                if k + 1 == n_points:
+                    if _first(blocks, b, l):
+                        status_out[j] = st[l]
+                    st[l] = DONE
+            if i == total:
+                break
+            _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A)
+            _step(X, A, F, c, k1, k2, k3, k4, xt)
+            _advance_phase(I, z1, z2)
+            _check(X, st, bound, acc_s)
 
 
-@njit(cache=True, error_model="numpy")
-def _buffers():
-    """Returns one thread's lane buffers: state, per-lane constants, statuses, check
-    scratch, the four RK4 stages and the trial state (allocated once per thread)."""
-    return (np.empty(10 * L8), np.empty(5 * L8), np.empty(L8, dtype=np.int64),
-            np.empty(2 * L8), np.empty(10 * L8), np.empty(10 * L8), np.empty(10 * L8),
-            np.empty(10 * L8), np.empty(10 * L8))
-
-
-# _nrt=False: the block loop allocates nothing, and without numba's reference counting
-# the arrays passed to the inlined step helpers cost no incref/decref calls per step
-# (44% of the time in perf; bench/RESULTS.md: 1.57x, bitwise identical)
-@njit(cache=True, error_model="numpy", _nrt=False)
-def _block_section(b, blocks, N, mesh, e1, e2, W2s, Hs, c, c_p, lit, z1, z2, X0,
-                   n_transient, n_points, bound, out, status_out, X, A, st, k1, k2, k3, k4,
-                   xt, acc_s):
-    """Integrates block ``b`` and writes its samples and statuses (see _sweep_section)."""
-    _block_setup(b, blocks, W2s, Hs, c_p, X0, A, X, lit)
-    st[:] = OK
-    total = (n_transient + n_points - 1) * N
-    k = 0
-    if n_transient == 0:
-        _store(X, blocks, b, out, 0, st)
-        k = 1
-    for i in range(total):
-        _step(X, i, A, N, z1, z2, mesh, e1, e2, c, k1, k2, k3, k4, xt)
-        _check(X, st, bound, acc_s)
-        if (i + 1) % N == 0 and (i + 1) // N >= n_transient:
-            _store(X, blocks, b, out, k, st)
-            k += 1
-    _write_status(blocks, b, st, status_out)
-
-
-@njit(cache=False, parallel=True, error_model="numpy")
-def _sweep_section(blocks, block_n, tab_index, mesh_t, e1_t, e2_t, W2s, Hs, c, c_p, lit,
-                   z1, z2, X0, n_transient, n_points, bound, out, status_out):
-    """Stroboscopic samples of every frequency: ``out[j, k]`` = state after
-    (n_transient + k) N steps; ``status_out[j]``. ``blocks`` (nb, LANES) holds frequency
-    indices (a padded block repeats its last index; only first occurrences are written).
-    Thread ``th`` takes blocks th, th + nc, ... (blocks are sorted by cost)."""
-    nb = blocks.shape[0]
-    nc = min(nb, get_num_threads())
-    for th in prange(nc):
-        X, A, st, acc_s, k1, k2, k3, k4, xt = _buffers()
-        for b in range(th, nb, nc):
-            ti = tab_index[b]
-            _block_section(b, blocks, block_n[b], mesh_t[ti], e1_t[ti], e2_t[ti], W2s, Hs,
-                           c, c_p, lit, z1, z2, X0, n_transient, n_points, bound, out,
-                           status_out, X, A, st, k1, k2, k3, k4, xt, acc_s)
-
-
+# The thread bodies. _nrt=False: the block loop allocates nothing (the buffers come from
+# the caller), and without numba's reference counting the arrays passed to the inlined
+# helpers cost no incref/decref calls per step (44% of the time in perf;
+# bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
+# (see _threads), which unlike numba's prange lets numba cache them on disk, so a new
+# process does not recompile them (25 s per process otherwise).
 _FLUSH = 1e-200
 
 
-# _nrt=False: the block loop allocates nothing, and without numba's reference counting
-# the arrays passed to the inlined step helpers cost no incref/decref calls per step
-# (44% of the time in perf; bench/RESULTS.md: 1.57x, bitwise identical)
-@njit(cache=True, error_model="numpy", _nrt=False)
-def _block_benettin(b, blocks, N, mesh, e1, e2, W2s, Hs, c, c_p, lit, z1, z2, X0,
-                    n_transient, n_periods, d0, bound, lam, status_out, X, Y, A, st, acc,
-                    k1, k2, k3, k4, xt, acc_s):
-    """Benettin's exponent of the lanes of block ``b`` (see _sweep_benettin)."""
-    _block_setup(b, blocks, W2s, Hs, c_p, X0, A, X, lit)
-    st[:] = OK
-    acc[:] = 0.0
-    i_acc = n_transient * N
-    i_stop = i_acc + max(1, n_periods * N)
-    e = d0 / math.sqrt(10.0)
-    for i in range(i_stop):
-        if i == i_acc:
-            for m in range(10 * L8):
-                Y[m] = X[m] + e
-        _step(X, i, A, N, z1, z2, mesh, e1, e2, c, k1, k2, k3, k4, xt)
-        _check(X, st, bound, acc_s)
-        if i < i_acc:
-            continue
-        _step(Y, i, A, N, z1, z2, mesh, e1, e2, c, k1, k2, k3, k4, xt)
-        if (i + 1 - i_acc) % N == 0:
+@njit(cache=True, inline="always", error_model="numpy")
+def _finish(blocks, b, l, st, acc, lam, status_out):
+    if _first(blocks, b, l):
+        j = blocks[b, l]
+        status_out[j] = st[l]
+        lam[j] = acc[l] / acc[L8 + l] if st[l] == OK else np.nan
+    st[l] = DONE
+
+
+# as _section_blocks
+@njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
+def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit,
+                     z1, z2, tpass, pk, X0, n_transient, n_periods, d0, bound, lam,
+                     status_out, X, A, st, acc_s, k1, k2, k3, k4, xt, F, I, Y, acc):
+    """Benettin's maximal exponent of the frequencies of blocks first, first + stride, ...
+    (as :func:`gearmodel.dynamics._lyapunov._benettin`: transient n_transient N steps,
+    then fiducial and companion, renormalised every mesh period, over n_periods N steps).
+    Lane l starts its companion after n_transient N_l steps and renormalises after every
+    N_l further steps, n_periods times (I_K: 0 before the start, then 1 +
+    renormalisations)."""
+    for b in range(first, blocks.shape[0], stride):
+        _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        st[:] = OK
+        acc[:] = 0.0
+        e = d0 / math.sqrt(10.0)
+        i_first = n_transient * I[I_N * L8]
+        total = 0
+        for l in range(L8):
+            N = I[I_N * L8 + l]
+            i_first = min(i_first, n_transient * N)
+            total = max(total, n_transient * N + max(1, n_periods * N))
+            I[I_NEXT * L8 + l] = n_transient * N
+        for m in range(10 * L8):
+            Y[m] = X[m] + e
+        for i in range(total):
             for l in range(L8):
+                if I[I_K * L8 + l] == 0 and i == I[I_NEXT * L8 + l]:
+                    for q in range(10):
+                        Y[q * L8 + l] = X[q * L8 + l] + e
+                    I[I_NEXT * L8 + l] += I[I_N * L8 + l]
+                    I[I_K * L8 + l] = 1
+            _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A)
+            _step(X, A, F, c, k1, k2, k3, k4, xt)
+            _check(X, st, bound, acc_s)
+            if i >= i_first:
+                # the companion: the same step and forcing (lanes not yet started carry
+                # X + e, reset when they start)
+                _step(Y, A, F, c, k1, k2, k3, k4, xt)
+            _advance_phase(I, z1, z2)
+            for l in range(L8):
+                if I[I_K * L8 + l] == 0 or i + 1 != I[I_NEXT * L8 + l] or st[l] == DONE:
+                    continue
                 d2 = 0.0
                 for q in range(10):
                     dq = Y[q * L8 + l] - X[q * L8 + l]
@@ -358,67 +443,91 @@ def _block_benettin(b, blocks, N, mesh, e1, e2, W2s, Hs, c, c_p, lit, z1, z2, X0
                         acc[l] += math.log(1e-300)
                     for q in range(10):
                         Y[q * L8 + l] = X[q * L8 + l] + e
+                N = I[I_N * L8 + l]
                 acc[L8 + l] += N * A[HR * L8 + l]
-    for l in range(L8):
-        j = blocks[b, l]
-        if l == 0 or blocks[b, l - 1] != j:
-            status_out[j] = st[l]
-            lam[j] = acc[l] / acc[L8 + l] if st[l] == OK else np.nan
+                I[I_NEXT * L8 + l] += N
+                I[I_K * L8 + l] += 1
+                if I[I_K * L8 + l] > n_periods:
+                    _finish(blocks, b, l, st, acc, lam, status_out)
+        for l in range(L8):
+            if st[l] != DONE:
+                _finish(blocks, b, l, st, acc, lam, status_out)
 
 
-@njit(cache=False, parallel=True, error_model="numpy")
-def _sweep_benettin(blocks, block_n, tab_index, mesh_t, e1_t, e2_t, W2s, Hs, c, c_p, lit,
-                    z1, z2, X0, n_transient, n_periods, d0, bound, lam, status_out):
-    """Benettin's maximal exponent of every frequency (as
-    :func:`gearmodel.dynamics._lyapunov._benettin`: transient n_transient N steps, then
-    fiducial and companion, renormalised every mesh period, over n_periods N steps)."""
-    nb = blocks.shape[0]
-    nc = min(nb, get_num_threads())
-    for th in prange(nc):
-        X, A, st, acc_s, k1, k2, k3, k4, xt = _buffers()
-        Y = np.empty(10 * L8)
-        acc = np.empty(2 * L8)
-        for b in range(th, nb, nc):
-            ti = tab_index[b]
-            _block_benettin(b, blocks, block_n[b], mesh_t[ti], e1_t[ti], e2_t[ti], W2s, Hs,
-                            c, c_p, lit, z1, z2, X0, n_transient, n_periods, d0, bound,
-                            lam, status_out, X, Y, A, st, acc, k1, k2, k3, k4, xt, acc_s)
+# as _section_blocks
+def _padded(n, dtype=np.float64):
+    # 512 bytes of padding at each end: no cache line shared with another thread's
+    # buffers (the stage and forcing buffers are written every step)
+    return np.zeros(n + 128, dtype=dtype)[64:64 + n]
+
+
+def _buffers():
+    """Returns one thread's lane buffers: state, per-lane constants, statuses, check
+    scratch, the four RK4 stages, the trial state, the three stages' forcing, the integer
+    lane data, the companion state and the Benettin sums."""
+    f = _padded
+    return (f(10 * L8), f(5 * L8), f(L8, np.int64), f(2 * L8), f(10 * L8), f(10 * L8),
+            f(10 * L8), f(10 * L8), f(10 * L8), f(3 * NF * L8), f(NI * L8, np.int64),
+            f(10 * L8), f(2 * L8))
+
+
+def _threads(kernel, nb, *args):
+    """Runs ``kernel(first, stride, *args, *buffers)`` on ``numba.get_num_threads()``
+    Python threads, thread ``th`` taking blocks th, th + nc, ... (blocks are sorted by
+    cost). Every block writes only its own frequencies' slots, so results do not depend on
+    the thread count."""
+    nc = max(1, min(nb, get_num_threads()))
+    if nc == 1:
+        kernel(0, 1, *args, *_buffers())
+        return
+    with ThreadPoolExecutor(nc) as ex:
+        futures = [ex.submit(kernel, th, nc, *args, *_buffers()) for th in range(nc)]
+        for fut in futures:
+            fut.result()
 
 
 class _Plan:
-    """Frequencies grouped into blocks of equal N, with the forcing tables per N."""
+    """Frequencies in blocks of LANES, sorted by their number of steps per period N (so
+    a block's lanes need about the same number of steps), with one forcing table per
+    distinct N, all in one array (``rows``; frequency j starts at row ``offs[j]``)."""
 
     def __init__(self, p, omegas, h_max, lanes=LANES):
         T = 2.0 * np.pi / omegas
         # the direct path's step rule, so both engines take the same steps
         steps = [step_size(t, h_max) for t in T]
-        Ns = np.array([int(n) for _, n in steps], dtype=np.int64)
+        self.N = np.array([int(n) for _, n in steps], dtype=np.int64)
         self.H = np.array([h for h, _ in steps])
         self.W2 = omegas * omegas
-        blocks, block_n = [], []
-        for N in sorted(set(Ns.tolist()), reverse=True):    # costly blocks first
-            idx = np.flatnonzero(Ns == N)
-            for a in range(0, idx.size, lanes):
-                part = idx[a:a + lanes]
-                # a block not filled repeats its last frequency (computed, not written)
-                blocks.append(np.concatenate([part, np.full(LANES - part.size, part[-1])]))
-                block_n.append(N)
+        # costly frequencies first (threads take strided blocks), ties in grid order
+        order = np.lexsort((np.arange(omegas.size), -self.N))
+        blocks = []
+        for a in range(0, order.size, lanes):
+            part = order[a:a + lanes]
+            # a block not filled repeats its last frequency (computed, not written)
+            blocks.append(np.concatenate([part, np.full(LANES - part.size, part[-1])]))
         self.blocks = np.array(blocks, dtype=np.int64)
-        self.block_n = np.array(block_n, dtype=np.int64)
-        uniq = sorted(set(block_n), reverse=True)
-        self.tab_index = np.array([uniq.index(N) for N in block_n], dtype=np.int64)
-        z1, z2 = int(round(p.z1)), int(round(p.z2))
-        nmax = max(uniq)
-        self.mesh = np.zeros((len(uniq), 2 * nmax, 3))
-        self.e1 = np.zeros((len(uniq), 2 * nmax * z1, 2))
-        self.e2 = np.zeros((len(uniq), 2 * nmax * z2, 2))
+        self.block_n = self.N[self.blocks].max(axis=1)
+        uniq = sorted(set(self.N.tolist()))
+        start = np.cumsum([0] + [2 * n for n in uniq])
+        where = dict(zip(uniq, start[:-1]))
+        self.offs = np.array([where[n] for n in self.N.tolist()], dtype=np.int64)
+        self.rows = np.empty((int(start[-1]), 7))
         pk = p.pack(1.0)
-        for ti, N in enumerate(uniq):
-            _tables(pk, N, z1, z2, self.mesh[ti], self.e1[ti], self.e2[ti])
+        z1, z2 = int(round(p.z1)), int(round(p.z2))
+        for n in uniq:
+            _tables(pk, n, z1, z2, self.rows[where[n]:where[n] + 2 * n])
+        self.g1, self.g2 = _coarse(z1), _coarse(z2)
         self.z1, self.z2 = z1, z2
+        self.pk = pk
+        self.tpass = bool(p.friction != "none" and p.t_pass > 0)
         self.c = constants(p)
         self.c_p = np.array([p.rho_p, p.rho_g, p.z1, p.z2, p.e_v])
         self.literal = p.eccentric == "literal"
+
+    def args(self):
+        return (self.blocks, self.N, self.offs, self.rows, self.g1, self.g2, self.W2,
+                self.H, self.c, self.c_p, self.literal, self.z1, self.z2, self.tpass,
+                self.pk)
 
 
 def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
@@ -428,10 +537,9 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     plan = _Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
-    _sweep_section(plan.blocks, plan.block_n, plan.tab_index, plan.mesh, plan.e1, plan.e2,
-                   plan.W2, plan.H, plan.c, plan.c_p, plan.literal, plan.z1, plan.z2,
-                   np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_points,
-                   bound, out, status)
+    _threads(_section_blocks, plan.blocks.shape[0], *plan.args(),
+             np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_points, bound, out,
+             status)
     return out, status, plan.H
 
 
@@ -441,8 +549,7 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=
     plan = _Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
-    _sweep_benettin(plan.blocks, plan.block_n, plan.tab_index, plan.mesh, plan.e1, plan.e2,
-                    plan.W2, plan.H, plan.c, plan.c_p, plan.literal, plan.z1, plan.z2,
-                    np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_periods, d0,
-                    bound, lam, status)
+    _threads(_benettin_blocks, plan.blocks.shape[0], *plan.args(),
+             np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_periods, d0, bound,
+             lam, status)
     return lam, status

@@ -109,17 +109,27 @@ def gear_rhs(t, x, p, out):
     ecc_py = ecc_p if p[L.ECC_MODE] == 0.0 else p[L.RHO_P] * w2 / z1
     ecc_g = p[L.RHO_G] * w2 / (z2 * z2)
     a1 = theta / z1
-    a2 = theta / z2
+    s1 = math.sin(a1)
+    c1 = math.cos(a1)
+    if z2 == z1:
+        # equal tooth numbers (the paper's 30/30): the same angle, so the same numbers
+        # without two more libm calls (a third of the step's transcendental work)
+        s2 = s1
+        c2 = c1
+    else:
+        a2 = theta / z2
+        s2 = math.sin(a2)
+        c2 = math.cos(a2)
     d2 = (-2.0 * (p[L.G_PY] + p[L.D_PY]) * x[1] - p[L.E_PY] * dead_zone(x[0])
           - 2.0 * (p[L.G_H1] + p[L.D_CH1]) * x[9] + sm * fh - p[L.F_PY]
-          - ecc_py * math.sin(a1))
+          - ecc_py * s1)
     d4 = (-2.0 * (p[L.G_PX] + p[L.D_PX]) * x[3] - p[L.E_PX] * dead_zone(x[2]) + ff
-          - p[L.F_PX] - ecc_p * math.cos(a1))
+          - p[L.F_PX] - ecc_p * c1)
     d6 = (-2.0 * (p[L.G_GY] + p[L.D_GY]) * x[5] - p[L.E_GY] * dead_zone(x[4])
           + 2.0 * (p[L.G_H2] + p[L.D_CH2]) * x[9] + fh + p[L.F_GY]
-          + ecc_g * math.sin(a2))
+          + ecc_g * s2)
     d8 = (-2.0 * (p[L.G_GX] + p[L.D_GX]) * x[7] - p[L.E_GX] * dead_zone(x[6]) - ff
-          + p[L.F_GX] + ecc_g * math.cos(a2))
+          + p[L.F_GX] + ecc_g * c2)
     d10 = (d2 - d6 - 2.0 * g_h3 * x[9] - fh + p[L.F_0] + p[L.E_V] * w2 * math.sin(theta)
            + p[L.D_F] + ff)
     out[0] = x[1]

@@ -14,6 +14,7 @@ row (common random numbers: rows differ by the parameter, not by the draw); the 
 stored with the map.
 """
 
+import functools
 from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
@@ -143,12 +144,17 @@ def cached_row(p, omegas, s):
     return out
 
 
-def warm():
-    """Compiles the sweep kernels in this process (a one-point, few-period map row)."""
-    for engine in ("direct", "ensemble"):
-        compute_row(GearParams.paper(), np.array([1.5]),
+def warm(p=None, engine="auto"):
+    """Compiles the sweep kernels a map of ``p`` with ``engine`` runs on, in this process
+    (a one-point, few-period map row; both engines when ``p`` is None). The direct
+    path's kernels take the right-hand side as an argument and are compiled in every
+    process (about 13 s); the ensemble's come from numba's disk cache."""
+    engines = ("direct", "ensemble") if p is None else (api.engine_used(p, engine),)
+    q = GearParams.paper() if p is None else p
+    for e in engines:
+        compute_row(q, np.array([1.5]),
                     MapSettings(n_transient=2, n_points=2, lyap_transient=1, lyap_periods=2,
-                                engine=engine))
+                                engine=e, seed=0 if q.perturbed else None))
 
 
 def regime_map(p, axis, values, omegas, settings=None, scheduler=None, use_cache=True,
@@ -211,7 +217,8 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, use_cache
     fn = cached_row if use_cache else compute_row
     try:
         distributed.run([(i, (rows[i], omegas, s)) for i in range(m) if not done[i]], fn,
-                        scheduler, on_result, warm=warm, n_workers=n_workers)
+                        scheduler, on_result, warm=functools.partial(warm, p, s.engine),
+                        n_workers=n_workers)
     finally:
         bar.close()
     settings_out = dict(st, n_omega=int(n), n_values=int(m))

@@ -55,21 +55,34 @@ class Perturbation:
             self._const = d
 
     def block(self, i_start, i_end):
+        out = np.empty((i_end - i_start, L.N_NOISE))
+        self.fill(i_start, i_end, out)
+        return out
+
+    def fill(self, i_start, i_end, out):
+        """Writes the rows of steps ``i_start .. i_end - 1`` into ``out`` ((rows, 11)),
+        the same numbers as :meth:`block` (sweeps fill one shared buffer in place)."""
         if i_start != self._next:
             raise RuntimeError(f"noise blocks must be requested in order: expected step "
                                f"{self._next}, got {i_start}")
         self._next = i_end
         rows = i_end - i_start
         if self.per_run:
-            return np.repeat(self._const[None, :], rows, axis=0)
-        out = np.zeros((rows, L.N_NOISE))
-        if self.active.size:
+            out[:] = self._const
+            return
+        if self.active.size == L.N_NOISE - 1:
+            # every delta active: the draws land in their columns without fancy indexing
             z = self._gen.standard_normal((rows, self.active.size))
-            out[:, self.active] = z * self.sigma[self.active]
+            np.multiply(z, self.sigma, out=out[:, :-1])
+        else:
+            out[:] = 0.0
+            if self.active.size:
+                z = self._gen.standard_normal((rows, self.active.size))
+                out[:, self.active] = z * self.sigma[self.active]
+        out[:, 10] = 0.0
         dw = out[:, 9]
         if self.sigma[9] > 0:
             c = np.cumsum(np.concatenate(([self._phase], self.h * dw)))
             tk = self.t0 + np.arange(i_start, i_end) * self.h
             out[:, 10] = c[:-1] - dw * tk
             self._phase = c[-1]
-        return out

@@ -19,6 +19,11 @@ from .params import GearParams
 #: by a few 1e-4 here, the weakest chaos in the baseline is ~5e-3.
 CHAOS_THRESHOLD = 2e-3
 
+#: the sweeps' engine: the ensemble (tabulated forcing, :mod:`gearmodel.ensemble`) for
+#: every unperturbed case, the direct path for the perturbed ones; equal to the direct
+#: path to rounding (tests/test_ensemble.py; chapter 6 compares the two on a diagram)
+ENGINE = "auto"
+
 
 @dataclass(frozen=True)
 class Settings:
@@ -141,15 +146,48 @@ def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=Non
     h = step(case, s, p)
     ntr = s.n_transient if n_transient is None else n_transient
     seed = s.seed if p.perturbed else None
-    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed)
+    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed, engine=ENGINE)
     curve = None
     lam = None
     if lyapunov:
         curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h,
-                                     seed)
+                                     seed, engine=ENGINE)
         lam = curve.lam
     regimes = bif.regimes(lam, chaos_threshold=CHAOS_THRESHOLD)
     return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
+
+
+def engine_comparison(case, s, tol=1e-8):
+    """Returns a dict comparing the ensemble and the direct engine on ``case`` under
+    Settings ``s`` (both cached): the number of frequencies, whether the statuses are
+    equal, how many regime labels differ; over the frequencies the direct path finds
+    periodic, how many have section points equal within ``tol`` (relative to the largest
+    |x|), the largest point and exponent differences among those, and the others as
+    (w_h*, period, point difference, lambda direct, lambda ensemble)."""
+    _, p, _ = CASES[case]
+    h = step(case, s, p)
+    seed = s.seed if p.perturbed else None
+    out = {}
+    for engine in ("direct", "ensemble"):
+        bif = cache.bifurcation(p, s.omegas, s.n_transient, s.n_points, h, seed,
+                                engine=engine)
+        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h,
+                                     seed, engine=engine)
+        out[engine] = (bif, curve, bif.regimes(curve.lam, chaos_threshold=CHAOS_THRESHOLD))
+    (bd, cd, rd), (be, ce, re) = out["direct"], out["ensemble"]
+    periodic = np.flatnonzero([r.period > 0 for r in rd])
+    scale = float(np.nanmax(np.abs(bd.points)))
+    diff = np.array([np.max(np.abs(bd.points[j] - be.points[j])) / scale for j in periodic])
+    same = diff <= tol
+    dlam = np.abs(cd.lam - ce.lam)[periodic]
+    others = [(float(s.omegas[j]), rd[j].period, float(d), float(cd.lam[j]),
+               float(ce.lam[j])) for j, d in zip(periodic[~same], diff[~same])]
+    return dict(n=int(s.omegas.size), status_equal=bd.status == be.status,
+                labels_differ=int(sum(a.label != b.label for a, b in zip(rd, re))),
+                periodic=int(periodic.size), same=int(same.sum()),
+                max_point_diff=float(diff[same].max()) if same.any() else float("nan"),
+                max_lam_diff=float(dlam[same].max()) if same.any() else float("nan"),
+                others=others)
 
 
 def fit_omega_ref(d):

@@ -130,6 +130,11 @@ for row in rows:
 # %% [markdown]
 # A damped system with bounded forcing and piecewise-linear restoring forces stays bounded
 # (its energy is dissipated faster than the forcing can feed it once the amplitude exceeds
-# the dead zones), so "divergence" in the paper's sense does not appear with any reading we
-# implemented; what the paper calls "divergent and uncontrollable" alongside a positive
-# exponent is chaos.
+# the dead zones), and no diagram with the paper's friction coefficient leaves the bound:
+# what the paper calls "divergent and uncontrollable" alongside a positive exponent is
+# chaos. The exception is the literal $\mu_0 = 0.991$ (the table's "diverged" column): the
+# friction force $\mu(t) W$, $W$ the normal mesh force, is then almost as large as $W$
+# itself. It drives the bearing equations in $x$ with that force, and in the $x_{10}$
+# equation, where the mesh force appears three times, it takes away about a third of the
+# mesh stiffness and part of the mesh damping over the approach ($\mu = +\mu_0$) and adds
+# as much over the recess. At some frequencies the motion then grows past the bound.

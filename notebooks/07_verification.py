@@ -13,10 +13,11 @@
 # %% [markdown]
 # # Numerical verification
 #
-# Every number in this book comes from the same fixed-step RK4 kernel. Here it is checked:
+# Every number in this book comes from the same fixed-step RK4 scheme. Here it is checked:
 # convergence in the step size, agreement with an adaptive high-order integrator, Lyapunov
 # exponents of textbook systems against published values, an invariant of the gear
-# model's spectrum, and the exponent against the bifurcation diagram. The unit tests
+# model's spectrum, the two sweep engines against each other, and the exponent against
+# the bifurcation diagram. The unit tests
 # (`tests/`) assert the same properties.
 
 # %% tags=["parameters"]
@@ -136,6 +137,34 @@ lam_c = gm.max_lyapunov(p, w_chaotic, 1000, 3000)
 print(f"w_h* = {w_periodic}: largest {gspec_p[0]:+.4f}, sum {gspec_p.sum():.4f}")
 print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Benettin), "
       f"sum {gspec_c.sum():.4f}")
+
+# %% [markdown]
+# ## The two sweep engines
+#
+# The diagrams of the unperturbed cases are computed on the ensemble engine
+# (`gearmodel.ensemble`: the forcing read from tables, eight frequencies per group of SIMD
+# lanes); the perturbed ones on the direct path, which evaluates the forcing at every RK4
+# stage. Both take the same steps and differ by rounding (the table's exact phase
+# $\pi q/N$ against the rounded $\omega\, i h$). On an attracting periodic orbit that
+# difference stays at rounding level. On a chaotic one it grows until the sampled points
+# are different points of the same attractor, so there only the regime can be compared;
+# and where an orbit is barely attracting, or two attractors coexist, the rounding
+# difference can leave the two runs on different phases or orbits, as a different initial
+# state would. Here the baseline diagram (the sensitivity grid) is computed on both.
+
+# %%
+cmp = study.engine_comparison("baseline", study.settings(quick, "sensitivity"))
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+print(f"{cmp['n']} frequencies, statuses equal: {cmp['status_equal']}; regime labels "
+      f"that differ: {cmp['labels_differ']}")
+print(f"periodic (direct path): {cmp['periodic']}; section points equal within 1e-8 "
+      f"(relative) at {cmp['same']}, largest difference there {cmp['max_point_diff']:.0e}, "
+      f"largest exponent difference {cmp['max_lam_diff']:.0e}")
+for w, per, d, la, lb in cmp["others"]:
+    print(f"  w = {w * ref:.1f}: period-{per}, points differ by {d:.1e}; lambda "
+          f"{la:+.4f} (direct) vs {lb:+.4f} (ensemble)")
 
 # %% [markdown]
 # ## The exponent against the bifurcation diagram

@@ -31,10 +31,10 @@
 # set `GEARMODEL_SCHEDULER=tcp://host:8786` or the `scheduler` parameter to use a
 # cluster) and one cache entry, so an interrupted map resumes where it stopped and the
 # result is bitwise the same as a computation in one process (the test suite checks
-# both). The maps run on the ensemble engine (`engine="auto"`, `gearmodel.ensemble`):
-# lanes of frequencies advanced together on tabulated mesh-synchronous forcing, equal to
-# the direct evaluation of chapters 1–4 to rounding (tests/test_ensemble.py) and several
-# times faster (bench/RESULTS.md). The same maps come from the command line:
+# both). The maps run on the ensemble engine (`engine="auto"`, `gearmodel.ensemble`), as
+# the unperturbed diagrams of chapters 1–4 do: lanes of frequencies advanced together on
+# tabulated forcing, equal to the direct evaluation to rounding (tests/test_ensemble.py,
+# chapter 7) and several times faster (bench/RESULTS.md). The same maps come from the command line:
 # `python -m gearmodel map --axis k_w --values 0:0.4:21 --engine auto -o kw.npz`.
 
 # %% tags=["parameters"]

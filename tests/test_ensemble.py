@@ -17,7 +17,13 @@ CASES = {
     "kw_phase": P.replace(k_w=0.248, kw_mode="phase"),
     "kw_amplitude": P.replace(k_w=0.32),
     "literal_eccentric": P.replace(eccentric="literal"),
+    # the eccentric angle theta / z by the addition theorem with z1 != z2
+    "unequal_teeth": P.replace(z2=37.0),
 }
+
+#: passage-time friction: mu from each lane's own time, h <= t / 10
+TPASS = {"coulomb_t": P.replace(friction="coulomb", t_pass=0.054),
+         "smoothed_t": P.replace(friction="smoothed", t_pass=0.0759)}
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -30,6 +36,33 @@ def test_section_equals_the_direct_path_to_rounding(name):
     assert np.array_equal(a.h, b.h) and a.status == b.status
     scale = 1.0 + np.max(np.abs(a.points))
     assert np.max(np.abs(a.points - b.points)) / scale < 1e-11
+
+
+@pytest.mark.parametrize("name", TPASS)
+def test_passage_time_friction_equals_the_direct_path_to_rounding(name):
+    p = TPASS[name]
+    h = p.t_pass / 10
+    a = gm.bifurcation(p, OMS[::4], 15, 5, h_max=h, engine="direct")
+    b = gm.bifurcation(p, OMS[::4], 15, 5, h_max=h, engine="ensemble")
+    assert np.array_equal(a.h, b.h) and a.status == b.status
+    assert np.max(np.abs(a.points - b.points)) / (1.0 + np.max(np.abs(a.points))) < 1e-11
+    la = gm.lyapunov_curve(p, OMS[::4], 10, 20, h_max=h, engine="direct").lam
+    lb = gm.lyapunov_curve(p, OMS[::4], 10, 20, h_max=h, engine="ensemble").lam
+    assert np.max(np.abs(la - lb)) < 1e-5
+
+
+def test_blocks_mix_steps_per_period():
+    # a coarse grid: every frequency has its own N, so blocks hold lanes of different N,
+    # each sampling and renormalising on its own schedule
+    om = np.linspace(1.0, 3.1, 11)
+    plan = ensemble._Plan(P, om, 0.05)
+    assert len(set(plan.N.tolist())) == om.size and plan.blocks.shape[0] == 2
+    a = gm.bifurcation(P, om, 20, 4, engine="direct")
+    b = gm.bifurcation(P, om, 20, 4, engine="ensemble")
+    assert np.max(np.abs(a.points - b.points)) / (1.0 + np.max(np.abs(a.points))) < 1e-11
+    la = gm.lyapunov_curve(P, om, 20, 30, engine="direct").lam
+    lb = gm.lyapunov_curve(P, om, 20, 30, engine="ensemble").lam
+    assert np.max(np.abs(la - lb)) < 1e-6
 
 
 def test_results_do_not_depend_on_block_fill_or_threads():
@@ -80,7 +113,7 @@ def test_divergence_is_flagged_like_the_direct_path():
 def test_unsupported_models_are_refused_or_fall_back():
     pp = gm.GearParams.paper_perturbed()
     assert "perturbations" in ensemble.supported(pp)
-    assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is not None
+    assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is None
     assert ensemble.supported(P.replace(sampling="nearest")) is not None
     assert ensemble.supported(P.replace(z1=20.5)) is not None
     with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
@@ -92,3 +125,16 @@ def test_unsupported_models_are_refused_or_fall_back():
         gm.bifurcation(P, OMS[:3], 5, 2, engine="simd")
     with pytest.raises(ValueError, match="renorm_periods must be 1"):
         gm.lyapunov_curve(P, OMS[:3], 5, 5, renorm_periods=2, engine="ensemble")
+
+
+def test_auto_shares_cache_entries_with_the_engine_it_picks(tmp_path, monkeypatch):
+    from gearmodel import api, cache
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
+    assert api.engine_used(P, "auto") == "ensemble"
+    assert api.engine_used(gm.GearParams.paper_perturbed(), "auto") == "direct"
+    assert api.engine_used(P, "auto", renorm_periods=2) == "direct"
+    a = cache.bifurcation(P, OMS[:4], 5, 2, engine="auto")
+    assert list(tmp_path.glob("*.npz"))
+    n = len(list(tmp_path.glob("*.npz")))
+    b = cache.bifurcation(P, OMS[:4], 5, 2, engine="ensemble")      # a hit: no new entry
+    assert len(list(tmp_path.glob("*.npz"))) == n and np.array_equal(a.points, b.points)

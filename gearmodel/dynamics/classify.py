@@ -36,10 +36,14 @@ def count_distinct(points, tol):
     pts = np.asarray(points, dtype=np.float64)
     if pts.ndim == 1:
         pts = pts[:, None]
+    # all pairwise max-norm distances at once (|a - b| == |b - a| exactly, so these are
+    # the numbers a point-by-point comparison would compute); the greedy pass then only
+    # indexes them (a diagram classifies ~1000 sequences each time it is loaded)
+    close = np.max(np.abs(pts[:, None, :] - pts[None, :, :]), axis=2) <= tol
     kept = []
-    for q in pts:
-        if not any(np.max(np.abs(q - k)) <= tol for k in kept):
-            kept.append(q)
+    for i in range(pts.shape[0]):
+        if not close[i, kept].any():
+            kept.append(i)
     return len(kept)
 
 

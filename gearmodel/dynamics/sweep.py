@@ -5,7 +5,10 @@ its own forcing period, step and schedule. Rows are independent, so the result o
 does not depend on the other rows, on their order or on the number of threads.
 """
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
+from numba import get_num_threads
 
 from .. import _validate as v
 from ._rk4 import STATUS_NAMES
@@ -30,11 +33,43 @@ def _rows(name, X0, P):
     return np.ascontiguousarray(X), np.ascontiguousarray(Pm)
 
 
-def _noise_blocks(noises, a, b, nv):
-    if noises is None:
-        return np.zeros((nv, 0, 1))
-    blocks = [src.block(a, b) for src in noises]
-    return np.ascontiguousarray(np.stack(blocks))
+class _NoiseFeed:
+    """Fills one (rows, steps, width) buffer with every row's noise block for a segment,
+    the rows split over ``numba.get_num_threads()`` Python threads (numpy's generators
+    release the GIL while they draw, and drawing, not stepping, is the cost of a perturbed
+    sweep). Each source is filled by one thread and in order, so the numbers do not depend
+    on the thread count."""
+
+    def __init__(self, noises, nv, rows):
+        self.noises = noises
+        self.buf = np.empty((nv, rows, noises[0].width))
+        self.n_threads = max(1, min(get_num_threads(), nv))
+        self.pool = ThreadPoolExecutor(self.n_threads) if self.n_threads > 1 else None
+
+    def _fill(self, part, a, b):
+        for j in part:
+            src = self.noises[j]
+            view = self.buf[j, :b - a]
+            fill = getattr(src, "fill", None)
+            if fill is None:
+                view[:] = src.block(a, b)
+            else:
+                fill(a, b, view)
+
+    def block(self, a, b):
+        nv = len(self.noises)
+        parts = [range(t, nv, self.n_threads) for t in range(self.n_threads)]
+        if self.pool is None:
+            self._fill(parts[0], a, b)
+        else:
+            for f in [self.pool.submit(self._fill, part, a, b) for part in parts]:
+                f.result()
+        return self.buf if b - a == self.buf.shape[1] else \
+            np.ascontiguousarray(self.buf[:, :b - a])
+
+    def close(self):
+        if self.pool is not None:
+            self.pool.shutdown()
 
 
 def _check_noises(noises, nv):
@@ -47,8 +82,9 @@ def _check_noises(noises, nv):
 
 
 def _chunk(nv, width):
-    # keep one noise block under ~64 MB whatever the number of rows
-    return int(max(256, min(CHUNK, 8e6 // max(1, nv * width))))
+    # one noise buffer of at most ~200 MB whatever the number of rows; long segments
+    # (2000+ steps for a 1000-frequency sweep) keep the per-call cost of drawing small
+    return int(max(256, min(CHUNK, 25e6 // max(1, nv * width))))
 
 
 def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="exact",
@@ -81,10 +117,14 @@ def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="
         _sweep_run(rhs, X, Pm, t0, H, 0, i_end, np.zeros((nv, 0, 1)), noise_offset, bound,
                    S, K, status, out)
     else:
-        for a, b in segments(0, max(i_end, 1), _chunk(nv, noises[0].width)):
-            blk = _noise_blocks(noises, a, b, nv)
-            _sweep_run(rhs, X, Pm, t0, H, a, b, blk, noise_offset, bound, S, K, status,
-                       out)
+        chunk = _chunk(nv, noises[0].width)
+        feed = _NoiseFeed(noises, nv, min(chunk, max(i_end, 1)))
+        try:
+            for a, b in segments(0, max(i_end, 1), chunk):
+                _sweep_run(rhs, X, Pm, t0, H, a, b, feed.block(a, b), noise_offset, bound,
+                           S, K, status, out)
+        finally:
+            feed.close()
     return out, [STATUS_NAMES[int(s)] for s in status], H
 
 
@@ -118,10 +158,14 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
         _sweep_benettin(rhs, X, Y, Pm, t0, Hm, 0, i_end, I_acc, I_stop, R, d0,
                         np.zeros((nv, 0, 1)), noise_offset, bound, status, acc)
     else:
-        for a, b in segments(0, i_end, _chunk(nv, noises[0].width)):
-            blk = _noise_blocks(noises, a, b, nv)
-            _sweep_benettin(rhs, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0, blk,
-                            noise_offset, bound, status, acc)
+        chunk = _chunk(nv, noises[0].width)
+        feed = _NoiseFeed(noises, nv, min(chunk, i_end))
+        try:
+            for a, b in segments(0, i_end, chunk):
+                _sweep_benettin(rhs, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0,
+                                feed.block(a, b), noise_offset, bound, status, acc)
+        finally:
+            feed.close()
     with np.errstate(invalid="ignore", divide="ignore"):
         lam = np.where((status == 0) & (acc[:, 1] > 0), acc[:, 0] / acc[:, 1], np.nan)
     return lam, [STATUS_NAMES[int(s)] for s in status]
