@@ -114,17 +114,25 @@ RHS_INLINE void gear_rhs(double t, const double *restrict x, const double *restr
     double ecc_py = p[ECC_MODE] == 0.0 ? ecc_p : p[RHO_P] * w2 / z1;
     double ecc_g = p[RHO_G] * w2 / (z2 * z2);
     double a1 = theta / z1;
-    double a2 = theta / z2;
+    double s1 = sin(a1), c1 = cos(a1), s2, c2;
+    if (z2 == z1) {             /* as gear_rhs: equal tooth numbers share the angle */
+        s2 = s1;
+        c2 = c1;
+    } else {
+        double a2 = theta / z2;
+        s2 = sin(a2);
+        c2 = cos(a2);
+    }
     double d2 = (-2.0 * (p[G_PY] + p[D_PY]) * x[1] - p[E_PY] * dead_zone(x[0])
                  - 2.0 * (p[G_H1] + p[D_CH1]) * x[9] + sm * fh - p[F_PY]
-                 - ecc_py * sin(a1));
+                 - ecc_py * s1);
     double d4 = (-2.0 * (p[G_PX] + p[D_PX]) * x[3] - p[E_PX] * dead_zone(x[2]) + ff
-                 - p[F_PX] - ecc_p * cos(a1));
+                 - p[F_PX] - ecc_p * c1);
     double d6 = (-2.0 * (p[G_GY] + p[D_GY]) * x[5] - p[E_GY] * dead_zone(x[4])
                  + 2.0 * (p[G_H2] + p[D_CH2]) * x[9] + fh + p[F_GY]
-                 + ecc_g * sin(a2));
+                 + ecc_g * s2);
     double d8 = (-2.0 * (p[G_GX] + p[D_GX]) * x[7] - p[E_GX] * dead_zone(x[6]) - ff
-                 + p[F_GX] + ecc_g * cos(a2));
+                 + p[F_GX] + ecc_g * c2);
     double d10 = (d2 - d6 - 2.0 * g_h3 * x[9] - fh + p[F_0] + p[E_V] * w2 * sin(theta)
                   + p[D_F] + ff);
     out[0] = x[1];

@@ -16,7 +16,7 @@ from . import ensemble
 from . import layout as L
 from .dynamics._rk4 import STATUS_NAMES
 from .dynamics.classify import classify
-from .dynamics.integrate import step_size
+from .dynamics.integrate import step_sizes
 from .gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness
 from .params import PAPER_X0, GearParams
 from .perturbation import Perturbation, root_sequence
@@ -49,12 +49,19 @@ def _x0(x0):
 
 def _step(p, omega, h_max):
     """Returns (h, steps per period as a float) for one mesh frequency."""
-    T = 2.0 * np.pi / omega
+    h, n = _steps(p, np.array([omega], dtype=np.float64), h_max)
+    return float(h[0]), float(n[0])
+
+
+def _steps(p, omegas, h_max):
+    """Returns (h, steps per period) arrays for an array of mesh frequencies (ValueError
+    when h_max exceeds the shortest mesh period)."""
+    T = 2.0 * np.pi / omegas
     h_max = v.positive("h_max", h_max)
-    if h_max > T:
-        raise ValueError(f"h_max must be <= the mesh period 2*pi/omega = {T:.6g}, "
+    if h_max > T.min():
+        raise ValueError(f"h_max must be <= the mesh period 2*pi/omega = {T.min():.6g}, "
                          f"got {h_max!r}")
-    return step_size(T, h_max, p.sampling)
+    return step_sizes(T, h_max, p.sampling)
 
 
 # --------------------------------------------------------------------------------------
@@ -205,7 +212,7 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
         raise ValueError("omegas must be > 0")
     seed = v.seed("seed", seed)
     x = _x0(x0)
-    hs = [_step(p, w, h_max)[0] for w in omegas]
+    hs = _steps(p, omegas, h_max)[0]
     if _engine(p, engine):
         n_transient = v.integer("n_transient", n_transient, 0)
         n_points = v.integer("n_points", n_points, 1)
@@ -266,7 +273,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
     d0 = v.positive("d0", d0)
     seed = v.seed("seed", seed)
     x = _x0(x0)
-    steps = [_step(p, w, h_max) for w in omegas]
+    H, nper = _steps(p, omegas, h_max)
     if engine == "ensemble" and renorm_periods != 1:
         raise ValueError("engine 'ensemble' renormalises every mesh period: "
                          "renorm_periods must be 1")
@@ -277,8 +284,6 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
                         renorm_periods=1, seed_entropy=None, engine="ensemble")
         return LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in codes],
                              p.to_dict(), settings)
-    H = np.array([s[0] for s in steps])
-    nper = np.array([s[1] for s in steps])
     I_acc = np.rint(n_transient * nper).astype(np.int64)
     NS = np.maximum(1, np.rint(n_periods * nper)).astype(np.int64)
     R = np.maximum(1, np.rint(renorm_periods * nper)).astype(np.int64)

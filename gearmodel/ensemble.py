@@ -37,7 +37,7 @@ from numba import get_num_threads, njit
 
 from . import layout as L
 from .dynamics._rk4 import NONFINITE, OK, OUT_OF_BOUND
-from .dynamics.integrate import step_size
+from .dynamics.integrate import step_sizes
 from .gear import friction_coefficient, mesh_stiffness
 
 #: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
@@ -494,9 +494,8 @@ class _Plan:
     def __init__(self, p, omegas, h_max, lanes=LANES):
         T = 2.0 * np.pi / omegas
         # the direct path's step rule, so both engines take the same steps
-        steps = [step_size(t, h_max) for t in T]
-        self.N = np.array([int(n) for _, n in steps], dtype=np.int64)
-        self.H = np.array([h for h, _ in steps])
+        self.H, n = step_sizes(T, h_max)
+        self.N = n.astype(np.int64)
         self.W2 = omegas * omegas
         # costly frequencies first (threads take strided blocks), ties in grid order
         order = np.lexsort((np.arange(omegas.size), -self.N))

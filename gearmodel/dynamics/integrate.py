@@ -60,14 +60,22 @@ def schedule(period, h_max, n_transient, n_points, mode="exact"):
     return h, np.rint(k * per_period).astype(np.int64)
 
 
-def step_size(period, h_max, mode="exact"):
-    """Returns ``(h, steps per period)``: ``h = period / ceil(period / h_max)`` and an
-    integer count in "exact" mode, ``h = h_max`` and ``period / h_max`` in "nearest" mode.
+def step_sizes(periods, h_max, mode="exact"):
+    """Returns ``(h, steps per period)`` arrays for an array of periods:
+    ``h = period / ceil(period / h_max)`` and an integer count in "exact" mode, ``h = h_max``
+    and ``period / h_max`` in "nearest" mode (the rule of every sweep and trajectory).
     The arguments are assumed valid (see :func:`schedule`)."""
+    T = np.asarray(periods, dtype=np.float64)
     if mode == "exact":
-        n = int(np.ceil(period / h_max - 1e-12))
-        return period / n, float(n)
-    return h_max, period / h_max
+        n = np.ceil(T / h_max - 1e-12)
+        return T / n, n
+    return np.full(T.shape, float(h_max)), T / h_max
+
+
+def step_size(period, h_max, mode="exact"):
+    """Returns ``(h, steps per period)`` of one period (see :func:`step_sizes`)."""
+    h, n = step_sizes(np.array([period], dtype=np.float64), h_max, mode)
+    return float(h[0]), float(n[0])
 
 
 @dataclass(frozen=True)
