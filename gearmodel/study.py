@@ -21,7 +21,7 @@ CHAOS_THRESHOLD = 2e-3
 
 #: the sweeps' engine: the ensemble (tabulated forcing, :mod:`gearmodel.ensemble`) for
 #: every unperturbed case, the direct path for the perturbed ones; equal to the direct
-#: path to rounding (tests/test_ensemble.py; chapter 6 compares the two on a diagram)
+#: path to rounding (tests/test_ensemble.py; chapter 7 compares the two on a diagram)
 ENGINE = "auto"
 
 
@@ -135,23 +135,25 @@ def case_params(case):
     return CASES[case][1]
 
 
-def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=None):
+def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=None,
+            engine=ENGINE):
     """Returns the :class:`Diagram` of ``case`` under Settings ``s`` (cached).
 
     ``n_transient`` overrides the transient; ``params`` overrides the case's parameters;
-    ``omega_ref`` defaults to the fitted :func:`omega_ref`.
+    ``omega_ref`` defaults to the fitted :func:`omega_ref`; ``engine`` as for
+    :func:`gearmodel.bifurcation` (default :data:`ENGINE`).
     """
     _, p, _ = CASES[case]
     p = params if params is not None else p
     h = step(case, s, p)
     ntr = s.n_transient if n_transient is None else n_transient
     seed = s.seed if p.perturbed else None
-    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed, engine=ENGINE)
+    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed, engine=engine)
     curve = None
     lam = None
     if lyapunov:
         curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h,
-                                     seed, engine=ENGINE)
+                                     seed, engine=engine)
         lam = curve.lam
     regimes = bif.regimes(lam, chaos_threshold=CHAOS_THRESHOLD)
     return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
@@ -164,17 +166,9 @@ def engine_comparison(case, s, tol=1e-8):
     periodic, how many have section points equal within ``tol`` (relative to the largest
     |x|), the largest point and exponent differences among those, and the others as
     (w_h*, period, point difference, lambda direct, lambda ensemble)."""
-    _, p, _ = CASES[case]
-    h = step(case, s, p)
-    seed = s.seed if p.perturbed else None
-    out = {}
-    for engine in ("direct", "ensemble"):
-        bif = cache.bifurcation(p, s.omegas, s.n_transient, s.n_points, h, seed,
-                                engine=engine)
-        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h,
-                                     seed, engine=engine)
-        out[engine] = (bif, curve, bif.regimes(curve.lam, chaos_threshold=CHAOS_THRESHOLD))
-    (bd, cd, rd), (be, ce, re) = out["direct"], out["ensemble"]
+    dd, de = (diagram(case, s, engine=e) for e in ("direct", "ensemble"))
+    (bd, cd, rd), (be, ce, re) = (dd.bif, dd.curve, dd.regimes), (de.bif, de.curve,
+                                                                  de.regimes)
     periodic = np.flatnonzero([r.period > 0 for r in rd])
     scale = float(np.nanmax(np.abs(bd.points)))
     diff = np.array([np.max(np.abs(bd.points[j] - be.points[j])) / scale for j in periodic])
