@@ -48,6 +48,7 @@ import gearmodel as gm  # noqa: E402
 from gearmodel import ensemble  # noqa: E402
 from gearmodel import layout as L  # noqa: E402
 from gearmodel.dynamics import _rk4  # noqa: E402
+from gearmodel.dynamics._specialise import kernels  # noqa: E402
 
 import gear_py  # noqa: E402
 import variants as V  # noqa: E402
@@ -218,11 +219,10 @@ def numba_runner(kind, p, h):
     """Returns fn(x, n) -> status, advancing x in place by n steps with one variant."""
     w = np.empty((5, 10))
     if kind == "base":
-        return lambda x, n: _rk4._advance(gm.gear_rhs, x, p, 0.0, h, 0, n, NOISE, L.NOISE0,
-                                          BOUND, w)
+        adv = kernels(gm.gear_rhs).advance
+        return lambda x, n: adv(x, p, 0.0, h, 0, n, NOISE, L.NOISE0, BOUND, w)
     if kind == "rhs_other":
-        return lambda x, n: V.advance_copy(V.rhs_other_errors, x, p, 0.0, h, 0, n, NOISE,
-                                           L.NOISE0, BOUND, w)
+        return lambda x, n: V.advance_other(x, p, 0.0, h, 0, n, NOISE, L.NOISE0, BOUND, w)
     if kind == "global":
         adv = V.make_global_advance(gm.gear_rhs)
     elif kind == "global_numpy_errors":
@@ -232,14 +232,14 @@ def numba_runner(kind, p, h):
     return lambda x, n: adv(x, p, 0.0, h, 0, n, NOISE, L.NOISE0, BOUND, w)
 
 
-LOOP_ERROR_MODEL = V.error_model(_rk4._advance)
+LOOP_ERROR_MODEL = V.error_model(V.shipped_uncached.advance)
 VARIANTS = [
-    ("base", f"numba: gearmodel `_advance(gear_rhs, ...)` as shipped (gear_rhs "
-             f"error_model='{V.SHIPPED_ERROR_MODEL}')"),
+    ("base", f"numba: gearmodel `kernels(gear_rhs).advance` as shipped (gear_rhs "
+             f"error_model='{V.SHIPPED_ERROR_MODEL}', called out of line)"),
     ("rhs_other", f"numba variant: gear_rhs with error_model='{V.OTHER_ERROR_MODEL}' "
-                  f"(first-class, loop as shipped)"),
-    ("global", f"numba variant: RK4 loop calls gear_rhs as a global (IR-inlined; loop "
-               f"error_model='{LOOP_ERROR_MODEL}')"),
+                  f"(loop as shipped)"),
+    ("global", f"numba variant: gear_rhs IR-inlined into the RK4 loop (its fastmath "
+               f"flags lost; loop error_model='{LOOP_ERROR_MODEL}')"),
 ]
 if LOOP_ERROR_MODEL != "numpy":
     VARIANTS.append(("global_numpy_errors",
@@ -274,13 +274,19 @@ def diagnostics():
     """Inspects the compiled loops: is gear_rhs called out of line, and how many NRT
     reference-count calls sit in the rhs and in the loop."""
     rows = []
-    specs = [("base", _rk4._advance, "gearmodel.dynamics._rk4._advance", "gear_rhs"),
-             ("rhs_other", V.advance_copy, "gearmodel.dynamics._rk4.advance_copy",
+    # the kernels' names carry a suffix naming their right-hand side (_specialise)
+    specs = [("base", V.shipped_uncached.advance, "gearmodel.dynamics._rk4._advance__",
+              "gear_rhs"),
+             ("rhs_other", V.advance_other, "gearmodel.dynamics._rk4._advance__",
               V.RHS_OTHER_NAME)]
+    p = gm.GearParams.paper().pack(1.5)
     for kind, disp, loop_name, rhs_name in specs:
+        disp(gm.PAPER_X0.copy(), p, 0.0, 0.01, 0, 1, NOISE, L.NOISE0, BOUND,
+             np.empty((5, 10)))    # compile (these copies are never cached)
         funcs = llvm_functions(disp)
-        loop = funcs.get(loop_name)
-        rhs = next((v for k, v in funcs.items() if k.endswith("." + rhs_name)), None)
+        loop = next((v for k, v in funcs.items() if k.startswith(loop_name)), None)
+        rhs = next((v for k, v in funcs.items()
+                    if k.rsplit(".", 1)[-1].startswith(rhs_name + "__")), None)
         if loop is None:
             rows.append((kind, "n/a", "n/a", "n/a"))
             continue
@@ -1373,7 +1379,9 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
         f"{1 / sweep['static_bound']:.0%} of the work and the split caps the 2-thread "
         f"speed-up at about {sweep['static_bound']:.2f}x (step-count estimate) even on idle "
         f"cores; gearmodel's sweep kernel therefore strides the rows over the threads and "
-        f"integrates thread-private copies (gearmodel/dynamics/_sweep.py). Striding alone "
+        f"integrates thread-private copies (gearmodel/dynamics/_sweep.py), one call per "
+        f"Python thread over the GIL-free kernel (unlike a prange, numba caches it on "
+        f"disk). Striding alone "
         f"balances the work but makes neighbouring rows run at the same time on different "
         f"threads: their states X[j], X[j + 1] (80 bytes each, updated in place every step) "
         f"share a cache line, and that false sharing eats the gain (2s, CPU use ~2 but "
@@ -1394,7 +1402,9 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
     for kind, ncall, rhs_nrt, loop_nrt in diag:
         add(f"| {dict(VARIANTS)[kind]} | {ncall} | {rhs_nrt} | {loop_nrt} |")
     add("")
-    add("The rhs is a first-class argument, so numba's `inline='always'` does not apply: "
+    add("The shipped kernels call the rhs as a global through a copy that numba does not "
+        "inline at the IR level (gearmodel/dynamics/_specialise.py: inlined IR would be "
+        "lowered with the loop's floating-point flags, dropping gear_rhs's FMA contraction): "
         "every stage is an out-of-line call (the loop is unrolled/duplicated by LLVM, hence "
         "more call sites than the 4 stages). With the default error_model='python' the rhs "
         "keeps an incref/decref pair per array argument (3 + 3 atomic operations per call, "

@@ -11,15 +11,19 @@ call structure changed, so a variant always computes what gearmodel computes.
   not fire, and the compiled ``gear_rhs`` keeps an ``NRT_incref``/``NRT_decref`` pair
   (atomic operations) on each of its three array arguments: 24 atomics per RK4 step.
   ``error_model="numpy"`` removes them (gearmodel switched to it during this work).
-* ``advance_copy``: a copy of ``_advance`` used to run the variant right-hand sides (so
-  the benchmark never adds bench-made specialisations to gearmodel's own kernels).
-* ``make_global_advance(rhs)``: the same RK4 loop with ``rhs`` a closure constant instead
-  of a first-class argument, so numba's ``inline="always"`` inlines it at IR level.
-* ``sweep_run_strided`` / ``sweep_strided``: the bifurcation sweep kernel with ``prange``
-  over strided slices of the rows, so the static, contiguous per-thread split of
-  ``prange`` gets a balanced mix of cheap (high omega, few steps per period) and costly
-  (low omega) rows; ``sweep_run_strided_private`` also integrates a thread-private copy
-  of each row's state (no false sharing between neighbouring rows).
+* ``advance_other``: gearmodel's ``_advance`` compiled for ``rhs_other_errors``
+  (``compile_kernels(..., cache=False)``: the benchmark never adds bench-made entries to
+  gearmodel's disk cache). ``shipped_uncached``: the shipped kernels compiled afresh, so
+  their LLVM can be inspected (code loaded from the disk cache carries none).
+* ``make_global_advance(rhs)``: the same RK4 loop with ``rhs`` IR-inlined: the shipped
+  kernels call ``rhs`` as a global too, but through a copy numba does not inline at the IR
+  level, which keeps ``rhs``'s own floating-point flags (inlined IR is lowered with the
+  caller's flags, here without FMA contraction, so the results differ in the last bits).
+* ``sweep_run_strided`` / ``sweep_strided``: the bifurcation sweep as a numba ``prange``
+  over strided slices of the rows (the shipped sweep runs the same strided slices on
+  Python threads, which numba can cache on disk); ``sweep_run_strided_private`` also
+  integrates a thread-private copy of each row's state (no false sharing between
+  neighbouring rows), as the shipped kernel does.
 * ``EnsembleVariant(**changes)``: ``gearmodel.ensemble`` with its block kernel compiled
   with changed options, e.g. ``_nrt=False`` (no reference counting: numba's refcount
   pruning leaves atomic NRT_incref/NRT_decref calls in the time loop of
@@ -37,7 +41,8 @@ from numba import njit
 
 import gearmodel as gm
 from gearmodel import layout as L
-from gearmodel.dynamics import _rk4, _sweep
+from gearmodel.dynamics import _rk4
+from gearmodel.dynamics._specialise import compile_kernels
 
 OK = _rk4.OK
 
@@ -76,9 +81,12 @@ RHS_OTHER_NAME = f"gear_rhs_{OTHER_ERROR_MODEL}_errors"
 rhs_other_errors = njit(**_options(gm.gear_rhs, error_model=OTHER_ERROR_MODEL))(
     _clone(gm.gear_rhs.py_func, RHS_OTHER_NAME))
 
-#: a copy of _advance (same options), for the variant right-hand sides
-advance_copy = njit(**_options(_rk4._advance))(_clone(_rk4._advance.py_func,
-                                                      "advance_copy"))
+#: gearmodel's _advance compiled for the variant right-hand side (never cached)
+advance_other = compile_kernels(rhs_other_errors, cache=False).advance
+#: the shipped kernels for gear_rhs, compiled afresh (never cached) for inspection
+shipped_uncached = compile_kernels(gm.gear_rhs, cache=False)
+#: the shipped per-row trajectory kernel, called by the prange sweep variants
+_run_gear = compile_kernels(gm.gear_rhs, cache=False).run
 
 
 def make_global_advance(rhs, **changes):
@@ -90,8 +98,8 @@ def make_global_advance(rhs, **changes):
     """
     check = _rk4._check
     load_noise = _rk4._load_noise
-    step_opts = _options(_rk4._rk4_step, **changes)
-    adv_opts = _options(_rk4._advance, **changes)
+    step_opts = _options(shipped_uncached.rk4_step, **changes)
+    adv_opts = _options(shipped_uncached.advance, **changes)
 
     @njit(**step_opts)
     def step(t, h, x, p, w):
@@ -129,12 +137,12 @@ def make_global_advance(rhs, **changes):
     return advance_global
 
 
-def _sweep_run_strided(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bound, S,
-                       K, status, out):
-    """``gearmodel.dynamics._sweep._sweep_run`` with one change: ``prange`` runs over
-    ``nc = number of threads`` strided slices (rows c, c + nc, ...) instead of over the
-    rows, so the static split hands every thread the same mix of cheap and costly rows.
-    Each row still reads and writes only its own slots: results are bitwise the same.
+def _sweep_run_strided(X, P, t0, H, i_start, i_end, noise, noise_offset, bound, S, K,
+                       status, out):
+    """The bifurcation sweep as a numba ``prange`` over ``nc = number of threads`` strided
+    slices (rows c, c + nc, ...), so the static split hands every thread the same mix of
+    cheap and costly rows (the split the shipped Python threads use). Each row still reads
+    and writes only its own slots: results are bitwise the same.
     Neighbouring rows now run at the same time on different threads, and the state X[j]
     (80 bytes) is updated in place every step: rows j and j + 1 share a cache line."""
     nv = X.shape[0]
@@ -145,14 +153,14 @@ def _sweep_run_strided(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset, bo
         for j in range(c, nv, nc):
             if status[j] != OK:
                 continue
-            k, st = _rk4._run(rhs, X[j], P[j], t0, H[j], i_start, i_end, noise[j],
+            k, st = _run_gear(X[j], P[j], t0, H[j], i_start, i_end, noise[j],
                               noise_offset, bound, S[j], K[j], out[j], w)
             K[j] = k
             status[j] = st
 
 
-def _sweep_run_strided_private(rhs, X, P, t0, H, i_start, i_end, noise, noise_offset,
-                               bound, S, K, status, out):
+def _sweep_run_strided_private(X, P, t0, H, i_start, i_end, noise, noise_offset, bound,
+                               S, K, status, out):
     """:func:`_sweep_run_strided`, but each thread integrates a private copy of the state
     (copied in before and out after the row), so the per-step writes never touch a cache
     line shared with another thread's row (no false sharing). Bitwise the same results."""
@@ -167,7 +175,7 @@ def _sweep_run_strided_private(rhs, X, P, t0, H, i_start, i_end, noise, noise_of
                 continue
             for a in range(n):
                 x[a] = X[j, a]
-            k, st = _rk4._run(rhs, x, P[j], t0, H[j], i_start, i_end, noise[j],
+            k, st = _run_gear(x, P[j], t0, H[j], i_start, i_end, noise[j],
                               noise_offset, bound, S[j], K[j], out[j], w)
             for a in range(n):
                 X[j, a] = x[a]
@@ -175,9 +183,9 @@ def _sweep_run_strided_private(rhs, X, P, t0, H, i_start, i_end, noise, noise_of
             status[j] = st
 
 
-sweep_run_strided = njit(**_options(_sweep._sweep_run))(
+sweep_run_strided = njit(**_options(shipped_uncached.sweep_run, parallel=True))(
     _clone(_sweep_run_strided, "sweep_run_strided"))
-sweep_run_strided_private = njit(**_options(_sweep._sweep_run))(
+sweep_run_strided_private = njit(**_options(shipped_uncached.sweep_run, parallel=True))(
     _clone(_sweep_run_strided_private, "sweep_run_strided_private"))
 
 
@@ -199,7 +207,7 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
     K = np.zeros(nv, dtype=np.int64)
     status = np.zeros(nv, dtype=np.int64)
     kernel = sweep_run_strided_private if private else sweep_run_strided
-    kernel(gm.gear_rhs, X, P, 0.0, H, 0, int(S.max()), np.zeros((nv, 0, 1)), L.NOISE0,
+    kernel(X, P, 0.0, H, 0, int(S.max()), np.zeros((nv, 0, 1)), L.NOISE0,
            p.bound, S, K, status, out)
     return out, status
 

@@ -201,7 +201,8 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     the stroboscopic samples k = n_transient, ..., n_transient + n_points - 1, from the same
     initial state ``x0`` (the paper's by default; no continuation, note 22).
 
-    Parallel over frequencies (numba prange); bitwise independent of the thread count.
+    Parallel over frequencies (Python threads over GIL-free numba kernels); bitwise
+    independent of the thread count.
     Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
     ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run unperturbed models on tabulated
     forcing, several times faster and equal to "direct" to rounding.

@@ -30,14 +30,14 @@ thread count. Requires an unperturbed model, integer tooth numbers and "exact" s
 """
 
 import math
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-from numba import get_num_threads, njit
+from numba import njit
 
 from . import layout as L
 from .dynamics._rk4 import NONFINITE, OK, OUT_OF_BOUND
 from .dynamics.integrate import step_sizes
+from .dynamics.threads import strided
 from .gear import friction_coefficient, mesh_stiffness
 
 #: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
@@ -319,8 +319,8 @@ def _first(blocks, b, l):
 # the caller), and without numba's reference counting the arrays passed to the inlined
 # helpers cost no incref/decref calls per step (44% of the time in perf;
 # bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
-# (_threads), which unlike a numba prange lets numba cache them on disk, so a new process
-# does not recompile them (about 25 s per process otherwise).
+# (dynamics.threads.strided), which unlike a numba prange lets numba cache them on disk,
+# so a new process does not recompile them (about 25 s per process otherwise).
 @njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
 def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit, z1,
                     z2, tpass, pk, X0, n_transient, n_points, bound, out, status_out, X, A,
@@ -367,8 +367,8 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
 # the caller), and without numba's reference counting the arrays passed to the inlined
 # helpers cost no incref/decref calls per step (44% of the time in perf;
 # bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
-# (see _threads), which unlike numba's prange lets numba cache them on disk, so a new
-# process does not recompile them (25 s per process otherwise).
+# (see dynamics.threads.strided), which unlike numba's prange lets numba cache them on
+# disk, so a new process does not recompile them (25 s per process otherwise).
 _FLUSH = 1e-200
 
 
@@ -471,21 +471,6 @@ def _buffers():
             f(10 * L8), f(2 * L8))
 
 
-def _threads(kernel, nb, *args):
-    """Runs ``kernel(first, stride, *args, *buffers)`` on ``numba.get_num_threads()``
-    Python threads, thread ``th`` taking blocks th, th + nc, ... (blocks are sorted by
-    cost). Every block writes only its own frequencies' slots, so results do not depend on
-    the thread count."""
-    nc = max(1, min(nb, get_num_threads()))
-    if nc == 1:
-        kernel(0, 1, *args, *_buffers())
-        return
-    with ThreadPoolExecutor(nc) as ex:
-        futures = [ex.submit(kernel, th, nc, *args, *_buffers()) for th in range(nc)]
-        for fut in futures:
-            fut.result()
-
-
 class _Plan:
     """Frequencies in blocks of LANES, sorted by their number of steps per period N (so
     a block's lanes need about the same number of steps), with one forcing table per
@@ -536,9 +521,9 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     plan = _Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
-    _threads(_section_blocks, plan.blocks.shape[0], *plan.args(),
-             np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_points, bound, out,
-             status)
+    strided(_section_blocks, plan.blocks.shape[0], *plan.args(),
+            np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_points, bound, out,
+            status, buffers=_buffers)
     return out, status, plan.H
 
 
@@ -548,7 +533,7 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=
     plan = _Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
-    _threads(_benettin_blocks, plan.blocks.shape[0], *plan.args(),
-             np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_periods, d0, bound,
-             lam, status)
+    strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(),
+            np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_periods, d0, bound,
+            lam, status, buffers=_buffers)
     return lam, status

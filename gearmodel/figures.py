@@ -18,7 +18,7 @@ PORTRAITS = {7: ("baseline", (110, 170, 200, 232, 243, 265)),
              14: ("kw_0.248", (110, 170, 192, 214, 234, 240)),
              23: ("coulomb", (110, 174, 192, 206, 220, 237, 273)),
              33: ("smoothed", (110, 174, 192, 210, 230, 273)),
-             40: ("perturbed", (110, 200, 232, 238, 285))}
+             40: ("perturbed", tuple(int(w) for w in ps.SECTION_OMEGAS))}
 #: the friction-law figures: number -> case
 FRICTION = {21: "coulomb", 31: "smoothed"}
 #: bifurcation diagrams under a raised load perturbation

@@ -146,9 +146,9 @@ def cached_row(p, omegas, s):
 
 def warm(p=None, engine="auto"):
     """Compiles the sweep kernels a map of ``p`` with ``engine`` runs on, in this process
-    (a one-point, few-period map row; both engines when ``p`` is None). The direct
-    path's kernels take the right-hand side as an argument and are compiled in every
-    process (about 13 s); the ensemble's come from numba's disk cache."""
+    (a one-point, few-period map row; both engines when ``p`` is None). Both engines'
+    kernels come from numba's disk cache once compiled on the machine (the direct path's
+    through :func:`gearmodel.dynamics._specialise.kernels`)."""
     engines = ("direct", "ensemble") if p is None else (api.engine_used(p, engine),)
     q = GearParams.paper() if p is None else p
     for e in engines:

@@ -159,6 +159,32 @@ def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=Non
     return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
 
 
+def _band(d, end):
+    return f"{analysis.chaotic_band(d.paper_omega, d.regimes)[end]:.1f}"
+
+
+#: the columns :func:`summary` can report for a diagram, with how each is computed
+SUMMARY_COLUMNS = {
+    "first period-4": lambda d: f"{analysis.first_period(d.paper_omega, d.regimes, 4):.1f}",
+    "first chaos": lambda d: _band(d, 0),
+    "last chaos": lambda d: _band(d, 1),
+    "chaotic fraction": lambda d: f"{np.mean(d.curve.lam > CHAOS_THRESHOLD):.2f}",
+    "periodic fraction": lambda d: f"{np.mean([r.period > 0 for r in d.regimes]):.2f}",
+    "diverged": lambda d: int(d.bif.diverged.sum()),
+}
+
+
+def summary(diagrams, columns):
+    """Returns one row ``(case, value, ...)`` per :class:`Diagram`, the values of
+    ``columns`` (names of :data:`SUMMARY_COLUMNS`; on the paper's frequency axis, chaos
+    as in the regimes: exponent above :data:`CHAOS_THRESHOLD`)."""
+    unknown = [c for c in columns if c not in SUMMARY_COLUMNS]
+    if unknown:
+        raise ValueError(f"unknown summary column(s) {unknown}; known: "
+                         f"{', '.join(SUMMARY_COLUMNS)}")
+    return [(d.case, *(SUMMARY_COLUMNS[c](d) for c in columns)) for d in diagrams]
+
+
 def engine_comparison(case, s, tol=1e-8):
     """Returns a dict comparing the ensemble and the direct engine on ``case`` under
     Settings ``s`` (both cached): the number of frequencies, whether the statuses are

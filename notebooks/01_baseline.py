@@ -32,7 +32,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, plotting, study
+from gearmodel import analysis, claims, figures, plotting, study
 
 plotting.use()
 p = gm.GearParams.paper(k_w=k_w, bearing=bearing, e_v=e_v, sampling=sampling)
@@ -97,7 +97,8 @@ for wp in (110, 170, 200, 232, 243, 265):
 # the transient and (b) 100 successive stroboscopic samples.
 
 # %%
-for fig_no, wp in zip(range(7, 13), (110, 170, 200, 232, 243, 265)):
+_, ws = figures.PORTRAITS[7]      # the paper's w of figures 7, 8, ...
+for fig_no, wp in enumerate(ws, 7):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp} (w_h* = {wp / ref:.3f})")
     plt.show()
@@ -117,22 +118,23 @@ cases = ["baseline", "bearing_0.8", "bearing_1.5", "ev_0.5", "mesh_mean_1.0",
          "literal_signs"]
 diagrams = [study.diagram(case, SS, omega_ref=ref) for case in cases]
 plotting.small_multiples(diagrams, [study.CASES[c][0] for c in cases], ref)
-summary = []
-for case, dd in zip(cases, diagrams):
-    lo_c, hi_c = analysis.chaotic_band(dd.paper_omega, dd.regimes)
-    summary.append((case, f"{analysis.first_period(dd.paper_omega, dd.regimes, 4):.1f}",
-                    f"{lo_c:.1f}", f"{hi_c:.1f}", int(dd.bif.diverged.sum())))
+columns = ("first period-4", "first chaos", "last chaos", "diverged")
+summary = study.summary(diagrams, columns)
 plt.show()
 plotting.caption("6 (sensitivity)", "The diagram of figure 6(a) under other readings of "
                  "the paper's gaps, on the same fitted axis.")
 
 # %%
-plotting.table(summary, ("case", "first period-4", "first chaos", "last chaos", "diverged"))
+plotting.table(summary, ("case",) + columns)
 
 # %% tags=["nbval-check"]
 # NBVAL_CHECK_OUTPUT
 for row in summary:
     print(*row)
+
+# %% [markdown]
+# The signs as printed (last panel) diverge at every frequency: the printed sign of the
+# mesh force in equation (11) is a negative stiffness (chapter 6 shows the growth rate).
 
 # %% [markdown]
 # ## The paper's claims for this section

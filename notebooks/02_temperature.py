@@ -32,7 +32,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, plotting, study
+from gearmodel import analysis, claims, figures, plotting, study
 
 plotting.use()
 p = gm.GearParams.paper(k_w=k_w, kw_mode=kw_mode)
@@ -69,7 +69,8 @@ for name, dd in (("k_w = 0", base), (f"k_w = {k_w:g}", d), (f"k_w = {k_w_large:g
 # ## Figures 14–19: phase trajectories and Poincaré maps, $k_w = 0.248$
 
 # %%
-for fig_no, wp in zip(range(14, 20), (110, 170, 192, 214, 234, 240)):
+_, ws = figures.PORTRAITS[14]     # the paper's w of figures 14, 15, ...
+for fig_no, wp in enumerate(ws, 14):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp}, k_w = {k_w:g}")
     plt.show()
@@ -97,11 +98,7 @@ plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}. Readings: "
 phase_cases = ("kw_0.248_phase", "kw_0.32_phase")
 diagrams = [study.diagram(case, SS, omega_ref=ref) for case in phase_cases]
 plotting.small_multiples(diagrams, [study.CASES[c][0] for c in phase_cases], ref)
-rows = []
-for case, dd in zip(phase_cases, diagrams):
-    lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
-    rows.append((case, f"{lo:.1f}", f"{hi:.1f}",
-                 f"{np.mean(dd.curve.lam > study.CHAOS_THRESHOLD):.2f}"))
+rows = study.summary(diagrams, ("first chaos", "last chaos", "chaotic fraction"))
 plt.show()
 plotting.caption("13/20 (phase reading)", "Figures 13(a) and 20(a) with k_w read as a phase.")
 

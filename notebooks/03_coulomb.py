@@ -34,7 +34,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, plotting, study
+from gearmodel import analysis, claims, figures, plotting, study
 
 plotting.use()
 p = gm.GearParams.paper(friction="coulomb", mu0=mu0, t_pass=t_pass)
@@ -84,7 +84,8 @@ for wp in (110, 174, 192, 206, 220, 237, 273):
 # ## Figures 23–29: phase trajectories and Poincaré maps
 
 # %%
-for fig_no, wp in zip(range(23, 30), (110, 174, 192, 206, 220, 237, 273)):
+_, ws = figures.PORTRAITS[23]     # the paper's w of figures 23, 24, ...
+for fig_no, wp in enumerate(ws, 23):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp}, Coulomb friction")
     plt.show()
@@ -113,18 +114,15 @@ plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings:
 sens = (("coulomb_t0.054", ST), ("coulomb_mu0.991", SS))
 diagrams = [study.diagram(case, s, omega_ref=ref) for case, s in sens]
 plotting.small_multiples(diagrams, [study.CASES[c][0] for c, _ in sens], ref)
-rows = []
-for (case, _), dd in zip(sens, diagrams):
-    lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
-    per = np.mean([r.period > 0 for r in dd.regimes])
-    rows.append((case, f"{lo:.1f}", f"{hi:.1f}", f"{per:.2f}", int(dd.bif.diverged.sum())))
+columns = ("first chaos", "last chaos", "periodic fraction", "diverged")
+rows = study.summary(diagrams, columns)
 plt.show()
 plotting.caption("22 (sensitivity)", "Figure 22(a) with the passage-time reading t = 0.054 "
                  "and with mu0 = 0.991.")
 
 # %% tags=["nbval-check"]
 # NBVAL_CHECK_OUTPUT
-print("case, first chaos, last chaos, periodic fraction, diverged")
+print(", ".join(("case",) + columns))
 for row in rows:
     print(*row)
 

@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, plotting, study
+from gearmodel import analysis, claims, figures, plotting, study
 
 plotting.use()
 p = gm.GearParams.paper(friction="smoothed", mu0=mu0, kappa=kappa, t_pass=t_pass)
@@ -80,7 +80,8 @@ for wp in (110, 174, 192, 210, 230, 273):
 # ## Figures 33–38: phase trajectories and Poincaré maps
 
 # %%
-for fig_no, wp in zip(range(33, 39), (110, 174, 192, 210, 230, 273)):
+_, ws = figures.PORTRAITS[33]     # the paper's w of figures 33, 34, ...
+for fig_no, wp in enumerate(ws, 33):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp}, smoothed Coulomb")
     plt.show()

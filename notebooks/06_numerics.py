@@ -118,8 +118,9 @@ for case, s in (("baseline", S), ("kw_0.248", S), ("kw_0.32", S), ("coulomb", S)
                 ("smoothed", S), ("coulomb_mu0.991", SS), ("nearest", SS),
                 ("literal_signs", SS)):
     dd = study.diagram(case, s, omega_ref=ref)
+    finite = np.isfinite(dd.bif.points)
     rows.append((case, dd.bif.omega.size, int(dd.bif.diverged.sum()),
-                 f"{np.nanmax(np.abs(dd.bif.points)):.2f}"))
+                 f"{np.abs(dd.bif.points[finite]).max():.2f}" if finite.any() else "-"))
 plotting.table(rows, ("case", "frequencies", "diverged", "max |x_i| at the section"))
 
 # %% tags=["nbval-check"]
@@ -130,9 +131,28 @@ for row in rows:
 # %% [markdown]
 # A damped system with bounded forcing and piecewise-linear restoring forces stays bounded
 # (its energy is dissipated faster than the forcing can feed it once the amplitude exceeds
-# the dead zones), and no diagram with the paper's friction coefficient leaves the bound:
-# what the paper calls "divergent and uncontrollable" alongside a positive exponent is
-# chaos. The exception is the literal $\mu_0 = 0.991$ (the table's "diverged" column): the
+# the dead zones), and no diagram with the paper's friction coefficient and our reading of
+# the signs leaves the bound: what the paper calls "divergent and uncontrollable" alongside
+# a positive exponent is chaos.
+#
+# **The signs as printed diverge at every frequency** (the "literal_signs" row). With the
+# printed $+\eta_{11} f_h(x_9)$ in equation (11) (model note 2), the mesh force pushes the
+# pinion the way that deepens the mesh deflection: a negative stiffness. The frozen-time
+# linearisation with every clearance closed then has an eigenvalue with a positive real
+# part (below, the largest over a mesh period, from the model's Jacobian), so the contact
+# motion grows exponentially whatever the forcing does. This is why the book reads the
+# sign by Newton's third law, and it is not the paper's divergence, which sets in only
+# above a frequency.
+
+# %% tags=["nbval-check"]
+# NBVAL_CHECK_OUTPUT
+for ms in ("corrected", "literal"):
+    rate = analysis.contact_growth_rate(study.case_params("baseline").replace(mesh_sign=ms),
+                                        1.5)
+    print(f"mesh_sign = {ms!r}: growth rate in contact {rate:+.4f} per unit time")
+
+# %% [markdown]
+# The other exception is the literal $\mu_0 = 0.991$ (the table's "diverged" column): the
 # friction force $\mu(t) W$, $W$ the normal mesh force, is then almost as large as $W$
 # itself. It drives the bearing equations in $x$ with that force, and in the $x_{10}$
 # equation, where the mesh force appears three times, it takes away about a third of the

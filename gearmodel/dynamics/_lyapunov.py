@@ -20,14 +20,18 @@ import numpy as np
 from numba import njit
 
 from ._rk4 import OK, _check, _load_noise, _rk4_step
+from ._specialise import template
+
+# bound in each compiled copy (see _specialise.kernels)
+rhs = jac = None
 
 # components below this are flushed to zero at each renormalisation: tangent components
 # that decay into subnormal numbers make the arithmetic many times slower
 _FLUSH = 1e-200
 
 
-@njit(cache=False, error_model="numpy")
-def _benettin(rhs, x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, noise,
+@template(_nrt=False)
+def _benettin(x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, noise,
               noise_offset, bound, acc, w):
     """Returns the status after advancing over the steps ``[i_start, min(i_end, i_stop))``.
 
@@ -44,13 +48,13 @@ def _benettin(rhs, x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, no
         if i == i_acc:
             for j in range(n):
                 y[j] = x[j] + e
-        _rk4_step(rhs, t, h, x, p, w)
+        _rk4_step(t, h, x, p, w)
         st = _check(x, bound)
         if st != OK:
             return st
         if i < i_acc:
             continue
-        _rk4_step(rhs, t, h, y, p, w)
+        _rk4_step(t, h, y, p, w)
         if (i + 1 - i_acc) % renorm == 0:
             d2 = 0.0
             for j in range(n):
@@ -77,8 +81,8 @@ def _benettin(rhs, x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, no
     return OK
 
 
-@njit(cache=False, inline="always", fastmath={"contract"}, error_model="numpy")
-def _jq(jac, t, x, p, J, Q, out):
+@template(inline="always", fastmath={"contract"})
+def _jq(t, x, p, J, Q, out):
     # out = J(t, x) @ Q, written without temporaries
     jac(t, x, p, J)
     n = Q.shape[0]
@@ -91,8 +95,8 @@ def _jq(jac, t, x, p, J, Q, out):
             out[a, b] = s
 
 
-@njit(cache=False, fastmath={"contract"}, error_model="numpy")
-def _rk4_tangent_step(rhs, jac, t, h, x, Q, p, w, W, J):
+@template(fastmath={"contract"}, _nrt=False)
+def _rk4_tangent_step(t, h, x, Q, p, w, W, J):
     """Advances the state ``x`` and the tangent matrix ``Q`` by one RK4 step in place.
 
     ``w`` is a (5, n) work array for the state, ``W`` a (5, n, m) one for the tangent
@@ -104,25 +108,25 @@ def _rk4_tangent_step(rhs, jac, t, h, x, Q, p, w, W, J):
     Qt = W[4]
     hh = 0.5 * h
     rhs(t, x, p, w[0])
-    _jq(jac, t, x, p, J, Q, W[0])
+    _jq(t, x, p, J, Q, W[0])
     for a in range(n):
         xt[a] = x[a] + hh * w[0, a]
         for b in range(m):
             Qt[a, b] = Q[a, b] + hh * W[0, a, b]
     rhs(t + hh, xt, p, w[1])
-    _jq(jac, t + hh, xt, p, J, Qt, W[1])
+    _jq(t + hh, xt, p, J, Qt, W[1])
     for a in range(n):
         xt[a] = x[a] + hh * w[1, a]
         for b in range(m):
             Qt[a, b] = Q[a, b] + hh * W[1, a, b]
     rhs(t + hh, xt, p, w[2])
-    _jq(jac, t + hh, xt, p, J, Qt, W[2])
+    _jq(t + hh, xt, p, J, Qt, W[2])
     for a in range(n):
         xt[a] = x[a] + h * w[2, a]
         for b in range(m):
             Qt[a, b] = Q[a, b] + h * W[2, a, b]
     rhs(t + h, xt, p, w[3])
-    _jq(jac, t + h, xt, p, J, Qt, W[3])
+    _jq(t + h, xt, p, J, Qt, W[3])
     h6 = h / 6.0
     for a in range(n):
         x[a] = x[a] + h6 * (w[0, a] + 2.0 * w[1, a] + 2.0 * w[2, a] + w[3, a])
@@ -159,8 +163,8 @@ def _gram_schmidt(Q, acc):
                 Q[a, b] = 1.0 if a == b else 0.0
 
 
-@njit(cache=False, error_model="numpy")
-def _qr_spectrum(rhs, jac, x, Q, p, t0, h, i_start, i_end, renorm, noise, noise_offset,
+@template(_nrt=False)
+def _qr_spectrum(x, Q, p, t0, h, i_start, i_end, renorm, noise, noise_offset,
                  bound, acc, w, W, J):
     """Returns the status after a segment of the QR method.
 
@@ -169,7 +173,7 @@ def _qr_spectrum(rhs, jac, x, Q, p, t0, h, i_start, i_end, renorm, noise, noise_
     m = Q.shape[1]
     for i in range(i_start, i_end):
         _load_noise(p, noise, i - i_start, noise_offset)
-        _rk4_tangent_step(rhs, jac, t0 + i * h, h, x, Q, p, w, W, J)
+        _rk4_tangent_step(t0 + i * h, h, x, Q, p, w, W, J)
         st = _check(x, bound)
         if st != OK:
             return st

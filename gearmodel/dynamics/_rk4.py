@@ -2,21 +2,19 @@
 
 Every kernel here is private, writes into arrays it is given and allocates nothing in its
 inner loop. A right-hand side is any ``@njit`` function ``rhs(t, x, p, out)`` that writes
-dx/dt into ``out``; it is passed as a first-class argument, so numba compiles one
-specialisation per right-hand side.
+dx/dt into ``out``. The kernels that step it are templates calling the global name
+``rhs``: :func:`gearmodel.dynamics._specialise.kernels` compiles one copy per right-hand
+side (``kernels(rhs).run``), which numba can cache on disk (a kernel taking the function
+as an argument it cannot).
 
 Time is always computed as ``t0 + i * h`` (never accumulated), so a sample taken after
 ``N`` steps of ``h = T / N`` falls on ``t0 + T`` to rounding error, however long the run.
 
-Kernels that take a right-hand side are not cached on disk (``cache=False``): numba keys
-a cache index by the argument types, here the right-hand side's own function type, and an
-index holding one that a later process cannot import (a function defined in a notebook or
-a test) makes every later save of that index fail ("underlying object has vanished").
-Binding the function as a global instead makes the code uncacheable ("dynamic globals").
-So each process compiles its kernels once, about 5 s per kernel and right-hand side.
-
 Every kernel uses numba's ``error_model="numpy"`` (no Python division-by-zero checks in
 the hot loop, which cost a quarter of the step time; the results are bitwise the same).
+The stepping kernels are compiled without numba's reference counting (``_nrt=False``):
+they allocate nothing, and the views ``w[0]`` ... ``w[4]`` of the work array otherwise
+cost atomic incref/decref calls in every step (bench/RESULTS.md; bitwise the same).
 
 Random perturbations are never drawn here: a caller passes a ``noise`` block with one row
 per step of the segment; before step ``i`` the row is copied into ``p[noise_offset:]``, so
@@ -26,6 +24,11 @@ the right-hand side sees it as ordinary parameters, held over the whole step.
 import numpy as np
 from numba import njit
 
+from ._specialise import template
+
+# bound to a right-hand side in each compiled copy (see _specialise.kernels)
+rhs = None
+
 # status codes shared by every kernel and wrapper
 OK = 0
 NONFINITE = 1   # the state became NaN or inf
@@ -34,8 +37,8 @@ OUT_OF_BOUND = 2  # some |x_i| exceeded the divergence bound
 STATUS_NAMES = {OK: "ok", NONFINITE: "diverged (non-finite)", OUT_OF_BOUND: "diverged (bound)"}
 
 
-@njit(cache=False, inline="always", fastmath={"contract"}, error_model="numpy")
-def _rk4_step(rhs, t, h, x, p, w):
+@template(inline="always", fastmath={"contract"})
+def _rk4_step(t, h, x, p, w):
     """Advances ``x`` in place by one RK4 step of size ``h`` from time ``t``.
 
     ``w`` is a (5, n) work array: rows 0-3 hold the stages, row 4 the trial state.
@@ -82,8 +85,8 @@ def _load_noise(p, noise, row, noise_offset):
             p[noise_offset + j] = noise[row, j]
 
 
-@njit(cache=False, error_model="numpy")
-def _run(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, samples, k, out, w):
+@template(_nrt=False)
+def _run(x, p, t0, h, i_start, i_end, noise, noise_offset, bound, samples, k, out, w):
     """Returns ``(k, status)`` after advancing ``x`` from step ``i_start`` to ``i_end``.
 
     The state after step index ``s`` (i.e. at time ``t0 + s*h``) is written to ``out[k]``
@@ -102,7 +105,7 @@ def _run(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, samples, 
         if k >= ns:
             break
         _load_noise(p, noise, i - i_start, noise_offset)
-        _rk4_step(rhs, t0 + i * h, h, x, p, w)
+        _rk4_step(t0 + i * h, h, x, p, w)
         st = _check(x, bound)
         if st != OK:
             for kk in range(k, ns):
@@ -116,12 +119,12 @@ def _run(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, samples, 
     return k, OK
 
 
-@njit(cache=False, error_model="numpy")
-def _advance(rhs, x, p, t0, h, i_start, i_end, noise, noise_offset, bound, w):
+@template(_nrt=False)
+def _advance(x, p, t0, h, i_start, i_end, noise, noise_offset, bound, w):
     """Returns the status after advancing ``x`` in place from step ``i_start`` to ``i_end``."""
     for i in range(i_start, i_end):
         _load_noise(p, noise, i - i_start, noise_offset)
-        _rk4_step(rhs, t0 + i * h, h, x, p, w)
+        _rk4_step(t0 + i * h, h, x, p, w)
         st = _check(x, bound)
         if st != OK:
             return st

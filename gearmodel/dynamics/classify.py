@@ -10,6 +10,7 @@ status is not "ok", is "diverged".
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .. import _validate as v
 
@@ -30,21 +31,59 @@ class Regime:
         return f"period-{self.period}" if self.period > 0 else self.label
 
 
+@njit(cache=True, error_model="numpy")
+def _first_period(pts, tol, max_period):
+    """Returns the smallest n <= max_period with max |pts[k+n] - pts[k]| <= tol over every
+    k and coordinate, or 0 (the exact comparisons numpy would make, without its per-call
+    cost: a diagram classifies ~1000 sequences each time it is loaded)."""
+    n, d = pts.shape
+    for per in range(1, max_period + 1):
+        ok = True
+        for k in range(n - per):
+            for j in range(d):
+                if not abs(pts[k + per, j] - pts[k, j]) <= tol:
+                    ok = False
+                    break
+            if not ok:
+                break
+        if ok:
+            return per
+    return 0
+
+
+@njit(cache=True, error_model="numpy")
+def _count_distinct(pts, tol):
+    # greedy clustering in the max-norm: a point is kept if it is farther than tol from
+    # every point kept before it
+    n, d = pts.shape
+    kept = np.empty(n, dtype=np.int64)
+    m = 0
+    for i in range(n):
+        new = True
+        for a in range(m):
+            q = kept[a]
+            close = True
+            for j in range(d):
+                # "not <=" so that a NaN difference counts as far, as max(...) <= tol does
+                if not abs(pts[i, j] - pts[q, j]) <= tol:
+                    close = False
+                    break
+            if close:
+                new = False
+                break
+        if new:
+            kept[m] = i
+            m += 1
+    return m
+
+
 def count_distinct(points, tol):
     """Returns the number of points that differ from every earlier kept point by > tol
     (max-norm; greedy clustering)."""
     pts = np.asarray(points, dtype=np.float64)
     if pts.ndim == 1:
         pts = pts[:, None]
-    # all pairwise max-norm distances at once (|a - b| == |b - a| exactly, so these are
-    # the numbers a point-by-point comparison would compute); the greedy pass then only
-    # indexes them (a diagram classifies ~1000 sequences each time it is loaded)
-    close = np.max(np.abs(pts[:, None, :] - pts[None, :, :]), axis=2) <= tol
-    kept = []
-    for i in range(pts.shape[0]):
-        if not close[i, kept].any():
-            kept.append(i)
-    return len(kept)
+    return int(_count_distinct(np.ascontiguousarray(pts), float(tol)))
 
 
 def classify(points, status="ok", lyapunov=None, rtol=1e-4, atol=1e-6, max_period=32,
@@ -64,10 +103,10 @@ def classify(points, status="ok", lyapunov=None, rtol=1e-4, atol=1e-6, max_perio
         return Regime("diverged", 0, 0)
     size = float(np.max(np.ptp(pts, axis=0)))
     tol = atol + rtol * size
-    n = pts.shape[0]
-    for per in range(1, min(max_period, n - 1) + 1):
-        if np.max(np.abs(pts[per:] - pts[:-per])) <= tol:
-            return Regime("period-1" if per == 1 else "period-n", per, per)
+    pts = np.ascontiguousarray(pts)
+    per = int(_first_period(pts, tol, min(max_period, pts.shape[0] - 1)))
+    if per > 0:
+        return Regime("period-1" if per == 1 else "period-n", per, per)
     nd = count_distinct(pts, tol)
     if lyapunov is None or not np.isfinite(lyapunov):
         return Regime("aperiodic", 0, nd)

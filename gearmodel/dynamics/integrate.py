@@ -16,7 +16,8 @@ import numpy as np
 from numba.core.registry import CPUDispatcher
 
 from .. import _validate as v
-from ._rk4 import STATUS_NAMES, _run
+from ._rk4 import STATUS_NAMES
+from ._specialise import kernels
 from .noise import empty_block, segments
 
 #: default divergence bound on |x_i|
@@ -94,17 +95,18 @@ class Trajectory:
 
 def _drive(rhs, x, p, t0, h, samples, noise, noise_offset, bound):
     """Runs ``_run`` over the sample schedule, feeding noise blocks; returns (out, status)."""
+    _run = kernels(rhs).run
     out = np.empty((samples.shape[0], x.shape[0]))
     w = np.empty((5, x.shape[0]))
     i_end = int(samples[-1])
     if noise is None:
-        _, st = _run(rhs, x, p, t0, h, 0, i_end, empty_block(), 0, bound, samples, 0, out, w)
+        _, st = _run(x, p, t0, h, 0, i_end, empty_block(), 0, bound, samples, 0, out, w)
         return out, st
     k = 0
     st = 0
     for a, b in segments(0, max(i_end, 1), CHUNK):
         blk = noise.block(a, b)
-        k, st = _run(rhs, x, p, t0, h, a, b, blk, noise_offset, bound, samples, k, out, w)
+        k, st = _run(x, p, t0, h, a, b, blk, noise_offset, bound, samples, k, out, w)
         if st != 0 or k >= samples.shape[0]:
             break
     return out, st

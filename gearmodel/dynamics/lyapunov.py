@@ -5,8 +5,8 @@ import math
 import numpy as np
 
 from .. import _validate as v
-from ._lyapunov import _benettin, _qr_spectrum
-from ._rk4 import OK, _advance
+from ._rk4 import OK
+from ._specialise import kernels
 from .integrate import BOUND, CHUNK, check_params, check_rhs
 from .noise import empty_block, segments
 
@@ -28,10 +28,11 @@ def _segments(noise, i0, i1):
         yield a, b, noise.block(a, b)
 
 
-def _transient(rhs, x, p, t0, h, n_transient, noise, noise_offset, bound):
+def _transient(rhs, jac, x, p, t0, h, n_transient, noise, noise_offset, bound):
+    advance = kernels(rhs, jac).advance
     w = np.empty((5, x.shape[0]))
     for a, b, blk in _segments(noise, 0, n_transient):
-        st = _advance(rhs, x, p, t0, h, a, b, blk, noise_offset, bound, w)
+        st = advance(x, p, t0, h, a, b, blk, noise_offset, bound, w)
         if st != OK:
             return st
     return OK
@@ -73,9 +74,10 @@ def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
     acc = np.zeros(2)
     w = np.empty((5, x.size))
     i_stop = n_transient + n_steps
+    benettin = kernels(rhs).benettin
     for a, b, blk in _segments(noise, 0, i_stop):
-        st = _benettin(rhs, x, y, p, t0, h, a, b, n_transient, i_stop, renorm, d0, blk,
-                       noise_offset, bound, acc, w)
+        st = benettin(x, y, p, t0, h, a, b, n_transient, i_stop, renorm, d0, blk,
+                      noise_offset, bound, acc, w)
         if st != OK:
             return math.nan
     return acc[0] / acc[1] if acc[1] > 0 else math.nan
@@ -103,16 +105,17 @@ def lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=0.0, k=None,
     if m > n:
         raise ValueError(f"k must be between 1 and the state dimension {n}, got {k!r}")
     renorm = _renorm_steps(h, renorm_time)
-    if _transient(rhs, x, p, t0, h, n_transient, noise, noise_offset, bound) != OK:
+    if _transient(rhs, jac, x, p, t0, h, n_transient, noise, noise_offset, bound) != OK:
         return np.full(m, np.nan)
     Q = np.eye(n)[:, :m].copy()
     acc = np.zeros(m + 1)
     w = np.empty((5, n))
     W = np.empty((5, n, m))
     J = np.empty((n, n))
+    qr_spectrum = kernels(rhs, jac).qr_spectrum
     for a, b, blk in _segments(noise, n_transient, n_transient + n_steps):
-        st = _qr_spectrum(rhs, jac, x, Q, p, t0, h, a, b, renorm, blk, noise_offset,
-                          bound, acc, w, W, J)
+        st = qr_spectrum(x, Q, p, t0, h, a, b, renorm, blk, noise_offset, bound, acc, w,
+                         W, J)
         if st != OK:
             return np.full(m, np.nan)
     if acc[m] <= 0:

@@ -1,9 +1,15 @@
 """Power spectrum of a uniformly sampled signal."""
 
 import numpy as np
-from scipy import signal as _signal
 
 from .. import _validate as v
+
+
+def _scipy_signal():
+    # imported on first use: scipy.signal takes ~2 s to import, and most users (and
+    # chapters) of gearmodel never compute a spectrum
+    from scipy import signal
+    return signal
 
 
 def power_spectrum(x, fs, window="hann", detrend="constant"):
@@ -18,11 +24,12 @@ def power_spectrum(x, fs, window="hann", detrend="constant"):
     if not np.all(np.isfinite(a)):
         raise ValueError("x must be finite (a diverged trajectory has no spectrum)")
     fs = v.positive("fs", fs)
-    return _signal.periodogram(a, fs=fs, window=window, detrend=detrend, scaling="density")
+    return _scipy_signal().periodogram(a, fs=fs, window=window, detrend=detrend,
+                                       scaling="density")
 
 
 def peak_frequencies(f, psd, n=3):
     """Returns the ``n`` frequencies of the largest local maxima of ``psd``, by power."""
-    idx, _ = _signal.find_peaks(np.asarray(psd))
+    idx, _ = _scipy_signal().find_peaks(np.asarray(psd))
     order = idx[np.argsort(np.asarray(psd)[idx])[::-1]]
     return np.asarray(f)[order[:n]]

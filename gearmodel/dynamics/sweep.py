@@ -13,8 +13,9 @@ from numba import get_num_threads
 from .. import _validate as v
 from ._rk4 import STATUS_NAMES
 from .integrate import BOUND, CHUNK, check_rhs, schedule
-from ._sweep import _sweep_benettin, _sweep_run
+from ._specialise import kernels
 from .noise import segments
+from .threads import strided
 
 
 def _rows(name, X0, P):
@@ -95,7 +96,8 @@ def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="
     ``t0 + k * periods[j]`` for ``k = n_transient, ...`` (see
     :func:`gearmodel.dynamics.integrate.stroboscopic` for ``mode``); NaN after a divergence.
     ``status`` is a list of status strings, ``h`` the step used per row. Rows run in
-    parallel (numba ``prange``); ``noises`` is ``None`` or one noise source per row.
+    parallel (Python threads over GIL-free kernels); ``noises`` is ``None`` or one noise
+    source per row.
     """
     check_rhs("rhs", rhs)
     X, Pm = _rows("X0", X0, P)
@@ -113,16 +115,17 @@ def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="
     K = np.zeros(nv, dtype=np.int64)
     status = np.zeros(nv, dtype=np.int64)
     i_end = int(S.max())
+    run = kernels(rhs).sweep_run
     if noises is None:
-        _sweep_run(rhs, X, Pm, t0, H, 0, i_end, np.zeros((nv, 0, 1)), noise_offset, bound,
-                   S, K, status, out)
+        strided(run, nv, X, Pm, t0, H, 0, i_end, np.zeros((nv, 0, 1)), noise_offset,
+                bound, S, K, status, out)
     else:
         chunk = _chunk(nv, noises[0].width)
         feed = _NoiseFeed(noises, nv, min(chunk, max(i_end, 1)))
         try:
             for a, b in segments(0, max(i_end, 1), chunk):
-                _sweep_run(rhs, X, Pm, t0, H, a, b, feed.block(a, b), noise_offset, bound,
-                           S, K, status, out)
+                strided(run, nv, X, Pm, t0, H, a, b, feed.block(a, b), noise_offset, bound,
+                        S, K, status, out)
         finally:
             feed.close()
     return out, [STATUS_NAMES[int(s)] for s in status], H
@@ -134,7 +137,7 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
 
     Row ``j`` uses step ``H[j]``, discards ``n_transient[j]`` steps, averages over the
     next ``n_steps[j]`` and renormalises every ``renorm[j]`` steps (integers or arrays).
-    NaN where a row diverged. Rows run in parallel (numba ``prange``).
+    NaN where a row diverged. Rows run in parallel (Python threads over GIL-free kernels).
     """
     check_rhs("rhs", rhs)
     X, Pm = _rows("X0", X0, P)
@@ -154,16 +157,17 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
     status = np.zeros(nv, dtype=np.int64)
     i_end = int(I_stop.max())
     t0 = v.finite_real("t0", t0)
+    run = kernels(rhs).sweep_benettin
     if noises is None:
-        _sweep_benettin(rhs, X, Y, Pm, t0, Hm, 0, i_end, I_acc, I_stop, R, d0,
-                        np.zeros((nv, 0, 1)), noise_offset, bound, status, acc)
+        strided(run, nv, X, Y, Pm, t0, Hm, 0, i_end, I_acc, I_stop, R, d0,
+                np.zeros((nv, 0, 1)), noise_offset, bound, status, acc)
     else:
         chunk = _chunk(nv, noises[0].width)
         feed = _NoiseFeed(noises, nv, min(chunk, i_end))
         try:
             for a, b in segments(0, i_end, chunk):
-                _sweep_benettin(rhs, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0,
-                                feed.block(a, b), noise_offset, bound, status, acc)
+                strided(run, nv, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0,
+                        feed.block(a, b), noise_offset, bound, status, acc)
         finally:
             feed.close()
     with np.errstate(invalid="ignore", divide="ignore"):
