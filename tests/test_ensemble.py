@@ -38,6 +38,17 @@ def test_section_equals_the_direct_path_to_rounding(name):
     assert np.max(np.abs(a.points - b.points)) / scale < 1e-11
 
 
+@pytest.mark.parametrize("name", CASES)
+def test_one_mesh_period_equals_the_direct_path_within_1e_14(name):
+    # the map itself (one mesh period from the paper's state) agrees to a few ulps; the
+    # 1e-12 level of longer runs is those ulps grown by the dynamics
+    p = CASES[name]
+    a = gm.bifurcation(p, OMS, 0, 2, engine="direct")
+    b = gm.bifurcation(p, OMS, 0, 2, engine="ensemble")
+    assert np.array_equal(a.points[:, 0], b.points[:, 0])      # the initial state
+    assert np.max(np.abs(a.points[:, 1] - b.points[:, 1])) < 1e-14
+
+
 @pytest.mark.parametrize("name", TPASS)
 def test_passage_time_friction_equals_the_direct_path_to_rounding(name):
     p = TPASS[name]
