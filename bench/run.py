@@ -1406,9 +1406,18 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
         "inline at the IR level (gearmodel/dynamics/_specialise.py: inlined IR would be "
         "lowered with the loop's floating-point flags, dropping gear_rhs's FMA contraction): "
         "every stage is an out-of-line call (the loop is unrolled/duplicated by LLVM, hence "
-        "more call sites than the 4 stages). With the default error_model='python' the rhs "
-        "keeps an incref/decref pair per array argument (3 + 3 atomic operations per call, "
-        "24 per step); error_model='numpy' removes them.")
+        "more call sites than the 4 stages).")
+    # what the error model does to reference counting, read from the table's own counts
+    other = next((r for r in diag if r[0] == "rhs_other"), None)
+    if other is not None and other[2] not in ("0/0", "n/a"):
+        add(f"With error_model='{V.OTHER_ERROR_MODEL}' the rhs keeps incref/decref calls "
+            f"({other[2]} per call, on its array arguments); error_model="
+            f"'{V.SHIPPED_ERROR_MODEL}' removes them.")
+    elif other is not None:
+        add("The loop is compiled without reference counting (`_nrt=False`), and the rhs "
+            "it calls then has no incref/decref calls either, whatever its error model: "
+            "the count the error model used to change (3 + 3 per call with 'python') is "
+            "zero in both rows, which is why the two time alike.")
     return "\n".join(out)
 
 

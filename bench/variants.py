@@ -42,17 +42,14 @@ from numba import njit
 import gearmodel as gm
 from gearmodel import layout as L
 from gearmodel.dynamics import _rk4
-from gearmodel.dynamics._specialise import compile_kernels
+from gearmodel.dynamics._specialise import _copy, compile_kernels
 
 OK = _rk4.OK
 
 
 def _clone(f, name):
     """Returns a new function object with ``f``'s code and globals, named ``name``."""
-    g = types.FunctionType(f.__code__, f.__globals__, name, f.__defaults__, f.__closure__)
-    g.__qualname__ = name
-    g.__doc__ = f.__doc__
-    return g
+    return _copy(f, name, f.__globals__)
 
 
 def _options(dispatcher, **changes):

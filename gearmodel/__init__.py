@@ -8,15 +8,16 @@ numba dynamics engine.
 
 from . import axis, dynamics, layout
 from ._version import __version__
-from .api import (X10, Bifurcation, LyapunovCurve, bifurcation, friction_trace,
-                  lyapunov_curve, lyapunov_spectrum, max_lyapunov, poincare, portrait, regime,
-                  simulate, stiffness_trace)
+from .api import (X10, Bifurcation, LyapunovCurve, bifurcation, contact_growth_rate,
+                  friction_trace, lyapunov_curve, lyapunov_spectrum, max_lyapunov, poincare,
+                  portrait, regime, simulate, stiffness_trace)
 from .dynamics import Regime, classify, power_spectrum
 from .gear import dead_zone, gear_jac, gear_rhs
 from .params import PAPER_X0, GearParams
 
 __all__ = ["Bifurcation", "GearParams", "LyapunovCurve", "PAPER_X0", "Regime", "X10",
-           "__version__", "axis", "bifurcation", "classify", "dead_zone", "dynamics",
+           "__version__", "axis", "bifurcation", "classify", "contact_growth_rate", "dead_zone",
+           "dynamics",
            "friction_trace", "gear_jac", "gear_rhs", "layout", "lyapunov_curve",
            "lyapunov_spectrum", "max_lyapunov", "poincare", "portrait", "power_spectrum", "regime", "simulate",
            "stiffness_trace"]

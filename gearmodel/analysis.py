@@ -96,26 +96,3 @@ def map_onsets(omega, rmap, window=10, share=0.5):
             div[i] = float(w[bad[0]])
     return chaos, div
 
-
-def contact_growth_rate(p, omega, n_phases=16):
-    """Returns the largest real part of the eigenvalues of the gear model's Jacobian
-    (:func:`gearmodel.gear.gear_jac`) with every clearance closed (all five gaps at 1.5
-    half-widths, so every dead zone is in contact), the maximum over ``n_phases`` phases of
-    one mesh period at the dimensionless mesh frequency ``omega``: the growth rate of the
-    frozen-time linearisation in contact (Lyapunov's indirect method). Positive means the
-    contact motion grows exponentially whatever the forcing does."""
-    from .gear import gear_jac
-    omega = float(omega)
-    if not (np.isfinite(omega) and omega > 0):
-        raise ValueError(f"omega must be finite and > 0, got {omega!r}")
-    if int(n_phases) != n_phases or n_phases < 1:
-        raise ValueError(f"n_phases must be an integer >= 1, got {n_phases!r}")
-    pk = p.pack(omega)
-    x = np.zeros(10)
-    x[[0, 2, 4, 6, 8]] = 1.5
-    J = np.zeros((10, 10))
-    rates = []
-    for t in np.arange(int(n_phases)) * (2 * np.pi / omega / n_phases):
-        gear_jac(t, x, pk, J)
-        rates.append(np.linalg.eigvals(J).real.max())
-    return float(max(rates))

@@ -321,6 +321,27 @@ def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, x0
                                  bound=p.bound)
 
 
+def contact_growth_rate(p, omega, n_phases=16):
+    """Returns the largest real part of the eigenvalues of the Jacobian
+    (:func:`gearmodel.gear.gear_jac`) with every clearance closed (all five gaps at 1.5
+    half-widths, so every dead zone is in contact), the maximum over ``n_phases`` phases of
+    one mesh period at ``omega``: the growth rate of the frozen-time linearisation in
+    contact (Lyapunov's indirect method). Positive means the contact motion grows
+    exponentially whatever the forcing does."""
+    p = _params(p)
+    omega = _omega(omega)
+    n_phases = v.integer("n_phases", n_phases, 1)
+    pk = p.pack(omega)
+    x = np.zeros(10)
+    x[[0, 2, 4, 6, 8]] = 1.5
+    J = np.zeros((10, 10))
+    rates = []
+    for t in np.arange(n_phases) * (2 * np.pi / omega / n_phases):
+        gear_jac(t, x, pk, J)
+        rates.append(np.linalg.eigvals(J).real.max())
+    return float(max(rates))
+
+
 # --------------------------------------------------------------------------------------
 # forcing laws, for plots (figs 21 and 31)
 def friction_trace(p, omega, t):

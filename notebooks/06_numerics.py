@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, plotting, study
+from gearmodel import plotting, study
 
 plotting.use()
 S = study.settings(quick)
@@ -147,8 +147,7 @@ for row in rows:
 # %% tags=["nbval-check"]
 # NBVAL_CHECK_OUTPUT
 for ms in ("corrected", "literal"):
-    rate = analysis.contact_growth_rate(study.case_params("baseline").replace(mesh_sign=ms),
-                                        1.5)
+    rate = gm.contact_growth_rate(study.case_params("baseline").replace(mesh_sign=ms), 1.5)
     print(f"mesh_sign = {ms!r}: growth rate in contact {rate:+.4f} per unit time")
 
 # %% [markdown]

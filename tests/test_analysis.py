@@ -3,9 +3,7 @@
 from types import SimpleNamespace
 
 import numpy as np
-import pytest
 
-import gearmodel as gm
 from gearmodel import analysis, claims
 from gearmodel.dynamics import Regime
 
@@ -63,15 +61,3 @@ def test_chaos_onset_ignores_isolated_points():
         regs[j] = CH if j % 3 else QP
     assert analysis.chaotic_band(w, regs)[0] == 5.0
     assert analysis.chaos_onset(w, regs) == 20.0
-
-
-def test_contact_growth_rate_is_negative_for_the_model_and_positive_for_printed_signs():
-    # the printed sign of the mesh force in (11) makes the contact motion self-amplifying;
-    # the corrected one (Newton's third law) is damped
-    base = gm.GearParams.paper()
-    assert analysis.contact_growth_rate(base, 1.5) < 0
-    assert analysis.contact_growth_rate(base.replace(mesh_sign="literal"), 1.5) > 0
-    with pytest.raises(ValueError, match="omega"):
-        analysis.contact_growth_rate(base, 0.0)
-    with pytest.raises(ValueError, match="n_phases"):
-        analysis.contact_growth_rate(base, 1.0, n_phases=0)

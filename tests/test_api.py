@@ -128,3 +128,15 @@ def test_nearest_step_sampling_turns_period_one_into_many_points():
     r_near = gm.regime(near)
     assert r_exact.label == "period-1"
     assert r_near.label != "period-1"
+
+
+def test_contact_growth_rate_is_negative_for_the_model_and_positive_for_printed_signs():
+    # the printed sign of the mesh force in (11) makes the contact motion self-amplifying;
+    # the corrected one (Newton's third law) is damped
+    base = gm.GearParams.paper()
+    assert gm.contact_growth_rate(base, 1.5) < 0
+    assert gm.contact_growth_rate(base.replace(mesh_sign="literal"), 1.5) > 0
+    with pytest.raises(ValueError, match="omega"):
+        gm.contact_growth_rate(base, 0.0)
+    with pytest.raises(ValueError, match="n_phases"):
+        gm.contact_growth_rate(base, 1.0, n_phases=0)

@@ -5,10 +5,7 @@ its own forcing period, step and schedule. Rows are independent, so the result o
 does not depend on the other rows, on their order or on the number of threads.
 """
 
-from concurrent.futures import ThreadPoolExecutor
-
 import numpy as np
-from numba import get_num_threads
 
 from .. import _validate as v
 from ._rk4 import STATUS_NAMES
@@ -36,7 +33,7 @@ def _rows(name, X0, P):
 
 class _NoiseFeed:
     """Fills one (rows, steps, width) buffer with every row's noise block for a segment,
-    the rows split over ``numba.get_num_threads()`` Python threads (numpy's generators
+    the rows strided over Python threads (:func:`.threads.strided`; numpy's generators
     release the GIL while they draw, and drawing, not stepping, is the cost of a perturbed
     sweep). Each source is filled by one thread and in order, so the numbers do not depend
     on the thread count."""
@@ -44,11 +41,9 @@ class _NoiseFeed:
     def __init__(self, noises, nv, rows):
         self.noises = noises
         self.buf = np.empty((nv, rows, noises[0].width))
-        self.n_threads = max(1, min(get_num_threads(), nv))
-        self.pool = ThreadPoolExecutor(self.n_threads) if self.n_threads > 1 else None
 
-    def _fill(self, part, a, b):
-        for j in part:
+    def _fill(self, first, stride, a, b):
+        for j in range(first, len(self.noises), stride):
             src = self.noises[j]
             view = self.buf[j, :b - a]
             fill = getattr(src, "fill", None)
@@ -58,19 +53,9 @@ class _NoiseFeed:
                 fill(a, b, view)
 
     def block(self, a, b):
-        nv = len(self.noises)
-        parts = [range(t, nv, self.n_threads) for t in range(self.n_threads)]
-        if self.pool is None:
-            self._fill(parts[0], a, b)
-        else:
-            for f in [self.pool.submit(self._fill, part, a, b) for part in parts]:
-                f.result()
+        strided(self._fill, len(self.noises), a, b)
         return self.buf if b - a == self.buf.shape[1] else \
             np.ascontiguousarray(self.buf[:, :b - a])
-
-    def close(self):
-        if self.pool is not None:
-            self.pool.shutdown()
 
 
 def _check_noises(noises, nv):
@@ -122,12 +107,9 @@ def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="
     else:
         chunk = _chunk(nv, noises[0].width)
         feed = _NoiseFeed(noises, nv, min(chunk, max(i_end, 1)))
-        try:
-            for a, b in segments(0, max(i_end, 1), chunk):
-                strided(run, nv, X, Pm, t0, H, a, b, feed.block(a, b), noise_offset, bound,
-                        S, K, status, out)
-        finally:
-            feed.close()
+        for a, b in segments(0, max(i_end, 1), chunk):
+            strided(run, nv, X, Pm, t0, H, a, b, feed.block(a, b), noise_offset, bound, S,
+                    K, status, out)
     return out, [STATUS_NAMES[int(s)] for s in status], H
 
 
@@ -164,12 +146,9 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
     else:
         chunk = _chunk(nv, noises[0].width)
         feed = _NoiseFeed(noises, nv, min(chunk, i_end))
-        try:
-            for a, b in segments(0, i_end, chunk):
-                strided(run, nv, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0,
-                        feed.block(a, b), noise_offset, bound, status, acc)
-        finally:
-            feed.close()
+        for a, b in segments(0, i_end, chunk):
+            strided(run, nv, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0,
+                    feed.block(a, b), noise_offset, bound, status, acc)
     with np.errstate(invalid="ignore", divide="ignore"):
         lam = np.where((status == 0) & (acc[:, 1] > 0), acc[:, 0] / acc[:, 1], np.nan)
     return lam, [STATUS_NAMES[int(s)] for s in status]
