@@ -18,6 +18,16 @@ html:
 
 sphinx:
   config:
+    # Jupyter Book's default extensions without sphinx_thebe: an offline static book has
+    # no kernel to launch, and sphinx-thebe's inline config script ends up twice in every
+    # <head> under Sphinx 7.4 (asset de-duplication sees (None, body) and ("", body) as
+    # different), the second copy failing with "Identifier 'THEBE_JS_URL' has already
+    # been declared"; tests/browser allow no console error
+    extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book,
+                 sphinx_comments, sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design,
+                 sphinx_book_theme]
+    # long code and output lines wrap instead of running off the page (book/_assets)
+    html_css_files: ["wrap.css"]
     html_show_copyright: false
     mathjax_path: "mathjax/tex-chtml.js"
     html_static_path: ["_assets"]

@@ -1,9 +1,33 @@
 """Summaries of sweep results that chapters and the scorecard share: regime intervals,
 transitions, the fit of the paper's frequency axis, and interval statistics."""
 
+import math
 from collections import Counter
 
 import numpy as np
+
+
+#: how a frequency that does not exist on the grid (a NaN from :func:`first`,
+#: :func:`chaotic_band`, :func:`chaos_onset`) is written in tables and sentences
+NONE_FOUND = "none in the range"
+
+
+def w_text(value, fmt=".1f"):
+    """Returns ``value`` formatted with ``fmt``, or :data:`NONE_FOUND` for a NaN.
+
+    Parameters
+    ----------
+    value : float
+        A frequency (or any number) that is NaN where nothing was found.
+    fmt : str
+        A format specification, e.g. ".1f".
+
+    Returns
+    -------
+    str
+    """
+    v = float(value)
+    return NONE_FOUND if math.isnan(v) else format(v, fmt)
 
 
 def labels(regimes):

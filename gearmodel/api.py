@@ -6,6 +6,9 @@ RK4 step is ``h = T / ceil(T / h_max)`` in the default "exact" sampling mode, or
 itself in the paper-literal "nearest" mode (``GearParams.sampling``).
 """
 
+import contextlib
+import contextvars
+import threading
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -161,8 +164,14 @@ def regime(points, status="ok", lyapunov=None, **kw):
     opts = dict(CLASSIFY)
     opts.update(kw)
     comps = list(opts.pop("components"))
-    pts = np.asarray(points)[:, comps]
-    return classify(pts, status, lyapunov, **opts)
+    try:
+        pts = np.asarray(points, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise TypeError("points must be an (n_points, 10) array of real numbers") from exc
+    if pts.ndim != 2 or pts.shape[1] != 10 or pts.shape[0] == 0:
+        raise ValueError(f"points must have shape (n_points, 10), one gear state per "
+                         f"Poincare sample; got shape {pts.shape}")
+    return classify(pts[:, comps], status, lyapunov, **opts)
 
 
 #: sweep engines: "direct" evaluates the forcing at every stage (any model; the book's
@@ -195,6 +204,112 @@ def _seeds(seed, n):
     return root, root.spawn(n)
 
 
+#: RK4 steps per thread in one block of a direct-path sweep (about 0.1 s of work on a quiet
+#: core, 0.5 s on a loaded one): the sweeps run their frequencies block after block, so
+#: Ctrl-C stops one within about that time and a progress bar moves. Frequencies are
+#: independent (each row has its own state, step and noise child), so the split never
+#: changes a result.
+BLOCK_STEPS = 500_000
+
+_PROGRESS = contextvars.ContextVar("gearmodel_progress", default=False)
+
+#: a stop request: set it (e.g. from a SIGINT handler, as the command line does) and a
+#: running sweep raises KeyboardInterrupt at the end of its current block. A handler that
+#: raises instead can land in a finalizer, where Python ignores the exception.
+STOP = threading.Event()
+_RUNNING = [0]
+
+
+def sweeping():
+    """Returns True while a sweep runs block by block on worker threads in this process
+    (a SIGINT handler then sets :data:`STOP` rather than raising).
+
+    Returns
+    -------
+    bool
+    """
+    return _RUNNING[0] > 0
+
+
+@contextlib.contextmanager
+def progress_bars(on=True):
+    """Context manager: inside it, :func:`bifurcation` and :func:`lyapunov_curve` show a
+    tqdm bar over frequencies (on a terminal only; ``TQDM_DISABLE=1`` turns it off).
+
+    Parameters
+    ----------
+    on : bool
+        Show the bars (default True).
+    """
+    token = _PROGRESS.set(bool(on))
+    try:
+        yield
+    finally:
+        _PROGRESS.reset(token)
+
+
+def bar_disabled(on):
+    """Returns tqdm's ``disable`` for a bar that is wanted when ``on``: True when not
+    ``on`` or when ``$TQDM_DISABLE`` is set (an explicit ``disable`` overrides tqdm's own
+    reading of it), else None (shown on a terminal only).
+
+    Parameters
+    ----------
+    on : bool
+        Whether the caller wants the bar.
+
+    Returns
+    -------
+    bool or None
+    """
+    import os
+    env = os.environ.get("TQDM_DISABLE", "").strip().lower()
+    return True if not on or env not in ("", "0", "false", "no") else None
+
+
+def _blocks(steps):
+    """Returns consecutive slices of the rows of a sweep whose rows cost ``steps`` RK4
+    steps each: first one row alone, then blocks that close once they hold
+    :data:`BLOCK_STEPS` per thread and at least one row per thread."""
+    from numba import get_num_threads
+    nt = max(1, get_num_threads())
+    budget = BLOCK_STEPS * nt
+    # the lone first row runs on the calling thread (threads.strided with one item), so
+    # numba loads or compiles the kernels there, where Ctrl-C can stop it
+    out, a, acc = [slice(0, 1)], 1, 0.0
+    for j, c in enumerate(np.asarray(steps, dtype=np.float64)[1:], start=1):
+        acc += c
+        if acc >= budget and j + 1 - a >= nt:
+            out.append(slice(a, j + 1))
+            a, acc = j + 1, 0.0
+    if a < len(steps):
+        out.append(slice(a, len(steps)))
+    return out
+
+
+def _by_blocks(steps, desc, run):
+    """Calls ``run(block)`` for the blocks of :func:`_blocks` in order, with a tqdm bar over
+    the rows when :func:`progress_bars` is on."""
+    from tqdm import tqdm
+    bar = tqdm(total=len(steps), desc=desc, unit="freq", disable=bar_disabled(_PROGRESS.get()))
+    counted = False
+    try:
+        for k, blk in enumerate(_blocks(steps)):
+            if STOP.is_set():
+                raise KeyboardInterrupt
+            if k == 1:
+                # from the second block on the kernels run on worker threads: a SIGINT
+                # handler should then only set STOP (the first block, on this thread,
+                # loads the kernels, and a KeyboardInterrupt stops that at once)
+                _RUNNING[0] += 1
+                counted = True
+            run(blk)
+            bar.update(blk.stop - blk.start)
+    finally:
+        _RUNNING[0] -= counted
+        bar.close()
+
+
 def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None,
                 engine="direct"):
     """Returns a :class:`Bifurcation`: for every mesh frequency in ``omegas`` (increasing),
@@ -202,7 +317,9 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     initial state ``x0`` (the paper's by default; no continuation, note 22).
 
     Parallel over frequencies (Python threads over GIL-free numba kernels); bitwise
-    independent of the thread count.
+    independent of the thread count. The direct path runs the frequencies in blocks of
+    about :data:`BLOCK_STEPS` steps per thread (Ctrl-C or :data:`STOP` ends it after the
+    current block; a tqdm bar inside :func:`progress_bars`), with the same bits.
     Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
     ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run unperturbed models on tabulated
     forcing, several times faster and equal to "direct" to rounding.
@@ -227,9 +344,19 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     P = np.stack([p.pack(w) for w in omegas])
     root, kids = _seeds(seed, omegas.size)
     noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)] if p.perturbed else None
-    pts, status, H = dyn.sweep_stroboscopic(gear_rhs, x, P, periods, n_transient, n_points,
-                                            h_max, mode=p.sampling, bound=p.bound,
-                                            noises=noises, noise_offset=L.NOISE0)
+    n = omegas.size
+    pts = np.empty((n, v.integer("n_points", n_points, 1), x.size))
+    status, H = [None] * n, np.empty(n)
+
+    def run(blk):
+        pts[blk], status[blk], H[blk] = dyn.sweep_stroboscopic(
+            gear_rhs, x, P[blk], periods[blk], n_transient, n_points, h_max,
+            mode=p.sampling, bound=p.bound, noises=None if noises is None else noises[blk],
+            noise_offset=L.NOISE0)
+
+    nper = _steps(p, omegas, h_max)[1]
+    _by_blocks((v.integer("n_transient", n_transient, 0) + n_points) * nper,
+               "bifurcation", run)
     settings = dict(n_transient=int(n_transient), n_points=int(n_points),
                     h_max=float(h_max), seed_entropy=str(root.entropy), engine="direct")
     return Bifurcation(omegas, pts, status, H, p.to_dict(), settings)
@@ -263,7 +390,8 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
     """Returns a :class:`LyapunovCurve`: :func:`max_lyapunov` at every frequency of
     ``omegas``, parallel over frequencies. Child j of ``SeedSequence(seed)`` drives the
     perturbations of frequency j (both trajectories see the same noise). ``engine`` as
-    for :func:`bifurcation` (the ensemble renormalises every mesh period)."""
+    for :func:`bifurcation` (the ensemble renormalises every mesh period); the direct path
+    runs in blocks as :func:`bifurcation` does."""
     p = _params(p)
     omegas = v.grid("omegas", omegas)
     if np.any(omegas <= 0):
@@ -291,9 +419,16 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
     P = np.stack([p.pack(w) for w in omegas])
     root, kids = _seeds(seed, omegas.size)
     noises = [Perturbation(p, h, s) for h, s in zip(H, kids)] if p.perturbed else None
-    lam, status = dyn.sweep_max_lyapunov(gear_rhs, x, P, H, I_acc, NS, R, d0=d0,
-                                         bound=p.bound, noises=noises,
-                                         noise_offset=L.NOISE0)
+    n = omegas.size
+    lam, status = np.empty(n), [None] * n
+
+    def run(blk):
+        lam[blk], status[blk] = dyn.sweep_max_lyapunov(
+            gear_rhs, x, P[blk], H[blk], I_acc[blk], NS[blk], R[blk], d0=d0, bound=p.bound,
+            noises=None if noises is None else noises[blk], noise_offset=L.NOISE0)
+
+    # two trajectories per frequency
+    _by_blocks(2 * (I_acc + NS), "lyapunov", run)
     settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
                     renorm_periods=renorm_periods, seed_entropy=str(root.entropy),
                     engine="direct")

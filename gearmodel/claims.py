@@ -7,7 +7,8 @@ w = omega_ref * w_h*, with omega_ref fitted to claim B1/B2's first transition (s
 boundary agrees by construction, which the evidence says).
 """
 
-from dataclasses import dataclass
+import dataclasses
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -34,12 +35,40 @@ RULES = {
 
 
 @dataclass(frozen=True)
+class Span:
+    """One interval a claim is judged on: [lo, hi] on the paper's axis of ``diagram`` (a
+    :class:`gearmodel.study.Diagram`), what the paper claims there and the verdict of that
+    part (a claim of several parts has one Span per part, each with its own verdict)."""
+    diagram: object = field(repr=False, compare=False)
+    lo: float
+    hi: float
+    claimed: str
+    verdict: str
+
+
+class Finding(tuple):
+    """``(verdict, evidence)`` of a rule with the :class:`Span` s it judged as ``.spans``
+    (still a 2-tuple, so ``verdict, evidence = finding`` unpacks)."""
+
+    def __new__(cls, verdict, evidence, spans=()):
+        self = super().__new__(cls, (verdict, evidence))
+        self.spans = tuple(spans)
+        return self
+
+
+def _finding(d, lo, hi, claimed, verdict, evidence):
+    return Finding(verdict, evidence, [Span(d, float(lo), float(hi), claimed, verdict)])
+
+
+@dataclass(frozen=True)
 class Verdict:
     id: str
     section: str
     claim: str
     verdict: str
     evidence: str
+    #: the intervals judged (:class:`Span`), for the scorecard's picture
+    spans: tuple = ()
 
 
 def _is_period(n):
@@ -72,11 +101,9 @@ def interval_claim(d, lo, hi, pred, what):
     comp, n = analysis.composition(w, d.regimes, lo, hi)
     ev = f"{what} at {100 * f:.0f}% of w in [{lo:.1f}, {hi:.1f}]; model: " + \
         analysis.describe_composition(comp, n)
-    if f >= 0.7:
-        return R, ev
-    if f >= 0.25 or _nearby_band(w, d.regimes, lo, hi, pred):
-        return Q, ev
-    return N, ev
+    v = R if f >= 0.7 else (Q if f >= 0.25 or _nearby_band(w, d.regimes, lo, hi, pred)
+                            else N)
+    return _finding(d, lo, hi, what, v, ev)
 
 
 def exponent_claim(d, boundary, lo=None, hi=None):
@@ -93,12 +120,10 @@ def exponent_claim(d, boundary, lo=None, hi=None):
     first_pos = w[np.argmax(lam > thr)] if np.any(lam > thr) else float("nan")
     ev = (f"lambda <= {thr:g} at {100 * fb:.0f}% of w < {boundary:g}, lambda > {thr:g} at "
           f"{100 * fa:.0f}% of {boundary:g} < w <= {hi:.0f}; first positive exponent at "
-          f"w = {first_pos:.1f}")
-    if fb >= 0.7 and fa >= 0.7:
-        return R, ev
-    if fb >= 0.4 and fa >= 0.4:
-        return Q, ev
-    return N, ev
+          f"w = {analysis.w_text(first_pos)}")
+    v = R if fb >= 0.7 and fa >= 0.7 else (Q if fb >= 0.4 and fa >= 0.4 else N)
+    return Finding(v, ev, [Span(d, float(lo), float(boundary), f"lambda <= {thr:g}", v),
+                           Span(d, float(boundary), float(hi), f"lambda > {thr:g}", v)])
 
 
 def divergence_claim(d, lo, hi=None):
@@ -110,15 +135,17 @@ def divergence_claim(d, lo, hi=None):
     comp, n = analysis.composition(w, d.regimes, lo, hi)
     ev = (f"{div[sel].sum()} of {sel.sum()} frequencies in [{lo:g}, {hi:.0f}] diverge "
           f"({div.sum()} on the whole grid); model: {analysis.describe_composition(comp, n)}")
-    return (R if f >= 0.7 else N), ev
+    return _finding(d, lo, hi, "divergence", R if f >= 0.7 else N, ev)
 
 
 def chaos_everywhere_claim(d, label):
     """Returns (verdict, evidence) for "max LE > 0 (chaos) over the whole range"."""
     lam = d.curve.lam
     f = float(np.mean(lam[np.isfinite(lam)] > study.CHAOS_THRESHOLD))
-    return (R if f >= 0.7 else (Q if f >= 0.4 else N),
-            f"{label}: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid")
+    w = d.paper_omega
+    return _finding(d, w[0], w[-1], f"lambda > {study.CHAOS_THRESHOLD:g} everywhere",
+                    R if f >= 0.7 else (Q if f >= 0.4 else N),
+                    f"{label}: lambda > {study.CHAOS_THRESHOLD:g} at {100 * f:.0f}% of the grid")
 
 
 def sequence_claim(d, intervals, divergence_from):
@@ -130,7 +157,8 @@ def sequence_claim(d, intervals, divergence_from):
     parts.append(divergence_claim(d, divergence_from))
     n_bad = sum(v == N for v, _ in parts)
     verdict = R if all(v == R for v, _ in parts) else (Q if n_bad <= 2 else N)
-    return verdict, "; ".join(ev for _, ev in parts)
+    return Finding(verdict, "; ".join(ev for _, ev in parts),
+                   [s for part in parts for s in part.spans])
 
 
 def _count_changes(d, lo, hi):
@@ -140,9 +168,100 @@ def _count_changes(d, lo, hi):
     return len(set(nd)), nd
 
 
-def evaluate(quick=False, sections=None):
-    """Returns the list of :class:`Verdict` of the paper's ``sections`` ("3.1", "3.2",
-    "3.3", "3.4", "4"; all 22 claims by default), computing or loading every sweep."""
+#: the values of the chapters' parameters at which each claim is judged (the paper's
+#: value where the paper gives one, else the book's reading), and whose they are; a
+#: chapter run with another value gets a verdict that says so (:func:`evaluate`)
+JUDGED_AT = {
+    **{f"B{i}": {"k_w": 0.0, "bearing": 1.1, "e_v": 0.05, "sampling": "exact"}
+       for i in range(1, 9)},
+    "K1": {"k_w": 0.248, "kw_mode": "amplitude"},
+    "K2": {"k_w": 0.248, "kw_mode": "amplitude"},
+    "K3": {"k_w_large": 0.32, "kw_mode": "amplitude"},
+    **{c: {"mu0": 0.05, "t_pass": 0.0} for c in ("C1", "C2", "C3", "C4")},
+    **{c: {"mu0": 0.05, "kappa": 50.0, "t_pass": 0.0} for c in ("S1", "S2", "S3")},
+    "R1": {"seed": 20240611}, "R2": {"seed": 20240611},
+    "R3": {"seed": 20240611, "sigma_F_small": 0.01, "sigma_F_large": 0.12},
+    "X1": {"k_w": 0.0, "bearing": 1.1, "e_v": 0.05, "sampling": "exact"},
+}
+#: the parameters of :data:`JUDGED_AT` whose value is the paper's (the others are the
+#: book's readings of the paper's gaps)
+PAPER_GIVEN = ("k_w", "k_w_large", "e_v", "sigma_F_small", "sigma_F_large")
+#: resolution parameters of a chapter: a verdict is judged at the book's resolution
+RESOLUTION = ("n_omega", "n_transient", "n_points")
+
+
+def _fmt(v):
+    return f"{v:g}" if isinstance(v, float) else repr(v) if isinstance(v, str) else str(v)
+
+
+def judged_note(cid, ran):
+    """Returns "" if claim ``cid`` is judged at the values of ``ran``, else the sentence
+    saying at which values it is judged and what was run.
+
+    Parameters
+    ----------
+    cid : str
+        A claim id (B1 ... X1).
+    ran : dict or None
+        A chapter's parameter values, ``{name: value}`` (e.g. ``Run.values`` of
+        :func:`gearmodel.chapters.check`); names the claim does not depend on are ignored.
+
+    Returns
+    -------
+    str
+        E.g. "Judged at the paper's k_w = 0.248; you ran k_w = 0.3."
+    """
+    if not ran:
+        return ""
+    at = JUDGED_AT.get(cid, {})
+    diff = [n for n in at if n in ran and ran[n] != at[n]]
+    res = [n for n in RESOLUTION if ran.get(n) is not None]
+    parts = []
+    if diff:
+        whose = lambda n: "the paper's" if n in PAPER_GIVEN else "the book's"  # noqa: E731
+        parts.append("judged at " + ", ".join(f"{whose(n)} {n} = {_fmt(at[n])}"
+                                              for n in diff)
+                     + "; you ran " + ", ".join(f"{n} = {_fmt(ran[n])}" for n in diff))
+    if res:
+        parts.append("judged at the book's resolution; you ran "
+                     + ", ".join(f"{n} = {ran[n]}" for n in res))
+    if not parts:
+        return ""
+    text = "; ".join(parts)
+    return text[0].upper() + text[1:] + "."
+
+
+def evaluate(quick=False, sections=None, ran=None):
+    """Returns the list of :class:`Verdict` of the paper's ``sections``, computing or
+    loading every sweep.
+
+    Parameters
+    ----------
+    quick : bool
+        The book's reduced resolution.
+    sections : sequence of str, optional
+        "3.1", "3.2", "3.3", "3.4", "4"; all 22 claims by default.
+    ran : dict, optional
+        The parameter values a chapter was run with. Claims are judged at the values of
+        :data:`JUDGED_AT`; where ``ran`` differs, the evidence of the verdict starts with
+        :func:`judged_note` ("Judged at the paper's k_w = 0.248; you ran k_w = 0.3.").
+
+    Returns
+    -------
+    list of Verdict
+    """
+    out = _evaluate(quick, sections)
+    if not ran:
+        return out
+    res = []
+    for v in out:
+        note = judged_note(v.id, ran)
+        res.append(dataclasses.replace(v, evidence=f"**{note}** {v.evidence}") if note
+                   else v)
+    return res
+
+
+def _evaluate(quick, sections):
     want = (lambda sec: True) if sections is None else (lambda sec: sec in sections)
     S = study.settings(quick)
     ST = study.settings(quick, "tpass")
@@ -153,22 +272,27 @@ def evaluate(quick=False, sections=None):
     out = []
 
     def add(cid, sec, text, res):
-        out.append(Verdict(cid, sec, text, res[0], res[1]))
+        out.append(Verdict(cid, sec, text, res[0], res[1], getattr(res, "spans", ())))
 
     # 3.1 baseline ------------------------------------------------------------------------
     if want('3.1'):
         w4 = analysis.first_period(base.paper_omega, base.regimes, 4)
+        b1 = interval_claim(base, base.paper_omega[0], 163.3, _is_label("period-1"),
+                            "period-1")
+        fit = (f"; the first period-4 orbit is at w = {analysis.w_text(w4)}, used to fit "
+               f"omega_ref = {ref:.2f} (agreement of this boundary is by construction)"
+               if np.isfinite(w4) else
+               f"; no period-4 orbit on this grid ({analysis.NONE_FOUND}): omega_ref keeps "
+               f"its default {ref:.2f}")
         add("B1", "3.1", "one periodic point (period-1) for w < 163.3",
-            (lambda v: (v[0], v[1] + f"; the first period-4 orbit is at w = {w4:.1f}, used to "
-                        f"fit omega_ref = {ref:.2f} (agreement of this boundary is by "
-                        "construction)"))(interval_claim(base, base.paper_omega[0], 163.3,
-                                                         _is_label("period-1"), "period-1")))
+            Finding(b1[0], b1[1] + fit, b1.spans))
         add("B2", "3.1", "four periodic points for 163.3 < w < 186.5",
             interval_claim(base, 163.3, 186.5, _is_period(4), "period-4"))
         k, nd = _count_changes(base, 186.5, 190)
         add("B3", "3.1", "the number of periodic points changes for 186.5 < w < 190",
-            ((R if k > 1 else N) if nd else U,
-             f"{k} different point counts among {len(nd)} grid frequencies: {sorted(set(nd))}"))
+            _finding(base, 186.5, 190, "point count changes", (R if k > 1 else N) if nd else U,
+                     f"{k} different point counts among {len(nd)} grid frequencies: "
+                     f"{sorted(set(nd))}"))
         add("B4", "3.1", "nine periodic points for 190 < w < 213",
             interval_claim(base, 190, 213, _is_period(9), "period-9"))
         add("B5", "3.1", "chaos for 213 < w < 240",
@@ -189,13 +313,14 @@ def evaluate(quick=False, sections=None):
         add("K1", "3.2", "k_w = 0.248: larger x10 amplitude than k_w = 0; chaos from w ~ 200",
             (R if ok == 2 and abs(c1 - 200) < 10 else (Q if ok == 2 else N),
              f"max |x10| {a1:.2f} vs {a0:.2f} (k_w = 0); onset of sustained chaos at "
-             f"w = {c1:.1f} vs {c0:.1f} (k_w = 0); paper: ~200 vs 213"))
+             f"w = {analysis.w_text(c1)} vs {analysis.w_text(c0)} (k_w = 0); paper: ~200 "
+             "vs 213"))
         r1 = interval_claim(kw, 200, 215, _is_label("chaotic"), "chaos")
         r2 = interval_claim(kw, 215, 240, _is_label("quasi-periodic"), "quasi-periodic")
         r3 = divergence_claim(kw, 239, 241)
         worst = max((r1[0], r2[0], r3[0]), key=[R, Q, N, U].index)
         add("K2", "3.2", "k_w = 0.248: chaos 200-215, limit cycle 215-240, divergence at 240",
-            (worst, f"{r1[1]}; {r2[1]}; {r3[1]}"))
+            Finding(worst, f"{r1[1]}; {r2[1]}; {r3[1]}", r1.spans + r2.spans + r3.spans))
         add("K3", "3.2", "k_w >= 0.32: chaotic (max LE > 0) everywhere",
             chaos_everywhere_claim(get("kw_0.32"), "k_w = 0.32 as an amplitude"))
 
@@ -260,8 +385,10 @@ def evaluate(quick=False, sections=None):
         rel = abs(c0p - 213) / 213
         add("X1", "4", "safe operating limit w < 213 (the text's unit conversions disagree)",
             (R if rel < 0.05 else (Q if rel < 0.15 else N),
-             f"onset of sustained chaos at w = {c0p:.1f} ({100 * rel:.0f}% from 213; first "
-             f"chaotic point {analysis.chaotic_band(base.paper_omega, base.regimes)[0]:.1f}); the "
+             f"onset of sustained chaos at w = {analysis.w_text(c0p)} ("
+             + (f"{100 * rel:.0f}% from 213" if np.isfinite(rel) else "no onset to compare")
+             + "; first chaotic point "
+             f"{analysis.w_text(analysis.chaotic_band(base.paper_omega, base.regimes)[0])}); the "
              "conversions 25561.25 r/s, 302.5 r/s, 1.815e3 r/min are not checkable"))
     return out
 

@@ -1,37 +1,115 @@
-"""Command line: ``python -m gearmodel`` (or ``gearmodel``).
+"""Command line: ``gearmodel`` (in the project's venv: ``. .venv/bin/activate`` first, or
+``.venv/bin/gearmodel``), or ``python -m gearmodel``.
 
-    gearmodel bifurcation --w-min 1.0 --w-max 3.1 --n 400 --k_w 0.248 -o kw.npz
-    gearmodel lyapunov --w-min 1.0 --w-max 3.1 --n 200 --friction coulomb -o le.npz
-    gearmodel map --axis k_w --values 0:0.4:21 --n 106 -o kw_map.npz [--scheduler tcp://h:8786]
-    gearmodel figure 13 -o fig13.npz [--quick]
-    gearmodel cache path | clear
+commands (``gearmodel COMMAND --help`` lists each one's options):
+  bifurcation  bifurcation diagram of x10 (stroboscopic samples) over w_h*
+                 gearmodel bifurcation --w-min 1.0 --w-max 3.1 --n 400 --k-w 0.248 -o kw.npz
+  lyapunov     maximal Lyapunov exponent over w_h*
+                 gearmodel lyapunov --n 200 --friction coulomb -o le.npz
+  map          2-D regime and exponent map over w_h* and one parameter
+                 gearmodel map --axis k-w --values 0:0.4:21 --n 106 -o kw_map.npz
+  figure       one of the paper's figures 4-48, as the book computes it
+                 gearmodel figure 13 --quick -o fig13.npz
+  chapter      rerun one chapter of the book with other parameters
+                 gearmodel chapter 02 -p k_w 0.3 --quick --html
+  cache        the results cache: where it is, or empty it
+                 gearmodel cache path
 
-Every model parameter of :class:`GearParams` is an option (``--help`` lists them with their
-defaults and meaning). Each analysis writes an ``.npz`` with the data and the parameters
-(JSON) and a PNG beside it. Bad input exits with status 2 and one line on stderr.
+Every model parameter of GearParams is an option, spelt with hyphens (--k-w, --sigma-F;
+the underscore spelling --k_w is accepted too); options are never abbreviated. Each
+analysis writes an .npz with the data and the parameters (JSON), or a .csv (with a .json
+beside it) when -o ends in .csv, and a PNG beside it whose title says what differs from
+the paper's values. Bad input exits with status 2 and one line on stderr; Ctrl-C stops
+within about a second with status 130 (a map keeps its finished rows in the cache).
 """
 
 import argparse
+import difflib
 import json
+import re
 import sys
 from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
 
-from .params import GearParams
+from .params import GearParams, range_text
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser that never abbreviates options and reports an error as one line
+    (with a "did you mean" suggestion where one is close) and a pointer to ``--help``."""
+
+    def __init__(self, *a, **kw):
+        kw.setdefault("allow_abbrev", False)
+        super().__init__(*a, **kw)
+
+    def error(self, message):
+        m = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
+        if m:
+            options = re.findall(r"'([^']*)'", m.group(2))
+            message += _did_you_mean(m.group(1), options)
+        self.exit(2, f"{self.prog}: error: {message}; see '{self.prog} --help'\n")
+
+    def parse_args(self, args=None, namespace=None):
+        args, extra = self.parse_known_args(args, namespace)
+        if extra:
+            sub = self._subparser(args)
+            options = [o for a in sub._actions for o in a.option_strings
+                       if o.startswith("--")]
+            bad = [t for t in extra if t.startswith("-")] or extra
+            word = bad[0].split("=")[0]
+            hint = _did_you_mean(word, options) if word.startswith("--") else ""
+            sub.error(f"unrecognized argument{'s' if len(extra) > 1 else ''} "
+                      f"{' '.join(extra)}{hint}")
+        return args
+
+    def _subparser(self, args):
+        for a in self._actions:
+            if isinstance(a, argparse._SubParsersAction):
+                return a.choices.get(getattr(args, a.dest, None), self)
+        return self
+
+
+def _did_you_mean(word, options):
+    """Returns " (did you mean X?)" for the option closest to ``word``, or ""."""
+    norm = {o.replace("_", "-").lower(): o for o in options}
+    close = difflib.get_close_matches(word.replace("_", "-").lower(), list(norm), n=1,
+                                      cutoff=0.6)
+    return f" (did you mean {norm[close[0]]}?)" if close else ""
+
+
+def _spelling(name):
+    """Returns the option of a parameter name: hyphens for underscores (--k-w, --sigma-F)."""
+    return "--" + name.replace("_", "-")
+
+
+def _aliases(parser):
+    """Accepts the underscore spelling of every hyphenated long option of ``parser`` (and
+    of its subcommands) as a hidden alias: --k_w for --k-w, --w_min for --w-min."""
+    for a in list(parser._actions):
+        if isinstance(a, argparse._SubParsersAction):
+            for sub in a.choices.values():
+                _aliases(sub)
+        for o in list(a.option_strings):
+            alias = "--" + o[2:].replace("-", "_")
+            if o.startswith("--") and alias != o and alias not in parser._option_string_actions:
+                parser._option_string_actions[alias] = a
+    return parser
 
 
 def _param_options(ap):
-    g = ap.add_argument_group("model parameters (GearParams)")
+    g = ap.add_argument_group("model parameters (GearParams; the range in brackets)")
     for f in fields(GearParams):
         md = f.metadata
-        kw = dict(default=None, help=f"{md['meaning']} [default {f.default!r}]")
+        rng = "" if md["kind"] == "choice" else f"; {range_text(md['range'])}"
+        kw = dict(default=None, dest=f.name, metavar=f.name.upper() if md["kind"] != "choice"
+                  else None, help=f"{md['meaning']} [default {f.default!r}{rng}]")
         if md["kind"] == "choice":
             kw["choices"] = md["allowed"]
         else:
             kw["type"] = float
-        g.add_argument(f"--{f.name}", **kw)
+        g.add_argument(_spelling(f.name), **kw)
 
 
 def _sweep_options(ap, n_default):
@@ -40,7 +118,9 @@ def _sweep_options(ap, n_default):
     ap.add_argument("--n", type=int, default=n_default, help=f"frequencies ({n_default})")
     ap.add_argument("--h-max", type=float, default=0.05, help="largest RK4 step (0.05)")
     ap.add_argument("--seed", type=int, default=None, help="seed of the perturbations")
-    ap.add_argument("-o", "--output", required=True, help="output .npz (a .png beside it)")
+    ap.add_argument("-o", "--output", required=True,
+                    help="output .npz, or .csv (columns in the README; a .json with the "
+                         "parameters beside it); a .png beside either")
     ap.add_argument("--no-cache", action="store_true", help="do not use the results cache")
     ap.add_argument("--engine", choices=("direct", "ensemble", "auto"), default="direct",
                     help="direct: forcing evaluated every stage (any model, default); "
@@ -50,9 +130,17 @@ def _sweep_options(ap, n_default):
     _param_options(ap)
 
 
+def _threshold_option(ap):
+    from .maps import MapSettings
+    default = MapSettings.chaos_threshold
+    ap.add_argument("--chaos-threshold", type=float, default=default,
+                    help=f"exponent above which a non-periodic orbit is chaotic, drawn on "
+                         f"the exponent plot (default {default:g}, the book's)")
+
+
 def build_parser():
-    ap = argparse.ArgumentParser(prog="gearmodel", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = _Parser(prog="gearmodel", description=__doc__,
+                 formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
     b = sub.add_parser("bifurcation", help="bifurcation diagram of x10 over w_h*")
     _sweep_options(b, 400)
@@ -60,12 +148,15 @@ def build_parser():
     b.add_argument("--n-points", type=int, default=64, help="section points (64)")
     ly = sub.add_parser("lyapunov", help="maximal Lyapunov exponent over w_h*")
     _sweep_options(ly, 200)
+    _threshold_option(ly)
     ly.add_argument("--n-transient", type=int, default=1000, help="transient periods (1000)")
     ly.add_argument("--n-periods", type=int, default=1000, help="averaging periods (1000)")
     m = sub.add_parser("map", help="2-D regime and exponent map over w_h* and one parameter")
     _sweep_options(m, 106)
+    _threshold_option(m)
     m.add_argument("--axis", required=True,
-                   help="the second parameter: k_w, mu0, bearing or any real model parameter")
+                   help="the second parameter: k-w (or k_w), mu0, bearing or any real model "
+                        "parameter")
     m.add_argument("--values", required=True,
                    help="its values: start:stop:count (evenly spaced) or a,b,c")
     m.add_argument("--n-transient", type=int, default=1000, help="transient periods (1000)")
@@ -85,9 +176,20 @@ def build_parser():
     f.add_argument("-o", "--output", required=True, help="output .npz (a .png beside it)")
     f.add_argument("--quick", action="store_true",
                    help="the book's reduced resolution (minutes instead of tens of minutes)")
+    ch = sub.add_parser("chapter", help="rerun one chapter of the book with other "
+                                        "parameters (.ipynb, and an HTML page with --html)")
+    ch.add_argument("name", help="the chapter: 02, 02_temperature or temperature")
+    ch.add_argument("-p", "--parameter", nargs=2, action="append", default=[],
+                    metavar=("NAME", "VALUE"),
+                    help="a parameter of the chapter's parameters cell, e.g. -p k_w 0.3")
+    ch.add_argument("--quick", action="store_true", help="the book's reduced resolution")
+    ch.add_argument("--html", action="store_true",
+                    help="also render the page with the book's theme and offline MathJax")
+    ch.add_argument("-o", "--output", default=".",
+                    help="output folder (default: the current one)")
     c = sub.add_parser("cache", help="the results cache")
     c.add_argument("action", choices=("path", "clear"))
-    return ap
+    return _aliases(ap)
 
 
 def _params(args):
@@ -96,28 +198,178 @@ def _params(args):
     return GearParams.paper(**changes)
 
 
-def _output(path):
+def _output(path, csv=True):
     out = Path(path)
-    if out.suffix != ".npz":
-        raise ValueError(f"--output must end in .npz, got {path!r}")
+    allowed = (".npz", ".csv") if csv else (".npz",)
+    if out.suffix not in allowed:
+        raise ValueError(f"--output must end in {' or '.join(allowed)}, got {path!r}")
     if not out.parent.exists():
         raise ValueError(f"--output folder {str(out.parent)!r} does not exist")
     return out
 
 
-def _save(out, p, data, plot):
+def _changes(p, skip=()):
+    """Returns what ``p`` changes from the paper's values, e.g. "k_w = 0.3 (paper: 0)"
+    (the fields in ``skip`` left out)."""
+    ref = GearParams.paper().to_dict()
+    diff = [f"{k} = {v:g} (paper: {ref[k]:g})" if isinstance(v, float) else
+            f"{k} = {v} (paper: {ref[k]})" for k, v in p.to_dict().items()
+            if v != ref[k] and k not in skip]
+    return ", ".join(diff) if diff else "the paper's values"
+
+
+def _save(out, p, data, plot, table):
+    """Writes ``data`` (arrays and a "meta" dict) as .npz, or ``table`` (header, columns)
+    as .csv with the metadata in a .json beside it, and the figure ``plot(fig)`` draws as
+    a PNG beside either."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from . import plotting
-    meta = json.dumps({"params": p.to_dict(), **data.pop("meta")})
-    np.savez(out, meta=np.array(meta), **data)
+    meta = {"params": p.to_dict(), **data.pop("meta")}
+    written = [out]
+    if out.suffix == ".csv":
+        import csv
+        header, columns = table
+        with open(out, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(header)
+            w.writerows(zip(*[c.tolist() if hasattr(c, "tolist") else c for c in columns]))
+        side = out.with_suffix(".json")
+        side.write_text(json.dumps(dict(meta, columns=header), indent=1))
+        written.append(side)
+    else:
+        np.savez(out, meta=np.array(json.dumps(meta)), **data)
     plotting.use()
-    fig, ax = plt.subplots()
-    plot(ax)
+    fig = plot()
     fig.savefig(out.with_suffix(".png"))
-    print(f"wrote {out} and {out.with_suffix('.png')}")
+    plt.close(fig)
+    written.append(out.with_suffix(".png"))
+    print("wrote " + ", ".join(map(str, written)))
+
+
+def bifurcation_figure(b, p, title):
+    """Returns the PNG's figure of a Bifurcation ``b`` of parameters ``p``.
+
+    Parameters
+    ----------
+    b : gearmodel.Bifurcation
+        The diagram.
+    p : GearParams
+        Its parameters (``omega_ref`` gives the paper's axis).
+    title : str
+        The title (what was changed from the paper's values).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+    fig, ax = plt.subplots()
+    plotting.bifurcation(ax, b, p.omega_ref, title=title)
+    return fig
+
+
+def lyapunov_figure(c, p, title, threshold):
+    """Returns the PNG's figure of a LyapunovCurve ``c``, with the chaos threshold line.
+
+    Parameters
+    ----------
+    c : gearmodel.LyapunovCurve
+        The exponents.
+    p : GearParams
+        Their parameters.
+    title : str
+        The title.
+    threshold : float
+        The chaos threshold drawn as a dashed line.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+    fig, ax = plt.subplots()
+    plotting.lyapunov(ax, c, p.omega_ref, title=title, threshold=threshold)
+    return fig
+
+
+def map_figure(m, p, axis, title):
+    """Returns the PNG's figure of a RegimeMap ``m``: (a) the regimes, (b) the exponents.
+
+    Parameters
+    ----------
+    m : gearmodel.maps.RegimeMap
+        The map.
+    p : GearParams
+        Its base parameters.
+    axis : str
+        The map's second parameter (the y label).
+    title : str
+        The title of panel (a).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+    fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4))
+    plotting.regime_map(a, m, p.omega_ref, axis, title=f"(a) regime; {title}")
+    mesh = plotting.exponent_map(b, m, p.omega_ref, axis,
+                                 title="(b) maximal Lyapunov exponent (black: diverged)")
+    fig.colorbar(mesh, ax=b, label=r"$\lambda_{max}$")
+    return fig
+
+
+def _available_memory():
+    """Returns the bytes of memory available to a new allocation (None if unknown)."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        import os
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def _check_memory(args, p, n_values=1):
+    """Raises MemoryError (one line) when the run would need more memory than is
+    available: the estimate counts the samples (and their plot copies) and the
+    per-frequency arrays of the sweep kernels."""
+    from . import layout
+    n = args.n
+    per_freq = (layout.NP + 32) * 8 + 200       # parameter row, states, schedule, status
+    if args.command == "lyapunov":
+        need, what = n * per_freq, f"{n} frequencies"
+    else:
+        # the samples (10 states) plus about 4 floats of each in the plot and the row
+        row = n * args.n_points * 14 * 8 + n * per_freq
+        workers = 1
+        if args.command == "map" and args.scheduler != "serial":
+            import os
+            workers = args.workers or max(1, os.cpu_count() or 1)
+        need = row * workers + n_values * n * 11 * 2
+        what = f"{n} frequencies x {args.n_points} section points" + \
+            (f" on {workers} workers" if workers > 1 else "")
+    if p.perturbed:
+        need += 200e6                            # the noise buffer of a perturbed sweep
+    avail = _available_memory()
+    if avail is not None and need > avail:
+        raise MemoryError(f"--n {n} needs about {need / 1e9:,.1f} GB of memory ({what}), "
+                          f"more than the {avail / 1e9:,.1f} GB available; lower --n"
+                          f"{'' if args.command == 'lyapunov' else ' or --n-points'}")
 
 
 def _values(text):
@@ -135,17 +387,63 @@ def _values(text):
 
 
 def main(argv=None):
+    """Runs the command line ``argv`` (default ``sys.argv[1:]``).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name.
+
+    Returns
+    -------
+    int
+        The exit status: 0 done, 2 bad input (one line on stderr), 130 interrupted.
+    """
     ap = build_parser()
     args = ap.parse_args(argv)
     try:
+        _catch_sigint()
         return _dispatch(args)
-    except (ValueError, TypeError, OSError) as exc:
+    except KeyboardInterrupt as exc:
+        print(f"gearmodel: interrupted{_interrupted(exc, args.command)}", file=sys.stderr)
+        return 130
+    except (ValueError, TypeError, OSError, MemoryError) as exc:
         print(f"gearmodel: error: {exc}", file=sys.stderr)
         return 2
 
 
+def _catch_sigint():
+    """Installs a SIGINT handler: during a sweep it asks the sweep to stop at the end of
+    its block (``api.STOP``; a KeyboardInterrupt raised there could land in a finalizer,
+    where Python ignores it and the sweep would run to the end), otherwise it raises
+    KeyboardInterrupt."""
+    import signal
+
+    from . import api
+
+    def handler(signum, frame):
+        api.STOP.set()
+        if not api.sweeping():
+            raise KeyboardInterrupt
+    try:
+        signal.signal(signal.SIGINT, handler)
+    except ValueError:          # not the main thread: keep Python's default
+        pass
+
+
+def _interrupted(exc, command):
+    """Returns what an interruption kept, for its one line."""
+    done, total = getattr(exc, "done", None), getattr(exc, "total", None)
+    if done is None:
+        return "; nothing written" if command in ("bifurcation", "lyapunov") else ""
+    if getattr(exc, "cached", False):
+        return (f"; {done} of {total} map rows finished and are in the cache (rerun the "
+                f"same command to resume from them)")
+    return f"; {done} of {total} map rows had finished; nothing written (--no-cache)"
+
+
 def _dispatch(args):
-    from . import api, cache, plotting
+    from . import api, cache
     if args.command == "cache":
         if args.action == "path":
             print(cache.directory())
@@ -154,28 +452,43 @@ def _dispatch(args):
         return 0
     if args.command == "figure":
         return _figure(args)
+    if args.command == "chapter":
+        return _chapter(args)
     p = _params(args)
     out = _output(args.output)
     if args.n < 1:
         raise ValueError(f"--n must be >= 1, got {args.n}")
     if not args.w_max > args.w_min > 0:
         raise ValueError(f"need 0 < --w-min < --w-max, got {args.w_min}, {args.w_max}")
+    _check_memory(args, p, _values(args.values).size if args.command == "map" else 1)
     omegas = np.linspace(args.w_min, args.w_max, args.n)
     src = api if args.no_cache else cache
     if args.command == "map":
         return _map(args, p, omegas, out)
+    title = f"{args.command}, {_changes(p)}"
     if args.command == "bifurcation":
-        b = src.bifurcation(p, omegas, args.n_transient, args.n_points, args.h_max,
-                            args.seed, engine=args.engine)
+        with api.progress_bars():
+            b = src.bifurcation(p, omegas, args.n_transient, args.n_points, args.h_max,
+                                args.seed, engine=args.engine)
+        n, k = b.points.shape[:2]
+        cols = [np.repeat(b.omega, k), np.repeat(b.omega * p.omega_ref, k),
+                np.tile(np.arange(args.n_transient, args.n_transient + k), n)]
+        cols += [b.points[:, :, i].ravel() for i in range(10)]
+        cols.append(np.repeat(np.array(b.status), k))
+        header = ["omega_h", "w_paper", "period_k"] + [f"x{i}" for i in range(1, 11)] + \
+            ["status"]
         _save(out, p, dict(omega=b.omega, points=b.points, status=np.array(b.status),
                            meta=dict(settings=b.settings)),
-              lambda ax: plotting.bifurcation(ax, b, p.omega_ref))
+              lambda: bifurcation_figure(b, p, title), (header, cols))
     else:
-        c = src.lyapunov_curve(p, omegas, args.n_transient, args.n_periods, args.h_max,
-                               args.seed, engine=args.engine)
+        with api.progress_bars():
+            c = src.lyapunov_curve(p, omegas, args.n_transient, args.n_periods, args.h_max,
+                                   args.seed, engine=args.engine)
         _save(out, p, dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
                            meta=dict(settings=c.settings)),
-              lambda ax: plotting.lyapunov(ax, c, p.omega_ref))
+              lambda: lyapunov_figure(c, p, title, args.chaos_threshold),
+              (["omega_h", "w_paper", "lambda_max", "status"],
+               [c.omega, c.omega * p.omega_ref, c.lam, c.status]))
     return 0
 
 
@@ -184,7 +497,7 @@ def _figure(args):
     matplotlib.use("Agg")
 
     from . import figures
-    out = _output(args.output)
+    out = _output(args.output, csv=False)
     fig, data = figures.make(args.number, args.quick)
     meta = data.pop("meta")
     np.savez(out, meta=np.array(json.dumps(meta)), **data)
@@ -194,21 +507,47 @@ def _figure(args):
 
 
 def _map(args, p, omegas, out):
-    from . import maps, plotting
+    from . import maps
+    axis = args.axis.replace("-", "_")
     s = maps.MapSettings(args.n_transient, args.n_points, args.lyap_transient,
-                         args.lyap_periods, args.h_max, seed=args.seed, engine=args.engine)
-    m = maps.regime_map(p, args.axis, _values(args.values), omegas, s,
-                        scheduler=args.scheduler, use_cache=not args.no_cache,
-                        n_workers=args.workers)
+                         args.lyap_periods, args.h_max, args.chaos_threshold, seed=args.seed,
+                         engine=args.engine)
+    values = _values(args.values)
+    m = maps.regime_map(p, axis, values, omegas, s, scheduler=args.scheduler,
+                        use_cache=not args.no_cache, n_workers=args.workers)
+    if m.rows_cached:
+        print(f"{m.rows_cached} of {m.values.size} rows came from the cache")
     data = m.arrays()
     meta = json.loads(str(data.pop("meta")))
     meta.pop("params")
-
-    def plot(ax):
-        plotting.regime_map(ax, m, p.omega_ref, args.axis,
-                            title=f"regime over w and {args.axis}")
-    _save(out, p, dict(data, meta=meta), plot)
+    varied = ("eta_px", "eta_py", "eta_gx", "eta_gy") if axis == "bearing" else (axis,)
+    title = f"over w and {axis}; other parameters: {_changes(p, varied)}"
+    nv, nw = m.code.shape
+    table = (["axis", "value", "omega_h", "w_paper", "regime", "period", "lambda_max"],
+             [[axis] * (nv * nw), np.repeat(m.values, nw), np.tile(m.omega, nv),
+              np.tile(m.omega * p.omega_ref, nv), [m.labels[c] for c in m.code.ravel()],
+              m.period.ravel(), m.lam.ravel()])
+    _save(out, p, dict(data, meta=meta), lambda: map_figure(m, p, axis, title), table)
     print(", ".join(f"{k} {v}" for k, v in m.counts().items() if v))
+    return 0
+
+
+def _chapter(args):
+    import papermill
+
+    from . import chapters
+    try:
+        nb, page = chapters.run(args.name, args.parameter, quick=args.quick, html=args.html,
+                                out_dir=args.output)
+    except papermill.PapermillExecutionError as exc:
+        # a parameter the checks let through but the chapter rejects is still the user's
+        print(f"gearmodel: error: chapter {chapters.resolve(args.name)} failed: "
+              f"{chapters.failure(exc)}", file=sys.stderr)
+        return 2 if exc.ename == "ParameterError" else 1
+    except RuntimeError as exc:
+        print(f"gearmodel: error: {exc}", file=sys.stderr)
+        return 1
+    print(f"wrote {nb}" + (f" and {page}" if page else ""))
     return 0
 
 

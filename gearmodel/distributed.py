@@ -15,6 +15,7 @@ cache.
 """
 
 import contextlib
+import functools
 import os
 
 from . import _validate as v
@@ -48,12 +49,22 @@ def client(scheduler, n_workers=None):
         n = v.integer("n_workers", n_workers, 1) if n_workers is not None else \
             max(1, os.cpu_count() or 1)
         # one single-threaded worker process per core: numba's own threads would
-        # oversubscribe the cores; results do not depend on the thread count
+        # oversubscribe the cores; results do not depend on the thread count. The thread
+        # count is set by each task (_one_thread), not by NUMBA_NUM_THREADS in ``env``:
+        # dask applies ``env`` inside the spawned worker only after multiprocessing has
+        # re-imported the parent's main module, and when that is the ``gearmodel`` console
+        # script it imports numba first, with the parent's thread count; numba's next
+        # config reload (the first compilation) then raises "Cannot set NUMBA_NUM_THREADS
+        # to a different value once the threads have been launched".
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                           host="127.0.0.1", dashboard_address=None,
-                          env={"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}) as lc, \
+                          env={"OMP_NUM_THREADS": "1"}) as lc, \
                 Client(lc) as c:
-            yield c
+            try:
+                yield c
+            except BaseException:
+                _quiet()        # Ctrl-C or an error: no shutdown chatter after its message
+                raise
         return
     import dask
     # dask's own connect timeout (30 s unless configured, e.g. by
@@ -76,9 +87,67 @@ def run(tasks, fn, scheduler, on_result, warm=None, n_workers=None):
             on_result(i, fn(*args))
         return
     from distributed import as_completed
+    if scheduler == "local":
+        # one numba thread per task on the cluster we start (one worker per core)
+        fn = functools.partial(_one_thread, fn)
+        warm = None if warm is None else functools.partial(_one_thread, warm)
     with client(scheduler, n_workers) as c:
+        if scheduler == "local":
+            c.run(_worker_sigint)
         if warm is not None:
             c.run(warm)
         futures = {c.submit(fn, *args, pure=False): i for i, args in tasks}
-        for fut in as_completed(futures):
-            on_result(futures[fut], fut.result())
+        try:
+            for fut in as_completed(futures):
+                on_result(futures[fut], fut.result())
+        except KeyboardInterrupt:
+            _stop(c, futures)
+            raise
+
+
+def _one_thread(fn, *args):
+    """Returns ``fn(*args)`` run with one numba thread in the calling thread (numba's
+    thread count is per thread, so every task sets its own)."""
+    import numba
+    numba.set_num_threads(1)
+    try:
+        return fn(*args)
+    except KeyboardInterrupt:
+        # a stop request (_stop): an ordinary error for the worker, which stays healthy
+        raise RuntimeError("stopped on request") from None
+
+
+def _worker_sigint():
+    """Makes a SIGINT (Ctrl-C reaches every process of the terminal's group) ask this
+    worker's running sweep to stop at the end of its block, instead of killing the
+    worker's event loop (the nanny would then wait 4 s before killing the process)."""
+    import signal
+    try:
+        signal.signal(signal.SIGINT, lambda signum, frame: _request_stop())
+    except ValueError:          # not the process's main thread: leave it as it is
+        pass
+
+
+def _quiet():
+    import logging
+    for name in ("distributed", "tornado"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+def _request_stop():
+    from . import api
+    api.STOP.set()
+    _quiet()                    # the cancelled tasks' warnings
+
+
+def _stop(c, futures):
+    """After Ctrl-C: cancels the tasks and asks every worker's running sweep to stop at
+    the end of its block (``api.STOP``), so the cluster closes at once instead of waiting
+    for rows in flight; the cluster's shutdown noise is silenced (one line is printed by
+    the caller)."""
+    _quiet()
+    try:
+        c.cancel(list(futures))
+        c.run(_request_stop)
+    except Exception:           # a worker already gone: nothing left to stop there
+        pass

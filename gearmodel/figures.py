@@ -108,3 +108,26 @@ def make(number, quick=False):
     return fig, dict(t=tr.t, x=tr.x, section=sec,
                      meta=dict(figure=number, case=case, w_paper=wp, omega_ref=ref,
                                regime=str(api.regime(sec)), status=tr.status))
+
+
+def scorecard(verdicts):
+    """Returns the scorecard figure of ``verdicts`` (:func:`gearmodel.plotting.scorecard`)
+    with each row titled by its paper figure and case.
+
+    Parameters
+    ----------
+    verdicts : list of gearmodel.claims.Verdict
+        From :func:`gearmodel.claims.evaluate`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    plotting.use()
+    number = {case: n for n, case in DIAGRAMS.items()}
+    titles = {}
+    for case, (text, _, _) in study.CASES.items():
+        n = number.get(case)
+        titles[case] = text if n is None else f"Figure {n}: " + text.replace(
+            f" (fig. {n})", "").replace(f", fig. {n})", ")")
+    return plotting.scorecard(verdicts, titles)

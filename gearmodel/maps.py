@@ -100,6 +100,15 @@ class RegimeMap:
                                                   labels=list(REGIMES)))))
 
 
+class MapInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`regime_map`: ``done`` of ``total`` rows had finished (and are
+    in the cache when ``cached``, so a rerun resumes from them)."""
+
+    def __init__(self, done, total, cached):
+        super().__init__(f"{done} of {total} rows finished")
+        self.done, self.total, self.cached = done, total, cached
+
+
 def row_params(p, axis, value):
     """Returns ``p`` with the map axis set to ``value`` (``bearing`` sets all four)."""
     return p.replace(**{axis: value})
@@ -108,8 +117,11 @@ def row_params(p, axis, value):
 def _check_axis(p, axis):
     real = [f.name for f in fields(GearParams) if f.metadata.get("kind") != "choice"]
     if axis not in real and axis != "bearing":
+        import difflib
+        close = difflib.get_close_matches(str(axis), real + ["bearing"], n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
         raise ValueError(f"axis must be 'bearing' or a real GearParams field such as "
-                         f"'k_w' or 'mu0'; got {axis!r}")
+                         f"'k_w' or 'mu0'; got {axis!r}{hint}")
     if axis == "mu0" and p.friction == "none":
         raise ValueError("axis 'mu0' needs a friction law: set p.friction to 'coulomb' or "
                          "'smoothed'")
@@ -204,7 +216,7 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, use_cache
 
     from tqdm import tqdm
     bar = tqdm(total=m, initial=n_cached, desc=f"map w_h* x {axis}", unit="row",
-               disable=None if progress else True)
+               disable=api.bar_disabled(progress))
 
     def on_result(i, out):
         code[i], period[i], lam[i] = out["code"], out["period"], out["lam"]
@@ -215,10 +227,20 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, use_cache
         bar.update(1)
 
     fn = cached_row if use_cache else compute_row
+    finished = [n_cached]
+
+    def on_row(i, out):
+        on_result(i, out)
+        finished[0] += 1
+        if api.STOP.is_set():       # a stop request whose KeyboardInterrupt was lost
+            raise KeyboardInterrupt
+
     try:
         distributed.run([(i, (rows[i], omegas, s)) for i in range(m) if not done[i]], fn,
-                        scheduler, on_result, warm=functools.partial(warm, p, s.engine),
+                        scheduler, on_row, warm=functools.partial(warm, p, s.engine),
                         n_workers=n_workers)
+    except KeyboardInterrupt:
+        raise MapInterrupted(finished[0], m, use_cache) from None
     finally:
         bar.close()
     settings_out = dict(st, n_omega=int(n), n_values=int(m))

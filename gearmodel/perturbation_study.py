@@ -16,24 +16,29 @@ def _lengths(quick):
     return s.n_transient, min(s.n_points * 2, 128)
 
 
-def section_pair(w_paper, omega_ref, quick=False):
+def _seed(quick, seed):
+    return study.settings(quick).seed if seed is None else seed
+
+
+def section_pair(w_paper, omega_ref, quick=False, seed=None):
     """Returns (clean, perturbed): the two Poincare sections (n, 10) at the paper's
-    ``w_paper`` (the perturbed one seeded with the settings' seed)."""
+    ``w_paper`` (the perturbed one seeded with ``seed``, default the settings' seed)."""
     ntr, npts = _lengths(quick)
     w = w_paper / omega_ref
     clean = api.poincare(study.case_params("baseline"), w, ntr, npts)
     pert = api.poincare(study.case_params("perturbed"), w, ntr, npts,
-                        seed=study.settings(quick).seed)
+                        seed=_seed(quick, seed))
     return clean, pert
 
 
-def compare_sections(quick, omega_ref):
+def compare_sections(quick, omega_ref, seed=None):
     """Returns one dict per paper frequency of figs 40-44: the clean regime and the
     median distance of perturbed section points (x9, x10) from the clean section,
-    relative to the size of the clean orbit in the (x9, x10) plane."""
+    relative to the size of the clean orbit in the (x9, x10) plane (perturbations seeded
+    with ``seed``, default the settings' seed)."""
     out = []
     for wp in SECTION_OMEGAS:
-        clean, pert = section_pair(wp, omega_ref, quick)
+        clean, pert = section_pair(wp, omega_ref, quick, seed)
         w = wp / omega_ref
         tr = api.simulate(study.case_params("baseline"), w, 5,
                           x0=clean[-1] if np.isfinite(clean[-1]).all() else None)
@@ -48,23 +53,23 @@ def compare_sections(quick, omega_ref):
     return out
 
 
-def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256):
+def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
     """Returns (x10 samples at every RK4 step after the transient, sampling rate 1/h)."""
     ntr, _ = _lengths(quick)
     p = study.case_params(case)
     w = w_paper / omega_ref
-    tr = api.simulate(p, w, ntr + n_periods, seed=study.settings(quick).seed)
+    tr = api.simulate(p, w, ntr + n_periods, seed=_seed(quick, seed))
     nrec = int(round(n_periods * (2 * np.pi / w) / tr.h))
     return tr.x[-nrec:, 9], 1.0 / tr.h
 
 
-def spectra(quick, omega_ref):
+def spectra(quick, omega_ref, seed=None):
     """Returns the power spectra of x10 at the paper's w = 175, clean and perturbed, and
     their comparison: top-3 peak frequencies and the fluctuation (standard deviation of the
     bin-to-bin change of log10 PSD) of each."""
     res = {}
     for name, case in (("clean", "baseline"), ("perturbed", "perturbed")):
-        x, fs = x10_signal(case, SPECTRUM_OMEGA, omega_ref, quick)
+        x, fs = x10_signal(case, SPECTRUM_OMEGA, omega_ref, quick, seed=seed)
         f, psd = power_spectrum(x, fs)
         keep = psd > 0
         res[f"f_{name}"], res[f"psd_{name}"] = f, psd
@@ -77,13 +82,16 @@ def spectra(quick, omega_ref):
     return res
 
 
-def structure(quick, case):
+def structure(quick, case, params=None, seed=None):
     """Returns the noise spread over the structure size: the median, over the frequencies
     where the clean diagram is period-1, of the standard deviation of x10 at the section
-    under ``case``, divided by the 5-95 % range of the clean diagram's x10 values."""
+    under ``case`` (or its ``params``, perturbations seeded with ``seed``; defaults: the
+    case's and the settings'), divided by the 5-95 % range of the clean diagram's x10
+    values."""
     S = study.settings(quick)
     clean = study.diagram("baseline", S)
-    noisy = study.diagram(case, S, lyapunov=False)
+    noisy = study.diagram(case, study.settings(quick, seed=seed), lyapunov=False,
+                          params=params)
     y = clean.bif.points[:, :, 9]
     size = float(np.nanpercentile(y, 95) - np.nanpercentile(y, 5))
     p1 = np.array([r.label == "period-1" for r in clean.regimes])

@@ -7,11 +7,12 @@ returns the bifurcation data, the exponent curve and the regimes, computed once 
 read from the cache (:mod:`gearmodel.cache`).
 """
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
-from . import analysis, axis, cache
+from . import _validate, analysis, axis, cache
 from .params import GearParams
 
 #: exponents above this (per unit time) count as chaos; below it (and not periodic) as
@@ -64,11 +65,37 @@ TPASS_QUICK = Settings(n_omega=36, n_transient=300, n_points=20, lyap_transient=
                        lyap_periods=150)
 
 
-def settings(quick=False, kind="main"):
-    """Returns the Settings of a sweep kind ("main", "sensitivity", "tpass")."""
+def settings(quick=False, kind="main", n_omega=None, n_transient=None, n_points=None,
+             seed=None):
+    """Returns the Settings of a sweep kind, with the chapters' resolution parameters.
+
+    Parameters
+    ----------
+    quick : bool
+        The reduced resolution of the kind.
+    kind : {"main", "sensitivity", "tpass"}
+        The sweep kind.
+    n_omega, n_transient, n_points : int or None
+        Number of frequencies (>= 2), transient mesh periods (>= 1) and section points
+        (>= 2); None keeps the kind's value for ``quick``.
+    seed : int or None
+        Seed of the random perturbations (>= 0); None keeps :attr:`Settings.seed`.
+
+    Returns
+    -------
+    Settings
+    """
     table = {"main": (FULL, QUICK), "sensitivity": (SENS_FULL, SENS_QUICK),
              "tpass": (TPASS_FULL, TPASS_QUICK)}
-    return table[kind][1 if quick else 0]
+    if kind not in table:
+        raise ValueError(f"kind must be one of {', '.join(table)}; got {kind!r}")
+    s = table[kind][1 if quick else 0]
+    changes = {}
+    for name, value, minimum in (("n_omega", n_omega, 2), ("n_transient", n_transient, 1),
+                                 ("n_points", n_points, 2), ("seed", seed, 0)):
+        if value is not None:
+            changes[name] = _validate.integer(name, value, minimum)
+    return dataclasses.replace(s, **changes) if changes else s
 
 
 _P = GearParams.paper()
@@ -160,12 +187,14 @@ def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=Non
 
 
 def _band(d, end):
-    return f"{analysis.chaotic_band(d.paper_omega, d.regimes)[end]:.1f}"
+    return analysis.w_text(analysis.chaotic_band(d.paper_omega, d.regimes)[end])
 
 
-#: the columns :func:`summary` can report for a diagram, with how each is computed
+#: the columns :func:`summary` can report for a diagram, with how each is computed (a
+#: frequency not found on the grid reads :data:`gearmodel.analysis.NONE_FOUND`)
 SUMMARY_COLUMNS = {
-    "first period-4": lambda d: f"{analysis.first_period(d.paper_omega, d.regimes, 4):.1f}",
+    "first period-4": lambda d: analysis.w_text(analysis.first_period(d.paper_omega,
+                                                                      d.regimes, 4)),
     "first chaos": lambda d: _band(d, 0),
     "last chaos": lambda d: _band(d, 1),
     "chaotic fraction": lambda d: f"{np.mean(d.curve.lam > CHAOS_THRESHOLD):.2f}",
@@ -174,15 +203,33 @@ SUMMARY_COLUMNS = {
 }
 
 
-def summary(diagrams, columns):
-    """Returns one row ``(case, value, ...)`` per :class:`Diagram`, the values of
+def summary(diagrams, columns, names=None):
+    """Returns one row ``(name, value, ...)`` per :class:`Diagram`, the values of
     ``columns`` (names of :data:`SUMMARY_COLUMNS`; on the paper's frequency axis, chaos
-    as in the regimes: exponent above :data:`CHAOS_THRESHOLD`)."""
+    as in the regimes: exponent above :data:`CHAOS_THRESHOLD`).
+
+    Parameters
+    ----------
+    diagrams : sequence of Diagram
+    columns : sequence of str
+        Keys of :data:`SUMMARY_COLUMNS`.
+    names : sequence of str, optional
+        The first cell of each row (default: each diagram's case name); a chapter that
+        computes a case with its own parameters names the row after them.
+
+    Returns
+    -------
+    list of tuple
+    """
     unknown = [c for c in columns if c not in SUMMARY_COLUMNS]
     if unknown:
         raise ValueError(f"unknown summary column(s) {unknown}; known: "
                          f"{', '.join(SUMMARY_COLUMNS)}")
-    return [(d.case, *(SUMMARY_COLUMNS[c](d) for c in columns)) for d in diagrams]
+    names = [d.case for d in diagrams] if names is None else list(names)
+    if len(names) != len(diagrams):
+        raise ValueError(f"names must have one entry per diagram ({len(diagrams)}), got "
+                         f"{len(names)}")
+    return [(n, *(SUMMARY_COLUMNS[c](d) for c in columns)) for n, d in zip(names, diagrams)]
 
 
 def engine_comparison(case, s, tol=1e-8):
@@ -283,21 +330,45 @@ MAP_FULL = dict(omegas=(1.0, 3.1, 281), values_every=1)
 MAP_QUICK = dict(omegas=(1.0, 3.1, 36), values_every=4)
 
 
-def map_settings(quick=False):
-    """Returns (omegas, MapSettings, values stride) of the chapter-9 maps."""
+def map_settings(quick=False, n_omega=None, n_transient=None, n_points=None):
+    """Returns (omegas, MapSettings, values stride) of the chapter-9 maps.
+
+    Parameters
+    ----------
+    quick : bool
+        The reduced resolution (36 frequencies, every 4th value, shorter runs).
+    n_omega, n_transient, n_points : int or None
+        Frequencies (>= 2), transient mesh periods (>= 1), section points (>= 2); None
+        keeps the value for ``quick``.
+
+    Returns
+    -------
+    (numpy.ndarray, MapSettings, int)
+    """
     from .maps import MapSettings
     cfg = MAP_QUICK if quick else MAP_FULL
     s = MapSettings(n_transient=300, n_points=24, lyap_transient=100, lyap_periods=200,
                     engine="auto") if quick else MapSettings(engine="auto")
-    return np.linspace(*cfg["omegas"]), s, cfg["values_every"]
+    lo, hi, n = cfg["omegas"]
+    if n_omega is not None:
+        n = _validate.integer("n_omega", n_omega, 2)
+    changes = {}
+    for name, value, minimum in (("n_transient", n_transient, 1), ("n_points", n_points, 2)):
+        if value is not None:
+            changes[name] = _validate.integer(name, value, minimum)
+    if changes:
+        s = dataclasses.replace(s, **changes)
+    return np.linspace(lo, hi, n), s, cfg["values_every"]
 
 
-def regime_map(name, quick=False, scheduler=None):
-    """Returns the :class:`gearmodel.maps.RegimeMap` of the named map (cached by rows)."""
+def regime_map(name, quick=False, scheduler=None, n_omega=None, n_transient=None,
+               n_points=None):
+    """Returns the :class:`gearmodel.maps.RegimeMap` of the named map (cached by rows),
+    at the resolution of :func:`map_settings`."""
     from . import maps
     if name not in MAPS:
         raise ValueError(f"unknown map {name!r}; known: {', '.join(MAPS)}")
     mc = MAPS[name]
-    omegas, s, every = map_settings(quick)
+    omegas, s, every = map_settings(quick, n_omega, n_transient, n_points)
     values = np.array(mc.values)[::every]
     return maps.regime_map(mc.params, mc.axis, values, omegas, s, scheduler=scheduler)

@@ -19,15 +19,16 @@
 # reason for the choice. Each reading is a field of `GearParams`, so every alternative can
 # be run.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "hide-input"]
 quick = False   # (no heavy computation on this page)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
 import gearmodel as gm
-from gearmodel import plotting, schematics
+from gearmodel import chapters, plotting, schematics
 
+run = chapters.check("00_model", globals())
 plotting.use()
 
 # %% [markdown]
@@ -83,8 +84,9 @@ plotting.caption("5", "Spread angles of the driving gear (redrawn, values of sec
 # ## Parameters
 
 # %%
-plotting.table([(f"`{n}`", v, m, s) for n, v, m, s in gm.GearParams.describe()],
-               ("field", "default", "meaning", "source"))
+plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
+                for r in gm.GearParams.describe()],
+               ("field", "default", "range", "meaning", "source"))
 
 # %% [markdown]
 # ## Readings of the paper's gaps and typos

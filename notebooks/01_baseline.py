@@ -16,27 +16,32 @@
 # The paper's first result: the bifurcation diagram of $x_{10}=\dot\delta$ against its
 # frequency axis $\omega$ (figure 6a), the maximal Lyapunov exponent (6b), and phase
 # trajectories with Poincaré maps at six frequencies (figures 7–12). Everything here is
-# computed with the paper's values and the recommended readings of the model page; the
+# computed with the parameters of this run, by default the paper's values and the
+# recommended readings of the model page (the captions say which were changed); the
 # frequency axis is the paper's $\omega = \omega_{ref}\,\omega_h^*$ with $\omega_{ref}$
 # fitted below.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "hide-input"]
 quick = False          # True: a coarse grid and short runs, for a fast look
 k_w = 0.0              # temperature term of the mesh stiffness
 bearing = 1.1          # bearing stiffness ratio (not given in the paper; model note 4)
 e_v = 0.05             # transmission error amplitude e_v*
 sampling = "exact"     # "exact" (h = T/ceil(T/0.05)) or "nearest" (fixed h, as printed)
+n_omega = None         # frequencies of the diagrams (None: 1051, or 106 with quick)
+n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
+n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, figures, plotting, study
+from gearmodel import analysis, chapters, claims, figures, plotting, study
 
+run = chapters.check("01_baseline", globals())
 plotting.use()
 p = gm.GearParams.paper(k_w=k_w, bearing=bearing, e_v=e_v, sampling=sampling)
-S = study.settings(quick)
+S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_points)
 SS = study.settings(quick, "sensitivity")
 
 # %% [markdown]
@@ -53,11 +58,11 @@ ref = study.omega_ref(quick)
 d = study.diagram("baseline", S, params=p, omega_ref=ref)
 fit_here, w4 = study.fit_omega_ref(d)
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"omega_ref = {ref:.2f}: the paper's 163.3 <-> w_h* = {163.3 / ref:.3f}")
-print(f"first period-4 orbit with these parameters at w_h* = {w4:.3f}"
-      f" (paper axis {w4 * ref:.1f})")
+print(f"first period-4 orbit with these parameters at w_h* = {analysis.w_text(w4, '.3f')}"
+      f" (paper axis {analysis.w_text(w4 * ref)})")
 print(f"default GearParams.omega_ref = {p.omega_ref:.2f}")
 
 # %% [markdown]
@@ -69,7 +74,8 @@ plt.show()
 plotting.caption("6", "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
                  "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's initial "
                  "state; (b) maximal Lyapunov exponent (Benettin); bottom: regime by "
-                 "frequency. No perturbation, k_w = 0. Readings: " + study.readings(p, S))
+                 f"frequency. No perturbation, k_w = {k_w:g}{run.paper_note('k_w')}. "
+                 "Readings: " + study.readings(p, S))
 
 # %% [markdown]
 # The regimes the model finds, interval by interval on the paper's axis (the first 60 runs
@@ -80,11 +86,12 @@ segs = analysis.segments(d.paper_omega, d.regimes)
 rows = [(f"{lo:.1f}", f"{hi:.1f}", lab) for lo, hi, lab in segs]
 plotting.table(rows[:60], ("from w", "to w", "regime"))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
-print(f"first and last chaotic frequency: w = {lo:.1f}, {hi:.1f}")
-print(f"onset of sustained chaos: w = {analysis.chaos_onset(d.paper_omega, d.regimes):.1f}")
+print(f"first and last chaotic frequency: w = {analysis.w_text(lo)}, {analysis.w_text(hi)}")
+print("onset of sustained chaos: w = "
+      + analysis.w_text(analysis.chaos_onset(d.paper_omega, d.regimes)))
 print(f"diverged frequencies: {int(d.bif.diverged.sum())} of {d.bif.omega.size}")
 for wp in (110, 170, 200, 232, 243, 265):
     j = int(np.argmin(np.abs(d.paper_omega - wp)))
@@ -111,7 +118,8 @@ for fig_no, wp in enumerate(ws, 7):
 # The bearing stiffness ratios are not given in the paper (note 4); the transmission error
 # amplitude is listed as 0.05 but $e_v/b_c = 0.5$ (note 10); the mean mesh stiffness ratio
 # may be 1.1 or 1.0 (note 3); the printed signs (note 2, 8). Each panel is the baseline
-# diagram with one reading changed (a coarser grid).
+# diagram with one reading changed (a coarser grid). The panels are computed at the book's
+# values, whatever the parameters of this run: each is labelled with what it changes.
 
 # %%
 cases = ["baseline", "bearing_0.8", "bearing_1.5", "ev_0.5", "mesh_mean_1.0",
@@ -124,10 +132,10 @@ plt.show()
 plotting.caption("6 (sensitivity)", "The diagram of figure 6(a) under other readings of "
                  "the paper's gaps, on the same fitted axis.")
 
-# %%
+# %% tags=["hide-input"]
 plotting.table(summary, ("case",) + columns)
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for row in summary:
     print(*row)
@@ -140,4 +148,4 @@ for row in summary:
 # ## The paper's claims for this section
 
 # %%
-claims.markdown(claims.evaluate(quick, sections=("3.1",)))
+claims.markdown(claims.evaluate(quick, sections=("3.1",), ran=run.values))

@@ -21,23 +21,27 @@
 # amplitude reading, $\eta = \eta_h[1 - (\varepsilon + k_w)\cos\omega_h^* t]$, which is our
 # default. The phase reading is shown beside it.
 
-# %% tags=["parameters"]
-quick = False
+# %% tags=["parameters", "hide-input"]
+quick = False          # True: the book's reduced resolution, for a fast look
 k_w = 0.248            # figures 13-19
 k_w_large = 0.32       # figure 20
 kw_mode = "amplitude"  # or "phase" (the literal formula)
+n_omega = None         # frequencies of the diagrams (None: 1051, or 106 with quick)
+n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
+n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, figures, plotting, study
+from gearmodel import analysis, chapters, claims, figures, plotting, study
 
+run = chapters.check("02_temperature", globals())
 plotting.use()
 p = gm.GearParams.paper(k_w=k_w, kw_mode=kw_mode)
 p_large = gm.GearParams.paper(k_w=k_w_large, kw_mode=kw_mode)
-S = study.settings(quick)
+S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_points)
 SS = study.settings(quick, "sensitivity")
 ref = study.omega_ref(quick)
 
@@ -47,26 +51,30 @@ d = study.diagram("kw_0.248", S, params=p, omega_ref=ref)
 d_large = study.diagram("kw_0.32", S, params=p_large, omega_ref=ref)
 
 # %% [markdown]
-# ## Figure 13: $k_w = 0.248$
+# ## Figure 13: bifurcation diagram with the temperature term
+#
+# The paper's figure 13 uses $k_w = 0.248$; the diagram, its caption and the numbers below
+# are computed with the parameter `k_w` of this run.
 
 # %%
 plotting.diagram_figure(d, ref, f"bifurcation diagram, k_w = {k_w:g}", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("13", f"Bifurcation diagram of $x_{{10}}$ (a) and maximal exponent (b) with "
-                 f"k_w = {k_w:g}. Readings: " + study.readings(p, S))
+                 f"k_w = {k_w:g}{run.paper_note('k_w')}. Readings: " + study.readings(p, S))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for name, dd in (("k_w = 0", base), (f"k_w = {k_w:g}", d), (f"k_w = {k_w_large:g}", d_large)):
     lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
     amp = np.nanmax(np.abs(dd.bif.points[:, :, 9]))
     frac = np.mean(dd.curve.lam[np.isfinite(dd.curve.lam)] > study.CHAOS_THRESHOLD)
-    print(f"{name:10s} max|x10| = {amp:.3f}  chaos from w = {lo:.1f} to {hi:.1f}  "
+    print(f"{name:10s} max|x10| = {amp:.3f}  chaos from w = {analysis.w_text(lo)} to "
+          f"{analysis.w_text(hi)}  "
           f"lambda > threshold at {100 * frac:.0f}% of the grid; "
           f"diverged {int(dd.bif.diverged.sum())}")
 
 # %% [markdown]
-# ## Figures 14–19: phase trajectories and Poincaré maps, $k_w = 0.248$
+# ## Figures 14–19: phase trajectories and Poincaré maps
 
 # %%
 _, ws = figures.PORTRAITS[14]     # the paper's w of figures 14, 15, ...
@@ -74,17 +82,20 @@ for fig_no, wp in enumerate(ws, 14):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp}, k_w = {k_w:g}")
     plt.show()
-    display(plotting.caption(fig_no, f"w = {wp} and k_w = {k_w:g} without random "
-                             f"perturbation: {gm.regime(sec)} ({tr.status})."))
+    display(plotting.caption(fig_no, f"w = {wp} and k_w = {k_w:g}{run.paper_note('k_w')} "
+                             f"without random perturbation: {gm.regime(sec)} ({tr.status})."))
 
 # %% [markdown]
-# ## Figure 20: $k_w = 0.32$
+# ## Figure 20: a larger temperature term
+#
+# The paper's figure 20 uses $k_w = 0.32$; here the parameter `k_w_large` of this run.
 
 # %%
 plotting.diagram_figure(d_large, ref, f"bifurcation diagram, k_w = {k_w_large:g}",
                         study.CHAOS_THRESHOLD)
 plt.show()
-plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}. Readings: "
+plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}"
+                 f"{run.paper_note('k_w_large')}. Readings: "
                  + study.readings(p_large, S))
 
 # %% [markdown]
@@ -95,14 +106,18 @@ plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}. Readings: "
 # initial state sees the shift (coexisting attractors can then be picked differently).
 
 # %%
-phase_cases = ("kw_0.248_phase", "kw_0.32_phase")
-diagrams = [study.diagram(case, SS, omega_ref=ref) for case in phase_cases]
-plotting.small_multiples(diagrams, [study.CASES[c][0] for c in phase_cases], ref)
-rows = study.summary(diagrams, ("first chaos", "last chaos", "chaotic fraction"))
+phase = (("kw_0.248_phase", p.replace(kw_mode="phase"), k_w),
+         ("kw_0.32_phase", p_large.replace(kw_mode="phase"), k_w_large))
+diagrams = [study.diagram(case, SS, params=pp, omega_ref=ref) for case, pp, _ in phase]
+plotting.small_multiples(diagrams, [f"k_w = {v:g} as a phase (literal formula)"
+                                    for *_, v in phase], ref)
+rows = study.summary(diagrams, ("first chaos", "last chaos", "chaotic fraction"),
+                     names=[f"kw_{v:g}_phase" for *_, v in phase])
 plt.show()
-plotting.caption("13/20 (phase reading)", "Figures 13(a) and 20(a) with k_w read as a phase.")
+plotting.caption("13/20 (phase reading)", f"Figures 13(a) and 20(a) with k_w = {k_w:g} and "
+                 f"{k_w_large:g} read as a phase{run.paper_note('k_w', 'k_w_large')}.")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for row in rows:
     print(*row)
@@ -111,4 +126,4 @@ for row in rows:
 # ## The paper's claims for this section
 
 # %%
-claims.markdown(claims.evaluate(quick, sections=("3.2",)))
+claims.markdown(claims.evaluate(quick, sections=("3.2",), ran=run.values))

@@ -20,25 +20,29 @@
 # reversal synchronous with the mesh, one base pitch per mesh period (note 15); the
 # passage-time reading, $\Omega_p = (\alpha_D-\alpha_A)/t$, is a labelled sensitivity
 # (note 16), integrated with a step of $t/10$ so that the switching is resolved.
-# $S_{avg} = 0.991$ "µm" is a roughness, not a coefficient: $\mu_0 = 0.05$ by default
-# (note 13); the literal value is shown below. One effective tooth pair carries the friction
+# $S_{avg} = 0.991$ "µm" is a roughness, not a coefficient: the book's reading is
+# $\mu_0 = 0.05$ (note 13, the parameter `mu0`); the literal value is shown below. One effective tooth pair carries the friction
 # force $\mu(t) W$, $W$ the normal mesh force (note 14).
 
-# %% tags=["parameters"]
-quick = False
+# %% tags=["parameters", "hide-input"]
+quick = False          # True: the book's reduced resolution, for a fast look
 mu0 = 0.05             # friction coefficient (S_avg = 0.991 read literally: see below)
 t_pass = 0.0           # 0: synchronous with the mesh; > 0: base-pitch passage time
+n_omega = None         # frequencies of the diagrams (None: 1051, or 106 with quick)
+n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
+n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, figures, plotting, study
+from gearmodel import analysis, chapters, claims, figures, plotting, study
 
+run = chapters.check("03_coulomb", globals())
 plotting.use()
 p = gm.GearParams.paper(friction="coulomb", mu0=mu0, t_pass=t_pass)
-S = study.settings(quick)
+S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_points)
 SS = study.settings(quick, "sensitivity")
 ST = study.settings(quick, "tpass")
 ref = study.omega_ref(quick)
@@ -51,16 +55,17 @@ w = 200 / ref
 T = 2 * np.pi / w
 t = np.linspace(0, 3 * T, 3001)
 fig, ax = plt.subplots(figsize=(7.5, 2.8))
-ax.plot(t / T, gm.friction_trace(p, w, t), label="synchronous with the mesh")
+ax.plot(t / T, gm.friction_trace(p, w, t), label="synchronous with the mesh"
+        if t_pass == 0 else f"passage time t = {t_pass:g}")
 ax.plot(t / T, gm.friction_trace(p.replace(t_pass=0.054), w, t), lw=0.5, alpha=0.7,
         label="passage time t = 0.054")
 ax.set_xlabel("time / mesh period")
 ax.set_ylabel(r"$\mu(t)$")
 ax.legend(loc="lower right")
 plt.show()
-plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}, at w = 200: "
-                 "positive over the approach (22.6 % of the base pitch), negative after the "
-                 "pitch point.")
+plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}"
+                 f"{run.paper_note('mu0')}, at w = 200: positive over the approach (22.6 % "
+                 "of the base pitch), negative after the pitch point.")
 
 # %% [markdown]
 # ## Figure 22: bifurcation diagram and exponent
@@ -70,12 +75,14 @@ d = study.diagram("coulomb", S, params=p, omega_ref=ref)
 plotting.diagram_figure(d, ref, "bifurcation diagram, Coulomb friction", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("22", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with "
-                 "Coulomb friction. Readings: " + study.readings(p, S))
+                 f"Coulomb friction{run.paper_note('mu0', 't_pass')}. Readings: "
+                 + study.readings(p, S))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
-print(f"chaos from w = {lo:.1f} to {hi:.1f}; diverged {int(d.bif.diverged.sum())}")
+print(f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
+      f"diverged {int(d.bif.diverged.sum())}")
 for wp in (110, 174, 192, 206, 220, 237, 273):
     j = int(np.argmin(np.abs(d.paper_omega - wp)))
     print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
@@ -89,7 +96,10 @@ for fig_no, wp in enumerate(ws, 23):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp}, Coulomb friction")
     plt.show()
-    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, Coulomb model: {gm.regime(sec)} "
+    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, Coulomb model (mu0 = {mu0:g}, "
+                             + ("synchronous with the mesh" if t_pass == 0
+                                else f"passage time t = {t_pass:g}")
+                             + f"{run.paper_note('mu0', 't_pass')}): {gm.regime(sec)} "
                              f"({tr.status})."))
 
 # %% [markdown]
@@ -97,30 +107,33 @@ for fig_no, wp in enumerate(ws, 23):
 #
 # Read as a passage time, $t = 0.0795$ (the middle of the interval) makes the friction
 # reverse about 40 times per mesh period at $\omega_h^* \approx 2$; the step is $t/10$.
+# This figure and the sensitivity panels below use the friction coefficient `mu0` of this
+# run (the literal case aside) with the passage times of the paper's intervals.
 
 # %%
-d30 = study.diagram("coulomb_t0.0795", ST, omega_ref=ref)
+p30 = p.replace(t_pass=0.0795)
+d30 = study.diagram("coulomb_t0.0795", ST, params=p30, omega_ref=ref)
 plotting.diagram_figure(d30, ref, "bifurcation diagram, t = 0.0795", study.CHAOS_THRESHOLD,
                         strip=False)
 plt.show()
 plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings: "
-                 + study.readings(study.case_params("coulomb_t0.0795"), ST,
-                                  study.step("coulomb_t0.0795", ST)))
+                 + study.readings(p30, ST, study.step("coulomb_t0.0795", ST, p30)))
 
 # %% [markdown]
 # ## Sensitivity: the passage time in $[0.05, 0.0581]$ and the literal $S_{avg}$
 
 # %%
-sens = (("coulomb_t0.054", ST), ("coulomb_mu0.991", SS))
-diagrams = [study.diagram(case, s, omega_ref=ref) for case, s in sens]
-plotting.small_multiples(diagrams, [study.CASES[c][0] for c, _ in sens], ref)
+sens = (("coulomb_t0.054", ST, p.replace(t_pass=0.054)),
+        ("coulomb_mu0.991", SS, p.replace(mu0=0.991)))
+diagrams = [study.diagram(case, s, params=pp, omega_ref=ref) for case, s, pp in sens]
+plotting.small_multiples(diagrams, [study.CASES[c][0] for c, *_ in sens], ref)
 columns = ("first chaos", "last chaos", "periodic fraction", "diverged")
 rows = study.summary(diagrams, columns)
 plt.show()
 plotting.caption("22 (sensitivity)", "Figure 22(a) with the passage-time reading t = 0.054 "
-                 "and with mu0 = 0.991.")
+                 f"(mu0 = {mu0:g}) and with mu0 = 0.991.")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(", ".join(("case",) + columns))
 for row in rows:
@@ -130,5 +143,5 @@ for row in rows:
 # ## The paper's claims (Coulomb)
 
 # %%
-claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",))
+claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",), ran=run.values)
                  if v.id.startswith("C")])

@@ -16,26 +16,31 @@
 # Eq. (7): $f(t) = \frac{2S_{avg}}{\pi}\arctan(\kappa x(t)) + x(t)\,\frac{2S_{avg}\sigma}
 # {\pi[1+\kappa^2x^2(t)]}$ with $x(t) = R_p\big((\alpha_C-\alpha_A) - \mathrm{mod}(\Omega_p t,
 # \alpha_D-\alpha_A)\big)$. The paper gives $\kappa$ only as "between 20 and 100" and
-# $\sigma$ as "the overlap ratio": $\kappa = 50$, $\sigma = 1.6$ (note 14). With $R_p = 0.06$
-# as printed, $\kappa x$ stays below 1 in magnitude, so the law is far smoother than a
-# square wave: the friction is a sawtooth-like wave of amplitude about $0.6\,\mu_0$.
+# $\sigma$ as "the overlap ratio": the book's readings are $\kappa = 50$ (the parameter
+# `kappa`), $\sigma = 1.6$ (note 14). With $R_p = 0.06$ as printed and the book's
+# $\kappa$, $\kappa x$ stays below 1 in magnitude, so the law is far smoother than a square
+# wave: the friction is a sawtooth-like wave of amplitude about $0.6\,\mu_0$.
 
-# %% tags=["parameters"]
-quick = False
-mu0 = 0.05
-kappa = 50.0
-t_pass = 0.0
+# %% tags=["parameters", "hide-input"]
+quick = False          # True: the book's reduced resolution, for a fast look
+mu0 = 0.05             # friction coefficient (the book's reading of S_avg, model note 13)
+kappa = 50.0           # steepness of the arctan law ("between 20 and 100")
+t_pass = 0.0           # 0: synchronous with the mesh; > 0: base-pitch passage time
+n_omega = None         # frequencies of the diagrams (None: 1051, or 106 with quick)
+n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
+n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, claims, figures, plotting, study
+from gearmodel import analysis, chapters, claims, figures, plotting, study
 
+run = chapters.check("04_smoothed", globals())
 plotting.use()
 p = gm.GearParams.paper(friction="smoothed", mu0=mu0, kappa=kappa, t_pass=t_pass)
-S = study.settings(quick)
+S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_points)
 ST = study.settings(quick, "tpass")
 ref = study.omega_ref(quick)
 
@@ -56,7 +61,8 @@ ax.set_ylabel(r"$\mu(t)$")
 ax.legend(loc="lower right", ncol=4)
 plt.show()
 plotting.caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, "
-                 "R_p = 0.06, sigma = 1.6, at w = 200; larger kappa tends to the Coulomb law.")
+                 f"R_p = 0.06, sigma = 1.6, at w = 200{run.paper_note('mu0', 'kappa', 't_pass')}"
+                 "; larger kappa tends to the Coulomb law.")
 
 # %% [markdown]
 # ## Figure 32: bifurcation diagram and exponent
@@ -66,12 +72,15 @@ d = study.diagram("smoothed", S, params=p, omega_ref=ref)
 plotting.diagram_figure(d, ref, "bifurcation diagram, smoothed Coulomb", study.CHAOS_THRESHOLD)
 plt.show()
 plotting.caption("32", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with the "
-                 "smoothed Coulomb law. Readings: " + study.readings(p, S))
+                 f"smoothed Coulomb law (kappa = {kappa:g})"
+                 f"{run.paper_note('mu0', 'kappa', 't_pass')}. Readings: "
+                 + study.readings(p, S))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
-print(f"chaos from w = {lo:.1f} to {hi:.1f}; diverged {int(d.bif.diverged.sum())}")
+print(f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
+      f"diverged {int(d.bif.diverged.sum())}")
 for wp in (110, 174, 192, 210, 230, 273):
     j = int(np.argmin(np.abs(d.paper_omega - wp)))
     print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
@@ -85,42 +94,50 @@ for fig_no, wp in enumerate(ws, 33):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
     plotting.phase_and_poincare(tr, sec, f"w = {wp}, smoothed Coulomb")
     plt.show()
-    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, smoothed Coulomb model: "
+    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, smoothed Coulomb model (mu0 = "
+                             f"{mu0:g}, kappa = {kappa:g}"
+                             + ("" if t_pass == 0 else f", passage time t = {t_pass:g}")
+                             + f"{run.paper_note('mu0', 'kappa', 't_pass')}): "
                              f"{gm.regime(sec)} ({tr.status})."))
 
 # %% [markdown]
 # ## Figure 39: passage time in $[0.0597, 0.0921]$
+#
+# This figure and the sensitivity panel below use the `mu0` and `kappa` of this run with
+# the passage times of the paper's intervals.
 
 # %%
-d39 = study.diagram("smoothed_t0.0759", ST, omega_ref=ref)
+p39 = p.replace(t_pass=0.0759)
+d39 = study.diagram("smoothed_t0.0759", ST, params=p39, omega_ref=ref)
 plotting.diagram_figure(d39, ref, "bifurcation diagram, t = 0.0759", study.CHAOS_THRESHOLD,
                         strip=False)
 plt.show()
 plotting.caption("39", "Smoothed Coulomb friction with passage time t = 0.0759. Readings: "
-                 + study.readings(study.case_params("smoothed_t0.0759"), ST,
-                                  study.step("smoothed_t0.0759", ST)))
+                 + study.readings(p39, ST, study.step("smoothed_t0.0759", ST, p39)))
 
 # %% [markdown]
 # ## Sensitivity: passage time in $[0.05, 0.0597]$
 
 # %%
-d5 = study.diagram("smoothed_t0.0549", ST, omega_ref=ref)
+d5 = study.diagram("smoothed_t0.0549", ST, params=p.replace(t_pass=0.0549), omega_ref=ref)
 fig, ax = plt.subplots(figsize=(7.5, 2.6))
 plotting.bifurcation(ax, d5.bif, ref, size=0.3, title=study.CASES["smoothed_t0.0549"][0])
 plt.show()
-plotting.caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading t = 0.0549.")
+plotting.caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading t = 0.0549 "
+                 f"(mu0 = {mu0:g}, kappa = {kappa:g}).")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for name, dd in (("t = 0.0549", d5), ("t = 0.0759", d39)):
     lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
     frac = np.mean(dd.curve.lam[np.isfinite(dd.curve.lam)] > study.CHAOS_THRESHOLD)
-    print(f"{name}: chaos from w = {lo:.1f} to {hi:.1f}, lambda > threshold at "
+    print(f"{name}: chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}, "
+          "lambda > threshold at "
           f"{100 * frac:.0f}% of the grid")
 
 # %% [markdown]
 # ## The paper's claims (smoothed Coulomb)
 
 # %%
-claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",))
+claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",), ran=run.values)
                  if v.id.startswith("S")])

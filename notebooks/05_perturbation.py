@@ -22,24 +22,29 @@
 # integrates into the mesh phase. The noise is therefore tied to the step size: halving $h$
 # doubles the number of independent draws per unit time.
 
-# %% tags=["parameters"]
-quick = False
-seed = 20240611
+# %% tags=["parameters", "hide-input"]
+quick = False          # True: the book's reduced resolution, for a fast look
+seed = 20240611        # seed of the random perturbations
 sigma_F_small = 0.01   # figure 47
 sigma_F_large = 0.12   # figure 48
+n_omega = None         # frequencies of figures 47-48 (None: 1051, or 106 with quick)
+n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
+n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import claims, plotting, study
+from gearmodel import chapters, claims, plotting, study
 from gearmodel import perturbation_study as ps
 
+run = chapters.check("05_perturbation", globals())
 plotting.use()
 p = gm.GearParams.paper_perturbed()
 clean = gm.GearParams.paper()
-S = study.settings(quick)
+S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_points,
+                   seed=seed)
 ref = study.omega_ref(quick)
 
 # %% [markdown]
@@ -53,13 +58,13 @@ for fig_no, wp in zip(range(40, 45), ps.SECTION_OMEGAS):
     fig.axes[1].plot(sec0[:, 8], sec0[:, 9], "k+", ms=6, label="without perturbation")
     fig.axes[1].legend(loc="best")
     plt.show()
-    display(plotting.caption(fig_no, f"w = {wp} with random perturbation (red), the "
-                             f"unperturbed section (black +). Readings: "
-                             + study.readings(p)))
+    display(plotting.caption(fig_no, f"w = {wp} with random perturbation (red, seed "
+                             f"{seed}{run.paper_note('seed')}), the unperturbed section "
+                             "(black +). Readings: " + study.readings(p)))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for row in ps.compare_sections(quick, ref):
+for row in ps.compare_sections(quick, ref, seed):
     print(f"w = {row['w_paper']:.0f}: {row['regime']:15s} perturbed points lie "
           f"{row['shift']:.3f} of the orbit size from the clean section")
 
@@ -71,7 +76,7 @@ for row in ps.compare_sections(quick, ref):
 # dimensionless time, and give frequencies in cycles per unit time.
 
 # %%
-sp = ps.spectra(quick, ref)
+sp = ps.spectra(quick, ref, seed)
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
 for ax, name, no in zip(axes, ("perturbed", "clean"), ("45", "46")):
     ax.semilogy(sp[f"f_{name}"], sp[f"psd_{name}"], lw=0.6)
@@ -84,7 +89,7 @@ plotting.caption("45 (top) and Figure 46 (bottom)", "Power spectral density of $
                  "periodogram of 256 mesh periods after the transient), with (top) and "
                  "without (bottom) random perturbation.")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print("peaks without perturbation:", sp["peaks_clean"])
 print("peaks with perturbation:   ", sp["peaks_perturbed"])
@@ -107,16 +112,20 @@ for ax, case, no in zip(axes, ("sigmaF_0.01", "sigmaF_0.12"), ("47", "48")):
 axes[-1].set_xlabel(plotting.OMEGA_LABEL)
 plt.show()
 plotting.caption("47 (top) and Figure 48 (bottom)", "Bifurcation diagrams of $x_{10}$ with all section-3.4 "
-                 "perturbations and the load perturbation raised. Readings: "
-                 + study.readings(study.case_params("sigmaF_0.12"), S))
+                 f"perturbations and the load perturbation raised (seed {seed})"
+                 f"{run.paper_note('sigma_F_small', 'sigma_F_large')}. Readings: "
+                 + study.readings(study.case_params("sigmaF_0.12").replace(
+                     sigma_F=sigma_F_large), S))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for case in ("sigmaF_0.01", "sigmaF_0.12"):
-    print(f"{case}: noise spread / structure size = {ps.structure(quick, case):.3f}")
+for case, sd in (("sigmaF_0.01", sigma_F_small), ("sigmaF_0.12", sigma_F_large)):
+    pc = study.case_params(case).replace(sigma_F=sd)
+    print(f"sigmaF_{sd:g}: noise spread / structure size = "
+          f"{ps.structure(quick, case, pc, seed):.3f}")
 
 # %% [markdown]
 # ## The paper's claims for this section
 
 # %%
-claims.markdown(claims.evaluate(quick, sections=("3.4",)))
+claims.markdown(claims.evaluate(quick, sections=("3.4",), ran=run.values))

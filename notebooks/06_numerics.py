@@ -18,18 +18,19 @@
 # This chapter shows what each of these does to the diagrams, so that a reader can judge
 # which of the paper's features are dynamics and which are numerics.
 
-# %% tags=["parameters"]
-quick = False
+# %% tags=["parameters", "hide-input"]
+quick = False             # True: the book's reduced resolution, for a fast look
 short_transient = 50      # mesh periods: a plausible "short" transient
 w_demo = 110.0            # paper axis value for the sampling demonstration
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import plotting, study
+from gearmodel import chapters, plotting, study
 
+run = chapters.check("06_numerics", globals())
 plotting.use()
 S = study.settings(quick)
 SS = study.settings(quick, "sensitivity")
@@ -57,8 +58,9 @@ for ax in (a, b):
     ax.set_xlabel(plotting.SYMBOLS[8])
     ax.set_ylabel(plotting.SYMBOLS[9])
 plt.show()
-plotting.caption("N1", f"The same period-1 orbit at w = {w_demo:g}, sampled exactly at t = kT "
-                 "(left) and at the nearest step of a fixed h = 0.05 (right).")
+plotting.caption("N1", f"The same orbit ({gm.regime(exact)} with exact sampling) at w = "
+                 f"{w_demo:g}{run.paper_note('w_demo')}, sampled exactly at t = kT (left) and "
+                 "at the nearest step of a fixed h = 0.05 (right).")
 
 # %%
 dn = study.diagram("nearest", SS, omega_ref=ref)
@@ -71,7 +73,7 @@ axes[0].set_xlabel("")
 plt.show()
 plotting.caption("N2", "Figure 6(a) computed with exact and with nearest-step sampling.")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"w = {w_demo:g}: exact {gm.regime(exact)}; nearest-step "
       f"{gm.regime(near).n_distinct} distinct points")
@@ -99,7 +101,7 @@ axes[0].set_xlabel("")
 plt.show()
 plotting.caption("N3", "Figure 6(a) with a long and with a short transient.")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 regs = dt.bif.regimes()
 per1 = np.mean([r.label == "period-1" for r in regs])
@@ -112,7 +114,7 @@ print(f"{short_transient} transient periods: period-1 at {100 * per1:.0f}% of th
 # order of the mesh force itself. Divergence — a state leaving $|x_i| \le 10^6$ or turning
 # non-finite — is counted on every diagram of this book:
 
-# %%
+# %% tags=["hide-input"]
 rows = []
 for case, s in (("baseline", S), ("kw_0.248", S), ("kw_0.32", S), ("coulomb", S),
                 ("smoothed", S), ("coulomb_mu0.991", SS), ("nearest", SS),
@@ -123,7 +125,7 @@ for case, s in (("baseline", S), ("kw_0.248", S), ("kw_0.32", S), ("coulomb", S)
                  f"{np.abs(dd.bif.points[finite]).max():.2f}" if finite.any() else "-"))
 plotting.table(rows, ("case", "frequencies", "diverged", "max |x_i| at the section"))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for row in rows:
     print(*row)
@@ -144,7 +146,7 @@ for row in rows:
 # sign by Newton's third law, and it is not the paper's divergence, which sets in only
 # above a frequency.
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for ms in ("corrected", "literal"):
     rate = gm.contact_growth_rate(study.case_params("baseline").replace(mesh_sign=ms), 1.5)

@@ -20,21 +20,22 @@
 # the bifurcation diagram. The unit tests
 # (`tests/`) assert the same properties.
 
-# %% tags=["parameters"]
-quick = False
+# %% tags=["parameters", "hide-input"]
+quick = False             # True: the book's reduced resolution, for a fast look
 w_periodic = 1.2          # w_h*: a period-1 regime in which no dead-zone kink is crossed
 w_chaotic = 2.3           # w_h*: a chaotic regime
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 from scipy.integrate import solve_ivp
 
 import gearmodel as gm
 from gearmodel import dynamics as dyn
-from gearmodel import plotting, study
+from gearmodel import chapters, plotting, study
 from gearmodel.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
 
+run = chapters.check("07_verification", globals())
 plotting.use()
 p = gm.GearParams.paper()
 ref = study.omega_ref(quick)
@@ -66,7 +67,7 @@ ax.legend()
 plt.show()
 plotting.caption("V1", f"Step-size convergence of the Poincaré samples at w_h* = {w_periodic}.")
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for name, errs, orders in rows:
     print(f"{name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
@@ -90,7 +91,7 @@ sol = solve_ivp(f, (0, 20 * T), x_orbit, method="DOP853", rtol=1e-10, atol=1e-12
                 max_step=0.05, t_eval=np.arange(21) * T)
 ours = gm.poincare(p, w_periodic, 0, 21, h_max=0.0125, x0=x_orbit)
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
       f"{np.max(np.abs(sol.y.T - ours)):.0e}")
@@ -112,7 +113,7 @@ lin = dyn.lyapunov_spectrum(linear_rhs, linear_jac, [1.0, 1.0, 1.0], A.ravel(), 
 stable = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], np.array([10.0, 20.0, 8 / 3]), 0.01,
                           20000, 50000)
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"Lorenz, Benettin: lambda_1 = {lam_b:.3f} (published 0.906)")
 print(f"Lorenz, QR: {spec[0]:.3f} {spec[1]:.3f} {spec[2]:.2f}, sum {spec.sum():.3f} "
@@ -132,7 +133,7 @@ gspec_p = gm.lyapunov_spectrum(p, w_periodic, 300, 600)
 gspec_c = gm.lyapunov_spectrum(p, w_chaotic, 1000, 3000)
 lam_c = gm.max_lyapunov(p, w_chaotic, 1000, 3000)
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"w_h* = {w_periodic}: largest {gspec_p[0]:+.4f}, sum {gspec_p.sum():.4f}")
 print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Benettin), "
@@ -155,7 +156,7 @@ print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Bene
 # %%
 cmp = study.engine_comparison("baseline", study.settings(quick, "sensitivity"))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"{cmp['n']} frequencies, statuses equal: {cmp['status_equal']}; regime labels "
       f"that differ: {cmp['labels_differ']}")
@@ -178,7 +179,7 @@ d = study.diagram("baseline", study.settings(quick), omega_ref=ref)
 periodic = np.array([r.period > 0 for r in d.bif.regimes()])
 lam = d.curve.lam
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"periodic frequencies: {periodic.sum()}, of which lambda < 0: "
       f"{np.sum(periodic & (lam < 0))}")

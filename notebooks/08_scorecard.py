@@ -18,13 +18,38 @@
 # Intervals are on the paper's axis $\omega = \omega_{ref}\,\omega_h^*$ with $\omega_{ref}$
 # fitted to claim B1/B2's boundary only.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "hide-input"]
 quick = False
 
-# %%
-from gearmodel import claims, plotting
+# %% tags=["hide-input"]
+import matplotlib.pyplot as plt
 
+from gearmodel import chapters, claims, figures, plotting
+
+run = chapters.check("08_scorecard", globals())
+
+# %%
 verdicts = claims.evaluate(quick)
+
+# %% [markdown]
+# ## At a glance
+#
+# One row per diagram the claims are judged on. In each row the bottom strip is the regime
+# the model finds at each grid frequency; above it, on the same axis, each box is an
+# interval the paper makes a claim about (its id, e.g. B2, and what the paper claims
+# there), coloured by the verdict on that part of the claim: ✔ reproduced,
+# ≈ reproduced qualitatively, ✘ not reproduced. Claims about no interval of a diagram
+# (amplitudes, spectra, noise) are listed under the rows; every claim is in the table
+# below. The book's first page shows the same picture.
+
+# %%
+fig = figures.scorecard(verdicts)
+fig.savefig("scorecard.png")        # also on the book's first page
+plt.show()
+
+# %% tags=["hide-input"]
+plotting.table([(v, n) for v, n in claims.tally(verdicts).items()]
+               + [("**all claims**", len(verdicts))], ("verdict", "claims"))
 
 # %% [markdown]
 # ## The rules
@@ -35,7 +60,7 @@ verdicts = claims.evaluate(quick)
 # as the width of the 95% noise band (4 sd), which measures what the eye sees. Under the
 # first form R3 would read "not reproduced" (ratio 0.17).
 
-# %%
+# %% tags=["hide-input"]
 plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 
 # %% [markdown]
@@ -44,7 +69,7 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 # %%
 claims.markdown(verdicts)
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for v in verdicts:
     print(f"{v.id}: {v.verdict}")

@@ -37,20 +37,25 @@
 # chapter 7) and several times faster (bench/RESULTS.md). The same maps come from the command line:
 # `python -m gearmodel map --axis k_w --values 0:0.4:21 --engine auto -o kw.npz`.
 
-# %% tags=["parameters"]
-quick = False
+# %% tags=["parameters", "hide-input"]
+quick = False             # True: the book's reduced resolution, for a fast look
 scheduler = None          # None: $GEARMODEL_SCHEDULER, else a LocalCluster
+n_omega = None            # frequencies of every map row (None: 281, or 36 with quick)
+n_transient = None        # transient mesh periods (None: 1000, or 300 with quick)
+n_points = None           # section points per point (None: 48, or 24 with quick)
 
-# %%
+# %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown
 
-from gearmodel import analysis, plotting, study
+from gearmodel import analysis, chapters, plotting, study
 
+run = chapters.check("09_maps", globals())
 plotting.use()
-omegas, MS, _ = study.map_settings(quick)
-maps = {name: study.regime_map(name, quick, scheduler) for name in study.MAPS}
+resolution = dict(n_omega=n_omega, n_transient=n_transient, n_points=n_points)
+omegas, MS, _ = study.map_settings(quick, **resolution)
+maps = {name: study.regime_map(name, quick, scheduler, **resolution) for name in study.MAPS}
 ref = study.omega_ref(quick)
 settings_text = (f"{omegas.size} frequencies w_h* = {omegas[0]:g}–{omegas[-1]:g}; "
                  f"{MS.n_transient} transient periods, {MS.n_points} section points; "
@@ -116,7 +121,7 @@ plotting.caption("M3", f"Regime (a) and maximal exponent (b) over the paper's ax
 # least half of the next ten are chaotic, as for claim X1 in the scorecard) and the first
 # diverged frequency, on the paper's axis.
 
-# %%
+# %% tags=["hide-input"]
 rows = []
 for name, (ch, dv) in (("k_w", (chaos_kw, div_kw)), ("mu0", (chaos_mu, div_mu)),
                        ("bearing", (chaos_b, div_b))):
@@ -127,7 +132,7 @@ for name, (ch, dv) in (("k_w", (chaos_kw, div_kw)), ("mu0", (chaos_mu, div_mu)),
 plotting.table(rows, ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
                       "chaotic share of the row"))
 
-# %% tags=["nbval-check"]
+# %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for name, m in maps.items():
     c = m.counts()
@@ -137,11 +142,13 @@ kw = maps["k_w"]
 hi = kw.values >= 0.32 - 1e-12
 print(f"k_w >= 0.32: chaotic share {100 * kw.fraction('chaotic')[hi].mean():.0f}%, "
       f"periodic share {100 * kw.fraction('period-1', 'period-n')[hi].mean():.0f}%")
-print(f"k_w = 0 row: onset of sustained chaos at w = {chaos_kw[0]:.1f} (the paper: 213)")
+print(f"k_w = 0 row: onset of sustained chaos at w = {analysis.w_text(chaos_kw[0])} "
+      "(the paper: 213)")
 finite = np.isfinite(chaos_kw)
-print(f"onset over k_w: min {np.min(chaos_kw[finite]):.1f}, max {np.max(chaos_kw[finite]):.1f}")
+print(f"onset over k_w: min {np.min(chaos_kw[finite]):.1f}, max {np.max(chaos_kw[finite]):.1f}"
+      if finite.any() else f"onset over k_w: {analysis.NONE_FOUND}")
 
-# %%
+# %% tags=["hide-input"]
 kw = maps["k_w"]
 hi = kw.values >= 0.32 - 1e-12
 share_hi = kw.fraction("chaotic")[hi].mean()
@@ -151,7 +158,8 @@ Markdown(f"""
 ## What the maps say about the paper's safe-speed claim
 
 * **X1 ($\\omega < 213$ is safe).** In the $k_w = 0$ row the onset of sustained chaos is at
-  $\\omega = {chaos_kw[0]:.1f}$ (the scorecard's finer 1-D sweep gives the value of claim X1).
+  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the scorecard's finer 1-D sweep gives the
+  value of claim X1).
   Over the $k_w$ map the onset moves between {np.nanmin(chaos_kw):.1f} and
   {np.nanmax(chaos_kw):.1f}; over the bearing map between {np.nanmin(chaos_b):.1f} and
   {np.nanmax(chaos_b):.1f}; over the friction map between {np.nanmin(chaos_mu):.1f} and

@@ -32,6 +32,9 @@ P = gm.GearParams.paper()
     (lambda: gm.max_lyapunov(P, 1.0, 10, 10, d0=0), ValueError, "d0 must be > 0"),
     (lambda: gm.lyapunov_spectrum(gm.GearParams.paper_perturbed(), 1.0), ValueError,
      "unperturbed"),
+    (lambda: gm.regime(np.zeros((5, 3))), ValueError, r"shape \(n_points, 10\).*\(5, 3\)"),
+    (lambda: gm.regime(np.zeros(10)), ValueError, r"shape \(n_points, 10\)"),
+    (lambda: gm.regime([["a"] * 10] * 3), TypeError, "points must be"),
 ])
 def test_bad_inputs_raise_clear_errors(call, exc, message):
     with pytest.raises(exc, match=message):
@@ -140,3 +143,30 @@ def test_contact_growth_rate_is_negative_for_the_model_and_positive_for_printed_
         gm.contact_growth_rate(base, 0.0)
     with pytest.raises(ValueError, match="n_phases"):
         gm.contact_growth_rate(base, 1.0, n_phases=0)
+
+
+@pytest.mark.parametrize("p", [P, gm.GearParams.paper_perturbed()], ids=["plain", "perturbed"])
+def test_sweeps_in_blocks_equal_one_block_bitwise(monkeypatch, p):
+    # the sweeps run their frequencies block after block (Ctrl-C, progress bars); a block
+    # of one thread's worth of rows must give the same bits as the whole grid at once
+    oms = np.linspace(1.0, 3.0, 7)
+    whole = gm.bifurcation(p, oms, 30, 6, seed=4), gm.lyapunov_curve(p, oms, 20, 30, seed=4)
+    monkeypatch.setattr(gm.api, "BLOCK_STEPS", 1)
+    blocks = gm.api._blocks(np.full(7, 100.0))
+    assert blocks[0] == slice(0, 1) and blocks[-1].stop == 7
+    assert all(a.stop == b.start for a, b in zip(blocks, blocks[1:]))
+    assert len(blocks) == 1 + -(-6 // max(1, numba.get_num_threads()))
+    with gm.api.progress_bars():
+        parts = gm.bifurcation(p, oms, 30, 6, seed=4), gm.lyapunov_curve(p, oms, 20, 30, seed=4)
+    assert np.array_equal(whole[0].points, parts[0].points, equal_nan=True)
+    assert whole[0].status == parts[0].status and np.array_equal(whole[0].h, parts[0].h)
+    assert np.array_equal(whole[1].lam, parts[1].lam, equal_nan=True)
+    assert whole[1].status == parts[1].status
+
+
+def test_progress_bars_obey_tqdm_disable(monkeypatch):
+    # an explicit tqdm(disable=...) overrides tqdm's own reading of $TQDM_DISABLE
+    monkeypatch.delenv("TQDM_DISABLE", raising=False)
+    assert gm.api.bar_disabled(True) is None and gm.api.bar_disabled(False) is True
+    monkeypatch.setenv("TQDM_DISABLE", "1")
+    assert gm.api.bar_disabled(True) is True

@@ -44,11 +44,190 @@ def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
     assert message in r.stderr.strip().splitlines()[-1]   # one readable line, last
 
 
-def test_help_lists_every_parameter(tmp_path):
+def test_help_lists_every_parameter_with_hyphens_and_its_range(tmp_path):
     r = run("bifurcation", "--help", tmp_path=tmp_path)
     from gearmodel import GearParams
-    for name, *_ in GearParams.describe():
-        assert f"--{name}" in r.stdout
+    for row in GearParams.describe():
+        assert "--" + row.name.replace("_", "-") in r.stdout
+    assert "[0, 1)" in " ".join(r.stdout.split())          # eps's range
+
+
+def test_top_level_help_gives_each_command_its_purpose_and_an_example(tmp_path):
+    r = run("--help", tmp_path=tmp_path)
+    assert r.returncode == 0
+    for command in ("bifurcation", "lyapunov", "map", "figure", "chapter", "cache"):
+        assert f"gearmodel {command} " in r.stdout, command
+    assert ". .venv/bin/activate" in r.stdout
+
+
+@pytest.mark.parametrize("args,message", [
+    (("bifurcation", "--kw", "0.3", "-o", "x.npz"), "did you mean --k-w?"),
+    (("lyapunov", "--mu", "0.1", "-o", "x.npz"), "did you mean --mu0?"),   # not mu0
+    (("bifurcation", "--n-tran", "3", "-o", "x.npz"), "did you mean --n-transient?"),
+    (("bifurcation", "--sigma_f", "0.1", "-o", "x.npz"), "did you mean --sigma-F?"),
+    (("mapp", "--n", "2"), "did you mean map?"),
+    (("bifurcation", "--friction", "colomb", "-o", "x.npz"), "did you mean coulomb?"),
+    (("bifurcation", "--eps", "abc", "-o", "x.npz"), "invalid float value: 'abc'"),
+    (("bifurcation", "--eps", "2", "-o", "x.npz"), "eps must be in [0, 1)"),
+    (("bifurcation", "--k_w", "-0.5", "-o", "x.npz"), "k_w must be >= 0"),
+    (("bifurcation", "--k-w", "-0.5", "-o", "x.npz"), "k_w must be >= 0"),
+    (("bifurcation", "--n", "2000000000", "-o", "x.npz"), "GB available"),
+    (("map", "--axis", "k_w", "--values", "0,1", "--n", "2000000000", "-o", "x.npz"),
+     "GB available"),
+    (("bifurcation", "-o", "x.txt"), "--output must end in .npz or .csv"),
+])
+def test_a_user_mistake_is_one_line_with_a_hint_and_status_2(tmp_path, args, message):
+    r = run(*args, tmp_path=tmp_path)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr                        # no usage block, no traceback
+    assert message in lines[0]
+    if "did you mean" in message or "invalid" in message:
+        assert "--help'" in lines[0]
+
+
+def test_both_spellings_set_the_parameter_and_options_are_never_abbreviated():
+    from gearmodel import cli
+    ap = cli.build_parser()
+    for spelling in ("--k-w", "--k_w"):
+        assert ap.parse_args(["bifurcation", spelling, "0.3", "-o", "x.npz"]).k_w == 0.3
+    a = ap.parse_args(["map", "--axis", "k_w", "--values", "0,1", "--n_transient", "5",
+                       "--sigma-F", "0.01", "--w_min", "1.5", "-o", "x.npz"])
+    assert (a.n_transient, a.sigma_F, a.w_min) == (5, 0.01, 1.5)
+    with pytest.raises(SystemExit):
+        ap.parse_args(["lyapunov", "--mu", "0.1", "-o", "x.npz"])
+
+
+def test_the_title_says_what_differs_from_the_paper():
+    from gearmodel import GearParams, cli
+    assert cli._changes(GearParams.paper()) == "the paper's values"
+    assert cli._changes(GearParams.paper(k_w=0.3, friction="coulomb")) == \
+        "k_w = 0.3 (paper: 0), friction = coulomb (paper: none)"
+
+
+def test_the_cli_threshold_is_the_books():
+    from gearmodel import maps, study
+    assert maps.MapSettings.chaos_threshold == study.CHAOS_THRESHOLD
+
+
+def test_the_pngs_carry_the_threshold_line_and_both_maps():
+    import matplotlib
+    matplotlib.use("Agg")
+    from gearmodel import GearParams, api, cli, maps
+    p = GearParams.paper(k_w=0.248)
+    c = api.LyapunovCurve(np.array([1.0, 2.0]), np.array([0.01, -0.01]), ["ok", "ok"],
+                          p.to_dict())
+    fig = cli.lyapunov_figure(c, p, cli._changes(p), 2e-3)
+    ax = fig.axes[0]
+    assert "k_w = 0.248 (paper: 0)" in ax.get_title()
+    assert any(np.allclose(line.get_ydata(), 2e-3) for line in ax.get_lines())
+    m = maps.RegimeMap("k_w", np.array([0.0, 0.1]), np.array([1.0, 2.0]),
+                       np.zeros((2, 2), dtype=np.int8), np.ones((2, 2), dtype=np.int16),
+                       np.array([[0.1, -0.1], [np.nan, 0.0]]), p.to_dict(), {})
+    fig = cli.map_figure(m, p, "k_w", "t")
+    titles = [a.get_title() for a in fig.axes]
+    assert titles[0].startswith("(a) regime") and titles[1].startswith("(b) maximal")
+    assert len(fig.axes) == 3 and fig.axes[2].get_ylabel() == r"$\lambda_{max}$"  # colour bar
+
+
+def test_csv_export_has_the_documented_columns(tmp_path):
+    r = run("bifurcation", "--n", "3", "--n-transient", "20", "--n-points", "4", "-o",
+            "b.csv", tmp_path=tmp_path)
+    assert r.returncode == 0, r.stderr
+    import csv
+    rows = list(csv.reader(open(tmp_path / "b.csv")))
+    assert rows[0] == ["omega_h", "w_paper", "period_k"] + [f"x{i}" for i in range(1, 11)] \
+        + ["status"]
+    assert len(rows) == 1 + 3 * 4 and rows[1][2] == "20" and rows[1][-1] == "ok"
+    assert json.loads((tmp_path / "b.json").read_text())["params"]["k_w"] == 0.0
+    assert (tmp_path / "b.png").stat().st_size > 1000
+    r = run("lyapunov", "--n", "2", "--n-transient", "5", "--n-periods", "5", "-o", "l.csv",
+            tmp_path=tmp_path)
+    rows = list(csv.reader(open(tmp_path / "l.csv")))
+    assert rows[0] == ["omega_h", "w_paper", "lambda_max", "status"] and len(rows) == 3
+    from gearmodel import GearParams, lyapunov_curve
+    ref = lyapunov_curve(GearParams.paper(), np.linspace(1.0, 3.1, 2), 5, 5)
+    assert [float(x[2]) for x in rows[1:]] == ref.lam.tolist()   # every digit kept
+
+
+def _cpu_seconds(pid):
+    with open(f"/proc/{pid}/stat") as fh:
+        f = fh.read().rsplit(")", 1)[1].split()
+    return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def _start(args, tmp_path, cache):
+    env = dict(os.environ, GEARMODEL_CACHE=str(cache), PYTHONPATH=ROOT)
+    return subprocess.Popen([sys.executable, "-m", "gearmodel", *args], cwd=tmp_path,
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+
+
+def _interrupt(proc, ready):
+    """Sends SIGINT once ``ready()`` and returns (seconds to exit, stdout, stderr)."""
+    import signal
+    import time
+    t_end = time.time() + 120
+    while not ready() and proc.poll() is None and time.time() < t_end:
+        time.sleep(0.1)
+    assert proc.poll() is None, "finished before it could be interrupted"
+    proc.send_signal(signal.SIGINT)
+    t0 = time.time()
+    out, err = proc.communicate(timeout=60)
+    return time.time() - t0, out, err
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_ctrl_c_stops_a_sweep_at_once_with_one_line_and_status_130(tmp_path):
+    proc = _start(["bifurcation", "--n", "3000", "--no-cache", "-o", "int.npz"], tmp_path,
+                  tmp_path / "cache")
+    # interrupt once it has spent 3 CPU-seconds, well inside the sweep (the imports
+    # take about 1.5)
+    dt, out, err = _interrupt(proc, lambda: _cpu_seconds(proc.pid) > 3.0)
+    assert proc.returncode == 130
+    assert err.strip().splitlines() == ["gearmodel: interrupted; nothing written"]
+    assert dt < 2.5           # ~0.1-0.5 s a block; allows a machine shared with others
+    assert not (tmp_path / "int.npz").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_ctrl_c_keeps_the_finished_map_rows_and_a_rerun_says_so(tmp_path):
+    cache = tmp_path / "cache"
+    args = ["map", "--axis", "k-w", "--values", "0:0.3:6", "--n", "30", "--n-transient",
+            "300", "--n-points", "16", "--lyap-transient", "200", "--lyap-periods", "300",
+            "--scheduler", "serial", "-o", "m.npz"]
+    proc = _start(args, tmp_path, cache)
+    dt, out, err = _interrupt(proc, lambda: len(list(cache.glob("*.json"))) >= 1)
+    assert proc.returncode == 130 and dt < 2.5
+    line, = err.strip().splitlines()
+    done = int(line.split("; ")[1].split()[0])
+    assert 1 <= done < 6 and "of 6 map rows finished and are in the cache" in line
+    again = run(*args, tmp_path=tmp_path)
+    assert again.returncode == 0, again.stderr
+    # the rows that finished were stored (one more if Ctrl-C came between its store and
+    # its count)
+    first = again.stdout.splitlines()[0]
+    assert first.endswith(" of 6 rows came from the cache"), again.stdout
+    assert int(first.split()[0]) in (done, done + 1)
+
+
+@pytest.mark.slow
+def test_the_console_script_runs_a_map_on_a_fresh_numba_cache(tmp_path):
+    # the default local cluster spawns workers that re-import the console script (and so
+    # numba) before dask applies their environment: a NUMBA_NUM_THREADS there made the
+    # first compilation fail with "Cannot set NUMBA_NUM_THREADS to a different value"
+    script = os.path.join(os.path.dirname(sys.executable), "gearmodel")
+    env = dict(os.environ, GEARMODEL_CACHE=str(tmp_path / "cache"),
+               NUMBA_CACHE_DIR=str(tmp_path / "numba"), TQDM_DISABLE="1")
+    env.pop("NUMBA_NUM_THREADS", None)
+    r = subprocess.run([script, "map", "--axis", "k_w", "--values", "0,0.1", "--n", "9",
+                        "--engine", "direct", "--workers", "2", "-o", "t.npz"],
+                       capture_output=True, text=True, env=env, cwd=tmp_path, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Traceback" not in r.stderr
+    with np.load(tmp_path / "t.npz") as z:
+        assert z["code"].shape == (2, 9)
 
 
 def test_map_writes_data_and_png_and_matches_the_api(tmp_path):

@@ -1,5 +1,6 @@
 """GearParams: defaults, readings, round trips and validation."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -59,7 +60,17 @@ BAD = [
     (dict(sigma_F=-0.1), "sigma_F must be >= 0"),
     (dict(mu0="0.05"), "mu0 must be a real number"),
     (dict(bound=0.0), "bound must be > 0"),
-    (dict(omega_ref=-3.0), "omega_ref must be >= 0"),
+    (dict(omega_ref=-3.0), "omega_ref must be > 0"),
+    (dict(eps=2.0), r"eps must be in \[0, 1\)"),
+    (dict(eps=1.0), r"eps must be in \[0, 1\)"),
+    (dict(k_w=-0.5), "k_w must be >= 0"),
+    (dict(eps=0.8, k_w=0.3), "eps \\+ k_w must be < 1"),
+    (dict(mu0=1.5), r"mu0 must be in \[0, 1\]"),
+    (dict(eta_h=0.0), "eta_h must be > 0"),
+    (dict(z1=0.5), "z1 must be >= 1"),
+    (dict(kappa=0.0), "kappa must be > 0"),
+    (dict(R_p=0.0), "R_p must be > 0"),
+    (dict(alpha_D=2.0), r"alpha_D must be in \(0, 1.5708\)"),
     (dict(alpha_C=0.9), "alpha_A < alpha_C < alpha_D"),
     (dict(k_w=True), "k_w must be a real number"),
 ]
@@ -76,3 +87,23 @@ def test_unknown_names_are_rejected():
         gm.GearParams.paper().replace(kw=0.3)
     with pytest.raises(ValueError, match="unknown parameter"):
         gm.GearParams.from_dict({"omega": 1.0})
+
+
+def test_the_physical_ranges_admit_the_book_values_and_their_edges():
+    gm.GearParams.paper(eps=0.0, k_w=0.0, mu0=1.0, eta_px=0.0)
+    gm.GearParams.paper(k_w=0.4)                       # the book's k_w map reaches 0.4
+    gm.GearParams.paper(eps=0.9, k_w=0.3, kw_mode="phase")   # a phase: no sum to bound
+
+
+def test_describe_is_a_table_with_the_range_of_every_field():
+    rows = gm.GearParams.describe()
+    assert [r.name for r in rows] == [f.name for f in dataclasses.fields(gm.GearParams)]
+    by = {r.name: r for r in rows}
+    assert by["eps"].range == "[0, 1)" and by["k_w"].range == ">= 0"
+    assert by["F0"].range == "any real number"
+    assert by["friction"].range == "one of none, coulomb, smoothed"
+    assert by["k_w"].value == 0.0                      # the class gives the defaults
+    assert gm.GearParams.paper(k_w=0.3).describe()[15].value == 0.3   # an instance its own
+    text = str(rows).splitlines()
+    assert text[0].split()[:4] == ["name", "value", "range", "meaning"]
+    assert len(text) == len(rows) + 1 and "[0, 1)" in text[15]

@@ -13,30 +13,19 @@ import argparse
 import os
 import shutil
 import subprocess
-import sys
 import time
 from pathlib import Path
 
-import jupytext
-import papermill
+from gearmodel import chapters
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 def execute(src, out_dir, quick):
-    nb = jupytext.read(src)
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
-    nb.metadata.setdefault("language_info", {"name": "python"})
-    tmp = out_dir / (src.stem + ".src.ipynb")
-    jupytext.write(nb, tmp)
-    t = time.time()
-    papermill.execute_notebook(str(tmp), str(out_dir / (src.stem + ".ipynb")),
-                               parameters={"quick": True} if quick else {},
-                               cwd=str(out_dir), kernel_name="python3", progress_bar=False,
-                               request_save_on_cell_execute=False)
-    tmp.unlink()
-    return time.time() - t
+    """Returns the seconds taken to convert and execute one chapter into ``out_dir``
+    (the same steps as ``gearmodel chapter``: :func:`gearmodel.chapters.execute`)."""
+    return chapters.execute(src, out_dir / (src.stem + ".ipynb"),
+                            parameters={"quick": True} if quick else {}, cwd=out_dir)
 
 
 def main():
@@ -59,12 +48,12 @@ def main():
     timings = {}
     if not args.no_execute:
         for src in sorted((ROOT / "notebooks").glob("*.py")):
-            if args.only and src.stem not in args.only:
+            if args.only and src.stem not in {chapters.resolve(n) for n in args.only}:
                 continue
             print(f"executing {src.name} ...", flush=True)
             timings[src.stem] = execute(src, src_dir, args.quick)
             print(f"  {timings[src.stem]:.0f} s", flush=True)
-    cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(src_dir),
+    cmd = [chapters.jupyter_book(), "build", str(src_dir),
            "--config", str(ROOT / "_config.yml"), "--toc", str(ROOT / "_toc.yml"),
            "--path-output", str(out), "-W", "-n", "--keep-going"]
     t = time.time()

@@ -16,14 +16,6 @@ pytestmark = pytest.mark.browser
 # change nothing a reader sees. Each pattern is matched against
 # "pageerror: <message> @ <script path>" or "console.error: <text> @ <source path>".
 KNOWN_HARMLESS = {
-    # Toolchain (Sphinx 7.4.7): inline scripts added in builder-inited/env-before-read-docs
-    # go to the builder as (None, body) and again, in prepare_writing, as ("", body), which
-    # the de-duplication does not see as equal; so sphinx-thebe's configuration script
-    # `const THEBE_JS_URL = ...; const thebe_selector ...` is in every <head> twice and the
-    # second copy is a SyntaxError. The first copy already defined the same constants;
-    # thebe itself is only loaded on a launch button, which this book has not.
-    r"^pageerror: Identifier 'THEBE_JS_URL' has already been declared @ $":
-        "duplicate sphinx-thebe config script (Sphinx 7.4 asset de-dup); first copy works",
     # Browser: Chromium asks for /favicon.ico by itself; the book declares no icon (an
     # icon it declared would be a <link href> and checked by the crawl test).
     r"^console\.error: Failed to load resource: .*404.* @ favicon\.ico$":
@@ -80,6 +72,17 @@ def test_toc_pages_load_without_js_errors(toc_pages, toc_visits):
     if stale:
         warnings.warn("KNOWN_HARMLESS entries that no page needed (delete them): "
                       + "; ".join(sorted(stale)))
+
+
+def test_no_page_loads_sphinx_thebe(book_html):
+    """_config.yml leaves sphinx_thebe out (an offline book has no kernel to launch):
+    under Sphinx 7.4 its inline config script was in every <head> twice, the second copy
+    raising "Identifier 'THEBE_JS_URL' has already been declared" on every page."""
+    pages = sorted(book_html.glob("*.html"))
+    assert pages
+    bad = [p.name for p in pages if "THEBE_JS_URL" in p.read_text(encoding="utf-8")
+           or "sphinx-thebe" in p.read_text(encoding="utf-8")]
+    assert not bad, f"pages still loading sphinx-thebe: {bad}"
 
 
 def test_paper_figures_6_to_48_are_present_and_visible(toc_visits):

@@ -122,7 +122,9 @@ def test_known_harmless_patterns_are_narrow():
         "console.error: Got invalid theme mode: . Resetting to auto. @ "
         "_static/scripts/pydata-sphinx-theme.js",
     ])
-    assert sitecheck.js_problems(v, KNOWN_HARMLESS) == [v.events[i] for i in (1, 2, 4, 5)]
+    # the duplicated sphinx-thebe script is no longer excused (the book does not load it)
+    assert sitecheck.js_problems(v, KNOWN_HARMLESS) == [v.events[i]
+                                                       for i in (0, 1, 2, 4, 5)]
 
 
 # ----------------------------------------------------------------------------- figures
