@@ -1,4 +1,4 @@
-/* gear_ensemble.c - C transcription of gearmodel.ensemble (8 mesh frequencies advanced in
+/* gear_ensemble.c - C transcription of gearmodel.model.ensemble (8 mesh frequencies advanced in
  * lock-step, structure-of-arrays, forcing tabulated once per steps-per-period N), plus a
  * per-step-forcing variant whose sines/cosines come from glibc's vector math library
  * (libmvec). Used by bench/run.py as the SIMD reference of the ensemble sweep.
@@ -6,7 +6,7 @@
  * Builds (bench/run.py does this; both from this one file, reports in bench/_build/):
  *   tabulated, IEEE:  gcc -O3 -march=native -mprefer-vector-width=512 -fopenmp-simd
  *                         -ffp-contract=off -o gear_ensemble gear_ensemble.c -lm
- *       no fast-math and no FMA contraction, exactly like gearmodel.ensemble (numba, no
+ *       no fast-math and no FMA contraction, exactly like gearmodel.model.ensemble (numba, no
  *       fastmath flags), so the two agree bitwise. `#pragma omp simd` marks the lane loops
  *       (-fopenmp-simd: the pragma only, no OpenMP runtime); a lane loop has the
  *       compile-time trip count LANES and restrict-qualified buffers, so gcc needs no
@@ -28,16 +28,16 @@
  * Modes (numbers whitespace-separated on stdin, printed with %.17g):
  *
  *   gear_ensemble layout
- *       "NAME index" for every slot of p used here (checked against gearmodel/layout.py).
+ *       "NAME index" for every slot of p used here (checked against gearmodel/model/layout.py).
  *
  *   gear_ensemble section
  *       stdin: engine grouping n_omega omega[n_omega] n_transient n_points h_max bound
  *              repeats print p[NP] (p = GearParams.pack(1.0)) x0[10]
- *       engine 0 = tabulated forcing (gearmodel.ensemble), 1 = per-step forcing with the
+ *       engine 0 = tabulated forcing (gearmodel.model.ensemble), 1 = per-step forcing with the
  *       direct path's phase theta = w (i h) (gearmodel.bifurcation engine="direct"),
  *       vectorised over lanes (needs friction "none"; libmvec in the GEAR_MVEC build).
  *       grouping 0 = blocks of equal N, 8 lanes, costly blocks first, a block not filled
- *       repeats its last frequency (gearmodel.ensemble._Plan); 1 = consecutive frequencies
+ *       repeats its last frequency (gearmodel.model.ensemble._Plan); 1 = consecutive frequencies
  *       in the order of decreasing N, 8 per block whatever their N (engine 1 only: each
  *       lane keeps its own step h and period count, a lane that is done idles).
  *       Prints "plan n_blocks computed_lane_steps real_steps", then `repeats` times
@@ -60,7 +60,7 @@ __attribute__((__simd__("notinbranch"), __const__)) double sin(double);
 __attribute__((__simd__("notinbranch"), __const__)) double cos(double);
 #endif
 
-#include "gear_layout.h"   /* the layout of p (gearmodel/layout.py) */
+#include "gear_layout.h"   /* the layout of p (gearmodel/model/layout.py) */
 
 #define OK 0
 #define NONFINITE 1
@@ -69,7 +69,7 @@ __attribute__((__simd__("notinbranch"), __const__)) double cos(double);
 #define LANES 8
 #define L8 LANES
 
-/* -DGEAR_NUMBA_LIKE: the lane loops as numba's LLVM sees them in gearmodel.ensemble
+/* -DGEAR_NUMBA_LIKE: the lane loops as numba's LLVM sees them in gearmodel.model.ensemble
  * (nl = X.shape[0] // 10): a trip count known only at run time, and buffers that may
  * alias, so the vectoriser adds run-time checks and a scalar remainder loop. A
  * diagnostic build only (with -mprefer-vector-width=256, the width numba picks here). */
@@ -85,7 +85,7 @@ long gear_lanes = LANES;          /* not static: opaque to the optimiser */
 static const double PI = 3.14159265358979323846;
 static const double TWO_PI = 2.0 * 3.14159265358979323846;
 
-/* ---- constants of the model (gearmodel.ensemble.constants) ------------------------- */
+/* ---- constants of the model (gearmodel.model.ensemble.constants) ------------------------- */
 typedef struct {
     double gpy, gpx, ggy, ggx, gh1, gh2, gh3;
     double epy, epx, egy, egx, fpy, fpx, fgy, fgx, f0, sm, df;
@@ -115,7 +115,7 @@ static consts make_consts(const double *p)
     return c;
 }
 
-/* ---- scalar pieces of gearmodel.gear (table building) ------------------------------ */
+/* ---- scalar pieces of gearmodel.model.gear (table building) ------------------------------ */
 static double mesh_stiffness(double theta, const double *p)
 {
     double eps = p[EPS] + p[D_EPS];
@@ -206,7 +206,7 @@ static plan make_plan(long n, const long *Ns, int grouping)
     return pl;
 }
 
-/* ---- engine 0: tabulated forcing, as gearmodel.ensemble ----------------------------- */
+/* ---- engine 0: tabulated forcing, as gearmodel.model.ensemble ----------------------------- */
 typedef struct {
     long N;
     double *mesh;   /* 2N x 3: eta, mu, sin theta at theta = pi q / N */
@@ -253,7 +253,7 @@ static inline double dz(double u)
 }
 
 /* dX/dt of all lanes at the forcing values (eta, mu, sth, s1, c1, s2, c2); the
- * expressions and their order are those of gearmodel.ensemble._rhs */
+ * expressions and their order are those of gearmodel.model.ensemble._rhs */
 static inline __attribute__((always_inline)) void
 rhs_lanes(const double *restrict X, double *restrict K, const double *restrict A, double eta,
           double mu, double sth, double s1, double c1, double s2, double c2,
@@ -670,7 +670,7 @@ static int mode_section(void)
     for (long r = 0; r < (repeats > 0 ? repeats : 1); r++) {
         double c0 = now(CLOCK_PROCESS_CPUTIME_ID), w0 = now(CLOCK_MONOTONIC);
         if (engine == 0) {
-            /* tables once per distinct N (inside the timing, as in gearmodel.ensemble) */
+            /* tables once per distinct N (inside the timing, as in gearmodel.model.ensemble) */
             tables *tabs = malloc(pl.nb * sizeof *tabs);
             long *tab_of = malloc(pl.nb * sizeof *tab_of), nt = 0;
             for (long b = 0; b < pl.nb; b++) {

@@ -1,5 +1,5 @@
 /* Layout of the float64 parameter vector p shared by the C references gear_rk4.c and
-   gear_ensemble.c: must equal gearmodel/layout.py (each program prints it with its
+   gear_ensemble.c: must equal gearmodel/model/layout.py (each program prints it with its
    "layout" command and bench/run.py compares). */
 #ifndef GEAR_LAYOUT_H
 #define GEAR_LAYOUT_H

@@ -1,4 +1,4 @@
-"""A plain-Python (math module, no numba) transcription of ``gearmodel.gear.gear_rhs``.
+"""A plain-Python (math module, no numba) transcription of ``gearmodel.model.gear.gear_rhs``.
 
 Used by ``bench/run.py`` as the right-hand side of ``scipy.integrate.solve_ivp``: calling
 ``gear_rhs.py_func`` from Python would go through numba dispatchers for its helpers
@@ -9,7 +9,7 @@ the benchmark checks this function against the numba kernel before timing it.
 
 import math
 
-from gearmodel import layout as L
+from gearmodel.model import layout as L
 
 _TWO_PI = 2.0 * math.pi
 

@@ -1,4 +1,4 @@
-/* gear_rk4.c - a C transcription of gearmodel.gear.gear_rhs and of the RK4 loop
+/* gear_rk4.c - a C transcription of gearmodel.model.gear.gear_rhs and of the RK4 loop
  * gearmodel.dynamics._rk4._advance, used by bench/run.py as the speed reference.
  *
  * Build:  gcc -O3 -march=native -o gear_rk4 gear_rk4.c -lm   (bench/run.py does this)
@@ -9,7 +9,7 @@
  *
  *   gear_rk4 layout
  *       prints "NAME index" for every slot of the parameter vector p used below, so the
- *       benchmark can check them against gearmodel/layout.py.
+ *       benchmark can check them against gearmodel/model/layout.py.
  *
  *   gear_rk4 rhs            stdin: m, then m times { p[NP] t x[10] }
  *       prints dx/dt (10 numbers) for every evaluation, one line each.
@@ -31,7 +31,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "gear_layout.h"   /* the layout of p (gearmodel/layout.py) */
+#include "gear_layout.h"   /* the layout of p (gearmodel/model/layout.py) */
 
 #define N 10
 #define OK 0

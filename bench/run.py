@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Side-by-side benchmark of the gear model's RK4 kernel: numba vs C vs scipy, plus the
 thread scaling of the parallel bifurcation sweep, and of the ensemble engine
-(gearmodel.ensemble: lanes of omegas on tabulated forcing) against the direct sweep and C
+(gearmodel.model.ensemble: lanes of omegas on tabulated forcing) against the direct sweep and C
 SIMD references (bench/gear_ensemble.c). See bench/README.md.
 
     python bench/run.py                  # full run (~3-5 min), writes bench/RESULTS.md
@@ -45,8 +45,8 @@ import scipy  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 import gearmodel as gm  # noqa: E402
-from gearmodel import ensemble  # noqa: E402
-from gearmodel import layout as L  # noqa: E402
+from gearmodel.model import ensemble  # noqa: E402
+from gearmodel.model import layout as L  # noqa: E402
 from gearmodel.dynamics import _rk4  # noqa: E402
 from gearmodel.dynamics._specialise import kernels  # noqa: E402
 
@@ -173,13 +173,13 @@ def c_call(exe, mode, stdin=""):
 
 
 def c_layout(exe):
-    """Returns a list of mismatches between the C layout and gearmodel.layout."""
+    """Returns a list of mismatches between the C layout and gearmodel.model.layout."""
     bad = []
     for ln in c_call(exe, "layout"):
         name, idx = ln.split()
         py = getattr(L, name, None)
         if py != int(idx):
-            bad.append(f"{name}: C {idx}, gearmodel.layout {py}")
+            bad.append(f"{name}: C {idx}, gearmodel.model.layout {py}")
     return bad
 
 
@@ -249,7 +249,7 @@ if LOOP_ERROR_MODEL != "numpy":
 def llvm_functions(dispatcher):
     """Returns {demangled-prefix: body} of the optimised LLVM module of dispatcher's last
     compiled signature (prefix = the dotted path encoded after _ZN, e.g.
-    'gearmodel.gear.gear_rhs')."""
+    'gearmodel.model.gear.gear_rhs')."""
     ll = dispatcher.inspect_llvm(dispatcher.signatures[-1])
     funcs = {}
     for chunk in ll.split("\ndefine ")[1:]:
@@ -510,13 +510,13 @@ def time_sweep(cfg):
 
 
 # ---------------------------------------------------------------------------------------
-# the ensemble engine (gearmodel.ensemble): sweep throughput against the direct path and
+# the ensemble engine (gearmodel.model.ensemble): sweep throughput against the direct path and
 # the C SIMD references (bench/gear_ensemble.c), agreement, thread scaling
 ENS_SRC = HERE / "gear_ensemble.c"
 #: (key, lo, hi, n): the grids of the throughput table
 ENS_GRIDS = (("fine", 1.0, 3.1, 2048), ("coarse", 1.0, 3.1, 141))
 ENS_CHECK = (20, 8, 64)       # n_transient, n_points, omegas in [1.0, 3.1] of the checks
-ENS_LANES_CHECK = (1, 3, 8)   # gearmodel.ensemble.section(..., lanes=k)
+ENS_LANES_CHECK = (1, 3, 8)   # gearmodel.model.ensemble.section(..., lanes=k)
 TARGET_ENS = 5.0              # ensemble sweep per core >= 5x the scalar C loop
 TOL_ENS_DIRECT = 1e-9         # max |ensemble - direct| (and libmvec C - direct) of a point
 TOL_ENS_C = 1e-10             # max |C tabulated - numba ensemble| (rounding)
@@ -635,7 +635,7 @@ def ens_c(exe, engine, grouping, p, omegas, n_transient, n_points, repeats=1,
 
 
 def ens_plan(p, omegas, periods):
-    """Block plan of gearmodel.ensemble: blocks, distinct N, lane fill, real steps and
+    """Block plan of gearmodel.model.ensemble: blocks, distinct N, lane fill, real steps and
     computed lane-steps of a sweep of `periods` mesh periods per frequency."""
     plan = ensemble._Plan(p, omegas, H_MAX)
     T = 2.0 * np.pi / omegas
@@ -1014,7 +1014,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
     params = gm.GearParams.paper()
     n_tr, n_pts = tp["sizes"]
     fine, coarse = tp["plans"]["fine"], tp["plans"]["coarse"]
-    add("## Ensemble engine (`gearmodel.ensemble`)")
+    add("## Ensemble engine (`gearmodel.model.ensemble`)")
     add("")
     add(f"Date: {env['date']}; run: {'--quick' if quick else 'full'}"
         f"{' (--only ensemble)' if cfg.get('only') == 'ensemble' else ''}; load average "
@@ -1079,7 +1079,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
     share = {g: med(tp["cpu"][f"plan_{g}"]) / med(tp["cpu"][f"ens_{g}"])
              for g, *_ in ENS_GRIDS}
     add(f"Of the ensemble rows, building the plan and the forcing tables "
-        f"(`gearmodel.ensemble._Plan`, timed alone in the same rounds) takes "
+        f"(`gearmodel.model.ensemble._Plan`, timed alone in the same rounds) takes "
         f"{plan_ms['fine']:.0f} ms on the fine grid ({share['fine']:.0%} of the sweep) and "
         f"{plan_ms['coarse']:.0f} ms on the coarse grid ({share['coarse']:.0%}): one "
         f"table of 2 N rows (7 numbers, 5 sin/cos) per distinct N, the eccentric angle "
@@ -1106,7 +1106,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
         f"the lane loops marked `/* VEC ... */` in the source, \"k x B-byte\" = k inlined "
         f"copies vectorised with B-byte vectors (64 = one zmm = {LANES} doubles). Math "
         f"calls: the sin/cos call sites in the executable (objdump -d). Parameter layout "
-        f"of gear_ensemble.c vs gearmodel/layout.py: "
+        f"of gear_ensemble.c vs gearmodel/model/layout.py: "
         f"{'identical' if not thr_c_layout else 'MISMATCH: ' + '; '.join(thr_c_layout)}.")
     add("")
     add("| build | command | rhs lane loop | stage updates | final update | divergence "
@@ -1159,7 +1159,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
             f"short Benettin average amplifies rounding differences).")
     add("")
     add(f"Bitwise independence of block fill and thread count: "
-        f"`gearmodel.ensemble.section(..., lanes=k)` for k in {ENS_LANES_CHECK}"
+        f"`gearmodel.model.ensemble.section(..., lanes=k)` for k in {ENS_LANES_CHECK}"
         f"{' and `max_lyapunov(..., lanes=k)`' if chk['lyap'] is not None else ''}, on 1 "
         f"and 2 threads ({chk['lanes_runs']} runs), all equal to `gm.bifurcation(engine="
         f"\"ensemble\")`: **{chk['lanes_ok']}**.")
@@ -1318,7 +1318,7 @@ def report(env, cfg, quick, build_cmd, layout_bad, rhs_rows, traj_rows, kern, iv
     add("")
     add("### Agreement C vs numba")
     add("")
-    add(f"Parameter layout of the C program vs gearmodel/layout.py: "
+    add(f"Parameter layout of the C program vs gearmodel/model/layout.py: "
         f"{'identical' if not layout_bad else 'MISMATCH: ' + '; '.join(layout_bad)}.")
     add("")
     add("Right-hand side at 64 random (t in [0, 1e4], x in [-3, 3]^10, omega, noise slots) "
@@ -1444,7 +1444,7 @@ def run_kernel_part(env, cfg, quick, exe, build_cmd):
             f"\n\nTime of this part: {time.perf_counter() - t0:.0f} s.")
     failures = []
     if layout_bad:
-        failures.append("C layout differs from gearmodel.layout")
+        failures.append("C layout differs from gearmodel.model.layout")
     if max(dc for _, dc, _ in rhs_rows) > TOL_RHS:
         failures.append(f"C right-hand side differs from numba by more than {TOL_RHS}")
     if max(dp for _, _, dp in rhs_rows) > TOL_PY:
@@ -1481,7 +1481,7 @@ def run_ensemble_part(env, cfg, quick, exe):
                            load1, time.perf_counter() - t0)
     failures = []
     if layout_bad:
-        failures.append("gear_ensemble.c layout differs from gearmodel.layout")
+        failures.append("gear_ensemble.c layout differs from gearmodel.model.layout")
     for label, d, bw, st, tol in chk["rows"]:
         if not st or (d > tol if tol > 0 else not bw):
             failures.append(f"{label}: max diff {d:.2e} (tolerance {tol:g}), statuses "
@@ -1497,7 +1497,7 @@ def run_ensemble_part(env, cfg, quick, exe):
         for (key, grouping, gg), cp in tp["c_plans"].items():
             if gg == g and cp[2] != pl["real"]:
                 failures.append(f"C block plan ({key}, {g} grid) takes other steps than "
-                                f"gearmodel.ensemble._Plan: {cp[2]} vs {pl['real']}")
+                                f"gearmodel.model.ensemble._Plan: {cp[2]} vs {pl['real']}")
     return text, failures
 
 

@@ -5,7 +5,7 @@ source of gearmodel (``py_func`` of its dispatchers), with only the compile opti
 call structure changed, so a variant always computes what gearmodel computes.
 
 * ``rhs_other_errors``: ``gear_rhs`` compiled with the *other* error model than gearmodel
-  uses (all its other options copied from ``gearmodel.gear.gear_rhs``). With numba's
+  uses (all its other options copied from ``gearmodel.model.gear.gear_rhs``). With numba's
   default ``error_model="python"`` each float division in ``gear_rhs`` gets a
   ZeroDivisionError branch; with those raise paths numba's reference-count pruning does
   not fire, and the compiled ``gear_rhs`` keeps an ``NRT_incref``/``NRT_decref`` pair
@@ -24,7 +24,7 @@ call structure changed, so a variant always computes what gearmodel computes.
   Python threads, which numba can cache on disk); ``sweep_run_strided_private`` also
   integrates a thread-private copy of each row's state (no false sharing between
   neighbouring rows), as the shipped kernel does.
-* ``EnsembleVariant(**changes)``: ``gearmodel.ensemble`` with its block kernel compiled
+* ``EnsembleVariant(**changes)``: ``gearmodel.model.ensemble`` with its block kernel compiled
   with changed options, e.g. ``_nrt=False`` (no reference counting: numba's refcount
   pruning leaves atomic NRT_incref/NRT_decref calls in the time loop of
   ``_block_section``, one pair per array argument of the IR-inlined ``_step``/``_check``).
@@ -40,7 +40,7 @@ import numpy as np
 from numba import njit
 
 import gearmodel as gm
-from gearmodel import layout as L
+from gearmodel.model import layout as L
 from gearmodel.dynamics import _rk4
 from gearmodel.dynamics._specialise import _copy, compile_kernels
 
@@ -210,13 +210,13 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
 
 
 # ---------------------------------------------------------------------------------------
-# ensemble engine (gearmodel.ensemble)
+# ensemble engine (gearmodel.model.ensemble)
 class EnsembleVariant:
-    """``gearmodel.ensemble`` with its block kernel ``_section_blocks`` rebuilt from
+    """``gearmodel.model.ensemble`` with its block kernel ``_section_blocks`` rebuilt from
     gearmodel's current source with ``changes`` applied to its options (uncached; the
     IR-inlined helpers are gearmodel's own, compiled with the block kernel's options, so
     only the changes differ). ``section(...)`` has the signature of
-    ``gearmodel.ensemble.section`` and runs on the same Python threads.
+    ``gearmodel.model.ensemble.section`` and runs on the same Python threads.
 
     ``_nrt=True`` (numba's reference counting, which the shipped kernel turns off with the
     private option ``_nrt=False``) is what the benchmark measures: the block kernel
@@ -226,7 +226,7 @@ class EnsembleVariant:
     """
 
     def __init__(self, **changes):
-        from gearmodel import ensemble as E
+        from gearmodel.model import ensemble as E
         g = dict(E.__dict__)
         self.block = njit(**_options(E._section_blocks, **changes))(
             types.FunctionType(E._section_blocks.py_func.__code__, g, "_section_blocks"))
@@ -237,7 +237,7 @@ class EnsembleVariant:
     def block_llvm(self, p):
         """Returns the optimised LLVM IR of the block kernel, compiling it (on a tiny
         problem) if the sweep has not been run yet."""
-        from gearmodel import ensemble as E
+        from gearmodel.model import ensemble as E
         if not self.block.signatures:
             plan = E._Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
             nl = E.LANES

@@ -13,16 +13,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _validate as v
+from .dynamics import checks as v
 from . import dynamics as dyn
-from . import ensemble
-from . import layout as L
+from .model import ensemble
+from .model import layout as L
 from .dynamics._rk4 import STATUS_NAMES
 from .dynamics.classify import classify
 from .dynamics.integrate import step_sizes
-from .gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness
-from .params import PAPER_X0, GearParams
-from .perturbation import Perturbation, root_sequence
+from .model.gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness
+from .model.params import PAPER_X0, GearParams
+from .model.perturbation import Perturbation, root_sequence
 
 #: the bifurcation diagrams plot x10 = delta' (note 21)
 X10 = 9
@@ -176,7 +176,7 @@ def regime(points, status="ok", lyapunov=None, **kw):
 
 #: sweep engines: "direct" evaluates the forcing at every stage (any model; the book's
 #: default), "ensemble" advances lanes of frequencies on tabulated forcing
-#: (:mod:`gearmodel.ensemble`; unperturbed, mesh-synchronous models), "auto" takes the
+#: (:mod:`gearmodel.model.ensemble`; unperturbed, mesh-synchronous models), "auto" takes the
 #: ensemble when the model allows it and the direct path otherwise
 ENGINES = ("direct", "ensemble", "auto")
 
@@ -438,7 +438,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
 def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, x0=None,
                       renorm_periods=1):
     """Returns the ten Lyapunov exponents at ``omega`` (QR method on the variational
-    equations with :func:`gearmodel.gear.gear_jac`; unperturbed model only). Their sum
+    equations with :func:`gearmodel.model.gear.gear_jac`; unperturbed model only). Their sum
     equals the time average of the Jacobian's trace."""
     p = _params(p)
     if p.perturbed:
@@ -458,7 +458,7 @@ def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, x0
 
 def contact_growth_rate(p, omega, n_phases=16):
     """Returns the largest real part of the eigenvalues of the Jacobian
-    (:func:`gearmodel.gear.gear_jac`) with every clearance closed (all five gaps at 1.5
+    (:func:`gearmodel.model.gear.gear_jac`) with every clearance closed (all five gaps at 1.5
     half-widths, so every dead zone is in contact), the maximum over ``n_phases`` phases of
     one mesh period at ``omega``: the growth rate of the frozen-time linearisation in
     contact (Lyapunov's indirect method). Positive means the contact motion grows

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .params import GearParams, range_text
+from .model.params import GearParams, range_text
 
 
 class _Parser(argparse.ArgumentParser):
@@ -131,7 +131,7 @@ def _sweep_options(ap, n_default):
 
 
 def _threshold_option(ap):
-    from .maps import MapSettings
+    from .services.maps import MapSettings
     default = MapSettings.chaos_threshold
     ap.add_argument("--chaos-threshold", type=float, default=default,
                     help=f"exponent above which a non-periodic orbit is chaotic, drawn on "
@@ -226,7 +226,7 @@ def _save(out, p, data, plot, table):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from . import plotting
+    from .book import plotting
     meta = {"params": p.to_dict(), **data.pop("meta")}
     written = [out]
     if out.suffix == ".csv":
@@ -267,7 +267,7 @@ def bifurcation_figure(b, p, title):
     """
     import matplotlib.pyplot as plt
 
-    from . import plotting
+    from .book import plotting
     fig, ax = plt.subplots()
     plotting.bifurcation(ax, b, p.omega_ref, title=title)
     return fig
@@ -293,7 +293,7 @@ def lyapunov_figure(c, p, title, threshold):
     """
     import matplotlib.pyplot as plt
 
-    from . import plotting
+    from .book import plotting
     fig, ax = plt.subplots()
     plotting.lyapunov(ax, c, p.omega_ref, title=title, threshold=threshold)
     return fig
@@ -304,7 +304,7 @@ def map_figure(m, p, axis, title):
 
     Parameters
     ----------
-    m : gearmodel.maps.RegimeMap
+    m : gearmodel.services.maps.RegimeMap
         The map.
     p : GearParams
         Its base parameters.
@@ -319,7 +319,7 @@ def map_figure(m, p, axis, title):
     """
     import matplotlib.pyplot as plt
 
-    from . import plotting
+    from .book import plotting
     fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4))
     plotting.regime_map(a, m, p.omega_ref, axis, title=f"(a) regime; {title}")
     mesh = plotting.exponent_map(b, m, p.omega_ref, axis,
@@ -348,7 +348,7 @@ def _check_memory(args, p, n_values=1):
     """Raises MemoryError (one line) when the run would need more memory than is
     available: the estimate counts the samples (and their plot copies) and the
     per-frequency arrays of the sweep kernels."""
-    from . import layout
+    from .model import layout
     n = args.n
     per_freq = (layout.NP + 32) * 8 + 200       # parameter row, states, schedule, status
     if args.command == "lyapunov":
@@ -443,7 +443,8 @@ def _interrupted(exc, command):
 
 
 def _dispatch(args):
-    from . import api, cache
+    from . import api
+    from .services import cache
     if args.command == "cache":
         if args.action == "path":
             print(cache.directory())
@@ -496,7 +497,7 @@ def _figure(args):
     import matplotlib
     matplotlib.use("Agg")
 
-    from . import figures
+    from .book import figures
     out = _output(args.output, csv=False)
     fig, data = figures.make(args.number, args.quick)
     meta = data.pop("meta")
@@ -507,7 +508,7 @@ def _figure(args):
 
 
 def _map(args, p, omegas, out):
-    from . import maps
+    from .services import maps
     axis = args.axis.replace("-", "_")
     s = maps.MapSettings(args.n_transient, args.n_points, args.lyap_transient,
                          args.lyap_periods, args.h_max, args.chaos_threshold, seed=args.seed,
@@ -535,7 +536,7 @@ def _map(args, p, omegas, out):
 def _chapter(args):
     import papermill
 
-    from . import chapters
+    from .book import chapters
     try:
         nb, page = chapters.run(args.name, args.parameter, quick=args.quick, html=args.html,
                                 out_dir=args.output)

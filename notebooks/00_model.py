@@ -14,7 +14,7 @@
 # # The model as implemented
 #
 # The paper's dimensionless system (10)–(19) is the model. This page states it as the code
-# computes it (`gearmodel/gear.py`), lists every parameter with its source, and gives
+# computes it (`gearmodel/model/gear.py`), lists every parameter with its source, and gives
 # every reading of the paper's gaps and typos with the paper's words beside it and the
 # reason for the choice. Each reading is a field of `GearParams`, so every alternative can
 # be run.
@@ -26,7 +26,7 @@ quick = False   # (no heavy computation on this page)
 import matplotlib.pyplot as plt
 
 import gearmodel as gm
-from gearmodel import chapters, plotting, schematics
+from gearmodel.book import chapters, plotting, schematics
 
 run = chapters.check("00_model", globals())
 plotting.use()

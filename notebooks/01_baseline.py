@@ -36,7 +36,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import analysis, chapters, claims, figures, plotting, study
+from gearmodel.book import analysis, chapters, claims, figures, plotting, study
 
 run = chapters.check("01_baseline", globals())
 plotting.use()

@@ -36,8 +36,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import chapters, claims, plotting, study
-from gearmodel import perturbation_study as ps
+from gearmodel.book import chapters, claims, plotting, study
+from gearmodel.book import perturbation_study as ps
 
 run = chapters.check("05_perturbation", globals())
 plotting.use()

@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel import chapters, plotting, study
+from gearmodel.book import chapters, plotting, study
 
 run = chapters.check("06_numerics", globals())
 plotting.use()

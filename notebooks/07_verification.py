@@ -32,8 +32,8 @@ from scipy.integrate import solve_ivp
 
 import gearmodel as gm
 from gearmodel import dynamics as dyn
-from gearmodel import chapters, plotting, study
-from gearmodel.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
+from gearmodel.book import chapters, plotting, study
+from gearmodel.model.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
 
 run = chapters.check("07_verification", globals())
 plotting.use()
@@ -143,7 +143,7 @@ print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Bene
 # ## The two sweep engines
 #
 # The diagrams of the unperturbed cases are computed on the ensemble engine
-# (`gearmodel.ensemble`: the forcing read from tables, eight frequencies per group of SIMD
+# (`gearmodel.model.ensemble`: the forcing read from tables, eight frequencies per group of SIMD
 # lanes); the perturbed ones on the direct path, which evaluates the forcing at every RK4
 # stage. Both take the same steps and differ by rounding (the table's exact phase
 # $\pi q/N$ against the rounded $\omega\, i h$). On an attracting periodic orbit that

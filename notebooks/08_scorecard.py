@@ -24,7 +24,7 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel import chapters, claims, figures, plotting
+from gearmodel.book import chapters, claims, figures, plotting
 
 run = chapters.check("08_scorecard", globals())
 

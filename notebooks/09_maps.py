@@ -31,7 +31,7 @@
 # set `GEARMODEL_SCHEDULER=tcp://host:8786` or the `scheduler` parameter to use a
 # cluster) and one cache entry, so an interrupted map resumes where it stopped and the
 # result is bitwise the same as a computation in one process (the test suite checks
-# both). The maps run on the ensemble engine (`engine="auto"`, `gearmodel.ensemble`), as
+# both). The maps run on the ensemble engine (`engine="auto"`, `gearmodel.model.ensemble`), as
 # the unperturbed diagrams of chapters 1–4 do: lanes of frequencies advanced together on
 # tabulated forcing, equal to the direct evaluation to rounding (tests/test_ensemble.py,
 # chapter 7) and several times faster (bench/RESULTS.md). The same maps come from the command line:
@@ -49,7 +49,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown
 
-from gearmodel import analysis, chapters, plotting, study
+from gearmodel.book import analysis, chapters, plotting, study
 
 run = chapters.check("09_maps", globals())
 plotting.use()

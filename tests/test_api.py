@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import gearmodel as gm
-from gearmodel.perturbation import Perturbation, root_sequence
+from gearmodel.model.perturbation import Perturbation, root_sequence
 
 P = gm.GearParams.paper()
 

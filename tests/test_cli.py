@@ -106,14 +106,16 @@ def test_the_title_says_what_differs_from_the_paper():
 
 
 def test_the_cli_threshold_is_the_books():
-    from gearmodel import maps, study
+    from gearmodel.services import maps
+    from gearmodel.book import study
     assert maps.MapSettings.chaos_threshold == study.CHAOS_THRESHOLD
 
 
 def test_the_pngs_carry_the_threshold_line_and_both_maps():
     import matplotlib
     matplotlib.use("Agg")
-    from gearmodel import GearParams, api, cli, maps
+    from gearmodel import GearParams, api, cli
+    from gearmodel.services import maps
     p = GearParams.paper(k_w=0.248)
     c = api.LyapunovCurve(np.array([1.0, 2.0]), np.array([0.01, -0.01]), ["ok", "ok"],
                           p.to_dict())
@@ -235,7 +237,8 @@ def test_map_writes_data_and_png_and_matches_the_api(tmp_path):
             "20", "--n-points", "8", "--lyap-transient", "10", "--lyap-periods", "20",
             "--scheduler", "serial", "-o", "m.npz", tmp_path=tmp_path)
     assert r.returncode == 0, r.stderr
-    from gearmodel import GearParams, maps
+    from gearmodel import GearParams
+    from gearmodel.services import maps
     ref = maps.regime_map(GearParams.paper(), "k_w", [0.0, 0.3], np.linspace(1.0, 3.1, 3),
                           maps.MapSettings(20, 8, 10, 20), scheduler="serial",
                           use_cache=False)
@@ -273,7 +276,7 @@ def test_an_unwritable_output_path_exits_2(tmp_path):
 
 
 def test_every_result_figure_has_a_recipe():
-    from gearmodel import figures
+    from gearmodel.book import figures
     assert figures.numbers() == [4, 5] + list(range(6, 49))
 
 

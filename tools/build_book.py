@@ -16,14 +16,14 @@ import subprocess
 import time
 from pathlib import Path
 
-from gearmodel import chapters
+from gearmodel.book import chapters
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 def execute(src, out_dir, quick):
     """Returns the seconds taken to convert and execute one chapter into ``out_dir``
-    (the same steps as ``gearmodel chapter``: :func:`gearmodel.chapters.execute`)."""
+    (the same steps as ``gearmodel chapter``: :func:`gearmodel.book.chapters.execute`)."""
     return chapters.execute(src, out_dir / (src.stem + ".ipynb"),
                             parameters={"quick": True} if quick else {}, cwd=out_dir)
 

@@ -60,7 +60,7 @@ def _tag(rhs, jac):
                       for f in funcs)
     if any(path is None for path in files):
         return f"{label}_{id(rhs):x}_{id(jac):x}", False
-    from ..cache import code_version  # the package's computational sources
+    from ..services.cache import code_version  # the package's computational sources
     h = hashlib.sha256(code_version().encode())
     for f, path in zip(funcs, files):
         h.update(f.py_func.__module__.encode())

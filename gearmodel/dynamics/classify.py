@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .. import _validate as v
+from . import checks as v
 
 #: labels in the order used by plots and maps
 REGIMES = ("period-1", "period-n", "quasi-periodic", "chaotic", "aperiodic", "diverged")

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba.core.registry import CPUDispatcher
 
-from .. import _validate as v
+from . import checks as v
 from ._rk4 import STATUS_NAMES
 from ._specialise import kernels
 from .noise import empty_block, segments

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from .. import _validate as v
+from . import checks as v
 from ._rk4 import OK
 from ._specialise import kernels
 from .integrate import BOUND, CHUNK, check_params, check_rhs

@@ -7,7 +7,7 @@ does not depend on the other rows, on their order or on the number of threads.
 
 import numpy as np
 
-from .. import _validate as v
+from . import checks as v
 from ._rk4 import STATUS_NAMES
 from .integrate import BOUND, CHUNK, check_rhs, schedule
 from ._specialise import kernels

@@ -1,0 +1,494 @@
+"""Rerunning one chapter of the book with other parameters: the chapters' parameters
+(read from their ``parameters`` cells), strict checks of the values a user passes, the
+notes a chapter shows where a value differs from the one the paper's figure or claim
+uses, and the convert (jupytext) -> execute (papermill) -> render (jupyter-book) steps,
+shared with ``tools/build_book.py``.
+
+    gearmodel chapter 02 -p k_w 0.3 --quick --html -o out/
+
+A chapter calls :func:`check` in its first code cell; a wrong name or value then stops
+the run there with one line naming the parameter (and the known ones), not a traceback.
+"""
+
+import ast
+import math
+import numbers
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+
+#: the repository (notebooks/, book/, _config.yml) of an editable install
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = ROOT / "notebooks"
+
+#: chapter parameters that are not GearParams fields, with their checks: the GearParams
+#: field whose range applies, or (kind, minimum) for lengths and frequencies
+_RANGES = {
+    "k_w_large": "k_w", "sigma_F_small": "sigma_F", "sigma_F_large": "sigma_F",
+    "n_omega": ("int", 2), "n_transient": ("int", 1), "n_points": ("int", 2),
+    "short_transient": ("int", 1), "seed": ("int", 0),
+    "w_demo": ("positive", 0), "w_periodic": ("positive", 0), "w_chaotic": ("positive", 0),
+    "scheduler": ("scheduler", None),
+}
+
+#: parameters whose default is None but whose values are integers
+_INT_OR_NONE = ("n_omega", "n_transient", "n_points")
+
+
+class ParameterError(ValueError):
+    """A chapter parameter with an unknown name or an invalid value. Shown by IPython
+    (and so in an executed notebook) as its one-line message, without a traceback."""
+
+    def _render_traceback_(self):
+        return [f"ParameterError: {self}"]
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One entry of a chapter's parameters cell: name, default and its comment."""
+    name: str
+    default: object
+    comment: str = ""
+
+
+def names():
+    """Returns the chapter names (notebook stems, e.g. "02_temperature"), in book order."""
+    if not NOTEBOOKS.is_dir():
+        raise ValueError(f"the chapters' sources are not at {NOTEBOOKS}: chapters are "
+                         "rerun from a clone of the repository (pip install -e .)")
+    return sorted(p.stem for p in NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+
+
+def resolve(name):
+    """Returns the chapter name (notebook stem) of ``name``.
+
+    Parameters
+    ----------
+    name : str
+        "02", "2", "02_temperature" or "temperature".
+
+    Returns
+    -------
+    str
+        The stem of ``notebooks/<stem>.py``; ValueError naming the chapters otherwise.
+    """
+    known = names()
+    text = str(name).strip().removesuffix(".py").removesuffix(".ipynb")
+    text = Path(text).name
+    for stem in known:
+        num, _, word = stem.partition("_")
+        if text in (stem, word) or (text.isdigit() and int(text) == int(num)):
+            return stem
+    raise ValueError(f"unknown chapter {name!r}; known: {', '.join(known)} "
+                     "(a number such as 02, or a name such as temperature)")
+
+
+def source(chapter):
+    """Returns the path of the chapter's percent-format source ``notebooks/<stem>.py``."""
+    return NOTEBOOKS / f"{resolve(chapter)}.py"
+
+
+def _parameters_cell(text):
+    # the cell header may carry other tags too (e.g. "remove-input"): match "parameters"
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("# %%") and re.search(r"""["']parameters["']""", line):
+            body = []
+            for nxt in lines[i + 1:]:
+                if nxt.startswith("# %%"):
+                    break
+                body.append(nxt)
+            return body
+    raise ValueError("no cell tagged 'parameters'")
+
+
+def parameters(chapter):
+    """Returns the chapter's parameters, in the order of its parameters cell.
+
+    Parameters
+    ----------
+    chapter : str
+        A chapter name as accepted by :func:`resolve`.
+
+    Returns
+    -------
+    dict
+        ``{name: Parameter}``; the defaults are the literals of the cell.
+    """
+    body = _parameters_cell(source(chapter).read_text())
+    out = {}
+    for node in ast.parse("\n".join(body)).body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 \
+                and isinstance(node.targets[0], ast.Name):
+            line = body[node.lineno - 1]
+            comment = line.split("#", 1)[1].strip() if "#" in line else ""
+            name = node.targets[0].id
+            out[name] = Parameter(name, ast.literal_eval(node.value), comment)
+    return out
+
+
+def parse(chapter, text_values):
+    """Returns typed values of command-line text, parsed by the type of each default.
+
+    Parameters
+    ----------
+    chapter : str
+        A chapter name as accepted by :func:`resolve`.
+    text_values : iterable of (str, str)
+        ``(name, text)`` pairs as given to ``-p NAME VALUE``.
+
+    Returns
+    -------
+    dict
+        ``{name: value}``. Booleans are exactly True/true/False/false; numbers must
+        parse; None-default parameters take "None" or their kind. ParameterError (a
+        ValueError) names the parameter and what it takes.
+    """
+    known = parameters(chapter)
+    out = {}
+    for name, text in text_values:
+        if name not in known:
+            raise ParameterError(_unknown_message(chapter, [name], known))
+        default = known[name].default
+        try:
+            out[name] = _parse_one(name, text, default)
+        except ValueError:
+            raise ParameterError(f"{name} must be {_kind(name, default)}, got {text!r}") \
+                from None
+    return out
+
+
+def _parse_one(name, text, default):
+    if isinstance(default, bool):
+        table = {"True": True, "true": True, "False": False, "false": False}
+        if text not in table:
+            raise ValueError(text)
+        return table[text]
+    if isinstance(default, int) or (default is None and name in _INT_OR_NONE):
+        if default is None and text == "None":
+            return None
+        return int(text)
+    if isinstance(default, float):
+        return float(text)
+    if default is None:
+        return None if text == "None" else text
+    return text
+
+
+def _kind(name, default):
+    if isinstance(default, bool):
+        return "True or False"
+    if isinstance(default, int):
+        return "an integer"
+    if isinstance(default, float):
+        return "a number"
+    if default is None and name in _INT_OR_NONE:
+        return "an integer or None"
+    if default is None:
+        return "a string or None"
+    return "a string"
+
+
+def _unknown_message(chapter, unknown, known):
+    s = "s" if len(unknown) > 1 else ""
+    return (f"unknown parameter{s} {', '.join(map(repr, unknown))} for chapter "
+            f"{resolve(chapter)}; its parameters are: {', '.join(known)}")
+
+
+#: the types of values papermill injects (JSON-like): other globals (modules, functions
+#: the first cell imported before calling check()) are not parameters
+_PARAM_TYPES = (bool, numbers.Number, str, type(None), list, dict, tuple)
+
+
+def _user_names(namespace):
+    # names a user or papermill defined: not IPython's own (In, Out, get_ipython, exit,
+    # ...), not private, of a type papermill can inject
+    hidden = set()
+    try:
+        from IPython import get_ipython
+        ip = get_ipython()
+        if ip is not None and namespace is ip.user_ns:
+            hidden = set(ip.user_ns_hidden)
+    except ImportError:
+        pass
+    return [k for k, v in namespace.items()
+            if not k.startswith("_") and k not in hidden
+            and isinstance(v, _PARAM_TYPES)]
+
+
+def _check_value(name, value, default):
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise ParameterError(f"{name} must be True or False, got {value!r}")
+        return
+    if isinstance(default, numbers.Real) or (default is None and name in _INT_OR_NONE):
+        if default is None and value is None:
+            return
+        want_int = isinstance(default, int) or default is None
+        ok = isinstance(value, numbers.Integral if want_int else numbers.Real) \
+            and not isinstance(value, bool)
+        if not ok:
+            raise ParameterError(f"{name} must be {_kind(name, default)}, got {value!r}")
+        if not math.isfinite(float(value)):
+            raise ParameterError(f"{name} must be finite, got {value!r}")
+    elif isinstance(default, str) and not isinstance(value, str):
+        raise ParameterError(f"{name} must be a string, got {value!r}")
+    rule = _RANGES.get(name, name)
+    if isinstance(rule, tuple):
+        kind, minimum = rule
+        if kind == "int" and value is not None and value < minimum:
+            raise ParameterError(f"{name} must be an integer >= {minimum}, got {value!r}")
+        if kind == "positive" and not value > 0:
+            raise ParameterError(f"{name} must be > 0, got {value!r}")
+        if kind == "scheduler" and value is not None:
+            from ..services.distributed import resolve as resolve_scheduler
+            try:
+                resolve_scheduler(value)
+            except (ValueError, TypeError) as exc:
+                raise ParameterError(str(exc)) from None
+        return
+    from ..model.params import GearParams
+    if rule in {f.name for f in fields(GearParams)} or rule == "bearing":
+        try:
+            GearParams.paper(**{rule: value})
+        except (ValueError, TypeError) as exc:
+            where = "" if rule == name else f"{name}: "
+            raise ParameterError(f"{where}{exc}") from None
+
+
+@dataclass(frozen=True)
+class Run:
+    """A chapter's parameters as run: the values, the defaults, and which differ."""
+    chapter: str
+    values: dict
+    defaults: dict = field(repr=False)
+
+    @property
+    def changed(self):
+        """Returns ``{name: value}`` of the parameters that differ from the default
+        (``quick`` excluded: it changes the resolution, not the model)."""
+        return {k: v for k, v in self.values.items()
+                if k != "quick" and v != self.defaults[k]}
+
+    def paper_note(self, *names):
+        """Returns "" when the ``names`` have their defaults (the paper's / the book's
+        values), else e.g. " (the paper's figure: k_w = 0.248)" to append to a caption
+        ("the book's figure" for a value the paper does not give, such as a seed)."""
+        from .claims import PAPER_GIVEN
+        diff = [n for n in names if n in self.changed]
+        if not diff:
+            return ""
+        whose = "paper's" if all(n in PAPER_GIVEN for n in diff) else "book's"
+        return f" (the {whose} figure: " + ", ".join(
+            f"{n} = {_show(self.defaults[n])}" for n in diff) + ")"
+
+
+def _show(v):
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def check(chapter, namespace):
+    """Returns the :class:`Run` of a chapter's parameters after checking them.
+
+    Parameters
+    ----------
+    chapter : str
+        A chapter name as accepted by :func:`resolve`.
+    namespace : dict
+        ``globals()`` of the chapter's first code cell (IPython's own names, private
+        names and modules are ignored), or a ``{name: value}`` dict.
+
+    Returns
+    -------
+    Run
+        The values of the chapter's parameters. Raises :class:`ParameterError` (one line,
+        no traceback in a notebook) for a name the parameters cell does not define (a
+        typo such as ``kw`` for ``k_w``), a value of the wrong type (``quick = "yes"``,
+        ``k_w = "abc"``) or out of its range (as for :class:`GearParams`).
+    """
+    stem = resolve(chapter)
+    known = parameters(stem)
+    given = _user_names(namespace)
+    unknown = [k for k in given if k not in known]
+    if unknown:
+        raise ParameterError(_unknown_message(stem, unknown, known))
+    values = {}
+    for name, par in known.items():
+        value = namespace.get(name, par.default)
+        _check_value(name, value, par.default)
+        values[name] = value
+    return Run(stem, values, {n: p.default for n, p in known.items()})
+
+
+# --------------------------------------------------------------------------------------
+# convert -> execute -> render (one definition, used by tools/build_book.py too)
+def convert(src, dst):
+    """Returns ``dst``, the .ipynb that jupytext makes of the percent-format ``src``,
+    with the python3 kernelspec papermill needs.
+
+    Parameters
+    ----------
+    src, dst : path-like
+        The ``notebooks/<stem>.py`` source and the notebook to write.
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    import jupytext
+    nb = jupytext.read(src)
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    nb.metadata.setdefault("language_info", {"name": "python"})
+    jupytext.write(nb, dst)
+    return Path(dst)
+
+
+def execute(src, out, parameters=None, cwd=None):
+    """Returns the seconds it took to convert ``src`` and execute it with papermill.
+
+    Parameters
+    ----------
+    src : path-like
+        ``notebooks/<stem>.py``.
+    out : path-like
+        The executed notebook to write (its folder must exist).
+    parameters : dict, optional
+        Papermill parameters, e.g. ``{"quick": True, "k_w": 0.3}``.
+    cwd : path-like, optional
+        The kernel's working directory (default: the folder of ``out``).
+
+    Returns
+    -------
+    float
+        Wall time; ``papermill.PapermillExecutionError`` if a cell fails.
+    """
+    import papermill
+    out = Path(out)
+    tmp = out.with_name(Path(src).stem + ".src.ipynb")
+    convert(src, tmp)
+    t = time.time()
+    try:
+        # the kernel's own log (a warning about unencrypted local TCP at every start)
+        # is not the chapter's output: only errors pass
+        papermill.execute_notebook(str(tmp), str(out), parameters=parameters or {},
+                                   cwd=str(cwd or out.parent), kernel_name="python3",
+                                   progress_bar=False, request_save_on_cell_execute=False,
+                                   extra_arguments=["--IPKernelApp.log_level=ERROR"])
+    finally:
+        tmp.unlink(missing_ok=True)
+    hide_injected_parameters(out)
+    return time.time() - t
+
+
+def hide_injected_parameters(path):
+    """Returns the number of papermill "injected-parameters" cells of the notebook at
+    ``path`` that it tagged "hide-input" (papermill gives that cell its own tag only, so
+    the book would show it: Jupyter Book then shows its values behind a toggle).
+
+    Parameters
+    ----------
+    path : path-like
+        An executed notebook (rewritten in place if a cell was tagged).
+
+    Returns
+    -------
+    int
+    """
+    import nbformat
+    nb = nbformat.read(str(path), as_version=4)
+    n = 0
+    for cell in nb.cells:
+        tags = cell.get("metadata", {}).get("tags", [])
+        if "injected-parameters" in tags and "hide-input" not in tags:
+            tags.append("hide-input")
+            n += 1
+    if n:
+        nbformat.write(nb, str(path))
+    return n
+
+
+def jupyter_book():
+    """Returns the path of the ``jupyter-book`` executable of this environment."""
+    exe = Path(sys.executable).parent / "jupyter-book"
+    return str(exe) if exe.exists() else (shutil.which("jupyter-book") or str(exe))
+
+
+def render_html(notebook, out_dir):
+    """Returns the path of the HTML page of one executed chapter, built by jupyter-book
+    with the book's ``_config.yml`` (its theme, its title, the bundled offline MathJax
+    of ``book/_assets``).
+
+    Parameters
+    ----------
+    notebook : path-like
+        An executed chapter notebook.
+    out_dir : path-like
+        Where to build: ``out_dir/_build/html/<stem>.html``.
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    notebook, out_dir = Path(notebook), Path(out_dir).resolve()
+    src = out_dir / "_src"
+    if src.exists():
+        shutil.rmtree(src)
+    src.mkdir(parents=True)
+    shutil.copy(notebook, src / notebook.name)
+    shutil.copytree(ROOT / "book" / "_assets", src / "_assets")
+    toc = src / "_toc.yml"
+    toc.write_text(f"format: jb-book\nroot: {notebook.stem}\n")
+    cmd = [jupyter_book(), "build", str(src), "--config", str(ROOT / "_config.yml"),
+           "--toc", str(toc), "--path-output", str(out_dir), "-W", "-n", "--keep-going"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        tail = (res.stdout + res.stderr).strip().splitlines()[-5:]
+        raise RuntimeError("jupyter-book build failed: " + " | ".join(tail))
+    return out_dir / "_build" / "html" / f"{notebook.stem}.html"
+
+
+def run(chapter, text_values=(), quick=False, html=False, out_dir="."):
+    """Returns (executed notebook, HTML page or None) of one chapter rerun.
+
+    Parameters
+    ----------
+    chapter : str
+        A chapter name as accepted by :func:`resolve`.
+    text_values : iterable of (str, str)
+        ``-p NAME VALUE`` pairs, parsed by :func:`parse` and checked by :func:`check`
+        before any kernel starts.
+    quick : bool
+        The book's reduced resolution (the same as ``-p quick True``).
+    html : bool
+        Also render the page (:func:`render_html`).
+    out_dir : path-like
+        Folder of the outputs (created).
+
+    Returns
+    -------
+    (pathlib.Path, pathlib.Path or None)
+    """
+    stem = resolve(chapter)
+    values = parse(stem, text_values)
+    if quick:
+        values["quick"] = True
+    check(stem, values)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    os.environ.setdefault("TQDM_DISABLE", "1")
+    nb = out / f"{stem}.ipynb"
+    execute(source(stem), nb, values, cwd=out)
+    page = render_html(nb, out / f"{stem}_html") if html else None
+    return nb, page
+
+
+def failure(exc):
+    """Returns the one-line description of a failed cell of a
+    ``papermill.PapermillExecutionError``: "ename: evalue"."""
+    return f"{exc.ename}: {exc.evalue}".strip()

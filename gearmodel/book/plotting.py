@@ -1,0 +1,408 @@
+"""One figure style for the whole book, and the plots every chapter shares.
+
+Every frequency axis is the paper's (w = omega_ref * w_h*) with w_h* on a secondary axis;
+diverged frequencies are marked, never silently dropped.
+"""
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..api import X10
+
+STYLE = {
+    "figure.figsize": (7.5, 3.4), "figure.dpi": 110, "savefig.dpi": 110,
+    "font.size": 9.5, "axes.titlesize": 10, "axes.labelsize": 9.5, "legend.fontsize": 8.5,
+    "axes.grid": True, "grid.alpha": 0.25, "axes.spines.top": False,
+    "axes.spines.right": False, "lines.linewidth": 1.0, "figure.constrained_layout.use": True,
+}
+COLORS = {"period-1": "#1f77b4", "period-n": "#2ca02c", "quasi-periodic": "#ff7f0e",
+          "chaotic": "#d62728", "aperiodic": "#9467bd", "diverged": "#000000"}
+SYMBOLS = {i: s for i, s in enumerate([r"$x_1=y_p$", r"$x_2=\dot y_p$", r"$x_3=x_p$",
+                                       r"$x_4=\dot x_p$", r"$x_5=y_g$", r"$x_6=\dot y_g$",
+                                       r"$x_7=x_g$", r"$x_8=\dot x_g$", r"$x_9=\delta$",
+                                       r"$x_{10}=\dot\delta$"])}
+OMEGA_LABEL = r"paper axis $\omega = \omega_{ref}\,\omega_h^*$"
+
+
+def use():
+    """Applies the book's matplotlib style."""
+    mpl.rcParams.update(STYLE)
+
+
+def _secondary(ax, omega_ref):
+    sec = ax.secondary_xaxis("top", functions=(lambda w: w / omega_ref,
+                                               lambda w: w * omega_ref))
+    sec.set_xlabel(r"$\omega_h^*$ (dimensionless mesh frequency)")
+    return sec
+
+
+def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=None):
+    """Plots stroboscopic samples of ``component`` against the paper's axis; marks
+    diverged frequencies with red ticks at the bottom. Returns the number diverged."""
+    w = bif.omega * omega_ref
+    y = bif.points[:, :, component]
+    ax.plot(np.repeat(w, y.shape[1]), y.ravel(), linestyle="none", marker=".",
+            ms=size * 4, color=color, rasterized=True)
+    bad = bif.diverged
+    if bad.any():
+        lo = np.nanmin(y) if np.isfinite(y).any() else 0.0
+        ax.plot(w[bad], np.full(bad.sum(), lo), "|", color="red", ms=8,
+                label=f"diverged ({bad.sum()})")
+        ax.legend(loc="upper left")
+    ax.set_xlabel(OMEGA_LABEL)
+    ax.set_ylabel(SYMBOLS[component] + " at $t = kT$")
+    ax.set_xlim(w[0], w[-1])
+    _secondary(ax, omega_ref)
+    if title:
+        ax.set_title(title)
+    return int(bad.sum())
+
+
+def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
+    """Plots the maximal exponent against the paper's axis (NaN = diverged, marked)."""
+    w = curve.omega * omega_ref
+    ax.plot(w, curve.lam, "-", color="#333333", lw=0.8)
+    ax.axhline(0.0, color="k", lw=0.6)
+    if threshold is not None:
+        ax.axhline(threshold, color="#d62728", lw=0.6, ls="--",
+                   label=f"chaos threshold {threshold:g}")
+        ax.legend(loc="upper left")
+    bad = ~np.isfinite(curve.lam)
+    if bad.any():
+        ax.plot(w[bad], np.zeros(bad.sum()), "x", color="red", label="diverged")
+    ax.set_xlabel(OMEGA_LABEL)
+    ax.set_ylabel(r"$\lambda_{max}$ (per unit time)")
+    ax.set_xlim(w[0], w[-1])
+    _secondary(ax, omega_ref)
+    if title:
+        ax.set_title(title)
+
+
+def regime_strip(ax, omega, regimes, omega_ref):
+    """Draws a colour strip of the regime labels along the paper's axis."""
+    w = np.asarray(omega) * omega_ref
+    edges = np.concatenate(([w[0]], 0.5 * (w[1:] + w[:-1]), [w[-1]]))
+    for j, r in enumerate(regimes):
+        ax.axvspan(edges[j], edges[j + 1], color=COLORS[r.label], lw=0)
+    ax.set_yticks([])
+    ax.set_xlim(w[0], w[-1])
+    handles = [mpl.patches.Patch(color=c, label=k) for k, c in COLORS.items()
+               if any(r.label == k for r in regimes)]
+    ax.legend(handles=handles, ncol=len(handles), loc="upper center",
+              bbox_to_anchor=(0.5, -0.35), frameon=False)
+
+
+#: a Poincare panel spans at least this fraction of the phase trajectory's range in each
+#: coordinate: section points closer than that read as one point, and their spread is
+#: written in the panel (a period-1 point is not zoomed into a ring that reads as a torus)
+MIN_SECTION_SPAN = 0.05
+
+
+def recurrence(section, max_lag=60, rtol=1e-3):
+    """Returns the smallest lag N >= 2 (in mesh periods) after which the section points
+    repeat, ``max|s[k+N] - s[k]| <= rtol * spread``, or None.
+
+    A period-1 orbit of the mesh forcing that the eccentric terms (at w/z) modulate
+    comes back only after z mesh periods: its section is a small closed ring of z points.
+
+    Parameters
+    ----------
+    section : ndarray (n, dim)
+        Poincare section points (finite rows).
+    max_lag : int
+        Largest lag tried (at most n // 2).
+    rtol : float
+        Tolerance relative to the largest coordinate spread of the points.
+
+    Returns
+    -------
+    int or None
+    """
+    s = np.asarray(section, dtype=np.float64)
+    if s.ndim != 2 or len(s) < 4:
+        return None
+    spread = float(np.max(np.ptp(s, axis=0)))
+    if spread == 0.0:
+        return None
+    for lag in range(2, min(max_lag, len(s) // 2) + 1):
+        if np.max(np.abs(s[lag:] - s[:-lag])) <= rtol * spread:
+            return lag
+    return None
+
+
+def phase_and_poincare(traj, section, title, i=8, j=9):
+    """Returns a figure: (a) the phase trajectory x_i-x_j of ``traj`` (a Trajectory),
+    (b) the Poincare section points (n, 10) in the same plane.
+
+    Panel (b) spans at least :data:`MIN_SECTION_SPAN` of the trajectory's range in each
+    coordinate; where its points are closer than that, the panel says how far apart
+    they are and, if they repeat after N > 1 mesh periods (:func:`recurrence`), that
+    they form a ring closing after N periods (a forcing at w/N), not a torus."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.1))
+    x = traj.x[np.all(np.isfinite(traj.x), axis=1)]
+    a.plot(x[:, i], x[:, j], "-", lw=0.4, color="#1f77b4")
+    a.set_xlabel(SYMBOLS[i])
+    a.set_ylabel(SYMBOLS[j])
+    a.set_title("(a) phase trajectory")
+    s = section[np.all(np.isfinite(section), axis=1)]
+    b.plot(s[:, i], s[:, j], ".", ms=3, color="#d62728")
+    b.set_xlabel(SYMBOLS[i])
+    b.set_ylabel(SYMBOLS[j])
+    b.set_title(f"(b) Poincaré map ({len(s)} points)")
+    if len(s) and len(x):
+        rng = np.ptp(x[:, [i, j]], axis=0)
+        lo, hi = s[:, [i, j]].min(axis=0), s[:, [i, j]].max(axis=0)
+        spread = hi - lo
+        narrow = (spread < MIN_SECTION_SPAN * rng) & (rng > 0)
+        for k, set_lim in enumerate((b.set_xlim, b.set_ylim)):
+            if narrow[k]:
+                mid, half = 0.5 * (lo[k] + hi[k]), 0.5 * MIN_SECTION_SPAN * rng[k]
+                set_lim(mid - half, mid + half)
+        if narrow.any():
+            b.ticklabel_format(useOffset=False)     # no "1e-5+1.164" axis offset
+        if narrow.all():
+            lag = recurrence(s)
+            note = (f"all points within {spread[0]:.1e} \u00d7 {spread[1]:.1e}\n"
+                    f"(axes: {100 * MIN_SECTION_SPAN:g}% of the trajectory's range)")
+            if lag:
+                note += (f";\na ring repeating every {lag} mesh periods\n"
+                         f"(forcing at \u03c9/{lag}: eccentric terms, \u03c9/z), not a torus")
+            b.text(0.03, 0.03, note, transform=b.transAxes, fontsize=7, va="bottom",
+                   color="#444444")
+    if len(s) < len(section):
+        b.text(0.5, 0.5, "diverged", transform=b.transAxes, ha="center", color="red")
+    fig.suptitle(title)
+    return fig
+
+
+
+def caption(number, text):
+    """Returns a Markdown caption "**Figure N.** text" to display under a figure."""
+    from IPython.display import Markdown
+    return Markdown(f"**Figure {number}.** {text}")
+
+
+def table(rows, header):
+    """Returns a Markdown table of ``rows`` (sequences of cells) under ``header``."""
+    from IPython.display import Markdown
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for r in rows:
+        lines.append("| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |")
+    return Markdown("\n".join(lines))
+
+
+def diagram_figure(d, omega_ref, title, threshold=None, strip=True):
+    """Returns the standard two-panel figure of a :class:`gearmodel.book.study.Diagram`:
+    (a) the bifurcation diagram of x10, (b) the maximal exponent, and a regime strip."""
+    rows = 3 if strip else 2
+    ratios = [3, 2, 0.35][:rows]
+    fig, axes = plt.subplots(rows, 1, figsize=(7.5, 7.2 if strip else 5.6),
+                             height_ratios=ratios)
+    bifurcation(axes[0], d.bif, omega_ref, title=f"(a) {title}", size=0.15 if strip else 0.3)
+    lyapunov(axes[1], d.curve, omega_ref, title="(b) maximal Lyapunov exponent",
+             threshold=threshold)
+    if strip:
+        regime_strip(axes[2], d.bif.omega, d.regimes, omega_ref)
+    return fig
+
+
+def small_multiples(diagrams, titles, omega_ref):
+    """Returns a figure of one bifurcation panel per diagram, sharing the axis."""
+    fig, axes = plt.subplots(len(diagrams), 1, figsize=(7.5, 2.1 * len(diagrams) + 0.4),
+                             sharex=True, squeeze=False)
+    for ax, d, t in zip(axes[:, 0], diagrams, titles):
+        bifurcation(ax, d.bif, omega_ref, size=0.25)
+        ax.set_title(t, fontsize=9)
+        ax.set_xlabel("")
+    axes[-1, 0].set_xlabel(OMEGA_LABEL)
+    return fig
+
+
+def _map_edges(x):
+    x = np.asarray(x, dtype=np.float64)
+    if x.size == 1:
+        return np.array([x[0] - 0.5, x[0] + 0.5])
+    mid = 0.5 * (x[1:] + x[:-1])
+    return np.concatenate(([2 * x[0] - mid[0]], mid, [2 * x[-1] - mid[-1]]))
+
+
+def _map_axes(ax, omega_ref, ylabel, title):
+    ax.set_xlabel(OMEGA_LABEL)
+    ax.set_ylabel(ylabel)
+    ax.grid(False)
+    _secondary(ax, omega_ref)
+    if title:
+        ax.set_title(title)
+
+
+def regime_map(ax, rmap, omega_ref, ylabel, title=None):
+    """Draws a :class:`gearmodel.services.maps.RegimeMap` as a categorical image over the paper's
+    axis (columns) and the map's parameter (rows); diverged points are black and counted
+    in the legend. Returns the number of diverged points."""
+    labels = list(rmap.labels)
+    cmap = mpl.colors.ListedColormap([COLORS[k] for k in labels])
+    norm = mpl.colors.BoundaryNorm(np.arange(len(labels) + 1) - 0.5, len(labels))
+    ax.pcolormesh(_map_edges(rmap.omega * omega_ref), _map_edges(rmap.values), rmap.code,
+                  cmap=cmap, norm=norm, rasterized=True)
+    counts = rmap.counts()
+    handles = [mpl.patches.Patch(color=COLORS[k], label=f"{k} ({counts[k]})")
+               for k in labels if counts[k]]
+    ax.legend(handles=handles, ncol=min(len(handles), 5), loc="upper center",
+              bbox_to_anchor=(0.5, -0.22), frameon=False)
+    _map_axes(ax, omega_ref, ylabel, title)
+    return counts["diverged"]
+
+
+def exponent_map(ax, rmap, omega_ref, ylabel, title=None, vmax=None):
+    """Draws the maximal exponent of a RegimeMap (diverging colours around 0; diverged
+    points black) and returns the colour mesh (for a colour bar)."""
+    lam = np.ma.masked_invalid(rmap.lam)
+    if vmax is None:
+        finite = np.isfinite(rmap.lam)
+        vmax = float(np.max(np.abs(rmap.lam[finite]))) if finite.any() else 1.0
+    cmap = mpl.colormaps["RdBu_r"].with_extremes(bad="black")
+    mesh = ax.pcolormesh(_map_edges(rmap.omega * omega_ref), _map_edges(rmap.values), lam,
+                         cmap=cmap, norm=mpl.colors.TwoSlopeNorm(0.0, -vmax, vmax),
+                         rasterized=True)
+    _map_axes(ax, omega_ref, ylabel, title)
+    return mesh
+
+
+#: the scorecard's verdict colours (teal to magenta: none is a regime colour of
+#: :data:`COLORS`) and marks (so that a verdict reads without colour too)
+VERDICT_COLORS = {"reproduced": "#01665e", "reproduced qualitatively": "#80cdc1",
+                  "not reproduced": "#d01c8b", "not checkable": "#bdbdbd"}
+_VERDICT_INK = {"reproduced": "white", "reproduced qualitatively": "black",
+                "not reproduced": "white", "not checkable": "black"}
+VERDICT_MARKS = {"reproduced": "\u2714", "reproduced qualitatively": "\u2248",
+                 "not reproduced": "\u2718", "not checkable": "?"}
+
+
+def _lanes(extents):
+    """Returns (lane of each (lo, hi) extent, number of lanes): extents packed so that
+    none overlaps another in its lane (touching ends are allowed)."""
+    lanes, out = [], []
+    for lo, hi in extents:
+        for k, lane in enumerate(lanes):
+            if all(hi <= a or lo >= b for a, b in lane):
+                break
+        else:
+            k = len(lanes)
+            lanes.append([])
+        lanes[k].append((lo, hi))
+        out.append(k)
+    return out, len(lanes)
+
+
+def _claimed_text(text):
+    return text.replace("lambda", "\u03bb").replace("<=", "\u2264")
+
+
+def _label_runs(omega, regimes):
+    """Returns {label: [(start, width), ...]}: runs of equal regime labels on ``omega``,
+    each grid point owning the half-way intervals to its neighbours."""
+    w = np.asarray(omega, dtype=np.float64)
+    edges = np.concatenate(([w[0]], 0.5 * (w[1:] + w[:-1]), [w[-1]]))
+    runs = {}
+    start = 0
+    for j in range(1, len(regimes) + 1):
+        if j == len(regimes) or regimes[j].label != regimes[start].label:
+            runs.setdefault(regimes[start].label, []).append(
+                (edges[start], edges[j] - edges[start]))
+            start = j
+    return runs
+
+
+def scorecard(verdicts, titles=None, width=7.5):
+    """Returns the scorecard figure: one row (axes) per diagram that claims are judged on,
+    in the order the claims first use it; in each row the model's regime strip (bottom)
+    and, above it on the same frequency axis, one box per claimed interval
+    (:class:`gearmodel.book.claims.Span`) in its verdict's colour (:data:`VERDICT_COLORS`),
+    labelled with the claim's id, its verdict mark and, where it fits, what is claimed.
+
+    Parameters
+    ----------
+    verdicts : list of gearmodel.book.claims.Verdict
+        As returned by :func:`gearmodel.book.claims.evaluate`; claims without spans (no
+        interval on a diagram) are listed under the rows.
+    titles : dict, optional
+        ``{case: title}`` of the rows (default: the case names).
+    width : float
+        Figure width in inches.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The rows are ``fig.axes[:n_rows]``; each row's claim boxes are its ``patches``
+        (in span order), the regime strip its ``collections``.
+    """
+    from . import claims
+    titles = titles or {}
+    rows = {}                                   # case -> (diagram, [(verdict id, span)])
+    for v in verdicts:
+        for s in v.spans:
+            rows.setdefault(s.diagram.case, (s.diagram, []))[1].append((v.id, s))
+    if not rows:
+        raise ValueError("verdicts must hold at least one claim with spans (from "
+                         "gearmodel.book.claims.evaluate)")
+    w_lo = min(float(d.paper_omega[0]) for d, _ in rows.values())
+    w_hi = max(float(d.paper_omega[-1]) for d, _ in rows.values())
+    # axis units taken by one character of the boxes' 6.5 pt labels
+    units_per_char = (w_hi - w_lo) / (0.85 * width) * 6.5 * 0.62 / 72
+
+    def extent(cid, s):
+        # a box too narrow for its id takes the id's width in its lane, so the id fits
+        half = 0.5 * max(s.hi - s.lo, units_per_char * (len(cid) + 1.5))
+        mid = 0.5 * (s.lo + s.hi)
+        return mid - half, mid + half
+
+    packed = {case: _lanes([extent(cid, s) for cid, s in items])
+              for case, (_, items) in rows.items()}
+    heights = [1.0 + n for _, n in packed.values()]
+    fig, axes = plt.subplots(len(rows), 1, sharex=True, squeeze=False,
+                             figsize=(width, 0.9 + 0.34 * sum(heights) + 0.3 * len(rows)),
+                             height_ratios=heights, layout="constrained")
+    axes = axes[:, 0]
+    seen = set()
+    for ax, (case, (d, items)) in zip(axes, rows.items()):
+        lane_of, n_lanes = packed[case]
+        for label, runs in _label_runs(d.paper_omega, d.regimes).items():
+            ax.broken_barh(runs, (0.1, 0.8), facecolors=COLORS[label], lw=0)
+            seen.add(label)
+        for (cid, s), k in zip(items, lane_of):
+            y = 1.1 + k
+            ax.add_patch(mpl.patches.Rectangle((s.lo, y), s.hi - s.lo, 0.8, lw=0.5,
+                                               facecolor=VERDICT_COLORS[s.verdict],
+                                               edgecolor="#333333"))
+            short = f"{VERDICT_MARKS[s.verdict]}{cid}"
+            text = f"{short} {_claimed_text(s.claimed)}"
+            fits = s.hi - s.lo >= units_per_char * (len(text) + 1)
+            ax.text(0.5 * (s.lo + s.hi), y + 0.4, text if fits else short, ha="center",
+                    va="center", fontsize=6.5, clip_on=True,
+                    color=_VERDICT_INK[s.verdict] if fits or s.hi - s.lo >= units_per_char
+                    * (len(short) + 0.5) else "black")
+        ax.set_ylim(0, 1.0 + n_lanes)
+        ax.set_yticks([0.5] + [1.5 + k for k in range(n_lanes)],
+                      ["model"] + ["paper"] * n_lanes, fontsize=7)
+        ax.tick_params(axis="y", length=0)
+        ax.grid(False)
+        ax.set_title(titles.get(case, case), loc="left", fontsize=8.5)
+    axes[-1].set_xlim(w_lo, w_hi)
+    axes[-1].set_xlabel(OMEGA_LABEL)
+    count = claims.tally(verdicts)
+    fig.legend(handles=[mpl.patches.Patch(facecolor=VERDICT_COLORS[k], edgecolor="#333333",
+                                          label=f"{VERDICT_MARKS[k]} {k} ({n})")
+                        for k, n in count.items()],
+               loc="outside upper center", ncol=4, frameon=False, fontsize=7.5,
+               title=f"{len(verdicts)} claims of the paper: boxes = the paper's intervals, "
+                     "coloured by the verdict of the model", title_fontsize=8.5)
+    loose = [v for v in verdicts if not v.spans]
+    regimes = [mpl.patches.Patch(color=COLORS[k], label=k) for k in COLORS if k in seen]
+    fig.legend(handles=regimes, loc="outside lower center", ncol=len(regimes),
+               frameon=False, fontsize=7.5,
+               title="model: the regime at each grid frequency" + (
+                   "; not on a diagram: " + ", ".join(
+                       f"{VERDICT_MARKS[v.verdict]}{v.id}" for v in loose) if loose else ""),
+               title_fontsize=7.5)
+    return fig

@@ -1,0 +1,539 @@
+"""Ensemble sweeps of the gear model: lanes of mesh frequencies advanced in lock-step with
+the forcing read from tables.
+
+Method. With the step ``h_j = T_j / N_j`` of frequency ``w_j`` (``T_j = 2 pi / w_j``, the
+same ``N_j = ceil(T_j / h_max)`` as the direct path), the RK4 stage times ``t = q h_j / 2``
+put the mesh phase at ``theta = w_j t = pi q / N_j``: the stiffness ratio, the friction
+coefficient (when synchronous with the mesh), the transmission-error sine and the
+eccentric sines/cosines are functions of the integer q alone. They are tabulated once per
+distinct N (2N rows; the eccentric angle ``theta / z = 2 pi u / z + pi q' / (N z)``, u the
+number of whole mesh periods mod z, from a z-row coarse table and a 2N-row fine one by the
+addition theorem) and only the factor ``w_j^2`` differs per lane. Frequencies sorted by N
+fill blocks of :data:`LANES` lanes stored structure-of-arrays in flat buffers (component j
+of lane l at j LANES + l); each lane keeps its own N, phase index and schedule, so a
+block may mix frequencies of different N (a coarse grid has one N per frequency) and runs
+until its slowest lane is done. The forcing of a stage is gathered lane by lane; the
+right-hand side and the RK4 update then run over the lanes with no branches (dead zones
+are selects), no calls and no run-time alias checks, and LLVM vectorises them (AVX2 /
+AVX-512). Friction with its own passage time is evaluated per lane from the lane's time,
+as the direct path does. Blocks, sorted by cost, run on Python threads over nogil
+kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
+al. 2024, DiffEqGPU).
+
+Differences from the direct path (:func:`gearmodel.bifurcation`): the phase is exact
+(``pi q / N``) instead of the rounded ``w * (i h)``, the eccentric terms come from the
+addition theorem, and no FMA contraction is used (so a lane's arithmetic does not depend
+on its position in a vectorised loop). Results are therefore equal to the direct path to
+rounding (tests and bench/ measure it), and bitwise independent of the block fill and the
+thread count. Requires an unperturbed model, integer tooth numbers and "exact" sampling;
+:func:`supported` says why not otherwise, and the API falls back to the direct path.
+"""
+
+import math
+
+import numpy as np
+from numba import njit
+
+from . import layout as L
+from ..dynamics._rk4 import NONFINITE, OK, OUT_OF_BOUND
+from ..dynamics.integrate import step_sizes
+from ..dynamics.threads import strided
+from .gear import friction_coefficient, mesh_stiffness
+
+#: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
+LANES = 8
+
+# constant-vector layout of the block kernels (C_...)
+(C_GPY, C_GPX, C_GGY, C_GGX, C_GH1, C_GH2, C_GH3, C_EPY, C_EPX, C_EGY, C_EGX, C_FPY,
+ C_FPX, C_FGY, C_FGX, C_F0, C_SM, C_DF) = range(18)
+NC = 18
+
+
+def supported(p):
+    """Returns None if the ensemble path can run ``p``, else the reason it cannot."""
+    if p.perturbed:
+        return "random perturbations break the periodicity of the forcing"
+    if p.sampling != "exact":
+        return "nearest-step sampling has no integer number of steps per period"
+    if p.z1 != round(p.z1) or p.z2 != round(p.z2) or p.z1 < 1 or p.z2 < 1:
+        return "non-integer tooth numbers give no finite eccentric period"
+    return None
+
+
+def constants(p):
+    """Returns the float64 constant vector of the block kernels for GearParams ``p``."""
+    pk = p.pack(1.0)
+    c = np.zeros(NC)
+    c[C_GPY], c[C_GPX] = pk[L.G_PY] + pk[L.D_PY], pk[L.G_PX] + pk[L.D_PX]
+    c[C_GGY], c[C_GGX] = pk[L.G_GY] + pk[L.D_GY], pk[L.G_GX] + pk[L.D_GX]
+    c[C_GH1], c[C_GH2] = pk[L.G_H1] + pk[L.D_CH1], pk[L.G_H2] + pk[L.D_CH2]
+    c[C_GH3] = pk[L.G_H3] + pk[L.D_CH3]
+    c[C_EPY], c[C_EPX], c[C_EGY], c[C_EGX] = (pk[L.E_PY], pk[L.E_PX], pk[L.E_GY],
+                                              pk[L.E_GX])
+    c[C_FPY], c[C_FPX], c[C_FGY], c[C_FGX], c[C_F0] = (pk[L.F_PY], pk[L.F_PX], pk[L.F_GY],
+                                                       pk[L.F_GX], pk[L.F_0])
+    c[C_SM] = -1.0 if pk[L.MESH_SIGN] == 0.0 else 1.0
+    c[C_DF] = pk[L.D_F]
+    return c
+
+
+@njit(cache=True, error_model="numpy")
+def _tables(p, N, z1, z2, rows):
+    """Fills the 2N forcing rows of ``N`` steps per mesh period at the half-step phases
+    theta = pi q / N, q < 2N: (eta, mu, sin theta, sin, cos of pi q / (N z1), sin, cos of
+    pi q / (N z2)). The eccentric angle theta / z of the step after m whole mesh periods
+    is 2 pi u / z + pi q / (N z) with u = m mod z, so the coarse table of :func:`_coarse`
+    and these fine angles give it by the addition theorem (2N + z rows, not 2N z)."""
+    for q in range(2 * N):
+        th = math.pi * q / N
+        rows[q, 0] = mesh_stiffness(th, p)
+        rows[q, 1] = friction_coefficient(0.0, th, p)
+        rows[q, 2] = math.sin(th)
+        a1 = math.pi * q / (N * z1)
+        a2 = math.pi * q / (N * z2)
+        rows[q, 3] = math.sin(a1)
+        rows[q, 4] = math.cos(a1)
+        rows[q, 5] = math.sin(a2)
+        rows[q, 6] = math.cos(a2)
+
+
+def _coarse(z):
+    """Returns the (z, 2) table of (sin, cos)(2 pi u / z), u < z."""
+    a = 2.0 * np.pi * np.arange(z) / z
+    return np.ascontiguousarray(np.stack([np.sin(a), np.cos(a)], axis=1))
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _dz(u):
+    """The dead zone of :func:`gearmodel.model.gear.dead_zone` as two selects (numba's min/max
+    carry NaN branches that keep the lane loops from vectorising)."""
+    c = u if u < 1.0 else 1.0
+    c = c if c > -1.0 else -1.0
+    return u - c
+
+
+# Lane buffers are flat: component j of lane l is at [j * LANES + l]. With the literal
+# stride LLVM sees every row of one buffer as one access group and vectorises the lane
+# loops; with 2-D arrays (run-time row stride) it needs a run-time alias check per pair of
+# rows, gives up past its threshold and the loops stay scalar (checked in the assembly).
+L8 = LANES
+# rows of the per-lane constant buffer A
+A1S, A1C, A2R, AER, HR = range(5)
+# rows of the per-lane forcing buffer F (one stage's forcing of every lane)
+F_ETA, F_MU, F_STH, F_S1, F_C1, F_S2, F_C2 = range(7)
+NF = 7
+# rows of the per-lane integer buffer I: steps per period, first table row, the even
+# half-step phase index q = 2 i mod 2N, whole periods mod z1 and mod z2, next event step,
+# samples taken
+I_N, I_OFF, I_Q, I_U1, I_U2, I_NEXT, I_K = range(7)
+NI = 7
+#: status of a lane whose frequency has finished (its result is written; no more checks)
+DONE = -1
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac):
+    """Writes the forcing of every lane at the half-step phase 2 i + dq (dq = 0, 1, 2)
+    into F[fo:]: a gather from each lane's table rows, the eccentric angle by the addition
+    theorem, and the passage-time friction (``tpass``) at the lane's own time
+    ``i h + frac h``, the time the direct path gives :func:`gearmodel.model.gear.friction_coefficient`."""
+    for l in range(L8):
+        n2 = 2 * I[I_N * L8 + l]
+        q = I[I_Q * L8 + l] + dq
+        u1 = I[I_U1 * L8 + l]
+        u2 = I[I_U2 * L8 + l]
+        if q >= n2:
+            q -= n2
+            u1 = u1 + 1 if u1 + 1 < z1 else 0
+            u2 = u2 + 1 if u2 + 1 < z2 else 0
+        r = I[I_OFF * L8 + l] + q
+        F[fo + F_ETA * L8 + l] = rows[r, 0]
+        F[fo + F_MU * L8 + l] = rows[r, 1]
+        F[fo + F_STH * L8 + l] = rows[r, 2]
+        su, cu, sv, cv = g1[u1, 0], g1[u1, 1], rows[r, 3], rows[r, 4]
+        F[fo + F_S1 * L8 + l] = su * cv + cu * sv
+        F[fo + F_C1 * L8 + l] = cu * cv - su * sv
+        su, cu, sv, cv = g2[u2, 0], g2[u2, 1], rows[r, 5], rows[r, 6]
+        F[fo + F_S2 * L8 + l] = su * cv + cu * sv
+        F[fo + F_C2 * L8 + l] = cu * cv - su * sv
+    if tpass:
+        for l in range(L8):
+            h = A[HR * L8 + l]
+            t = 0.0 + i * h
+            if frac == 0.5:
+                t = t + 0.5 * h
+            elif frac == 1.0:
+                t = t + h
+            F[fo + F_MU * L8 + l] = friction_coefficient(t, 0.0, pk)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A):
+    """The forcing of the three stage phases of step ``i`` (F rows 0, 1, 2 of NF L8)."""
+    _forcing(F, 0, I, 0, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0)
+    _forcing(F, NF * L8, I, 1, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5)
+    _forcing(F, 2 * NF * L8, I, 2, rows, g1, g2, z1, z2, tpass, pk, i, A, 1.0)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _advance_phase(I, z1, z2):
+    """Moves every lane's phase indices on by one step (two half-steps)."""
+    for l in range(L8):
+        q = I[I_Q * L8 + l] + 2
+        if q >= 2 * I[I_N * L8 + l]:
+            q = 0
+            u1 = I[I_U1 * L8 + l] + 1
+            u2 = I[I_U2 * L8 + l] + 1
+            I[I_U1 * L8 + l] = u1 if u1 < z1 else 0
+            I[I_U2 * L8 + l] = u2 if u2 < z2 else 0
+        I[I_Q * L8 + l] = q
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _rhs(X, K, A, F, fo, c):
+    """Writes dX/dt of every lane into K with the lanes' forcing F[fo:]: the expressions
+    and their order are those of :func:`gearmodel.model.gear.gear_rhs`."""
+    # constants into locals, read once outside the lane loop
+    g_h3 = c[C_GH3]
+    sm = c[C_SM]
+    gpy, gpx, ggy, ggx = c[C_GPY], c[C_GPX], c[C_GGY], c[C_GGX]
+    gh1, gh2 = c[C_GH1], c[C_GH2]
+    epy, epx, egy, egx = c[C_EPY], c[C_EPX], c[C_EGY], c[C_EGX]
+    fpy, fpx, fgy, fgx, f0, df = c[C_FPY], c[C_FPX], c[C_FGY], c[C_FGX], c[C_F0], c[C_DF]
+    nl = X.shape[0] // 10      # a run-time trip count: a literal 8 is unrolled, not vectorised
+    for l in range(nl):
+        x1 = X[l]
+        x2 = X[L8 + l]
+        x3 = X[2 * L8 + l]
+        x4 = X[3 * L8 + l]
+        x5 = X[4 * L8 + l]
+        x6 = X[5 * L8 + l]
+        x7 = X[6 * L8 + l]
+        x8 = X[7 * L8 + l]
+        x9 = X[8 * L8 + l]
+        x10 = X[9 * L8 + l]
+        fh = F[fo + F_ETA * L8 + l] * _dz(x9)
+        ff = F[fo + F_MU * L8 + l] * (fh + 2.0 * g_h3 * x10)
+        d2 = (-2.0 * gpy * x2 - epy * _dz(x1) - 2.0 * gh1 * x10 + sm * fh - fpy
+              - A[A1S * L8 + l] * F[fo + F_S1 * L8 + l])
+        d4 = (-2.0 * gpx * x4 - epx * _dz(x3) + ff - fpx
+              - A[A1C * L8 + l] * F[fo + F_C1 * L8 + l])
+        d6 = (-2.0 * ggy * x6 - egy * _dz(x5) + 2.0 * gh2 * x10 + fh + fgy
+              + A[A2R * L8 + l] * F[fo + F_S2 * L8 + l])
+        d8 = (-2.0 * ggx * x8 - egx * _dz(x7) - ff + fgx
+              + A[A2R * L8 + l] * F[fo + F_C2 * L8 + l])
+        K[l] = x2
+        K[L8 + l] = d2
+        K[2 * L8 + l] = x4
+        K[3 * L8 + l] = d4
+        K[4 * L8 + l] = x6
+        K[5 * L8 + l] = d6
+        K[6 * L8 + l] = x8
+        K[7 * L8 + l] = d8
+        K[8 * L8 + l] = x10
+        K[9 * L8 + l] = (d2 - d6 - 2.0 * g_h3 * x10 - fh + f0
+                         + A[AER * L8 + l] * F[fo + F_STH * L8 + l] + df + ff)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _step(X, A, F, c, k1, k2, k3, k4, xt):
+    """One RK4 step of every lane with the stage forcing F (see _stage_forcing)."""
+    nl = X.shape[0] // 10
+    _rhs(X, k1, A, F, 0, c)
+    for j in range(10):
+        for l in range(nl):
+            xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k1[j * L8 + l]
+    _rhs(xt, k2, A, F, NF * L8, c)
+    for j in range(10):
+        for l in range(nl):
+            xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k2[j * L8 + l]
+    _rhs(xt, k3, A, F, NF * L8, c)
+    for j in range(10):
+        for l in range(nl):
+            xt[j * L8 + l] = X[j * L8 + l] + A[HR * L8 + l] * k3[j * L8 + l]
+    _rhs(xt, k4, A, F, 2 * NF * L8, c)
+    for j in range(10):
+        for l in range(nl):
+            m = j * L8 + l
+            h = A[HR * L8 + l]
+            X[m] = X[m] + (h / 6.0) * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _check(X, status, bound, scr):
+    """Sets the status of lanes that left |x| <= bound or turned non-finite (the codes of
+    :func:`gearmodel.dynamics._rk4._check`, first offending component first). ``scr``
+    (2 LANES) is scratch for the vectorised screen."""
+    nl = X.shape[0] // 10
+    # screen, vectorised over lanes: the largest |x| and sum(0 * x), NaN on inf/NaN
+    for l in range(nl):
+        scr[l] = 0.0
+        scr[L8 + l] = 0.0
+    for j in range(10):
+        for l in range(nl):
+            a = abs(X[j * L8 + l])
+            scr[l] = a if a > scr[l] else scr[l]
+            scr[L8 + l] += 0.0 * X[j * L8 + l]
+    for l in range(nl):
+        if (scr[L8 + l] == 0.0 and scr[l] <= bound) or status[l] != OK:
+            continue
+        for j in range(10):
+            v = X[j * L8 + l]
+            if not np.isfinite(v):
+                status[l] = NONFINITE
+                break
+            if abs(v) > bound:
+                status[l] = OUT_OF_BOUND
+                break
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit):
+    for l in range(L8):
+        j = blocks[b, l]
+        w2 = W2s[j]
+        A[HR * L8 + l] = Hs[j]
+        a1c = c_p[0] * w2 / (c_p[2] * c_p[2])
+        A[A1C * L8 + l] = a1c
+        A[A1S * L8 + l] = c_p[0] * w2 / c_p[2] if lit else a1c
+        A[A2R * L8 + l] = c_p[1] * w2 / (c_p[3] * c_p[3])
+        A[AER * L8 + l] = c_p[4] * w2
+        I[I_N * L8 + l] = Ns[j]
+        I[I_OFF * L8 + l] = offs[j]
+        I[I_Q * L8 + l] = 0
+        I[I_U1 * L8 + l] = 0
+        I[I_U2 * L8 + l] = 0
+        I[I_K * L8 + l] = 0
+        for k in range(10):
+            X[k * L8 + l] = X0[k]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _first(blocks, b, l):
+    """True for the first lane of block ``b`` holding its frequency (a padded block
+    repeats its last frequency: computed, written once)."""
+    return l == 0 or blocks[b, l - 1] != blocks[b, l]
+
+
+# The block kernels. _nrt=False: the block loop allocates nothing (the buffers come from
+# the caller), and without numba's reference counting the arrays passed to the inlined
+# helpers cost no incref/decref calls per step (44% of the time in perf;
+# bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
+# (dynamics.threads.strided), which unlike a numba prange lets numba cache them on disk,
+# so a new process does not recompile them (about 25 s per process otherwise).
+@njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
+def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit, z1,
+                    z2, tpass, pk, X0, n_transient, n_points, bound, out, status_out, X, A,
+                    st, acc_s, k1, k2, k3, k4, xt, F, I, Y, acc):
+    """Stroboscopic samples of the frequencies of blocks first, first + stride, ...:
+    ``out[j, k]`` = state after (n_transient + k) N_j steps (``out`` is NaN-filled by the
+    caller); ``status_out[j]``. ``blocks`` (nb, LANES) holds frequency indices (a padded
+    block repeats its last index; only first occurrences are written). Lanes may have
+    different N: each samples every N of its own steps and is done after
+    (n_transient + n_points - 1) N of them; a block runs until its last lane is done."""
+    for b in range(first, blocks.shape[0], stride):
+        _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        st[:] = OK
+        total = 0
+        for l in range(L8):
+            N = I[I_N * L8 + l]
+            total = max(total, (n_transient + n_points - 1) * N)
+            I[I_NEXT * L8 + l] = n_transient * N
+        for i in range(total + 1):
+            # samples due after i steps, lane by lane
+            for l in range(L8):
+                if i != I[I_NEXT * L8 + l] or st[l] == DONE:
+                    continue
+                k = I[I_K * L8 + l]
+                j = blocks[b, l]
+                if _first(blocks, b, l) and st[l] == OK:
+                    for q in range(10):
+                        out[j, k, q] = X[q * L8 + l]
+                I[I_K * L8 + l] = k + 1
+                I[I_NEXT * L8 + l] += I[I_N * L8 + l]
+                if k + 1 == n_points:
+                    if _first(blocks, b, l):
+                        status_out[j] = st[l]
+                    st[l] = DONE
+            if i == total:
+                break
+            _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A)
+            _step(X, A, F, c, k1, k2, k3, k4, xt)
+            _advance_phase(I, z1, z2)
+            _check(X, st, bound, acc_s)
+
+
+# The thread bodies. _nrt=False: the block loop allocates nothing (the buffers come from
+# the caller), and without numba's reference counting the arrays passed to the inlined
+# helpers cost no incref/decref calls per step (44% of the time in perf;
+# bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
+# (see dynamics.threads.strided), which unlike numba's prange lets numba cache them on
+# disk, so a new process does not recompile them (25 s per process otherwise).
+_FLUSH = 1e-200
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _finish(blocks, b, l, st, acc, lam, status_out):
+    if _first(blocks, b, l):
+        j = blocks[b, l]
+        status_out[j] = st[l]
+        lam[j] = acc[l] / acc[L8 + l] if st[l] == OK else np.nan
+    st[l] = DONE
+
+
+# as _section_blocks
+@njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
+def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit,
+                     z1, z2, tpass, pk, X0, n_transient, n_periods, d0, bound, lam,
+                     status_out, X, A, st, acc_s, k1, k2, k3, k4, xt, F, I, Y, acc):
+    """Benettin's maximal exponent of the frequencies of blocks first, first + stride, ...
+    (as :func:`gearmodel.dynamics._lyapunov._benettin`: transient n_transient N steps,
+    then fiducial and companion, renormalised every mesh period, over n_periods N steps).
+    Lane l starts its companion after n_transient N_l steps and renormalises after every
+    N_l further steps, n_periods times (I_K: 0 before the start, then 1 +
+    renormalisations)."""
+    for b in range(first, blocks.shape[0], stride):
+        _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        st[:] = OK
+        acc[:] = 0.0
+        e = d0 / math.sqrt(10.0)
+        i_first = n_transient * I[I_N * L8]
+        total = 0
+        for l in range(L8):
+            N = I[I_N * L8 + l]
+            i_first = min(i_first, n_transient * N)
+            total = max(total, n_transient * N + max(1, n_periods * N))
+            I[I_NEXT * L8 + l] = n_transient * N
+        for m in range(10 * L8):
+            Y[m] = X[m] + e
+        for i in range(total):
+            for l in range(L8):
+                if I[I_K * L8 + l] == 0 and i == I[I_NEXT * L8 + l]:
+                    for q in range(10):
+                        Y[q * L8 + l] = X[q * L8 + l] + e
+                    I[I_NEXT * L8 + l] += I[I_N * L8 + l]
+                    I[I_K * L8 + l] = 1
+            _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A)
+            _step(X, A, F, c, k1, k2, k3, k4, xt)
+            _check(X, st, bound, acc_s)
+            if i >= i_first:
+                # the companion: the same step and forcing (lanes not yet started carry
+                # X + e, reset when they start)
+                _step(Y, A, F, c, k1, k2, k3, k4, xt)
+            _advance_phase(I, z1, z2)
+            for l in range(L8):
+                if I[I_K * L8 + l] == 0 or i + 1 != I[I_NEXT * L8 + l] or st[l] == DONE:
+                    continue
+                d2 = 0.0
+                for q in range(10):
+                    dq = Y[q * L8 + l] - X[q * L8 + l]
+                    d2 += dq * dq
+                d = math.sqrt(d2)
+                if d > 0.0 and np.isfinite(d):
+                    acc[l] += math.log(d / d0)
+                    s = d0 / d
+                    for q in range(10):
+                        dq = (Y[q * L8 + l] - X[q * L8 + l]) * s
+                        if abs(dq) < _FLUSH * d0:
+                            dq = 0.0
+                        Y[q * L8 + l] = X[q * L8 + l] + dq
+                else:
+                    # merged with or ran away from the fiducial: as the direct kernel
+                    if d == 0.0:
+                        acc[l] += math.log(1e-300)
+                    for q in range(10):
+                        Y[q * L8 + l] = X[q * L8 + l] + e
+                N = I[I_N * L8 + l]
+                acc[L8 + l] += N * A[HR * L8 + l]
+                I[I_NEXT * L8 + l] += N
+                I[I_K * L8 + l] += 1
+                if I[I_K * L8 + l] > n_periods:
+                    _finish(blocks, b, l, st, acc, lam, status_out)
+        for l in range(L8):
+            if st[l] != DONE:
+                _finish(blocks, b, l, st, acc, lam, status_out)
+
+
+# as _section_blocks
+def _padded(n, dtype=np.float64):
+    # 512 bytes of padding at each end: no cache line shared with another thread's
+    # buffers (the stage and forcing buffers are written every step)
+    return np.zeros(n + 128, dtype=dtype)[64:64 + n]
+
+
+def _buffers():
+    """Returns one thread's lane buffers: state, per-lane constants, statuses, check
+    scratch, the four RK4 stages, the trial state, the three stages' forcing, the integer
+    lane data, the companion state and the Benettin sums."""
+    f = _padded
+    return (f(10 * L8), f(5 * L8), f(L8, np.int64), f(2 * L8), f(10 * L8), f(10 * L8),
+            f(10 * L8), f(10 * L8), f(10 * L8), f(3 * NF * L8), f(NI * L8, np.int64),
+            f(10 * L8), f(2 * L8))
+
+
+class _Plan:
+    """Frequencies in blocks of LANES, sorted by their number of steps per period N (so
+    a block's lanes need about the same number of steps), with one forcing table per
+    distinct N, all in one array (``rows``; frequency j starts at row ``offs[j]``)."""
+
+    def __init__(self, p, omegas, h_max, lanes=LANES):
+        T = 2.0 * np.pi / omegas
+        # the direct path's step rule, so both engines take the same steps
+        self.H, n = step_sizes(T, h_max)
+        self.N = n.astype(np.int64)
+        self.W2 = omegas * omegas
+        # costly frequencies first (threads take strided blocks), ties in grid order
+        order = np.lexsort((np.arange(omegas.size), -self.N))
+        blocks = []
+        for a in range(0, order.size, lanes):
+            part = order[a:a + lanes]
+            # a block not filled repeats its last frequency (computed, not written)
+            blocks.append(np.concatenate([part, np.full(LANES - part.size, part[-1])]))
+        self.blocks = np.array(blocks, dtype=np.int64)
+        self.block_n = self.N[self.blocks].max(axis=1)
+        uniq = sorted(set(self.N.tolist()))
+        start = np.cumsum([0] + [2 * n for n in uniq])
+        where = dict(zip(uniq, start[:-1]))
+        self.offs = np.array([where[n] for n in self.N.tolist()], dtype=np.int64)
+        self.rows = np.empty((int(start[-1]), 7))
+        pk = p.pack(1.0)
+        z1, z2 = int(round(p.z1)), int(round(p.z2))
+        for n in uniq:
+            _tables(pk, n, z1, z2, self.rows[where[n]:where[n] + 2 * n])
+        self.g1, self.g2 = _coarse(z1), _coarse(z2)
+        self.z1, self.z2 = z1, z2
+        self.pk = pk
+        self.tpass = bool(p.friction != "none" and p.t_pass > 0)
+        self.c = constants(p)
+        self.c_p = np.array([p.rho_p, p.rho_g, p.z1, p.z2, p.e_v])
+        self.literal = p.eccentric == "literal"
+
+    def args(self):
+        return (self.blocks, self.N, self.offs, self.rows, self.g1, self.g2, self.W2,
+                self.H, self.c, self.c_p, self.literal, self.z1, self.z2, self.tpass,
+                self.pk)
+
+
+def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
+    """Returns ``(points (n, n_points, 10), status codes (n,), h (n,))`` of the ensemble
+    path (arguments validated by the caller). ``lanes`` <= LANES fills blocks only that
+    far (to check that results do not depend on the block fill)."""
+    plan = _Plan(p, omegas, h_max, lanes)
+    out = np.full((omegas.size, n_points, 10), np.nan)
+    status = np.zeros(omegas.size, dtype=np.int64)
+    strided(_section_blocks, plan.blocks.shape[0], *plan.args(),
+            np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_points, bound, out,
+            status, buffers=_buffers)
+    return out, status, plan.H
+
+
+def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=LANES):
+    """Returns ``(lam (n,), status codes (n,))`` of the ensemble path (Benettin,
+    renormalising every mesh period; arguments validated by the caller)."""
+    plan = _Plan(p, omegas, h_max, lanes)
+    lam = np.full(omegas.size, np.nan)
+    status = np.zeros(omegas.size, dtype=np.int64)
+    strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(),
+            np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_periods, d0, bound,
+            lam, status, buffers=_buffers)
+    return lam, status

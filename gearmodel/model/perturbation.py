@@ -1,0 +1,88 @@
+"""Random perturbations of section 3.4, drawn in Python and streamed to the kernels.
+
+Every perturbation is Gaussian with the standard deviation given in :class:`GearParams`
+(``sigma_*``). In "per_step" mode a fresh value is drawn for every RK4 step and held over
+the step (the noise is therefore tied to the step size: halving h doubles the number of
+independent draws per unit time); in "per_run" mode one value per trajectory is drawn and
+held for the whole run.
+
+The frequency perturbation enters as a frequency, not as a jump of the phase: in step k the
+mesh phase is ``w t + d_w[k] (t - t_k) + h * sum_{j<k} d_w[j]``. The kernels read it as
+``(w + d_w) t + phi`` with ``phi[k] = h * sum_{j<k} d_w[j] - d_w[k] t_k`` computed here.
+
+Random numbers come only from a ``numpy.random.Generator`` (PCG64) built from a
+``SeedSequence``; blocks are drawn in order, so the stream (and every result) is the same
+whatever the block size, and sums run sequentially for the same reason.
+"""
+
+import numpy as np
+
+from . import layout as L
+
+
+def root_sequence(seed):
+    """Returns a fresh SeedSequence for ``seed`` (None: new OS entropy; an int; or a
+    SeedSequence, copied so that spawning does not mutate the caller's object)."""
+    if isinstance(seed, np.random.SeedSequence):
+        return np.random.SeedSequence(seed.entropy, spawn_key=seed.spawn_key,
+                                      pool_size=seed.pool_size)
+    return np.random.SeedSequence(seed)
+
+
+class Perturbation:
+    """Noise source (see :mod:`gearmodel.dynamics.noise`) of one gear trajectory.
+
+    ``width`` is 11: the ten deltas in the order of :data:`gearmodel.model.layout.SIGMA_FIELDS`
+    followed by the phase offset ``phi``.
+    """
+
+    width = L.N_NOISE
+
+    def __init__(self, params, h, seed_sequence, t0=0.0):
+        self.sigma = np.array([getattr(params, n) for n in L.SIGMA_FIELDS])
+        self.active = np.flatnonzero(self.sigma > 0)
+        self.h = float(h)
+        self.t0 = float(t0)
+        self.per_run = params.noise_mode == "per_run"
+        self._gen = np.random.Generator(np.random.PCG64(seed_sequence))
+        self._next = 0
+        self._phase = 0.0
+        self._const = None
+        if self.per_run:
+            d = np.zeros(L.N_NOISE)
+            d[self.active] = self._gen.standard_normal(self.active.size) * \
+                self.sigma[self.active]
+            self._const = d
+
+    def block(self, i_start, i_end):
+        out = np.empty((i_end - i_start, L.N_NOISE))
+        self.fill(i_start, i_end, out)
+        return out
+
+    def fill(self, i_start, i_end, out):
+        """Writes the rows of steps ``i_start .. i_end - 1`` into ``out`` ((rows, 11)),
+        the same numbers as :meth:`block` (sweeps fill one shared buffer in place)."""
+        if i_start != self._next:
+            raise RuntimeError(f"noise blocks must be requested in order: expected step "
+                               f"{self._next}, got {i_start}")
+        self._next = i_end
+        rows = i_end - i_start
+        if self.per_run:
+            out[:] = self._const
+            return
+        if self.active.size == L.N_NOISE - 1:
+            # every delta active: the draws land in their columns without fancy indexing
+            z = self._gen.standard_normal((rows, self.active.size))
+            np.multiply(z, self.sigma, out=out[:, :-1])
+        else:
+            out[:] = 0.0
+            if self.active.size:
+                z = self._gen.standard_normal((rows, self.active.size))
+                out[:, self.active] = z * self.sigma[self.active]
+        out[:, 10] = 0.0
+        dw = out[:, 9]
+        if self.sigma[9] > 0:
+            c = np.cumsum(np.concatenate(([self._phase], self.h * dw)))
+            tk = self.t0 + np.arange(i_start, i_end) * self.h
+            out[:, 10] = c[:-1] - dw * tk
+            self._phase = c[-1]

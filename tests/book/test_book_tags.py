@@ -1,0 +1,69 @@
+"""What the HTML book shows of each chapter: parameter, import and nbval-check cells
+carry Jupyter Book's "hide-input" tag (their code behind a toggle, their output shown),
+papermill's injected cell is tagged too, and the book loads no thebe (offline)."""
+
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+import yaml
+
+jupytext = pytest.importorskip("jupytext")
+
+from gearmodel.book import chapters  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+SOURCES = sorted((ROOT / "notebooks").glob("*.py"))
+
+
+def _code_cells(src):
+    return [c for c in jupytext.read(src).cells if c.cell_type == "code"]
+
+
+@pytest.mark.parametrize("src", SOURCES, ids=[p.stem for p in SOURCES])
+def test_plumbing_cells_hide_their_input(src):
+    cells = _code_cells(src)
+    for c in cells:
+        tags = c.metadata.get("tags", [])
+        first = next((ln for ln in c.source.splitlines()
+                      if ln.strip() and not ln.startswith("#")), "")
+        plumbing = ("parameters" in tags or first.startswith(("import ", "from "))
+                    or "NBVAL_CHECK_OUTPUT" in c.source)
+        if plumbing:
+            assert "hide-input" in tags or "remove-input" in tags, (
+                f"{src.name}: cell {c.source[:60]!r} shows its code in the book")
+    # the calls a reader learns from stay visible: most code cells are untagged
+    shown = [c for c in cells if not {"hide-input", "remove-input", "remove-cell"}
+             & set(c.metadata.get("tags", []))]
+    assert shown, f"{src.name}: every code cell is hidden"
+
+
+def test_injected_parameters_cell_is_hidden(tmp_path):
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("quick = False", metadata={"tags": ["parameters"]}),
+                nbformat.v4.new_code_cell("# Parameters\nquick = True\n",
+                                          metadata={"tags": ["injected-parameters"]}),
+                nbformat.v4.new_code_cell("print(1)")]
+    path = tmp_path / "x.ipynb"
+    nbformat.write(nb, str(path))
+    assert chapters.hide_injected_parameters(path) == 1
+    tags = [c.metadata.get("tags", []) for c in nbformat.read(str(path), as_version=4).cells]
+    assert tags == [["parameters"], ["injected-parameters", "hide-input"], []]
+    assert chapters.hide_injected_parameters(path) == 0             # idempotent
+
+
+def test_config_leaves_thebe_out_and_wraps_long_lines():
+    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())["sphinx"]["config"]
+    assert "sphinx_thebe" not in cfg["extensions"]
+    assert {"myst_nb", "sphinx_book_theme", "jupyter_book"} <= set(cfg["extensions"])
+    css = (ROOT / "book" / "_assets" / cfg["html_css_files"][0]).read_text()
+    assert re.search(r"white-space:\s*pre-wrap", css)
+
+
+def test_intro_shows_the_picture_the_scorecard_chapter_writes():
+    intro = (ROOT / "book" / "intro.md").read_text()
+    name = re.search(r"```\{image\} (\S+)", intro).group(1)
+    assert f'savefig("{name}")' in (ROOT / "notebooks" / "08_scorecard.py").read_text()
+    # committed with the executed book, so that a build without execution finds it
+    assert (ROOT / "book" / name).is_file()

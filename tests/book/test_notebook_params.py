@@ -1,0 +1,135 @@
+"""A chapter run with an invalid parameter fails in its first code cell, naming it; a
+rerun with other parameters never states the default where a parameter was changed."""
+
+from pathlib import Path
+
+import pytest
+
+jupytext = pytest.importorskip("jupytext")
+papermill = pytest.importorskip("papermill")
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("chapter,params,message", [
+    ("02_temperature", {"k_w": float("nan")}, "k_w must be finite"),
+    ("03_coulomb", {"mu0": -1.0}, "mu0 must be "),
+    ("01_baseline", {"sampling": "foo"}, "sampling must be one of"),
+    ("09_maps", {"scheduler": "threads"}, "scheduler must be"),
+    ("02_temperature", {"kw": 0.3}, "unknown parameter 'kw' for chapter 02_temperature; "
+                                    "its parameters are: quick, k_w, k_w_large, kw_mode"),
+    ("02_temperature", {"k_w": "abc"}, "k_w must be a number, got 'abc'"),
+    ("06_numerics", {"w_demo": -1.0}, "w_demo must be > 0"),
+    ("02_temperature", {"quick": "yes"}, "quick must be True or False, got 'yes'"),
+])
+def test_invalid_parameter_fails_early(tmp_path, chapter, params, message):
+    nb = jupytext.read(ROOT / "notebooks" / f"{chapter}.py")
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    src = tmp_path / "in.ipynb"
+    jupytext.write(nb, src)
+    with pytest.raises(papermill.PapermillExecutionError) as err:
+        papermill.execute_notebook(str(src), str(tmp_path / "out.ipynb"),
+                                   parameters=dict({"quick": True}, **params),
+                                   cwd=str(tmp_path),
+                                   kernel_name="python3", progress_bar=False)
+    assert message in str(err.value)
+    out = papermill.iorw.load_notebook_node(str(tmp_path / "out.ipynb"))
+    code = [c for c in out.cells if c.cell_type == "code"]
+    failed = [i for i, c in enumerate(code)
+              if any(o.get("output_type") == "error" for o in c.get("outputs", []))]
+    # cells: parameters, injected parameters, then the first cell that builds GearParams
+    assert failed == [2]
+    # the message comes alone: one line, no traceback (chapters.ParameterError)
+    err_out = [o for o in code[2].outputs if o.get("output_type") == "error"][0]
+    assert err_out.ename == "ParameterError" and len(err_out.traceback) == 1
+
+
+# --------------------------------------------------------------------------------------
+# A rerun with other parameters never states the default of a changed parameter (unless
+# it says that it is the paper's or the book's value).
+
+#: chapter -> (parameters of the rerun, {parameter: regex of a statement of its default})
+RERUNS = {
+    "01_baseline": ({"k_w": 0.05}, {"k_w": r"k_w\s*=\s*0(?![.\d])"}),
+    "02_temperature": ({"k_w": 0.3, "k_w_large": 0.35, "n_omega": 41},
+                       {"k_w": r"k_w\s*=\s*0\.248|kw_0\.248",
+                        "k_w_large": r"k_w\s*=\s*0\.32(?!\d)|kw_0\.32(?!\d)",
+                        "n_omega": r"\b106 frequencies"}),
+    "03_coulomb": ({"mu0": 0.06}, {"mu0": r"mu_?0\s*=\s*0\.05(?!\d)"}),
+    "04_smoothed": ({"kappa": 60.0}, {"kappa": r"kappa\s*=\s*50(?![.\d])"}),
+    "05_perturbation": ({"sigma_F_large": 0.1, "seed": 7},
+                        {"sigma_F_large": r"sd 0\.12|0\.12\^2|sigmaF_0\.12|sigma_F\S* = 0\.12",
+                         "seed": r"20240611"}),
+    "06_numerics": ({"w_demo": 120.0, "short_transient": 40},
+                    {"w_demo": r"w = 110\b", "short_transient": r"\b50 transient periods"}),
+    "07_verification": ({"w_periodic": 1.1}, {"w_periodic": r"w_h\*\s*=\s*1\.2\b"}),
+    "09_maps": ({"n_omega": 11, "scheduler": "serial"}, {"n_omega": r"\b36 frequencies"}),
+}
+#: chapters whose only parameters change no number or sentence (the resolution switch,
+#: where the maps are computed)
+NOTHING_TO_STATE = {"00_model": {"quick"}, "08_scorecard": {"quick"}}
+#: a match preceded by one of these (in the same sentence) refers to the stated value
+ALLOWED = ("paper's", "book's")
+
+
+def _texts(nb):
+    """Yields the text of every markdown cell and output, without the paper's claims (the
+    "the paper's claim" column of a claims table quotes the paper)."""
+    for cell in nb.cells:
+        if cell.cell_type == "markdown":
+            yield cell.source
+            continue
+        for out in cell.get("outputs", []):
+            if out.get("output_type") == "stream":
+                yield out["text"]
+            elif "data" in out:
+                d = out["data"]
+                text = d.get("text/markdown") or ("" if "image/png" in d
+                                                   else d.get("text/plain", ""))
+                if "the paper's claim" in text:
+                    text = "\n".join("|".join(c for i, c in enumerate(line.split("|"))
+                                              if i != 2) for line in text.splitlines())
+                yield text
+
+
+def _misleading(texts, pattern):
+    import re
+    bad = []
+    for text in texts:
+        for m in re.finditer(pattern, text):
+            before = re.split(r"[.;\n]\s", text[max(0, m.start() - 80):m.start()])[-1]
+            line = text[:m.start()].rsplit("\n", 1)[-1]
+            # a verdict that starts "Judged at the paper's ..." refers to those values
+            if not any(a in before for a in ALLOWED) and "Judged at" not in line:
+                bad.append(text[max(0, m.start() - 60):m.end() + 20])
+    return bad
+
+
+def test_every_chapter_parameter_is_rerun_or_states_nothing():
+    from gearmodel.book import chapters
+    for stem in chapters.names():
+        names = set(chapters.parameters(stem))
+        if stem in NOTHING_TO_STATE:
+            assert names == NOTHING_TO_STATE[stem], stem
+        else:
+            assert stem in RERUNS, f"{stem} has parameters but no rerun test"
+
+
+def test_misleading_finds_a_stated_default():
+    assert _misleading(["## Figure 13: $k_w = 0.248$"], RERUNS["02_temperature"][1]["k_w"])
+    assert not _misleading(["The paper's figure 13 uses $k_w = 0.248$; here 0.3"],
+                           RERUNS["02_temperature"][1]["k_w"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("chapter", sorted(RERUNS))
+def test_rerun_never_states_the_default_of_a_changed_parameter(tmp_path, chapter):
+    from gearmodel.book import chapters
+    params, patterns = RERUNS[chapter]
+    out = tmp_path / f"{chapter}.ipynb"
+    chapters.execute(chapters.source(chapter), out, dict(params, quick=True), cwd=tmp_path)
+    texts = list(_texts(papermill.iorw.load_notebook_node(str(out))))
+    for name, pattern in patterns.items():
+        assert not _misleading(texts, pattern), (name, _misleading(texts, pattern))

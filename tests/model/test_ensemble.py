@@ -1,0 +1,152 @@
+"""The ensemble engine (tabulated forcing, lanes of frequencies) against the direct path."""
+
+import numba
+import numpy as np
+import pytest
+
+import gearmodel as gm
+from gearmodel.model import ensemble
+
+P = gm.GearParams.paper()
+OMS = np.linspace(1.0, 3.1, 40)
+
+CASES = {
+    "paper": P,
+    "coulomb": P.replace(friction="coulomb"),
+    "smoothed": P.replace(friction="smoothed"),
+    "kw_phase": P.replace(k_w=0.248, kw_mode="phase"),
+    "kw_amplitude": P.replace(k_w=0.32),
+    "literal_eccentric": P.replace(eccentric="literal"),
+    # the eccentric angle theta / z by the addition theorem with z1 != z2
+    "unequal_teeth": P.replace(z2=37.0),
+}
+
+#: passage-time friction: mu from each lane's own time, h <= t / 10
+TPASS = {"coulomb_t": P.replace(friction="coulomb", t_pass=0.054),
+         "smoothed_t": P.replace(friction="smoothed", t_pass=0.0759)}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_section_equals_the_direct_path_to_rounding(name):
+    # the only differences: the phase pi q / N is exact (direct: w * (i h), rounded) and
+    # no FMA contraction; over 30 periods they stay at the 1e-12 level
+    p = CASES[name]
+    a = gm.bifurcation(p, OMS, 22, 8, engine="direct")
+    b = gm.bifurcation(p, OMS, 22, 8, engine="ensemble")
+    assert np.array_equal(a.h, b.h) and a.status == b.status
+    scale = 1.0 + np.max(np.abs(a.points))
+    assert np.max(np.abs(a.points - b.points)) / scale < 1e-11
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_one_mesh_period_equals_the_direct_path_within_1e_14(name):
+    # the map itself (one mesh period from the paper's state) agrees to a few ulps; the
+    # 1e-12 level of longer runs is those ulps grown by the dynamics
+    p = CASES[name]
+    a = gm.bifurcation(p, OMS, 0, 2, engine="direct")
+    b = gm.bifurcation(p, OMS, 0, 2, engine="ensemble")
+    assert np.array_equal(a.points[:, 0], b.points[:, 0])      # the initial state
+    assert np.max(np.abs(a.points[:, 1] - b.points[:, 1])) < 1e-14
+
+
+@pytest.mark.parametrize("name", TPASS)
+def test_passage_time_friction_equals_the_direct_path_to_rounding(name):
+    p = TPASS[name]
+    h = p.t_pass / 10
+    a = gm.bifurcation(p, OMS[::4], 15, 5, h_max=h, engine="direct")
+    b = gm.bifurcation(p, OMS[::4], 15, 5, h_max=h, engine="ensemble")
+    assert np.array_equal(a.h, b.h) and a.status == b.status
+    assert np.max(np.abs(a.points - b.points)) / (1.0 + np.max(np.abs(a.points))) < 1e-11
+    la = gm.lyapunov_curve(p, OMS[::4], 10, 20, h_max=h, engine="direct").lam
+    lb = gm.lyapunov_curve(p, OMS[::4], 10, 20, h_max=h, engine="ensemble").lam
+    assert np.max(np.abs(la - lb)) < 1e-5
+
+
+def test_blocks_mix_steps_per_period():
+    # a coarse grid: every frequency has its own N, so blocks hold lanes of different N,
+    # each sampling and renormalising on its own schedule
+    om = np.linspace(1.0, 3.1, 11)
+    plan = ensemble._Plan(P, om, 0.05)
+    assert len(set(plan.N.tolist())) == om.size and plan.blocks.shape[0] == 2
+    a = gm.bifurcation(P, om, 20, 4, engine="direct")
+    b = gm.bifurcation(P, om, 20, 4, engine="ensemble")
+    assert np.max(np.abs(a.points - b.points)) / (1.0 + np.max(np.abs(a.points))) < 1e-11
+    la = gm.lyapunov_curve(P, om, 20, 30, engine="direct").lam
+    lb = gm.lyapunov_curve(P, om, 20, 30, engine="ensemble").lam
+    assert np.max(np.abs(la - lb)) < 1e-6
+
+
+def test_results_do_not_depend_on_block_fill_or_threads():
+    ref = ensemble.section(P, OMS, 30, 6, 0.05, gm.PAPER_X0, 1e6)[0]
+    for lanes in (1, 3, 5):
+        assert np.array_equal(ensemble.section(P, OMS, 30, 6, 0.05, gm.PAPER_X0, 1e6,
+                                               lanes=lanes)[0], ref)
+    lam = ensemble.max_lyapunov(P, OMS, 20, 30, 0.05, gm.PAPER_X0, 1e-8, 1e6)[0]
+    old = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = ensemble.section(P, OMS, 30, 6, 0.05, gm.PAPER_X0, 1e6)[0]
+        lam1 = ensemble.max_lyapunov(P, OMS, 20, 30, 0.05, gm.PAPER_X0, 1e-8, 1e6)[0]
+    finally:
+        numba.set_num_threads(old)
+    assert np.array_equal(one, ref) and np.array_equal(lam1, lam)
+    lam3 = ensemble.max_lyapunov(P, OMS, 20, 30, 0.05, gm.PAPER_X0, 1e-8, 1e6, lanes=3)[0]
+    assert np.array_equal(lam3, lam)
+
+
+def test_exponents_match_the_direct_path():
+    a = gm.lyapunov_curve(P, OMS, 50, 100, engine="direct")
+    b = gm.lyapunov_curve(P, OMS, 50, 100, engine="ensemble")
+    assert a.status == b.status
+    # the renormalised separation starts at 1e-8, so rounding differences of 1e-16 in
+    # the states show at ~1e-8 relative in the exponent
+    assert np.max(np.abs(a.lam - b.lam)) < 1e-6
+
+
+def test_sampling_from_the_start_and_one_point():
+    a = gm.bifurcation(P, OMS[:5], 0, 3, engine="direct")
+    b = gm.bifurcation(P, OMS[:5], 0, 3, engine="ensemble")
+    assert np.array_equal(b.points[:, 0], a.points[:, 0])        # the initial state
+    assert np.max(np.abs(a.points - b.points)) < 1e-12
+
+
+def test_divergence_is_flagged_like_the_direct_path():
+    lit = P.replace(mesh_sign="literal", eccentric="literal")
+    a = gm.bifurcation(lit, OMS[::8], 200, 4, engine="direct")
+    b = gm.bifurcation(lit, OMS[::8], 200, 4, engine="ensemble")
+    assert a.status == b.status and any(s != "ok" for s in b.status)
+    assert np.array_equal(np.isnan(a.points), np.isnan(b.points))
+    la = gm.lyapunov_curve(lit, OMS[::8], 50, 50, engine="direct").lam
+    lb = gm.lyapunov_curve(lit, OMS[::8], 50, 50, engine="ensemble").lam
+    assert np.array_equal(np.isnan(la), np.isnan(lb))
+
+
+def test_unsupported_models_are_refused_or_fall_back():
+    pp = gm.GearParams.paper_perturbed()
+    assert "perturbations" in ensemble.supported(pp)
+    assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is None
+    assert ensemble.supported(P.replace(sampling="nearest")) is not None
+    assert ensemble.supported(P.replace(z1=20.5)) is not None
+    with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
+        gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="ensemble")
+    auto = gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="auto")
+    direct = gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="direct")
+    assert np.array_equal(auto.points, direct.points)
+    with pytest.raises(ValueError, match="engine must be one of"):
+        gm.bifurcation(P, OMS[:3], 5, 2, engine="simd")
+    with pytest.raises(ValueError, match="renorm_periods must be 1"):
+        gm.lyapunov_curve(P, OMS[:3], 5, 5, renorm_periods=2, engine="ensemble")
+
+
+def test_auto_shares_cache_entries_with_the_engine_it_picks(tmp_path, monkeypatch):
+    from gearmodel import api
+    from gearmodel.services import cache
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
+    assert api.engine_used(P, "auto") == "ensemble"
+    assert api.engine_used(gm.GearParams.paper_perturbed(), "auto") == "direct"
+    assert api.engine_used(P, "auto", renorm_periods=2) == "direct"
+    a = cache.bifurcation(P, OMS[:4], 5, 2, engine="auto")
+    assert list(tmp_path.glob("*.npz"))
+    n = len(list(tmp_path.glob("*.npz")))
+    b = cache.bifurcation(P, OMS[:4], 5, 2, engine="ensemble")      # a hit: no new entry
+    assert len(list(tmp_path.glob("*.npz"))) == n and np.array_equal(a.points, b.points)
