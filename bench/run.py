@@ -47,8 +47,7 @@ from scipy.integrate import solve_ivp  # noqa: E402
 import gearmodel as gm  # noqa: E402
 from gearmodel.model import ensemble  # noqa: E402
 from gearmodel.model import layout as L  # noqa: E402
-from gearmodel.dynamics import _rk4  # noqa: E402
-from gearmodel.dynamics._specialise import kernels  # noqa: E402
+from gearmodel.dynamics import STATUS_NAMES, kernels  # noqa: E402
 
 import gear_py  # noqa: E402
 import variants as V  # noqa: E402
@@ -458,7 +457,7 @@ def time_sweep(cfg):
             res = gm.bifurcation(params, a, b, c)
             return res.points, tuple(res.status)
         pts, st = V.sweep_strided(params, a, b, c, private=how == "strided_private")
-        return pts, tuple(_rk4.STATUS_NAMES[int(v)] for v in st)
+        return pts, tuple(STATUS_NAMES[int(v)] for v in st)
 
     configs = [c for c in SWEEP_CONFIGS if c[0] in cfg["sweeps"] and c[1] <= nthreads_max]
     numba.set_num_threads(min(2, nthreads_max))
@@ -637,7 +636,7 @@ def ens_c(exe, engine, grouping, p, omegas, n_transient, n_points, repeats=1,
 def ens_plan(p, omegas, periods):
     """Block plan of gearmodel.model.ensemble: blocks, distinct N, lane fill, real steps and
     computed lane-steps of a sweep of `periods` mesh periods per frequency."""
-    plan = ensemble._Plan(p, omegas, H_MAX)
+    plan = ensemble.Plan(p, omegas, H_MAX)
     T = 2.0 * np.pi / omegas
     ns = np.ceil(T / H_MAX - 1e-12).astype(np.int64)
     nb = plan.blocks.shape[0]
@@ -720,7 +719,7 @@ def time_ensemble(cexe, ens_exe, variant, cfg):
             return sweep(lambda: gm.bifurcation(params, grids[g], n_tr, n_pts, H_MAX,
                                                 engine="direct"), g, scalar=True)
         if key.startswith("plan_"):             # the ensemble's plan and forcing tables
-            return sweep(lambda: ensemble._Plan(params, grids[g], H_MAX), g)
+            return sweep(lambda: ensemble.Plan(params, grids[g], H_MAX), g)
         if key.startswith("ens_nonrt_"):
             return sweep(lambda: variant.section(params, grids[g], n_tr, n_pts, H_MAX,
                                                  gm.PAPER_X0, BOUND), g)
@@ -809,7 +808,7 @@ def check_ensemble(ens_exe, variant, cfg):
     numba.set_num_threads(min(2, nthreads_max))
     ens = gm.bifurcation(params, om, n_tr, n_pts, H_MAX, engine="ensemble")
     direct = gm.bifurcation(params, om, n_tr, n_pts, H_MAX, engine="direct")
-    codes = {v: k for k, v in _rk4.STATUS_NAMES.items()}
+    codes = {v: k for k, v in STATUS_NAMES.items()}
     st_ens = np.array([codes[s] for s in ens.status])
     st_dir = np.array([codes[s] for s in direct.status])
     rows = []
@@ -1079,7 +1078,7 @@ def report_ensemble(env, cfg, quick, ens_exe, thr_c_layout, tp, chk, thr, diag, 
     share = {g: med(tp["cpu"][f"plan_{g}"]) / med(tp["cpu"][f"ens_{g}"])
              for g, *_ in ENS_GRIDS}
     add(f"Of the ensemble rows, building the plan and the forcing tables "
-        f"(`gearmodel.model.ensemble._Plan`, timed alone in the same rounds) takes "
+        f"(`gearmodel.model.ensemble.Plan`, timed alone in the same rounds) takes "
         f"{plan_ms['fine']:.0f} ms on the fine grid ({share['fine']:.0%} of the sweep) and "
         f"{plan_ms['coarse']:.0f} ms on the coarse grid ({share['coarse']:.0%}): one "
         f"table of 2 N rows (7 numbers, 5 sin/cos) per distinct N, the eccentric angle "
@@ -1497,7 +1496,7 @@ def run_ensemble_part(env, cfg, quick, exe):
         for (key, grouping, gg), cp in tp["c_plans"].items():
             if gg == g and cp[2] != pl["real"]:
                 failures.append(f"C block plan ({key}, {g} grid) takes other steps than "
-                                f"gearmodel.model.ensemble._Plan: {cp[2]} vs {pl['real']}")
+                                f"gearmodel.model.ensemble.Plan: {cp[2]} vs {pl['real']}")
     return text, failures
 
 

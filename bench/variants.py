@@ -42,14 +42,14 @@ from numba import njit
 import gearmodel as gm
 from gearmodel.model import layout as L
 from gearmodel.dynamics import _rk4
-from gearmodel.dynamics._specialise import _copy, compile_kernels
+from gearmodel.dynamics import compile_kernels, copy_function
 
 OK = _rk4.OK
 
 
 def _clone(f, name):
     """Returns a new function object with ``f``'s code and globals, named ``name``."""
-    return _copy(f, name, f.__globals__)
+    return copy_function(f, name, f.__globals__)
 
 
 def _options(dispatcher, **changes):

@@ -17,7 +17,7 @@ from .dynamics import checks as v
 from . import dynamics as dyn
 from .model import ensemble
 from .model import layout as L
-from .dynamics._rk4 import STATUS_NAMES
+from .dynamics import STATUS_NAMES
 from .dynamics.classify import classify
 from .dynamics.integrate import step_sizes
 from .model.gear import friction_coefficient, gear_jac, gear_rhs, mesh_stiffness

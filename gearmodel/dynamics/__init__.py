@@ -2,14 +2,21 @@
 periodicity classification, spectra and parallel sweeps for any numba right-hand side
 ``rhs(t, x, p, out)`` (and optional Jacobian ``jac(t, x, p, J)``)."""
 
+from ._rk4 import NONFINITE, OK, OUT_OF_BOUND, STATUS_NAMES
+from ._specialise import compile_kernels, copy_function, kernels
+from ._templates import template
 from .classify import REGIMES, Regime, classify, count_distinct
-from .integrate import BOUND, Trajectory, integrate, schedule, stroboscopic
+from .integrate import (BOUND, Trajectory, integrate, schedule, step_size, step_sizes,
+                        stroboscopic)
 from .lyapunov import lyapunov_spectrum, max_lyapunov
 from .noise import ArrayNoise
 from .spectrum import peak_frequencies, power_spectrum
 from .sweep import sweep_max_lyapunov, sweep_stroboscopic
+from .threads import strided
 
-__all__ = ["ArrayNoise", "BOUND", "REGIMES", "Regime", "Trajectory", "classify",
-           "count_distinct", "integrate", "lyapunov_spectrum", "max_lyapunov",
-           "peak_frequencies", "power_spectrum", "schedule", "stroboscopic",
-           "sweep_max_lyapunov", "sweep_stroboscopic"]
+__all__ = ["ArrayNoise", "BOUND", "NONFINITE", "OK", "OUT_OF_BOUND", "REGIMES", "Regime",
+           "STATUS_NAMES", "Trajectory", "classify", "compile_kernels", "copy_function",
+           "count_distinct", "integrate", "kernels", "lyapunov_spectrum", "max_lyapunov",
+           "peak_frequencies", "power_spectrum", "schedule", "step_size", "step_sizes",
+           "strided", "stroboscopic", "sweep_max_lyapunov", "sweep_stroboscopic",
+           "template"]

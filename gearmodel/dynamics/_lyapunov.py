@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 from ._rk4 import OK, _check, _load_noise, _rk4_step
-from ._specialise import template
+from ._templates import template
 
 # bound in each compiled copy (see _specialise.kernels)
 rhs = jac = None

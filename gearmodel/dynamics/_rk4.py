@@ -24,7 +24,7 @@ the right-hand side sees it as ordinary parameters, held over the whole step.
 import numpy as np
 from numba import njit
 
-from ._specialise import template
+from ._templates import template
 
 # bound to a right-hand side in each compiled copy (see _specialise.kernels)
 rhs = None

@@ -11,33 +11,33 @@ copies call each other). Each copy gets its own qualified name, which is what nu
 its on-disk index by, so the copies for different right-hand sides never share an entry.
 
 A copy is cached only when its right-hand side lives in a source file (not a notebook
-cell or an ``exec``): the name then carries a hash of that file, of the Jacobian's file and
-of the package's computational code (numba itself only checks the template's own file, not
-the functions it calls), so an edit anywhere on the path compiles afresh.
+cell or an ``exec``): the name then carries a hash of exactly what the kernels depend on
+(numba itself only checks the template's own file, not the functions it calls): the
+engine's own sources (this package), the files of the right-hand side and the Jacobian,
+and the files of the modules those two import from their own top-level package (which
+they may read as globals, e.g. ``gearmodel.model.layout``'s indices). So an edit on that
+path compiles afresh, and an edit elsewhere (a service, the book) does not.
 """
 
+import ast
 import hashlib
 import os
+import sys
 import types
 from functools import lru_cache
+from pathlib import Path
 
 from numba import njit
 
-_TEMPLATES = {}
+from . import _lyapunov, _rk4, _sweep
+from ._templates import TEMPLATES
+
+#: the modules whose templates :func:`compile_kernels` compiles (their globals are shared)
+TEMPLATE_MODULES = (_rk4, _lyapunov, _sweep)
 
 
-def template(**options):
-    """Registers a kernel template (a plain Python function calling ``rhs``/``jac``) with
-    its numba options; the function itself is returned unchanged and is never compiled."""
-    def register(f):
-        if f.__name__ in _TEMPLATES:
-            raise RuntimeError(f"two kernel templates are named {f.__name__}")
-        _TEMPLATES[f.__name__] = (f, options)
-        return f
-    return register
 
-
-def _copy(f, qualname, globals_):
+def copy_function(f, qualname, globals_):
     """Returns a new function with ``f``'s code and ``globals_``, named ``qualname`` (the
     name numba keys its disk cache by)."""
     g = types.FunctionType(f.__code__, globals_, f.__name__, f.__defaults__, f.__closure__)
@@ -52,6 +52,40 @@ def _source_file(f):
     return path if path.endswith(".py") and os.path.isfile(path) else None
 
 
+def _engine_files():
+    """Returns the engine's source files (this package), sorted."""
+    return sorted(Path(__file__).resolve().parent.glob("*.py"))
+
+
+def _imported_files(path, module):
+    """Returns the source files of the modules that the file ``path`` (module ``module``)
+    imports from its own top-level package, resolved through ``sys.modules`` (the
+    right-hand side's module has been imported, so its imports have too)."""
+    tree = ast.parse(Path(path).read_text())
+    package = module if path.endswith("__init__.py") else module.rpartition(".")[0]
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                parts = package.split(".")
+                base = parts[:len(parts) - (node.level - 1)]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module
+            names.add(target)
+            # "from . import layout" imports the module gearmodel.model.layout
+            names.update(f"{target}.{a.name}" for a in node.names)
+        elif isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+    top = module.split(".")[0]
+    files = set()
+    for name in names:
+        f = getattr(sys.modules.get(name), "__file__", None)
+        if name.split(".")[0] == top and f and f.endswith(".py"):
+            files.add(os.path.realpath(f))
+    return files
+
+
 def _tag(rhs, jac):
     """Returns ``(name suffix, cacheable)`` for the pair."""
     funcs = [f for f in (rhs, jac) if f is not None]
@@ -60,12 +94,17 @@ def _tag(rhs, jac):
                       for f in funcs)
     if any(path is None for path in files):
         return f"{label}_{id(rhs):x}_{id(jac):x}", False
-    from ..services.cache import code_version  # the package's computational sources
-    h = hashlib.sha256(code_version().encode())
+    h = hashlib.sha256()
+    for path in _engine_files():
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    deps = set()
     for f, path in zip(funcs, files):
         h.update(f.py_func.__module__.encode())
-        with open(path, "rb") as fh:
-            h.update(fh.read())
+        h.update(Path(path).read_bytes())
+        deps |= _imported_files(path, f.py_func.__module__)
+    for path in sorted(deps - {os.path.realpath(p) for p in files}):
+        h.update(Path(path).read_bytes())
     return f"{label}_{h.hexdigest()[:12]}", True
 
 
@@ -82,7 +121,7 @@ def _as_called(f, suffix, cacheable):
     options.pop("nopython", None)
     py = f.py_func
     return njit(cache=cacheable, **options)(
-        _copy(py, f"{py.__qualname__}__called__{suffix}", py.__globals__))
+        copy_function(py, f"{py.__qualname__}__called__{suffix}", py.__globals__))
 
 
 @lru_cache(maxsize=None)
@@ -97,18 +136,17 @@ def compile_kernels(rhs, jac=None, cache=None):
     """Returns a fresh namespace of the kernels for ``rhs`` and ``jac`` (see
     :func:`kernels`, which memoises this); ``cache=False`` never touches numba's disk
     cache (the benchmark's variants), ``None`` caches when the functions can be."""
-    from . import _lyapunov, _rk4, _sweep  # noqa: F401  (they register the templates)
     suffix, cacheable = _tag(rhs, jac)
     if cache is not None:
         cacheable = cacheable and bool(cache)
     ns = {}
-    for module in (_rk4, _lyapunov, _sweep):
+    for module in TEMPLATE_MODULES:
         ns.update(vars(module))
     ns["rhs"] = _as_called(rhs, suffix, cacheable)
     ns["jac"] = None if jac is None else _as_called(jac, suffix, cacheable)
     out = {}
-    for name, (f, options) in _TEMPLATES.items():
+    for name, (f, options) in TEMPLATES.items():
         ns[name] = njit(cache=cacheable, nogil=True, error_model="numpy", **options)(
-            _copy(f, f"{f.__qualname__}__{suffix}", ns))
+            copy_function(f, f"{f.__qualname__}__{suffix}", ns))
         out[name.lstrip("_")] = ns[name]
     return types.SimpleNamespace(**out)

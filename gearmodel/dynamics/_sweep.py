@@ -18,7 +18,7 @@ import numpy as np
 
 from ._lyapunov import _benettin
 from ._rk4 import OK, _run
-from ._specialise import template
+from ._templates import template
 
 
 @template()

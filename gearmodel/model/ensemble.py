@@ -35,9 +35,7 @@ import numpy as np
 from numba import njit
 
 from . import layout as L
-from ..dynamics._rk4 import NONFINITE, OK, OUT_OF_BOUND
-from ..dynamics.integrate import step_sizes
-from ..dynamics.threads import strided
+from ..dynamics import NONFINITE, OK, OUT_OF_BOUND, step_sizes, strided
 from .gear import friction_coefficient, mesh_stiffness
 
 #: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
@@ -471,7 +469,7 @@ def _buffers():
             f(10 * L8), f(2 * L8))
 
 
-class _Plan:
+class Plan:
     """Frequencies in blocks of LANES, sorted by their number of steps per period N (so
     a block's lanes need about the same number of steps), with one forcing table per
     distinct N, all in one array (``rows``; frequency j starts at row ``offs[j]``)."""
@@ -518,7 +516,7 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     """Returns ``(points (n, n_points, 10), status codes (n,), h (n,))`` of the ensemble
     path (arguments validated by the caller). ``lanes`` <= LANES fills blocks only that
     far (to check that results do not depend on the block fill)."""
-    plan = _Plan(p, omegas, h_max, lanes)
+    plan = Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
     strided(_section_blocks, plan.blocks.shape[0], *plan.args(),
@@ -530,7 +528,7 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
 def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=LANES):
     """Returns ``(lam (n,), status codes (n,))`` of the ensemble path (Benettin,
     renormalising every mesh period; arguments validated by the caller)."""
-    plan = _Plan(p, omegas, h_max, lanes)
+    plan = Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
     strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(),

@@ -1,151 +1,20 @@
-"""On-disk cache of heavy results (bifurcation data, exponent curves).
+"""The public analyses, cached: :func:`bifurcation` and :func:`lyapunov_curve` return
+:func:`gearmodel.bifurcation` and :func:`gearmodel.lyapunov_curve` from the on-disk store
+(:mod:`gearmodel.services.store`) when an identical computation is stored.
 
-Format: one ``<key>.npz`` holding the arrays and one ``<key>.json`` holding what produced
-them (kind, parameters, sweep settings, code version) and the SHA-256 of the ``.npz``
-bytes. ``.npz`` + JSON was chosen over NetCDF because it needs nothing beyond numpy, loads
-in milliseconds and stays readable by any tool (the JSON is plain text).
-
-The key is the SHA-256 of the kind, the parameters, the frequency grid, the settings and
-the code version (a hash of every source file of the package), so changing any of them
-recomputes. Writes are atomic (a temporary file in the same folder, then ``os.replace``;
-the JSON, which marks the entry valid, is written last). An entry whose checksum,
-parameters or code version does not match is recomputed with a warning, never served.
-
-The folder is ``$GEARMODEL_CACHE`` or ``~/.cache/gearmodel``; :func:`clear` empties it.
+The store's functions (:func:`directory`, :func:`clear`, :func:`lookup`, :func:`store`,
+:func:`code_version`) are re-exported here.
 """
 
-import hashlib
 import json
-import os
-import tempfile
-import warnings
-from pathlib import Path
 
 import numpy as np
 
 from .. import api
-from ..model.params import GearParams
+from .store import clear, code_version, directory, lookup, store
 
-_CODE_VERSION = None
-
-
-def directory():
-    """Returns the cache folder (created if missing): $GEARMODEL_CACHE or ~/.cache/gearmodel."""
-    d = Path(os.environ.get("GEARMODEL_CACHE", Path.home() / ".cache" / "gearmodel"))
-    d.mkdir(parents=True, exist_ok=True)
-    return d
-
-
-#: the modules whose code determines computed numbers (plots, summaries and the book's
-#: helpers are left out, so editing them does not invalidate results)
-COMPUTATIONAL = ("api.py", "gear.py", "layout.py", "params.py", "perturbation.py",
-                 "_validate.py", "dynamics", "maps.py", "ensemble.py")
-
-
-def code_version():
-    """Returns a SHA-256 (16 hex digits) of the computational source files."""
-    global _CODE_VERSION
-    if _CODE_VERSION is None:
-        h = hashlib.sha256()
-        root = Path(__file__).parent
-        files = [f for f in root.rglob("*.py")
-                 if f.relative_to(root).parts[0] in COMPUTATIONAL]
-        for f in sorted(files):
-            h.update(f.relative_to(root).as_posix().encode())
-            h.update(f.read_bytes())
-        _CODE_VERSION = h.hexdigest()[:16]
-    return _CODE_VERSION
-
-
-def clear():
-    """Removes every cache entry; returns the number of files removed."""
-    n = 0
-    for f in directory().glob("*"):
-        if f.suffix in (".npz", ".json", ".tmp"):
-            f.unlink()
-            n += 1
-    return n
-
-
-def _sha(path):
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
-def _atomic_write(path, write):
-    d = path.parent
-    fd, tmp = tempfile.mkstemp(dir=d, prefix=path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def _key(meta):
-    return hashlib.sha256(json.dumps(meta, sort_keys=True).encode()).hexdigest()[:24]
-
-
-def _load(key, meta):
-    try:
-        npz = directory() / f"{key}.npz"
-        js = directory() / f"{key}.json"
-    except OSError:
-        return None          # no usable folder: a miss (the store will say why)
-    if not js.exists():
-        return None
-    try:
-        stored = json.loads(js.read_text())
-        if stored.get("meta") != meta:
-            raise ValueError("parameters or code version differ")
-        if not npz.exists() or _sha(npz) != stored.get("sha256"):
-            raise ValueError("checksum mismatch")
-        with np.load(npz, allow_pickle=False) as z:
-            return {k: z[k] for k in z.files}
-    except Exception as exc:  # any unreadable entry is recomputed, never served
-        warnings.warn(f"gearmodel cache entry {key} is invalid ({exc}); recomputing",
-                      RuntimeWarning, stacklevel=3)
-        return None
-
-
-def _store(key, meta, arrays):
-    try:
-        npz = directory() / f"{key}.npz"
-        js = directory() / f"{key}.json"
-        _atomic_write(npz, lambda fh: np.savez(fh, **arrays))
-        body = json.dumps({"meta": meta, "sha256": _sha(npz)}, indent=1, sort_keys=True)
-        _atomic_write(js, lambda fh: fh.write(body.encode()))
-    except OSError as exc:
-        where = os.environ.get("GEARMODEL_CACHE", "~/.cache/gearmodel")
-        warnings.warn(f"could not write the gearmodel cache in {where} ({exc}); "
-                      "the result is returned uncached", RuntimeWarning, stacklevel=3)
-
-
-def _meta(kind, p, omegas, settings):
-    if not isinstance(p, GearParams):
-        raise TypeError(f"p must be a GearParams, got {type(p).__name__}")
-    om = np.asarray(omegas, dtype=np.float64)
-    return dict(kind=kind, params=p.to_dict(), settings=settings, code=code_version(),
-                omegas=hashlib.sha256(om.tobytes()).hexdigest(), n_omegas=int(om.size))
-
-
-def lookup(kind, p, omegas, settings):
-    """Returns the stored arrays (dict) of the ``kind`` computation of ``p`` on the grid
-    ``omegas`` with ``settings`` (a JSON-able dict) at this code version, or None when
-    there is no valid entry (an invalid one is reported with a warning)."""
-    meta = _meta(kind, p, omegas, settings)
-    return _load(_key(meta), meta)
-
-
-def store(kind, p, omegas, settings, arrays):
-    """Stores ``arrays`` (dict of numpy arrays) as the ``kind`` computation of ``p`` on
-    ``omegas`` with ``settings``; atomic, so concurrent writers of one entry are safe."""
-    meta = _meta(kind, p, omegas, settings)
-    _store(_key(meta), meta, arrays)
+__all__ = ["bifurcation", "clear", "code_version", "directory", "lookup", "lyapunov_curve",
+           "store"]
 
 
 def _cached(kind, p, omegas, settings, compute, arrays, rebuild):

@@ -161,7 +161,7 @@ def warm(p=None, engine="auto"):
     """Compiles the sweep kernels a map of ``p`` with ``engine`` runs on, in this process
     (a one-point, few-period map row; both engines when ``p`` is None). Both engines'
     kernels come from numba's disk cache once compiled on the machine (the direct path's
-    through :func:`gearmodel.dynamics._specialise.kernels`)."""
+    through :func:`gearmodel.dynamics.kernels`)."""
     engines = ("direct", "ensemble") if p is None else (api.engine_used(p, engine),)
     q = GearParams.paper() if p is None else p
     for e in engines:

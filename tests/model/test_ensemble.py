@@ -66,7 +66,7 @@ def test_blocks_mix_steps_per_period():
     # a coarse grid: every frequency has its own N, so blocks hold lanes of different N,
     # each sampling and renormalising on its own schedule
     om = np.linspace(1.0, 3.1, 11)
-    plan = ensemble._Plan(P, om, 0.05)
+    plan = ensemble.Plan(P, om, 0.05)
     assert len(set(plan.N.tolist())) == om.size and plan.blocks.shape[0] == 2
     a = gm.bifurcation(P, om, 20, 4, engine="direct")
     b = gm.bifurcation(P, om, 20, 4, engine="ensemble")

@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 import gearmodel as gm
-from gearmodel.services import cache
+from gearmodel import api
+from gearmodel.services import cache, store
 
 P = gm.GearParams.paper()
 OMS = np.array([1.0, 2.0])
@@ -50,8 +51,16 @@ def test_corrupted_entry_is_recomputed_with_a_warning(_tmp_cache):
     with pytest.warns(RuntimeWarning, match="checksum mismatch"):
         b = cache.bifurcation(P, OMS, 20, 5)
     assert np.array_equal(a.points, b.points)
-    # and the entry was rewritten
-    cache.bifurcation(P, OMS, 20, 5)
+    # and the entry was rewritten: the next call is served from it, silently, without
+    # computing (a compute would raise here)
+    def no_compute(*args, **kw):
+        raise AssertionError("the rewritten entry was not served")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(api, "bifurcation", no_compute)
+            c = cache.bifurcation(P, OMS, 20, 5)
+    assert np.array_equal(a.points, c.points)
 
 
 def test_entry_from_another_code_version_is_not_served(_tmp_cache):
@@ -86,15 +95,15 @@ def test_a_write_killed_midway_leaves_no_valid_entry(_tmp_cache):
     code = textwrap.dedent(f"""
         import os, sys, numpy as np
         sys.path.insert(0, {os.getcwd()!r})
-        from gearmodel.services import cache
+        from gearmodel.services import store
         real = np.savez
         def slow(fh, **arrays):
             real(fh, **arrays)
             fh.flush()
             print("writing", flush=True)
             import time; time.sleep(60)
-        cache.np.savez = slow
-        cache._store("k" * 24, {{"x": 1}}, dict(a=np.zeros(1000)))
+        store.np.savez = slow
+        store._store("k" * 24, {{"x": 1}}, dict(a=np.zeros(1000)))
     """)
     proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
                             env=dict(os.environ, GEARMODEL_CACHE=str(_tmp_cache)))
@@ -103,7 +112,7 @@ def test_a_write_killed_midway_leaves_no_valid_entry(_tmp_cache):
     proc.wait()
     assert not list(_tmp_cache.glob("*.npz")) and not list(_tmp_cache.glob("*.json"))
     assert list(_tmp_cache.glob("*.tmp"))            # only the orphaned temporary
-    assert cache._load("k" * 24, {"x": 1}) is None
+    assert store._load("k" * 24, {"x": 1}) is None
 
 
 def test_concurrent_writers_of_one_entry_never_expose_a_bad_one(_tmp_cache):
@@ -113,11 +122,11 @@ def test_concurrent_writers_of_one_entry_never_expose_a_bad_one(_tmp_cache):
     code = textwrap.dedent(f"""
         import sys, numpy as np
         sys.path.insert(0, {os.getcwd()!r})
-        from gearmodel.services import cache
+        from gearmodel.services import store
         arrays = dict(a=np.arange(200000, dtype=np.float64))
         print("ready", flush=True)
         for _ in range(150):
-            cache._store("c" * 24, {{"x": 1}}, arrays)
+            store._store("c" * 24, {{"x": 1}}, arrays)
     """)
     env = dict(os.environ, GEARMODEL_CACHE=str(_tmp_cache))
     procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, env=env)
@@ -128,12 +137,12 @@ def test_concurrent_writers_of_one_entry_never_expose_a_bad_one(_tmp_cache):
     with warnings.catch_warnings():
         warnings.simplefilter("error")               # an invalid entry fails the test
         while any(pr.poll() is None for pr in procs):
-            z = cache._load("c" * 24, {"x": 1})
+            z = store._load("c" * 24, {"x": 1})
             reads += 1
             if z is not None:
                 hits += 1
                 assert np.array_equal(z["a"], np.arange(200000, dtype=np.float64))
     assert all(pr.wait() == 0 for pr in procs)
     assert reads > 10 and hits > 0
-    z = cache._load("c" * 24, {"x": 1})
+    z = store._load("c" * 24, {"x": 1})
     assert z is not None and not list(_tmp_cache.glob("*.tmp"))
