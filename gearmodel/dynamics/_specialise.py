@@ -101,6 +101,9 @@ def _tag(rhs, jac):
     deps = set()
     for f, path in zip(funcs, files):
         h.update(f.py_func.__module__.encode())
+        # one Python function compiled with other options (e.g. fastmath) is another
+        # function: without its options in the name both would share one cached kernel
+        h.update(repr(sorted(f.targetoptions.items())).encode())
         h.update(Path(path).read_bytes())
         deps |= _imported_files(path, f.py_func.__module__)
     for path in sorted(deps - {os.path.realpath(p) for p in files}):

@@ -2,6 +2,7 @@
 the package's kernels in a new process, a right-hand side without a source file still
 works (uncached), and two right-hand sides never share compiled code."""
 
+import math
 import os
 import subprocess
 import sys
@@ -29,6 +30,18 @@ def _decay_inlined(t, x, p, out):
     out[0] = -p[0] * x[0]
 
 
+# a damped, forced oscillator whose right-hand side is full of multiply-adds, so that
+# fusing them (FMA, fastmath "contract") changes the last bits of the trajectory
+def _forced(t, x, p, out):
+    out[0] = x[1]
+    out[1] = p[2] * math.cos(p[3] * t) - p[0] * x[0] - p[1] * x[1] * x[1] * x[1]
+
+
+_forced_fma_inlined = njit(inline="always", fastmath={"contract"})(_forced)
+_forced_fma = njit(fastmath={"contract"})(_forced)
+_forced_plain = njit(_forced)
+
+
 def test_each_right_hand_side_gets_its_own_kernels():
     a = dyn.integrate(harmonic_rhs, [1.0, 0.0], [1.0], 0.01, 100).x[-1]
     b = dyn.integrate(_decay, [1.0], [1.0], 0.01, 100).x[-1]
@@ -53,10 +66,22 @@ def test_a_right_hand_side_without_a_source_file_runs_uncached():
 
 
 def test_an_inlined_right_hand_side_keeps_its_own_floating_point_flags():
-    # inline="always" functions would otherwise be lowered with the kernel's flags
-    x = dyn.integrate(_decay_inlined, [1.0], [0.7], 0.01, 300).x[-1, 0]
-    y = dyn.integrate(_decay, [1.0], [0.7], 0.01, 300).x[-1, 0]
-    assert x == pytest.approx(y, rel=1e-13)
+    # inline="always" functions would otherwise be IR-inlined and lowered with the
+    # kernel's flags (no FMA): the trajectory must be bitwise that of the same function
+    # compiled out of line with its own flags
+    p = np.array([1.0, 0.3, 0.9, 1.3])
+    run = lambda f: dyn.integrate(f, [1.0, 0.0], p, 0.01, 3000).x   # noqa: E731
+    o1, o2, fused = np.zeros(2), np.zeros(2), 0
+    for t, *x in np.random.default_rng(1).random((200, 3)):
+        _forced_fma(t, np.array(x), p, o1)
+        _forced_plain(t, np.array(x), p, o2)
+        fused += not np.array_equal(o1, o2)
+    if not fused:
+        pytest.skip("this CPU has no fused multiply-add")
+    x, y, z = run(_forced_fma_inlined), run(_forced_fma), run(_forced_plain)
+    # one Python function under two sets of flags is two right-hand sides, two kernels
+    assert not np.array_equal(y, z)
+    assert np.array_equal(x, y)
     assert kernels(_decay_inlined).run is not kernels(_decay).run
 
 
