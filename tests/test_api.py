@@ -48,13 +48,15 @@ def test_bifurcation_row_equals_a_single_poincare_call():
         assert np.array_equal(b.points[j], gm.poincare(P, w, 50, 8))
 
 
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2,
+                    reason="one thread only: there is no other thread count to compare")
 def test_results_do_not_depend_on_the_thread_count():
     oms = np.linspace(1.0, 2.6, 9)
     pp = gm.GearParams.paper_perturbed()
     old = numba.get_num_threads()
     try:
         out = {}
-        for n in (1, min(2, numba.config.NUMBA_NUM_THREADS)):
+        for n in (1, 2):
             numba.set_num_threads(n)
             b = gm.bifurcation(pp, oms, 40, 6, seed=11)
             c = gm.lyapunov_curve(P, oms, 40, 40)
