@@ -1,8 +1,9 @@
 # gearmodel: one command builds the book, one runs the tests (both set up the venv).
 #   make book        venv + jupytext -> papermill -> jupyter-book build (HTML in _build/html)
 #   make book QUICK=1   the same at reduced resolution, into _build/quick (book/ untouched)
-#   make test        venv + unit tests + nbval on book/*.ipynb + sources/outputs drift check
-#                    + the browser tests
+#   make test        venv + architecture contracts (lint-imports) + unit tests + nbval on
+#                    book/*.ipynb + sources/outputs drift check + the browser tests
+#   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
 #   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
 PYTHON ?= python3
@@ -17,7 +18,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION = 1
 NOTEBOOKS := $(sort $(wildcard notebooks/*.py))
 QUICK ?=
 
-.PHONY: venv test unit nbval browser book bench clean clean-cache
+.PHONY: venv lint test unit nbval browser book bench clean clean-cache
 
 venv: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml
@@ -26,6 +27,10 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps -e .
 	$(PY) -m ipykernel install --sys-prefix --name python3 > /dev/null
 	touch $(STAMP)
+
+# the package's layers and private modules (contracts in pyproject.toml)
+lint: venv
+	$(VENV)/bin/lint-imports
 
 unit: venv
 	$(PY) -m pytest -q tests --ignore=tests/browser
@@ -42,7 +47,7 @@ browser: venv
 	    || (apt-get update && apt-get install -y chromium)
 	$(PY) -m pytest -q tests/browser
 
-test: unit nbval browser
+test: lint unit nbval browser
 
 book: venv
 	$(PY) tools/build_book.py $(if $(QUICK),--quick,)
