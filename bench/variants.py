@@ -239,7 +239,7 @@ class EnsembleVariant:
         problem) if the sweep has not been run yet."""
         from gearmodel.model import ensemble as E
         if not self.block.signatures:
-            plan = E._Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
+            plan = E.Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
             nl = E.LANES
             out = np.full((4, 1, 10), np.nan)
             self.block(0, 1, *plan.args(), gm.PAPER_X0.copy(), 1, 1, p.bound, out,

@@ -1,0 +1,400 @@
+"""The ensemble part: sweep throughput of the ensemble engine (gearmodel.model.ensemble:
+lanes of omegas on tabulated forcing) against the direct sweep, the C SIMD references of
+``ensemble_c.py``, the scalar C loop and scipy; agreement and bitwise checks (block fill,
+thread count); thread scaling of the ensemble sweeps.
+
+``measure(cfg, exe)`` runs everything (the IR diagnostics are in ``llvm.py``) and returns
+the results ``report.ensemble_part`` writes up; ``failures(res)`` lists the failed checks.
+"""
+
+import time
+
+import numba
+import numpy as np
+
+from common import (BOUND, H_MAX, OMEGA, OtherLoad, c_layout, c_run, loadavg, log, maxdiff,
+                    rotated, solve_rk45, step_of, timed_cpu, timed_wall)
+from ensemble_c import ENS_BUILDS, build_ensemble_c, ens_c
+import gearmodel as gm
+from gearmodel.dynamics import STATUS_NAMES
+from gearmodel.model import ensemble as gm_ensemble
+
+import gear_py
+import llvm
+import variants as V
+
+LANES = gm_ensemble.LANES
+#: (key, lo, hi, n): the grids of the throughput table
+ENS_GRIDS = (("fine", 1.0, 3.1, 2048), ("coarse", 1.0, 3.1, 141))
+ENS_CHECK = (20, 8, 64)       # n_transient, n_points, omegas in [1.0, 3.1] of the checks
+ENS_LANES_CHECK = (1, 3, 8)   # gearmodel.model.ensemble.section(..., lanes=k)
+TARGET_ENS = 5.0              # ensemble sweep per core >= 5x the scalar C loop
+TOL_ENS_DIRECT = 1e-9         # max |ensemble - direct| (and libmvec C - direct) of a point
+TOL_ENS_C = 1e-10             # max |C tabulated - numba ensemble| (rounding)
+QUIET = 0.1                   # other processes' CPU use (cores) of a "quiet" round
+
+
+def ens_plan(p, omegas, periods):
+    """Block plan of gearmodel.model.ensemble: blocks, distinct N, lane fill, real steps and
+    computed lane-steps of a sweep of `periods` mesh periods per frequency."""
+    plan = gm_ensemble.Plan(p, omegas, H_MAX)
+    T = 2.0 * np.pi / omegas
+    ns = np.ceil(T / H_MAX - 1e-12).astype(np.int64)
+    nb = plan.blocks.shape[0]
+    return dict(blocks=nb, n_N=len(set(ns.tolist())), lane_fill=omegas.size / (LANES * nb),
+                real=int(ns.sum()) * periods,
+                computed=int(plan.block_n.sum()) * LANES * periods)
+
+
+def grid(key):
+    _, lo, hi, n = next(g for g in ENS_GRIDS if g[0] == key)
+    return np.linspace(lo, hi, n)
+
+
+# ---------------------------------------------------------------------------------------
+# sweep throughput (1 thread)
+def ens_rows(cfg):
+    """Rows of the throughput table: (key, grid or None, label)."""
+    rows = []
+    for g, *_ in ENS_GRIDS:
+        rows += [(f"direct_{g}", g, "numba: `gm.bifurcation(engine=\"direct\")` (scalar, "
+                                   "per-step forcing), 1 thread"),
+                 (f"ens_{g}", g, "numba: `gm.bifurcation(engine=\"ensemble\")` (8 lanes, "
+                                 "tabulated forcing), 1 thread")]
+        if g == "fine" and cfg["ens_variant"]:
+            rows.append((f"ens_nonrt_{g}", g, "numba variant: ensemble block kernel with "
+                                              "numba's reference counting (`_nrt=True`, "
+                                              "`bench/variants.py`)"))
+        rows.append((f"ctab_{g}", g, "C SIMD: `gear_ensemble.c`, " + ENS_BUILDS["tab"][2]))
+        if g == "fine":
+            rows += [(f"ctab256_{g}", g, "C SIMD: " + ENS_BUILDS["tab256"][2]),
+                     (f"ctab_numba_{g}", g, "C SIMD: " + ENS_BUILDS["tab_numba"][2])]
+        rows += [(f"cmvec0_{g}", g, "C SIMD: " + ENS_BUILDS["mvec"][2] + ", blocks of "
+                                    "equal N (the earlier numba plan)"),
+                 (f"cmvec1_{g}", g, "C SIMD: " + ENS_BUILDS["mvec"][2] + ", blocks of 8 "
+                                    "consecutive omegas (any N)")]
+    rows += [("C", None, "C scalar: `gear_rk4.c` (per-step forcing, omega = 1.5; reference)"),
+             ("ivp", None, "scipy solve_ivp RK45 (rtol 1e-6, atol 1e-9), plain-Python RHS, "
+                           "omega = 1.5 (per step-span)")]
+    return rows
+
+
+#: row-key prefix of a C build -> (build key, grouping); longest prefixes first
+C_ROW_BUILDS = (("ctab_numba_", ("tab_numba", 0)), ("ctab256_", ("tab256", 0)),
+                ("ctab_", ("tab", 0)), ("cmvec0_", ("mvec", 0)), ("cmvec1_", ("mvec", 1)))
+
+
+def c_build_of(key):
+    """Returns (build key, grouping) of a C row of the throughput table, else None."""
+    return next((b for prefix, b in C_ROW_BUILDS if key.startswith(prefix)), None)
+
+
+class Throughput:
+    """One timed run of a row of the throughput table: ``run(key, grid)`` returns (CPU ns,
+    wall ns, real steps, computed lane-steps); the C builds' own block plans are collected
+    in ``c_plans[(build key, grouping, grid)]``."""
+
+    def __init__(self, cexe, ens_exe, variant, cfg):
+        self.cexe, self.ens_exe, self.variant, self.cfg = cexe, ens_exe, variant, cfg
+        self.params = gm.GearParams.paper()
+        self.n_tr, self.n_pts = cfg["ens_sizes"]
+        self.periods = self.n_tr + self.n_pts - 1
+        self.grids = {g: grid(g) for g, *_ in ENS_GRIDS}
+        self.plans = {g: ens_plan(self.params, om, self.periods)
+                      for g, om in self.grids.items()}
+        T15, _, self.h15 = step_of(OMEGA)
+        self.p15 = self.params.pack(OMEGA)
+        self.ivp_fun = gear_py.make_ivp_rhs(self.p15)
+        self.span = cfg["ens_ivp_periods"] * T15
+        self.c_plans = {}
+
+    def sweep(self, fn, g, scalar=False):
+        _, cpu, wall = timed_cpu(fn)
+        real = self.plans[g]["real"]
+        return cpu * 1e9, wall * 1e9, real, real if scalar else self.plans[g]["computed"]
+
+    def c_sweep(self, key, engine, grouping, g):
+        res = ens_c(self.ens_exe[key]["exe"], engine, grouping, self.params, self.grids[g],
+                    self.n_tr, self.n_pts)
+        self.c_plans[(key, grouping, g)] = res["plan"]
+        cpu, wall = res["times"][0]
+        return cpu, wall, res["plan"][2], res["plan"][1]
+
+    def bifurcation(self, g, engine):
+        return lambda: gm.bifurcation(self.params, self.grids[g], self.n_tr, self.n_pts,
+                                      H_MAX, engine=engine)
+
+    def run(self, key, g):
+        if key.startswith("direct_"):
+            return self.sweep(self.bifurcation(g, "direct"), g, scalar=True)
+        if key.startswith("plan_"):             # the ensemble's plan and forcing tables
+            return self.sweep(lambda: gm_ensemble.Plan(self.params, self.grids[g], H_MAX), g)
+        if key.startswith("ens_nonrt_"):
+            return self.sweep(lambda: self.variant.section(
+                self.params, self.grids[g], self.n_tr, self.n_pts, H_MAX, gm.PAPER_X0,
+                BOUND), g)
+        if key.startswith("ens_"):
+            return self.sweep(self.bifurcation(g, "ensemble"), g)
+        build = c_build_of(key)
+        if build is not None:
+            return self.c_sweep(build[0], int(build[0] == "mvec"), build[1], g)
+        if key == "C":
+            res = c_run(self.cexe["C"], self.p15, gm.PAPER_X0, self.h15, 0,
+                        self.cfg["ens_c_steps"], 1)
+            c, wl, st = res["times"][0]
+            if st != 0:
+                raise RuntimeError("C scalar run diverged")
+            return c, wl, 1, 1
+        if key == "ivp":
+            sol, c, wl = timed_cpu(lambda: solve_rk45(self.ivp_fun, self.span))
+            if sol.status != 0:
+                raise RuntimeError(f"solve_ivp failed: {sol.message}")
+            return c * 1e9 / self.span * self.h15, wl * 1e9 / self.span * self.h15, 1, 1
+        raise ValueError(key)
+
+    def warm_up(self, rows):
+        """Compiles the numba rows (or loads their caches) on 8 omegas."""
+        for key, g, _ in rows:
+            if g is not None and not key.startswith("c"):
+                small = self.grids[g][:8]
+                if key.startswith("direct_"):
+                    gm.bifurcation(self.params, small, 1, 1, H_MAX, engine="direct")
+                elif key.startswith("ens_nonrt_"):
+                    self.variant.section(self.params, small, 1, 1, H_MAX, gm.PAPER_X0,
+                                         BOUND)
+                else:
+                    gm.bifurcation(self.params, small, 1, 1, H_MAX, engine="ensemble")
+
+
+def throughput_rounds(tp, rows, cfg):
+    """Interleaved rounds of the rows and of the plans alone; returns (cpu, wall, lane)
+    {key: [ns per real step, wall ns per real step, ns per computed lane-step]}, other
+    processes' CPU use."""
+    keys = [k for k, _, _ in rows] + [f"plan_{g}" for g, *_ in ENS_GRIDS]
+    grid_of = {k: g for k, g, _ in rows}
+    grid_of.update({f"plan_{g}": g for g, *_ in ENS_GRIDS})
+    cpu = {k: [] for k in keys}
+    wall = {k: [] for k in keys}
+    lane = {k: [] for k in keys}
+    load = OtherLoad()
+    for r in range(cfg["ens_rounds"]):
+        for k in rotated(keys, r):
+            c, wl, real, computed = tp.run(k, grid_of[k])
+            cpu[k].append(c / real)
+            wall[k].append(wl / real)
+            lane[k].append(c / computed)
+        log(f"  round {r + 1}/{cfg['ens_rounds']}: " + ", ".join(
+            f"{k} {cpu[k][-1]:.0f}" for k in keys) + " ns/step/omega")
+    return cpu, wall, lane, load.cores()
+
+
+def time_ensemble(cexe, ens_exe, variant, cfg):
+    """Interleaved rounds of every row of ens_rows(cfg); returns dict(rows, cpu, wall,
+    lane, plans, other, fill, c_plans)."""
+    tp = Throughput(cexe, ens_exe, variant, cfg)
+    rows = ens_rows(cfg)
+    nthreads_max = numba.config.NUMBA_NUM_THREADS
+    numba.set_num_threads(1)
+    try:
+        tp.warm_up(rows)
+        cpu, wall, lane, other = throughput_rounds(tp, rows, cfg)
+    finally:
+        numba.set_num_threads(nthreads_max)
+    return dict(rows=rows, cpu=cpu, wall=wall, lane=lane, plans=tp.plans, other=other,
+                c_plans=tp.c_plans, sizes=(tp.n_tr, tp.n_pts), periods=tp.periods,
+                ivp_span=tp.span, h15=tp.h15)
+
+
+# ---------------------------------------------------------------------------------------
+# agreement and bitwise checks
+def agreement_rows(ens_exe, variant, params, om, ens, direct):
+    """Returns [(label, max abs diff, bitwise, statuses equal, tol)]: numba ensemble vs
+    direct, each C build vs numba, the `_nrt=True` variant vs the shipped ensemble."""
+    n_tr, n_pts, _ = ENS_CHECK
+    codes = {v: k for k, v in STATUS_NAMES.items()}
+    st_ens = np.array([codes[s] for s in ens.status])
+    st_dir = np.array([codes[s] for s in direct.status])
+    rows = []
+
+    def row(label, a, b, sa, sb, tol):
+        d, same_nan = maxdiff(a, b)
+        rows.append((label, d, bool(np.array_equal(a, b, equal_nan=True)),
+                     bool(np.array_equal(sa, sb)) and same_nan, tol))
+
+    row("numba ensemble vs numba direct", ens.points, direct.points, st_ens, st_dir,
+        TOL_ENS_DIRECT)
+    for key in ("tab", "tab256", "tab_numba"):
+        c = ens_c(ens_exe[key]["exe"], 0, 0, params, om, n_tr, n_pts, 0, points=True)
+        row(f"C SIMD {ENS_BUILDS[key][2]} vs numba ensemble", c["points"], ens.points,
+            c["status"], st_ens, TOL_ENS_C)
+    for grouping, what in ((0, "blocks of equal N"), (1, "consecutive blocks")):
+        c = ens_c(ens_exe["mvec"]["exe"], 1, grouping, params, om, n_tr, n_pts, 0,
+                  points=True)
+        row(f"C SIMD libmvec, per-step forcing ({what}) vs numba direct", c["points"],
+            direct.points, c["status"], st_dir, TOL_ENS_DIRECT)
+    if variant is not None:
+        pts, st, _ = variant.section(params, om, n_tr, n_pts, H_MAX, gm.PAPER_X0, BOUND)
+        row("numba variant `_nrt=True` vs numba ensemble (shipped)", pts, ens.points, st,
+            st_ens, 0.0)
+    return rows
+
+
+def same_result(a, b):
+    """(values, statuses) a and b bitwise equal (NaN equal to NaN)."""
+    return bool(np.array_equal(a[0], b[0], equal_nan=True)) and \
+        bool(np.array_equal(a[1], b[1]))
+
+
+def fill_and_threads(params, om, lyap):
+    """`ensemble.section(..., lanes=k)` (and `max_lyapunov`, if lyap) for k in
+    ENS_LANES_CHECK on 1 and 2 threads; returns (all bitwise equal, runs, reference
+    points, reference exponents); leaves the last thread count set."""
+    n_tr, n_pts, _ = ENS_CHECK
+    ref = ref_l = None
+    ok = True
+    runs = 0
+    for nt in sorted({1, min(2, numba.config.NUMBA_NUM_THREADS)}):
+        numba.set_num_threads(nt)
+        for k in ENS_LANES_CHECK:
+            pts, st, _ = gm_ensemble.section(params, om, n_tr, n_pts, H_MAX, gm.PAPER_X0,
+                                             BOUND, lanes=k)
+            runs += 1
+            if ref is None:
+                ref = (pts, st)
+            else:
+                ok &= same_result((pts, st), ref)
+            if lyap:
+                res = gm_ensemble.max_lyapunov(params, om, n_tr, n_pts, H_MAX, gm.PAPER_X0,
+                                               1e-8, BOUND, lanes=k)
+                if ref_l is None:
+                    ref_l = res
+                else:
+                    ok &= same_result(res, ref_l)
+    return ok, runs, ref[0], None if ref_l is None else ref_l[0]
+
+
+def check_ensemble(ens_exe, variant, cfg):
+    """Agreement runs (ENS_CHECK) and the bitwise checks over lanes and threads; returns
+    dict(rows=[(label, max abs diff, bitwise, statuses equal, tol)], lanes=..., lyap=...)."""
+    params = gm.GearParams.paper()
+    n_tr, n_pts, n = ENS_CHECK
+    om = np.linspace(1.0, 3.1, n)
+    nthreads_max = numba.config.NUMBA_NUM_THREADS
+    numba.set_num_threads(min(2, nthreads_max))
+    ens = gm.bifurcation(params, om, n_tr, n_pts, H_MAX, engine="ensemble")
+    direct = gm.bifurcation(params, om, n_tr, n_pts, H_MAX, engine="direct")
+    rows = agreement_rows(ens_exe, variant, params, om, ens, direct)
+    # bitwise independence of the block fill and of the thread count
+    lyap = cfg["ens_thr_lyap"] is not None
+    lanes_ok, runs, ref, ref_l = fill_and_threads(params, om, lyap)
+    lanes_ok &= bool(np.array_equal(ref, ens.points, equal_nan=True))
+    lyap_row = None
+    if lyap:
+        dl = gm.lyapunov_curve(params, om, n_tr, n_pts, H_MAX, engine="direct").lam
+        el = gm.lyapunov_curve(params, om, n_tr, n_pts, H_MAX, engine="ensemble").lam
+        lanes_ok &= bool(np.array_equal(el, ref_l, equal_nan=True))
+        lyap_row = (maxdiff(el, dl)[0], float(np.nanmax(np.abs(dl))))
+    numba.set_num_threads(nthreads_max)
+    return dict(rows=rows, lanes_ok=lanes_ok, lanes_runs=runs, lyap=lyap_row,
+                nan=int(np.isnan(ens.points).any(axis=(1, 2)).sum()))
+
+
+# ---------------------------------------------------------------------------------------
+# thread scaling
+def thread_sweeps(cfg, params, om):
+    """Returns [(key, label, fn)] of the sweeps whose thread scaling is measured."""
+    kinds = [("bif", f"`gm.bifurcation(..., {cfg['ens_thr_bif'][0]}, "
+                     f"{cfg['ens_thr_bif'][1]}, engine=\"ensemble\")`",
+              lambda: gm.bifurcation(params, om, *cfg["ens_thr_bif"], H_MAX,
+                                     engine="ensemble"))]
+    if cfg["ens_thr_lyap"] is not None:
+        kinds.append(("lyap", f"`gm.lyapunov_curve(..., {cfg['ens_thr_lyap'][0]}, "
+                              f"{cfg['ens_thr_lyap'][1]}, engine=\"ensemble\")`",
+                      lambda: gm.lyapunov_curve(params, om, *cfg["ens_thr_lyap"], H_MAX,
+                                                engine="ensemble")))
+    return kinds
+
+
+def time_ens_threads(cfg):
+    """1 vs 2 threads of the ensemble sweeps on the fine grid (wall time); returns dict."""
+    params = gm.GearParams.paper()
+    om = grid("fine")
+    nthreads_max = numba.config.NUMBA_NUM_THREADS
+    kinds = thread_sweeps(cfg, params, om)
+    threads = sorted({1, min(2, nthreads_max)})
+    runs = {(k, nt): [] for k, _, _ in kinds for nt in threads}
+    ref = {}
+    identical = True
+    for k, _, fn in kinds:                    # warm up (compile) on a small grid
+        numba.set_num_threads(threads[-1])
+        if k == "bif":
+            gm.bifurcation(params, om[:8], 1, 1, H_MAX, engine="ensemble")
+        else:
+            gm.lyapunov_curve(params, om[:8], 1, 1, H_MAX, engine="ensemble")
+    load0 = loadavg()
+    for r in range(cfg["ens_thr_rounds"]):
+        for k, _, fn in kinds:
+            for nt in threads:
+                numba.set_num_threads(nt)
+                res, use = timed_wall(fn)
+                runs[(k, nt)].append(use)
+                val = (res.points if k == "bif" else res.lam, tuple(res.status))
+                if k not in ref:
+                    ref[k] = val
+                else:
+                    identical &= bool(np.array_equal(val[0], ref[k][0], equal_nan=True)) \
+                        and val[1] == ref[k][1]
+        log(f"  round {r + 1}/{cfg['ens_thr_rounds']}: " + ", ".join(
+            f"{k}/{nt} {v[-1][0]:.2f} s" for (k, nt), v in runs.items()))
+    numba.set_num_threads(nthreads_max)
+    return dict(kinds=[(k, label) for k, label, _ in kinds], runs=runs, threads=threads,
+                identical=identical, load=(load0, loadavg()))
+
+
+# ---------------------------------------------------------------------------------------
+# the part
+def measure(cfg, exe):
+    """Runs the ensemble part; returns dict(ens_exe, layout_bad, tp, chk, thr, diag, load0,
+    load1, elapsed)."""
+    t0 = time.perf_counter()
+    load0 = loadavg()
+    log("ensemble: building bench/gear_ensemble.c ...")
+    ens_exe = build_ensemble_c()
+    layout_bad = c_layout(ens_exe["tab"]["exe"])
+    variant = V.EnsembleVariant(_nrt=True) if cfg["ens_variant"] else None
+    log("ensemble: agreement and bitwise checks ...")
+    chk = check_ensemble(ens_exe, variant, cfg)
+    log("ensemble: timing the sweeps (1 thread, interleaved rounds) ...")
+    tp = time_ensemble(exe, ens_exe, variant, cfg)
+    log("ensemble: thread scaling (1 vs 2 threads) ...")
+    thr = time_ens_threads(cfg)
+    diag = None
+    if cfg["ens_variant"]:
+        log("ensemble: IR diagnostics of the block kernel ...")
+        diag = llvm.ensemble_diagnostics(variant)
+    return dict(ens_exe=ens_exe, layout_bad=layout_bad, tp=tp, chk=chk, thr=thr, diag=diag,
+                load0=load0, load1=loadavg(), elapsed=time.perf_counter() - t0)
+
+
+def failures(res):
+    """Returns the failed checks of measure()'s results."""
+    out = []
+    if res["layout_bad"]:
+        out.append("gear_ensemble.c layout differs from gearmodel.model.layout")
+    for label, d, bw, st, tol in res["chk"]["rows"]:
+        if not st or (d > tol if tol > 0 else not bw):
+            out.append(f"{label}: max diff {d:.2e} (tolerance {tol:g}), statuses "
+                       f"equal {st}")
+    if not res["chk"]["lanes_ok"]:
+        out.append("ensemble results depend on the block fill (lanes) or threads")
+    if not res["thr"]["identical"]:
+        out.append("ensemble sweep results depend on the thread count")
+    for g, *_ in ENS_GRIDS:
+        pl = res["tp"]["plans"][g]
+        # the C equal-N grouping packs blocks differently from the numba plan (blocks of
+        # mixed N); both must take the same real steps
+        for (key, grouping, gg), cp in res["tp"]["c_plans"].items():
+            if gg == g and cp[2] != pl["real"]:
+                out.append(f"C block plan ({key}, {g} grid) takes other steps than "
+                           f"gearmodel.model.ensemble.Plan: {cp[2]} vs {pl['real']}")
+    return out
