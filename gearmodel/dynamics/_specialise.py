@@ -38,8 +38,26 @@ TEMPLATE_MODULES = (_rk4, _lyapunov, _sweep)
 
 
 def copy_function(f, qualname, globals_):
-    """Returns a new function with ``f``'s code and ``globals_``, named ``qualname`` (the
-    name numba keys its disk cache by)."""
+    """Returns a new function with ``f``'s code and ``globals_``, named ``qualname``.
+
+    ``qualname`` is the name numba keys its disk cache by, so copies with different names
+    never share a cached kernel.
+
+    Parameters
+    ----------
+    f : function
+        A plain Python function (a template, or an ``@njit`` function's ``py_func``).
+    qualname : str
+        The copy's ``__qualname__``.
+    globals_ : dict
+        The globals the copy runs with (for the kernels, one namespace binding ``rhs``,
+        ``jac`` and every template, so the copies call each other).
+
+    Returns
+    -------
+    function
+        A copy with ``f``'s code, name, defaults, closure, module and docstring.
+    """
     g = types.FunctionType(f.__code__, globals_, f.__name__, f.__defaults__, f.__closure__)
     g.__qualname__ = qualname
     g.__module__ = f.__module__
@@ -129,16 +147,50 @@ def _as_called(f, suffix, cacheable):
 
 @lru_cache(maxsize=None)
 def kernels(rhs, jac=None):
-    """Returns a namespace of every kernel template compiled for ``rhs`` (and ``jac``):
-    ``kernels(rhs).run(...)`` is ``_rk4._run`` calling ``rhs``. Compiled lazily, once
-    per process and pair; cached on disk when ``rhs`` and ``jac`` live in source files."""
+    """Returns a namespace of every kernel template compiled for ``rhs`` (and ``jac``).
+
+    ``kernels(rhs).run(...)`` is ``_rk4._run`` calling ``rhs``. Compiled lazily (numba
+    compiles each kernel at its first call), once per process and pair (memoised by
+    ``functools.lru_cache``); cached on disk when ``rhs`` and ``jac`` live in source files.
+
+    Parameters
+    ----------
+    rhs : numba ``@njit`` function
+        Right-hand side ``rhs(t, x, p, out)``.
+    jac : numba ``@njit`` function or None, optional
+        Jacobian ``jac(t, x, p, J)``; None (default) for the kernels that need none.
+
+    Returns
+    -------
+    types.SimpleNamespace
+        One numba dispatcher per template, named without its leading underscore (``run``,
+        ``advance``, ``benettin``, ``qr_spectrum``, ``sweep_run``, ``sweep_benettin``, ...).
+    """
     return compile_kernels(rhs, jac)
 
 
 def compile_kernels(rhs, jac=None, cache=None):
-    """Returns a fresh namespace of the kernels for ``rhs`` and ``jac`` (see
-    :func:`kernels`, which memoises this); ``cache=False`` never touches numba's disk
-    cache (the benchmark's variants), ``None`` caches when the functions can be."""
+    """Returns a fresh namespace of the kernels for ``rhs`` and ``jac`` (see :func:`kernels`).
+
+    :func:`kernels` memoises this; call it directly for a new, unshared set (the
+    benchmark's variants).
+
+    Parameters
+    ----------
+    rhs : numba ``@njit`` function
+        Right-hand side ``rhs(t, x, p, out)``.
+    jac : numba ``@njit`` function or None, optional
+        Jacobian ``jac(t, x, p, J)`` (default None).
+    cache : bool or None, optional
+        None (default): cache on disk when the functions can be (both live in source
+        files); False: never touch numba's disk cache; True: as None (it cannot make
+        uncacheable functions cacheable).
+
+    Returns
+    -------
+    types.SimpleNamespace
+        One numba dispatcher per template, as for :func:`kernels`.
+    """
     suffix, cacheable = _tag(rhs, jac)
     if cache is not None:
         cacheable = cacheable and bool(cache)

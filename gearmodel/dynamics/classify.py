@@ -20,9 +20,18 @@ REGIMES = ("period-1", "period-n", "quasi-periodic", "chaotic", "aperiodic", "di
 
 @dataclass(frozen=True)
 class Regime:
-    """label: "period-1", "period-n", "quasi-periodic", "chaotic", "aperiodic" or
-    "diverged"; period: n for a periodic orbit (else 0); n_distinct: number of distinct
-    points within the tolerance (capped at the number of samples)."""
+    """A dynamical regime, as returned by :func:`classify`.
+
+    Attributes
+    ----------
+    label : str
+        "period-1", "period-n", "quasi-periodic", "chaotic", "aperiodic" or "diverged"
+        (one of :data:`REGIMES`).
+    period : int
+        n for a periodic orbit, else 0.
+    n_distinct : int
+        Number of distinct points within the tolerance (capped at the number of samples).
+    """
     label: str
     period: int
     n_distinct: int
@@ -78,8 +87,23 @@ def _count_distinct(pts, tol):
 
 
 def count_distinct(points, tol):
-    """Returns the number of points that differ from every earlier kept point by > tol
-    (max-norm; greedy clustering)."""
+    """Returns the number of points that differ from every earlier kept point by > ``tol``.
+
+    Greedy clustering in the max-norm: a point is kept when it is farther than ``tol`` from
+    every point kept before it. A NaN difference counts as far.
+
+    Parameters
+    ----------
+    points : array_like, shape (n,) or (n, d)
+        The points, in order (a 1-D array is one coordinate).
+    tol : float
+        Distance in the max-norm, in the units of ``points``, >= 0 (not checked).
+
+    Returns
+    -------
+    int
+        The number of kept points, between 0 and n.
+    """
     pts = np.asarray(points, dtype=np.float64)
     if pts.ndim == 1:
         pts = pts[:, None]
@@ -91,7 +115,42 @@ def classify(points, status="ok", lyapunov=None, rtol=1e-4, atol=1e-6, max_perio
     """Returns the :class:`Regime` of a stroboscopic sequence ``points`` (n,) or (n, d).
 
     The tolerance is ``atol + rtol * (size of the attractor)`` in the max-norm, where the
-    size is the largest peak-to-peak range over the coordinates.
+    size is the largest peak-to-peak range over the coordinates. The sequence is period-n for
+    the smallest ``n <= max_period`` with ``|P[k+n] - P[k]| <= tol`` for every k; otherwise it
+    is chaotic when ``lyapunov > chaos_threshold``, quasi-periodic when not, and "aperiodic"
+    when no exponent is given. NaN in the points, or a status other than "ok", gives
+    "diverged".
+
+    Parameters
+    ----------
+    points : array_like, shape (n,) or (n, d)
+        Stroboscopic samples in time order, ``n >= 2`` (a 1-D array is one coordinate).
+    status : str, optional
+        Status of the trajectory (default "ok"); any other value gives "diverged".
+    lyapunov : float or None, optional
+        Maximal Lyapunov exponent of the same trajectory (per unit time), separating chaos
+        from quasi-periodicity; None (default) or NaN: "aperiodic".
+    rtol : float, optional
+        Tolerance relative to the attractor's size, >= 0 (default 1e-4).
+    atol : float, optional
+        Absolute tolerance in the units of ``points``, >= 0 (default 1e-6).
+    max_period : int, optional
+        Largest period tested, >= 1 (default 32; at most ``n - 1`` are tested).
+    chaos_threshold : float, optional
+        Exponent above which an aperiodic sequence is chaotic (default 5e-3).
+
+    Returns
+    -------
+    Regime
+        The label, the period (0 if not periodic) and the number of distinct points.
+
+    Raises
+    ------
+    ValueError
+        If ``points`` holds fewer than 2 samples or has more than 2 dimensions, or
+        ``max_period < 1``.
+    TypeError
+        If ``max_period`` is not an integer.
     """
     pts = np.asarray(points, dtype=np.float64)
     if pts.ndim == 1:

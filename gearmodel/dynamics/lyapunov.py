@@ -42,19 +42,57 @@ def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
                  renorm_time=1.0, bound=BOUND, noise=None, noise_offset=0):
     """Returns the maximal Lyapunov exponent (per unit time) of ``rhs`` from ``x0``.
 
-    Method: Benettin et al. (1980), two nearby trajectories advanced by the same RK4 steps,
-    separation renormalised to ``d0`` every ``renorm_time``; the exponent is the mean
-    logarithmic growth rate. With ``jac`` given, the QR method with one tangent vector is
-    used instead (the linearised flow, no finite-separation bias). NaN if the trajectory
-    diverges.
+    Method: Benettin et al. (1980), two nearby trajectories advanced by the same RK4 steps
+    and the same noise, the separation renormalised to ``d0`` every ``renorm_time``; the
+    exponent is the mean logarithmic growth rate. With ``jac`` given, the QR method with one
+    tangent vector is used instead (:func:`lyapunov_spectrum` with ``k=1``: the linearised
+    flow, no finite-separation bias).
 
     Parameters
     ----------
-    rhs, jac : numba functions ``rhs(t, x, p, out)``, ``jac(t, x, p, J)``
-    x0 : initial state; p : float64 parameters; h : RK4 step
-    n_transient : steps discarded first; n_steps : steps averaged over
-    t0 : initial time (0.0); d0 : initial separation (1e-8); renorm_time : 1.0
-    bound : divergence bound (1e8); noise, noise_offset : optional noise source
+    rhs : numba ``@njit`` function
+        Right-hand side ``rhs(t, x, p, out)``.
+    x0 : array_like, shape (dim,)
+        Initial state, finite (copied).
+    p : array_like, shape (n_params,)
+        Float64 parameter vector (copied).
+    h : float
+        RK4 step, finite and > 0.
+    n_transient : int
+        Steps discarded first, >= 0; the companion starts after them.
+    n_steps : int
+        Steps averaged over, >= 1.
+    jac : numba ``@njit`` function or None, optional
+        Jacobian ``jac(t, x, p, J)`` writing d(dx/dt)/dx into the (dim, dim) ``J``; given, the
+        QR method is used and ``d0`` is ignored. None (default): Benettin's method, which needs
+        no Jacobian and so suits non-smooth systems.
+    t0 : float, optional
+        Initial time, finite (default 0.0).
+    d0 : float, optional
+        Initial separation of the companion, > 0 (default :data:`D0` = 1e-8); it starts at
+        ``x + d0 / sqrt(dim)`` in every component.
+    renorm_time : float, optional
+        Time between renormalisations, > 0 (default 1.0), rounded to a whole number of
+        steps (at least one).
+    bound : float, optional
+        Divergence bound on every ``|x_i|``, > 0 (default 1e8).
+    noise : noise source or None, optional
+        Optional perturbation seen by both trajectories (see :func:`integrate`).
+    noise_offset : int, optional
+        Index in ``p`` of the first noise slot (default 0).
+
+    Returns
+    -------
+    float
+        The exponent, per unit time of ``rhs``; NaN if the trajectory diverges or no
+        renormalisation interval completes within ``n_steps``.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` (or ``jac``) is not a numba function or a scalar has the wrong type.
+    ValueError
+        If ``p`` or ``x0`` is invalid or a scalar is outside its range.
     """
     if jac is not None:
         return float(lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=t0,
@@ -89,7 +127,51 @@ def lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=0.0, k=None,
 
     Method: QR / Gram-Schmidt re-orthonormalisation of the tangent vectors advanced with the
     variational equations dQ/dt = J(t, x) Q (Benettin et al. 1980; Shimada & Nagashima
-    1979), by the same RK4 steps as the state. NaN everywhere if the trajectory diverges.
+    1979), by the same RK4 steps as the state.
+
+    Parameters
+    ----------
+    rhs : numba ``@njit`` function
+        Right-hand side ``rhs(t, x, p, out)``.
+    jac : numba ``@njit`` function
+        Jacobian ``jac(t, x, p, J)``, writing d(dx/dt)/dx into the (dim, dim) array ``J``.
+    x0 : array_like, shape (dim,)
+        Initial state, finite (copied).
+    p : array_like, shape (n_params,)
+        Float64 parameter vector (copied).
+    h : float
+        RK4 step, finite and > 0.
+    n_transient : int
+        Steps of the state alone before the tangent vectors start, >= 0.
+    n_steps : int
+        Steps averaged over, >= 1.
+    t0 : float, optional
+        Initial time, finite (default 0.0).
+    k : int or None, optional
+        Number of exponents, ``1 <= k <= dim``; None (default): all ``dim``.
+    renorm_time : float, optional
+        Time between re-orthonormalisations, > 0 (default 1.0), rounded to a whole number of
+        steps (at least one).
+    bound : float, optional
+        Divergence bound on every ``|x_i|``, > 0 (default 1e8).
+    noise : noise source or None, optional
+        Optional perturbation (see :func:`integrate`).
+    noise_offset : int, optional
+        Index in ``p`` of the first noise slot (default 0).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        The exponents per unit time, largest first; NaN everywhere if the trajectory diverges
+        or no re-orthonormalisation interval completes.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` or ``jac`` is not a numba function or a scalar has the wrong type.
+    ValueError
+        If ``p`` or ``x0`` is invalid, ``k`` is not between 1 and ``dim`` or a scalar is
+        outside its range.
     """
     check_rhs("rhs", rhs)
     check_rhs("jac", jac)

@@ -12,7 +12,17 @@ import numpy as np
 
 #: an empty block: "no perturbation", seen by the kernels as a zero-row array
 def empty_block(width=1):
-    """Returns a (0, width) float64 array, the kernels' "no noise" marker."""
+    """Returns a (0, width) float64 array, the kernels' "no noise" marker.
+
+    Parameters
+    ----------
+    width : int, optional
+        Number of columns (default 1); values below 1 give 1.
+
+    Returns
+    -------
+    numpy.ndarray, shape (0, max(width, 1)), float64
+    """
     return np.zeros((0, max(int(width), 1)))
 
 
@@ -21,6 +31,24 @@ class ArrayNoise:
 
     Steps past the end of the array see its last row (so a single row is a constant,
     per-run perturbation).
+
+    Parameters
+    ----------
+    values : array_like, shape (n_steps, width)
+        Row ``i`` is loaded into ``p[noise_offset:]`` before step ``i``; non-empty and
+        finite (copied to a C-contiguous float64 array).
+
+    Attributes
+    ----------
+    values : numpy.ndarray, shape (n_steps, width)
+        The rows.
+    width : int
+        Number of noise slots per step.
+
+    Raises
+    ------
+    ValueError
+        If ``values`` is not a non-empty 2-D array or is not finite.
     """
 
     def __init__(self, values):
@@ -33,12 +61,41 @@ class ArrayNoise:
         self.width = a.shape[1]
 
     def block(self, i_start, i_end):
+        """Returns the rows of steps ``i_start .. i_end - 1`` (past the end: the last row).
+
+        Parameters
+        ----------
+        i_start : int
+            First step, >= 0.
+        i_end : int
+            One past the last step, >= ``i_start``.
+
+        Returns
+        -------
+        numpy.ndarray, shape (i_end - i_start, width), float64
+            A new C-contiguous array.
+        """
         idx = np.minimum(np.arange(i_start, i_end), self.values.shape[0] - 1)
         return np.ascontiguousarray(self.values[idx])
 
 
 def segments(i_start, i_end, chunk):
-    """Yields ``(a, b)`` pairs covering ``[i_start, i_end)`` in pieces of at most ``chunk``."""
+    """Yields ``(a, b)`` pairs covering ``[i_start, i_end)`` in pieces of at most ``chunk``.
+
+    Parameters
+    ----------
+    i_start : int
+        First step.
+    i_end : int
+        One past the last step; nothing is yielded when ``i_end <= i_start``.
+    chunk : int
+        Largest piece, >= 1 (not checked).
+
+    Yields
+    ------
+    a, b : int
+        ``i_start <= a < b <= i_end``, ``b - a <= chunk``, in increasing order.
+    """
     a = i_start
     while a < i_end:
         b = min(a + chunk, i_end)

@@ -77,12 +77,58 @@ def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="
                        t0=0.0, bound=BOUND, noises=None, noise_offset=0):
     """Returns ``(points, status, h)``: stroboscopic samples of every parameter row.
 
-    ``points`` has shape (n_rows, n_points, dim): row ``j`` holds the states at
-    ``t0 + k * periods[j]`` for ``k = n_transient, ...`` (see
-    :func:`gearmodel.dynamics.integrate.stroboscopic` for ``mode``); NaN after a divergence.
-    ``status`` is a list of status strings, ``h`` the step used per row. Rows run in
-    parallel (Python threads over GIL-free kernels); ``noises`` is ``None`` or one noise
-    source per row.
+    Row ``j`` is the stroboscopic map of :func:`gearmodel.dynamics.integrate.stroboscopic`
+    (fixed-step RK4) with parameters ``P[j]`` and period ``periods[j]``. Rows run in parallel
+    (Python threads over GIL-free kernels, :func:`gearmodel.dynamics.threads.strided`); a
+    row's result does not depend on the other rows or on the thread count.
+
+    Parameters
+    ----------
+    rhs : numba ``@njit`` function
+        Right-hand side ``rhs(t, x, p, out)``.
+    X0 : array_like, shape (dim,) or (n_rows, dim)
+        One initial state for every row, or one per row; finite (copied).
+    P : array_like, shape (n_rows, n_params)
+        One parameter vector per row, ``n_rows >= 1`` (copied).
+    periods : array_like, shape (n_rows,)
+        Forcing period of each row, > 0 and >= ``h_max``.
+    n_transient : int
+        Periods integrated before the first sample, >= 0 (every row).
+    n_points : int
+        Samples per row, >= 1.
+    h_max : float
+        Largest allowed step, ``0 < h_max <= min(periods)``.
+    mode : {"exact", "nearest"}, optional
+        The schedule of :func:`gearmodel.dynamics.integrate.schedule` (default "exact").
+    t0 : float, optional
+        Initial time, finite (default 0.0).
+    bound : float, optional
+        Divergence bound on every ``|x_i|``, > 0 (default 1e8).
+    noises : sequence of noise sources or None, optional
+        None (default) or one source per row, all of one ``width``; a source with a
+        ``fill(i_start, i_end, out)`` method fills the shared buffer in place, others give
+        ``block(i_start, i_end)``.
+    noise_offset : int, optional
+        Index in each row of ``P`` of the first noise slot (default 0).
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n_rows, n_points, dim)
+        Row ``j`` holds the states at ``t0 + k * periods[j]`` for ``k = n_transient, ...``;
+        NaN after a divergence.
+    status : list of str, length n_rows
+        "ok" or why the row diverged.
+    h : numpy.ndarray, shape (n_rows,)
+        The step used per row.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` is not a numba function or a scalar has the wrong type.
+    ValueError
+        If ``P`` is not a non-empty 2-D array, ``X0`` does not match it or is not finite,
+        ``periods`` has not one value per row, ``noises`` has not one source per row, or a
+        scalar is outside its range.
     """
     check_rhs("rhs", rhs)
     X, Pm = _rows("X0", X0, P)
@@ -117,9 +163,54 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
                        bound=BOUND, noises=None, noise_offset=0):
     """Returns ``(lam, status)``: Benettin's maximal exponent for every parameter row.
 
-    Row ``j`` uses step ``H[j]``, discards ``n_transient[j]`` steps, averages over the
-    next ``n_steps[j]`` and renormalises every ``renorm[j]`` steps (integers or arrays).
-    NaN where a row diverged. Rows run in parallel (Python threads over GIL-free kernels).
+    Method: Benettin et al. (1980), as :func:`gearmodel.dynamics.lyapunov.max_lyapunov`
+    without a Jacobian, with RK4 steps. Rows run in parallel (Python threads over GIL-free
+    kernels); a row's result does not depend on the other rows or on the thread count.
+
+    Parameters
+    ----------
+    rhs : numba ``@njit`` function
+        Right-hand side ``rhs(t, x, p, out)``.
+    X0 : array_like, shape (dim,) or (n_rows, dim)
+        One initial state for every row, or one per row; finite (copied).
+    P : array_like, shape (n_rows, n_params)
+        One parameter vector per row, ``n_rows >= 1`` (copied).
+    H : float or array_like, shape (n_rows,)
+        RK4 step of each row (broadcast), finite and > 0.
+    n_transient : int or array_like of int, shape (n_rows,)
+        Steps discarded before the companion starts, >= 0.
+    n_steps : int or array_like of int, shape (n_rows,)
+        Steps averaged over, >= 1.
+    renorm : int or array_like of int, shape (n_rows,)
+        Steps between renormalisations, >= 1.
+    t0 : float, optional
+        Initial time, finite (default 0.0).
+    d0 : float, optional
+        Initial separation of the companion, > 0 (default 1e-8; not checked).
+    bound : float, optional
+        Divergence bound on every ``|x_i|``, > 0 (default 1e8; not checked).
+    noises : sequence of noise sources or None, optional
+        None (default) or one source per row, all of one ``width``; both trajectories of a
+        row see the same noise.
+    noise_offset : int, optional
+        Index in each row of ``P`` of the first noise slot (default 0).
+
+    Returns
+    -------
+    lam : numpy.ndarray, shape (n_rows,)
+        Exponents per unit time; NaN where a row diverged or completed no renormalisation
+        interval.
+    status : list of str, length n_rows
+        "ok" or why the row diverged.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` is not a numba function or ``t0`` is not a real number.
+    ValueError
+        If ``P`` or ``X0`` is invalid, ``H`` is not finite and > 0, ``n_transient < 0``,
+        ``n_steps < 1`` or ``renorm < 1`` for some row, or ``noises`` has not one source per
+        row.
     """
     check_rhs("rhs", rhs)
     X, Pm = _rows("X0", X0, P)

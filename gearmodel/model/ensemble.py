@@ -48,7 +48,18 @@ NC = 18
 
 
 def supported(p):
-    """Returns None if the ensemble path can run ``p``, else the reason it cannot."""
+    """Returns None if the ensemble path can run ``p``, else the reason it cannot.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model.
+
+    Returns
+    -------
+    str or None
+        Why not (perturbed model, "nearest" sampling, non-integer tooth numbers), or None.
+    """
     if p.perturbed:
         return "random perturbations break the periodicity of the forcing"
     if p.sampling != "exact":
@@ -59,7 +70,19 @@ def supported(p):
 
 
 def constants(p):
-    """Returns the float64 constant vector of the block kernels for GearParams ``p``."""
+    """Returns the float64 constant vector of the block kernels for GearParams ``p``.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (read through ``p.pack(1.0)``: no constant depends on the frequency).
+
+    Returns
+    -------
+    numpy.ndarray, shape (NC,), float64
+        Damping ratios, stiffness ratios, static forces, the mesh sign and ``d_F``, at the
+        ``C_*`` indices of this module.
+    """
     pk = p.pack(1.0)
     c = np.zeros(NC)
     c[C_GPY], c[C_GPX] = pk[L.G_PY] + pk[L.D_PY], pk[L.G_PX] + pk[L.D_PX]
@@ -470,9 +493,35 @@ def _buffers():
 
 
 class Plan:
-    """Frequencies in blocks of LANES, sorted by their number of steps per period N (so
-    a block's lanes need about the same number of steps), with one forcing table per
-    distinct N, all in one array (``rows``; frequency j starts at row ``offs[j]``)."""
+    """Frequencies in blocks of LANES, sorted by their number of steps per period N.
+
+    So a block's lanes need about the same number of steps; with one forcing table per
+    distinct N, all in one array (``rows``; frequency j starts at row ``offs[j]``).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model, one :func:`supported` accepts.
+    omegas : numpy.ndarray, shape (n,), float64
+        Mesh frequencies w_h*, > 0.
+    h_max : float
+        Largest RK4 step, ``0 < h_max <= 2 pi / max(omegas)``; the step rule of
+        :func:`gearmodel.dynamics.step_sizes`, so both engines take the same steps.
+    lanes : int, optional
+        Frequencies per block, ``1 <= lanes <= LANES`` (default :data:`LANES`); fewer
+        leave blocks padded (results do not depend on it).
+
+    Attributes
+    ----------
+    H : numpy.ndarray, shape (n,)
+        RK4 step of each frequency.
+    N : numpy.ndarray, shape (n,), int64
+        Steps per mesh period.
+    blocks : numpy.ndarray, shape (n_blocks, LANES), int64
+        Frequency indices, costly blocks first (a padded block repeats its last index).
+    rows : numpy.ndarray, shape (sum of 2 N over distinct N, 7)
+        The forcing tables.
+    """
 
     def __init__(self, p, omegas, h_max, lanes=LANES):
         T = 2.0 * np.pi / omegas
@@ -507,15 +556,54 @@ class Plan:
         self.literal = p.eccentric == "literal"
 
     def args(self):
+        """Returns the plan's arguments of the block kernels, in their order.
+
+        Returns
+        -------
+        tuple
+            ``(blocks, N, offs, rows, g1, g2, W2, H, c, c_p, literal, z1, z2, tpass, pk)``.
+        """
         return (self.blocks, self.N, self.offs, self.rows, self.g1, self.g2, self.W2,
                 self.H, self.c, self.c_p, self.literal, self.z1, self.z2, self.tpass,
                 self.pk)
 
 
 def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
-    """Returns ``(points (n, n_points, 10), status codes (n,), h (n,))`` of the ensemble
-    path (arguments validated by the caller). ``lanes`` <= LANES fills blocks only that
-    far (to check that results do not depend on the block fill)."""
+    """Returns ``(points (n, n_points, 10), status codes (n,), h (n,))`` of the ensemble path.
+
+    Fixed-step RK4 (Hairer, Nørsett & Wanner 1993, sect. II.1) on tabulated forcing, lanes
+    of frequencies in lock-step (the module docstring). The arguments are validated by the
+    caller (:func:`gearmodel.bifurcation`).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model, one :func:`supported` accepts.
+    omegas : numpy.ndarray, shape (n,), float64
+        Mesh frequencies w_h*, > 0.
+    n_transient : int
+        Mesh periods before the first sample, >= 0.
+    n_points : int
+        Samples per frequency, >= 1.
+    h_max : float
+        Largest RK4 step, ``0 < h_max <= 2 pi / max(omegas)``.
+    x0 : array_like, shape (10,)
+        Initial state, in backlash units.
+    bound : float
+        Divergence bound on every ``|x_i|``, > 0.
+    lanes : int, optional
+        ``lanes <= LANES`` fills blocks only that far (to check that results do not depend
+        on the block fill); default :data:`LANES`.
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n, n_points, 10)
+        The states after ``(n_transient + k) N_j`` steps; NaN after a divergence.
+    status : numpy.ndarray, shape (n,), int64
+        Status codes (keys of :data:`gearmodel.dynamics.STATUS_NAMES`).
+    h : numpy.ndarray, shape (n,)
+        The step of each frequency.
+    """
     plan = Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
@@ -526,8 +614,40 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
 
 
 def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=LANES):
-    """Returns ``(lam (n,), status codes (n,))`` of the ensemble path (Benettin,
-    renormalising every mesh period; arguments validated by the caller)."""
+    """Returns ``(lam (n,), status codes (n,))`` of the ensemble path.
+
+    Benettin et al. (1980), renormalising every mesh period, on the lanes of
+    :func:`section`. The arguments are validated by the caller
+    (:func:`gearmodel.lyapunov_curve`).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model, one :func:`supported` accepts.
+    omegas : numpy.ndarray, shape (n,), float64
+        Mesh frequencies w_h*, > 0.
+    n_transient : int
+        Mesh periods before the companion starts, >= 0.
+    n_periods : int
+        Mesh periods averaged over (one renormalisation each), >= 1.
+    h_max : float
+        Largest RK4 step, ``0 < h_max <= 2 pi / max(omegas)``.
+    x0 : array_like, shape (10,)
+        Initial state, in backlash units.
+    d0 : float
+        Initial separation of the companion, > 0.
+    bound : float
+        Divergence bound on every ``|x_i|``, > 0.
+    lanes : int, optional
+        Frequencies per block, ``<= LANES`` (default :data:`LANES`), as for :func:`section`.
+
+    Returns
+    -------
+    lam : numpy.ndarray, shape (n,)
+        Maximal exponents per unit dimensionless time; NaN where diverged.
+    status : numpy.ndarray, shape (n,), int64
+        Status codes (keys of :data:`gearmodel.dynamics.STATUS_NAMES`).
+    """
     plan = Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)

@@ -35,19 +35,55 @@ _TWO_PI = 2.0 * math.pi
 
 @njit(cache=True, inline="always", error_model="numpy")
 def dead_zone(u):
-    """Returns f(u) of eq. (2) with half-width 1: u - 1 above 1, u + 1 below -1, else 0."""
+    """Returns f(u) of eq. (2) with half-width 1: u - 1 above 1, u + 1 below -1, else 0.
+
+    Parameters
+    ----------
+    u : float
+        A relative displacement, in backlash units.
+
+    Returns
+    -------
+    float
+    """
     return u - min(1.0, max(-1.0, u))
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def dead_zone_slope(u):
-    """Returns f'(u): 1 outside the dead zone, 0 inside (the kinks at |u| = 1 count as 0)."""
+    """Returns f'(u): 1 outside the dead zone, 0 inside (the kinks at |u| = 1 count as 0).
+
+    Parameters
+    ----------
+    u : float
+        A relative displacement, in backlash units.
+
+    Returns
+    -------
+    float
+        1.0 or 0.0.
+    """
     return 1.0 if abs(u) > 1.0 else 0.0
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def friction_coefficient(t, theta, p):
-    """Returns mu(t): 0, the Coulomb law (eq. 6) or the smoothed Coulomb law (eq. 7)."""
+    """Returns mu(t): 0, the Coulomb law (eq. 6) or the smoothed Coulomb law (eq. 7).
+
+    Parameters
+    ----------
+    t : float
+        Dimensionless time (used when ``p[T_PASS] > 0``: Omega_p = span / t_pass).
+    theta : float
+        Mesh phase, rad (used otherwise: one base pitch per mesh period).
+    p : numpy.ndarray, shape (NP,), float64
+        The packed parameters (:mod:`gearmodel.model.layout`, :meth:`GearParams.pack`).
+        The law is ``p[FRICTION]`` (0 none, 1 Coulomb, 2 smoothed).
+
+    Returns
+    -------
+    float
+    """
     law = p[L.FRICTION]
     if law == 0.0:
         return 0.0
@@ -79,7 +115,20 @@ def friction_coefficient(t, theta, p):
 
 @njit(cache=True, inline="always", error_model="numpy")
 def mesh_stiffness(theta, p):
-    """Returns the time-varying mesh stiffness ratio eta(t) (eta_11 = eta_22 = eta_33)."""
+    """Returns the time-varying mesh stiffness ratio eta(t) (eta_11 = eta_22 = eta_33).
+
+    Parameters
+    ----------
+    theta : float
+        Mesh phase, rad.
+    p : numpy.ndarray, shape (NP,), float64
+        The packed parameters (:mod:`gearmodel.model.layout`, :meth:`GearParams.pack`).
+        ``p[KW_MODE]`` 0: k_w is an amplitude; 1: a phase (module docstring).
+
+    Returns
+    -------
+    float
+    """
     eps = p[L.EPS] + p[L.D_EPS]
     if p[L.KW_MODE] == 0.0:
         return p[L.ETA_H] * (1.0 - (eps + p[L.K_W]) * math.cos(theta))
@@ -88,14 +137,42 @@ def mesh_stiffness(theta, p):
 
 @njit(cache=True, inline="always", error_model="numpy")
 def mesh_phase(t, p):
-    """Returns (theta, W2): the perturbed mesh phase and the squared perturbed frequency."""
+    """Returns (theta, W2): the perturbed mesh phase and the squared perturbed frequency.
+
+    Parameters
+    ----------
+    t : float
+        Dimensionless time.
+    p : numpy.ndarray, shape (NP,), float64
+        The packed parameters (:mod:`gearmodel.model.layout`, :meth:`GearParams.pack`).
+
+    Returns
+    -------
+    theta : float
+        ``(w + d_w) t + phi``, rad.
+    W2 : float
+        ``(w + d_w)^2``.
+    """
     w = p[L.OMEGA] + p[L.D_OMEGA]
     return w * t + p[L.PHI], w * w
 
 
 @njit(cache=True, inline="always", fastmath={"contract"}, error_model="numpy")
 def gear_rhs(t, x, p, out):
-    """Writes dx/dt of the gear model (eqs. 10-19, readings from ``p``) into ``out``."""
+    """Writes dx/dt of the gear model (eqs. 10-19, readings from ``p``) into ``out``.
+
+    Parameters
+    ----------
+    t : float
+        Dimensionless time.
+    x : numpy.ndarray, shape (10,), float64
+        State in backlash units (:data:`gearmodel.model.layout.STATE_NAMES`).
+    p : numpy.ndarray, shape (NP,), float64
+        The packed parameters (:mod:`gearmodel.model.layout`, :meth:`GearParams.pack`).
+        The noise slots are filled by the engine before each step.
+    out : numpy.ndarray, shape (10,), float64
+        Receives dx/dt.
+    """
     theta, w2 = mesh_phase(t, p)
     eta = mesh_stiffness(theta, p)
     mu = friction_coefficient(t, theta, p)
@@ -152,6 +229,17 @@ def gear_jac(t, x, p, J):
     dead-zone kinks |u| = 1 (a set crossed in isolated instants), where the inner slope 0
     is used. The trace is -2 (sum of the damping ratios) + 2 mu(t) g_h3, so the exponents
     sum to its time average (a test checks it).
+
+    Parameters
+    ----------
+    t : float
+        Dimensionless time.
+    x : numpy.ndarray, shape (10,), float64
+        State in backlash units.
+    p : numpy.ndarray, shape (NP,), float64
+        The packed parameters (:mod:`gearmodel.model.layout`, :meth:`GearParams.pack`).
+    J : numpy.ndarray, shape (10, 10), float64
+        Receives the Jacobian (every entry is written).
     """
     theta, _ = mesh_phase(t, p)
     eta = mesh_stiffness(theta, p)

@@ -21,8 +21,19 @@ from . import layout as L
 
 
 def root_sequence(seed):
-    """Returns a fresh SeedSequence for ``seed`` (None: new OS entropy; an int; or a
-    SeedSequence, copied so that spawning does not mutate the caller's object)."""
+    """Returns a fresh SeedSequence for ``seed``.
+
+    Parameters
+    ----------
+    seed : None, int or numpy.random.SeedSequence
+        None: new OS entropy; an integer >= 0; or a SeedSequence, copied so that spawning
+        does not mutate the caller's object (not checked here: see
+        :func:`gearmodel.dynamics.checks.seed`).
+
+    Returns
+    -------
+    numpy.random.SeedSequence
+    """
     if isinstance(seed, np.random.SeedSequence):
         return np.random.SeedSequence(seed.entropy, spawn_key=seed.spawn_key,
                                       pool_size=seed.pool_size)
@@ -33,7 +44,31 @@ class Perturbation:
     """Noise source (see :mod:`gearmodel.dynamics.noise`) of one gear trajectory.
 
     ``width`` is 11: the ten deltas in the order of :data:`gearmodel.model.layout.SIGMA_FIELDS`
-    followed by the phase offset ``phi``.
+    followed by the phase offset ``phi``. In "per_run" mode the ten deltas are drawn once,
+    when the object is made, and ``phi`` is 0.
+
+    Parameters
+    ----------
+    params : GearParams
+        Gives the standard deviations ``sigma_*`` and ``noise_mode`` ("per_step" or
+        "per_run").
+    h : float
+        The trajectory's RK4 step (dimensionless time), > 0: ``phi`` sums ``h * d_w``.
+    seed_sequence : numpy.random.SeedSequence
+        Seeds the trajectory's PCG64 generator (one child of the run's root sequence).
+    t0 : float, optional
+        Initial time of the trajectory (default 0.0).
+
+    Attributes
+    ----------
+    width : int
+        11 (:data:`gearmodel.model.layout.N_NOISE`).
+    sigma : numpy.ndarray, shape (10,)
+        The standard deviations, in the order of ``SIGMA_FIELDS``.
+    active : numpy.ndarray of int
+        Indices of the nonzero ``sigma`` (only these are drawn).
+    per_run : bool
+        True in "per_run" mode.
     """
 
     width = L.N_NOISE
@@ -55,13 +90,48 @@ class Perturbation:
             self._const = d
 
     def block(self, i_start, i_end):
+        """Returns the rows of steps ``i_start .. i_end - 1`` as a new array (see :meth:`fill`).
+
+        Parameters
+        ----------
+        i_start : int
+            First step: the ``i_end`` of the previous request (0 at first).
+        i_end : int
+            One past the last step, >= ``i_start``.
+
+        Returns
+        -------
+        numpy.ndarray, shape (i_end - i_start, 11), float64
+
+        Raises
+        ------
+        RuntimeError
+            If the blocks are not requested in order.
+        """
         out = np.empty((i_end - i_start, L.N_NOISE))
         self.fill(i_start, i_end, out)
         return out
 
     def fill(self, i_start, i_end, out):
-        """Writes the rows of steps ``i_start .. i_end - 1`` into ``out`` ((rows, 11)),
-        the same numbers as :meth:`block` (sweeps fill one shared buffer in place)."""
+        """Writes the rows of steps ``i_start .. i_end - 1`` into ``out`` ((rows, 11)).
+
+        The same numbers as :meth:`block` (sweeps fill one shared buffer in place).
+
+        Parameters
+        ----------
+        i_start : int
+            First step: the ``i_end`` of the previous request (0 at first), so the stream does
+            not depend on the block size.
+        i_end : int
+            One past the last step, >= ``i_start``.
+        out : numpy.ndarray, shape (i_end - i_start, 11), float64
+            Receives the rows (may be a view).
+
+        Raises
+        ------
+        RuntimeError
+            If the blocks are not requested in order.
+        """
         if i_start != self._next:
             raise RuntimeError(f"noise blocks must be requested in order: expected step "
                                f"{self._next}, got {i_start}")

@@ -36,9 +36,45 @@ def _settings(seed, x0, **kw):
 
 def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None,
                 engine="direct"):
-    """Returns :func:`gearmodel.bifurcation` (same arguments), from the cache when an
-    identical computation is stored. ``seed`` must be reproducible (not None) for a
-    perturbed model to be cached."""
+    """Returns :func:`gearmodel.bifurcation` (same arguments), from the cache when stored.
+
+    From the cache when an identical computation (parameters, grid, settings, code version)
+    is stored; otherwise computed and stored. ``seed`` must be reproducible (not None) for a
+    perturbed model to be cached.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model.
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    n_transient : int
+        Mesh periods before the first sample, >= 0.
+    n_points : int
+        Samples per frequency, >= 1.
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / max(omegas)``
+        (default 0.05).
+    seed : None or int, optional
+        Root of the perturbations, child j of ``SeedSequence(seed)`` driving frequency j; an
+        integer >= 0 to cache a perturbed model (None, the default: a perturbed model is
+        computed every time, uncached). A ``SeedSequence`` cannot be keyed.
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (default "direct"); entries are keyed by the engine actually used
+        (:func:`gearmodel.api.engine_used`), so "auto" shares them.
+
+    Returns
+    -------
+    gearmodel.api.Bifurcation
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`gearmodel.bifurcation` (and :func:`gearmodel.services.store.lookup`).
+    """
     def compute():
         return api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0, engine)
 
@@ -57,8 +93,45 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
 
 def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
                    x0=None, renorm_periods=1, d0=1e-8, engine="direct"):
-    """Returns :func:`gearmodel.lyapunov_curve` (same arguments), cached like
-    :func:`bifurcation`."""
+    """Returns :func:`gearmodel.lyapunov_curve` (same arguments), cached as :func:`bifurcation`.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model.
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    n_transient : int, optional
+        Mesh periods before the companion starts, >= 0 (default 2000).
+    n_periods : int, optional
+        Mesh periods averaged over, >= 1 (default 2000).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / max(omegas)``
+        (default 0.05).
+    seed : None or int, optional
+        Root of the perturbations, child j of ``SeedSequence(seed)`` driving frequency j; an
+        integer >= 0 to cache a perturbed model (None, the default: a perturbed model is
+        computed every time, uncached). A ``SeedSequence`` cannot be keyed.
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+    renorm_periods : int, optional
+        Mesh periods between renormalisations, >= 1 (default 1; the ensemble needs 1).
+    d0 : float, optional
+        Initial separation of Benettin's companion, > 0 (default 1e-8).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (default "direct"); entries are keyed by the engine actually used
+        (:func:`gearmodel.api.engine_used`), so "auto" shares them.
+
+    Returns
+    -------
+    gearmodel.api.LyapunovCurve
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`gearmodel.lyapunov_curve` (and :func:`gearmodel.services.store.lookup`).
+    """
     def compute():
         return api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
                                   renorm_periods, d0, engine)

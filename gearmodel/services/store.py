@@ -32,7 +32,17 @@ _CODE_VERSION = None
 
 
 def directory():
-    """Returns the cache folder (created if missing): $GEARMODEL_CACHE or ~/.cache/gearmodel."""
+    """Returns the cache folder (created if missing): $GEARMODEL_CACHE or ~/.cache/gearmodel.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    OSError
+        If the folder cannot be created.
+    """
     d = Path(os.environ.get("GEARMODEL_CACHE", Path.home() / ".cache" / "gearmodel"))
     d.mkdir(parents=True, exist_ok=True)
     return d
@@ -44,7 +54,15 @@ COMPUTATIONAL = ("api.py", "model", "dynamics", "services/maps.py")
 
 
 def code_version():
-    """Returns a SHA-256 (16 hex digits) of the computational source files."""
+    """Returns a SHA-256 (16 hex digits) of the computational source files.
+
+    The files are those of :data:`COMPUTATIONAL`. Computed once per process, so an edit made
+    after the first call is seen by the next process.
+
+    Returns
+    -------
+    str
+    """
     global _CODE_VERSION
     if _CODE_VERSION is None:
         h = hashlib.sha256()
@@ -61,7 +79,18 @@ def code_version():
 
 
 def clear():
-    """Removes every cache entry; returns the number of files removed."""
+    """Removes every cache entry; returns the number of files removed.
+
+    Returns
+    -------
+    int
+        The number of ``.npz``, ``.json`` and ``.tmp`` files removed.
+
+    Raises
+    ------
+    OSError
+        If the folder cannot be created or a file cannot be removed.
+    """
     n = 0
     for f in directory().glob("*"):
         if f.suffix in (".npz", ".json", ".tmp"):
@@ -138,15 +167,70 @@ def _meta(kind, p, omegas, settings):
 
 
 def lookup(kind, p, omegas, settings):
-    """Returns the stored arrays (dict) of the ``kind`` computation of ``p`` on the grid
-    ``omegas`` with ``settings`` (a JSON-able dict) at this code version, or None when
-    there is no valid entry (an invalid one is reported with a warning)."""
+    """Returns the stored arrays of the ``kind`` computation of ``p``, or None.
+
+    The entry of ``p`` on the grid ``omegas`` with ``settings`` at this code version; None
+    when there is no valid entry (an invalid one is reported with a warning).
+
+    Parameters
+    ----------
+    kind : str
+        The computation's name (e.g. "bifurcation", "lyapunov_curve").
+    p : object
+        The parameters: any object with a ``to_dict()`` returning a JSON-able dict (a
+        :class:`GearParams`).
+    omegas : array_like of float
+        The frequency grid (its float64 bytes are hashed).
+    settings : dict
+        The sweep settings, JSON-able.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray, or None
+        The arrays, or None on a miss (an invalid entry also counts as one).
+
+    Raises
+    ------
+    TypeError
+        If ``p`` has no ``to_dict()`` method or ``settings`` is not JSON-able.
+
+    Warns
+    -----
+    RuntimeWarning
+        If an entry exists but its checksum, parameters or code version do not match.
+    """
     meta = _meta(kind, p, omegas, settings)
     return _load(_key(meta), meta)
 
 
 def store(kind, p, omegas, settings, arrays):
-    """Stores ``arrays`` (dict of numpy arrays) as the ``kind`` computation of ``p`` on
-    ``omegas`` with ``settings``; atomic, so concurrent writers of one entry are safe."""
+    """Stores ``arrays`` as the ``kind`` computation of ``p`` on ``omegas`` with ``settings``.
+
+    Atomic, so concurrent writers of one entry are safe.
+
+    Parameters
+    ----------
+    kind : str
+        The computation's name (e.g. "bifurcation", "lyapunov_curve").
+    p : object
+        The parameters: any object with a ``to_dict()`` returning a JSON-able dict (a
+        :class:`GearParams`).
+    omegas : array_like of float
+        The frequency grid (its float64 bytes are hashed).
+    settings : dict
+        The sweep settings, JSON-able.
+    arrays : dict of str to numpy.ndarray
+        The arrays to store (no object arrays: entries are loaded without pickle).
+
+    Raises
+    ------
+    TypeError
+        If ``p`` has no ``to_dict()`` method or ``settings`` is not JSON-able.
+
+    Warns
+    -----
+    RuntimeWarning
+        If the entry cannot be written (the caller's result is then simply not cached).
+    """
     meta = _meta(kind, p, omegas, settings)
     _store(_key(meta), meta, arrays)
