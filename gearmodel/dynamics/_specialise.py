@@ -29,11 +29,11 @@ from pathlib import Path
 
 from numba import njit
 
-from . import _lyapunov, _rk4, _sweep
+from . import _floquet, _lyapunov, _rk4, _sweep
 from ._templates import TEMPLATES
 
 #: the modules whose templates :func:`compile_kernels` compiles (their globals are shared)
-TEMPLATE_MODULES = (_rk4, _lyapunov, _sweep)
+TEMPLATE_MODULES = (_rk4, _lyapunov, _sweep, _floquet)
 
 
 

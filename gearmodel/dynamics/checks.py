@@ -249,7 +249,7 @@ def seed(name, value):
     return int(value)
 
 
-def vector(name, value):
+def vector(name, value, n=None):
     """Returns a fresh float64 copy of a finite, non-empty 1-D state vector.
 
     Parameters
@@ -258,6 +258,8 @@ def vector(name, value):
         The argument's name, quoted in the error message.
     value : array_like, shape (n,)
         The state, ``n >= 1``.
+    n : int, optional
+        The required length (any length when None).
 
     Returns
     -------
@@ -268,7 +270,7 @@ def vector(name, value):
     TypeError
         If ``value`` cannot be converted to float64.
     ValueError
-        If it is not a non-empty 1-D array or is not finite.
+        If it is not a non-empty 1-D array (of length ``n``) or is not finite.
     """
     try:
         a = np.array(value, dtype=np.float64)
@@ -276,6 +278,8 @@ def vector(name, value):
         raise TypeError(f"{name} must be a 1-D sequence of real numbers") from exc
     if a.ndim != 1 or a.size == 0:
         raise ValueError(f"{name} must be a non-empty 1-D array, got shape {a.shape}")
+    if n is not None and a.size != n:
+        raise ValueError(f"{name} must have length {n}, got {a.size}")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite, got {a.tolist()}")
     return a

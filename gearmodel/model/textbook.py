@@ -8,7 +8,31 @@
 * A harmonic oscillator x'' = -w^2 x, p = (w,): the exact solution is known in closed
   form, for the order of convergence of RK4.
 * A forced damped linear oscillator x'' + 2 z x' + x = F cos(W t), p = (z, F, W): the
-  steady state is a period-1 orbit of known amplitude.
+  steady state is a period-1 orbit of known amplitude; with F = 0 it is the damped linear
+  oscillator x' = A x, A = [[0, 1], [-1, -2 z]], whose monodromy over T is expm(A T).
+* Mathieu's equation y'' + (a - 2 q cos 2t) y = 0, p = (a, q), period pi: at the
+  characteristic values a_r(q), b_r(q) (Abramowitz & Stegun 1964, ch. 20, table 20.1;
+  ``scipy.special.mathieu_a``/``mathieu_b``) the monodromy matrix has trace +2 (r even)
+  or -2 (r odd): the boundaries of the instability tongues.
+* The forced Duffing oscillator x'' + 2 z x' + x + b x^3 = F cos(W t), p = (z, b, F, W):
+  for b > 0 its frequency response bends to the right and, past a critical F, has two
+  folds (jump up and jump down, with hysteresis between them); first-order harmonic
+  balance, A^2 [(1 - W^2 + 3/4 b A^2)^2 + (2 z W)^2] = F^2 (Nayfeh & Mook 1979,
+  *Nonlinear Oscillations*, sect. 4.1), places them up to the neglected harmonics (the
+  third's relative amplitude is about b A^2 / 32).
+* A damped Mathieu-Duffing oscillator y'' + 2 z y' + (a - 2 q cos 2t) y + b y^3 = 0,
+  p = (a, q, z, b): on the trivial branch y = 0 its multipliers are exp(-z pi) times
+  those of Mathieu's equation at a - z^2 (y = exp(-z t) u), so a multiplier passes -1
+  where that trace equals -2 cosh(z pi): a period doubling. For b > 0 the period-2
+  branch bends toward lower a at both edges of the first tongue: into the tongue, stable
+  (supercritical), at its upper edge; out of it, unstable (subcritical), at its lower edge.
+* A forced oscillator with a dead zone (a backlash spring), x'' + 2 z x' + g(x) =
+  F cos(W t), g(x) = x - b sign(x) for |x| > b, 0 inside, p = (z, b, F, W): continuous but
+  not differentiable at |x| = b, the kind of field of the gear mesh and bearings, for the
+  accuracy of the monodromy across a clearance boundary.
+* The saddle-node normal form x' = lambda - x^2, p = (lambda,): equilibria +-sqrt(lambda)
+  (fixed points of any stroboscopic map, multipliers exp(-+2 sqrt(lambda) T)) that meet
+  in a fold at lambda = 0.
 """
 
 import math
@@ -69,3 +93,82 @@ def forced_oscillator_rhs(t, x, p, out):
 def forced_oscillator_amplitude(zeta, force, omega):
     """Returns the steady-state amplitude F / sqrt((1 - W^2)^2 + (2 z W)^2)."""
     return force / math.sqrt((1.0 - omega**2) ** 2 + (2.0 * zeta * omega) ** 2)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def forced_oscillator_jac(t, x, p, J):
+    J[0, 0] = 0.0
+    J[0, 1] = 1.0
+    J[1, 0] = -1.0
+    J[1, 1] = -2.0 * p[0]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def mathieu_rhs(t, x, p, out):
+    out[0] = x[1]
+    out[1] = -(p[0] - 2.0 * p[1] * math.cos(2.0 * t)) * x[0]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def mathieu_jac(t, x, p, J):
+    J[0, 0] = 0.0
+    J[0, 1] = 1.0
+    J[1, 0] = -(p[0] - 2.0 * p[1] * math.cos(2.0 * t))
+    J[1, 1] = 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def saddle_node_rhs(t, x, p, out):
+    out[0] = p[0] - x[0] * x[0]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def saddle_node_jac(t, x, p, J):
+    J[0, 0] = -2.0 * x[0]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def mathieu_duffing_rhs(t, x, p, out):
+    out[0] = x[1]
+    out[1] = (-2.0 * p[2] * x[1] - (p[0] - 2.0 * p[1] * math.cos(2.0 * t)) * x[0]
+              - p[3] * x[0] * x[0] * x[0])
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def mathieu_duffing_jac(t, x, p, J):
+    J[0, 0] = 0.0
+    J[0, 1] = 1.0
+    J[1, 0] = -(p[0] - 2.0 * p[1] * math.cos(2.0 * t)) - 3.0 * p[3] * x[0] * x[0]
+    J[1, 1] = -2.0 * p[2]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def duffing_rhs(t, x, p, out):
+    out[0] = x[1]
+    out[1] = (-2.0 * p[0] * x[1] - x[0] - p[1] * x[0] * x[0] * x[0]
+              + p[2] * math.cos(p[3] * t))
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def duffing_jac(t, x, p, J):
+    J[0, 0] = 0.0
+    J[0, 1] = 1.0
+    J[1, 0] = -1.0 - 3.0 * p[1] * x[0] * x[0]
+    J[1, 1] = -2.0 * p[0]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def dead_zone_rhs(t, x, p, out):
+    b = p[1]
+    g = x[0] - b if x[0] > b else (x[0] + b if x[0] < -b else 0.0)
+    out[0] = x[1]
+    out[1] = -2.0 * p[0] * x[1] - g + p[2] * math.cos(p[3] * t)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def dead_zone_jac(t, x, p, J):
+    # the Jacobian of the piece on whose side x lies (at |x| = b: the contact side)
+    J[0, 0] = 0.0
+    J[0, 1] = 1.0
+    J[1, 0] = 0.0 if abs(x[0]) < p[1] else -1.0
+    J[1, 1] = -2.0 * p[0]
