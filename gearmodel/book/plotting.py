@@ -337,7 +337,6 @@ def scorecard(verdicts, titles=None, width=7.5):
         The rows are ``fig.axes[:n_rows]``; each row's claim boxes are its ``patches``
         (in span order), the regime strip its ``collections``.
     """
-    from . import claims
     titles = titles or {}
     rows = {}                                   # case -> (diagram, [(verdict id, span)])
     for v in verdicts:
@@ -390,7 +389,9 @@ def scorecard(verdicts, titles=None, width=7.5):
         ax.set_title(titles.get(case, case), loc="left", fontsize=8.5)
     axes[-1].set_xlim(w_lo, w_hi)
     axes[-1].set_xlabel(OMEGA_LABEL)
-    count = claims.tally(verdicts)
+    # the tally in the legend's order (claims.tally's count; plotting does not import the
+    # claims, which import its Markdown helpers)
+    count = {k: sum(v.verdict == k for v in verdicts) for k in VERDICT_COLORS}
     fig.legend(handles=[mpl.patches.Patch(facecolor=VERDICT_COLORS[k], edgecolor="#333333",
                                           label=f"{VERDICT_MARKS[k]} {k} ({n})")
                         for k, n in count.items()],

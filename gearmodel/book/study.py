@@ -97,7 +97,7 @@ def settings(quick=False, kind="main", n_omega=None, n_transient=None, n_points=
     for name, value, minimum in (("n_omega", n_omega, 2), ("n_transient", n_transient, 1),
                                  ("n_points", n_points, 2), ("seed", seed, 0)):
         if value is not None:
-            changes[name] = _validate.integer(name, value, minimum)
+            changes[name] = checks.integer(name, value, minimum)
     return dataclasses.replace(s, **changes) if changes else s
 
 
@@ -354,11 +354,11 @@ def map_settings(quick=False, n_omega=None, n_transient=None, n_points=None):
                     engine="auto") if quick else MapSettings(engine="auto")
     lo, hi, n = cfg["omegas"]
     if n_omega is not None:
-        n = _validate.integer("n_omega", n_omega, 2)
+        n = checks.integer("n_omega", n_omega, 2)
     changes = {}
     for name, value, minimum in (("n_transient", n_transient, 1), ("n_points", n_points, 2)):
         if value is not None:
-            changes[name] = _validate.integer(name, value, minimum)
+            changes[name] = checks.integer(name, value, minimum)
     if changes:
         s = dataclasses.replace(s, **changes)
     return np.linspace(lo, hi, n), s, cfg["values_every"]
