@@ -122,7 +122,7 @@ class Throughput:
 
     def bifurcation(self, g, engine):
         return lambda: gm.bifurcation(self.params, self.grids[g], self.n_tr, self.n_pts,
-                                      H_MAX, engine=engine)
+                                      h_max=H_MAX, engine=engine)
 
     def run(self, key, g):
         if key.startswith("direct_"):
@@ -158,12 +158,12 @@ class Throughput:
             if g is not None and not key.startswith("c"):
                 small = self.grids[g][:8]
                 if key.startswith("direct_"):
-                    gm.bifurcation(self.params, small, 1, 1, H_MAX, engine="direct")
+                    gm.bifurcation(self.params, small, 1, 1, h_max=H_MAX, engine="direct")
                 elif key.startswith("ens_nonrt_"):
                     self.variant.section(self.params, small, 1, 1, H_MAX, gm.PAPER_X0,
                                          BOUND)
                 else:
-                    gm.bifurcation(self.params, small, 1, 1, H_MAX, engine="ensemble")
+                    gm.bifurcation(self.params, small, 1, 1, h_max=H_MAX, engine="ensemble")
 
 
 def throughput_rounds(tp, rows, cfg):
@@ -281,8 +281,8 @@ def check_ensemble(ens_exe, variant, cfg):
     om = np.linspace(1.0, 3.1, n)
     nthreads_max = numba.config.NUMBA_NUM_THREADS
     numba.set_num_threads(min(2, nthreads_max))
-    ens = gm.bifurcation(params, om, n_tr, n_pts, H_MAX, engine="ensemble")
-    direct = gm.bifurcation(params, om, n_tr, n_pts, H_MAX, engine="direct")
+    ens = gm.bifurcation(params, om, n_tr, n_pts, h_max=H_MAX, engine="ensemble")
+    direct = gm.bifurcation(params, om, n_tr, n_pts, h_max=H_MAX, engine="direct")
     rows = agreement_rows(ens_exe, variant, params, om, ens, direct)
     # bitwise independence of the block fill and of the thread count
     lyap = cfg["ens_thr_lyap"] is not None
@@ -290,8 +290,8 @@ def check_ensemble(ens_exe, variant, cfg):
     lanes_ok &= bool(np.array_equal(ref, ens.points, equal_nan=True))
     lyap_row = None
     if lyap:
-        dl = gm.lyapunov_curve(params, om, n_tr, n_pts, H_MAX, engine="direct").lam
-        el = gm.lyapunov_curve(params, om, n_tr, n_pts, H_MAX, engine="ensemble").lam
+        dl = gm.lyapunov_curve(params, om, n_tr, n_pts, h_max=H_MAX, engine="direct").lam
+        el = gm.lyapunov_curve(params, om, n_tr, n_pts, h_max=H_MAX, engine="ensemble").lam
         lanes_ok &= bool(np.array_equal(el, ref_l, equal_nan=True))
         lyap_row = (maxdiff(el, dl)[0], float(np.nanmax(np.abs(dl))))
     numba.set_num_threads(nthreads_max)
@@ -305,12 +305,12 @@ def thread_sweeps(cfg, params, om):
     """Returns [(key, label, fn)] of the sweeps whose thread scaling is measured."""
     kinds = [("bif", f"`gm.bifurcation(..., {cfg['ens_thr_bif'][0]}, "
                      f"{cfg['ens_thr_bif'][1]}, engine=\"ensemble\")`",
-              lambda: gm.bifurcation(params, om, *cfg["ens_thr_bif"], H_MAX,
+              lambda: gm.bifurcation(params, om, *cfg["ens_thr_bif"], h_max=H_MAX,
                                      engine="ensemble"))]
     if cfg["ens_thr_lyap"] is not None:
         kinds.append(("lyap", f"`gm.lyapunov_curve(..., {cfg['ens_thr_lyap'][0]}, "
                               f"{cfg['ens_thr_lyap'][1]}, engine=\"ensemble\")`",
-                      lambda: gm.lyapunov_curve(params, om, *cfg["ens_thr_lyap"], H_MAX,
+                      lambda: gm.lyapunov_curve(params, om, *cfg["ens_thr_lyap"], h_max=H_MAX,
                                                 engine="ensemble")))
     return kinds
 
@@ -328,9 +328,9 @@ def time_ens_threads(cfg):
     for k, _, fn in kinds:                    # warm up (compile) on a small grid
         numba.set_num_threads(threads[-1])
         if k == "bif":
-            gm.bifurcation(params, om[:8], 1, 1, H_MAX, engine="ensemble")
+            gm.bifurcation(params, om[:8], 1, 1, h_max=H_MAX, engine="ensemble")
         else:
-            gm.lyapunov_curve(params, om[:8], 1, 1, H_MAX, engine="ensemble")
+            gm.lyapunov_curve(params, om[:8], 1, 1, h_max=H_MAX, engine="ensemble")
     load0 = loadavg()
     for r in range(cfg["ens_thr_rounds"]):
         for k, _, fn in kinds:

@@ -69,12 +69,48 @@ def _steps(p, omegas, h_max):
 
 # --------------------------------------------------------------------------------------
 # single trajectories
-def simulate(p, omega, n_periods, h_max=0.05, seed=None, x0=None, every=1, t0=0.0):
+def simulate(p, omega, n_periods, *, h_max=0.05, seed=None, x0=None, every=1, t0=0.0):
     """Returns a :class:`gearmodel.dynamics.Trajectory` (``.t``, ``.x`` (n, 10),
     ``.status``) over ``n_periods`` mesh periods from time ``t0``, sampled every
     ``every`` RK4 steps.
 
-    ``seed`` (None, int or SeedSequence) seeds the random perturbations, if any.
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    n_periods : int
+        Mesh periods integrated, >= 1 (``round(n_periods * T / h)`` RK4 steps).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / omega`` (default
+        0.05); the step used is ``T / ceil(T / h_max)`` ("exact" sampling) or ``h_max``
+        ("nearest", :attr:`GearParams.sampling`).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the random perturbations (used only when ``p.perturbed``); None (the
+        default) draws fresh entropy, an integer >= 0 or a SeedSequence reproduces a run.
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units, finite (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+    every : int, optional
+        Keep every ``every``-th RK4 step, >= 1 (default 1: every step).
+    t0 : float, optional
+        Initial time, finite (default 0.0); the forcing phase is ``omega * t``.
+
+    Returns
+    -------
+    gearmodel.dynamics.Trajectory
+        ``.t`` (n,), ``.x`` (n, 10) in backlash units (NaN rows after a divergence),
+        ``.status`` ("ok" or why it diverged) and ``.h``, the step used.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omega``, ``h_max`` or ``t0`` is out of range (``h_max`` above the mesh
+        period), ``n_periods`` or ``every`` < 1, or ``x0`` is not 10 finite numbers.
     """
     p = _params(p)
     omega = _omega(omega)
@@ -90,29 +126,107 @@ def simulate(p, omega, n_periods, h_max=0.05, seed=None, x0=None, every=1, t0=0.
                          bound=p.bound, noise=noise, noise_offset=L.NOISE0)
 
 
-def portrait(p, omega, n_transient, n_periods=20, n_points=100, h_max=0.05, seed=None,
+def portrait(p, omega, n_transient, n_periods=20, n_points=100, *, h_max=0.05, seed=None,
              x0=None):
     """Returns ``(trajectory, section)`` for a phase portrait and Poincare map: the
     section is :func:`poincare` (``n_points`` samples after ``n_transient`` periods), the
     trajectory the ``n_periods`` periods that follow its first point (a perturbed one is
-    driven by child 1 of ``SeedSequence(seed)``, the section by child 0)."""
+    driven by child 1 of ``SeedSequence(seed)``, the section by child 0).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    n_transient : int
+        Mesh periods before the first section point, >= 0.
+    n_periods : int, optional
+        Mesh periods of the trajectory, >= 1 (default 20).
+    n_points : int, optional
+        Section points, >= 1 (default 100).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / omega`` (default
+        0.05); the step used is ``T / ceil(T / h_max)`` ("exact" sampling) or ``h_max``
+        ("nearest", :attr:`GearParams.sampling`).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the random perturbations (used only when ``p.perturbed``); None (the
+        default) draws fresh entropy, an integer >= 0 or a SeedSequence reproduces a run.
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units, finite (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+
+    Returns
+    -------
+    trajectory : gearmodel.dynamics.Trajectory
+        Every RK4 step of the ``n_periods`` periods from the first section point (from
+        ``x0`` at time 0 when that point is NaN, i.e. the section diverged).
+    section : numpy.ndarray, shape (n_points, 10)
+        :func:`poincare`'s samples (NaN from a divergence on).
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        As :func:`poincare` and :func:`simulate`.
+    """
     p = _params(p)
     omega = _omega(omega)
     seed = v.seed("seed", seed)
     kids = root_sequence(seed).spawn(2)
-    section = poincare(p, omega, n_transient, n_points, h_max, kids[0], x0)
+    section = poincare(p, omega, n_transient, n_points, h_max=h_max, seed=kids[0], x0=x0)
     h, nper = _step(p, omega, h_max)
     start = section[0] if np.all(np.isfinite(section[0])) else _x0(x0)
     t0 = n_transient * int(round(nper)) * h if p.sampling == "exact" else \
         round(n_transient * nper) * h
-    tr = simulate(p, omega, n_periods, h_max, kids[1], start, t0=t0)
+    tr = simulate(p, omega, n_periods, h_max=h_max, seed=kids[1], x0=start, t0=t0)
     return tr, section
 
 
-def poincare(p, omega, n_transient, n_points, h_max=0.05, seed=None, x0=None):
+def poincare(p, omega, n_transient, n_points, *, h_max=0.05, seed=None, x0=None):
     """Returns the (n_points, 10) stroboscopic samples at t = k T, k = n_transient, ...
     (NaN from a divergence on; check ``np.isnan``). ``p.sampling`` picks exact or
-    nearest-step sampling."""
+    nearest-step sampling.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    n_transient : int
+        Mesh periods skipped before the first sample, >= 0.
+    n_points : int
+        Number of samples, >= 1.
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / omega`` (default
+        0.05); the step used is ``T / ceil(T / h_max)`` ("exact" sampling) or ``h_max``
+        ("nearest", :attr:`GearParams.sampling`).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the random perturbations (used only when ``p.perturbed``); None (the
+        default) draws fresh entropy, an integer >= 0 or a SeedSequence reproduces a run.
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units, finite (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_points, 10), float64
+        The states at ``t = k T``, ``k = n_transient, ..., n_transient + n_points - 1``
+        (at the nearest step in "nearest" sampling), in backlash units; NaN rows from a
+        divergence on.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omega`` or ``h_max`` is out of range (``h_max`` above the mesh period),
+        ``n_transient < 0``, ``n_points < 1`` or ``x0`` is not 10 finite numbers.
+    """
     p = _params(p)
     omega = _omega(omega)
     seed = v.seed("seed", seed)
@@ -130,10 +244,23 @@ def poincare(p, omega, n_transient, n_points, h_max=0.05, seed=None, x0=None):
 # sweeps
 @dataclass(frozen=True)
 class Bifurcation:
-    """Stroboscopic samples over a grid of mesh frequencies.
+    """Stroboscopic samples over a grid of mesh frequencies, as returned by
+    :func:`bifurcation`.
 
-    omega (n,), points (n, n_points, 10), status (list of n strings), h (n,) step used,
-    params (dict), settings (dict: n_transient, n_points, h_max, seed entropy).
+    Attributes
+    ----------
+    omega : numpy.ndarray, shape (n,)
+        The mesh frequencies w_h*.
+    points : numpy.ndarray, shape (n, n_points, 10)
+        The stroboscopic samples of each frequency (NaN from a divergence on).
+    status : list of str, length n
+        "ok", or why frequency j's trajectory diverged.
+    h : numpy.ndarray, shape (n,)
+        The RK4 step used at each frequency.
+    params : dict
+        The model's parameters (:meth:`GearParams.to_dict`).
+    settings : dict
+        n_transient, n_points, h_max, seed_entropy (None on the ensemble) and engine.
     """
     omega: np.ndarray
     points: np.ndarray
@@ -144,7 +271,13 @@ class Bifurcation:
 
     @property
     def diverged(self):
-        """Boolean (n,) mask of the frequencies whose trajectory diverged."""
+        """Boolean (n,) mask of the frequencies whose trajectory diverged.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,), bool
+            True where ``status`` is not "ok".
+        """
         return np.array([s != "ok" for s in self.status])
 
     def regimes(self, lyapunov=None, **kw):
@@ -152,6 +285,20 @@ class Bifurcation:
 
         ``lyapunov`` (n,) separates chaos from quasi-periodicity. Keywords override
         :data:`CLASSIFY` (``components``: the states tested, default (x9, x10)).
+
+        Parameters
+        ----------
+        lyapunov : array_like, shape (n,), optional
+            Maximal Lyapunov exponent of each frequency (e.g. ``LyapunovCurve.lam``);
+            None (the default) leaves chaos and quasi-periodicity unseparated.
+        **kw
+            Overrides of :data:`CLASSIFY` and options of
+            :func:`gearmodel.dynamics.classify` (e.g. ``chaos_threshold``), as for
+            :func:`regime`.
+
+        Returns
+        -------
+        list of gearmodel.dynamics.Regime, length n
         """
         return [regime(self.points[j], self.status[j],
                        None if lyapunov is None else lyapunov[j], **kw)
@@ -160,7 +307,35 @@ class Bifurcation:
 
 def regime(points, status="ok", lyapunov=None, **kw):
     """Returns the :class:`gearmodel.dynamics.Regime` of one gear Poincare sequence
-    (n_points, 10), judged on the states and tolerances of :data:`CLASSIFY`."""
+    (n_points, 10), judged on the states and tolerances of :data:`CLASSIFY`.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, 10)
+        Stroboscopic samples of one frequency (a row of ``Bifurcation.points``),
+        n_points >= 1.
+    status : str, optional
+        The trajectory's status (default "ok"); any other value classifies as diverged.
+    lyapunov : float, optional
+        The maximal Lyapunov exponent, which separates chaos from quasi-periodicity
+        (default None: not separated).
+    **kw
+        Overrides of :data:`CLASSIFY` (``components``: the state indices tested,
+        ``rtol``, ``atol``, ``max_period``) and further options of
+        :func:`gearmodel.dynamics.classify` (e.g. ``chaos_threshold``).
+
+    Returns
+    -------
+    gearmodel.dynamics.Regime
+
+    Raises
+    ------
+    TypeError
+        If ``points`` is not an array of real numbers.
+    ValueError
+        If ``points`` does not have shape (n_points, 10) with n_points >= 1, or as
+        :func:`gearmodel.dynamics.classify`.
+    """
     opts = dict(CLASSIFY)
     opts.update(kw)
     comps = list(opts.pop("components"))
@@ -174,10 +349,11 @@ def regime(points, status="ok", lyapunov=None, **kw):
     return classify(pts[:, comps], status, lyapunov, **opts)
 
 
-#: sweep engines: "direct" evaluates the forcing at every stage (any model; the book's
-#: default), "ensemble" advances lanes of frequencies on tabulated forcing
-#: (:mod:`gearmodel.model.ensemble`; unperturbed, mesh-synchronous models), "auto" takes the
-#: ensemble when the model allows it and the direct path otherwise
+#: sweep engines: "auto" (the default of every sweep) takes the ensemble when the model
+#: allows it and the direct path otherwise; "ensemble" advances lanes of frequencies on
+#: tabulated forcing (:mod:`gearmodel.model.ensemble`; unperturbed, mesh-synchronous
+#: models; equal to the direct path to rounding, several times faster); "direct"
+#: evaluates the forcing at every stage (any model; the bitwise reference)
 ENGINES = ("direct", "ensemble", "auto")
 
 
@@ -194,7 +370,34 @@ def _engine(p, engine):
 def engine_used(p, engine, renorm_periods=1):
     """Returns the engine ("direct" or "ensemble") a sweep of ``p`` with ``engine`` runs
     on (ValueError as the sweeps raise it); the cache keys results by it, so "auto" and
-    the engine it picks share entries."""
+    the engine it picks share entries.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
+        unperturbed, mesh-synchronous models on tabulated forcing, several times faster
+        and equal to "direct" to rounding; "ensemble" raises ValueError for any other
+        model, "auto" falls back to "direct".
+    renorm_periods : int, optional
+        The sweep's renormalisation interval in mesh periods (default 1); the ensemble
+        runs only with 1, so any other value means "direct".
+
+    Returns
+    -------
+    str
+        "direct" or "ensemble".
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams`.
+    ValueError
+        If ``engine`` is not one of :data:`ENGINES`, or is "ensemble" for a model the
+        ensemble cannot run.
+    """
     p = _params(p)
     return "ensemble" if _engine(p, engine) and renorm_periods == 1 else "direct"
 
@@ -240,6 +443,10 @@ def progress_bars(on=True):
     ----------
     on : bool
         Show the bars (default True).
+
+    Yields
+    ------
+    None
     """
     token = _PROGRESS.set(bool(on))
     try:
@@ -267,13 +474,19 @@ def bar_disabled(on):
     return True if not on or env not in ("", "0", "false", "no") else None
 
 
-def _blocks(steps):
+#: the ensemble engine advances a frequency-step several times faster than the direct
+#: path, and each call builds a plan and tables: its blocks hold this many times more steps
+#: (about the same wall time per block, and enough lane blocks to keep every thread busy)
+ENSEMBLE_BLOCK_FACTOR = 8
+
+
+def _blocks(steps, factor=1):
     """Returns consecutive slices of the rows of a sweep whose rows cost ``steps`` RK4
     steps each: first one row alone, then blocks that close once they hold
-    :data:`BLOCK_STEPS` per thread and at least one row per thread."""
+    ``factor`` * :data:`BLOCK_STEPS` per thread and at least one row per thread."""
     from numba import get_num_threads
     nt = max(1, get_num_threads())
-    budget = BLOCK_STEPS * nt
+    budget = BLOCK_STEPS * factor * nt
     # the lone first row runs on the calling thread (threads.strided with one item), so
     # numba loads or compiles the kernels there, where Ctrl-C can stop it
     out, a, acc = [slice(0, 1)], 1, 0.0
@@ -287,14 +500,14 @@ def _blocks(steps):
     return out
 
 
-def _by_blocks(steps, desc, run):
-    """Calls ``run(block)`` for the blocks of :func:`_blocks` in order, with a tqdm bar over
-    the rows when :func:`progress_bars` is on."""
+def _by_blocks(steps, desc, run, factor=1):
+    """Calls ``run(block)`` for the blocks of :func:`_blocks` (``factor`` as there) in
+    order, with a tqdm bar over the rows when :func:`progress_bars` is on."""
     from tqdm import tqdm
     bar = tqdm(total=len(steps), desc=desc, unit="freq", disable=bar_disabled(_PROGRESS.get()))
     counted = False
     try:
-        for k, blk in enumerate(_blocks(steps)):
+        for k, blk in enumerate(_blocks(steps, factor)):
             if STOP.is_set():
                 raise KeyboardInterrupt
             if k == 1:
@@ -310,8 +523,8 @@ def _by_blocks(steps, desc, run):
         bar.close()
 
 
-def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None,
-                engine="direct"):
+def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=None,
+                engine="auto"):
     """Returns a :class:`Bifurcation`: for every mesh frequency in ``omegas`` (increasing),
     the stroboscopic samples k = n_transient, ..., n_transient + n_points - 1, from the same
     initial state ``x0`` (the paper's by default; no continuation, note 22).
@@ -323,6 +536,49 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
     ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run unperturbed models on tabulated
     forcing, several times faster and equal to "direct" to rounding.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    n_transient : int
+        Mesh periods skipped before the first sample, >= 0.
+    n_points : int
+        Samples per frequency, >= 1.
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / max(omegas)``
+        (default 0.05); frequency j steps by ``T_j / ceil(T_j / h_max)`` ("exact"
+        sampling) or ``h_max`` ("nearest", :attr:`GearParams.sampling`).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the perturbations (used only when ``p.perturbed``): child j of
+        ``SeedSequence(seed)`` drives frequency j. None (the default) draws fresh
+        entropy, stored in ``settings["seed_entropy"]``.
+    x0 : array_like, shape (10,), optional
+        Initial state of every frequency, in backlash units, finite (default None: the
+        paper's :data:`gearmodel.model.params.PAPER_X0`).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
+        unperturbed, mesh-synchronous models on tabulated forcing, several times faster
+        and equal to "direct" to rounding; "ensemble" raises ValueError for any other
+        model, "auto" falls back to "direct".
+
+    Returns
+    -------
+    Bifurcation
+        ``points`` (n, n_points, 10), ``status``, ``h`` per frequency and the settings.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omegas`` is not a strictly increasing grid of positive numbers, ``h_max`` is
+        not in ``(0, 2 pi / max(omegas)]``, ``n_transient < 0``, ``n_points < 1``, ``x0``
+        is not 10 finite numbers or ``engine`` is not allowed (see ``engine``).
+    KeyboardInterrupt
+        When :data:`STOP` is set (or Ctrl-C), at the end of the current block.
     """
     p = _params(p)
     omegas = v.grid("omegas", omegas)
@@ -334,8 +590,16 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     if _engine(p, engine):
         n_transient = v.integer("n_transient", n_transient, 0)
         n_points = v.integer("n_points", n_points, 1)
-        pts, codes, H = ensemble.section(p, omegas, n_transient, n_points, h_max, x,
-                                         p.bound)
+        pts = np.empty((omegas.size, n_points, x.size))
+        codes, H = np.empty(omegas.size, np.int64), np.empty(omegas.size)
+
+        def run_lanes(blk):
+            # the lanes' results do not depend on which frequencies share a call (tested)
+            pts[blk], codes[blk], H[blk] = ensemble.section(
+                p, omegas[blk], n_transient, n_points, h_max, x, p.bound)
+
+        _by_blocks((n_transient + n_points) * _steps(p, omegas, h_max)[1], "bifurcation",
+                   run_lanes, ENSEMBLE_BLOCK_FACTOR)
         settings = dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
                         seed_entropy=None, engine="ensemble")
         return Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H,
@@ -362,22 +626,80 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
     return Bifurcation(omegas, pts, status, H, p.to_dict(), settings)
 
 
-def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
+def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
                  x0=None, renorm_periods=1, d0=1e-8):
     """Returns the maximal Lyapunov exponent (per unit dimensionless time) at ``omega``.
 
     Benettin's two-trajectory method (no Jacobian, valid for the non-smooth model); the
     companion starts after ``n_transient`` periods, the average runs over ``n_periods``,
     renormalising every ``renorm_periods`` mesh periods. NaN if the trajectory diverges.
+    It is :func:`lyapunov_curve` at the one frequency (direct engine).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    n_transient : int, optional
+        Mesh periods before the companion starts, >= 0 (default 2000).
+    n_periods : int, optional
+        Mesh periods averaged over, >= 1 (default 2000).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / omega`` (default
+        0.05); the step used is ``T / ceil(T / h_max)`` ("exact" sampling) or ``h_max``
+        ("nearest", :attr:`GearParams.sampling`).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the perturbations (used only when ``p.perturbed``; child 0 of
+        ``SeedSequence(seed)`` drives both trajectories); None (the default) draws fresh
+        entropy.
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units, finite (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+    renorm_periods : int, optional
+        Mesh periods between renormalisations of the separation, >= 1 (default 1).
+    d0 : float, optional
+        Initial (and renormalised) separation of the companion, in backlash units, > 0
+        (default 1e-8).
+
+    Returns
+    -------
+    float
+        The exponent, per unit dimensionless time; NaN if the trajectory diverges.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        As :func:`lyapunov_curve`.
     """
-    curve = lyapunov_curve(p, [omega], n_transient, n_periods, h_max, seed, x0,
-                           renorm_periods, d0)
+    # one frequency: the direct engine (its reference; the lanes would gain nothing)
+    curve = lyapunov_curve(p, [omega], n_transient, n_periods, h_max=h_max, seed=seed,
+                           x0=x0, renorm_periods=renorm_periods, d0=d0, engine="direct")
     return float(curve.lam[0])
 
 
 @dataclass(frozen=True)
 class LyapunovCurve:
-    """omega (n,), lam (n,) maximal exponents (NaN where diverged), status, settings."""
+    """Maximal Lyapunov exponents over a grid of mesh frequencies, as returned by
+    :func:`lyapunov_curve`.
+
+    Attributes
+    ----------
+    omega : numpy.ndarray, shape (n,)
+        The mesh frequencies w_h*.
+    lam : numpy.ndarray, shape (n,)
+        Maximal exponents, per unit dimensionless time (NaN where diverged).
+    status : list of str, length n
+        "ok", or why frequency j's trajectory diverged.
+    params : dict
+        The model's parameters (:meth:`GearParams.to_dict`).
+    settings : dict
+        n_transient, n_periods, h_max, renorm_periods, seed_entropy (None on the
+        ensemble) and engine.
+    """
     omega: np.ndarray
     lam: np.ndarray
     status: list
@@ -385,13 +707,65 @@ class LyapunovCurve:
     settings: dict = field(default_factory=dict)
 
 
-def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
-                   x0=None, renorm_periods=1, d0=1e-8, engine="direct"):
+def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
+                   x0=None, renorm_periods=1, d0=1e-8, engine="auto"):
     """Returns a :class:`LyapunovCurve`: :func:`max_lyapunov` at every frequency of
     ``omegas``, parallel over frequencies. Child j of ``SeedSequence(seed)`` drives the
     perturbations of frequency j (both trajectories see the same noise). ``engine`` as
     for :func:`bifurcation` (the ensemble renormalises every mesh period); the direct path
-    runs in blocks as :func:`bifurcation` does."""
+    runs in blocks as :func:`bifurcation` does.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    n_transient : int, optional
+        Mesh periods before the companion starts, >= 0 (default 2000).
+    n_periods : int, optional
+        Mesh periods averaged over, >= 1 (default 2000).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / max(omegas)``
+        (default 0.05); frequency j steps by ``T_j / ceil(T_j / h_max)`` ("exact"
+        sampling) or ``h_max`` ("nearest", :attr:`GearParams.sampling`).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the perturbations (used only when ``p.perturbed``): child j of
+        ``SeedSequence(seed)`` drives frequency j. None (the default) draws fresh
+        entropy, stored in ``settings["seed_entropy"]``.
+    x0 : array_like, shape (10,), optional
+        Initial state of every frequency, in backlash units, finite (default None: the
+        paper's :data:`gearmodel.model.params.PAPER_X0`).
+    renorm_periods : int, optional
+        Mesh periods between renormalisations of the separation, >= 1 (default 1; the
+        ensemble engine needs 1, "auto" falls back to "direct" otherwise).
+    d0 : float, optional
+        Initial (and renormalised) separation of the companion, in backlash units, > 0
+        (default 1e-8).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
+        unperturbed, mesh-synchronous models on tabulated forcing, several times faster
+        and equal to "direct" to rounding; "ensemble" raises ValueError for any other
+        model, "auto" falls back to "direct".
+
+    Returns
+    -------
+    LyapunovCurve
+        ``lam`` (n,) per unit dimensionless time (NaN where diverged), ``status`` and the
+        settings.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omegas`` is not a strictly increasing grid of positive numbers, ``h_max`` is
+        not in ``(0, 2 pi / max(omegas)]``, ``n_transient < 0``, ``n_periods < 1``,
+        ``renorm_periods < 1`` (or not 1 with engine "ensemble"), ``d0 <= 0``, ``x0`` is
+        not 10 finite numbers or ``engine`` is not allowed (see ``engine``).
+    KeyboardInterrupt
+        When :data:`STOP` is set (or Ctrl-C), at the end of the current block.
+    """
     p = _params(p)
     omegas = v.grid("omegas", omegas)
     if np.any(omegas <= 0):
@@ -407,8 +781,14 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
         raise ValueError("engine 'ensemble' renormalises every mesh period: "
                          "renorm_periods must be 1")
     if _engine(p, engine) and renorm_periods == 1:
-        lam, codes = ensemble.max_lyapunov(p, omegas, n_transient, n_periods, h_max, x, d0,
-                                           p.bound)
+        lam, codes = np.empty(omegas.size), np.empty(omegas.size, np.int64)
+
+        def run_lanes(blk):
+            lam[blk], codes[blk] = ensemble.max_lyapunov(
+                p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound)
+
+        _by_blocks(2 * (n_transient + n_periods) * nper, "lyapunov", run_lanes,
+                   ENSEMBLE_BLOCK_FACTOR)
         settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
                         renorm_periods=1, seed_entropy=None, engine="ensemble")
         return LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in codes],
@@ -435,11 +815,48 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
     return LyapunovCurve(omegas, lam, status, p.to_dict(), settings)
 
 
-def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, h_max=0.05, x0=None,
+def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, x0=None,
                       renorm_periods=1):
     """Returns the ten Lyapunov exponents at ``omega`` (QR method on the variational
     equations with :func:`gearmodel.model.gear.gear_jac`; unperturbed model only). Their sum
-    equals the time average of the Jacobian's trace."""
+    equals the time average of the Jacobian's trace.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``). Unperturbed: every ``sigma_*`` is 0.
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    n_transient : int, optional
+        Mesh periods before the tangent vectors start, >= 0 (default 2000).
+    n_periods : int, optional
+        Mesh periods averaged over, >= 1 (default 2000).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time, ``0 < h_max <= 2 pi / omega`` (default
+        0.05); the step used is ``T / ceil(T / h_max)`` ("exact" sampling) or ``h_max``
+        ("nearest", :attr:`GearParams.sampling`).
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units, finite (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+    renorm_periods : float, optional
+        Mesh periods between QR re-orthonormalisations, > 0 (default 1), rounded to a
+        whole number of RK4 steps (at least one).
+
+    Returns
+    -------
+    numpy.ndarray, shape (10,)
+        The exponents, per unit dimensionless time, largest first; NaN everywhere if
+        the trajectory diverges (:func:`gearmodel.dynamics.lyapunov_spectrum`).
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``p`` is perturbed, ``omega`` or ``h_max`` is out of range, ``n_transient < 0``,
+        ``n_periods < 1`` or ``x0`` is not 10 finite numbers.
+    """
     p = _params(p)
     if p.perturbed:
         raise ValueError("lyapunov_spectrum is for the unperturbed model: set every sigma_* "
@@ -462,7 +879,31 @@ def contact_growth_rate(p, omega, n_phases=16):
     half-widths, so every dead zone is in contact), the maximum over ``n_phases`` phases of
     one mesh period at ``omega``: the growth rate of the frozen-time linearisation in
     contact (Lyapunov's indirect method). Positive means the contact motion grows
-    exponentially whatever the forcing does."""
+    exponentially whatever the forcing does.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    n_phases : int, optional
+        Equally spaced phases of one mesh period at which the Jacobian is frozen, >= 1
+        (default 16).
+
+    Returns
+    -------
+    float
+        The largest real part, per unit dimensionless time.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omega`` is not finite and > 0 or ``n_phases < 1``.
+    """
     p = _params(p)
     omega = _omega(omega)
     n_phases = v.integer("n_phases", n_phases, 1)
@@ -481,7 +922,30 @@ def contact_growth_rate(p, omega, n_phases=16):
 # forcing laws, for plots (figs 21 and 31)
 def friction_trace(p, omega, t):
     """Returns mu(t), the friction coefficient of ``p.friction`` at times ``t`` (figs 21,
-    31), for the unperturbed mesh phase omega * t."""
+    31), for the unperturbed mesh phase omega * t.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    t : array_like of float, any shape
+        Times, in dimensionless time.
+
+    Returns
+    -------
+    numpy.ndarray, float64, shape of ``t``
+        The friction coefficient at each time (0 for ``p.friction == "none"``).
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omega`` is not finite and > 0.
+    """
     p = _params(p)
     omega = _omega(omega)
     t = np.asarray(t, dtype=np.float64)
@@ -491,7 +955,30 @@ def friction_trace(p, omega, t):
 
 
 def stiffness_trace(p, omega, t):
-    """Returns the mesh stiffness ratio eta(t) at times ``t`` (unperturbed phase)."""
+    """Returns the mesh stiffness ratio eta(t) at times ``t`` (unperturbed phase).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omega : float
+        Mesh frequency w_h* (dimensionless), finite and > 0; the mesh period is
+        ``T = 2 pi / omega``.
+    t : array_like of float, any shape
+        Times, in dimensionless time; the mesh phase is ``omega * t``.
+
+    Returns
+    -------
+    numpy.ndarray, float64, shape of ``t``
+        The mesh stiffness ratio at each time.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a :class:`GearParams` or a number has the wrong type.
+    ValueError
+        If ``omega`` is not finite and > 0.
+    """
     p = _params(p)
     omega = _omega(omega)
     pk = p.pack(omega)

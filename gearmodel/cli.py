@@ -122,11 +122,12 @@ def _sweep_options(ap, n_default):
                     help="output .npz, or .csv (columns in the README; a .json with the "
                          "parameters beside it); a .png beside either")
     ap.add_argument("--no-cache", action="store_true", help="do not use the results cache")
-    ap.add_argument("--engine", choices=("direct", "ensemble", "auto"), default="direct",
-                    help="direct: forcing evaluated every stage (any model, default); "
-                         "ensemble: lanes of frequencies on tabulated forcing (unperturbed, "
-                         "mesh-synchronous models; several times faster); auto: ensemble "
-                         "when the model allows it")
+    ap.add_argument("--engine", choices=("direct", "ensemble", "auto"), default="auto",
+                    help="auto (default): the ensemble engine when the model allows it, "
+                         "else direct; ensemble: lanes of frequencies on tabulated forcing "
+                         "(unperturbed, mesh-synchronous models; several times faster, equal "
+                         "to direct to rounding); direct: forcing evaluated every stage (any "
+                         "model; the bitwise reference)")
     _param_options(ap)
 
 
@@ -139,6 +140,15 @@ def _threshold_option(ap):
 
 
 def build_parser():
+    """Returns the command line's argument parser (subcommands bifurcation, lyapunov, map,
+    figure, chapter and cache).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        A parser that never abbreviates options, reports errors as one line with a "did
+        you mean" hint, and accepts the underscore spelling of every hyphenated option.
+    """
     ap = _Parser(prog="gearmodel", description=__doc__,
                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -469,8 +479,8 @@ def _dispatch(args):
     title = f"{args.command}, {_changes(p)}"
     if args.command == "bifurcation":
         with api.progress_bars():
-            b = src.bifurcation(p, omegas, args.n_transient, args.n_points, args.h_max,
-                                args.seed, engine=args.engine)
+            b = src.bifurcation(p, omegas, args.n_transient, args.n_points,
+                                h_max=args.h_max, seed=args.seed, engine=args.engine)
         n, k = b.points.shape[:2]
         cols = [np.repeat(b.omega, k), np.repeat(b.omega * p.omega_ref, k),
                 np.tile(np.arange(args.n_transient, args.n_transient + k), n)]
@@ -483,8 +493,8 @@ def _dispatch(args):
               lambda: bifurcation_figure(b, p, title), (header, cols))
     else:
         with api.progress_bars():
-            c = src.lyapunov_curve(p, omegas, args.n_transient, args.n_periods, args.h_max,
-                                   args.seed, engine=args.engine)
+            c = src.lyapunov_curve(p, omegas, args.n_transient, args.n_periods,
+                                   h_max=args.h_max, seed=args.seed, engine=args.engine)
         _save(out, p, dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
                            meta=dict(settings=c.settings)),
               lambda: lyapunov_figure(c, p, title, args.chaos_threshold),

@@ -33,7 +33,6 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
-import numpy as np
 
 import gearmodel as gm
 from gearmodel.book import analysis, chapters, claims, figures, plotting, study
@@ -93,9 +92,8 @@ print(f"first and last chaotic frequency: w = {analysis.w_text(lo)}, {analysis.w
 print("onset of sustained chaos: w = "
       + analysis.w_text(analysis.chaos_onset(d.paper_omega, d.regimes)))
 print(f"diverged frequencies: {int(d.bif.diverged.sum())} of {d.bif.omega.size}")
-for wp in (110, 170, 200, 232, 243, 265):
-    j = int(np.argmin(np.abs(d.paper_omega - wp)))
-    print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
+for line in analysis.regime_lines(d, (110, 170, 200, 232, 243, 265)):
+    print(line)
 
 # %% [markdown]
 # ## Figures 7–12: phase trajectories and Poincaré maps
@@ -125,7 +123,7 @@ for fig_no, wp in enumerate(ws, 7):
 cases = ["baseline", "bearing_0.8", "bearing_1.5", "ev_0.5", "mesh_mean_1.0",
          "literal_signs"]
 diagrams = [study.diagram(case, SS, omega_ref=ref) for case in cases]
-plotting.small_multiples(diagrams, [study.CASES[c][0] for c in cases], ref)
+plotting.small_multiples(diagrams, [study.CASES[c].description for c in cases], ref)
 columns = ("first period-4", "first chaos", "last chaos", "diverged")
 summary = study.summary(diagrams, columns)
 plt.show()

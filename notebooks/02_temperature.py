@@ -67,7 +67,7 @@ plotting.caption("13", f"Bifurcation diagram of $x_{{10}}$ (a) and maximal expon
 for name, dd in (("k_w = 0", base), (f"k_w = {k_w:g}", d), (f"k_w = {k_w_large:g}", d_large)):
     lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
     amp = np.nanmax(np.abs(dd.bif.points[:, :, 9]))
-    frac = np.mean(dd.curve.lam[np.isfinite(dd.curve.lam)] > study.CHAOS_THRESHOLD)
+    frac = study.chaotic_fraction(dd)
     print(f"{name:10s} max|x10| = {amp:.3f}  chaos from w = {analysis.w_text(lo)} to "
           f"{analysis.w_text(hi)}  "
           f"lambda > threshold at {100 * frac:.0f}% of the grid; "

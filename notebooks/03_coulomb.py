@@ -34,7 +34,6 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
-import numpy as np
 
 import gearmodel as gm
 from gearmodel.book import analysis, chapters, claims, figures, plotting, study
@@ -51,17 +50,9 @@ ref = study.omega_ref(quick)
 # ## Figure 21: the friction coefficient in time
 
 # %%
-w = 200 / ref
-T = 2 * np.pi / w
-t = np.linspace(0, 3 * T, 3001)
-fig, ax = plt.subplots(figsize=(7.5, 2.8))
-ax.plot(t / T, gm.friction_trace(p, w, t), label="synchronous with the mesh"
-        if t_pass == 0 else f"passage time t = {t_pass:g}")
-ax.plot(t / T, gm.friction_trace(p.replace(t_pass=0.054), w, t), lw=0.5, alpha=0.7,
-        label="passage time t = 0.054")
-ax.set_xlabel("time / mesh period")
-ax.set_ylabel(r"$\mu(t)$")
-ax.legend(loc="lower right")
+figures.friction_figure(
+    [(p, "synchronous with the mesh" if t_pass == 0 else f"passage time t = {t_pass:g}", {}),
+     (p.replace(t_pass=0.054), "passage time t = 0.054", dict(lw=0.5, alpha=0.7))], ref)
 plt.show()
 plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}"
                  f"{run.paper_note('mu0')}, at w = 200: positive over the approach (22.6 % "
@@ -83,9 +74,8 @@ plotting.caption("22", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent
 lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
 print(f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
       f"diverged {int(d.bif.diverged.sum())}")
-for wp in (110, 174, 192, 206, 220, 237, 273):
-    j = int(np.argmin(np.abs(d.paper_omega - wp)))
-    print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
+for line in analysis.regime_lines(d, (110, 174, 192, 206, 220, 237, 273)):
+    print(line)
 
 # %% [markdown]
 # ## Figures 23–29: phase trajectories and Poincaré maps
@@ -126,7 +116,7 @@ plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings:
 sens = (("coulomb_t0.054", ST, p.replace(t_pass=0.054)),
         ("coulomb_mu0.991", SS, p.replace(mu0=0.991)))
 diagrams = [study.diagram(case, s, params=pp, omega_ref=ref) for case, s, pp in sens]
-plotting.small_multiples(diagrams, [study.CASES[c][0] for c, *_ in sens], ref)
+plotting.small_multiples(diagrams, [study.CASES[c].description for c, *_ in sens], ref)
 columns = ("first chaos", "last chaos", "periodic fraction", "diverged")
 rows = study.summary(diagrams, columns)
 plt.show()

@@ -32,7 +32,6 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
-import numpy as np
 
 import gearmodel as gm
 from gearmodel.book import analysis, chapters, claims, figures, plotting, study
@@ -48,17 +47,10 @@ ref = study.omega_ref(quick)
 # ## Figure 31: the friction coefficient in time
 
 # %%
-w = 200 / ref
-T = 2 * np.pi / w
-t = np.linspace(0, 3 * T, 3001)
-fig, ax = plt.subplots(figsize=(7.5, 2.8))
-for k in (kappa, 500.0, 5e4):
-    ax.plot(t / T, gm.friction_trace(p.replace(kappa=k), w, t), label=f"kappa = {k:g}")
-ax.plot(t / T, gm.friction_trace(p.replace(friction="coulomb"), w, t), "k:", lw=0.7,
-        label="Coulomb")
-ax.set_xlabel("time / mesh period")
-ax.set_ylabel(r"$\mu(t)$")
-ax.legend(loc="lower right", ncol=4)
+figures.friction_figure(
+    [(p.replace(kappa=k), f"kappa = {k:g}", {}) for k in (kappa, 500.0, 5e4)]
+    + [(p.replace(friction="coulomb"), "Coulomb", dict(color="k", ls=":", lw=0.7))],
+    ref, ncol=4)
 plt.show()
 plotting.caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, "
                  f"R_p = 0.06, sigma = 1.6, at w = 200{run.paper_note('mu0', 'kappa', 't_pass')}"
@@ -81,9 +73,8 @@ plotting.caption("32", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent
 lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
 print(f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
       f"diverged {int(d.bif.diverged.sum())}")
-for wp in (110, 174, 192, 210, 230, 273):
-    j = int(np.argmin(np.abs(d.paper_omega - wp)))
-    print(f"w = {wp}: {d.regimes[j]!s:15s} lambda = {d.curve.lam[j]:+.4f}")
+for line in analysis.regime_lines(d, (110, 174, 192, 210, 230, 273)):
+    print(line)
 
 # %% [markdown]
 # ## Figures 33–38: phase trajectories and Poincaré maps
@@ -121,7 +112,8 @@ plotting.caption("39", "Smoothed Coulomb friction with passage time t = 0.0759. 
 # %%
 d5 = study.diagram("smoothed_t0.0549", ST, params=p.replace(t_pass=0.0549), omega_ref=ref)
 fig, ax = plt.subplots(figsize=(7.5, 2.6))
-plotting.bifurcation(ax, d5.bif, ref, size=0.3, title=study.CASES["smoothed_t0.0549"][0])
+plotting.bifurcation(ax, d5.bif, ref, size=0.3,
+                     title=study.CASES["smoothed_t0.0549"].description)
 plt.show()
 plotting.caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading t = 0.0549 "
                  f"(mu0 = {mu0:g}, kappa = {kappa:g}).")
@@ -130,7 +122,7 @@ plotting.caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading
 # NBVAL_CHECK_OUTPUT
 for name, dd in (("t = 0.0549", d5), ("t = 0.0759", d39)):
     lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
-    frac = np.mean(dd.curve.lam[np.isfinite(dd.curve.lam)] > study.CHAOS_THRESHOLD)
+    frac = study.chaotic_fraction(dd)
     print(f"{name}: chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}, "
           "lambda > threshold at "
           f"{100 * frac:.0f}% of the grid")

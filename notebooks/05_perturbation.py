@@ -33,7 +33,6 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
-import numpy as np
 
 import gearmodel as gm
 from gearmodel.book import chapters, claims, plotting, study
@@ -54,9 +53,8 @@ ref = study.omega_ref(quick)
 for fig_no, wp in zip(range(40, 45), ps.SECTION_OMEGAS):
     tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100, seed=seed)
     _, sec0 = gm.portrait(clean, wp / ref, S.n_transient, 20, 100)
-    fig = plotting.phase_and_poincare(tr, sec, f"w = {wp} with random perturbation")
-    fig.axes[1].plot(sec0[:, 8], sec0[:, 9], "k+", ms=6, label="without perturbation")
-    fig.axes[1].legend(loc="best")
+    plotting.phase_and_poincare(tr, sec, f"w = {wp} with random perturbation",
+                                reference=sec0)
     plt.show()
     display(plotting.caption(fig_no, f"w = {wp} with random perturbation (red, seed "
                              f"{seed}{run.paper_note('seed')}), the unperturbed section "
@@ -77,13 +75,9 @@ for row in ps.compare_sections(quick, ref, seed):
 
 # %%
 sp = ps.spectra(quick, ref, seed)
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
-for ax, name, no in zip(axes, ("perturbed", "clean"), ("45", "46")):
-    ax.semilogy(sp[f"f_{name}"], sp[f"psd_{name}"], lw=0.6)
-    ax.set_ylabel("PSD of $x_{10}$")
-    ax.set_title(f"Figure {no}: {'with' if name == 'perturbed' else 'without'} perturbation")
-    ax.set_xlim(0, 3)
-axes[-1].set_xlabel("frequency (cycles per unit dimensionless time)")
+plotting.spectrum_figure(sp, ("perturbed", "clean"), ("Figure 45: with perturbation",
+                                                     "Figure 46: without perturbation"),
+                         figsize=(7.5, 5.0))
 plt.show()
 plotting.caption("45 (top) and Figure 46 (bottom)", "Power spectral density of $x_{10}$ at w = 175 (Hann-windowed "
                  "periodogram of 256 mesh periods after the transient), with (top) and "

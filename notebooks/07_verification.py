@@ -27,13 +27,10 @@ w_chaotic = 2.3           # w_h*: a chaotic regime
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
-import numpy as np
-from scipy.integrate import solve_ivp
 
 import gearmodel as gm
-from gearmodel import dynamics as dyn
 from gearmodel.book import chapters, plotting, study
-from gearmodel.model.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
+from gearmodel.book import verification as ver
 
 run = chapters.check("07_verification", globals())
 plotting.use()
@@ -48,22 +45,10 @@ ref = study.omega_ref(quick)
 # crossed during the transient), against a reference with $h_{max} = 0.05/16$.
 
 # %%
-x_orbit = gm.poincare(p, w_periodic, 1500, 1)[0]
-hs = np.array([0.05, 0.025, 0.0125])
-rows = []
-for name, x0 in (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0)):
-    ref_pts = gm.poincare(p, w_periodic, 0, 21, h_max=0.05 / 16, x0=x0)
-    errs = np.array([np.max(np.abs(gm.poincare(p, w_periodic, 0, 21, h_max=h, x0=x0)
-                                   - ref_pts)) for h in hs])
-    orders = np.log2(errs[:-1] / errs[1:])
-    rows.append((name, errs, orders))
-fig, ax = plt.subplots(figsize=(5.5, 3.4))
-for name, errs, _ in rows:
-    ax.loglog(hs, errs, "o-", label=name)
-ax.loglog(hs, rows[0][1][0] * (hs / hs[0]) ** 4, "k:", label="slope 4")
-ax.set_xlabel("$h_{max}$")
-ax.set_ylabel("max error of the samples")
-ax.legend()
+x_orbit = ver.orbit_point(p, w_periodic)
+rows = [(name, *ver.step_convergence(p, w_periodic, x0))
+        for name, x0 in (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0))]
+plotting.convergence_figure(ver.STEPS, [(name, errs) for name, errs, _ in rows])
 plt.show()
 plotting.caption("V1", f"Step-size convergence of the Poincaré samples at w_h* = {w_periodic}.")
 
@@ -77,24 +62,12 @@ for name, errs, orders in rows:
 # ## Cross-check against scipy's DOP853
 
 # %%
-T = 2 * np.pi / w_periodic
-pk = p.pack(w_periodic)
-
-
-def f(t, x):
-    out = np.empty(10)
-    gm.gear_rhs.py_func(t, x, pk, out)
-    return out
-
-
-sol = solve_ivp(f, (0, 20 * T), x_orbit, method="DOP853", rtol=1e-10, atol=1e-12,
-                max_step=0.05, t_eval=np.arange(21) * T)
-ours = gm.poincare(p, w_periodic, 0, 21, h_max=0.0125, x0=x_orbit)
+dop853 = ver.dop853_difference(p, w_periodic, x_orbit)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
-      f"{np.max(np.abs(sol.y.T - ours)):.0e}")
+      f"{dop853:.0e}")
 
 # %% [markdown]
 # ## Exponents of textbook systems
@@ -104,14 +77,10 @@ print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
 # are the real parts of the eigenvalues. Lorenz at $\rho = 20$ has stable fixed points.
 
 # %%
-L = np.array([10.0, 28.0, 8.0 / 3.0])
-lam_b = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], L, 0.01, 5000, 200000)
-spec = dyn.lyapunov_spectrum(lorenz_rhs, lorenz_jac, [1.0, 1.0, 1.0], L, 0.01, 5000, 200000)
-A = np.array([[-0.5, 2.0, 0.3], [0.0, -1.0, 1.0], [0.0, 0.0, -2.0]])
-lin = dyn.lyapunov_spectrum(linear_rhs, linear_jac, [1.0, 1.0, 1.0], A.ravel(), 0.01, 0,
-                            50000)
-stable = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], np.array([10.0, 20.0, 8 / 3]), 0.01,
-                          20000, 50000)
+lam_b = ver.lorenz_max_lyapunov()
+spec = ver.lorenz_spectrum()
+lin = ver.linear_spectrum()
+stable = ver.lorenz_max_lyapunov(ver.LORENZ_STABLE, 20000, 50000)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -176,12 +145,11 @@ for w, per, d, la, lb in cmp["others"]:
 
 # %%
 d = study.diagram("baseline", study.settings(quick), omega_ref=ref)
-periodic = np.array([r.period > 0 for r in d.bif.regimes()])
-lam = d.curve.lam
+counts = ver.exponent_against_diagram(d, study.CHAOS_THRESHOLD)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"periodic frequencies: {periodic.sum()}, of which lambda < 0: "
-      f"{np.sum(periodic & (lam < 0))}")
-print(f"aperiodic frequencies: {(~periodic).sum()}, of which lambda > "
-      f"{study.CHAOS_THRESHOLD:g}: {np.sum(~periodic & (lam > study.CHAOS_THRESHOLD))}")
+print(f"periodic frequencies: {counts['periodic']}, of which lambda < 0: "
+      f"{counts['periodic_negative']}")
+print(f"aperiodic frequencies: {counts['aperiodic']}, of which lambda > "
+      f"{study.CHAOS_THRESHOLD:g}: {counts['aperiodic_chaotic']}")

@@ -49,7 +49,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown
 
-from gearmodel.book import analysis, chapters, plotting, study
+from gearmodel.book import analysis, chapters, claims, figures, plotting, study
 
 run = chapters.check("09_maps", globals())
 plotting.use()
@@ -62,21 +62,6 @@ settings_text = (f"{omegas.size} frequencies w_h* = {omegas[0]:g}–{omegas[-1]:
                  f"exponent over {MS.lyap_periods} periods after {MS.lyap_transient}; "
                  f"chaos when lambda > {MS.chaos_threshold:g}")
 
-
-def show(name):
-    m, mc = maps[name], study.MAPS[name]
-    chaos, div = analysis.map_onsets(omegas * ref, m)
-    fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4), sharex=True)
-    plotting.regime_map(a, m, ref, mc.label, title=f"(a) regime over w and {mc.label}")
-    a.plot(chaos, m.values, "w^", ms=4, mec="k", mew=0.5, label="onset of sustained chaos")
-    mesh = plotting.exponent_map(b, m, ref, mc.label, title="(b) maximal Lyapunov exponent")
-    fig.colorbar(mesh, ax=b, label=r"$\lambda_{max}$")
-    b.plot(chaos, m.values, "k^", ms=4, mfc="none", mew=0.7)
-    a.set_xlabel("")
-    plt.show()
-    return chaos, div
-
-
 # %% [markdown]
 # ## Temperature term $k_w$
 #
@@ -85,7 +70,9 @@ def show(name):
 # ($k_w$ read as an amplitude of the mesh stiffness, note 12 on the model page).
 
 # %%
-chaos_kw, div_kw = show("k_w")
+_, chaos_kw, div_kw = figures.map_figure(maps["k_w"], study.MAPS["k_w"].label,
+                                         omegas, ref)
+plt.show()
 plotting.caption("M1", f"Regime (a) and maximal exponent (b) over the paper's axis and "
                  f"k_w; white triangles: the onset of sustained chaos of each row. "
                  f"{settings_text}. Black: diverged.")
@@ -98,7 +85,9 @@ plotting.caption("M1", f"Regime (a) and maximal exponent (b) over the paper's ax
 # the diagrams depend on it, from no friction ($\mu_0 = 0$) to four times the default.
 
 # %%
-chaos_mu, div_mu = show("mu0")
+_, chaos_mu, div_mu = figures.map_figure(maps["mu0"], study.MAPS["mu0"].label,
+                                         omegas, ref)
+plt.show()
 plotting.caption("M2", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
                  f"Coulomb mean friction coefficient mu0 (friction switching with the "
                  f"mesh). {settings_text}.")
@@ -110,7 +99,9 @@ plotting.caption("M2", f"Regime (a) and maximal exponent (b) over the paper's ax
 # This map shows what that unlisted number decides.
 
 # %%
-chaos_b, div_b = show("bearing")
+_, chaos_b, div_b = figures.map_figure(maps["bearing"], study.MAPS["bearing"].label,
+                                       omegas, ref)
+plt.show()
 plotting.caption("M3", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
                  f"bearing stiffness ratio (all four bearings). {settings_text}.")
 
@@ -169,7 +160,7 @@ Markdown(f"""
 * **Conclusion (2) ($k_w \\ge 0.32$ always chaotic).** In the rows $k_w \\ge 0.32$,
   {100 * share_hi:.0f}% of the frequencies are chaotic and {100 * per_hi:.0f}% periodic
   (rows below 0.32: {100 * kw.fraction('chaotic')[lo_rows].mean():.0f}% chaotic), so
-  the model {'supports' if share_hi >= 0.7 else 'does not support'} "always chaos" above
+  the model {'supports' if share_hi >= claims.REPRODUCED else 'does not support'} "always chaos" above
   the threshold.
 * Divergence: {sum(m.counts()['diverged'] for m in maps.values())} of
   {sum(m.code.size for m in maps.values())} map points diverge.

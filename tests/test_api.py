@@ -42,8 +42,10 @@ def test_bad_inputs_raise_clear_errors(call, exc, message):
 
 
 def test_bifurcation_row_equals_a_single_poincare_call():
+    # the direct engine is the bitwise reference (the default "auto" runs the ensemble,
+    # equal to it to rounding: tests/model/test_ensemble.py)
     oms = np.array([0.9, 1.85, 2.3])
-    b = gm.bifurcation(P, oms, 50, 8)
+    b = gm.bifurcation(P, oms, 50, 8, engine="direct")
     for j, w in enumerate(oms):
         assert np.array_equal(b.points[j], gm.poincare(P, w, 50, 8))
 
@@ -172,3 +174,27 @@ def test_progress_bars_obey_tqdm_disable(monkeypatch):
     assert gm.api.bar_disabled(True) is None and gm.api.bar_disabled(False) is True
     monkeypatch.setenv("TQDM_DISABLE", "1")
     assert gm.api.bar_disabled(True) is True
+
+
+def test_every_sweep_defaults_to_the_fast_engine_and_its_blocks_change_nothing(monkeypatch):
+    # "auto" is the default of the sweeps and of their cached versions; it runs the
+    # ensemble engine block after block (Ctrl-C, progress bars), and how the frequencies
+    # are split into blocks does not change a bit
+    import inspect
+
+    from gearmodel import api
+    from gearmodel.services import cache, maps
+    for f in (gm.bifurcation, gm.lyapunov_curve, cache.bifurcation, cache.lyapunov_curve):
+        assert inspect.signature(f).parameters["engine"].default == "auto"
+    assert maps.MapSettings().engine == "auto"
+    oms = np.linspace(1.0, 3.1, 23)
+    b = gm.bifurcation(P, oms, 40, 6)
+    c = gm.lyapunov_curve(P, oms, 20, 40)
+    assert b.settings["engine"] == c.settings["engine"] == "ensemble"
+    monkeypatch.setattr(api, "BLOCK_STEPS", 50)          # blocks of two or three rows
+    assert len(api._blocks((40 + 6) * np.full(oms.size, 60.0),
+                           api.ENSEMBLE_BLOCK_FACTOR)) > 5
+    b2 = gm.bifurcation(P, oms, 40, 6)
+    c2 = gm.lyapunov_curve(P, oms, 20, 40)
+    assert np.array_equal(b.points, b2.points, equal_nan=True) and b.status == b2.status
+    assert np.array_equal(c.lam, c2.lam, equal_nan=True) and c.status == c2.status

@@ -57,7 +57,17 @@ class Parameter:
 
 
 def names():
-    """Returns the chapter names (notebook stems, e.g. "02_temperature"), in book order."""
+    """Returns the chapter names (notebook stems, e.g. "02_temperature"), in book order.
+
+    Returns
+    -------
+    list of str
+
+    Raises
+    ------
+    ValueError
+        If the notebooks folder is missing (an installed, not cloned, package).
+    """
     if not NOTEBOOKS.is_dir():
         raise ValueError(f"the chapters' sources are not at {NOTEBOOKS}: chapters are "
                          "rerun from a clone of the repository (pip install -e .)")
@@ -89,7 +99,17 @@ def resolve(name):
 
 
 def source(chapter):
-    """Returns the path of the chapter's percent-format source ``notebooks/<stem>.py``."""
+    """Returns the path of the chapter's percent-format source ``notebooks/<stem>.py``.
+
+    Parameters
+    ----------
+    chapter : str
+        A chapter name or number, as for :func:`resolve`.
+
+    Returns
+    -------
+    pathlib.Path
+    """
     return NOTEBOOKS / f"{resolve(chapter)}.py"
 
 
@@ -271,14 +291,29 @@ class Run:
     @property
     def changed(self):
         """Returns ``{name: value}`` of the parameters that differ from the default
-        (``quick`` excluded: it changes the resolution, not the model)."""
+        (``quick`` excluded: it changes the resolution, not the model).
+
+        Returns
+        -------
+        dict
+        """
         return {k: v for k, v in self.values.items()
                 if k != "quick" and v != self.defaults[k]}
 
     def paper_note(self, *names):
         """Returns "" when the ``names`` have their defaults (the paper's / the book's
         values), else e.g. " (the paper's figure: k_w = 0.248)" to append to a caption
-        ("the book's figure" for a value the paper does not give, such as a seed)."""
+        ("the book's figure" for a value the paper does not give, such as a seed).
+
+        Parameters
+        ----------
+        *names : str
+            Parameter names of the chapter.
+
+        Returns
+        -------
+        str
+        """
         from .claims import PAPER_GIVEN
         diff = [n for n in names if n in self.changed]
         if not diff:
@@ -414,7 +449,13 @@ def hide_injected_parameters(path):
 
 
 def jupyter_book():
-    """Returns the path of the ``jupyter-book`` executable of this environment."""
+    """Returns the path of the ``jupyter-book`` executable of this environment.
+
+    Returns
+    -------
+    str
+        Next to the running Python, else on PATH, else the (missing) path next to Python.
+    """
     exe = Path(sys.executable).parent / "jupyter-book"
     return str(exe) if exe.exists() else (shutil.which("jupyter-book") or str(exe))
 
@@ -490,5 +531,14 @@ def run(chapter, text_values=(), quick=False, html=False, out_dir="."):
 
 def failure(exc):
     """Returns the one-line description of a failed cell of a
-    ``papermill.PapermillExecutionError``: "ename: evalue"."""
+    ``papermill.PapermillExecutionError``: "ename: evalue".
+
+    Parameters
+    ----------
+    exc : papermill.PapermillExecutionError
+
+    Returns
+    -------
+    str
+    """
     return f"{exc.ename}: {exc.evalue}".strip()

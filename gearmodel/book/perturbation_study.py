@@ -23,7 +23,24 @@ def _seed(quick, seed):
 
 def section_pair(w_paper, omega_ref, quick=False, seed=None):
     """Returns (clean, perturbed): the two Poincare sections (n, 10) at the paper's
-    ``w_paper`` (the perturbed one seeded with ``seed``, default the settings' seed)."""
+    ``w_paper`` (the perturbed one seeded with ``seed``, default the settings' seed).
+
+    Parameters
+    ----------
+    w_paper : float
+        Frequency on the paper's axis.
+    omega_ref : float
+        The paper's axis per unit w_h* (:func:`gearmodel.book.study.omega_ref`).
+    quick : bool
+        The book's reduced resolution (transient and number of points).
+    seed : int, optional
+        Seed of the random perturbations (default: the settings' seed).
+
+    Returns
+    -------
+    clean, perturbed : ndarray (n, 10)
+        The baseline and the section-3.4 perturbed case.
+    """
     ntr, npts = _lengths(quick)
     w = w_paper / omega_ref
     clean = api.poincare(study.case_params("baseline"), w, ntr, npts)
@@ -36,7 +53,23 @@ def compare_sections(quick, omega_ref, seed=None):
     """Returns one dict per paper frequency of figs 40-44: the clean regime and the
     median distance of perturbed section points (x9, x10) from the clean section,
     relative to the size of the clean orbit in the (x9, x10) plane (perturbations seeded
-    with ``seed``, default the settings' seed)."""
+    with ``seed``, default the settings' seed).
+
+    Parameters
+    ----------
+    quick : bool
+        The book's reduced resolution.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    seed : int, optional
+        Seed of the random perturbations.
+
+    Returns
+    -------
+    list of dict
+        Per frequency of :data:`SECTION_OMEGAS`: ``w_paper``, ``regime`` (str; "diverged"
+        if either section diverged) and ``shift`` (float; inf if diverged).
+    """
     out = []
     for wp in SECTION_OMEGAS:
         clean, pert = section_pair(wp, omega_ref, quick, seed)
@@ -55,7 +88,30 @@ def compare_sections(quick, omega_ref, seed=None):
 
 
 def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
-    """Returns (x10 samples at every RK4 step after the transient, sampling rate 1/h)."""
+    """Returns (x10 samples at every RK4 step after the transient, sampling rate 1/h).
+
+    Parameters
+    ----------
+    case : str
+        A case of :data:`gearmodel.book.study.CASES`.
+    w_paper : float
+        Frequency on the paper's axis.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    quick : bool
+        The book's reduced resolution (the transient).
+    n_periods : int
+        Mesh periods recorded after the transient.
+    seed : int, optional
+        Seed of the random perturbations (default: the settings' seed).
+
+    Returns
+    -------
+    x10 : ndarray (m,)
+        m = round(n_periods * T / h) samples.
+    fs : float
+        Sampling rate, samples per unit dimensionless time.
+    """
     ntr, _ = _lengths(quick)
     p = study.case_params(case)
     w = w_paper / omega_ref
@@ -67,7 +123,24 @@ def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
 def spectra(quick, omega_ref, seed=None):
     """Returns the power spectra of x10 at the paper's w = 175, clean and perturbed, and
     their comparison: top-3 peak frequencies and the fluctuation (standard deviation of the
-    bin-to-bin change of log10 PSD) of each."""
+    bin-to-bin change of log10 PSD) of each.
+
+    Parameters
+    ----------
+    quick : bool
+        The book's reduced resolution.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    seed : int, optional
+        Seed of the random perturbations (default: the settings' seed).
+
+    Returns
+    -------
+    dict
+        For name in ("clean", "perturbed"): ``f_<name>``, ``psd_<name>`` (ndarrays),
+        ``peaks_<name>`` (list of 3 floats, sorted), ``fluct_<name>`` (float); and
+        ``same_peaks`` (bool: the peaks agree within 1.5 frequency bins).
+    """
     res = {}
     for name, case in (("clean", "baseline"), ("perturbed", "perturbed")):
         x, fs = x10_signal(case, SPECTRUM_OMEGA, omega_ref, quick, seed=seed)
@@ -88,7 +161,23 @@ def structure(quick, case, params=None, seed=None):
     where the clean diagram is period-1, of the standard deviation of x10 at the section
     under ``case`` (or its ``params``, perturbations seeded with ``seed``; defaults: the
     case's and the settings'), divided by the 5-95 % range of the clean diagram's x10
-    values."""
+    values.
+
+    Parameters
+    ----------
+    quick : bool
+        The book's reduced resolution.
+    case : str
+        A perturbed case of :data:`gearmodel.book.study.CASES` (e.g. "sigmaF_0.12").
+    params : GearParams, optional
+        Parameters replacing the case's.
+    seed : int, optional
+        Seed of the random perturbations.
+
+    Returns
+    -------
+    float
+    """
     S = study.settings(quick)
     clean = study.diagram("baseline", S)
     noisy = study.diagram(case, study.settings(quick, seed=seed), lyapunov=False,

@@ -26,7 +26,12 @@ OMEGA_LABEL = r"paper axis $\omega = \omega_{ref}\,\omega_h^*$"
 
 
 def use():
-    """Applies the book's matplotlib style."""
+    """Applies the book's matplotlib style (:data:`STYLE`) to ``matplotlib.rcParams``.
+
+    Returns
+    -------
+    None
+    """
     mpl.rcParams.update(STYLE)
 
 
@@ -39,7 +44,29 @@ def _secondary(ax, omega_ref):
 
 def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=None):
     """Plots stroboscopic samples of ``component`` against the paper's axis; marks
-    diverged frequencies with red ticks at the bottom. Returns the number diverged."""
+    diverged frequencies with red ticks at the bottom. Returns the number diverged.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    bif : gearmodel.api.Bifurcation
+        ``omega`` (n,) in w_h*, ``points`` (n, m, 10), ``diverged`` (n,).
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    component : int
+        State coordinate plotted (default x10).
+    color : str
+        Colour of the points.
+    size : float
+        Marker size / 4.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    int
+        The number of diverged frequencies.
+    """
     w = bif.omega * omega_ref
     y = bif.points[:, :, component]
     ax.plot(np.repeat(w, y.shape[1]), y.ravel(), linestyle="none", marker=".",
@@ -60,7 +87,24 @@ def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=N
 
 
 def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
-    """Plots the maximal exponent against the paper's axis (NaN = diverged, marked)."""
+    """Plots the maximal exponent against the paper's axis (NaN = diverged, marked).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    curve : gearmodel.api.LyapunovCurve
+        ``omega`` (n,) in w_h* and ``lam`` (n,).
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    title : str, optional
+        Axes title.
+    threshold : float, optional
+        A chaos threshold drawn as a dashed line (with a legend).
+
+    Returns
+    -------
+    None
+    """
     w = curve.omega * omega_ref
     ax.plot(w, curve.lam, "-", color="#333333", lw=0.8)
     ax.axhline(0.0, color="k", lw=0.6)
@@ -80,7 +124,22 @@ def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
 
 
 def regime_strip(ax, omega, regimes, omega_ref):
-    """Draws a colour strip of the regime labels along the paper's axis."""
+    """Draws a colour strip of the regime labels along the paper's axis.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    omega : array_like (n,)
+        Grid frequencies w_h*.
+    regimes : sequence of gearmodel.dynamics.Regime
+        One per frequency, coloured by :data:`COLORS`.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    None
+    """
     w = np.asarray(omega) * omega_ref
     edges = np.concatenate(([w[0]], 0.5 * (w[1:] + w[:-1]), [w[-1]]))
     for j, r in enumerate(regimes):
@@ -131,14 +190,34 @@ def recurrence(section, max_lag=60, rtol=1e-3):
     return None
 
 
-def phase_and_poincare(traj, section, title, i=8, j=9):
+def phase_and_poincare(traj, section, title, i=8, j=9, reference=None):
     """Returns a figure: (a) the phase trajectory x_i-x_j of ``traj`` (a Trajectory),
     (b) the Poincare section points (n, 10) in the same plane.
 
     Panel (b) spans at least :data:`MIN_SECTION_SPAN` of the trajectory's range in each
     coordinate; where its points are closer than that, the panel says how far apart
     they are and, if they repeat after N > 1 mesh periods (:func:`recurrence`), that
-    they form a ring closing after N periods (a forcing at w/N), not a torus."""
+    they form a ring closing after N periods (a forcing at w/N), not a torus.
+
+    Parameters
+    ----------
+    traj : gearmodel.dynamics.Trajectory
+        ``x`` (m, 10); non-finite rows (diverged) are left out.
+    section : ndarray (n, 10)
+        Poincare samples; non-finite rows are left out and the panel says "diverged".
+    title : str
+        Figure title.
+    i, j : int
+        The coordinates plotted (default x9, x10).
+    reference : ndarray (m, 10), optional
+        A second section drawn over panel (b) as black crosses, labelled "without
+        perturbation" (figures 40-44: the clean section under the perturbed one).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes, (a) and (b).
+    """
     fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.1))
     x = traj.x[np.all(np.isfinite(traj.x), axis=1)]
     a.plot(x[:, i], x[:, j], "-", lw=0.4, color="#1f77b4")
@@ -173,18 +252,45 @@ def phase_and_poincare(traj, section, title, i=8, j=9):
     if len(s) < len(section):
         b.text(0.5, 0.5, "diverged", transform=b.transAxes, ha="center", color="red")
     fig.suptitle(title)
+    if reference is not None:
+        b.plot(reference[:, i], reference[:, j], "k+", ms=6, label="without perturbation")
+        b.legend(loc="best")
     return fig
 
 
 
 def caption(number, text):
-    """Returns a Markdown caption "**Figure N.** text" to display under a figure."""
+    """Returns a Markdown caption "**Figure N.** text" to display under a figure.
+
+    Parameters
+    ----------
+    number : str or int
+        The figure's number or label ("21", "V1", ...).
+    text : str
+        The caption.
+
+    Returns
+    -------
+    IPython.display.Markdown
+    """
     from IPython.display import Markdown
     return Markdown(f"**Figure {number}.** {text}")
 
 
 def table(rows, header):
-    """Returns a Markdown table of ``rows`` (sequences of cells) under ``header``."""
+    """Returns a Markdown table of ``rows`` (sequences of cells) under ``header``.
+
+    Parameters
+    ----------
+    rows : sequence of sequence
+        Cells, written with ``str``; "|" is escaped.
+    header : sequence of str
+        Column titles.
+
+    Returns
+    -------
+    IPython.display.Markdown
+    """
     from IPython.display import Markdown
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in rows:
@@ -194,7 +300,26 @@ def table(rows, header):
 
 def diagram_figure(d, omega_ref, title, threshold=None, strip=True):
     """Returns the standard two-panel figure of a :class:`gearmodel.book.study.Diagram`:
-    (a) the bifurcation diagram of x10, (b) the maximal exponent, and a regime strip."""
+    (a) the bifurcation diagram of x10, (b) the maximal exponent, and a regime strip.
+
+    Parameters
+    ----------
+    d : gearmodel.book.study.Diagram
+        ``bif``, ``curve`` and ``regimes``.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    title : str
+        Title of panel (a), after "(a) ".
+    threshold : float, optional
+        The chaos threshold drawn in panel (b).
+    strip : bool
+        Add the regime strip as a third panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three axes (two without the strip).
+    """
     rows = 3 if strip else 2
     ratios = [3, 2, 0.35][:rows]
     fig, axes = plt.subplots(rows, 1, figsize=(7.5, 7.2 if strip else 5.6),
@@ -208,7 +333,21 @@ def diagram_figure(d, omega_ref, title, threshold=None, strip=True):
 
 
 def small_multiples(diagrams, titles, omega_ref):
-    """Returns a figure of one bifurcation panel per diagram, sharing the axis."""
+    """Returns a figure of one bifurcation panel per diagram, sharing the axis.
+
+    Parameters
+    ----------
+    diagrams : sequence of gearmodel.book.study.Diagram
+    titles : sequence of str
+        One panel title per diagram.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes per diagram, top to bottom.
+    """
     fig, axes = plt.subplots(len(diagrams), 1, figsize=(7.5, 2.1 * len(diagrams) + 0.4),
                              sharex=True, squeeze=False)
     for ax, d, t in zip(axes[:, 0], diagrams, titles):
@@ -216,6 +355,67 @@ def small_multiples(diagrams, titles, omega_ref):
         ax.set_title(t, fontsize=9)
         ax.set_xlabel("")
     axes[-1, 0].set_xlabel(OMEGA_LABEL)
+    return fig
+
+
+#: the frequency axis of the power spectra (figures 45, 46)
+FREQUENCY_LABEL = "frequency (cycles per unit dimensionless time)"
+
+
+def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
+    """Returns a figure of power spectral densities of x10, one panel per name, stacked
+    and sharing the frequency axis (0-3 cycles per unit time).
+
+    Parameters
+    ----------
+    spectra : dict
+        As returned by :func:`gearmodel.book.perturbation_study.spectra`: arrays
+        ``f_<name>`` and ``psd_<name>`` for each name.
+    names : sequence of str
+        The spectra to draw, top to bottom (e.g. "perturbed", "clean").
+    titles : sequence of str
+        One panel title per name.
+    figsize : tuple of float
+        Figure size in inches.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes per name, in order.
+    """
+    fig, axes = plt.subplots(len(names), 1, figsize=figsize, sharex=True, squeeze=False)
+    for ax, name, title in zip(axes[:, 0], names, titles):
+        ax.semilogy(spectra[f"f_{name}"], spectra[f"psd_{name}"], lw=0.6)
+        ax.set_ylabel("PSD of $x_{10}$")
+        ax.set_title(title)
+        ax.set_xlim(0, 3)
+    axes[-1, 0].set_xlabel(FREQUENCY_LABEL)
+    return fig
+
+
+def convergence_figure(steps, curves):
+    """Returns a log-log figure of errors against step size, one line per curve, and a
+    slope-4 guide (RK4's order) through the first curve's first error.
+
+    Parameters
+    ----------
+    steps : sequence of float
+        The step sizes h_max.
+    curves : sequence of (str, ndarray)
+        Per line: its label and the errors (one per step).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    hs = np.asarray(steps, dtype=np.float64)
+    fig, ax = plt.subplots(figsize=(5.5, 3.4))
+    for name, errs in curves:
+        ax.loglog(hs, errs, "o-", label=name)
+    ax.loglog(hs, curves[0][1][0] * (hs / hs[0]) ** 4, "k:", label="slope 4")
+    ax.set_xlabel("$h_{max}$")
+    ax.set_ylabel("max error of the samples")
+    ax.legend()
     return fig
 
 
@@ -237,9 +437,26 @@ def _map_axes(ax, omega_ref, ylabel, title):
 
 
 def regime_map(ax, rmap, omega_ref, ylabel, title=None):
-    """Draws a :class:`gearmodel.services.maps.RegimeMap` as a categorical image over the paper's
-    axis (columns) and the map's parameter (rows); diverged points are black and counted
-    in the legend. Returns the number of diverged points."""
+    """Draws a :class:`gearmodel.services.maps.RegimeMap` as a categorical image over the
+    paper's axis (columns) and the map's parameter (rows); diverged points are black and
+    counted in the legend. Returns the number of diverged points.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    rmap : gearmodel.services.maps.RegimeMap
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    ylabel : str
+        The map's parameter.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    int
+        The number of diverged points.
+    """
     labels = list(rmap.labels)
     cmap = mpl.colors.ListedColormap([COLORS[k] for k in labels])
     norm = mpl.colors.BoundaryNorm(np.arange(len(labels) + 1) - 0.5, len(labels))
@@ -256,7 +473,25 @@ def regime_map(ax, rmap, omega_ref, ylabel, title=None):
 
 def exponent_map(ax, rmap, omega_ref, ylabel, title=None, vmax=None):
     """Draws the maximal exponent of a RegimeMap (diverging colours around 0; diverged
-    points black) and returns the colour mesh (for a colour bar)."""
+    points black) and returns the colour mesh (for a colour bar).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    rmap : gearmodel.services.maps.RegimeMap
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    ylabel : str
+        The map's parameter.
+    title : str, optional
+        Axes title.
+    vmax : float, optional
+        The colour scale is [-vmax, vmax] (default: the largest finite |lambda|, or 1).
+
+    Returns
+    -------
+    matplotlib.collections.QuadMesh
+    """
     lam = np.ma.masked_invalid(rmap.lam)
     if vmax is None:
         finite = np.isfinite(rmap.lam)

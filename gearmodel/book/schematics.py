@@ -30,7 +30,13 @@ def _ground(ax, x, y, horizontal=True):
 
 def figure4():
     """Returns a figure: two gears on bearings (k, c, backlash in x and y), joined by the
-    mesh spring k_h(t), damper c_h and backlash b, with the excitations."""
+    mesh spring k_h(t), damper c_h and backlash b, with the excitations.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes, drawn without data.
+    """
     fig, ax = plt.subplots(figsize=(7.5, 4.0))
     for cx, name, sub in ((-1.0, "pinion p", "p"), (1.0, "gear g", "g")):
         ax.add_patch(Circle((cx, 0), 0.55, fill=False, lw=1.5))
@@ -70,7 +76,18 @@ def figure4():
 
 def figure5(alpha=(0.324, 0.453, 0.413, 0.717, 0.845)):
     """Returns a figure: the spread angles alpha_A ... alpha_E of the driving gear (rad),
-    with the friction reversing at the pitch point C."""
+    with the friction reversing at the pitch point C.
+
+    Parameters
+    ----------
+    alpha : tuple of 5 float
+        alpha_A, alpha_B, alpha_C, alpha_D, alpha_E in radians (default: the paper's).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes.
+    """
     aA, aB, aC, aD, aE = alpha
     fig, ax = plt.subplots(figsize=(5.0, 4.0))
     th = np.linspace(0, 1.0, 200)

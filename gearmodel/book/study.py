@@ -1,10 +1,11 @@
-"""The paper study: the named parameter cases of every chapter and the sweep settings,
-defined once so that chapters and the scorecard share (cached) results.
+"""The paper study's computations: a case's diagram under sweep settings, its summary,
+the fitted frequency axis, the engines compared, the readings of a case, the regime maps.
 
-A case is a :class:`GearParams` plus the largest step it needs; a :class:`Settings` holds
-the frequency grid and the transient/averaging lengths. ``diagram(case, settings)``
-returns the bifurcation data, the exponent curve and the regimes, computed once and then
-read from the cache (:mod:`gearmodel.services.cache`).
+The catalogue they run on (the named cases, the sweep settings, the maps) is
+:mod:`gearmodel.book.cases`; its names are re-exported here, so ``study.CASES``,
+``study.settings`` and ``study.QUICK`` keep working. ``diagram(case, settings)`` returns
+the bifurcation data, the exponent curve and the regimes, computed once and then read from
+the cache (:mod:`gearmodel.services.cache`).
 """
 
 import dataclasses
@@ -17,6 +18,11 @@ from . import analysis
 from ..model import axis
 from ..services import cache
 from ..model.params import GearParams
+from .cases import lookup
+# the catalogue, re-exported: chapters and tests read it as study.CASES, study.settings ...
+from .cases import (CASES, FULL, KINDS, MAP_FULL, MAP_QUICK, MAPS, QUICK,  # noqa: F401
+                    SENS_FULL, SENS_QUICK, TPASS_FULL, TPASS_QUICK, Case, MapCase,
+                    Settings, settings)
 
 #: exponents above this (per unit time) count as chaos; below it (and not periodic) as
 #: quasi-periodic. Finite-time estimates of a zero exponent over 1000 mesh periods scatter
@@ -30,121 +36,6 @@ ENGINE = "auto"
 
 
 @dataclass(frozen=True)
-class Settings:
-    """Frequency grid (w_h*) and sweep lengths (in mesh periods)."""
-    w_min: float = 1.0
-    w_max: float = 3.1
-    n_omega: int = 1051
-    n_transient: int = 2000
-    n_points: int = 64
-    lyap_transient: int = 1000
-    lyap_periods: int = 1000
-    h_max: float = 0.05
-    seed: int = 20240611
-
-    @property
-    def omegas(self):
-        return np.linspace(self.w_min, self.w_max, self.n_omega)
-
-    def coarser(self, factor):
-        """Returns settings with ``factor`` times fewer frequencies."""
-        return Settings(self.w_min, self.w_max, (self.n_omega - 1) // factor + 1,
-                        self.n_transient, self.n_points, self.lyap_transient,
-                        self.lyap_periods, self.h_max, self.seed)
-
-
-FULL = Settings()
-QUICK = Settings(n_omega=106, n_transient=600, n_points=32, lyap_transient=300,
-                 lyap_periods=300)
-#: the sensitivity sweeps of the readings: a third of the frequencies, shorter runs
-SENS_FULL = Settings(n_omega=351, n_transient=1500, n_points=48, lyap_transient=500,
-                     lyap_periods=600)
-SENS_QUICK = Settings(n_omega=71, n_transient=400, n_points=24, lyap_transient=200,
-                      lyap_periods=200)
-#: sweeps that resolve a friction passage time t of 0.05-0.1 (h <= t/10)
-TPASS_FULL = Settings(n_omega=141, n_transient=600, n_points=32, lyap_transient=200,
-                      lyap_periods=300)
-TPASS_QUICK = Settings(n_omega=36, n_transient=300, n_points=20, lyap_transient=100,
-                       lyap_periods=150)
-
-
-def settings(quick=False, kind="main", n_omega=None, n_transient=None, n_points=None,
-             seed=None):
-    """Returns the Settings of a sweep kind, with the chapters' resolution parameters.
-
-    Parameters
-    ----------
-    quick : bool
-        The reduced resolution of the kind.
-    kind : {"main", "sensitivity", "tpass"}
-        The sweep kind.
-    n_omega, n_transient, n_points : int or None
-        Number of frequencies (>= 2), transient mesh periods (>= 1) and section points
-        (>= 2); None keeps the kind's value for ``quick``.
-    seed : int or None
-        Seed of the random perturbations (>= 0); None keeps :attr:`Settings.seed`.
-
-    Returns
-    -------
-    Settings
-    """
-    table = {"main": (FULL, QUICK), "sensitivity": (SENS_FULL, SENS_QUICK),
-             "tpass": (TPASS_FULL, TPASS_QUICK)}
-    if kind not in table:
-        raise ValueError(f"kind must be one of {', '.join(table)}; got {kind!r}")
-    s = table[kind][1 if quick else 0]
-    changes = {}
-    for name, value, minimum in (("n_omega", n_omega, 2), ("n_transient", n_transient, 1),
-                                 ("n_points", n_points, 2), ("seed", seed, 0)):
-        if value is not None:
-            changes[name] = checks.integer(name, value, minimum)
-    return dataclasses.replace(s, **changes) if changes else s
-
-
-_P = GearParams.paper()
-_PP = GearParams.paper_perturbed()
-
-#: name -> (description, params, h_max or None for the settings' own)
-CASES = {
-    "baseline": ("no perturbation, k_w = 0 (fig. 6)", _P, None),
-    "kw_0.248": ("k_w = 0.248 as an amplitude (fig. 13)", _P.replace(k_w=0.248), None),
-    "kw_0.32": ("k_w = 0.32 as an amplitude (fig. 20)", _P.replace(k_w=0.32), None),
-    "kw_0.248_phase": ("k_w = 0.248 as a phase (literal formula)",
-                       _P.replace(k_w=0.248, kw_mode="phase"), None),
-    "kw_0.32_phase": ("k_w = 0.32 as a phase (literal formula)",
-                      _P.replace(k_w=0.32, kw_mode="phase"), None),
-    "coulomb": ("Coulomb friction, mu0 = 0.05, switching with the mesh (fig. 22)",
-                _P.replace(friction="coulomb"), None),
-    "coulomb_t0.054": ("Coulomb, passage time t = 0.054 (middle of [0.05, 0.0581])",
-                       _P.replace(friction="coulomb", t_pass=0.054), 0.0054),
-    "coulomb_t0.0795": ("Coulomb, passage time t = 0.0795 (middle of [0.0581, 0.1009], "
-                        "fig. 30)", _P.replace(friction="coulomb", t_pass=0.0795), 0.00795),
-    "coulomb_mu0.991": ("Coulomb with the literal S_avg = 0.991 as mu0",
-                        _P.replace(friction="coulomb", mu0=0.991), None),
-    "smoothed": ("smoothed Coulomb, mu0 = 0.05, kappa = 50 (fig. 32)",
-                 _P.replace(friction="smoothed"), None),
-    "smoothed_t0.0549": ("smoothed Coulomb, t = 0.0549 (middle of [0.05, 0.0597])",
-                         _P.replace(friction="smoothed", t_pass=0.0549), 0.00549),
-    "smoothed_t0.0759": ("smoothed Coulomb, t = 0.0759 (middle of [0.0597, 0.0921], "
-                         "fig. 39)", _P.replace(friction="smoothed", t_pass=0.0759),
-                         0.00759),
-    "perturbed": ("all section-3.4 perturbations", _PP, None),
-    "sigmaF_0.01": ("section-3.4 perturbations with delta_F* ~ N(0, 0.01^2) (fig. 47)",
-                    _PP.replace(sigma_F=0.01), None),
-    "sigmaF_0.12": ("section-3.4 perturbations with delta_F* ~ N(0, 0.12^2) (fig. 48)",
-                    _PP.replace(sigma_F=0.12), None),
-    "bearing_0.8": ("bearing stiffness ratio 0.8", _P.replace(bearing=0.8), None),
-    "bearing_1.5": ("bearing stiffness ratio 1.5", _P.replace(bearing=1.5), None),
-    "ev_0.5": ("e_v* = 0.5 (= e_v / b_c)", _P.replace(e_v=0.5), None),
-    "mesh_mean_1.0": ("mean mesh stiffness ratio 1.0", _P.replace(eta_h=1.0), None),
-    "literal_signs": ("signs and eccentric factors as printed",
-                      _P.replace(mesh_sign="literal", eccentric="literal"), None),
-    "nearest": ("fixed h = 0.05, nearest-step sampling (the paper's literal scheme)",
-                _P.replace(sampling="nearest"), None),
-}
-
-
-@dataclass(frozen=True)
 class Diagram:
     """A case's bifurcation data, exponent curve and regimes on one grid."""
     case: str
@@ -155,38 +46,100 @@ class Diagram:
 
     @property
     def paper_omega(self):
+        """Returns the grid on the paper's axis.
+
+        Returns
+        -------
+        numpy.ndarray
+            w = omega_ref * w_h* at every frequency of the diagram.
+        """
         return self.bif.omega * self.omega_ref
 
 
 def case_params(case):
-    """Returns the GearParams of a named case (ValueError for an unknown name)."""
-    if case not in CASES:
-        raise ValueError(f"unknown case {case!r}; known: {', '.join(CASES)}")
-    return CASES[case][1]
+    """Returns the GearParams of a named case.
+
+    Parameters
+    ----------
+    case : str
+        A key of :data:`CASES`; ValueError naming the known cases otherwise.
+
+    Returns
+    -------
+    GearParams
+        ``CASES[case].params``.
+    """
+    return lookup(case).params
 
 
 def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=None,
             engine=ENGINE):
     """Returns the :class:`Diagram` of ``case`` under Settings ``s`` (cached).
 
-    ``n_transient`` overrides the transient; ``params`` overrides the case's parameters;
-    ``omega_ref`` defaults to the fitted :func:`omega_ref`; ``engine`` as for
-    :func:`gearmodel.bifurcation` (default :data:`ENGINE`).
+    Parameters
+    ----------
+    case : str
+        A key of :data:`CASES`; ValueError naming the known cases otherwise.
+    s : Settings
+        Frequency grid and sweep lengths.
+    lyapunov : bool
+        Also compute the exponent curve (else ``curve`` is None and the regimes are
+        judged from the section points alone).
+    n_transient : int, optional
+        Overrides ``s.n_transient`` for the bifurcation sweep.
+    omega_ref : float, optional
+        The scale of the paper's axis; default ``params.omega_ref`` (chapters pass the
+        fitted :func:`omega_ref`).
+    params : GearParams, optional
+        Overrides the case's parameters (the case still fixes the step bound).
+    engine : {"auto", "ensemble", "direct"}
+        As for :func:`gearmodel.bifurcation` (default :data:`ENGINE`).
+
+    Returns
+    -------
+    Diagram
     """
-    _, p, _ = CASES[case]
-    p = params if params is not None else p
+    p = lookup(case).params if params is None else params
     h = step(case, s, p)
     ntr = s.n_transient if n_transient is None else n_transient
     seed = s.seed if p.perturbed else None
-    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h, seed, engine=engine)
+    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h_max=h, seed=seed, engine=engine)
     curve = None
     lam = None
     if lyapunov:
-        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h,
-                                     seed, engine=engine)
+        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods,
+                                     h_max=h, seed=seed, engine=engine)
         lam = curve.lam
     regimes = bif.regimes(lam, chaos_threshold=CHAOS_THRESHOLD)
     return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
+
+
+def chaotic_fraction(d):
+    """Returns the fraction of a diagram's frequencies whose maximal exponent is above
+    :data:`CHAOS_THRESHOLD`, among those where the exponent is finite.
+
+    A frequency whose trajectory diverges has no attractor and its exponent is NaN: it is
+    neither chaotic nor regular, so it is left out of the denominator rather than counted
+    as "not chaotic" (which would make a case that diverges over half the range look half
+    as chaotic as its attractors are). This is the fraction the claims on chaos "over the
+    whole range" (K3, C4, S3) judge, and every chapter prints the same one; how much of
+    the grid diverges is reported separately (the "diverged" column of :func:`summary`).
+
+    Parameters
+    ----------
+    d : Diagram
+        With an exponent curve (``diagram(..., lyapunov=True)``).
+
+    Returns
+    -------
+    float
+        In [0, 1]; NaN when no frequency has a finite exponent.
+    """
+    lam = np.asarray(d.curve.lam)
+    finite = lam[np.isfinite(lam)]
+    if finite.size == 0:
+        return float("nan")
+    return float(np.mean(finite > CHAOS_THRESHOLD))
 
 
 def _band(d, end):
@@ -200,7 +153,7 @@ SUMMARY_COLUMNS = {
                                                                       d.regimes, 4)),
     "first chaos": lambda d: _band(d, 0),
     "last chaos": lambda d: _band(d, 1),
-    "chaotic fraction": lambda d: f"{np.mean(d.curve.lam > CHAOS_THRESHOLD):.2f}",
+    "chaotic fraction": lambda d: f"{chaotic_fraction(d):.2f}",
     "periodic fraction": lambda d: f"{np.mean([r.period > 0 for r in d.regimes]):.2f}",
     "diverged": lambda d: int(d.bif.diverged.sum()),
 }
@@ -208,21 +161,24 @@ SUMMARY_COLUMNS = {
 
 def summary(diagrams, columns, names=None):
     """Returns one row ``(name, value, ...)`` per :class:`Diagram`, the values of
-    ``columns`` (names of :data:`SUMMARY_COLUMNS`; on the paper's frequency axis, chaos
-    as in the regimes: exponent above :data:`CHAOS_THRESHOLD`).
+    ``columns`` (on the paper's frequency axis, chaos as in the regimes: exponent above
+    :data:`CHAOS_THRESHOLD`; the chaotic fraction is :func:`chaotic_fraction`).
 
     Parameters
     ----------
     diagrams : sequence of Diagram
     columns : sequence of str
-        Keys of :data:`SUMMARY_COLUMNS`.
+        Keys of :data:`SUMMARY_COLUMNS`; ValueError naming the known ones otherwise.
     names : sequence of str, optional
         The first cell of each row (default: each diagram's case name); a chapter that
-        computes a case with its own parameters names the row after them.
+        computes a case with its own parameters names the row after them. One per
+        diagram (ValueError otherwise).
 
     Returns
     -------
     list of tuple
+        ``(name, value of columns[0], value of columns[1], ...)``, the values as text
+        except "diverged" (an int).
     """
     unknown = [c for c in columns if c not in SUMMARY_COLUMNS]
     if unknown:
@@ -237,11 +193,27 @@ def summary(diagrams, columns, names=None):
 
 def engine_comparison(case, s, tol=1e-8):
     """Returns a dict comparing the ensemble and the direct engine on ``case`` under
-    Settings ``s`` (both cached): the number of frequencies, whether the statuses are
-    equal, how many regime labels differ; over the frequencies the direct path finds
-    periodic, how many have section points equal within ``tol`` (relative to the largest
-    |x|), the largest point and exponent differences among those, and the others as
-    (w_h*, period, point difference, lambda direct, lambda ensemble)."""
+    Settings ``s`` (both cached).
+
+    Parameters
+    ----------
+    case : str
+        A key of :data:`CASES`.
+    s : Settings
+        Frequency grid and sweep lengths.
+    tol : float
+        Section points are "the same" when they differ by at most ``tol`` relative to
+        the largest |x| of the direct diagram.
+
+    Returns
+    -------
+    dict
+        ``n`` (frequencies), ``status_equal``, ``labels_differ`` (regime labels that
+        differ); over the frequencies the direct path finds periodic: ``periodic``,
+        ``same`` (points equal within ``tol``), ``max_point_diff`` and ``max_lam_diff``
+        among those, and ``others`` as (w_h*, period, point difference, lambda direct,
+        lambda ensemble).
+    """
     dd, de = (diagram(case, s, engine=e) for e in ("direct", "ensemble"))
     (bd, cd, rd), (be, ce, re) = (dd.bif, dd.curve, dd.regimes), (de.bif, de.curve,
                                                                   de.regimes)
@@ -262,8 +234,19 @@ def engine_comparison(case, s, tol=1e-8):
 
 def fit_omega_ref(d):
     """Returns (omega_ref, w_h*): the scale mapping the diagram's first period-4 orbit
-    onto the paper's 163.3 (claims B1/B2). Without a period-4 orbit on the grid (a coarse
-    grid can miss the narrow window) the default ``GearParams.omega_ref`` and NaN."""
+    onto the paper's 163.3 (claims B1/B2).
+
+    Parameters
+    ----------
+    d : Diagram
+
+    Returns
+    -------
+    (float, float)
+        The scale and the w_h* of the first period-4 orbit. Without a period-4 orbit on
+        the grid (a coarse grid can miss the narrow window) the default
+        ``GearParams.omega_ref`` and NaN.
+    """
     w4 = analysis.first_period(d.bif.omega, d.regimes, 4)
     if not np.isfinite(w4):
         return GearParams().omega_ref, w4
@@ -271,13 +254,40 @@ def fit_omega_ref(d):
 
 
 def omega_ref(quick=False):
-    """Returns the omega_ref fitted on the paper-setting baseline diagram (cached)."""
+    """Returns the omega_ref fitted on the paper-setting baseline diagram (cached).
+
+    Parameters
+    ----------
+    quick : bool
+        Fit on the reduced-resolution baseline (:data:`QUICK`).
+
+    Returns
+    -------
+    float
+        :func:`fit_omega_ref` of ``diagram("baseline", settings(quick))``.
+    """
     return fit_omega_ref(diagram("baseline", settings(quick), lyapunov=True))[0]
 
 
 def readings(p, s=None, h_max=None):
     """Returns a one-line statement of the consequential readings of ``p`` (and sweep
-    lengths of ``s``), for figure captions."""
+    lengths of ``s``), for figure captions.
+
+    Parameters
+    ----------
+    p : GearParams
+    s : Settings, optional
+        Adds the step bound, transient, section points and frequencies of the sweep.
+    h_max : float, optional
+        The step bound to state instead of ``s.h_max`` (a case's own).
+
+    Returns
+    -------
+    str
+        The readings separated by "; ": k_w and its mode, bearing ratios, e_v*, mean mesh
+        stiffness, friction (mu0 and passage time), signs and eccentric factors,
+        sampling, the perturbations if any, then the sweep.
+    """
     bits = [f"k_w = {p.k_w:g} ({p.kw_mode})",
             f"bearing ratios {p.eta_px:g}/{p.eta_py:g}/{p.eta_gx:g}/{p.eta_gy:g}",
             f"e_v* = {p.e_v:g}", f"mean mesh stiffness {p.eta_h:g}",
@@ -296,41 +306,26 @@ def readings(p, s=None, h_max=None):
 
 def step(case, s, p=None):
     """Returns the step bound of a case under settings ``s``: the case's own, or the
-    settings', and never more than a tenth of a friction passage time."""
-    p = CASES[case][1] if p is None else p
-    h = CASES[case][2] or s.h_max
+    settings', and never more than a tenth of a friction passage time.
+
+    Parameters
+    ----------
+    case : str
+        A key of :data:`CASES`; ValueError naming the known cases otherwise.
+    s : Settings
+    p : GearParams, optional
+        The parameters run (default the case's); their ``t_pass`` bounds the step.
+
+    Returns
+    -------
+    float
+        ``min(h, p.t_pass / 10)`` if ``p.t_pass > 0``, else ``h``, with ``h`` the case's
+        ``h_max`` or, when that is None, ``s.h_max``.
+    """
+    c = lookup(case)
+    p = c.params if p is None else p
+    h = c.h_max or s.h_max
     return min(h, p.t_pass / 10) if p.t_pass > 0 else h
-
-
-
-# --------------------------------------------------------------------------------------
-# two-parameter regime maps (chapter 9)
-@dataclass(frozen=True)
-class MapCase:
-    """A regime map: the axis, its values, the base parameters, and what it is for."""
-    axis: str
-    values: tuple
-    params: GearParams
-    label: str
-    what: str
-
-
-MAPS = {
-    "k_w": MapCase("k_w", tuple(np.round(np.linspace(0.0, 0.4, 21), 4)), _P,
-                   r"$k_w$", "the temperature term of the mesh stiffness (conclusion 2)"),
-    "mu0": MapCase("mu0", tuple(np.round(np.linspace(0.0, 0.2, 21), 4)),
-                   _P.replace(friction="coulomb"), r"$\mu_0$ (Coulomb)",
-                   "the mean friction coefficient, Coulomb law synchronous with the mesh "
-                   "(conclusion 3)"),
-    "bearing": MapCase("bearing", tuple(np.round(np.linspace(0.5, 2.0, 16), 4)), _P,
-                       "bearing stiffness ratio",
-                       "the four bearing stiffness ratios together (not given in the "
-                       "paper; 1.1 assumed elsewhere, note 4)"),
-}
-#: the maps run on the ensemble engine (equal to the direct path to rounding, several
-#: times faster on grids this fine: bench/)
-MAP_FULL = dict(omegas=(1.0, 3.1, 281), values_every=1)
-MAP_QUICK = dict(omegas=(1.0, 3.1, 36), values_every=4)
 
 
 def map_settings(quick=False, n_omega=None, n_transient=None, n_points=None):
@@ -347,6 +342,8 @@ def map_settings(quick=False, n_omega=None, n_transient=None, n_points=None):
     Returns
     -------
     (numpy.ndarray, MapSettings, int)
+        The w_h* grid, the sweep settings (ensemble engine) and the stride through the
+        map's values.
     """
     from ..services.maps import MapSettings
     cfg = MAP_QUICK if quick else MAP_FULL
@@ -366,8 +363,25 @@ def map_settings(quick=False, n_omega=None, n_transient=None, n_points=None):
 
 def regime_map(name, quick=False, scheduler=None, n_omega=None, n_transient=None,
                n_points=None):
-    """Returns the :class:`gearmodel.services.maps.RegimeMap` of the named map (cached by rows),
-    at the resolution of :func:`map_settings`."""
+    """Returns the :class:`gearmodel.services.maps.RegimeMap` of the named map (cached by
+    rows), at the resolution of :func:`map_settings`.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`MAPS`; ValueError naming the known maps otherwise.
+    quick : bool
+        The reduced resolution of :func:`map_settings`.
+    scheduler : str or None
+        "serial", "local", a scheduler address, or None for the default, as for
+        :func:`gearmodel.services.maps.regime_map`.
+    n_omega, n_transient, n_points : int or None
+        As for :func:`map_settings`.
+
+    Returns
+    -------
+    gearmodel.services.maps.RegimeMap
+    """
     from ..services import maps
     if name not in MAPS:
         raise ValueError(f"unknown map {name!r}; known: {', '.join(MAPS)}")

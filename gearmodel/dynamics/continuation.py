@@ -288,7 +288,8 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
                  t0=0.0, ds=0.01, ds_min=1e-6, ds_max=0.1, max_points=1000, tol=1e-10,
                  max_iter=8, event_tol=1e-8, jump_tol=1e-3, bound=BOUND, switch=None):
     """Returns a :class:`Branch`: the k-periodic orbits continued in one parameter from
-    ``start`` toward ``end``, with their multipliers, stability and bifurcation events.
+    ``start`` toward ``end`` by Keller's pseudo-arclength method, with their multipliers,
+    stability and bifurcation events located by the test functions of Seydel / Kuznetsov.
 
     Method: the first point is found by damped Newton at ``start`` from ``x_guess``
     (as :func:`gearmodel.dynamics.shoot`, up to 30 steps); the branch is then followed by
@@ -340,6 +341,20 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
     Branch
         ``values``, ``x``, ``multipliers``, ``stable``, ``events``, ``jumps``, ``status``,
         ``k``, ``extremes``.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` or ``jac`` is not a numba function, ``parameter`` is neither an int nor
+        a callable, an argument has the wrong type, or ``switch`` is not None or a pair of
+        real arrays.
+    ValueError
+        If ``parameter`` is an index outside ``0 <= i < len(p)``, ``start == end`` or
+        either is not finite, ``period`` (or ``period(lam)``), ``tol``, ``bound``,
+        ``event_tol`` or ``jump_tol`` is not > 0, ``n_steps`` or ``k`` is < 1,
+        ``max_iter`` < 1, ``max_points`` < 2, ``ds_min <= ds <= ds_max`` fails, ``t0`` is
+        not finite, ``p`` is not 1-D, ``switch`` has the wrong shapes or non-finite
+        values, or ``x_guess`` is empty or not finite.
     """
     x = a.vector("x_guess", x_guess)
     prob = _problem(rhs, jac, p, parameter, period, n_steps, k, t0, tol, max_iter, bound,
@@ -369,8 +384,9 @@ def period_doubled_branch(rhs, jac, event, p, parameter, start, end, period, n_s
                           tol=1e-10, max_iter=8, event_tol=1e-8, jump_tol=1e-3,
                           bound=BOUND, switch=None):
     """Returns the :class:`Branch` of 2k-periodic orbits born at a period-doubling
-    ``event`` of a branch of k-periodic orbits, continued away from it within the
-    interval between ``start`` and ``end``.
+    ``event`` of a branch of k-periodic orbits, switched onto by the eigenvector of the
+    multiplier -1 (Kuznetsov 2004; Seydel 2010) and continued away from it by Keller's
+    pseudo-arclength method within the interval between ``start`` and ``end``.
 
     Method (branch switching; Kuznetsov 2004, sect. 10.2; Seydel 2010, sect. 5.6): at a
     period doubling of the k-map, the 2k-map has a pitchfork whose new branch leaves the
@@ -382,16 +398,56 @@ def period_doubled_branch(rhs, jac, event, p, parameter, start, end, period, n_s
 
     Parameters
     ----------
+    rhs, jac : numba ``@njit`` functions ``rhs(t, x, p, out)`` and ``jac(t, x, p, J)``,
+        those of the old branch.
     event : :class:`Event` of kind "period-doubling" on a branch of ``k``-periodic orbits
-        computed with the same ``p``, ``parameter``, ``period``, ``n_steps``, ``t0``.
+        computed with the same ``p``, ``parameter``, ``period``, ``n_steps``, ``t0``
+        (``event.x``, the section point, must be finite; ``event.value`` within the
+        interval).
+    p : 1-D float64 parameter array (the values of the parameters not continued).
+    parameter : int or callable. An int ``i`` (0 <= i < len(p)) continues ``p[i]``; a
+        callable ``f(lam)`` returns the whole parameter array at ``lam``.
+    start, end : float, the parameter interval (``start != end``, finite); it must
+        contain ``event.value``, and the new branch is followed until it leaves it.
+    period : float > 0 or callable ``f(lam)`` returning the forcing period at ``lam``.
+    n_steps : int >= 1, RK4 steps per forcing period (the new orbit takes
+        ``2 k n_steps``).
     k : int >= 1, the periods of the old orbit (the new one has ``2 k``; default 1).
-    The other arguments are those of :func:`continuation` (``ds`` here is also the
-    distance of the first point from the bifurcation along v).
+    t0 : float, section time (default 0.0).
+    ds, ds_min, ds_max : floats > 0, initial, smallest and largest arclength step
+        (defaults 0.01, 1e-6, 0.1; ds_min <= ds <= ds_max). ``ds`` is also the distance
+        of the first point from the bifurcation along v; it is halved (down to
+        ``ds_min``) until that first corrector converges.
+    max_points : int >= 2, the most branch points (default 1000).
+    tol : float > 0, Newton tolerance |G|_inf <= tol * (1 + |x|_inf) (default 1e-10).
+    max_iter : int >= 1, Newton steps per corrector (default 8).
+    event_tol : float > 0, location tolerance of events in arclength (default 1e-8).
+    jump_tol : float > 0, the largest residual of a located event (default 1e-3).
+    bound : float > 0, divergence bound on |x_i| (default 1e8).
+    switch : None or ``(C, d)``, switching surfaces ``C[j] . x = d[j]`` at whose crossings
+        the RK4 steps are split and whose grazings are located (default None).
 
     Returns
     -------
     Branch
-        of ``2 k``-periodic orbits (``k`` field ``2 k``), starting next to ``event``.
+        of ``2 k``-periodic orbits (``k`` field ``2 k``), starting next to ``event``;
+        empty with status "no doubled branch", "outside interval" or "step too small"
+        when no new branch is found.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` or ``jac`` is not a numba function, ``parameter`` is neither an int nor
+        a callable, an argument has the wrong type, or ``switch`` is not None or a pair of
+        real arrays.
+    ValueError
+        If ``parameter`` is an index outside ``0 <= i < len(p)``, ``start == end`` or
+        either is not finite, ``period`` (or ``period(lam)``), ``tol``, ``bound``,
+        ``event_tol`` or ``jump_tol`` is not > 0, ``n_steps`` or ``k`` is < 1,
+        ``max_iter`` < 1, ``max_points`` < 2, ``ds_min <= ds <= ds_max`` fails, ``t0`` is
+        not finite, ``p`` is not 1-D, ``switch`` has the wrong shapes or non-finite
+        values, ``event`` is not an :class:`Event` of kind "period-doubling",
+        ``event.x`` is not finite, or ``event.value`` lies outside the interval.
     """
     if not isinstance(event, Event) or event.kind != "period-doubling":
         raise ValueError(f"event must be a period-doubling Event, got {event!r}")

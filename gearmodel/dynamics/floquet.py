@@ -17,8 +17,9 @@ from .integrate import BOUND, check_params, check_rhs
 
 
 def multipliers(M):
-    """Returns the eigenvalues of ``M`` as a complex array sorted by modulus, largest first
-    (ties: larger real part first, then larger imaginary part, so the order is reproducible).
+    """Returns the Floquet multipliers, the eigenvalues of the monodromy ``M`` (Floquet
+    theory), as a complex array sorted by modulus, largest first (ties: larger real part
+    first, then larger imaginary part, so the order is reproducible).
 
     Parameters
     ----------
@@ -27,6 +28,12 @@ def multipliers(M):
     Returns
     -------
     mu : (n,) complex128 array.
+        All NaN if ``M`` has a non-finite entry.
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is not a square 2-D matrix.
     """
     M = np.asarray(M, dtype=np.float64)
     if M.ndim != 2 or M.shape[0] != M.shape[1]:
@@ -43,8 +50,33 @@ SWITCH_TOL = 1e-10
 
 
 def switching_surfaces(switch, n):
-    """Returns ``(C, d)`` as contiguous float64 arrays of shapes (m, n) and (m,) from
-    ``switch`` = ``(C, d)`` (the surfaces ``C[j] . x = d[j]``), or None for None."""
+    """Returns the validated switching surfaces ``(C, d)`` as contiguous float64 arrays of
+    shapes (m, n) and (m,) from ``switch`` = ``(C, d)`` (the surfaces ``C[j] . x = d[j]``),
+    or None for None.
+
+    Parameters
+    ----------
+    switch : None or a pair ``(C, d)`` of real array_likes
+        ``C`` of shape (m, n), m >= 0 surfaces, one row of coefficients per surface (e.g.
+        rows of the identity for dead-zone boundaries x_i = +-b), and ``d`` of shape (m,),
+        their offsets; all finite.
+    n : int >= 1
+        The state dimension, which ``C``'s second axis must match.
+
+    Returns
+    -------
+    (C, d) : tuple of float64 arrays, shapes (m, n) and (m,), or None
+        Contiguous copies (or the same arrays when already contiguous float64), ready for
+        the split-step kernel; None when ``switch`` is None.
+
+    Raises
+    ------
+    TypeError
+        If ``switch`` is neither None nor a pair of arrays convertible to float64.
+    ValueError
+        If ``C`` is not of shape (m, n) with ``d`` of shape (m,), or holds non-finite
+        values.
+    """
     if switch is None:
         return None
     try:
@@ -62,11 +94,37 @@ def switching_surfaces(switch, n):
 
 
 def flow(rhs, jac, x, p, t0, h, n_steps, bound, switch=None):
-    """Returns ``(x_end, M, status)``: the state and the monodromy (derivative of the map)
-    after ``n_steps`` RK4 steps of size ``h`` from ``(t0, x)``, split at the crossings of
-    the surfaces ``switch = (C, d)`` (validated by :func:`switching_surfaces`) if given; no
-    argument checks (the wrappers' inner call). ``status`` is the kernel's code (0 when
-    finite and in bound)."""
+    """Returns ``(x_end, M, status)``: the state and the monodromy (derivative of the map,
+    Floquet theory) after ``n_steps`` RK4 steps of size ``h`` from ``(t0, x)``, the
+    variational equations advanced with the state, split at the crossings of the surfaces
+    ``switch = (C, d)`` if given.
+
+    No argument checks: this is the inner call of :func:`monodromy`, of shooting and of
+    continuation, which validate them (see :func:`monodromy` for the method and its order).
+
+    Parameters
+    ----------
+    rhs, jac : numba ``@njit`` functions ``rhs(t, x, p, out)`` and ``jac(t, x, p, J)``.
+    x : (n,) float64 array, finite initial state at ``t0`` (copied, not modified).
+    p : 1-D float64 parameter array, already validated.
+    t0 : float, finite initial time.
+    h : float > 0, RK4 step size.
+    n_steps : int >= 1, RK4 steps.
+    bound : float > 0, divergence bound on |x_i|.
+    switch : None or ``(C, d)``, contiguous float64 arrays of shapes (m, n) and (m,) as
+        returned by :func:`switching_surfaces`; the steps are split at each crossing,
+        located to ``SWITCH_TOL * h`` in time (default None: no splitting).
+
+    Returns
+    -------
+    x_end : (n,) float64 array
+        The state after ``n_steps`` steps (not meaningful unless ``status`` is 0).
+    M : (n, n) float64 array
+        d x_end / d x, the monodromy of the discrete map over the ``n_steps`` steps.
+    status : int
+        The kernel's code: 0 (``_rk4.OK``) when the trajectory stayed finite and within
+        ``bound``, else nonzero.
+    """
     n = x.shape[0]
     x = np.array(x, dtype=np.float64)
     M = np.eye(n)
@@ -84,7 +142,8 @@ def flow(rhs, jac, x, p, t0, h, n_steps, bound, switch=None):
 
 def monodromy(rhs, jac, x0, p, t0, period, n_steps, bound=BOUND, switch=None):
     """Returns ``(x_end, M)``: the state at ``t0 + period`` from ``x0`` at ``t0`` and the
-    monodromy matrix ``M = d x_end / d x0`` (n x n).
+    monodromy matrix ``M = d x_end / d x0`` (n x n) of Floquet theory, whose eigenvalues
+    (:func:`multipliers`) are the Floquet multipliers.
 
     Method: the variational equations dM/dt = J(t, x) M, M(t0) = I are advanced together
     with the state by the same classical RK4 stages (the step of the QR Lyapunov
@@ -132,6 +191,16 @@ def monodromy(rhs, jac, x0, p, t0, period, n_steps, bound=BOUND, switch=None):
     -------
     x_end : (n,) float64 array, NaN if the trajectory diverged.
     M : (n, n) float64 array, NaN if the trajectory diverged.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` or ``jac`` is not a numba function, an argument has the wrong type, or
+        ``switch`` is not None or a pair of real arrays.
+    ValueError
+        If ``x0`` is empty or not finite, ``p`` is not 1-D, ``t0`` is not finite,
+        ``period`` or ``bound`` is not > 0, ``n_steps`` < 1, or ``switch`` has the wrong
+        shapes or non-finite values.
     """
     check_rhs("rhs", rhs)
     check_rhs("jac", jac)

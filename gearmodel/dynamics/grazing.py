@@ -60,6 +60,16 @@ def surface_extremes(rhs, x0, p, t0, period, n_steps, switch, bound=BOUND):
     Returns
     -------
     lo, hi : (m,) float64 arrays (NaN if the trajectory diverged).
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` is not a numba function, an argument has the wrong type, or ``switch``
+        is not a pair of real arrays.
+    ValueError
+        If ``switch`` is None, has the wrong shapes or non-finite values, ``x0`` is empty
+        or not finite, ``p`` is not 1-D, ``t0`` is not finite, ``period`` is not > 0 or
+        ``n_steps`` < 2.
     """
     check_rhs("rhs", rhs)
     p = check_params(p)
@@ -74,8 +84,34 @@ def surface_extremes(rhs, x0, p, t0, period, n_steps, switch, bound=BOUND):
 
 
 def extremes(rhs, x, p, t0, h, n_steps, C, d, bound):
-    """Returns ``(lo, hi)`` of :func:`surface_extremes` over ``n_steps`` steps of ``h``;
-    no argument checks (the inner call of the continuation's grazing test)."""
+    """Returns ``(lo, hi)``: the minimum and maximum of each g_j(x(t)) = C[j] . x - d[j]
+    along ``n_steps`` RK4 steps of ``h`` from ``x`` at ``t0``, refined between step ends by
+    the extreme of the cubic Hermite interpolant (the grazing test functions of di
+    Bernardo et al. 2008, see :func:`surface_extremes`).
+
+    No argument checks: this is the inner call of :func:`surface_extremes` and of the
+    continuation's grazing test, which validate them. ``bound`` is always applied (no
+    default here).
+
+    Parameters
+    ----------
+    rhs : numba ``@njit`` function ``rhs(t, x, p, out)``.
+    x : (n,) float64 array, finite state at ``t0`` (a section point of the orbit).
+    p : 1-D float64 parameter array, already validated.
+    t0 : float, finite initial time.
+    h : float > 0, RK4 step size (never split at the surfaces).
+    n_steps : int >= 2, RK4 steps (k periods for a k-periodic orbit).
+    C : (m, n) float64 array, one row of surface coefficients per surface.
+    d : (m,) float64 array, the surfaces' offsets (``C, d`` as returned by
+        :func:`gearmodel.dynamics.floquet.switching_surfaces`).
+    bound : float > 0, divergence bound on |x_i|.
+
+    Returns
+    -------
+    lo, hi : (m,) float64 arrays
+        The minimum and maximum of g_j along the trajectory (NaN if it diverged); the
+        orbit crosses surface j iff ``lo[j] < 0 < hi[j]``.
+    """
     tr = integrate(rhs, x, p, h, n_steps, t0=t0, bound=bound)
     if tr.diverged:
         return np.full(d.size, np.nan), np.full(d.size, np.nan)

@@ -44,11 +44,27 @@ class PeriodicOrbit:
 
     @property
     def converged(self):
+        """Returns whether the Newton iteration met its tolerance.
+
+        Returns
+        -------
+        bool
+            True when ``status == "converged"``, i.e. ``residual <= tol * (1 + |x|_inf)``
+            (False for "not converged" and "diverged").
+        """
         return self.status == "converged"
 
     @property
     def stable(self):
-        """True when every multiplier lies strictly inside the unit circle."""
+        """Returns the linear stability of the orbit by Floquet theory: asymptotically
+        stable when every multiplier lies strictly inside the unit circle.
+
+        Returns
+        -------
+        bool
+            True when ``|mu| < 1`` for every multiplier mu of the monodromy over ``k``
+            periods (False if any lies on or outside the unit circle, or is NaN).
+        """
         return bool(np.all(np.abs(self.multipliers) < 1.0))
 
 
@@ -59,8 +75,47 @@ def _residual(rhs, jac, x, p, t0, h, n, bound, switch):
 
 
 def newton(rhs, jac, x, p, t0, h, n, bound, tol, max_iter, switch=None):
-    """Returns ``(status, x, G, M, iterations)`` of damped Newton on phi(x) - x over ``n``
-    steps of ``h``; no argument checks (the inner call of :func:`shoot` and continuation)."""
+    """Returns ``(status, x, G, M, iterations)`` of Newton's method with a backtracking
+    line search (Dennis & Schnabel 1983, *Numerical Methods for Unconstrained Optimization
+    and Nonlinear Equations*, sect. 6.3) on G(x) = phi(x) - x, phi the RK4 flow over ``n``
+    steps of ``h``.
+
+    No argument checks: this is the inner call of :func:`shoot` and of the continuation,
+    which validate them. Each step solves (M - I) dx = -G and is halved (at most
+    ``MAX_HALVINGS`` times) until |G|_inf falls below ``(1 - lam / 4)`` times its value.
+
+    Parameters
+    ----------
+    rhs, jac : numba ``@njit`` functions ``rhs(t, x, p, out)`` and ``jac(t, x, p, J)``,
+        as accepted by :func:`gearmodel.dynamics.integrate.check_rhs`.
+    x : (n,) float64 array, finite initial iterate (the section point at ``t0``); not
+        modified.
+    p : 1-D float64 parameter array, already validated.
+    t0 : float, finite section time.
+    h : float > 0, RK4 step size.
+    n : int >= 1, RK4 steps of the map (k periods of ``n_steps`` steps each).
+    bound : float > 0, divergence bound on |x_i|.
+    tol : float > 0, convergence when |G|_inf <= tol * (1 + |x|_inf).
+    max_iter : int >= 0, Newton steps allowed.
+    switch : None or ``(C, d)``, contiguous float64 arrays of shapes (m, n) and (m,) as
+        returned by :func:`gearmodel.dynamics.floquet.switching_surfaces`: the surfaces
+        ``C[j] . x = d[j]`` at whose crossings the RK4 steps are split (default None).
+
+    Returns
+    -------
+    status : str
+        "converged", "not converged" (``max_iter`` reached, singular or non-finite linear
+        solve, or the line search failed) or "diverged" (a trial trajectory left
+        ``bound`` or became non-finite).
+    x : (n,) float64 array
+        The last accepted iterate (the input ``x`` if no step was accepted).
+    G : (n,) float64 array
+        phi(x) - x at that iterate.
+    M : (n, n) float64 array
+        The monodromy (derivative of the map) at that iterate.
+    iterations : int
+        Newton steps accepted, 0 <= iterations <= max_iter.
+    """
     G, M, ok = _residual(rhs, jac, x, p, t0, h, n, bound, switch)
     if not ok:
         return "diverged", x, G, M, 0
@@ -95,7 +150,8 @@ def newton(rhs, jac, x, p, t0, h, n, bound, tol, max_iter, switch=None):
 def shoot(rhs, jac, x_guess, p, period, n_steps, k=1, t0=0.0, tol=1e-10, max_iter=30,
           bound=BOUND, switch=None):
     """Returns a :class:`PeriodicOrbit`: the section point at ``t0`` of a ``k``-periodic
-    orbit found by damped Newton from ``x_guess``, with its Floquet multipliers.
+    orbit found by Newton's method with backtracking line search (Dennis & Schnabel 1983)
+    from ``x_guess``, with its Floquet multipliers.
 
     Method: Newton's method on G(x) = phi(x) - x, phi the RK4 flow over ``k`` periods
     (``k * n_steps`` steps of ``h = period / n_steps``), with the exact derivative of the
@@ -123,6 +179,16 @@ def shoot(rhs, jac, x_guess, p, period, n_steps, k=1, t0=0.0, tol=1e-10, max_ite
     PeriodicOrbit
         ``status``, ``x``, ``multipliers``, ``residual``, ``iterations``, ``k``, ``period``,
         ``M`` (the monodromy over k periods at ``x``), and ``stable``.
+
+    Raises
+    ------
+    TypeError
+        If ``rhs`` or ``jac`` is not a numba function, an argument has the wrong type, or
+        ``switch`` is not None or a pair of real arrays.
+    ValueError
+        If ``x_guess`` is empty or not finite, ``p`` is invalid, ``period``, ``tol`` or
+        ``bound`` is not > 0, ``n_steps`` or ``k`` is < 1, ``max_iter`` < 0, ``t0`` is not
+        finite, or ``switch`` has the wrong shapes or non-finite values.
     """
     check_rhs("rhs", rhs)
     check_rhs("jac", jac)

@@ -263,13 +263,48 @@ class GearParams:
     @classmethod
     def paper(cls, **changes):
         """Returns the paper's section-3 values with the recommended readings, then
-        ``changes`` applied as by :meth:`replace`."""
+        ``changes`` applied as by :meth:`replace`.
+
+        Parameters
+        ----------
+        **changes
+            Field values to change, ``name=value`` (validated as by :meth:`replace`;
+            ``bearing=r`` sets all four bearing stiffness ratios).
+
+        Returns
+        -------
+        GearParams
+
+        Raises
+        ------
+        ValueError
+            As :meth:`replace`.
+        """
         return cls().replace(**changes)
 
     @classmethod
     def paper_perturbed(cls, **changes):
         """Returns the section-3.4 setting: the paper's values plus random perturbations
-        (sd 0.001 for every unlisted delta, 0.001 for delta_F*, 5e-5 for delta_omega)."""
+        (sd 0.001 for every unlisted delta, 0.001 for delta_F*, 5e-5 for delta_omega).
+
+        Parameters
+        ----------
+        **changes
+            Field values to change, ``name=value`` (validated as by :meth:`replace`;
+            ``bearing=r`` sets all four bearing stiffness ratios); they override the
+            standard deviations above.
+
+        Returns
+        -------
+        GearParams
+            A perturbed model (``perturbed`` is True unless ``changes`` zero every
+            ``sigma_*``).
+
+        Raises
+        ------
+        ValueError
+            As :meth:`replace`.
+        """
         base = dict(sigma_px=1e-3, sigma_py=1e-3, sigma_gx=1e-3, sigma_gy=1e-3,
                     sigma_ch1=1e-3, sigma_ch2=1e-3, sigma_ch3=1e-3, sigma_eps=1e-3,
                     sigma_F=1e-3, sigma_omega=5e-5)
@@ -278,7 +313,26 @@ class GearParams:
 
     def replace(self, **changes):
         """Returns a copy with ``changes`` applied (validated). ``bearing=r`` sets all four
-        bearing stiffness ratios."""
+        bearing stiffness ratios.
+
+        Parameters
+        ----------
+        **changes
+            ``name=value`` for fields of :class:`GearParams` (see :meth:`describe` for
+            names, ranges and meanings), and ``bearing``, which sets ``eta_px``,
+            ``eta_py``, ``eta_gx`` and ``eta_gy``.
+
+        Returns
+        -------
+        GearParams
+            A new, validated object (this one is unchanged).
+
+        Raises
+        ------
+        ValueError
+            If a name is not a field, or a value is outside its field's range or not one
+            of its allowed choices.
+        """
         if "bearing" in changes:
             r = changes.pop("bearing")
             changes.update(eta_px=r, eta_py=r, eta_gx=r, eta_gy=r)
@@ -289,12 +343,33 @@ class GearParams:
         return dataclasses.replace(self, **changes)
 
     def to_dict(self):
-        """Returns the parameters as a plain dict (floats and strings)."""
+        """Returns the parameters as a plain dict (floats and strings).
+
+        Returns
+        -------
+        dict of str to float or str
+            One entry per field, in field order; :meth:`from_dict` inverts it.
+        """
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
     @classmethod
     def from_dict(cls, d):
-        """Returns GearParams from a dict as made by ``to_dict`` (unknown keys rejected)."""
+        """Returns GearParams from a dict as made by ``to_dict`` (unknown keys rejected).
+
+        Parameters
+        ----------
+        d : dict of str to float or str
+            Field values by name; missing fields take their defaults (the paper's).
+
+        Returns
+        -------
+        GearParams
+
+        Raises
+        ------
+        ValueError
+            If a key is not a field, or a value is out of range.
+        """
         names = {f.name for f in fields(cls)}
         unknown = set(d) - names
         if unknown:
@@ -305,18 +380,50 @@ class GearParams:
     def describe(self_or_cls):
         """Returns a :class:`ParamTable`, one row (name, value, range, meaning, source)
         per field; ``print()`` it for a text table. On the class the values are the
-        defaults (the paper's), on an instance its own values."""
+        defaults (the paper's), on an instance its own values.
+
+        Parameters
+        ----------
+        self_or_cls : GearParams or type
+            Bound automatically: the instance, or the class when called as
+            ``GearParams.describe()``.
+
+        Returns
+        -------
+        ParamTable
+            A list of :class:`ParamRow` ``(name, value, range, meaning, source)``.
+        """
         return ParamTable(ParamRow(f.name, getattr(self_or_cls, f.name), _range_of(f),
                                    f.metadata["meaning"], f.metadata["source"])
                           for f in fields(GearParams))
 
     @property
     def perturbed(self):
-        """True if any random perturbation has a non-zero standard deviation."""
+        """True if any random perturbation has a non-zero standard deviation.
+
+        Returns
+        -------
+        bool
+            True when any ``sigma_*`` field is > 0.
+        """
         return any(getattr(self, n) > 0 for n in L.SIGMA_FIELDS)
 
     def pack(self, omega):
-        """Returns the float64 parameter vector of the kernels for mesh frequency ``omega``."""
+        """Returns the float64 parameter vector of the kernels for mesh frequency ``omega``.
+
+        Parameters
+        ----------
+        omega : float
+            Mesh frequency w_h* (dimensionless), > 0 (not checked here: the analyses of
+            :mod:`gearmodel.api` check it).
+
+        Returns
+        -------
+        numpy.ndarray, shape (layout.NP,), float64
+            ``omega`` at ``layout.OMEGA``, every real field at its index of
+            :data:`gearmodel.model.layout.FIELD_INDEX`, the choices as their indices, and
+            zeros in the noise slots.
+        """
         p = np.zeros(L.NP)
         p[L.OMEGA] = omega
         for name, idx in L.FIELD_INDEX.items():

@@ -34,8 +34,8 @@ def _settings(seed, x0, **kw):
                 x0=None if x0 is None else [float(v) for v in x0])
 
 
-def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None,
-                engine="direct"):
+def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=None,
+                engine="auto"):
     """Returns :func:`gearmodel.bifurcation` (same arguments), from the cache when stored.
 
     From the cache when an identical computation (parameters, grid, settings, code version)
@@ -63,7 +63,7 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
         Initial state in backlash units (default None: the paper's
         :data:`gearmodel.model.params.PAPER_X0`).
     engine : {"direct", "ensemble", "auto"}, optional
-        The sweep engine (default "direct"); entries are keyed by the engine actually used
+        The sweep engine (default "auto"); entries are keyed by the engine actually used
         (:func:`gearmodel.api.engine_used`), so "auto" shares them.
 
     Returns
@@ -76,7 +76,8 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
         As :func:`gearmodel.bifurcation` (and :func:`gearmodel.services.store.lookup`).
     """
     def compute():
-        return api.bifurcation(p, omegas, n_transient, n_points, h_max, seed, x0, engine)
+        return api.bifurcation(p, omegas, n_transient, n_points, h_max=h_max, seed=seed,
+                               x0=x0, engine=engine)
 
     if p.perturbed and seed is None:
         return compute()
@@ -91,8 +92,8 @@ def bifurcation(p, omegas, n_transient, n_points, h_max=0.05, seed=None, x0=None
                                   p.to_dict(), json.loads(str(z["settings"]))))
 
 
-def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed=None,
-                   x0=None, renorm_periods=1, d0=1e-8, engine="direct"):
+def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
+                   x0=None, renorm_periods=1, d0=1e-8, engine="auto"):
     """Returns :func:`gearmodel.lyapunov_curve` (same arguments), cached as :func:`bifurcation`.
 
     Parameters
@@ -120,7 +121,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
     d0 : float, optional
         Initial separation of Benettin's companion, > 0 (default 1e-8).
     engine : {"direct", "ensemble", "auto"}, optional
-        The sweep engine (default "direct"); entries are keyed by the engine actually used
+        The sweep engine (default "auto"); entries are keyed by the engine actually used
         (:func:`gearmodel.api.engine_used`), so "auto" shares them.
 
     Returns
@@ -133,8 +134,9 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, h_max=0.05, seed
         As :func:`gearmodel.lyapunov_curve` (and :func:`gearmodel.services.store.lookup`).
     """
     def compute():
-        return api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max, seed, x0,
-                                  renorm_periods, d0, engine)
+        return api.lyapunov_curve(p, omegas, n_transient, n_periods, h_max=h_max, seed=seed,
+                                  x0=x0, renorm_periods=renorm_periods, d0=d0,
+                                  engine=engine)
 
     if p.perturbed and seed is None:
         return compute()

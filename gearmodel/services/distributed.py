@@ -22,7 +22,27 @@ from ..dynamics import checks as v
 
 
 def resolve(scheduler):
-    """Returns the scheduler to use: "serial", "local", an address string or a Client."""
+    """Returns the scheduler to use: "serial", "local", an address string or a Client.
+
+    Parameters
+    ----------
+    scheduler : None, str or distributed.Client
+        "serial", "local", a scheduler address containing "://" (e.g.
+        ``"tcp://127.0.0.1:8786"``) or a Client; None takes ``$GEARMODEL_SCHEDULER``,
+        and "local" when that is unset or empty.
+
+    Returns
+    -------
+    str or distributed.Client
+        ``scheduler`` itself, once checked.
+
+    Raises
+    ------
+    ValueError
+        If a string is none of the above.
+    TypeError
+        If ``scheduler`` is neither a string nor a Client.
+    """
     if scheduler is None:
         scheduler = os.environ.get("GEARMODEL_SCHEDULER") or "local"
     if isinstance(scheduler, str):
@@ -40,7 +60,26 @@ def resolve(scheduler):
 @contextlib.contextmanager
 def client(scheduler, n_workers=None):
     """Yields a connected :class:`distributed.Client` for a non-serial ``scheduler``
-    (creating, and afterwards closing, a LocalCluster for "local")."""
+    (creating, and afterwards closing, a LocalCluster for "local").
+
+    Parameters
+    ----------
+    scheduler : str or distributed.Client
+        "local", a scheduler address, or a Client (yielded as it is, not closed); as
+        returned by :func:`resolve`, not "serial".
+    n_workers : int, optional
+        Single-threaded worker processes of a "local" cluster, >= 1 (default None: one
+        per core); ignored otherwise.
+
+    Yields
+    ------
+    distributed.Client
+
+    Raises
+    ------
+    ValueError
+        If ``n_workers < 1``.
+    """
     from distributed import Client, LocalCluster
     if isinstance(scheduler, Client):
         yield scheduler
@@ -77,7 +116,32 @@ def run(tasks, fn, scheduler, on_result, warm=None, n_workers=None):
     """Runs ``fn(*args)`` for every ``(index, args)`` of ``tasks`` and calls
     ``on_result(index, result)`` as each finishes (in completion order for a cluster).
 
-    ``warm()`` is run once on every worker first (numba compilation)."""
+    ``warm()`` is run once on every worker first (numba compilation).
+
+    Parameters
+    ----------
+    tasks : iterable of (int, tuple)
+        ``(index, args)`` pairs; ``index`` is handed back to ``on_result``.
+    fn : callable
+        The task, ``fn(*args)``; picklable for a cluster.
+    scheduler : None, str or distributed.Client
+        Where to run, as for :func:`resolve`: "serial" runs the tasks in order in this
+        process, "local" one single-numba-thread task per worker of a LocalCluster.
+    on_result : callable
+        ``on_result(index, result)``, called in this process as each task finishes.
+    warm : callable, optional
+        Run once on every worker before the tasks (default None: nothing); not run for
+        "serial".
+    n_workers : int, optional
+        Workers of a "local" cluster, >= 1 (default None: one per core).
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`resolve`.
+    KeyboardInterrupt
+        On Ctrl-C, after cancelling the tasks and asking every worker to stop.
+    """
     scheduler = resolve(scheduler)
     tasks = list(tasks)
     if not tasks:

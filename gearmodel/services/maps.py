@@ -43,7 +43,7 @@ class MapSettings:
     h_max: float = 0.05
     chaos_threshold: float = 2e-3
     seed: int = None
-    engine: str = "direct"
+    engine: str = "auto"
 
     def __post_init__(self):
         v.integer("n_transient", self.n_transient, 0)
@@ -79,20 +79,58 @@ class RegimeMap:
 
     @property
     def diverged(self):
-        """Boolean (m, n): the points whose trajectory diverged."""
+        """Boolean (m, n): the points whose trajectory diverged.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m, n), bool
+            True where ``code`` is "diverged".
+        """
         return self.code == DIVERGED
 
     def counts(self):
-        """Returns {regime label: number of points} over the whole map."""
+        """Returns {regime label: number of points} over the whole map.
+
+        Returns
+        -------
+        dict of str to int
+            One entry per label of :data:`gearmodel.dynamics.classify.REGIMES`, in that
+            order (0 for a regime the map does not show).
+        """
         return {lab: int(np.sum(self.code == i)) for i, lab in enumerate(REGIMES)}
 
     def fraction(self, *labels):
-        """Returns (m,): per row, the fraction of frequencies in any of ``labels``."""
+        """Returns (m,): per row, the fraction of frequencies in any of ``labels``.
+
+        Parameters
+        ----------
+        *labels : str
+            Regime labels, each one of :data:`gearmodel.dynamics.classify.REGIMES`
+            (e.g. "chaotic", "quasi-periodic"); none gives 0 in every row.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,), float64
+            Per row, the fraction in [0, 1] of its n points whose regime is one of
+            ``labels`` (diverged points count in the denominator).
+
+        Raises
+        ------
+        ValueError
+            If a label is not one of the regimes.
+        """
         idx = [REGIMES.index(v.choice("label", lab, REGIMES)) for lab in labels]
         return np.isin(self.code, idx).mean(axis=1)
 
     def arrays(self):
-        """Returns the map as a dict of arrays (for .npz files); JSON in "meta"."""
+        """Returns the map as a dict of arrays (for .npz files); JSON in "meta".
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            values, omega, code, period, lam, and "meta": a 0-d string array holding the
+            JSON of axis, params, settings and the regime labels.
+        """
         import json
         return dict(values=self.values, omega=self.omega, code=self.code,
                     period=self.period, lam=self.lam,
@@ -111,7 +149,27 @@ class MapInterrupted(KeyboardInterrupt):
 
 
 def row_params(p, axis, value):
-    """Returns ``p`` with the map axis set to ``value`` (``bearing`` sets all four)."""
+    """Returns ``p`` with the map axis set to ``value`` (``bearing`` sets all four).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model.
+    axis : str
+        A real field of :class:`GearParams`, or "bearing".
+    value : float
+        The row's value of ``axis``, within the field's range.
+
+    Returns
+    -------
+    GearParams
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not a field or ``value`` is out of its range
+        (:meth:`GearParams.replace`).
+    """
     return p.replace(**{axis: value})
 
 
@@ -131,11 +189,36 @@ def _check_axis(p, axis):
 
 def compute_row(p, omegas, s):
     """Returns the arrays of one map row (code, period, lam) for parameters ``p`` over
-    ``omegas`` with MapSettings ``s``: bifurcation samples + Benettin exponents."""
-    bif = api.bifurcation(p, omegas, s.n_transient, s.n_points, s.h_max, s.seed,
+    ``omegas`` with MapSettings ``s``: bifurcation samples + Benettin exponents.
+
+    Parameters
+    ----------
+    p : GearParams
+        The row's model (the base model with the axis set, :func:`row_params`).
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    s : MapSettings
+        The sweep lengths, step, threshold, seed and engine of every point.
+
+    Returns
+    -------
+    dict
+        code : numpy.ndarray, shape (n,), int8
+            Index into :data:`gearmodel.dynamics.classify.REGIMES`.
+        period : numpy.ndarray, shape (n,), int16
+            The period (0 if not periodic).
+        lam : numpy.ndarray, shape (n,), float64
+            The maximal exponent (NaN where diverged).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`gearmodel.bifurcation` and :func:`gearmodel.lyapunov_curve`.
+    """
+    bif = api.bifurcation(p, omegas, s.n_transient, s.n_points, h_max=s.h_max, seed=s.seed,
                           engine=s.engine)
-    curve = api.lyapunov_curve(p, omegas, s.lyap_transient, s.lyap_periods, s.h_max,
-                               s.seed, engine=s.engine)
+    curve = api.lyapunov_curve(p, omegas, s.lyap_transient, s.lyap_periods, h_max=s.h_max,
+                               seed=s.seed, engine=s.engine)
     regs = bif.regimes(curve.lam, chaos_threshold=s.chaos_threshold)
     code = np.array([REGIMES.index(r.label) for r in regs], dtype=np.int8)
     lam = np.where(code == DIVERGED, np.nan, curve.lam)
@@ -148,7 +231,23 @@ def _row_settings(s):
 
 
 def cached_row(p, omegas, s):
-    """Returns :func:`compute_row`, from the cache when stored; stores a computed row."""
+    """Returns :func:`compute_row`, from the cache when stored; stores a computed row.
+
+    Parameters
+    ----------
+    p : GearParams
+        The row's model.
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    s : MapSettings
+        The sweep lengths, step, threshold, seed and engine of every point.
+
+    Returns
+    -------
+    dict
+        code, period, lam as :func:`compute_row` returns them (kind "regime_row" in the
+        cache).
+    """
     hit = cache.lookup("regime_row", p, omegas, _row_settings(s))
     if hit is not None:
         return hit
@@ -161,7 +260,20 @@ def warm(p=None, engine="auto"):
     """Compiles the sweep kernels a map of ``p`` with ``engine`` runs on, in this process
     (a one-point, few-period map row; both engines when ``p`` is None). Both engines'
     kernels come from numba's disk cache once compiled on the machine (the direct path's
-    through :func:`gearmodel.dynamics.kernels`)."""
+    through :func:`gearmodel.dynamics.kernels`).
+
+    Parameters
+    ----------
+    p : GearParams, optional
+        The map's model (default None: the paper's, on both engines).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The map's engine (default "auto"), resolved by :func:`gearmodel.api.engine_used`.
+
+    Raises
+    ------
+    ValueError
+        If ``engine`` is not allowed for ``p`` (see :func:`gearmodel.api.engine_used`).
+    """
     engines = ("direct", "ensemble") if p is None else (api.engine_used(p, engine),)
     q = GearParams.paper() if p is None else p
     for e in engines:
@@ -170,7 +282,7 @@ def warm(p=None, engine="auto"):
                                 engine=e, seed=0 if q.perturbed else None))
 
 
-def regime_map(p, axis, values, omegas, settings=None, scheduler=None, use_cache=True,
+def regime_map(p, axis, values, omegas, settings=None, scheduler=None, *, use_cache=True,
                progress=True, n_workers=None):
     """Returns a :class:`RegimeMap` of ``p`` over ``omegas`` (w_h*, increasing) times
     ``values`` (increasing) of ``axis``.
@@ -182,6 +294,53 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, use_cache
     or a Client (:mod:`gearmodel.services.distributed`). Rows already in the cache are not
     recomputed (``use_cache=False`` recomputes all and stores nothing). A tqdm bar counts
     rows (off when not on a terminal or when ``TQDM_DISABLE`` is set).
+
+    Parameters
+    ----------
+    p : GearParams
+        The base model; row i is ``row_params(p, axis, values[i])``.
+    axis : str
+        The row parameter: a real field of :class:`GearParams` (see :data:`AXES`) or
+        "bearing" (all four bearing stiffness ratios); "mu0" needs a friction law.
+    values : array_like, shape (m,)
+        Values of ``axis``, strictly increasing, each within the field's range.
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    settings : MapSettings, optional
+        Sweep lengths, step, threshold, seed and engine (default None:
+        ``MapSettings()``); ``settings.h_max <= 2 pi / max(omegas)``. A perturbed model
+        with ``seed=None`` gets a fresh root seed, stored in the result's settings.
+    scheduler : None, str or distributed.Client, optional
+        "serial", "local", a scheduler address or a Client
+        (:func:`gearmodel.services.distributed.resolve`; default None:
+        ``$GEARMODEL_SCHEDULER``, else "local").
+    use_cache : bool, optional
+        Take stored rows from the cache and store new ones (default True); False
+        recomputes every row and stores nothing.
+    progress : bool, optional
+        Show a tqdm bar over rows (default True; on a terminal only, off with
+        ``TQDM_DISABLE``).
+    n_workers : int, optional
+        Worker processes of a "local" cluster, >= 1 (default None: one per core).
+
+    Returns
+    -------
+    RegimeMap
+        code, period, lam of shape (m, n), the settings (with the root seed, n_omega and
+        n_values) and ``rows_cached``.
+
+    Raises
+    ------
+    TypeError
+        If ``p`` is not a GearParams, ``settings`` not a MapSettings or ``scheduler`` of
+        the wrong type.
+    ValueError
+        If ``axis`` is not allowed, ``values`` or ``omegas`` is not a strictly increasing
+        grid (``omegas`` > 0), a value is outside the axis's range, ``settings.h_max``
+        exceeds the shortest mesh period, or ``scheduler`` is not recognised.
+    MapInterrupted
+        On Ctrl-C (or :data:`gearmodel.api.STOP`): how many rows finished, and whether
+        they are cached.
     """
     p = api._params(p)
     axis = _check_axis(p, axis)

@@ -136,3 +136,52 @@ def test_a_judged_at_note_keeps_the_spans(monkeypatch):
     out = claims.evaluate(True, ("3.1",), ran={"k_w": 0.3})       # B-claims: k_w = 0
     assert out[0].evidence != fake[0].evidence
     assert out[0].spans == fake[0].spans
+
+
+def test_spectrum_figure_stacks_one_log_panel_per_spectrum():
+    f = np.linspace(0.0, 5.0, 51)
+    sp = {"f_a": f, "psd_a": 1.0 + f, "f_b": f, "psd_b": 2.0 + f}
+    fig = plotting.spectrum_figure(sp, ("a", "b"), ("top", "bottom"), figsize=(7.5, 5.0))
+    try:
+        top, bottom = fig.axes
+        assert [top.get_title(), bottom.get_title()] == ["top", "bottom"]
+        assert top.get_yscale() == bottom.get_yscale() == "log"
+        assert top.get_xlim() == (0.0, 3.0)
+        np.testing.assert_array_equal(bottom.lines[0].get_ydata(), 2.0 + f)
+        assert bottom.get_xlabel() == plotting.FREQUENCY_LABEL and top.get_xlabel() == ""
+    finally:
+        plt.close(fig)
+
+
+def test_convergence_figure_draws_each_curve_and_a_slope_four_guide():
+    hs = (0.4, 0.2, 0.1)
+    errs = np.array([1.6e-2, 1e-3, 6.25e-5])
+    fig = plotting.convergence_figure(hs, [("a", errs), ("b", 2 * errs)])
+    try:
+        ax, = fig.axes
+        assert [ln.get_label() for ln in ax.lines] == ["a", "b", "slope 4"]
+        # the guide passes through the first curve's first error with slope 4
+        np.testing.assert_allclose(ax.lines[2].get_ydata(),
+                                   errs[0] * (np.array(hs) / 0.4) ** 4)
+        assert ax.get_xscale() == ax.get_yscale() == "log"
+    finally:
+        plt.close(fig)
+
+
+def test_reference_section_is_drawn_over_panel_b_as_crosses():
+    ref = _ring(lag=30) + 0.001
+    fig = plotting.phase_and_poincare(_orbit(), _ring(), "w = 110", reference=ref)
+    try:
+        b = fig.axes[1]
+        assert len(b.lines) == 2
+        cross = b.lines[1]
+        assert cross.get_marker() == "+" and cross.get_label() == "without perturbation"
+        np.testing.assert_array_equal(cross.get_xdata(), ref[:, 8])
+        assert b.get_legend() is not None
+    finally:
+        plt.close(fig)
+    fig = plotting.phase_and_poincare(_orbit(), _ring(), "w = 110")
+    try:
+        assert len(fig.axes[1].lines) == 1 and fig.axes[1].get_legend() is None
+    finally:
+        plt.close(fig)

@@ -5,23 +5,24 @@ import pytest
 
 import gearmodel as gm
 from gearmodel import dynamics as dyn
-from gearmodel.model.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
+from gearmodel.book import verification as ver
+from gearmodel.model.textbook import linear_jac, linear_rhs
 
-LORENZ = np.array([10.0, 28.0, 8.0 / 3.0])
+# the checks of chapter 7 (07_verification) are the functions of gearmodel.book.verification;
+# the known answers are written here, not taken from that module
 LAMBDA1 = 0.9056          # Sprott (2003), table A.1
 SUM = -(10.0 + 1.0 + 8.0 / 3.0)
 
 
 @pytest.mark.slow
 def test_lorenz_maximal_exponent_benettin():
-    lam = dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], LORENZ, 0.01, 5000, 200000)
+    lam = ver.lorenz_max_lyapunov(np.array([10.0, 28.0, 8.0 / 3.0]))
     assert lam == pytest.approx(LAMBDA1, rel=0.03)
 
 
 @pytest.mark.slow
 def test_lorenz_spectrum_qr():
-    spec = dyn.lyapunov_spectrum(lorenz_rhs, lorenz_jac, [1.0, 1.0, 1.0], LORENZ, 0.01,
-                                 5000, 200000)
+    spec = ver.lorenz_spectrum(np.array([10.0, 28.0, 8.0 / 3.0]))
     assert spec[0] == pytest.approx(LAMBDA1, rel=0.03)
     assert abs(spec[1]) < 0.02
     assert spec.sum() == pytest.approx(SUM, rel=0.005)
@@ -31,13 +32,12 @@ def test_lorenz_spectrum_qr():
 def test_lorenz_stable_setting_has_no_positive_exponent():
     # rho = 20 < 24.74: the fixed points C+- are stable attractors
     p = np.array([10.0, 20.0, 8.0 / 3.0])
-    assert dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], p, 0.01, 20000, 50000) <= 0.0
+    assert ver.lorenz_max_lyapunov(p, 20000, 50000) <= 0.0
 
 
 def test_linear_system_exponents_are_the_real_parts_of_the_eigenvalues():
     A = np.array([[-0.5, 2.0, 0.3], [0.0, -1.0, 1.0], [0.0, 0.0, -2.0]])
-    spec = dyn.lyapunov_spectrum(linear_rhs, linear_jac, [1.0, 1.0, 1.0], A.ravel(), 0.01,
-                                 0, 50000)
+    spec = ver.linear_spectrum(A)
     np.testing.assert_allclose(spec, [-0.5, -1.0, -2.0], atol=2e-3)
     # the finite-time bias of the non-normal A decays like 1/T: average over T = 2000
     lam = dyn.max_lyapunov(linear_rhs, [1.0, 1.0, 1.0], A.ravel(), 0.01, 1000, 200000)
@@ -52,7 +52,8 @@ def test_gear_spectrum_sum_equals_the_mean_trace():
     spec = gm.lyapunov_spectrum(p, 1.2, n_transient=300, n_periods=600)
     trace = -2 * (p.gamma_px + p.gamma_py + p.gamma_gx + p.gamma_gy + p.gamma_h1
                   + p.gamma_h2 + p.gamma_h3)
-    assert spec.sum() == pytest.approx(trace, rel=1e-6)
+    assert ver.damping_trace(p) == pytest.approx(trace, rel=1e-12)
+    assert spec.sum() == pytest.approx(ver.damping_trace(p), rel=1e-6)
     # a stable period-1 orbit: every exponent negative
     assert spec[0] < 0
 
@@ -74,6 +75,6 @@ def test_gear_benettin_agrees_with_the_linearised_flow():
 def test_sweep_equals_single_calls():
     p = gm.GearParams.paper()
     oms = np.array([1.0, 1.9, 2.3])
-    curve = gm.lyapunov_curve(p, oms, 200, 200)
+    curve = gm.lyapunov_curve(p, oms, 200, 200, engine="direct")   # the bitwise reference
     for w, lam in zip(oms, curve.lam):
         assert gm.max_lyapunov(p, w, 200, 200) == lam

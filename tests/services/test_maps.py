@@ -34,8 +34,8 @@ def test_a_row_is_the_one_dimensional_analysis():
     m = maps.regime_map(P, "k_w", KW, OMS, S, scheduler="serial")
     assert m.code.shape == (3, OMS.size) and m.lam.shape == (3, OMS.size)
     pk = P.replace(k_w=0.16)
-    bif = gm.bifurcation(pk, OMS, S.n_transient, S.n_points, S.h_max)
-    lam = gm.lyapunov_curve(pk, OMS, S.lyap_transient, S.lyap_periods, S.h_max).lam
+    bif = gm.bifurcation(pk, OMS, S.n_transient, S.n_points, h_max=S.h_max)
+    lam = gm.lyapunov_curve(pk, OMS, S.lyap_transient, S.lyap_periods, h_max=S.h_max).lam
     regs = bif.regimes(lam, chaos_threshold=S.chaos_threshold)
     assert [REGIMES[c] for c in m.code[1]] == [r.label for r in regs]
     assert list(m.period[1]) == [r.period for r in regs]

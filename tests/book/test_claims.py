@@ -1,0 +1,279 @@
+"""The claims' registry and each claim's rule on synthetic diagrams with known verdicts
+(nothing here integrates: the claims read a fake of :class:`claims.Inputs`)."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from gearmodel.book import claims, study
+from gearmodel.dynamics import Regime
+
+R, Q, N, U = claims.R, claims.Q, claims.N, claims.U
+P1, P4, P9, P13 = (Regime("period-1", 1, 1), Regime("period-n", 4, 4),
+                   Regime("period-n", 9, 9), Regime("period-n", 13, 13))
+QP, CH, DV = (Regime("quasi-periodic", 0, 64), Regime("chaotic", 0, 64),
+              Regime("diverged", 0, 0))
+
+#: the claims of /work/shared/paper-claims.md (id -> section), in the paper's order
+PAPER_CLAIMS = {**{f"B{i}": "3.1" for i in range(1, 9)},
+                **{k: "3.2" for k in ("K1", "K2", "K3")},
+                **{k: "3.3" for k in ("C1", "C2", "C3", "C4", "S1", "S2", "S3")},
+                **{k: "3.4" for k in ("R1", "R2", "R3")}, "X1": "4"}
+
+#: the paper's axis of the synthetic diagrams: no grid point on a claimed boundary
+W = np.arange(100.25, 300.0, 0.5)
+
+
+def paper(segments=(), default=P1, amp=1.0, w=W):
+    """A diagram on the paper's axis ``w`` (omega_ref = 1): ``default`` everywhere, then
+    each (lo, hi, regime) of ``segments`` over lo <= w <= hi (later ones win); exponent
+    0.05 where chaotic, NaN where diverged, -0.01 elsewhere; |x10| up to ``amp``."""
+    w = np.asarray(w, float)
+    regs = [default] * w.size
+    for lo, hi, r in segments:
+        for j in np.flatnonzero((w >= lo) & (w <= hi)):
+            regs[j] = r
+    lam = np.array([0.05 if r.label == "chaotic" else np.nan if r.label == "diverged"
+                    else -0.01 for r in regs])
+    points = np.zeros((w.size, 2, 10))
+    points[:, 0, 9] = amp
+    bif = SimpleNamespace(omega=w, diverged=np.array([r.label == "diverged" for r in regs]),
+                          points=points)
+    return study.Diagram("synthetic", bif, SimpleNamespace(lam=lam), regs, 1.0)
+
+
+class FakeInputs:
+    """The claims' inputs from a dict case -> diagram (``default`` for the others), and the
+    section-3.4 measurements as given; records which (case, kind) was asked for."""
+
+    def __init__(self, diagrams=None, default=None, ref=81.65, sections=None, spectra=None,
+                 structure=None):
+        self.diagrams, self.default, self.ref = diagrams or {}, default, ref
+        self._sections, self._spectra, self._structure = sections, spectra, structure or {}
+        self.quick = True
+        self.asked = []
+
+    def diagram(self, case, kind="main"):
+        self.asked.append((case, kind))
+        return self.diagrams.get(case, self.default if self.default is not None else paper())
+
+    def compare_sections(self):
+        return self._sections
+
+    def spectra(self):
+        return self._spectra
+
+    def structure(self, case):
+        return self._structure[case]
+
+
+def verdict(cid, **inputs):
+    """The verdict of claim ``cid`` on FakeInputs(**inputs)."""
+    return claims.judge(claims.CLAIMS[cid], FakeInputs(**inputs))
+
+
+# the registry ----------------------------------------------------------------------------
+def test_registry_covers_exactly_the_papers_22_claims_in_order():
+    assert list(claims.CLAIMS) == list(PAPER_CLAIMS)
+    assert len(claims.CLAIMS) == 22
+    assert {c.id: c.section for c in claims.CLAIMS.values()} == PAPER_CLAIMS
+    assert all(cid == c.id for cid, c in claims.CLAIMS.items())
+
+
+def test_evaluate_loops_over_the_registry(monkeypatch):
+    fake = FakeInputs(sections=[dict(w_paper=110.0, regime="period-1", shift=0.01)],
+                      spectra=dict(same_peaks=True, fluct_clean=1.0, fluct_perturbed=2.0,
+                                   peaks_clean=[1.0], peaks_perturbed=[1.0]),
+                      structure={"sigmaF_0.01": 0.01, "sigmaF_0.12": 0.3})
+    monkeypatch.setattr(claims, "Inputs", lambda quick: fake)
+    out = claims.evaluate(quick=True)
+    assert [v.id for v in out] == list(PAPER_CLAIMS)
+    assert [v.claim for v in out] == [c.claim for c in claims.CLAIMS.values()]
+    assert [v.id for v in claims.evaluate(True, sections=("3.2", "4"))] == ["K1", "K2", "K3",
+                                                                            "X1"]
+    (k3,) = [v for v in claims.evaluate(True, ("3.2",), ran={"k_w_large": 0.4})
+             if v.id == "K3"]
+    assert k3.evidence.startswith("**Judged at the paper's k_w_large = 0.32; you ran "
+                                  "k_w_large = 0.4.** ")
+
+
+# each claim's rule -----------------------------------------------------------------------
+BASELINE = [(163.3, 186.5, P4), (186.5, 188, P4), (188, 190, P9), (190, 213, P9),
+            (213, 240, CH), (240, 264.7, QP), (264.7, 300, DV)]
+
+
+@pytest.mark.parametrize("cid", ["B1", "B2", "B3", "B4", "B5", "B6", "B7"])
+def test_baseline_claims_on_the_papers_own_diagram_are_reproduced(cid):
+    v = verdict(cid, diagrams={"baseline": paper(BASELINE)})
+    assert v.verdict == R, v.evidence
+    assert (v.id, v.section) == (cid, "3.1")
+
+
+@pytest.mark.parametrize("cid, regime", [("B1", QP), ("B2", QP), ("B3", QP), ("B4", QP),
+                                         ("B5", QP), ("B6", CH), ("B7", QP)])
+def test_baseline_claims_on_a_contrary_diagram_are_not_reproduced(cid, regime):
+    assert verdict(cid, diagrams={"baseline": paper(default=regime)}).verdict == N
+
+
+def test_b1_says_where_the_fit_comes_from():
+    v = verdict("B1", diagrams={"baseline": paper(BASELINE)}, ref=81.65)
+    assert "first period-4 orbit is at w = 163.8" in v.evidence
+    assert "omega_ref = 81.65 (agreement of this boundary is by construction)" in v.evidence
+    v = verdict("B1", diagrams={"baseline": paper()}, ref=97.43)
+    assert "no period-4 orbit on this grid" in v.evidence and "default 97.43" in v.evidence
+
+
+def test_b3_not_checkable_without_a_frequency_in_the_interval():
+    w = np.concatenate([np.arange(100.25, 186, 0.5), np.arange(191.0, 300.0)])
+    assert verdict("B3", diagrams={"baseline": paper(w=w)}).verdict == U
+
+
+def test_exponent_claims():
+    chaos_above = lambda b: paper([(b, 300, CH)])  # noqa: E731
+    for cid, case, b in (("B8", "baseline", 213), ("C3", "coulomb", 210),
+                         ("S2", "smoothed", 201)):
+        assert verdict(cid, diagrams={case: chaos_above(b)}).verdict == R, cid
+        assert verdict(cid, diagrams={case: paper()}).verdict == N, cid
+        # half of the range above chaotic
+        half = paper([(b + (300 - b) / 2, 300, CH)])
+        assert verdict(cid, diagrams={case: half}).verdict == Q, cid
+
+
+def test_k1_amplitude_and_onset():
+    base = paper([(213, 300, CH)], amp=1.0)
+    near = paper([(200, 300, CH)], amp=2.0)
+    assert verdict("K1", diagrams={"baseline": base, "kw_0.248": near}).verdict == R
+    early = paper([(180, 300, CH)], amp=2.0)       # earlier, but not near 200
+    assert verdict("K1", diagrams={"baseline": base, "kw_0.248": early}).verdict == Q
+    smaller = paper([(200, 300, CH)], amp=0.5)     # earlier, smaller amplitude
+    assert verdict("K1", diagrams={"baseline": base, "kw_0.248": smaller}).verdict == N
+
+
+def test_k2_is_the_worst_of_its_parts():
+    good = [(200, 215, CH), (215, 239, QP), (239, 300, DV)]
+    assert verdict("K2", diagrams={"kw_0.248": paper(good)}).verdict == R
+    no_div = [(200, 215, CH), (215, 300, QP)]
+    assert verdict("K2", diagrams={"kw_0.248": paper(no_div)}).verdict == N
+    half_chaos = [(207.5, 215, CH), (215, 239, QP), (239, 300, DV)]
+    assert verdict("K2", diagrams={"kw_0.248": paper(half_chaos)}).verdict == Q
+
+
+def test_chaos_everywhere_claims_read_the_chaotic_fraction():
+    for cid, case, kind in (("K3", "kw_0.32", "main"), ("C4", "coulomb_t0.0795", "tpass"),
+                            ("S3", "smoothed_t0.0759", "tpass")):
+        fake = FakeInputs(diagrams={case: paper(default=CH)})
+        assert claims.judge(claims.CLAIMS[cid], fake).verdict == R
+        assert fake.asked == [(case, kind)], cid
+        assert verdict(cid, diagrams={case: paper()}).verdict == N
+        assert verdict(cid, diagrams={case: paper([(200, 300, CH)])}).verdict == Q
+        # chaos where the exponent exists, divergence elsewhere: diverged frequencies
+        # are left out of the fraction (study.chaotic_fraction)
+        v = verdict(cid, diagrams={case: paper([(100, 200, CH)], default=DV)})
+        assert v.verdict == R and "at 100% of the grid" in v.evidence
+
+
+def test_c1_reads_the_passage_time_sweep():
+    fake = FakeInputs(diagrams={"coulomb_t0.054": paper([(210, 300, CH)])})
+    assert claims.judge(claims.CLAIMS["C1"], fake).verdict == R
+    assert ("coulomb_t0.054", "tpass") in fake.asked
+    assert verdict("C1", diagrams={"coulomb_t0.054": paper(default=CH)}).verdict == N
+
+
+@pytest.mark.parametrize("cid, case, b4, b9, bqp, b13", [
+    ("C2", "coulomb", 186.5, 203, 210, 230), ("S1", "smoothed", 182, 201, 201, 229)])
+def test_sequence_claims(cid, case, b4, b9, bqp, b13):
+    seq = [(163.3, b4, P4), (190, b9, P9), (bqp, b13, QP), (b13, 272, P13), (272, 300, DV)]
+    assert verdict(cid, diagrams={case: paper(seq)}).verdict == R
+    one_wrong = seq[:3] + [(b13, 272, QP), (272, 300, DV)]
+    assert verdict(cid, diagrams={case: paper(one_wrong)}).verdict == Q
+    assert verdict(cid, diagrams={case: paper(default=CH)}).verdict == N
+
+
+@pytest.mark.parametrize("shift, expected", [(0.05, R), (0.2, Q), (0.5, N)])
+def test_r1_largest_spread(shift, expected):
+    sections = [dict(w_paper=110.0, regime="period-1", shift=0.01),
+                dict(w_paper=200.0, regime="period-9", shift=shift)]
+    v = verdict("R1", sections=sections)
+    assert v.verdict == expected
+    assert f"w = 200: period-9 -> spread {shift:.3f} of the attractor size" in v.evidence
+
+
+@pytest.mark.parametrize("same, more, expected", [(True, True, R), (True, False, Q),
+                                                  (False, True, Q), (False, False, N)])
+def test_r2_peaks_and_fluctuation(same, more, expected):
+    sp = dict(same_peaks=same, fluct_clean=1.0, fluct_perturbed=2.0 if more else 0.5,
+              peaks_clean=[0.3], peaks_perturbed=[0.3])
+    assert verdict("R2", spectra=sp).verdict == expected
+
+
+@pytest.mark.parametrize("sd, expected", [(0.25, R), (0.125, Q), (0.1, N)])
+def test_r3_structure_rule(sd, expected):
+    v = verdict("R3", structure={"sigmaF_0.01": 0.01, "sigmaF_0.12": sd})
+    assert v.verdict == expected and f"{4 * sd:.2f} (sd 0.12)" in v.evidence
+
+
+@pytest.mark.parametrize("onset, expected", [(213, R), (240, Q), (280, N)])
+def test_x1_onset_of_sustained_chaos(onset, expected):
+    v = verdict("X1", diagrams={"baseline": paper([(onset, 300, CH)])})
+    assert v.verdict == expected, v.evidence
+
+
+# the thresholds of RULES are the ones applied ---------------------------------------------
+def _interval(k_inside, run_outside=0, start_outside=110.5):
+    """A grid of 200 points, k of the 100 in [0, 100] chaotic, and ``run_outside``
+    consecutive chaotic points from ``start_outside``."""
+    w = np.arange(0.5, 200.0)
+    regs = [P1] * 200
+    for j in range(k_inside):
+        regs[2 * j if k_inside <= 50 else j] = CH
+    j0 = int(start_outside - 0.5)
+    for j in range(j0, j0 + run_outside):
+        regs[j] = CH
+    return SimpleNamespace(paper_omega=w, regimes=regs)
+
+
+def test_interval_thresholds():
+    assert "f >= 0.7 reproduced; 0.25 <= f < 0.7" in claims.RULES["interval"]
+    assert ">= 5 consecutive grid points within 25 axis units" in claims.RULES["interval"]
+    rule = lambda d: claims.interval_claim(d, 0, 100, lambda r: r.label == "chaotic",  # noqa: E731
+                                           "chaos")[0]
+    assert rule(_interval(70)) == R and rule(_interval(69)) == Q
+    assert rule(_interval(25)) == Q and rule(_interval(24)) == N
+    assert rule(_interval(0, 5, 110.5)) == Q          # 5 in a row within 25 units
+    assert rule(_interval(0, 4, 110.5)) == N          # 4 are not enough
+    assert rule(_interval(0, 5, 130.5)) == N          # too far from the interval
+
+
+def _exponent(f_below, f_above):
+    w = np.arange(0.5, 200.0)
+    lam = np.full(200, -0.01)
+    lam[:round(100 * (1 - f_below))] = 0.05
+    lam[100:100 + round(100 * f_above)] = 0.05
+    return SimpleNamespace(paper_omega=w, curve=SimpleNamespace(lam=lam))
+
+
+def test_exponent_thresholds():
+    assert "both >= 0.7 reproduced; both >= 0.4 reproduced qualitatively" in \
+        claims.RULES["exponent"]
+    rule = lambda fb, fa: claims.exponent_claim(_exponent(fb, fa), 100)[0]  # noqa: E731
+    assert rule(0.7, 0.7) == R and rule(0.69, 0.7) == Q and rule(0.7, 0.69) == Q
+    assert rule(0.4, 0.4) == Q and rule(0.39, 0.9) == N and rule(0.9, 0.39) == N
+
+
+def test_divergence_threshold():
+    assert ">= 70% of the interval diverges" in claims.RULES["divergence"]
+    for k, expected in ((70, R), (69, N)):
+        w = np.arange(0.5, 100.0)
+        regs = [DV] * k + [P1] * (100 - k)
+        d = SimpleNamespace(paper_omega=w, regimes=regs,
+                            bif=SimpleNamespace(diverged=np.array([r is DV for r in regs])))
+        assert claims.divergence_claim(d, 0)[0] == expected
+
+
+def test_structure_thresholds():
+    assert ">= 1 reproduced" in claims.RULES["structure"]
+    assert ">= 0.5 reproduced qualitatively" in claims.RULES["structure"]
+    for sd, expected in ((0.25, R), (0.2499, Q), (0.125, Q), (0.1249, N)):
+        assert verdict("R3", structure={"sigmaF_0.01": 0.0,
+                                        "sigmaF_0.12": sd}).verdict == expected
