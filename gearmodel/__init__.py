@@ -11,6 +11,7 @@ import-linter, ``pyproject.toml``)::
     cli.py       the command line
     book/        the book's support: study, claims, figures, plotting, chapter reruns
     services/    the results store and cached analyses, regime maps, the dask runner
+    orbits.py    periodic orbits of the gear model: shooting, continuation, basins
     api.py       the public analyses of the gear model (re-exported here)
     model/       the systems: the gear model (params, layout, gear, ...) and textbook ones
     dynamics/    the generic engine: any numba right-hand side
@@ -30,6 +31,8 @@ from .dynamics import Regime, classify, power_spectrum
 from .model.gear import dead_zone, gear_jac, gear_rhs
 from .model import axis, layout
 from .model.params import PAPER_X0, GearParams
+from .orbits import (Basins, BranchEvent, Orbit, OrbitBranch, Rotation, basins, continuation,
+                     forcing_periods, periodic_orbit, rotation_number, sweep_carried)
 
 #: module names of the flat layout -> their module now (imported on first use)
 _MOVED = {"_validate": "dynamics.checks", "params": "model.params", "layout": "model.layout",
@@ -50,8 +53,10 @@ def __getattr__(name):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-__all__ = ["Bifurcation", "GearParams", "LyapunovCurve", "PAPER_X0", "Regime", "X10",
-           "__version__", "axis", "bifurcation", "classify", "contact_growth_rate",
-           "dead_zone", "dynamics", "friction_trace", "gear_jac", "gear_rhs", "layout",
-           "lyapunov_curve", "lyapunov_spectrum", "max_lyapunov", "poincare", "portrait",
-           "power_spectrum", "regime", "simulate", "stiffness_trace"]
+__all__ = ["Basins", "Bifurcation", "BranchEvent", "GearParams", "LyapunovCurve", "Orbit",
+           "OrbitBranch", "PAPER_X0", "Regime", "Rotation", "X10", "__version__", "axis",
+           "basins", "bifurcation", "classify", "contact_growth_rate", "continuation",
+           "dead_zone", "dynamics", "forcing_periods", "friction_trace", "gear_jac",
+           "gear_rhs", "layout", "lyapunov_curve", "lyapunov_spectrum", "max_lyapunov",
+           "periodic_orbit", "poincare", "portrait", "power_spectrum", "regime",
+           "rotation_number", "simulate", "stiffness_trace", "sweep_carried"]

@@ -138,7 +138,15 @@ class _Problem:
         return self.period_of(lam) / self.n_steps
 
     def phi(self, x, lam):
-        """Returns the state after k periods at parameter ``lam`` (None on divergence)."""
+        """Returns the state after k periods at parameter ``lam`` (None on divergence):
+        the map whose fixed points the corrector finds, so with switching surfaces the
+        split steps (an unsplit G_lam differs from the split map's derivative by O(h)
+        wherever the orbit crosses a surface, and the corrector then converges only
+        linearly, about tenfold per iteration on the gear model)."""
+        if self.switch is not None:
+            y, _, st = flow(self.rhs, self.jac, x, self.p_of(lam), self.t0, self.h(lam),
+                            self.k * self.n_steps, self.bound, self.switch)
+            return y if st == OK else None
         y = np.array(x, dtype=np.float64)
         w = np.empty((5, y.size))
         st = self.advance(y, self.p_of(lam), self.t0, self.h(lam), 0, self.k * self.n_steps,
@@ -152,9 +160,13 @@ class _Problem:
                           self.k * self.n_steps, self.bound, self.switch)
         if st != OK:
             return None
-        # central difference: the error is O(d^2) + O(eps / d), about 1e-10 relative (on
-        # unsplit steps: G_lam only enters the Newton matrix, never the residual)
-        d = 1e-6 * max(1.0, abs(lam))
+        # central difference: the error is O(d^2) + O(eps / d) (G_lam only enters the
+        # Newton matrix, never the residual). d is small because a map over many periods
+        # with a large multiplier is strongly curved in lam: on the gear model's 30-period
+        # map past its fold (|mu| ~ 160) d = 1e-6 made G_lam 0.2 % wrong and the corrector
+        # converge only linearly (rate 0.36); 1e-8 gives the same G_lam as 1e-7 to 5e-5.
+        # (Further on, |mu| ~ 2e3, single shooting stalls even so: multiple shooting.)
+        d = 1e-7 * max(1.0, abs(lam))
         hi = self.phi(x, lam + d)
         lo = self.phi(x, lam - d)
         if hi is None or lo is None:

@@ -326,7 +326,7 @@ def _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit):
         I[I_U2 * L8 + l] = 0
         I[I_K * L8 + l] = 0
         for k in range(10):
-            X[k * L8 + l] = X0[k]
+            X[k * L8 + l] = X0[j, k]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -568,6 +568,16 @@ class Plan:
                 self.pk)
 
 
+def _states(x0, n):
+    """Returns the (n, 10) initial states of the lanes: ``x0`` (10,) repeated, or (n, 10)."""
+    x = np.asarray(x0, dtype=np.float64)
+    if x.ndim == 1:
+        x = np.broadcast_to(x, (n, x.size))
+    if x.shape != (n, 10):
+        raise ValueError(f"x0 must have shape (10,) or ({n}, 10), got {x.shape}")
+    return np.ascontiguousarray(x)
+
+
 def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     """Returns ``(points (n, n_points, 10), status codes (n,), h (n,))`` of the ensemble path.
 
@@ -587,8 +597,9 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
         Samples per frequency, >= 1.
     h_max : float
         Largest RK4 step, ``0 < h_max <= 2 pi / max(omegas)``.
-    x0 : array_like, shape (10,)
-        Initial state, in backlash units.
+    x0 : array_like, shape (10,) or (n, 10)
+        Initial state, in backlash units: one for every frequency, or one per frequency
+        (a frequency may be repeated: many initial states at one omega, as for basins).
     bound : float
         Divergence bound on every ``|x_i|``, > 0.
     lanes : int, optional
@@ -607,9 +618,8 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     plan = Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
-    strided(_section_blocks, plan.blocks.shape[0], *plan.args(),
-            np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_points, bound, out,
-            status, buffers=_buffers)
+    strided(_section_blocks, plan.blocks.shape[0], *plan.args(), _states(x0, omegas.size),
+            n_transient, n_points, bound, out, status, buffers=_buffers)
     return out, status, plan.H
 
 
@@ -632,8 +642,8 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=
         Mesh periods averaged over (one renormalisation each), >= 1.
     h_max : float
         Largest RK4 step, ``0 < h_max <= 2 pi / max(omegas)``.
-    x0 : array_like, shape (10,)
-        Initial state, in backlash units.
+    x0 : array_like, shape (10,) or (n, 10)
+        Initial state(s), in backlash units, as for :func:`section`.
     d0 : float
         Initial separation of the companion, > 0.
     bound : float
@@ -651,7 +661,6 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=
     plan = Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
-    strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(),
-            np.ascontiguousarray(x0, dtype=np.float64), n_transient, n_periods, d0, bound,
-            lam, status, buffers=_buffers)
+    strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(), _states(x0, omegas.size),
+            n_transient, n_periods, d0, bound, lam, status, buffers=_buffers)
     return lam, status
