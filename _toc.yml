@@ -23,3 +23,4 @@ parts:
     numbered: true
     chapters:
       - file: 09_maps
+      - file: 10_scenario

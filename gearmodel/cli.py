@@ -8,6 +8,8 @@ commands (``gearmodel COMMAND --help`` lists each one's options):
                  gearmodel lyapunov --n 200 --friction coulomb -o le.npz
   map          2-D regime and exponent map over w_h* and one parameter
                  gearmodel map --axis k-w --values 0:0.4:21 --n 106 -o kw_map.npz
+  continue     the periodic orbits continued over w_h*, with their transitions
+                 gearmodel continue --from 1.0 --to 3.1 -o branch.npz
   figure       one of the paper's figures 4-48, as the book computes it
                  gearmodel figure 13 --quick -o fig13.npz
   chapter      rerun one chapter of the book with other parameters
@@ -141,7 +143,7 @@ def _threshold_option(ap):
 
 def build_parser():
     """Returns the command line's argument parser (subcommands bifurcation, lyapunov, map,
-    figure, chapter and cache).
+    continue, figure, chapter and cache).
 
     Returns
     -------
@@ -180,6 +182,25 @@ def build_parser():
                         "address tcp://host:port; default $GEARMODEL_SCHEDULER or local")
     m.add_argument("--workers", type=int, default=None,
                    help="worker processes of a local cluster (default: one per core)")
+    co = sub.add_parser("continue", help="periodic orbits continued over w_h*: stability, "
+                        "folds, period doublings, Neimark-Sacker and grazing points")
+    co.add_argument("--from", dest="start", type=float, default=1.0,
+                    help="first w_h* of the branch (default 1.0)")
+    co.add_argument("--to", dest="end", type=float, default=3.1,
+                    help="last w_h* (default 3.1; below --from continues downwards)")
+    co.add_argument("--k", type=int, default=1, help="section period of the orbits (1)")
+    co.add_argument("--h-max", type=float, default=0.05,
+                    help="largest RK4 step at the lowest frequency (0.05)")
+    co.add_argument("--forcing", choices=("mesh", "exact"), default="mesh",
+                    help="the map continued: mesh (default; the first mesh period's) or "
+                         "exact (the 30-mesh-period forcing period)")
+    co.add_argument("--ds-max", type=float, default=0.1, help="largest arclength step (0.1)")
+    co.add_argument("--max-points", type=int, default=2000,
+                    help="most points on the branch (2000)")
+    co.add_argument("-o", "--output", required=True,
+                    help="output .npz (the branch, its events and the parameters as JSON); "
+                         "a .png beside it")
+    _param_options(co)
     f = sub.add_parser("figure", help="one of the paper's figures 4-48, recomputed with the "
                                       "book's parameters (.npz + PNG)")
     f.add_argument("number", type=int, help="the paper's figure number (4-48)")
@@ -445,7 +466,8 @@ def _interrupted(exc, command):
     """Returns what an interruption kept, for its one line."""
     done, total = getattr(exc, "done", None), getattr(exc, "total", None)
     if done is None:
-        return "; nothing written" if command in ("bifurcation", "lyapunov") else ""
+        return "; nothing written" if command in ("bifurcation", "lyapunov",
+                                                  "continue") else ""
     if getattr(exc, "cached", False):
         return (f"; {done} of {total} map rows finished and are in the cache (rerun the "
                 f"same command to resume from them)")
@@ -465,6 +487,8 @@ def _dispatch(args):
         return _figure(args)
     if args.command == "chapter":
         return _chapter(args)
+    if args.command == "continue":
+        return _continue(args)
     p = _params(args)
     out = _output(args.output)
     if args.n < 1:
@@ -540,6 +564,48 @@ def _map(args, p, omegas, out):
               m.period.ravel(), m.lam.ravel()])
     _save(out, p, dict(data, meta=meta), lambda: map_figure(m, p, axis, title), table)
     print(", ".join(f"{k} {v}" for k, v in m.counts().items() if v))
+    return 0
+
+
+def _continue(args):
+    from . import orbits
+    from .book import scenario
+    p = _params(args)
+    out = _output(args.output, csv=False)
+    if not (args.start > 0 and args.end > 0) or args.start == args.end:
+        raise ValueError(f"need --from and --to > 0 and different, got {args.start}, "
+                         f"{args.end}")
+    if args.k < 1:
+        raise ValueError(f"--k must be >= 1, got {args.k}")
+    if args.max_points < 2:
+        raise ValueError(f"--max-points must be >= 2, got {args.max_points}")
+    if not args.ds_max > 0:
+        raise ValueError(f"--ds-max must be > 0, got {args.ds_max}")
+    br = orbits.continuation(p, args.start, args.end, k=args.k, h_max=args.h_max,
+                             forcing=args.forcing, ds_max=args.ds_max,
+                             ds=min(0.01, args.ds_max), max_points=args.max_points)
+    ev = br.events
+    events = [dict(kind=e.kind, omega_h=e.value, w_paper=e.value * p.omega_ref,
+                   clearance=e.clearance, surface=e.surface_name, extreme=e.extreme,
+                   residual=e.residual) for e in ev]
+    meta = dict(settings=dict(start=args.start, end=args.end, k=args.k, h_max=args.h_max,
+                              forcing=args.forcing, ds_max=args.ds_max,
+                              max_points=args.max_points),
+                status=br.status, periods=br.periods, n_steps=br.n_steps, events=events)
+    data = dict(values=br.values, x=br.x, multipliers=br.multipliers,
+                multipliers_per_mesh_period=br.multipliers_per_mesh_period,
+                stable=np.asarray(br.stable, dtype=bool), extremes=br.extremes,
+                event_kind=np.array([e.kind for e in ev], dtype=str),
+                event_value=np.array([e.value for e in ev], dtype=float),
+                event_x=np.array([e.x for e in ev], dtype=float).reshape(len(ev), 10),
+                event_multipliers=np.array([e.multipliers for e in ev],
+                                           dtype=complex).reshape(len(ev), -1),
+                meta=meta)
+    title = f"continue, period-{br.k}, {_changes(p)}"
+    _save(out, p, data, lambda: scenario.branch_figure(br, p, title), None)
+    print(f"{br.values.size} points, {br.status}; " + (", ".join(
+        f"{e['kind']} at w_h* = {e['omega_h']:.6f} (paper {e['w_paper']:.1f})"
+        for e in events) or "no transitions"))
     return 0
 
 

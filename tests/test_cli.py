@@ -55,7 +55,8 @@ def test_help_lists_every_parameter_with_hyphens_and_its_range(tmp_path):
 def test_top_level_help_gives_each_command_its_purpose_and_an_example(tmp_path):
     r = run("--help", tmp_path=tmp_path)
     assert r.returncode == 0
-    for command in ("bifurcation", "lyapunov", "map", "figure", "chapter", "cache"):
+    for command in ("bifurcation", "lyapunov", "map", "continue", "figure", "chapter",
+                    "cache"):
         assert f"gearmodel {command} " in r.stdout, command
     assert ". .venv/bin/activate" in r.stdout
 
@@ -289,3 +290,38 @@ def test_figure_by_number_writes_data_and_png(tmp_path):
     assert (tmp_path / "f21.png").stat().st_size > 1000
     bad = run("figure", "3", "-o", "f3.npz", tmp_path=tmp_path)
     assert bad.returncode == 2 and "1-3 are photographs" in bad.stderr.splitlines()[-1]
+
+
+def test_continue_writes_the_branch_its_events_and_a_png(tmp_path):
+    r = run("continue", "--from", "1.45", "--to", "1.85", "-o", "br.npz", tmp_path=tmp_path)
+    assert r.returncode == 0, r.stderr
+    with np.load(tmp_path / "br.npz") as z:
+        n = z["values"].size
+        assert z["x"].shape == (n, 10) and z["multipliers"].shape == (n, 10)
+        assert z["stable"].dtype == bool and z["stable"].shape == (n,)
+        kinds = list(z["event_kind"])
+        assert z["event_x"].shape == (len(kinds), 10)
+        meta = json.loads(str(z["meta"]))
+    # the two folds of the hysteresis and the torus (tests/test_orbits.py's KNOWN)
+    assert kinds.count("fold") == 2 and "neimark-sacker" in kinds
+    assert meta["status"] == "completed" and meta["settings"]["start"] == 1.45
+    assert [e["kind"] for e in meta["events"]] == kinds
+    folds = sorted(e["omega_h"] for e in meta["events"] if e["kind"] == "fold")
+    np.testing.assert_allclose(folds, [1.492742, 1.805642], atol=1e-5)
+    assert meta["params"]["k_w"] == 0.0
+    assert (tmp_path / "br.png").stat().st_size > 1000
+    assert "fold at w_h* = 1.805642" in r.stdout
+
+
+@pytest.mark.parametrize("args,message", [
+    (("continue", "--from", "1.2", "--to", "1.2", "-o", "x.npz"), "--to > 0 and different"),
+    (("continue", "--k", "0", "-o", "x.npz"), "--k must be >= 1"),
+    (("continue", "--sigma-F", "0.1", "-o", "x.npz"), "unperturbed model"),
+    (("continue", "-o", "x.csv"), "--output must end in .npz"),
+    (("continue", "--forcing", "both", "-o", "x.npz"), "invalid choice"),
+])
+def test_continue_bad_input_exits_2_with_one_line(tmp_path, args, message):
+    r = run(*args, tmp_path=tmp_path)
+    assert r.returncode == 2
+    assert "Traceback" not in r.stderr
+    assert message in r.stderr.strip().splitlines()[-1]

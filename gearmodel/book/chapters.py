@@ -33,11 +33,12 @@ _RANGES = {
     "n_omega": ("int", 2), "n_transient": ("int", 1), "n_points": ("int", 2),
     "short_transient": ("int", 1), "seed": ("int", 0),
     "w_demo": ("positive", 0), "w_periodic": ("positive", 0), "w_chaotic": ("positive", 0),
+    "w_basins": ("positive", 0), "n_grid": ("int", 2),
     "scheduler": ("scheduler", None),
 }
 
 #: parameters whose default is None but whose values are integers
-_INT_OR_NONE = ("n_omega", "n_transient", "n_points")
+_INT_OR_NONE = ("n_omega", "n_transient", "n_points", "n_grid")
 
 
 class ParameterError(ValueError):

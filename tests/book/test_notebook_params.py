@@ -66,6 +66,9 @@ RERUNS = {
                     {"w_demo": r"w = 110\b", "short_transient": r"\b50 transient periods"}),
     "07_verification": ({"w_periodic": 1.1}, {"w_periodic": r"w_h\*\s*=\s*1\.2\b"}),
     "09_maps": ({"n_omega": 11, "scheduler": "serial"}, {"n_omega": r"\b36 frequencies"}),
+    "10_scenario": ({"w_basins": 1.65, "n_grid": 12},
+                    {"w_basins": r"omega_h\^\*\$ = 1\.7(?!\d)|axis 165\.6",
+                     "n_grid": r"\b24 × 24"}),
 }
 #: chapters whose only parameters change no number or sentence (the resolution switch,
 #: where the maps are computed)

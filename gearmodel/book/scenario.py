@@ -1,0 +1,538 @@
+"""The bifurcation scenario of a chapter (notebooks/10_scenario.py): the continued
+period-1 branch over the book's frequency range, the period-k branches of the extra
+attractors a basin picture finds, carried up/down sweeps (hysteresis), rotation numbers
+on the torus past the Neimark-Sacker point, the table of every transition, and their
+figures. Everything is computed with :mod:`gearmodel.orbits` (via ``gearmodel``)."""
+
+from dataclasses import dataclass
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .. import api
+from .. import orbits
+from ..api import X10
+
+#: the marker and the short label of each kind of transition on the figures
+EVENT_STYLE = {"fold": ("v", "F"), "period-doubling": ("s", "PD"),
+               "neimark-sacker": ("o", "NS"), "grazing": ("D", "G"),
+               "branch-point": ("x", "BP")}
+#: what each kind of transition means, for the table
+EVENT_MEANING = {
+    "fold": "fold (saddle-node): a multiplier +1; the branch turns, a jump with hysteresis",
+    "period-doubling": "period doubling: a multiplier -1",
+    "neimark-sacker": "Neimark-Sacker: a complex pair crosses |mu| = 1 (a torus)",
+    "grazing": "grazing: the orbit touches a clearance boundary (contact lost or regained)",
+    "branch-point": "branch point",
+}
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The resolution of the scenario chapter: ``n_omega`` frequencies of the carried
+    sweeps with ``n_transient`` mesh periods and ``n_points`` samples each; the basin
+    grid ``grid`` x ``grid`` with ``basin_transient`` periods; ``rotation_omegas`` and
+    their ``rotation_transient``/``rotation_points``; ``span`` the half-width of the
+    interval over which the extra attractors' branches are continued."""
+    n_omega: int
+    n_transient: int
+    n_points: int
+    grid: int
+    basin_transient: int
+    rotation_omegas: tuple
+    rotation_transient: int
+    rotation_points: int
+    span: float = 0.15
+
+
+#: the full and the quick resolutions
+FULL = Settings(211, 600, 40, 80, 3000, tuple(np.round(np.linspace(1.798, 1.84, 8), 4)),
+                3000, 3000)
+QUICK = Settings(71, 300, 30, 24, 3000, tuple(np.round(np.linspace(1.798, 1.84, 5), 4)),
+                 1500, 1500)
+
+
+def settings(quick=False):
+    """Returns the :class:`Settings` of the chapter.
+
+    Parameters
+    ----------
+    quick : bool
+        The reduced resolution (:data:`QUICK`) instead of :data:`FULL`.
+
+    Returns
+    -------
+    Settings
+    """
+    return QUICK if quick else FULL
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """:func:`compute`'s result: the period-1 ``branch`` (an
+    :class:`gearmodel.orbits.OrbitBranch`), the ``extra`` branches (tuple of
+    OrbitBranch: each extra attractor of the basin picture continued down and up),
+    the carried sweeps ``up`` and ``down`` (:class:`gearmodel.Bifurcation`), the
+    ``basins`` (:class:`gearmodel.orbits.Basins`) at ``omega_basins``, the
+    ``rotations`` (tuple of :class:`gearmodel.orbits.Rotation`) and the ``params``."""
+    branch: object
+    extra: tuple
+    up: object
+    down: object
+    basins: object
+    omega_basins: float
+    rotations: tuple
+    params: object
+
+
+def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
+    """Returns the :class:`Scenario` of the model ``p`` on [w_min, w_max].
+
+    Method: the period-1 branch is continued from ``w_min`` to ``w_max``
+    (:func:`gearmodel.continuation`, the mesh-period map); the basins at
+    ``omega_basins`` (:func:`gearmodel.basins` on the (delta, delta') plane, the other
+    components those of the period-1 orbit continued from ``w_min``); every attractor of
+    period > 1 found there is continued with its period ``s.span`` down and up; the
+    carried sweeps (:func:`gearmodel.sweep_carried`) run over ``s.n_omega`` frequencies
+    from the paper's initial state; the rotation numbers
+    (:func:`gearmodel.rotation_number`) at ``s.rotation_omegas``: the period-1 orbit
+    is shot from the branch's last pass through each frequency (:func:`last_pass`) and
+    the run starts :data:`OFFSET` off it in delta (on the torus born at the
+    Neimark-Sacker point, not on whatever the paper's initial state reaches).
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    s : Settings
+        The resolution (:func:`settings`).
+    w_min, w_max : float
+        The frequency range (w_h*; default the book's 1.0 - 3.1).
+    omega_basins : float
+        The frequency of the basin picture (default 1.7, between the folds).
+
+    Returns
+    -------
+    Scenario
+    """
+    branch = orbits.continuation(p, w_min, w_max)
+    start = orbits.periodic_orbit(p, w_min)
+    lower = orbits.periodic_orbit(p, omega_basins, x_guess=start.x)
+    grid = (np.linspace(0.5, 1.6, s.grid), np.linspace(-0.6, 0.6, s.grid))
+    b = orbits.basins(p, omega_basins, grid, x0=lower.x, n_transient=s.basin_transient)
+    extra = []
+    for a in b.attractors:
+        if a["period"] > 1:
+            for end in (max(w_min, omega_basins - s.span), min(w_max, omega_basins + s.span)):
+                extra.append(orbits.continuation(p, omega_basins, end, k=a["period"],
+                                                 x_guess=a["point"]))
+    omegas = np.linspace(w_min, w_max, s.n_omega)
+    up = orbits.sweep_carried(p, omegas, "up", n_transient=s.n_transient,
+                              n_points=s.n_points)
+    down = orbits.sweep_carried(p, omegas, "down", n_transient=s.n_transient,
+                                n_points=s.n_points)
+    rot = tuple(_rotation(p, branch, w, s) for w in s.rotation_omegas)
+    return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p)
+
+
+#: the offset in delta from the unstable period-1 orbit of the rotation-number runs
+OFFSET = 1e-3
+
+
+def _rotation(p, branch, w, s):
+    """The rotation number at ``w`` from a state OFFSET off the period-1 orbit."""
+    o = orbits.periodic_orbit(p, w, x_guess=last_pass(branch, w))
+    x0 = None
+    if o.converged:
+        x0 = o.x.copy()
+        x0[8] += OFFSET
+    return orbits.rotation_number(p, w, n_transient=s.rotation_transient,
+                                  n_points=s.rotation_points,
+                                  x_guess=o.x if o.converged else None, x0=x0)
+
+
+def last_pass(br, omega):
+    """Returns the section point of the branch's last pass through ``omega``, linearly
+    interpolated between the two branch points around it (None if the branch never
+    reaches ``omega``). Past the second fold of the period-1 branch this is the orbit
+    that loses mesh contact, the one a Neimark-Sacker point destabilises.
+
+    Parameters
+    ----------
+    br : OrbitBranch
+        A branch continued in omega.
+    omega : float
+
+    Returns
+    -------
+    None or numpy.ndarray, shape (10,)
+    """
+    w = np.asarray(br.values)
+    hit = np.nonzero((w[:-1] - omega) * (w[1:] - omega) <= 0)[0]
+    if hit.size == 0:
+        return None
+    i = hit[-1]
+    t = 0.0 if w[i + 1] == w[i] else (omega - w[i]) / (w[i + 1] - w[i])
+    return (1 - t) * br.x[i] + t * br.x[i + 1]
+
+
+def transitions(sc, omega_ref):
+    """Returns the rows of the table of transitions, sorted by frequency: dicts with
+    ``kind``, ``branch`` ("period-k"), ``omega`` (w_h*), ``paper`` (omega_ref * omega),
+    ``detail`` (the critical multiplier's angle per mesh period for a Neimark-Sacker
+    point, the surface for a grazing) and ``event`` (the
+    :class:`gearmodel.orbits.BranchEvent`). An event found twice (the extra branches
+    continued both ways from one point: same kind, period, surface and frequency to
+    1e-6) is listed once.
+
+    Parameters
+    ----------
+    sc : Scenario
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    list of dict
+    """
+    rows = []
+    for br in (sc.branch,) + sc.extra:
+        for e in br.events:
+            if any(r["kind"] == e.kind and r["k"] == br.k and abs(r["omega"] - e.value) < 1e-6
+                   and r["event"].surface == e.surface for r in rows):
+                continue
+            if e.kind == "neimark-sacker":
+                turns = abs(np.angle(e.multipliers_per_mesh_period[0])) / (2 * np.pi)
+                detail = f"angle {turns:.4f} turns per mesh period"
+            elif e.kind == "grazing":
+                detail = f"{e.clearance} clearance ({e.surface_name}, {e.extreme})"
+            elif e.kind == "fold":
+                detail = f"mu = {e.multipliers[0].real:.6f}"
+            else:
+                detail = ""
+            rows.append(dict(kind=e.kind, k=br.k, branch=f"period-{br.k}",
+                             omega=float(e.value), paper=float(e.value * omega_ref),
+                             detail=detail, event=e))
+    rows.sort(key=lambda r: r["omega"])
+    for i, r in enumerate(rows, 1):
+        r["label"] = f"{EVENT_STYLE[r['kind']][1]}{i}"
+    return rows
+
+
+def stable_intervals(br):
+    """Returns the intervals [a, b] of the continued parameter over which the branch
+    ``br`` is stable (consecutive stable points; the ends are computed points).
+
+    Parameters
+    ----------
+    br : OrbitBranch
+
+    Returns
+    -------
+    list of (float, float)
+    """
+    out = []
+    i = 0
+    st = np.asarray(br.stable, dtype=bool)
+    while i < st.size:
+        if st[i]:
+            j = i
+            while j + 1 < st.size and st[j + 1]:
+                j += 1
+            out.append((float(min(br.values[i], br.values[j])),
+                        float(max(br.values[i], br.values[j]))))
+            i = j + 1
+        else:
+            i += 1
+    return out
+
+
+def _section_points(p, br, i):
+    """Returns the k section points (k, 10) of point i of a period-k branch."""
+    if br.k == 1:
+        return br.x[i:i + 1]
+    return api.poincare(p, float(br.values[i]), 0, br.k, x0=br.x[i])
+
+
+def _draw_branch(ax, p, br, omega_ref, color, label):
+    st = np.asarray(br.stable, dtype=bool)
+    y = np.array([_section_points(p, br, i)[:, X10] for i in range(br.values.size)])
+    w = br.values * omega_ref
+    first = True
+    for j in range(y.shape[1]):
+        for i in range(w.size - 1):
+            ls = "-" if (st[i] and st[i + 1]) else "--"
+            ax.plot(w[i:i + 2], y[i:i + 2, j], ls, color=color, lw=1.3,
+                    label=label if first else None)
+            first = False
+
+
+def _draw_events(ax, rows, omega_ref):
+    ylo, yhi = ax.get_ylim()
+    for r in rows:
+        e = r["event"]
+        m, _ = EVENT_STYLE[r["kind"]]
+        ax.plot(r["paper"], e.x[X10], m, color="C3", ms=6, mfc="none", mew=1.4, zorder=5)
+        ax.annotate(r["label"], (r["paper"], e.x[X10]), xytext=(3, 6),
+                    textcoords="offset points", fontsize=7, color="C3")
+    ax.set_ylim(ylo, yhi)
+
+
+def scenario_figure(sc, bif, omega_ref):
+    """Returns figure 6a redrawn: (a) the brute-force diagram ``bif`` (grey) with the
+    continued branches over it (stable solid, unstable dashed) and every transition
+    marked and labelled as in :func:`transitions`; (b) the up (red) and down (blue)
+    carried sweeps with the same branches.
+
+    Parameters
+    ----------
+    sc : Scenario
+    bif : gearmodel.Bifurcation
+        The brute-force diagram (every frequency from the paper's initial state).
+    omega_ref : float
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import plotting
+    rows = transitions(sc, omega_ref)
+    fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.6), sharex=True)
+    plotting.bifurcation(a, bif, omega_ref, color="0.6", size=0.3,
+                         title="(a) brute force (grey) and continued branches")
+    for ax, sweeps in ((a, ()), (b, ((sc.up, "C3", "up"), (sc.down, "C0", "down")))):
+        for sw, col, lab in sweeps:
+            w = np.repeat(sw.omega * omega_ref, sw.points.shape[1])
+            ax.scatter(w, sw.points[:, :, X10].ravel(), s=0.6, color=col, label=f"{lab} sweep",
+                       rasterized=True)
+        _draw_branch(ax, sc.params, sc.branch, omega_ref, "k", "period-1 branch")
+        for k, br in enumerate(sc.extra):
+            _draw_branch(ax, sc.params, br, omega_ref, "C2",
+                         f"period-{br.k} branch" if k == 0 else None)
+        _draw_events(ax, rows, omega_ref)
+        ax.set_ylabel(plotting.SYMBOLS[X10])
+    b.set_title("(b) carried sweeps: up (red) and down (blue)")
+    b.set_xlabel(plotting.OMEGA_LABEL)
+    a.legend(loc="upper left", fontsize=7, markerscale=4)
+    b.legend(loc="upper left", fontsize=7, markerscale=4)
+    return fig
+
+
+def rotation_figure(sc, omega_ref, ns_turns=None):
+    """Returns the rotation-number figure: (a) the rotation number per mesh period at
+    each frequency of ``sc.rotations`` (filled: the section points turn around the
+    unstable period-1 orbit), with the Neimark-Sacker angle ``ns_turns`` as a dashed
+    line; (b) the section points of the first frequency in the (delta, delta') plane
+    around the orbit.
+
+    Parameters
+    ----------
+    sc : Scenario
+    omega_ref : float
+    ns_turns : None or float
+        The critical multiplier's angle per mesh period at the Neimark-Sacker point.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import plotting
+    fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.4))
+    w = np.array([r.omega for r in sc.rotations]) * omega_ref
+    rho = np.array([abs(r.rho) for r in sc.rotations])
+    ok = np.array([winds(r) for r in sc.rotations])
+    a.plot(w[ok], rho[ok], "o", color="C1", label="on a circle around the orbit")
+    if (~ok).any():
+        a.plot(w[~ok], rho[~ok], "o", mfc="none", color="0.5",
+               label="not on a circle around it")
+    if ns_turns is not None:
+        a.axhline(ns_turns, ls="--", color="k", lw=0.8, label="NS angle")
+    a.set_xlabel(plotting.OMEGA_LABEL)
+    a.set_ylabel("|rotation number| (turns / mesh period)")
+    a.set_title("(a) rotation number")
+    a.legend(fontsize=7)
+    r0 = sc.rotations[0]
+    if np.all(np.isfinite(r0.points)):
+        b.plot(r0.points[:, 8], r0.points[:, 9], ".", ms=0.8, color="C1")
+    b.plot(r0.orbit.x[8], r0.orbit.x[9], "k+", ms=8, label="unstable period-1 orbit")
+    b.set_xlabel(plotting.SYMBOLS[8])
+    b.set_ylabel(plotting.SYMBOLS[9])
+    b.set_title(f"(b) section at $\\omega$ = {r0.omega * omega_ref:.1f}")
+    b.legend(fontsize=7)
+    return fig
+
+
+def basin_figure(sc, omega_ref):
+    """Returns the basin picture: the attractor reached from each initial (delta,
+    delta') of the grid, one colour per attractor (black: diverged), its section points
+    marked.
+
+    Parameters
+    ----------
+    sc : Scenario
+    omega_ref : float
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from matplotlib.colors import ListedColormap
+
+    from . import plotting
+    b = sc.basins
+    n = len(b.attractors)
+    cmap = ListedColormap(["k"] + [f"C{i}" for i in range(n)])
+    fig, ax = plt.subplots(figsize=(6.0, 4.6))
+    du = (b.u[1] - b.u[0]) / 2 if b.u.size > 1 else 0.5
+    dv = (b.v[1] - b.v[0]) / 2 if b.v.size > 1 else 0.5
+    ax.imshow(b.labels + 1, origin="lower", cmap=cmap, vmin=-0.5, vmax=n + 0.5,
+              extent=(b.u[0] - du, b.u[-1] + du, b.v[0] - dv, b.v[-1] + dv),
+              aspect="auto", interpolation="nearest")
+    for a in b.attractors:
+        pts = a["points"]
+        ax.plot(pts[:, 8], pts[:, 9], "w*", ms=9, mec="k",
+                label=None)
+        ax.plot([], [], "s", color=f"C{a['label']}",
+                label=f"period-{a['period']} ({100 * a['count'] / b.labels.size:.0f}%)")
+    ax.set_xlim(b.u[0] - du, b.u[-1] + du)
+    ax.set_ylim(b.v[0] - dv, b.v[-1] + dv)
+    ax.set_xlabel(plotting.SYMBOLS[8] + " at t = 0")
+    ax.set_ylabel(plotting.SYMBOLS[9] + " at t = 0")
+    ax.set_title(f"basins at $\\omega_h^*$ = {sc.omega_basins:g} "
+                 f"($\\omega$ = {sc.omega_basins * omega_ref:.1f})")
+    ax.legend(fontsize=7, loc="upper right")
+    return fig
+
+
+def band_regimes(sw, lo, hi, omega_ref):
+    """Returns ``{label: count}`` of the regimes (:meth:`gearmodel.Bifurcation.regimes`,
+    from the section points alone; "period-n" written "period-q" with its period q) of
+    a sweep's frequencies in [lo, hi] on the paper's axis.
+
+    Parameters
+    ----------
+    sw : gearmodel.Bifurcation
+        A diagram or a carried sweep.
+    lo, hi : float
+        The band on the paper's axis.
+    omega_ref : float
+
+    Returns
+    -------
+    dict
+    """
+    out = {}
+    w = sw.omega * omega_ref
+    for wj, r in zip(w, sw.regimes()):
+        if lo <= wj <= hi:
+            key = f"period-{r.period}" if r.label in ("period-1", "period-n") else r.label
+            out[key] = out.get(key, 0) + 1
+    return out
+
+
+def winds(rotation, min_turns=1e-2, min_ratio=0.02):
+    """Returns True when the section points of a :class:`gearmodel.orbits.Rotation`
+    lie on a circle around its unstable period-1 orbit: status "ok", |rho| >
+    ``min_turns`` (a rotation number near 0: the attractor reached does not encircle
+    the orbit) and the smallest distance from the orbit at least ``min_ratio`` times
+    the largest (points that pass close to the orbit are still leaving it, or lie on
+    something other than a circle around it).
+
+    Parameters
+    ----------
+    rotation : gearmodel.orbits.Rotation
+    min_turns : float
+        The least |rho| that counts as winding (default 0.01 turn per mesh period).
+    min_ratio : float
+        The least min/max ratio of the distances from the orbit (default 0.02).
+
+    Returns
+    -------
+    bool
+    """
+    r = np.asarray(rotation.radius, dtype=float)
+    if rotation.status != "ok" or not abs(rotation.rho) > min_turns or r.size == 0 \
+            or not np.all(np.isfinite(r)):
+        return False
+    return bool(r.min() >= min_ratio * r.max())
+
+
+def branch_figure(br, p, title):
+    """Returns the figure of one continued branch over omega (the PNG of
+    ``gearmodel continue``): x10 of its section points on the paper's axis, stable
+    solid, unstable dashed, each transition marked and named in the legend.
+
+    Parameters
+    ----------
+    br : gearmodel.orbits.OrbitBranch
+        A branch continued in omega.
+    p : GearParams
+        Its parameters (``omega_ref`` gives the paper's axis).
+    title : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import plotting
+    fig, ax = plt.subplots()
+    _draw_branch(ax, p, br, p.omega_ref, "k", f"period-{br.k} branch")
+    seen = set()
+    for e in br.events:
+        m, short = EVENT_STYLE[e.kind]
+        ax.plot(e.value * p.omega_ref, e.x[X10], m, color="C3", ms=7, mfc="none", mew=1.4,
+                label=None if e.kind in seen else e.kind)
+        seen.add(e.kind)
+        ax.annotate(f"{short} {e.value * p.omega_ref:.1f}", (e.value * p.omega_ref,
+                                                              e.x[X10]),
+                    xytext=(3, 6), textcoords="offset points", fontsize=7, color="C3")
+    ax.set_xlabel(plotting.OMEGA_LABEL)
+    ax.set_ylabel(plotting.SYMBOLS[X10])
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7)
+    return fig
+
+
+def branch_rows(br, omega_ref):
+    """Returns the transitions of one branch as :func:`transitions` rows (sorted,
+    labelled), without the extra branches.
+
+    Parameters
+    ----------
+    br : OrbitBranch
+    omega_ref : float
+
+    Returns
+    -------
+    list of dict
+    """
+    return transitions(Scenario(br, (), None, None, None, float("nan"), (), None), omega_ref)
+
+
+def cases_figure(panels, omega_ref):
+    """Returns the small multiples of figures 13a, 22a, 32a (or any cases) redrawn: in
+    each panel a brute-force diagram (grey) with the case's continued period-1 branch
+    (stable solid, unstable dashed) and its transitions marked and labelled as in
+    :func:`branch_rows`.
+
+    Parameters
+    ----------
+    panels : sequence of (title, bif, branch, params)
+        The brute-force :class:`gearmodel.Bifurcation`, the period-1
+        :class:`gearmodel.orbits.OrbitBranch` and the GearParams of each panel.
+    omega_ref : float
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import plotting
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 3.0 * len(panels)), sharex=True,
+                             squeeze=False)
+    for ax, (title, bif, br, p) in zip(axes[:, 0], panels):
+        plotting.bifurcation(ax, bif, omega_ref, color="0.6", size=0.3, title=title)
+        _draw_branch(ax, p, br, omega_ref, "k", "period-1 branch")
+        _draw_events(ax, branch_rows(br, omega_ref), omega_ref)
+        ax.set_ylabel(plotting.SYMBOLS[X10])
+    axes[-1, 0].set_xlabel(plotting.OMEGA_LABEL)
+    return fig
