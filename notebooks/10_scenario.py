@@ -61,14 +61,6 @@ rows = scenario.transitions(sc, ref)
 d = study.diagram("baseline", study.settings(quick), lyapunov=False, params=p)
 
 
-def first(kind, k=1):
-    """The transitions of one kind on the period-k branches, by frequency."""
-    return [r for r in rows if r["kind"] == kind and r["k"] == k]
-
-
-folds1 = first("fold")
-ns1 = first("neimark-sacker")
-graze1 = first("grazing")
 extra_k = sorted({br.k for br in sc.extra})
 
 # %% [markdown]
@@ -120,8 +112,7 @@ for r in rows:
 # ## The torus past the Neimark–Sacker point
 
 # %%
-ns_turns = (abs(np.angle(ns1[0]["event"].multipliers_per_mesh_period[0])) / (2 * np.pi)
-            if ns1 else None)
+ns_turns = scenario.ns_turns(rows)
 fig = scenario.rotation_figure(sc, ref, ns_turns)
 plt.show()
 plotting.caption("S2", f"(a) Rotation number per mesh period of the attractor reached "
@@ -164,81 +155,7 @@ for a in sorted(sc.basins.attractors, key=lambda a: (a["period"], a["point"][8])
     print(f"period-{a['period']} attractor, delta = {a['centroid'][8]:.3f}")
 
 # %% tags=["hide-input"]
-B2_LO, B2_HI = 163.3, 186.5
-four = [r for r in rows if r["k"] > 1]
-four_fold = [r for r in four if r["kind"] == "fold"]
-four_pd = [r for r in four if r["kind"] == "period-doubling"]
-stable1 = scenario.stable_intervals(sc.branch)
-winding = [r for r in sc.rotations if scenario.winds(r)]
-near_quarter = min((abs(abs(r.rho) - 0.25) for r in winding), default=float("nan"))
-b4 = {name: scenario.band_regimes(sw, 190.0, 213.0, ref)
-      for name, sw in (("brute force", d.bif), ("up", sc.up), ("down", sc.down))}
-div = sum(s == "diverged" for sw in (d.bif, sc.up, sc.down) for s in sw.status)
-last = stable1[-1] if stable1 else (float("nan"), float("nan"))
-if len(folds1) >= 2:
-    between = (sc.up.omega > folds1[0]["omega"]) & (sc.up.omega < folds1[-1]["omega"])
-    apart = np.abs(sc.up.points[:, -1, 9] - sc.down.points[:, -1, 9]) > 1e-2
-
-
-def w(x):
-    """A frequency on the paper's axis, one decimal."""
-    return f"{x * ref:.1f}"
-
-
-lines = []
-if len(folds1) >= 2:
-    lines.append(
-        f"* **Hysteresis.** The period-1 branch folds at $\\omega$ = {w(folds1[0]['omega'])} "
-        f"and {w(folds1[-1]['omega'])}: between them a full-contact orbit and an orbit "
-        f"that loses mesh contact coexist (the full-contact orbit grazes the mesh "
-        f"clearance at {w(graze1[0]['omega']) if graze1 else '—'}); the up and down "
-        f"sweeps of figure S1b end more than 0.01 apart in $x_{{10}}$ at "
-        f"{np.sum(apart & between)} of their {np.sum(between)} frequencies there.")
-if ns1:
-    lines.append(
-        f"* **Torus.** The contact-loss orbit loses stability at a Neimark–Sacker point "
-        f"at $\\omega$ = {w(ns1[0]['omega'])} (angle {ns_turns:.4f} turns per mesh "
-        f"period) and regains it at a second one at "
-        f"{w(ns1[-1]['omega'])}; the last interval on which the computed branch is "
-        f"stable is {w(last[0])}–{w(last[1])}.")
-if four_fold:
-    pd_text = (f" and loses its stability by a period doubling at $\\omega$ = "
-               f"{w(four_pd[0]['omega'])}" if four_pd else "")
-    inside = four_fold[0]["paper"] <= B2_LO <= (four_pd[0]["paper"] if four_pd else np.inf)
-    torus_text = (f"the two period-1 orbits it coexists with are still stable there (the torus "
-                  f"appears only at {w(ns1[0]['omega'])})" if ns1 and
-                  ns1[0]["paper"] > B2_LO else "")
-    lines.append(
-        f"* **B2 (“four periodic points” for {B2_LO} < $\\omega$ < {B2_HI}).** The "
-        f"model's period-4 orbit is an attractor of its own: it is born at a fold at "
-        f"$\\omega$ = {four_fold[0]['paper']:.1f}{pd_text}. The paper's "
-        f"{B2_LO} lies {'inside' if inside else 'outside'} that interval, and "
-        f"{torus_text}: the period-4 band is not a 1:4 locking on a torus"
-        + (f"; and the paper's band runs on to {B2_HI}, "
-           f"{B2_HI - four_pd[0]['paper']:.1f} past the period doubling"
-           if four_pd and four_pd[0]["paper"] < B2_HI else "")
-        + ". On the torus "
-        f"past the Neimark–Sacker point, the rotation numbers computed come within "
-        f"{near_quarter:.4f} turn of 1/4"
-        + (", none locked at it." if near_quarter > 1e-3 else "."))
-else:
-    lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
-                 f"of period > 1, so no period-q branch is continued here.")
-lines.append(
-    "* **B4 (“nine periodic points” for 190 < $\\omega$ < 213).** In that band the regimes "
-    "read from the section points are: " + "; ".join(
-        f"{name} " + (", ".join(f"{k} {v}" for k, v in sorted(c.items())) or "no frequency")
-        for name, c in b4.items())
-    + (f". No stable period-1 orbit exists between the Neimark–Sacker points "
-       f"({w(ns1[0]['omega'])}–{w(ns1[-1]['omega'])}), which contain the band."
-       if len(ns1) >= 2 and ns1[0]["paper"] < 190.0 and ns1[-1]["paper"] > 213.0 else "."))
-lines.append(
-    f"* **B7 (divergence for $\\omega$ > 264.7).** The period-1 branch is stable from "
-    f"{w(last[0])} to {w(last[1])}, and {div} of the "
-    f"{d.bif.omega.size + 2 * sc.up.omega.size} runs of figure S1 diverge"
-    + (": the model has a stable, bounded orbit where the paper reports divergence."
-       if last[0] * ref < 264.7 < last[1] * ref else "."))
-Markdown("## What this means for the paper's claims\n\n" + "\n".join(lines))
+Markdown(scenario.claims_markdown(sc, rows, d.bif, ref, w_basins))
 
 # %% [markdown]
 # ## Figures 13a, 22a and 32a with their branches
@@ -250,13 +167,7 @@ Markdown("## What this means for the paper's claims\n\n" + "\n".join(lines))
 
 # %%
 CASES = (("kw_0.248", "13a"), ("coulomb", "22a"), ("smoothed", "32a"))
-panels, case_rows = [], {}
-for case, fig_no in CASES:
-    pc = study.case_params(case)
-    brc = gm.continuation(pc, 1.0, 3.1)
-    dc = study.diagram(case, study.settings(quick), lyapunov=False)
-    panels.append((f"figure {fig_no}: {study.CASES[case].description}", dc.bif, brc, pc))
-    case_rows[case] = scenario.branch_rows(brc, ref)
+panels, case_rows = scenario.case_branches(CASES, quick, ref)
 fig = scenario.cases_figure(panels, ref)
 plt.show()
 plotting.caption("S4", "Figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, "
