@@ -6,6 +6,7 @@
 #   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
 #   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
+#   make search      the search over the paper's readings -> data/search.npz (about 1 h)
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
@@ -18,7 +19,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION = 1
 NOTEBOOKS := $(sort $(wildcard notebooks/*.py))
 QUICK ?=
 
-.PHONY: venv lint test unit nbval browser book bench clean clean-cache
+.PHONY: venv lint test unit nbval browser book bench search clean clean-cache
 
 venv: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml
@@ -54,6 +55,11 @@ book: venv
 
 bench: venv
 	$(PY) bench/run.py
+
+# the search over the paper's readings (chapter 11): 1024 readings, resumable from the
+# results cache; rewrites data/search.npz (and data/search.png)
+search: venv
+	$(VENV)/bin/gearmodel search --n 1024 --n-full 128 -o data/search.npz
 
 clean:
 	rm -rf _build

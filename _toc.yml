@@ -24,3 +24,4 @@ parts:
     chapters:
       - file: 09_maps
       - file: 10_scenario
+      - file: 11_readings

@@ -10,6 +10,8 @@ commands (``gearmodel COMMAND --help`` lists each one's options):
                  gearmodel map --axis k-w --values 0:0.4:21 --n 106 -o kw_map.npz
   continue     the periodic orbits continued over w_h*, with their transitions
                  gearmodel continue --from 1.0 --to 3.1 -o branch.npz
+  search       score readings of the paper against its claims (resumable)
+                 gearmodel search --n 1024 --n-full 128 -o search.npz
   figure       one of the paper's figures 4-48, as the book computes it
                  gearmodel figure 13 --quick -o fig13.npz
   chapter      rerun one chapter of the book with other parameters
@@ -22,7 +24,7 @@ the underscore spelling --k_w is accepted too); options are never abbreviated. E
 analysis writes an .npz with the data and the parameters (JSON), or a .csv (with a .json
 beside it) when -o ends in .csv, and a PNG beside it whose title says what differs from
 the paper's values. Bad input exits with status 2 and one line on stderr; Ctrl-C stops
-within about a second with status 130 (a map keeps its finished rows in the cache).
+within about a second with status 130 (a map keeps its finished rows in the cache, a search its finished readings).
 """
 
 import argparse
@@ -143,7 +145,7 @@ def _threshold_option(ap):
 
 def build_parser():
     """Returns the command line's argument parser (subcommands bifurcation, lyapunov, map,
-    continue, figure, chapter and cache).
+    continue, search, figure, chapter and cache).
 
     Returns
     -------
@@ -218,6 +220,23 @@ def build_parser():
                     help="also render the page with the book's theme and offline MathJax")
     ch.add_argument("-o", "--output", default=".",
                     help="output folder (default: the current one)")
+    se = sub.add_parser("search", help="score readings of the paper (a Sobol design over its "
+                                       "unknowns) against its claims; resumable")
+    se.add_argument("--n", type=int, default=1024,
+                    help="readings drawn, all judged on section 3.1's claims (1024)")
+    se.add_argument("--n-full", type=int, default=128,
+                    help="how many of them (the first) are also judged on sections 3.2 and "
+                         "3.3 (128)")
+    se.add_argument("--seed", type=int, default=None,
+                    help="root seed of the design (default: the committed search's)")
+    se.add_argument("--scheduler", default=None,
+                    help="serial, local (a LocalCluster, the default) or a dask scheduler "
+                         "address tcp://host:port; default $GEARMODEL_SCHEDULER or local")
+    se.add_argument("--workers", type=int, default=None,
+                    help="worker processes of a local cluster (default: one per core)")
+    se.add_argument("-o", "--output", required=True,
+                    help="output .npz (readings, verdict codes, axes, seed and code "
+                         "version); a .png beside it")
     c = sub.add_parser("cache", help="the results cache")
     c.add_argument("action", choices=("path", "clear"))
     return _aliases(ap)
@@ -467,9 +486,10 @@ def _interrupted(exc, command):
     done, total = getattr(exc, "done", None), getattr(exc, "total", None)
     if done is None:
         return "; nothing written" if command in ("bifurcation", "lyapunov",
-                                                  "continue") else ""
+                                                  "continue", "search") else ""
+    unit = getattr(exc, "unit", "map rows")
     if getattr(exc, "cached", False):
-        return (f"; {done} of {total} map rows finished and are in the cache (rerun the "
+        return (f"; {done} of {total} {unit} finished and are in the cache (rerun the "
                 f"same command to resume from them)")
     return f"; {done} of {total} map rows had finished; nothing written (--no-cache)"
 
@@ -489,6 +509,8 @@ def _dispatch(args):
         return _chapter(args)
     if args.command == "continue":
         return _continue(args)
+    if args.command == "search":
+        return _search(args)
     p = _params(args)
     out = _output(args.output)
     if args.n < 1:
@@ -564,6 +586,30 @@ def _map(args, p, omegas, out):
               m.period.ravel(), m.lam.ravel()])
     _save(out, p, dict(data, meta=meta), lambda: map_figure(m, p, axis, title), table)
     print(", ".join(f"{k} {v}" for k, v in m.counts().items() if v))
+    return 0
+
+
+def _search(args):
+    import matplotlib
+    matplotlib.use("Agg")
+
+    from .book import search, search_figures
+    out = _output(args.output, csv=False)
+    for name, value, low in (("--n", args.n, 1), ("--n-full", args.n_full, 0),
+                             ("--seed", args.seed, 0), ("--workers", args.workers, 1)):
+        if value is not None and value < low:
+            raise ValueError(f"{name} must be >= {low}, got {value}")
+    if args.n_full > args.n:
+        raise ValueError(f"--n-full must be <= --n = {args.n}, got {args.n_full}")
+    res = search.run(args.n, args.n_full, args.seed, scheduler=args.scheduler,
+                     n_workers=args.workers)
+    res.save(out)
+    fig = search_figures.histogram(res)
+    fig.savefig(out.with_suffix(".png"))
+    m = res.meta
+    print(f"wrote {out} and {out.with_suffix('.png')}: {len(res.readings)} readings "
+          f"({m['readings_cached']} from the cache) in {m['seconds']:g} s")
+    print(search.summary(res))
     return 0
 
 

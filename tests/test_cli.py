@@ -325,3 +325,38 @@ def test_continue_bad_input_exits_2_with_one_line(tmp_path, args, message):
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
     assert message in r.stderr.strip().splitlines()[-1]
+
+
+@pytest.mark.slow
+def test_search_writes_scores_and_a_png_and_resumes_from_the_cache(tmp_path):
+    args = ("search", "--n", "2", "--n-full", "0", "--seed", "5", "--scheduler", "serial",
+            "-o", "s.npz")
+    r = run(*args, tmp_path=tmp_path)
+    assert r.returncode == 0, r.stderr
+    from gearmodel.book import claims, search
+    res = search.load(tmp_path / "s.npz")
+    assert len(res.readings) == 3 and res.readings[0] == search.defaults()
+    assert res.readings[1:] == search.design(2, 5)[1:]
+    assert res.meta["seed"] == 5 and res.meta["claims"] == list(claims.CLAIMS)
+    # the default reading is judged on every searched claim, the drawn ones on 3.1's
+    assert list(res.held() >= 0) == [True, False, False]
+    assert (res.column("B1") >= 0).all() and (res.column("R1") == -1).all()
+    assert (tmp_path / "s.png").stat().st_size > 1000
+    assert "hold under no reading" in r.stdout
+    again = run(*args, tmp_path=tmp_path)
+    assert "(3 from the cache)" in again.stdout
+    assert np.array_equal(search.load(tmp_path / "s.npz").codes, res.codes)
+
+
+@pytest.mark.parametrize("args,message", [
+    (("search", "--n", "0", "-o", "x.npz"), "--n must be >= 1"),
+    (("search", "--n", "4", "--n-full", "8", "-o", "x.npz"), "--n-full must be <= --n = 4"),
+    (("search", "--seed", "-1", "-o", "x.npz"), "--seed must be >= 0"),
+    (("search", "-o", "x.csv"), "--output must end in .npz"),
+    (("search", "--scheduler", "mars", "-o", "x.npz"), "scheduler must be"),
+])
+def test_search_bad_input_exits_2_with_one_line(tmp_path, args, message):
+    r = run(*args, tmp_path=tmp_path)
+    assert r.returncode == 2
+    assert "Traceback" not in r.stderr
+    assert message in r.stderr.strip().splitlines()[-1]

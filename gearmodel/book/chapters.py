@@ -34,7 +34,7 @@ _RANGES = {
     "short_transient": ("int", 1), "seed": ("int", 0),
     "w_demo": ("positive", 0), "w_periodic": ("positive", 0), "w_chaotic": ("positive", 0),
     "w_basins": ("positive", 0), "n_grid": ("int", 2),
-    "scheduler": ("scheduler", None),
+    "scheduler": ("scheduler", None), "search_file": ("file", None),
 }
 
 #: parameters whose default is None but whose values are integers
@@ -266,6 +266,8 @@ def _check_value(name, value, default):
             raise ParameterError(f"{name} must be an integer >= {minimum}, got {value!r}")
         if kind == "positive" and not value > 0:
             raise ParameterError(f"{name} must be > 0, got {value!r}")
+        if kind == "file" and value is not None and not Path(value).is_file():
+            raise ParameterError(f"{name} must be an existing file, got {value!r}")
         if kind == "scheduler" and value is not None:
             from ..services.distributed import resolve as resolve_scheduler
             try:

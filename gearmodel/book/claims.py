@@ -12,6 +12,7 @@ cached sweeps on the fitted axis) and returns a :class:`Finding`. :func:`evaluat
 over the registry.
 """
 
+import contextlib
 import dataclasses
 from dataclasses import dataclass, field
 
@@ -26,6 +27,44 @@ R, Q, N, U = ("reproduced", "reproduced qualitatively", "not reproduced", "not c
 #: frequencies, "qualitatively" on at least QUALITATIVE (an exponent or chaos claim) or
 #: QUALITATIVE_INTERVAL (a regime interval, which may also hold by a nearby band)
 REPRODUCED, QUALITATIVE, QUALITATIVE_INTERVAL = 0.7, 0.4, 0.25
+
+
+
+@contextlib.contextmanager
+def thresholds(reproduced=None, qualitative=None, qualitative_interval=None, chaos=None):
+    """Context manager: inside it the rules use other shares and another chaos threshold
+    (for the robustness of the verdicts; the judges read them when they run).
+
+    Parameters
+    ----------
+    reproduced, qualitative, qualitative_interval : float, optional
+        The shares :data:`REPRODUCED`, :data:`QUALITATIVE`, :data:`QUALITATIVE_INTERVAL`
+        (each in (0, 1]; None keeps the rule's own).
+    chaos : float, optional
+        :data:`gearmodel.book.study.CHAOS_THRESHOLD` (> 0; None keeps it). Regimes already
+        computed keep their labels: rebuild them (:func:`gearmodel.book.robustness.at`).
+
+    Yields
+    ------
+    None
+    """
+    global REPRODUCED, QUALITATIVE, QUALITATIVE_INTERVAL
+    old = (REPRODUCED, QUALITATIVE, QUALITATIVE_INTERVAL, study.CHAOS_THRESHOLD)
+    for name, x in (("reproduced", reproduced), ("qualitative", qualitative),
+                    ("qualitative_interval", qualitative_interval)):
+        if x is not None and not 0 < x <= 1:
+            raise ValueError(f"{name} must be in (0, 1], got {x!r}")
+    if chaos is not None and not chaos > 0:
+        raise ValueError(f"chaos must be > 0, got {chaos!r}")
+    try:
+        REPRODUCED = old[0] if reproduced is None else reproduced
+        QUALITATIVE = old[1] if qualitative is None else qualitative
+        QUALITATIVE_INTERVAL = old[2] if qualitative_interval is None else qualitative_interval
+        study.CHAOS_THRESHOLD = old[3] if chaos is None else chaos
+        yield
+    finally:
+        REPRODUCED, QUALITATIVE, QUALITATIVE_INTERVAL, study.CHAOS_THRESHOLD = old
+
 
 RULES = {
     "interval": "the fraction f of grid frequencies in the paper's interval that show the "

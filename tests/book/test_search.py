@@ -1,0 +1,165 @@
+"""The search over readings: the design's balance and ranges, a reading's parameters, the
+scores' bookkeeping, the settled verdicts on a synthetic result, the robustness of the
+verdicts to the thresholds, and (slow) the committed result recomputed."""
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gearmodel.book import claims, robustness, search
+from gearmodel.model.params import GearParams
+
+ROOT = Path(__file__).resolve().parents[2]
+COMMITTED = ROOT / "data" / "search.npz"
+
+
+def test_design_is_seeded_balanced_and_in_range():
+    a, b = search.design(64, 7), search.design(64, 7)
+    assert a == b                                       # seeded
+    assert a != search.design(64, 8)
+    assert a[0] == search.defaults() and len(a) == 65   # the default reading first
+    for d in search.SPACE:
+        vals = [r[d.name] for r in a[1:]]
+        if isinstance(d, search.Range):
+            assert min(vals) >= d.lo and max(vals) <= d.hi
+            # a scrambled Sobol prefix of 2^6 points puts one point in each 1/64 stratum
+            # of every coordinate: in particular 32 below and 32 above the (log) middle
+            mid = np.sqrt(d.lo * d.hi) if d.log else (d.lo + d.hi) / 2
+            assert abs(sum(v < mid for v in vals) - 32) <= (1 if d.integer else 0)
+        else:
+            for lev, share in zip(d.levels, d.shares):
+                assert sum(v == lev for v in vals) == round(64 * share)
+
+
+def test_params_of_a_reading():
+    assert search.params(search.defaults()) == GearParams.paper()
+    r = dict(search.defaults(), bearing=0.7, gamma_bearing=0.02, gamma_mesh=0.03,
+             mesh_sign="literal", sampling="nearest")
+    p = search.params(r)
+    assert (p.eta_px, p.eta_py, p.eta_gx, p.eta_gy) == (0.7,) * 4
+    assert (p.gamma_px, p.gamma_gy, p.gamma_h1, p.gamma_h3) == (0.02, 0.02, 0.03, 0.03)
+    assert p.mesh_sign == "literal" and p.sampling == "nearest"
+    with pytest.raises(ValueError, match="unknown reading names"):
+        search.params({"bearings": 1.0})
+    with pytest.raises(ValueError, match="mesh_sign must be one of"):
+        search.params({"mesh_sign": "printed"})
+    with pytest.raises(ValueError, match=r"e_v must be in \[0.02, 0.5\]"):
+        search.params({"e_v": 0.9})
+
+
+def test_case_changes_apply_on_top_of_a_reading():
+    inp = object.__new__(search.ReadingInputs)          # no diagrams computed
+    inp.p = search.params(dict(search.defaults(), kw_mode="phase", mu0=0.3))
+    p = search.ReadingInputs.case_params(inp, "kw_0.32")
+    assert (p.k_w, p.kw_mode) == (0.32, "phase")        # the reading's k_w mode is kept
+    p = search.ReadingInputs.case_params(inp, "coulomb_t0.054")
+    assert (p.friction, p.t_pass, p.mu0) == ("coulomb", 0.054, 0.3)
+
+
+def _synthetic(codes):
+    codes = np.array(codes, dtype=np.int8)
+    rows = [search.defaults()] * codes.shape[0]
+    return search.SearchResult(rows, codes, np.full(codes.shape[0], 97.0),
+                               dict(claims=list(claims.CLAIMS), n=codes.shape[0] - 1,
+                                    seed=0, n_full=1))
+
+
+def test_held_rank_and_settle_on_a_synthetic_result():
+    n = len(claims.CLAIMS)
+    ids = list(claims.CLAIMS)
+    c = np.full((3, n), search.NOT_JUDGED)
+    for cid in search.SEARCHED:
+        c[0, ids.index(cid)] = 0                        # default: nothing holds
+        c[1, ids.index(cid)] = 1 if cid in ("B2", "K2") else 0
+    for cid in search.SECTIONS["3.1"]:
+        c[2, ids.index(cid)] = 2 if cid == "B2" else 0  # 3.1 only: B2 reproduced
+    res = _synthetic(c)
+    assert list(res.held()) == [0, 2, -1]
+    assert list(res.held(search.SECTIONS["3.1"])) == [0, 1, 1]
+    assert list(search.rank(res)) == [1, 0]
+    st = {s.id: s for s in search.settle(res)}
+    assert (st["B2"].reproduced, st["B2"].qualitative, st["B2"].best) == (1, 1, 2)
+    assert st["K2"].judged == 2 and st["K2"].best == 1
+    assert st["B4"].text == "holds under none of the 3 readings searched"
+    assert st["K1"].text == "holds under none of the 2 readings searched"
+    assert "hold under no reading: B1, B3" in search.summary(res)
+
+
+def test_save_and_load_round_trip(tmp_path):
+    rows = search.design(4, 1)
+    c = np.random.default_rng(0).integers(-1, 3, (5, len(claims.CLAIMS))).astype(np.int8)
+    res = search.SearchResult(rows, c, np.linspace(80, 120, 5),
+                              dict(claims=list(claims.CLAIMS), seed=1, n=4, n_full=1))
+    back = search.load(res.save(tmp_path / "s.npz"))
+    assert back.readings == rows and np.array_equal(back.codes, c)
+    assert np.array_equal(back.omega_ref, res.omega_ref) and back.meta == res.meta
+    with np.load(tmp_path / "s.npz", allow_pickle=False) as z:     # no pickled objects
+        assert json.loads(str(z["meta"]))["seed"] == 1
+
+
+def test_thresholds_are_restored_and_checked():
+    old = (claims.REPRODUCED, claims.QUALITATIVE, claims.QUALITATIVE_INTERVAL)
+    with claims.thresholds(reproduced=0.9, chaos=1e-3):
+        assert claims.REPRODUCED == 0.9
+        assert claims.study.CHAOS_THRESHOLD == 1e-3
+    assert (claims.REPRODUCED, claims.QUALITATIVE, claims.QUALITATIVE_INTERVAL) == old
+    assert claims.study.CHAOS_THRESHOLD == 2e-3
+    with pytest.raises(ValueError, match="reproduced must be in"):
+        with claims.thresholds(reproduced=1.5):
+            pass
+
+
+def test_robustness_moves_a_verdict_across_its_threshold():
+    # B2 on a diagram with period-4 at 65 % of its interval: not reproduced at the share
+    # 0.7, reproduced at 0.6; chaos claims follow the exponent threshold
+    from tests.book.test_claims import CH, P4, QP, FakeInputs, paper
+    # period-4 at 30 of the 46 grid points in (163.3, 186.5), weak chaos in (250, 260)
+    d = paper([(163.3, 178.3, P4), (250.1, 259.9, CH)])
+    # the synthetic regimes are relabelled by the exponent: chaotic above the threshold
+    d.bif.regimes = lambda lam, chaos_threshold: [
+        r if r.period > 0 or np.isnan(l) else
+        (CH if l > chaos_threshold else QP) for r, l in zip(d.regimes, lam)]
+    d.curve.lam[(d.paper_omega > 250) & (d.paper_omega < 260)] = 3e-3   # weak chaos
+    inp = FakeInputs({"baseline": d}, default=d)
+    runs = robustness.verdicts(inp, grid=dict(reproduced=(0.6, 0.7), qualitative=(0.4,),
+                                              chaos=(2e-3, 5e-3)), ids=("B2", "B1"))
+    b2 = [vs[1].verdict for _, vs in runs]
+    assert b2 == [claims.R, claims.R, claims.Q, claims.Q]
+    assert [vs[0].id for _, vs in runs] == ["B1"] * 4
+    rows = {r[0]: r for r in robustness.table(runs)}
+    assert rows["B2"][1:] == (claims.Q, "2 x reproduced, 2 x reproduced qualitatively",
+                              "depends on the thresholds")
+    assert rows["B1"][3] == "robust"
+    # the relabelling at 5e-3 turns the weak chaos quasi-periodic
+    hi = robustness.at(inp, 5e-3).diagram("baseline").regimes
+    lo = robustness.at(inp, 2e-3).diagram("baseline").regimes
+    band = (d.paper_omega > 250) & (d.paper_omega < 260)
+    assert {r.label for r, b in zip(hi, band) if b} == {"quasi-periodic"}
+    assert {r.label for r, b in zip(lo, band) if b} == {"chaotic"}
+
+
+@pytest.mark.slow
+def test_committed_search_reproduces(tmp_path, monkeypatch):
+    """Three readings of the committed file, drawn at random (seeded), recomputed: the same
+    verdict codes and fitted axis (the last through the cached inputs the book uses, twice:
+    computed, then read back)."""
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
+    assert COMMITTED.exists(), "data/search.npz is missing: run make search"
+    res = search.load(COMMITTED)
+    assert res.meta["n"] >= 1000 and len(res.readings) == res.meta["n"] + 1
+    assert res.meta["claims"] == list(claims.CLAIMS)
+    rng = np.random.default_rng(np.random.SeedSequence(15))
+    full = np.flatnonzero(res.held() >= 0)
+    picks = [int(rng.choice(full[1:]))] + \
+        [int(i) for i in rng.choice(np.flatnonzero(res.held() < 0), 2, replace=False)]
+    grid = dataclasses.replace(search.GRID, **res.meta["grid"])
+    tpass = dataclasses.replace(search.TPASS, **res.meta["tpass"])
+    for k, i in enumerate(picks + picks[-1:]):
+        secs = ("3.1", "3.2", "3.3") if res.held()[i] >= 0 else ("3.1",)
+        inputs = search.CachedReadingInputs(res.readings[i], grid, tpass) if k >= 2 else None
+        sc = search.score(res.readings[i], secs, grid, tpass, inputs=inputs)
+        assert np.array_equal(sc.codes, res.codes[i]), (i, res.readings[i])
+        assert sc.omega_ref == pytest.approx(res.omega_ref[i], rel=1e-12)
