@@ -11,6 +11,7 @@ import numpy as np
 
 from .. import api
 from .. import orbits
+from ..services import cache
 from . import study
 from ..api import X10
 
@@ -99,7 +100,10 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     (:func:`gearmodel.rotation_number`) at ``s.rotation_omegas``: the period-1 orbit
     is shot from the branch's last pass through each frequency (:func:`last_pass`) and
     the run starts :data:`OFFSET` off it in delta (on the torus born at the
-    Neimark-Sacker point, not on whatever the paper's initial state reaches).
+    Neimark-Sacker point, not on whatever the paper's initial state reaches). Every
+    one of these is served from the results cache when stored
+    (:mod:`gearmodel.services.cache`: keyed by the parameters, the settings and the
+    code version), so a warm rebuild recomputes none of them.
 
     Parameters
     ----------
@@ -116,21 +120,21 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     -------
     Scenario
     """
-    branch = orbits.continuation(p, w_min, w_max)
-    start = orbits.periodic_orbit(p, w_min)
-    lower = orbits.periodic_orbit(p, omega_basins, x_guess=start.x)
+    branch = cache.continuation(p, w_min, w_max)
+    start = cache.periodic_orbit(p, w_min)
+    lower = cache.periodic_orbit(p, omega_basins, x_guess=start.x)
     grid = (np.linspace(0.5, 1.6, s.grid), np.linspace(-0.6, 0.6, s.grid))
-    b = orbits.basins(p, omega_basins, grid, x0=lower.x, n_transient=s.basin_transient)
+    b = cache.basins(p, omega_basins, grid, x0=lower.x, n_transient=s.basin_transient)
     extra = []
     for a in b.attractors:
         if a["period"] > 1:
             for end in (max(w_min, omega_basins - s.span), min(w_max, omega_basins + s.span)):
-                extra.append(orbits.continuation(p, omega_basins, end, k=a["period"],
+                extra.append(cache.continuation(p, omega_basins, end, k=a["period"],
                                                  x_guess=a["point"]))
     omegas = np.linspace(w_min, w_max, s.n_omega)
-    up = orbits.sweep_carried(p, omegas, "up", n_transient=s.n_transient,
+    up = cache.sweep_carried(p, omegas, "up", n_transient=s.n_transient,
                               n_points=s.n_points)
-    down = orbits.sweep_carried(p, omegas, "down", n_transient=s.n_transient,
+    down = cache.sweep_carried(p, omegas, "down", n_transient=s.n_transient,
                                 n_points=s.n_points)
     rot = tuple(_rotation(p, branch, w, s) for w in s.rotation_omegas)
     return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p)
@@ -142,12 +146,12 @@ OFFSET = 1e-3
 
 def _rotation(p, branch, w, s):
     """The rotation number at ``w`` from a state OFFSET off the period-1 orbit."""
-    o = orbits.periodic_orbit(p, w, x_guess=last_pass(branch, w))
+    o = cache.periodic_orbit(p, w, x_guess=last_pass(branch, w))
     x0 = None
     if o.converged:
         x0 = o.x.copy()
         x0[8] += OFFSET
-    return orbits.rotation_number(p, w, n_transient=s.rotation_transient,
+    return cache.rotation_number(p, w, n_transient=s.rotation_transient,
                                   n_points=s.rotation_points,
                                   x_guess=o.x if o.converged else None, x0=x0)
 
@@ -710,7 +714,7 @@ def case_branches(cases, quick, omega_ref):
     panels, case_rows = [], {}
     for case, fig_no in cases:
         pc = study.case_params(case)
-        brc = orbits.continuation(pc, 1.0, 3.1)
+        brc = cache.continuation(pc, 1.0, 3.1)
         dc = study.diagram(case, study.settings(quick), lyapunov=False)
         panels.append((f"figure {fig_no}: {study.CASES[case].description}", dc.bif, brc, pc))
         case_rows[case] = branch_rows(brc, omega_ref)

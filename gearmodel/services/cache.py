@@ -1,6 +1,8 @@
 """The public analyses, cached: :func:`bifurcation` and :func:`lyapunov_curve` return
 :func:`gearmodel.bifurcation` and :func:`gearmodel.lyapunov_curve` from the on-disk store
-(:mod:`gearmodel.services.store`) when an identical computation is stored.
+(:mod:`gearmodel.services.store`) when an identical computation is stored; so do
+:func:`periodic_orbit`, :func:`continuation`, :func:`rotation_number`, :func:`basins` and
+:func:`sweep_carried` for those of :mod:`gearmodel.orbits`.
 
 The store's functions (:func:`directory`, :func:`clear`, :func:`lookup`, :func:`store`,
 :func:`code_version`) are re-exported here.
@@ -11,10 +13,12 @@ import json
 import numpy as np
 
 from .. import api
-from .store import clear, code_version, directory, lookup, store
+from .. import orbits as _orbit_module
+from .store import clear, code_version, directory, files_version, lookup, store
 
-__all__ = ["bifurcation", "clear", "code_version", "directory", "lookup", "lyapunov_curve",
-           "store"]
+__all__ = ["basins", "bifurcation", "clear", "code_version", "continuation", "directory",
+           "files_version", "lookup", "lyapunov_curve", "periodic_orbit", "rotation_number",
+           "store", "sweep_carried"]
 
 
 def _cached(kind, p, omegas, settings, compute, arrays, rebuild):
@@ -150,3 +154,295 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
                        settings=np.array(json.dumps(c.settings))),
         lambda z: api.LyapunovCurve(z["omega"], z["lam"], list(z["status"]), p.to_dict(),
                                     json.loads(str(z["settings"]))))
+
+
+# --------------------------------------------------------------------------------------
+# periodic orbits, branches, rotation numbers, basins, carried sweeps (gearmodel.orbits)
+#
+# These results are dataclasses of arrays and JSON-able scalars. Each is stored as its
+# arrays plus one JSON string ("meta") holding the scalars, the nesting (a Rotation's
+# Orbit, a branch's events, the basins' attractors) and which fields were None, so that
+# a stored result rebuilds field for field (floats round-trip exactly through JSON).
+# Their key adds the hash of gearmodel/orbits.py (:data:`ORBIT_SOURCES`) to the code
+# version, so editing the orbit code recomputes them without invalidating the other
+# entries (orbits.py is not in :data:`gearmodel.services.store.COMPUTATIONAL`).
+
+#: the source files, besides the store's code version, that orbit results are keyed by
+ORBIT_SOURCES = ("orbits.py",)
+
+
+def _orbits():
+    return _orbit_module
+
+
+def _jsonable(x):
+    """``x`` as plain JSON (numpy scalars and arrays to Python numbers and lists)."""
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return {"__array__": _jsonable(x.tolist()), "dtype": str(x.dtype)}
+    if isinstance(x, np.bool_):
+        return bool(x)
+    if isinstance(x, np.integer):
+        return int(x)
+    if isinstance(x, np.floating):
+        return float(x)
+    return x
+
+
+def _unjson(x):
+    if isinstance(x, dict):
+        if "__array__" in x:
+            return np.array(x["__array__"], dtype=x["dtype"])
+        return {k: _unjson(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_unjson(v) for v in x]
+    return x
+
+
+def _flat(obj, prefix, arrays, skip=()):
+    """Puts the array fields of the dataclass ``obj`` into ``arrays`` (as
+    ``prefix + name``) and returns the other fields as a JSON-able dict."""
+    import dataclasses
+    meta = {}
+    for f in dataclasses.fields(obj):
+        if f.name in skip:
+            continue
+        val = getattr(obj, f.name)
+        if isinstance(val, np.ndarray) and val.dtype != object:
+            arrays[prefix + f.name] = val
+        else:
+            meta[f.name] = _jsonable(val)
+    return meta
+
+
+def _unflat(cls, prefix, z, meta, **extra):
+    import dataclasses
+    kw = {}
+    for f in dataclasses.fields(cls):
+        if f.name in extra:
+            kw[f.name] = extra[f.name]
+        elif f.name in meta:
+            kw[f.name] = _unjson(meta[f.name])
+        else:
+            kw[f.name] = z[prefix + f.name]
+    return cls(**kw)
+
+
+def _orbit_arrays(o, prefix, arrays):
+    return _flat(o, prefix, arrays)
+
+
+def _branch_arrays(br):
+    arrays = {}
+    meta = _flat(br, "", arrays, skip=("events",))
+    meta["events"] = [_flat(e, f"event{i}_", arrays) for i, e in enumerate(br.events)]
+    return arrays, meta
+
+
+def _branch_rebuild(z, meta):
+    o = _orbits()
+    events = tuple(_unflat(o.BranchEvent, f"event{i}_", z, m)
+                   for i, m in enumerate(meta["events"]))
+    return _unflat(o.OrbitBranch, "", z, meta, events=events)
+
+
+def _rotation_arrays(r):
+    arrays = {}
+    meta = _flat(r, "", arrays, skip=("orbit",))
+    meta["orbit"] = _flat(r.orbit, "orbit_", arrays)
+    return arrays, meta
+
+
+def _rotation_rebuild(z, meta):
+    o = _orbits()
+    orbit = _unflat(o.Orbit, "orbit_", z, meta["orbit"])
+    return _unflat(o.Rotation, "", z, meta, orbit=orbit)
+
+
+def _basins_arrays(b):
+    arrays = {}
+    meta = _flat(b, "", arrays, skip=("attractors",))
+    atts = []
+    for i, a in enumerate(b.attractors):
+        m = {}
+        for key, val in a.items():
+            if isinstance(val, np.ndarray):
+                arrays[f"attractor{i}_{key}"] = val
+                m[key] = "__npz__"
+            else:
+                m[key] = _jsonable(val)
+        atts.append(m)
+    meta["attractors"] = atts
+    return arrays, meta
+
+
+def _basins_rebuild(z, meta):
+    o = _orbits()
+    atts = tuple({key: (z[f"attractor{i}_{key}"] if val == "__npz__" else _unjson(val))
+                  for key, val in m.items()} for i, m in enumerate(meta["attractors"]))
+    kw = dict(meta)
+    kw["components"] = tuple(kw["components"])
+    return _unflat(o.Basins, "", z, kw, attractors=atts)
+
+
+def _sweep_arrays(b):
+    return (dict(omega=b.omega, points=b.points, h=b.h),
+            dict(status=list(b.status), params=b.params, settings=_jsonable(b.settings)))
+
+
+def _sweep_rebuild(z, meta):
+    return api.Bifurcation(z["omega"], z["points"], list(meta["status"]), z["h"],
+                           meta["params"], _unjson(meta["settings"]))
+
+
+def _cached_orbit(kind, p, grid, settings, compute, pack, rebuild):
+    """:func:`_cached` for the results of :mod:`gearmodel.orbits`: ``pack(result)``
+    gives (arrays, meta), ``rebuild(arrays, meta)`` the result."""
+    settings = dict(_jsonable(settings), orbits=files_version(*ORBIT_SOURCES))
+
+    def arrays(result):
+        arr, meta = pack(result)
+        return dict(arr, meta=np.array(json.dumps(meta)))
+
+    return _cached(kind, p, np.asarray(grid, dtype=np.float64).ravel(), settings,
+                   compute, arrays, lambda z: rebuild(z, json.loads(str(z["meta"]))))
+
+
+def periodic_orbit(p, omega, k=1, x_guess=None, **kw):
+    """Returns :func:`gearmodel.periodic_orbit` (same arguments), from the cache when
+    stored (keyed as :func:`bifurcation`, plus the orbit code's hash).
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omega : float
+        Mesh frequency w_h*.
+    k : int, optional
+        Section period in mesh periods (default 1).
+    x_guess : None or array_like, shape (10,), optional
+        Initial guess (default None: from a brute-force run).
+    **kw
+        The other keywords of :func:`gearmodel.periodic_orbit`, keyed as given.
+
+    Returns
+    -------
+    gearmodel.orbits.Orbit
+    """
+    o = _orbits()
+    return _cached_orbit(
+        "periodic_orbit", p, [omega], dict(kw, k=k, x_guess=x_guess),
+        lambda: o.periodic_orbit(p, omega, k, x_guess, **kw),
+        lambda r: (lambda a: (a, _orbit_arrays(r, "", a)))({}),
+        lambda z, m: _unflat(o.Orbit, "", z, m))
+
+
+def continuation(p, omega_start, omega_end=None, k=1, **kw):
+    """Returns :func:`gearmodel.continuation` (same arguments), from the cache when
+    stored: the branch round-trips field for field (values, x, multipliers, stable,
+    extremes and every event).
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omega_start, omega_end : float
+        The interval of the continued parameter.
+    k : int, optional
+        Section period in mesh periods (default 1).
+    **kw
+        The other keywords of :func:`gearmodel.continuation` (``parameter``, ``omega``,
+        ``x_guess``, step control ...), keyed as given.
+
+    Returns
+    -------
+    gearmodel.orbits.OrbitBranch
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`gearmodel.continuation`.
+    """
+    o = _orbits()
+    return _cached_orbit(
+        "continuation", p, [omega_start, np.nan if omega_end is None else omega_end],
+        dict(kw, k=k), lambda: o.continuation(p, omega_start, omega_end, k, **kw),
+        _branch_arrays, _branch_rebuild)
+
+
+def rotation_number(p, omega, **kw):
+    """Returns :func:`gearmodel.rotation_number` (same arguments), from the cache when
+    stored (with its orbit and section points).
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omega : float
+        Mesh frequency w_h*.
+    **kw
+        The keywords of :func:`gearmodel.rotation_number` (``n_transient``,
+        ``n_points``, ``x0``, ``x_guess`` ...), keyed as given.
+
+    Returns
+    -------
+    gearmodel.orbits.Rotation
+    """
+    o = _orbits()
+    return _cached_orbit("rotation_number", p, [omega], kw,
+                         lambda: o.rotation_number(p, omega, **kw),
+                         _rotation_arrays, _rotation_rebuild)
+
+
+def basins(p, omega, grid, **kw):
+    """Returns :func:`gearmodel.basins` (same arguments), from the cache when stored.
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omega : float
+        Mesh frequency w_h*.
+    grid : pair (u, v) of 1-D array_like
+        The grid of the two state components.
+    **kw
+        The keywords of :func:`gearmodel.basins`, keyed as given.
+
+    Returns
+    -------
+    gearmodel.orbits.Basins
+    """
+    o = _orbits()
+    gu, gv = (np.asarray(g, dtype=np.float64).ravel() for g in grid)
+    return _cached_orbit("basins", p, np.concatenate([[omega], gu, gv]),
+                         dict(kw, n_u=int(gu.size), n_v=int(gv.size)),
+                         lambda: o.basins(p, omega, (gu, gv), **kw),
+                         _basins_arrays, _basins_rebuild)
+
+
+def sweep_carried(p, omegas, direction="up", **kw):
+    """Returns :func:`gearmodel.sweep_carried` (same arguments), from the cache when
+    stored.
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omegas : array_like, shape (n,)
+        The frequencies, strictly increasing.
+    direction : {"up", "down"}, optional
+        The order they are visited in (default "up").
+    **kw
+        The keywords of :func:`gearmodel.sweep_carried`, keyed as given.
+
+    Returns
+    -------
+    gearmodel.api.Bifurcation
+    """
+    o = _orbits()
+    return _cached_orbit("sweep_carried", p, omegas, dict(kw, direction=direction),
+                         lambda: o.sweep_carried(p, omegas, direction, **kw),
+                         _sweep_arrays, _sweep_rebuild)

@@ -78,6 +78,35 @@ def code_version():
     return _CODE_VERSION
 
 
+_FILES_VERSIONS = {}
+
+
+def files_version(*names):
+    """Returns a SHA-256 (16 hex digits) of some of the package's source files.
+
+    Like :func:`code_version` (computed once per process), for results that depend on
+    files outside :data:`COMPUTATIONAL` (the orbit results of
+    :mod:`gearmodel.services.cache` key by ``files_version("orbits.py")``).
+
+    Parameters
+    ----------
+    *names : str
+        Paths relative to the ``gearmodel`` package, e.g. "orbits.py".
+
+    Returns
+    -------
+    str
+    """
+    if names not in _FILES_VERSIONS:
+        h = hashlib.sha256()
+        root = Path(__file__).resolve().parents[1]
+        for name in names:
+            h.update(name.encode())
+            h.update((root / name).read_bytes())
+        _FILES_VERSIONS[names] = h.hexdigest()[:16]
+    return _FILES_VERSIONS[names]
+
+
 def clear():
     """Removes every cache entry; returns the number of files removed.
 
