@@ -128,3 +128,20 @@ plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
 # | 29 | "maximum Lyapunov exponent" | Benettin's two trajectories, $d_0 = 10^{-8}$, renormalised every mesh period, 1000 periods after 1000 transient; chaos when $\lambda > 2\times 10^{-3}$ | `lyap_*` settings | works for the non-smooth model; the threshold is above the scatter of a zero exponent |
 # | 30 | "periodic points" | period-$n$ when $(x_9, x_{10})$ at the section repeat after $n \le 32$ samples within $10^{-4} + 10^{-3}\times$size | `gearmodel.api.CLASSIFY` | in backlash units |
 # | 31 | — | every regime boundary is read on the fitted axis; only $\omega_{ref}$ is fitted | — | one number fitted, the rest predicted |
+# | 32 | — (the forcing period) | the model is periodic over $Z = 30$ mesh periods (the eccentric terms run at $\omega_h^*/z$, $z_1 = z_2 = 30$); an orbit "period-1" on the mesh-period section is strictly a fixed point of the 30-fold map: `gm.periodic_orbit` shoots that map (`forcing="exact"`) and reports `multipliers_per_mesh_period` (the 30th roots); `gm.continuation` follows the first mesh period's map (`forcing="mesh"`) | `forcing=` | single shooting over 30 periods fails past the fold at $\omega_h^* \approx 1.806$ (multipliers ~$10^3$); on the stable parts the two maps' events agree to $10^{-4}$ (`gearmodel/orbits.py`) |
+#
+# **The forcing period (reading 32).** The mesh terms repeat every mesh period $T$, but the
+# eccentric terms run at $\omega_h^*/z_1$ and $\omega_h^*/z_2$ with $z_1 = z_2 = 30$, so the
+# model is periodic only over $30\,T$. An orbit with one point on the mesh-period section
+# (the book's "period-1") is strictly a fixed point of the 30-fold map, and a period-$k$
+# one of the lcm$(k, 30)$-fold map; the eccentric imprint on $(\delta, \dot\delta)$ at the
+# section is below $2\times10^{-5}$, which is why the sweeps see period-1 (some cells of
+# the maps see "period-30"). gearmodel handles it explicitly: `gm.periodic_orbit` shoots
+# the 30-period map (`forcing="exact"`) and reports both its multipliers and
+# `multipliers_per_mesh_period` (their 30th roots, the numbers comparable with the mesh
+# map's); `gm.continuation` follows the first mesh period's map by default
+# (`forcing="mesh"`), because Newton's method over 30 periods converges only linearly on
+# the strongly unstable orbits past the fold at $\omega_h^* \approx 1.806$ (multipliers of
+# order $10^3$ over 30 periods), while on the stable parts the two maps' events agree to
+# $10^{-4}$ in $\omega_h^*$; the carried sweeps and basins restart at multiples of $30\,T$,
+# where every forcing term has phase 0.

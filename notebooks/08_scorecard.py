@@ -24,7 +24,7 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.book import chapters, claims, figures, plotting
+from gearmodel.book import chapters, claims, explain, figures, plotting, scenario
 
 run = chapters.check("08_scorecard", globals())
 
@@ -65,12 +65,27 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 
 # %% [markdown]
 # ## The claims
+#
+# The last two columns read each claim against chapter 10's bifurcation scenario
+# (`gearmodel.book.explain`): what the model does where the claim is made — which
+# branch of periodic orbits is stable there, which fold, period doubling,
+# Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
+# not reproduced, what the model would need for it to hold. Every number is computed
+# (the branches, rotation numbers and locked windows come from the results cache).
 
 # %%
-claims.markdown(verdicts)
+facts = explain.facts(quick, claims.Inputs(quick).ref)
+claims.markdown(verdicts, explain.explain(verdicts, facts))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 for v in verdicts:
     print(f"{v.id}: {v.verdict}")
 print(claims.tally(verdicts))
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+for r in facts.rows:
+    print(f"{r['label']:5s} {r['kind']:16s} {r['branch']:9s} paper {r['paper']:.1f}")
+for w in facts.locking["windows"]:
+    print(f"locked {w['p']}/{w['q']}: paper {w['lo'] * facts.ref:.1f}-{w['hi'] * facts.ref:.1f}")

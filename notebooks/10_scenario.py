@@ -137,6 +137,24 @@ for r in sc.rotations:
              f"not on a circle around the orbit (status: {r.status})"))
 
 # %% [markdown]
+# ## Locked windows on the torus
+#
+# On an invariant circle the rotation number is constant at a rational p/q over an
+# interval of frequencies where the circle carries a stable period-q orbit (a locked
+# window, an Arnold tongue crossed); a "4-point" or "9-point" band could come from a 1:4
+# or 2:9 window. The scan below looks for them on the torus side of both
+# Neimark–Sacker points.
+
+# %% tags=["hide-input"]
+Markdown(scenario.locking_markdown(sc, rows, ref))
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+for x in scenario.locked_windows(sc.lock_scan):
+    print(f"{x['p']}/{x['q']}: w_h* {x['lo']:.3f}-{x['hi']:.3f}, paper "
+          f"{x['lo'] * ref:.1f}-{x['hi'] * ref:.1f}, width {x['width'] * ref:.1f}")
+
+# %% [markdown]
 # ## Coexisting attractors between the folds
 
 # %%

@@ -895,12 +895,16 @@ def tally(verdicts):
     return {v: sum(x.verdict == v for x in verdicts) for v in (R, Q, N, U)}
 
 
-def markdown(verdicts):
-    """Returns a Markdown table of verdicts (id, claim, verdict, evidence).
+def markdown(verdicts, explanations=None):
+    """Returns a Markdown table of verdicts (id, claim, verdict, evidence) and, with
+    ``explanations``, the columns "what the model does there" and "what the claim would
+    need" (:func:`gearmodel.book.explain.explain`).
 
     Parameters
     ----------
     verdicts : sequence of Verdict
+    explanations : None or sequence of gearmodel.book.explain.Explanation
+        One per verdict, in their order (default None: no extra columns).
 
     Returns
     -------
@@ -908,5 +912,11 @@ def markdown(verdicts):
         As :func:`gearmodel.book.plotting.table`.
     """
     from .plotting import table
-    return table([(v.id, v.claim, f"**{v.verdict}**", v.evidence) for v in verdicts],
-                 ("id", "the paper's claim", "verdict", "what the model computes"))
+    head = ("id", "the paper's claim", "verdict", "what the model computes")
+    if explanations is None:
+        return table([(v.id, v.claim, f"**{v.verdict}**", v.evidence) for v in verdicts],
+                     head)
+    ex = {e.id: e for e in explanations}
+    return table([(v.id, v.claim, f"**{v.verdict}**", v.evidence, ex[v.id].does,
+                   ex[v.id].needs or "—") for v in verdicts],
+                 head + ("what the model does there", "what the claim would need"))

@@ -4,6 +4,7 @@ attractors a basin picture finds, carried up/down sweeps (hysteresis), rotation 
 on the torus past the Neimark-Sacker point, the table of every transition, and their
 figures. Everything is computed with :mod:`gearmodel.orbits` (via ``gearmodel``)."""
 
+import math
 from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
@@ -35,7 +36,9 @@ class Settings:
     sweeps with ``n_transient`` mesh periods and ``n_points`` samples each; the basin
     grid ``grid`` x ``grid`` with ``basin_transient`` periods; ``rotation_omegas`` and
     their ``rotation_transient``/``rotation_points``; ``span`` the half-width of the
-    interval over which the extra attractors' branches are continued."""
+    interval over which the extra attractors' branches are continued; the locking scan
+    runs ``lock_span`` into the torus side of each Neimark–Sacker point every
+    ``lock_step`` (:func:`lock_scan_omegas`)."""
     n_omega: int
     n_transient: int
     n_points: int
@@ -45,13 +48,15 @@ class Settings:
     rotation_transient: int
     rotation_points: int
     span: float = 0.15
+    lock_step: float = 0.001
+    lock_span: float = 0.1
 
 
 #: the full and the quick resolutions
 FULL = Settings(211, 600, 40, 80, 3000, tuple(np.round(np.linspace(1.798, 1.84, 8), 4)),
                 3000, 3000)
 QUICK = Settings(71, 300, 30, 24, 3000, tuple(np.round(np.linspace(1.798, 1.84, 5), 4)),
-                 1500, 1500)
+                 1500, 1500, lock_step=0.005)
 
 
 def settings(quick=False):
@@ -85,6 +90,7 @@ class Scenario:
     omega_basins: float
     rotations: tuple
     params: object
+    lock_scan: tuple = ()
 
 
 def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
@@ -100,7 +106,8 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     (:func:`gearmodel.rotation_number`) at ``s.rotation_omegas``: the period-1 orbit
     is shot from the branch's last pass through each frequency (:func:`last_pass`) and
     the run starts :data:`OFFSET` off it in delta (on the torus born at the
-    Neimark-Sacker point, not on whatever the paper's initial state reaches). Every
+    Neimark-Sacker point, not on whatever the paper's initial state reaches); the same
+    at the frequencies of the locking scan (:func:`lock_scan_omegas`). Every
     one of these is served from the results cache when stored
     (:mod:`gearmodel.services.cache`: keyed by the parameters, the settings and the
     code version), so a warm rebuild recomputes none of them.
@@ -137,7 +144,8 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     down = cache.sweep_carried(p, omegas, "down", n_transient=s.n_transient,
                                 n_points=s.n_points)
     rot = tuple(_rotation(p, branch, w, s) for w in s.rotation_omegas)
-    return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p)
+    scan = rotation_scan(p, branch, lock_scan_omegas(branch, s), s)
+    return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p, scan)
 
 
 #: the offset in delta from the unstable period-1 orbit of the rotation-number runs
@@ -719,3 +727,307 @@ def case_branches(cases, quick, omega_ref):
         panels.append((f"figure {fig_no}: {study.CASES[case].description}", dc.bif, brc, pc))
         case_rows[case] = branch_rows(brc, omega_ref)
     return panels, case_rows
+
+
+# --------------------------------------------------------------------------------------
+# locked windows on the torus
+
+#: the repetition tolerance of :func:`locked_ratio`, relative to the circle's size: a
+#: p/q-locked attractor still settling after the run passes; a quasi-periodic circle
+#: whose rotation number drifts measurably from p/q does not
+LOCK_TOL = 0.05
+
+def rotation_scan(p, branch, omegas, s):
+    """Returns the :class:`gearmodel.orbits.Rotation` at each of ``omegas``, each run
+    started :data:`OFFSET` off the period-1 orbit shot from the branch's last pass
+    (as the rotation numbers of :func:`compute`; cached).
+
+    Parameters
+    ----------
+    p : GearParams
+    branch : OrbitBranch
+        The period-1 branch (its last pass through each frequency is the guess).
+    omegas : sequence of float
+    s : Settings
+        ``rotation_transient`` and ``rotation_points`` are used.
+
+    Returns
+    -------
+    tuple of Rotation
+    """
+    return tuple(_rotation(p, branch, float(w), s) for w in omegas)
+
+
+def lock_scan_omegas(branch, s):
+    """Returns the frequencies of the locking scan: from the first Neimark–Sacker point of
+    the period-1 ``branch`` ``s.lock_span`` up, and from its last one ``s.lock_span`` down
+    (the sides on which the branch is unstable and a torus can exist), every
+    ``s.lock_step`` in w_h*.
+
+    Parameters
+    ----------
+    branch : OrbitBranch
+        The period-1 branch continued in omega.
+    s : Settings
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing, rounded to 1e-6 (so that cache keys are stable).
+    """
+    ns = sorted(e.value for e in branch.events if e.kind == "neimark-sacker")
+    if not ns:
+        return np.array([])
+    n = int(round(s.lock_span / s.lock_step))
+    parts = [ns[0] + s.lock_step * np.arange(1, n + 1)]
+    if len(ns) > 1:
+        parts.append(ns[-1] - s.lock_step * np.arange(n, 0, -1))
+    return np.unique(np.round(np.concatenate(parts), 6))
+
+
+def locked_ratio(rotation, max_q=30, rel_tol=LOCK_TOL):
+    """Returns ``(p, q)`` when the attractor of a :class:`gearmodel.orbits.Rotation` is
+    locked at the rational rotation number p/q (q <= ``max_q``), else None.
+
+    Method: a p/q-locked circle carries a period-q orbit of the mesh-period section,
+    i.e. (with the eccentric forcing) a fixed point of the L = lcm(q, Z)-fold map, Z =
+    the forcing period of the orbit. The candidate p/q is the rational with q <= max_q
+    nearest |rho|; the attractor is locked when it winds (:func:`winds`) and its section
+    points, over the second half of the run, repeat after L mesh periods to
+    ``rel_tol`` times their largest distance from the orbit. This does not depend on the
+    precision of rho (about 1 / n_points on a quasi-periodic circle).
+
+    Parameters
+    ----------
+    rotation : gearmodel.orbits.Rotation
+    max_q : int
+        The largest denominator tried (default 30).
+    rel_tol : float
+        The repetition tolerance relative to the circle's size (default
+        :data:`LOCK_TOL`).
+
+    Returns
+    -------
+    None or (int, int)
+    """
+    from fractions import Fraction
+    if not winds(rotation):
+        return None
+    fr = Fraction(abs(rotation.rho)).limit_denominator(max_q)
+    pp, q = fr.numerator, fr.denominator
+    if pp == 0:
+        return None
+    return (pp, q) if repeat_gap(rotation, q) <= rel_tol else None
+
+
+def repeat_gap(rotation, q):
+    """Returns how far the section points of a :class:`gearmodel.orbits.Rotation` are
+    from repeating after L = lcm(q, Z) mesh periods (Z the orbit's forcing period): the
+    largest change over L periods in (delta, delta') over the second half of the run,
+    relative to the largest distance from the orbit (0 on a p/q-locked circle; NaN when
+    the run is too short or not finite).
+
+    Parameters
+    ----------
+    rotation : gearmodel.orbits.Rotation
+    q : int >= 1
+
+    Returns
+    -------
+    float
+    """
+    Z = rotation.orbit.periods
+    L = q * Z // math.gcd(q, Z)
+    pts = rotation.points[:, 8:10]
+    half = pts[pts.shape[0] // 2:]
+    big = np.max(rotation.radius) if np.size(rotation.radius) else np.nan
+    if half.shape[0] <= L or not np.all(np.isfinite(half)) or not big > 0:
+        return float("nan")
+    return float(np.max(np.abs(half[L:] - half[:-L])) / big)
+
+
+#: the point counts of the paper's bands (B2, B4, C2, S1): 4, 9 and 13
+PAPER_COUNTS = (4, 9, 13)
+
+
+def rationals_between(lo, hi, q):
+    """Returns the fractions p/q (as (p, q), in lowest terms with denominator q) in
+    [lo, hi].
+
+    Parameters
+    ----------
+    lo, hi : float
+    q : int >= 1
+
+    Returns
+    -------
+    list of (int, int)
+    """
+    return [(pp, q) for pp in range(1, q) if math.gcd(pp, q) == 1 and lo <= pp / q <= hi]
+
+
+def locking_facts(sc, rows, max_q=30):
+    """Returns the numbers of the locking section of chapter 10 (and the scorecard):
+    ``windows`` (:func:`locked_windows` of the scan), ``step`` (the scan step, w_h*),
+    ``ranges`` (the scanned w_h* intervals), ``rho_lo``/``rho_hi`` (the range of |rho|
+    of the winding scan points), ``angles`` (the critical angles of the Neimark–Sacker
+    points, turns per mesh period), and ``counts``: for each q of
+    :data:`PAPER_COUNTS` the fractions p/q between the two extreme angles, with the
+    windows found at them and the scan's closest |rho - p/q|.
+
+    Parameters
+    ----------
+    sc : Scenario
+    rows : list of dict
+        From :func:`transitions`.
+    max_q : int
+        The largest denominator (default 30).
+
+    Returns
+    -------
+    dict
+    """
+    scan = [r for r in sc.lock_scan]
+    windows = locked_windows(scan, max_q)
+    wind = [r for r in scan if winds(r)]
+    rho = np.array([abs(r.rho) for r in wind])
+    angles = [abs(np.angle(r["event"].multipliers_per_mesh_period[0])) / (2 * np.pi)
+              for r in of_kind(rows, "neimark-sacker")]
+    w = np.array([r.omega for r in scan])
+    gaps = np.nonzero(np.diff(w) > 1.5 * np.min(np.diff(w)))[0] if w.size > 1 else []
+    cuts = np.split(w, np.asarray(gaps) + 1) if w.size else []
+    ranges = [(float(c[0]), float(c[-1])) for c in cuts if c.size]
+    step = float(np.min(np.diff(w))) if w.size > 1 else float("nan")
+    counts = {}
+    lo, hi = (min(angles), max(angles)) if angles else (np.nan, np.nan)
+    for q in PAPER_COUNTS:
+        fr = rationals_between(lo, hi, q)
+        counts[q] = [dict(p=pp, q=qq, value=pp / qq,
+                          windows=[x for x in windows if (x["p"], x["q"]) == (pp, qq)],
+                          closest=float(np.min(np.abs(rho - pp / qq))) if rho.size
+                          else float("nan"))
+                     for pp, qq in fr]
+    return dict(windows=windows, step=step, ranges=ranges,
+                rho_lo=float(rho.min()) if rho.size else float("nan"),
+                rho_hi=float(rho.max()) if rho.size else float("nan"),
+                angles=angles, counts=counts, n=len(scan))
+
+
+def locking_markdown(sc, rows, omega_ref):
+    """Returns the Markdown of chapter 10's locking section: the scan, every locked
+    window p/q with its width, and whether a "4-point", "9-point" or "13-point" band can
+    come from locking on this torus, every number computed (:func:`locking_facts`).
+
+    Parameters
+    ----------
+    sc : Scenario
+    rows : list of dict
+        From :func:`transitions`.
+    omega_ref : float
+
+    Returns
+    -------
+    str
+    """
+    f = locking_facts(sc, rows)
+    ref = omega_ref
+    if not f["n"]:
+        return "No Neimark–Sacker point on the period-1 branch: no torus to scan."
+    rng = " and ".join(f"{a * ref:.1f}–{b * ref:.1f}" for a, b in f["ranges"])
+    out = [f"The rotation number was computed at {f['n']} frequencies, every "
+           f"{f['step']:.4g} in $\\omega_h^*$ ({f['step'] * ref:.2f} on the paper's axis) "
+           f"over {rng}, on the torus side of each Neimark–Sacker point. A window is "
+           f"locked at p/q when the attractor winds around the unstable orbit and its "
+           f"section points repeat after lcm(q, 30) mesh periods to "
+           f"{100 * LOCK_TOL:g}% of the circle's size (scenario.locked_ratio); its width "
+           f"is that of the run of consecutive locked frequencies (0: seen at one "
+           f"frequency only, narrower than the step). On the winding points |rho| runs "
+           f"from {f['rho_lo']:.4f} to {f['rho_hi']:.4f}; the Neimark–Sacker angles are "
+           + ", ".join(f"{a:.4f}" for a in f["angles"]) + " turns per mesh period.", ""]
+    if f["windows"]:
+        out.append("| p/q | from (w_h*) | to (w_h*) | paper axis | width (w_h*) | "
+                   "width (paper) |")
+        out.append("|---|---|---|---|---|---|")
+        for x in f["windows"]:
+            out.append(f"| {x['p']}/{x['q']} | {x['lo']:.4f} | {x['hi']:.4f} | "
+                       f"{x['lo'] * ref:.1f}–{x['hi'] * ref:.1f} | {x['width']:.4f} | "
+                       f"{x['width'] * ref:.2f} |")
+        out.append("")
+        out.append("**Table S3.** The locked windows of the scan.")
+        out.append("")
+    else:
+        out.append("No locked window was found.")
+    for q in PAPER_COUNTS:
+        cand = f["counts"][q]
+        if not cand:
+            out.append(f"* **{q} points.** No fraction p/{q} lies between the "
+                       f"Neimark–Sacker angles: a {q}-point band cannot be a locking on "
+                       f"this torus.")
+            continue
+        parts = []
+        for c in cand:
+            if c["windows"]:
+                wd = max(c["windows"], key=lambda x: x["width"])
+                size = (f"width {wd['width'] * ref:.2f} on the paper's axis"
+                        if wd["width"] > 0 else
+                        f"at one scan frequency only: narrower than the step, "
+                        f"{f['step'] * ref:.2f} on the paper's axis")
+                parts.append(f"{c['p']}/{q} = {c['value']:.4f} is locked at "
+                             f"$\\omega$ = {wd['lo'] * ref:.1f}"
+                             + (f"–{wd['hi'] * ref:.1f}" if wd["width"] > 0 else "")
+                             + f" ({size})")
+            else:
+                parts.append(f"{c['p']}/{q} = {c['value']:.4f} is locked at none of the "
+                             f"scan's frequencies (closest |rho - {c['p']}/{q}| = "
+                             f"{c['closest']:.1e})")
+        out.append(f"* **{q} points.** " + "; ".join(parts) + ".")
+    sus = [r for r in sc.rotations if winds(r) and abs(abs(r.rho) - 0.25) < 2e-3]
+    for r in sus:
+        out.append(f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = "
+                   f"{r.omega:g}** (figure S2) is not a 1:4 locking: its points do not "
+                   f"repeat after lcm(4, 30) mesh periods (gap {100 * repeat_gap(r, 4):.0f}% "
+                   f"of the circle's size), their distance from the orbit stays below "
+                   f"{np.max(r.radius):.1e}, under the offset {OFFSET:g} the run started "
+                   f"from (not a settled circle; the orbit is only weakly unstable, largest "
+                   f"multiplier per mesh period "
+                   f"{np.max(np.abs(r.orbit.multipliers_per_mesh_period)):.4f}), and the "
+                   f"scan around it reads "
+                   + ", ".join(f"{abs(x.rho):.4f}" for x in sc.lock_scan
+                               if abs(x.omega - r.omega) <= 2.5 * f["step"]) + ".")
+    return "\n".join(out)
+
+
+def locked_windows(rotations, max_q=30, rel_tol=LOCK_TOL):
+    """Returns the locked windows of a scan of rotation numbers: maximal runs of
+    consecutive scan frequencies whose attractors are locked at the same p/q
+    (:func:`locked_ratio`), as dicts with ``p``, ``q``, ``lo``, ``hi`` (w_h* of the
+    first and last locked frequency), ``width`` (hi - lo: 0 for a window seen at one
+    frequency, i.e. narrower than the scan step) and ``n`` (frequencies).
+
+    Parameters
+    ----------
+    rotations : sequence of gearmodel.orbits.Rotation
+        In increasing frequency (:func:`rotation_scan`).
+    max_q, rel_tol
+        As :func:`locked_ratio`.
+
+    Returns
+    -------
+    list of dict
+    """
+    out = []
+    cur = None
+    for r in rotations:
+        lock = locked_ratio(r, max_q, rel_tol)
+        if lock is not None and cur is not None and (cur["p"], cur["q"]) == lock:
+            cur["hi"], cur["n"] = float(r.omega), cur["n"] + 1
+        else:
+            if cur is not None:
+                out.append(cur)
+            cur = None if lock is None else dict(p=lock[0], q=lock[1], lo=float(r.omega),
+                                                 hi=float(r.omega), n=1)
+    if cur is not None:
+        out.append(cur)
+    for c in out:
+        c["width"] = c["hi"] - c["lo"]
+    return out
