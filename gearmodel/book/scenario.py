@@ -626,6 +626,7 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
     stable1 = stable_intervals(sc.branch)
     winding = [r for r in sc.rotations if winds(r)]
     near_quarter = min((abs(abs(r.rho) - 0.25) for r in winding), default=float("nan"))
+    quarter = [c for c in locking_facts(sc, rows)["counts"].get(4, []) if c["p"] == 1]
     b4 = {name: band_regimes(sw, 190.0, 213.0, ref)
           for name, sw in (("brute force", bif), ("up", sc.up), ("down", sc.down))}
     div = sum(s == "diverged" for sw in (bif, sc.up, sc.down) for s in sw.status)
@@ -673,9 +674,13 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
                f"{B2_HI - four_pd[0]['paper']:.1f} past the period doubling"
                if four_pd and four_pd[0]["paper"] < B2_HI else "")
             + ". On the torus "
-            f"past the Neimark–Sacker point, the rotation numbers computed come within "
-            f"{near_quarter:.4f} turn of 1/4"
-            + (", none locked at it." if near_quarter > 1e-3 else "."))
+            f"past the Neimark–Sacker point, "
+            + (f"the locking scan finds 1/4 locked at {len(quarter[0]['windows'])} "
+               f"window(s) (section “Locked windows on the torus”)."
+               if quarter and quarter[0]["windows"] else
+               f"the locking scan finds no 1:4 window (closest |rho - 1/4| = "
+               f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; section "
+               f"“Locked windows on the torus”)."))
     else:
         lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
                      f"of period > 1, so no period-q branch is continued here.")
