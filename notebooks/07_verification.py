@@ -27,6 +27,7 @@ w_chaotic = 2.3           # w_h*: a chaotic regime
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
+from IPython.display import Markdown
 
 import gearmodel as gm
 from gearmodel.book import chapters, plotting, study
@@ -56,6 +57,17 @@ plotting.caption("V1", f"Step-size convergence of the Poincaré samples at w_h* 
 # NBVAL_CHECK_OUTPUT
 for name, errs, orders in rows:
     print(f"{name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
+          f"orders {' '.join(f'{o:.1f}' for o in orders)}")
+
+# %% tags=["hide-input"]
+split_rows = [(name, *ver.split_step_convergence(p, w_periodic, x0))
+              for name, x0 in (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0))]
+Markdown(ver.split_text(rows, split_rows))
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+for name, errs, orders in split_rows:
+    print(f"split steps, {name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
           f"orders {' '.join(f'{o:.1f}' for o in orders)}")
 
 # %% [markdown]

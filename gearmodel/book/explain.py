@@ -83,6 +83,9 @@ def facts(quick=False, omega_ref=None, params=None):
 # small readers of a branch
 _NAMES = {"fold": "fold", "period-doubling": "period doubling",
           "neimark-sacker": "Neimark–Sacker", "grazing": "grazing"}
+#: where a stable branch and other regimes of the sweeps meet
+_COEXIST = ("the other regimes the sweeps find there (the evidence) belong to attractors "
+            "coexisting with it, or to long transients")
 
 
 def _w(f, x):
@@ -110,6 +113,15 @@ def _intervals(f, br, lo=None, hi=None):
 
 def _iv_text(ivs):
     return ", ".join(f"{a:.1f}–{b:.1f}" for a, b in ivs) if ivs else "no part"
+
+
+def _on(f, br, lo, hi):
+    """ "on all of lo–hi", "on no part of lo–hi" or "on a–b, c–d of lo–hi"."""
+    ivs = _intervals(f, br, lo, hi)
+    whole = f"{lo:.1f}–{hi:.1f}"
+    if len(ivs) == 1 and f"{ivs[0][0]:.1f}–{ivs[0][1]:.1f}" == whole:
+        return f"on all of {whole}"
+    return f"on {_iv_text(ivs)} of {whole}"
 
 
 def _events_in(rows, lo, hi, kinds=("fold", "period-doubling", "neimark-sacker")):
@@ -195,8 +207,8 @@ def _case_does(f, case, lo, hi):
     br, rows = f.cases[case]
     a, b = _range(f, br)
     lo, hi = max(lo, a), min(hi, b)
-    return (f"its period-1 branch is stable on {_iv_text(_intervals(f, br, lo, hi))} "
-            f"of {lo:.1f}–{hi:.1f} ({100 * _stable_share(f, br, lo, hi):.0f}%); "
+    return (f"its period-1 branch is stable {_on(f, br, lo, hi)} "
+            f"({100 * _stable_share(f, br, lo, hi):.0f}%); "
             f"transitions there: {_ev_text(_events_in(rows, lo, hi))}")
 
 
@@ -207,8 +219,8 @@ def _b1(f, v):
     lo = _range(f, br)[0]
     folds = scenario.of_kind(rows, "fold")
     p4 = [r for r in rows if r["k"] > 1 and r["kind"] == "fold"]
-    does = (f"a stable period-1 orbit (a fixed point of the mesh-period map) on "
-            f"{_iv_text(_intervals(f, br, lo, 163.3))} of {lo:.1f}–163.3")
+    does = (f"a stable period-1 orbit (a fixed point of the mesh-period map) "
+            f"{_on(f, br, lo, 163.3)}")
     if folds:
         does += (f"; the branch folds at {folds[0]['paper']:.1f}, so from there a second "
                  f"stable period-1 orbit (mesh contact lost) coexists with it (hysteresis)")
@@ -242,8 +254,8 @@ def _b2(f, v):
 
 def _inside_torus(f, lo, hi, q=None):
     rows, br = f.rows, f.sc.branch
-    does = (f"the period-1 branch is stable on {_iv_text(_intervals(f, br, lo, hi))} of "
-            f"{lo:.1f}–{hi:.1f}: it is unstable {_unstable_between_ns(f, rows)}, where the "
+    does = (f"the period-1 branch is stable {_on(f, br, lo, hi)}: it is unstable "
+            f"{_unstable_between_ns(f, rows)}, where the "
             f"attractor is the torus born there or what it breaks into")
     if q is not None:
         does += f"; for {q} points: {_count_text(f, q)}"
@@ -273,9 +285,9 @@ def _b5(f, v):
 def _b6(f, v):
     br, rows = f.sc.branch, f.rows
     ns = _ns(rows)
-    does = (f"the period-1 branch is stable on {_iv_text(_intervals(f, br, 240.0, 264.7))}"
-            f" of 240–264.7: the attractor is a stable period-1 orbit, a limit cycle of "
-            f"the flow (one point on the section), not a closed curve on the section")
+    does = (f"the period-1 branch is stable {_on(f, br, 240.0, 264.7)}: the attractor "
+            f"is a stable period-1 orbit, a limit cycle of the flow (one point on the "
+            f"section), not a closed curve on the section; " + _COEXIST)
     if ns:
         does += (f"; the torus ends at the Neimark–Sacker point at {ns[-1]['paper']:.1f}, "
                  f"where the branch regains stability")
@@ -288,9 +300,8 @@ def _b7(f, v):
     br = f.sc.branch
     a, b = _range(f, br)
     mu, _ = _max_mu_at(br, b / f.ref)
-    return (f"the period-1 branch is stable on {_iv_text(_intervals(f, br, 264.7, b))} of "
-            f"264.7–{b:.1f}, bounded (largest multiplier per mesh period {mu:.4f} at "
-            f"{b:.1f})",
+    return (f"the period-1 branch is stable {_on(f, br, 264.7, b)}, bounded (largest "
+            f"multiplier per mesh period {mu:.4f} at {b:.1f}); " + _COEXIST,
             "an unbounded solution: in this damped model, with bounded forcing and "
             "restoring forces that grow with the deformation outside the clearances, "
             "that needs a multiplier leaving the unit circle with no bounded attractor to "
@@ -358,11 +369,11 @@ def _k3(f, v):
 
 
 def _friction(case, label):
-    def c1(f, v):
+    def c1(f, v):            # C1: periodic below 210 (smoothed friction has no such claim)
         br, rows = f.cases[case]
         a, _ = _range(f, br)
         ns = _ns(rows)
-        hi = 210.0 if case == "coulomb" else 201.0
+        hi = 210.0
         does = f"{label} switching with the mesh: " + _case_does(f, case, a, hi)
         needs = (f"a stable orbit on all of {a:.1f}–{hi:.0f}: the Neimark–Sacker point at "
                  f"{ns[0]['paper']:.1f} moved beyond {hi:.0f}, or locked windows covering "
@@ -477,7 +488,7 @@ def _x1(f, v):
 
 EXPLAIN = {"B1": _b1, "B2": _b2, "B3": _b3, "B4": _b4, "B5": _b5, "B6": _b6, "B7": _b7,
            "B8": _b8, "K1": _k1, "K2": _k2, "K3": _k3, "C1": _C[0], "C2": _C[1],
-           "C3": _C[2], "C4": _C[3], "S1": _S[0], "S2": _S[1], "S3": _S[2], "R1": _r1,
+           "C3": _C[2], "C4": _C[3], "S1": _S[1], "S2": _S[2], "S3": _S[3], "R1": _r1,
            "R2": _r2, "R3": _r3, "X1": _x1}
 
 

@@ -84,6 +84,95 @@ def step_convergence(params, omega, x0, n_periods=20, steps=STEPS, h_reference=H
     return errs, np.log2(errs[:-1] / errs[1:])
 
 
+def split_step_convergence(params, omega, x0, n_periods=20, steps=STEPS,
+                           h_reference=H_REFERENCE):
+    """Returns ``(errors, orders)`` as :func:`step_convergence`, with every RK4 step split
+    at the times where the mesh or a bearing enters or leaves its dead zone (event
+    location on the ten switching functions x_i = +-1,
+    :func:`gearmodel.orbits.switching_surfaces`; the integrator of
+    :func:`gearmodel.dynamics.monodromy`, whose state is the one compared here).
+
+    The reference is the split integration at ``h_reference``. The number of steps per
+    mesh period is ceil(T / h_max), as :func:`gearmodel.poincare` takes them.
+
+    Parameters
+    ----------
+    params : GearParams
+        An unperturbed model (the forcing must be a function of time alone).
+    omega : float
+        Dimensionless mesh frequency w_h*.
+    x0 : array_like (10,)
+        Initial state.
+    n_periods : int
+        Mesh periods compared (n_periods + 1 samples, the first being x0).
+    steps : sequence of float
+        Largest step sizes h_max, each half the previous one.
+    h_reference : float
+        The step of the reference solution.
+
+    Returns
+    -------
+    errors : ndarray (len(steps),)
+    orders : ndarray (len(steps) - 1,)
+    """
+    from .. import orbits
+    from ..model.gear import gear_jac
+    T = 2.0 * np.pi / omega
+    pk = params.pack(omega)
+    switch = orbits.switching_surfaces()
+
+    def samples(h):
+        n = int(np.ceil(T / h))
+        out = np.empty((n_periods + 1, 10))
+        out[0] = x = np.asarray(x0, dtype=np.float64)
+        for j in range(n_periods):
+            x, _ = dyn.monodromy(gear_rhs, gear_jac, x, pk, j * T, T, n,
+                                 bound=params.bound, switch=switch)
+            out[j + 1] = x
+        return out
+
+    ref = samples(h_reference)
+    errs = np.array([np.max(np.abs(samples(h) - ref)) for h in steps])
+    return errs, np.log2(errs[:-1] / errs[1:])
+
+
+def split_text(rows, split_rows, steps=STEPS):
+    """Returns the Markdown paragraph of chapter 7 on event location: the errors and
+    orders of :func:`step_convergence` (``rows``) beside those of
+    :func:`split_step_convergence` (``split_rows``), every number computed.
+
+    Parameters
+    ----------
+    rows, split_rows : sequence of (name, errors, orders)
+        The same initial states, in the same order, without and with step splitting.
+    steps : sequence of float
+        The step sizes of the errors.
+
+    Returns
+    -------
+    str
+    """
+    parts = []
+    for (name, e, o), (_, es, os_) in zip(rows, split_rows):
+        gain = e[0] / es[0]
+        parts.append(f"{name}: at $h_{{max}}$ = {steps[0]:g} the error is {e[0]:.1e} "
+                     f"without and {es[0]:.1e} with splitting "
+                     + (f"({gain:.0f} times smaller)" if gain >= 2 else
+                        "(no kink is crossed: the same integration)")
+                     + f", the observed order {np.mean(o):.1f} without and "
+                     f"{np.mean(os_):.1f} with it")
+    return ("**With event location.** Splitting each RK4 step at the times where the "
+            "mesh or a bearing enters or leaves its dead zone (the ten switching "
+            "functions $x_i = \\pm 1$, located inside the step by the Illinois method: "
+            "the `switch=(C, d)` integrator of the monodromy, which the shooting and the "
+            "continuation of chapter 10 use) restores fourth order where kinks are "
+            "crossed: " + "; ".join(parts) + ". The brute-force sweeps of chapters 1–6 "
+            "and 9 keep the paper's unsplit scheme. At this frequency the orbit itself "
+            "crosses no kink, so there its larger error is that of the transient; on "
+            "orbits that lose contact (chapter 10) every period crosses kinks, so there "
+            "the unsplit scheme's extra error does not die out with the transient.")
+
+
 def dop853_difference(params, omega, x0, n_periods=20, h_max=0.0125):
     """Returns the largest difference between our RK4 Poincare samples (step ``h_max``)
     and scipy's DOP853 (rtol 1e-10, atol 1e-12, steps <= 0.05) over ``n_periods``
