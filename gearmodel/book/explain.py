@@ -248,7 +248,8 @@ def _b2(f, v):
             + f"; not a locking window: {_count_text(f, 4)}")
     needs = (f"the period-{k} orbit stable over all of 163.3–186.5: its period doubling "
              f"moved from {end:.1f} to beyond 186.5 ({186.5 - end:.1f} later), or a 1:4 "
-             f"locking window about 23 wide on the torus (none is found; {_widest(f)})")
+             f"locking window {186.5 - 163.3:.1f} wide on the torus (none is found; "
+             f"{_widest(f)})")
     return does, needs
 
 
@@ -272,8 +273,8 @@ def _b3(f, v):
 def _b4(f, v):
     cand = f.locking["counts"].get(9, [])
     return (_inside_torus(f, 190.0, 213.0, 9),
-            "a p/9 locking window covering 190–213 (23 wide) on a torus that survives "
-            "there" + (f"; the model's {cand[0]['p']}/9 = {cand[0]['value']:.4f} window "
+            f"a p/9 locking window covering 190–213 ({213 - 190} wide) on a torus that "
+            "survives there" + (f"; the model's {cand[0]['p']}/9 = {cand[0]['value']:.4f} window "
                        f"lies elsewhere and {_widest(f)}" if cand else ""))
 
 
