@@ -1,6 +1,7 @@
 # gearmodel: one command builds the book, one runs the tests (both set up the venv).
 #   make book        venv + jupytext -> papermill -> jupyter-book build (HTML in _build/html)
 #   make book QUICK=1   the same at reduced resolution, into _build/quick (book/ untouched)
+#   make book FORCE=1   execute every chapter even when its executed notebook is up to date
 #   make test        venv + architecture contracts (lint-imports) + unit tests + nbval on
 #                    book/*.ipynb + sources/outputs drift check + the browser tests
 #   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
@@ -51,7 +52,7 @@ browser: venv
 test: lint unit nbval browser
 
 book: venv
-	$(PY) tools/build_book.py $(if $(QUICK),--quick,)
+	$(PY) tools/build_book.py $(if $(QUICK),--quick,) $(if $(FORCE),--force,)
 
 bench: venv
 	$(PY) bench/run.py

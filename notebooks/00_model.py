@@ -145,3 +145,17 @@ plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
 # order $10^3$ over 30 periods), while on the stable parts the two maps' events agree to
 # $10^{-4}$ in $\omega_h^*$; the carried sweeps and basins restart at multiples of $30\,T$,
 # where every forcing term has phase 0.
+
+# %% [markdown]
+# ## Could another reading do better?
+#
+# Chapter 11 searches the readings above (and the unknowns the paper leaves open) for
+# those under which the paper's claims hold; what it finds about the claims that most
+# depend on a reading is stated here, from the committed search result.
+
+# %% tags=["hide-input"]
+from IPython.display import Markdown  # noqa: E402
+
+from gearmodel.book import search  # noqa: E402
+
+Markdown(search.model_page_note(search.load(search.COMMITTED)))

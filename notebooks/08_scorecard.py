@@ -24,7 +24,7 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.book import chapters, claims, explain, figures, plotting, scenario
+from gearmodel.book import chapters, claims, explain, figures, plotting, search
 
 run = chapters.check("08_scorecard", globals())
 
@@ -71,11 +71,14 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 # branch of periodic orbits is stable there, which fold, period doubling,
 # Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
 # not reproduced, what the model would need for it to hold. Every number is computed
-# (the branches, rotation numbers and locked windows come from the results cache).
+# (the branches, rotation numbers and locked windows come from the results cache). The
+# last column is the settled verdict of chapter 11's search over the paper's readings:
+# whether any reading in the searched space makes the claim hold.
 
 # %%
 facts = explain.facts(quick, claims.Inputs(quick).ref)
-claims.markdown(verdicts, explain.explain(verdicts, facts))
+others = search.scorecard_column(search.load(search.COMMITTED))
+claims.markdown(verdicts, explain.explain(verdicts, facts), others)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

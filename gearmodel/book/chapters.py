@@ -387,6 +387,65 @@ def convert(src, dst):
     return Path(dst)
 
 
+def build_key(src, parameters=None):
+    """Returns the key of an executed chapter: a SHA-256 (16 hex digits) of everything its
+    outputs depend on, the chapter's source, its parameters, every source file of the
+    package, the committed data (``data/``) and the pinned requirements.
+
+    Parameters
+    ----------
+    src : path-like
+        ``notebooks/<stem>.py``.
+    parameters : dict, optional
+        The papermill parameters it is run with.
+
+    Returns
+    -------
+    str
+        Stored in the executed notebook's metadata (``gearmodel.build_key``) by
+        :func:`execute`; :func:`up_to_date` compares it.
+    """
+    import hashlib
+    h = hashlib.sha256(Path(src).read_bytes())
+    h.update(repr(sorted((parameters or {}).items())).encode())
+    files = sorted((ROOT / "gearmodel").rglob("*.py")) + sorted((ROOT / "data").glob("*")) \
+        + [ROOT / "requirements.txt"]
+    for f in files:
+        if f.is_file():
+            h.update(f.relative_to(ROOT).as_posix().encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def up_to_date(src, out, parameters=None):
+    """Returns True when ``out`` was executed from ``src`` with ``parameters`` by this very
+    code and data (its stored :func:`build_key` matches), so executing again would give the
+    same notebook.
+
+    Parameters
+    ----------
+    src : path-like
+        ``notebooks/<stem>.py``.
+    out : path-like
+        The executed notebook.
+    parameters : dict, optional
+        The papermill parameters.
+
+    Returns
+    -------
+    bool
+    """
+    import nbformat
+    out = Path(out)
+    if not out.is_file():
+        return False
+    try:
+        nb = nbformat.read(out, as_version=4)
+    except Exception:            # an unreadable notebook is simply not up to date
+        return False
+    return nb.metadata.get("gearmodel", {}).get("build_key") == build_key(src, parameters)
+
+
 def execute(src, out, parameters=None, cwd=None):
     """Returns the seconds it took to convert ``src`` and execute it with papermill.
 
@@ -421,6 +480,10 @@ def execute(src, out, parameters=None, cwd=None):
     finally:
         tmp.unlink(missing_ok=True)
     hide_injected_parameters(out)
+    import nbformat
+    nb = nbformat.read(out, as_version=4)
+    nb.metadata["gearmodel"] = {"build_key": build_key(src, parameters)}
+    nbformat.write(nb, out)
     return time.time() - t
 
 

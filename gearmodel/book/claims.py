@@ -934,16 +934,19 @@ def tally(verdicts):
     return {v: sum(x.verdict == v for x in verdicts) for v in (R, Q, N, U)}
 
 
-def markdown(verdicts, explanations=None):
+def markdown(verdicts, explanations=None, others=None):
     """Returns a Markdown table of verdicts (id, claim, verdict, evidence) and, with
     ``explanations``, the columns "what the model does there" and "what the claim would
-    need" (:func:`gearmodel.book.explain.explain`).
+    need" (:func:`gearmodel.book.explain.explain`); with ``others``, the column "under
+    other readings" (:func:`gearmodel.book.search.scorecard_column`).
 
     Parameters
     ----------
     verdicts : sequence of Verdict
     explanations : None or sequence of gearmodel.book.explain.Explanation
         One per verdict, in their order (default None: no extra columns).
+    others : None or dict
+        Claim id -> the search's settled verdict (default None: no such column).
 
     Returns
     -------
@@ -952,10 +955,14 @@ def markdown(verdicts, explanations=None):
     """
     from .plotting import table
     head = ("id", "the paper's claim", "verdict", "what the model computes")
-    if explanations is None:
-        return table([(v.id, v.claim, f"**{v.verdict}**", v.evidence) for v in verdicts],
-                     head)
-    ex = {e.id: e for e in explanations}
-    return table([(v.id, v.claim, f"**{v.verdict}**", v.evidence, ex[v.id].does,
-                   ex[v.id].needs or "—") for v in verdicts],
-                 head + ("what the model does there", "what the claim would need"))
+    rows = [[v.id, v.claim, f"**{v.verdict}**", v.evidence] for v in verdicts]
+    if explanations is not None:
+        ex = {e.id: e for e in explanations}
+        head += ("what the model does there", "what the claim would need")
+        for r, v in zip(rows, verdicts):
+            r += [ex[v.id].does, ex[v.id].needs or "—"]
+    if others is not None:
+        head += ("under other readings (chapter 11)",)
+        for r, v in zip(rows, verdicts):
+            r.append(others.get(v.id, "—"))
+    return table(rows, head)

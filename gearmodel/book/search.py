@@ -1043,12 +1043,15 @@ def _divergence_note(res, div):
     lit = float(np.mean(res.values("mesh_sign")[div] == "literal"))
     if lit < 0.9:
         return ""
+    alone = not reproducing(res, ("B7", "B1"))
     return (f" {100 * lit:.0f} % of them take the sign of (11) as printed: the mesh force "
             f"then acts on the pinion and the gear in the same direction, not as an "
             f"action-reaction pair, and such a coupling can feed energy into a damped "
             f"model with bounded forcing until it leaves any bound. The model page keeps "
-            f"the corrected sign (Newton's law); the search says the paper's divergence "
-            f"goes with the printed one.")
+            f"the corrected sign (Newton's law)."
+            + (" With the printed sign the model diverges below 163.3 as well, so it "
+               "gives divergence, not the paper's sequence that ends in it." if alone
+               else ""))
 
 
 def conclusions(res, robust_rows=None):
@@ -1080,7 +1083,8 @@ def conclusions(res, robust_rows=None):
             + ". For these the negative verdict is not an artefact of our readings: no "
               "reading in the stated space reproduces them.")
     if gained:
-        out.append("**Hold under some reading but not the default:** " + "; ".join(
+        out.append("**Hold under some reading but not the default reading** (at the "
+                   "search's resolution): " + "; ".join(
             f"{s.id} under {s.reproduced + s.qualitative} of {s.judged} (best: reading "
             f"{s.best}, {describe(res.readings[s.best])})" for s in gained) + ".")
     bands = reproducing(res, ("B2", "B4"))
@@ -1094,9 +1098,17 @@ def conclusions(res, robust_rows=None):
         out.append(f"**The periodic-point bands:** no reading gives both B2's four points "
                    f"and B4's nine points (B2 alone holds under {n4} readings, B4 alone "
                    f"under {n9}).")
+    b31 = int(rank(res, SECTIONS["3.1"])[0])
+    fails = [c for c in SECTIONS["3.1"] if res.column(c)[b31] not in (1, 2)]
+    out.append(f"**The whole of section 3.1:** the best reading on its nine claims "
+               f"(reading {b31}) has {res.held(SECTIONS['3.1'])[b31]} of them hold"
+               + (f"; {', '.join(fails)} do not." if fails else ": all of them."))
     div = reproducing(res, ("B7",))
     if div:
-        out.append(f"**Divergence** (B7, w > 264.7) holds under {len(div)} readings, "
+        with_b1, with_b5 = reproducing(res, ("B7", "B1")), reproducing(res, ("B7", "B5"))
+        out.append(f"**Divergence** (B7, w > 264.7) holds under {len(div)} readings "
+                   f"({len(with_b1)} of which also keep B1's period-1 below 163.3 and "
+                   f"{len(with_b5)} B5's chaos in 213-240), "
                    f"which differ from the design by {apart(res, div)}; the best is "
                    f"reading {div[0]} ({describe(res.readings[div[0]])})."
                    + _divergence_note(res, div))
@@ -1155,8 +1167,12 @@ def model_page_note(res):
     div = reproducing(res, ("B7",))
     parts = [f"**What the search over readings found** (chapter 11, {n} readings)."]
     if both:
+        n_r = int(np.sum((res.column("B2")[both] == 2) & (res.column("B4")[both] == 2)))
         parts.append(f"The paper's four and nine periodic points (B2 and B4) hold together "
-                     f"under {len(both)} readings, the best {describe(res.readings[both[0]])}.")
+                     f"under {len(both)} readings ({n_r} reproduced, the others "
+                     f"qualitatively), the best {describe(res.readings[both[0]])}; "
+                     f"{len(reproducing(res, ('B2', 'B4', 'B7')))} of them also diverge "
+                     f"above 264.7.")
     else:
         parts.append(f"No reading reproduces the paper's four and nine periodic points "
                      f"together: the four-point band (B2) holds under {len(b2)} readings, "
@@ -1164,7 +1180,9 @@ def model_page_note(res):
     if div:
         lit = float(np.mean(res.values("mesh_sign")[div] == "literal"))
         parts.append(f"The divergence above w = 264.7 (B7) holds under {len(div)} readings; "
-                     f"{100 * lit:.0f} % of them take the sign of (11) as printed.")
+                     f"{100 * lit:.0f} % of them take the sign of (11) as printed, and "
+                     f"{len(reproducing(res, ('B7', 'B1')))} of them keep the period-1 "
+                     f"orbit below 163.3 (B1).")
     else:
         parts.append("No reading reproduces the divergence above w = 264.7 (B7).")
     parts.append("The defaults stay as they are: a reading is changed here only when it is "

@@ -95,15 +95,17 @@ def client(scheduler, n_workers=None):
         # script it imports numba first, with the parent's thread count; numba's next
         # config reload (the first compilation) then raises "Cannot set NUMBA_NUM_THREADS
         # to a different value once the threads have been launched".
-        with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                          host="127.0.0.1", dashboard_address=None,
-                          env={"OMP_NUM_THREADS": "1"}) as lc, \
+        with _restored_log_levels(), \
+                LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                             host="127.0.0.1", dashboard_address=None,
+                             env={"OMP_NUM_THREADS": "1"}) as lc, \
                 Client(lc) as c:
             try:
                 yield c
             except BaseException:
                 _quiet()        # Ctrl-C or an error: no shutdown chatter after its message
                 raise
+            _quiet()            # done: the cluster's close is not news (levels restored)
         return
     import dask
     # dask's own connect timeout (30 s unless configured, e.g. by
@@ -167,6 +169,10 @@ def run(tasks, fn, scheduler, on_result, warm=None, n_workers=None):
         except KeyboardInterrupt:
             _stop(c, futures)
             raise
+        if scheduler == "local":
+            # our own workers, done: their heartbeats can race the scheduler's close and
+            # log a traceback after a run that succeeded
+            c.run(_quiet)
 
 
 def _one_thread(fn, *args):
@@ -190,6 +196,20 @@ def _worker_sigint():
         signal.signal(signal.SIGINT, lambda signum, frame: _request_stop())
     except ValueError:          # not the process's main thread: leave it as it is
         pass
+
+
+@contextlib.contextmanager
+def _restored_log_levels():
+    """Restores dask's and tornado's log levels on exit (:func:`_quiet` lowers them while
+    a cluster of ours closes; the caller's own logging is left as it was)."""
+    import logging
+    names = ("distributed", "tornado")
+    old = {n: logging.getLogger(n).level for n in names}
+    try:
+        yield
+    finally:
+        for n, level in old.items():
+            logging.getLogger(n).setLevel(level)
 
 
 def _quiet():

@@ -232,3 +232,33 @@ def test_cli_chapter_html_uses_the_books_theme_and_offline_mathjax(tmp_path):
     assert "My Jupyter Book" not in html
     assert 'src="_static/mathjax/tex-chtml.js' in html and "cdn.jsdelivr" not in html
     assert (page.parent / "_static" / "mathjax" / "tex-chtml.js").exists()
+
+
+def test_build_key_follows_source_parameters_and_code(tmp_path, monkeypatch):
+    import nbformat
+    src = tmp_path / "99_x.py"
+    src.write_text("# %%\nx = 1\n")
+    k = chapters.build_key(src)
+    assert k == chapters.build_key(src, {})
+    assert k != chapters.build_key(src, {"quick": True})
+    out = tmp_path / "99_x.ipynb"
+    assert not chapters.up_to_date(src, out)                 # nothing executed yet
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["gearmodel"] = {"build_key": k}
+    nbformat.write(nb, out)
+    assert chapters.up_to_date(src, out)
+    assert not chapters.up_to_date(src, out, {"quick": True})
+    src.write_text("# %%\nx = 2\n")                          # the source changed
+    assert not chapters.up_to_date(src, out)
+    # a change anywhere in the package changes the key (here: a stand-in package root)
+    fake = tmp_path / "root"
+    (fake / "gearmodel").mkdir(parents=True)
+    (fake / "gearmodel" / "a.py").write_text("A = 1\n")
+    (fake / "requirements.txt").write_text("numpy\n")
+    monkeypatch.setattr(chapters, "ROOT", fake)
+    k1 = chapters.build_key(src)
+    (fake / "gearmodel" / "a.py").write_text("A = 2\n")
+    assert chapters.build_key(src) != k1
+    (fake / "data").mkdir()
+    (fake / "data" / "search.npz").write_bytes(b"x")
+    assert chapters.build_key(src) not in (k1,)
