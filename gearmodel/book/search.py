@@ -1092,7 +1092,7 @@ def conclusions(res, robust_rows=None):
         out.append(f"**The periodic-point bands** (B2's four points and B4's nine points "
                    f"together) hold under {len(bands)} readings; the best is reading "
                    f"{bands[0]} ({describe(res.readings[bands[0]])}); these readings "
-                   f"differ from the design by {apart(res, bands)}.")
+                   f"differ from the design by {apart(res, bands, top=5)}.")
     else:
         n4, n9 = len(reproducing(res, ("B2",))), len(reproducing(res, ("B4",)))
         out.append(f"**The periodic-point bands:** no reading gives both B2's four points "
