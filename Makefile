@@ -60,7 +60,7 @@ bench: venv
 # the search over the paper's readings (chapter 11): 1024 readings, resumable from the
 # results cache; rewrites data/search.npz (and data/search.png)
 search: venv
-	$(VENV)/bin/gearmodel search --n 1024 --n-full 128 -o data/search.npz
+	$(VENV)/bin/gearmodel search --n 1024 --n-full 256 -o data/search.npz
 
 clean:
 	rm -rf _build

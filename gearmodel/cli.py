@@ -11,7 +11,7 @@ commands (``gearmodel COMMAND --help`` lists each one's options):
   continue     the periodic orbits continued over w_h*, with their transitions
                  gearmodel continue --from 1.0 --to 3.1 -o branch.npz
   search       score readings of the paper against its claims (resumable)
-                 gearmodel search --n 1024 --n-full 128 -o search.npz
+                 gearmodel search --n 1024 --n-full 256 -o search.npz
   figure       one of the paper's figures 4-48, as the book computes it
                  gearmodel figure 13 --quick -o fig13.npz
   chapter      rerun one chapter of the book with other parameters
@@ -224,9 +224,9 @@ def build_parser():
                                        "unknowns) against its claims; resumable")
     se.add_argument("--n", type=int, default=1024,
                     help="readings drawn, all judged on section 3.1's claims (1024)")
-    se.add_argument("--n-full", type=int, default=128,
+    se.add_argument("--n-full", type=int, default=256,
                     help="how many of them (the first) are also judged on sections 3.2 and "
-                         "3.3 (128)")
+                         "3.3 (256)")
     se.add_argument("--seed", type=int, default=None,
                     help="root seed of the design (default: the committed search's)")
     se.add_argument("--scheduler", default=None,

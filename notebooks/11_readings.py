@@ -51,8 +51,9 @@ n_full = int((res.held() >= 0).sum())
 print(f"{n_read} readings: the book's default and {m['n']} drawn (seed {m['seed']}); "
       f"{n_full} of them judged on all {len(search.SEARCHED)} searched claims, the others on "
       f"section 3.1's {len(search.SECTIONS['3.1'])}; code {m['code']}, rules {m['rules']}; "
-      f"computed in {m['seconds'] / 60:.0f} min on this machine's 2 cores "
-      f"({m['readings_computed']} readings computed, {m['readings_cached']} from the cache)")
+      f"the run that wrote the file took {m['seconds'] / 60:.0f} min on 2 cores: "
+      f"{m['readings_computed']} readings computed, {m['readings_cached']} read from the "
+      f"cache of an earlier run (bench/README.md gives the throughput)")
 print(f"the default reading's fitted omega_ref at the search's 300 frequencies: "
       f"{res.omega_ref[0]:.2f}; at the book's {study.settings(quick).n_omega}: "
       f"{study.omega_ref(quick):.2f} (the first period-4 orbit the grid meets)")

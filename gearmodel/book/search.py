@@ -662,7 +662,7 @@ def _warm():
         api.lyapunov_curve(p, om, 1, 2)
 
 
-def run(n=1024, n_full=128, seed=None, scheduler=None, n_workers=None, progress=True,
+def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=True,
         grid=None, tpass=None):
     """Returns the :class:`SearchResult` of a design of ``n`` readings (plus the default).
 
@@ -676,7 +676,7 @@ def run(n=1024, n_full=128, seed=None, scheduler=None, n_workers=None, progress=
         Readings drawn by :func:`design`, >= 1 (default 1024).
     n_full : int, optional
         How many of them (the first) are judged on every searched section,
-        0 <= n_full <= n (default 128).
+        0 <= n_full <= n (default 256).
     seed : int, optional
         Root of the design, >= 0 (default None: :data:`SEED`).
     scheduler : None, str or distributed.Client, optional

@@ -69,6 +69,9 @@ RERUNS = {
     "10_scenario": ({"w_basins": 1.65, "n_grid": 12},
                     {"w_basins": r"omega_h\^\*\$ = 1\.7(?!\d)|axis 165\.6",
                      "n_grid": r"\b24 × 24"}),
+    # a search of its own (made by the test: SMALL_SEARCH) instead of the committed one
+    "11_readings": ({"search_file": "SMALL_SEARCH"},
+                    {"search_file": r"\b1025 readings|\b1024 drawn|seed 20261216"}),
 }
 #: chapters whose only parameters change no number or sentence (the resolution switch,
 #: where the maps are computed)
@@ -131,6 +134,10 @@ def test_misleading_finds_a_stated_default():
 def test_rerun_never_states_the_default_of_a_changed_parameter(tmp_path, chapter):
     from gearmodel.book import chapters
     params, patterns = RERUNS[chapter]
+    if params.get("search_file") == "SMALL_SEARCH":
+        from gearmodel.book import search
+        small = search.run(2, 1, seed=3, scheduler="serial", progress=False)
+        params = dict(params, search_file=str(small.save(tmp_path / "small.npz")))
     out = tmp_path / f"{chapter}.ipynb"
     chapters.execute(chapters.source(chapter), out, dict(params, quick=True), cwd=tmp_path)
     texts = list(_texts(papermill.iorw.load_notebook_node(str(out))))
