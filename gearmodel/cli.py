@@ -593,7 +593,7 @@ def _search(args):
     import matplotlib
     matplotlib.use("Agg")
 
-    from .book import search, search_figures
+    from .book import search, search_figures, search_report
     out = _output(args.output, csv=False)
     for name, value, low in (("--n", args.n, 1), ("--n-full", args.n_full, 0),
                              ("--seed", args.seed, 0), ("--workers", args.workers, 1)):
@@ -609,7 +609,7 @@ def _search(args):
     m = res.meta
     print(f"wrote {out} and {out.with_suffix('.png')}: {len(res.readings)} readings "
           f"({m['readings_cached']} from the cache) in {m['seconds']:g} s")
-    print(search.summary(res))
+    print(search_report.summary(res))
     return 0
 
 

@@ -156,6 +156,6 @@ plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
 # %% tags=["hide-input"]
 from IPython.display import Markdown  # noqa: E402
 
-from gearmodel.book import search  # noqa: E402
+from gearmodel.book import search, search_report  # noqa: E402
 
-Markdown(search.model_page_note(search.load(search.COMMITTED)))
+Markdown(search_report.model_page_note(search.load(search.COMMITTED)))

@@ -24,7 +24,7 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.book import chapters, claims, explain, figures, plotting, search
+from gearmodel.book import chapters, claims, explain, figures, plotting, search, search_report
 
 run = chapters.check("08_scorecard", globals())
 
@@ -77,7 +77,7 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 
 # %%
 facts = explain.facts(quick, claims.Inputs(quick).ref)
-others = search.scorecard_column(search.load(search.COMMITTED))
+others = search_report.scorecard_column(search.load(search.COMMITTED))
 claims.markdown(verdicts, explain.explain(verdicts, facts), others)
 
 # %% tags=["nbval-check", "hide-input"]

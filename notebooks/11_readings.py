@@ -40,7 +40,7 @@ search_file = None        # the search result (None: the committed data/search.n
 import matplotlib.pyplot as plt
 
 from gearmodel.book import (chapters, claims, plotting, robustness, search, search_figures,
-                            study)
+                            search_report, study)
 
 run = chapters.check("11_readings", globals())
 plotting.use()
@@ -77,7 +77,7 @@ print(f"the default reading's fitted omega_ref at the search's 300 frequencies: 
 # scorecard's rule, so each is judged on its best axis.
 
 # %% tags=["hide-input"]
-plotting.table(search.space_rows(), ("unknown", "drawn", "default", "why this range"))
+plotting.table(search_report.space_rows(), ("unknown", "drawn", "default", "why this range"))
 
 # %% [markdown]
 # ## How many claims hold under how many readings
@@ -115,7 +115,7 @@ plt.show()
 
 # %% tags=["hide-input"]
 book = claims.evaluate(quick)
-plotting.table(search.verdict_rows(res, book),
+plotting.table(search_report.verdict_rows(res, book),
                ("id", "the paper's claim", "scorecard", "default reading (search)",
                 "over the readings searched"))
 
@@ -128,8 +128,8 @@ plotting.table(search.verdict_rows(res, book),
 # are computed once per code version and then read from the results cache.)
 
 # %%
-best = int(search.rank(res)[0])
-best31 = int(search.rank(res, search.SECTIONS["3.1"])[0])
+best = int(search_report.rank(res)[0])
+best31 = int(search_report.rank(res, search.SECTIONS["3.1"])[0])
 picks = [0] + [i for i in dict.fromkeys((best, best31)) if i != 0]
 recomputed = {}
 for i in picks[1:]:
@@ -138,7 +138,7 @@ for i in picks[1:]:
     recomputed[i] = (inp, search.score(res.readings[i], secs, inputs=inp))
 default_inputs = search.CachedReadingInputs(res.readings[0])
 for i in picks:
-    print(f"reading {i}: {search.describe(res.readings[i])}")
+    print(f"reading {i}: {search_report.describe(res.readings[i])}")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -161,7 +161,7 @@ for k, i in enumerate(picks):
 plt.show()
 
 # %% tags=["hide-input"]
-plotting.table(search.compare_rows(res, picks),
+plotting.table(search_report.compare_rows(res, picks),
                ["id"] + [("default" if i == 0 else f"reading {i}") for i in picks])
 
 # %% [markdown]
@@ -184,9 +184,9 @@ plotting.table(rob, ("id", "at the book's thresholds", "over the 27 combinations
 # %% tags=["hide-input"]
 from IPython.display import Markdown  # noqa: E402
 
-Markdown(search.conclusions(res, rob))
+Markdown(search_report.conclusions(res, rob))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(search.summary(res))
+print(search_report.summary(res))
 print("robust verdicts:", sum(r[3] == "robust" for r in rob), "of", len(rob))

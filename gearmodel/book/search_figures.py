@@ -4,7 +4,7 @@ hold per reading, which unknowns matter, and each claim's share of readings."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import search
+from . import search, search_report
 
 
 def histogram(res):
@@ -99,7 +99,7 @@ def claim_shares(res):
     -------
     matplotlib.figure.Figure
     """
-    st = search.settle(res)
+    st = search_report.settle(res)
     fig, ax = plt.subplots(figsize=(9, 4.2), constrained_layout=True)
     y = np.arange(len(st))[::-1]
     r = np.array([s.reproduced / s.judged for s in st])

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gearmodel.book import claims, robustness, search
+from gearmodel.book import claims, robustness, search, search_report
 from gearmodel.model.params import GearParams
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -79,13 +79,13 @@ def test_held_rank_and_settle_on_a_synthetic_result():
     res = _synthetic(c)
     assert list(res.held()) == [0, 2, -1]
     assert list(res.held(search.SECTIONS["3.1"])) == [0, 1, 1]
-    assert list(search.rank(res)) == [1, 0]
-    st = {s.id: s for s in search.settle(res)}
+    assert list(search_report.rank(res)) == [1, 0]
+    st = {s.id: s for s in search_report.settle(res)}
     assert (st["B2"].reproduced, st["B2"].qualitative, st["B2"].best) == (1, 1, 2)
     assert st["K2"].judged == 2 and st["K2"].best == 1
     assert st["B4"].text == "holds under none of the 3 readings searched"
     assert st["K1"].text == "holds under none of the 2 readings searched"
-    assert "hold under no reading: B1, B3" in search.summary(res)
+    assert "hold under no reading: B1, B3" in search_report.summary(res)
 
 
 def test_save_and_load_round_trip(tmp_path):

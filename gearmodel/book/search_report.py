@@ -1,0 +1,437 @@
+"""What the search over readings says (:mod:`gearmodel.book.search` computes it): the
+readings ranked, each claim's settled verdict ("holds under N of the M readings searched",
+or "under none of them"), the readings described by what differs from the default, what
+sets a group of readings apart from the design, and the tables and prose of chapter 11,
+the scorecard's column and the model page's paragraph. Every number is read from a
+:class:`gearmodel.book.search.SearchResult`; nothing here computes a diagram."""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import claims
+from .search import NOT_JUDGED, SEARCHED, SECTIONS, SPACE, VERDICTS, Range, defaults
+
+
+def rank(res, ids=None):
+    """Returns the readings' indices, best first: most claims of ``ids`` holding, then most
+    reproduced (not only qualitatively), then the lower index (the default reading first).
+
+    Parameters
+    ----------
+    res : SearchResult
+    ids : sequence of str, optional
+        Claim ids (default every searched claim); readings on which some were not judged
+        are left out.
+
+    Returns
+    -------
+    numpy.ndarray of int
+    """
+    ids = SEARCHED if ids is None else ids
+    held = res.held(ids)
+    cols = np.stack([res.column(c) for c in ids], axis=1)
+    rep = np.sum(cols == 2, axis=1)
+    ok = np.flatnonzero(held >= 0)
+    order = sorted(ok, key=lambda i: (-held[i], -rep[i], i))
+    return np.array(order, dtype=int)
+
+
+@dataclass(frozen=True)
+class Settled:
+    """The settled verdict on one claim over a search: how many readings judged it, under
+    how many it is reproduced and reproduced qualitatively, the best such reading (index,
+    or -1) and the verdict's sentence."""
+    id: str
+    judged: int
+    reproduced: int
+    qualitative: int
+    best: int
+    default: str
+    text: str
+
+
+def settle(res):
+    """Returns the :class:`Settled` verdict of every searched claim.
+
+    "holds under N of the M readings searched (best: reading i)" when some reading
+    reproduces it, at least qualitatively; "holds under none of the M readings searched"
+    otherwise (the ReScience [¬Re] form: a negative result with its search space).
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    list of Settled
+        In the order of :data:`SEARCHED`.
+    """
+    out = []
+    h_all, h_31 = res.held(), res.held(SECTIONS["3.1"])
+    for cid in SEARCHED:
+        col = res.column(cid)
+        judged = int(np.sum(col != NOT_JUDGED))
+        n_r, n_q = int(np.sum(col == 2)), int(np.sum(col == 1))
+        # the best reading for the claim: reproduced before qualitatively, then the
+        # most claims holding (all searched, then section 3.1's), then the lower index
+        cand = np.flatnonzero((col == 1) | (col == 2))
+        best = int(min(cand, key=lambda i: (-col[i], -h_all[i], -h_31[i], i))) \
+            if cand.size else -1
+        default = VERDICTS.get(int(col[0]), "not judged")
+        if n_r + n_q == 0:
+            text = f"holds under none of the {judged} readings searched"
+        else:
+            kind = "reproduced" if n_r else "reproduced qualitatively"
+            text = (f"holds under {n_r + n_q} of the {judged} readings searched ({n_r} "
+                    f"reproduced, {n_q} qualitatively); best: reading {best} ({kind})")
+        out.append(Settled(cid, judged, n_r, n_q, best, default, text))
+    return out
+
+
+def describe(reading):
+    """Returns a reading in one line, naming only what differs from the default.
+
+    Parameters
+    ----------
+    reading : dict
+        Values over :data:`NAMES`.
+
+    Returns
+    -------
+    str
+        "name = value" pairs separated by ", " (ranges to 3 significant digits), or
+        "the book's default reading".
+    """
+    r = dict(defaults(), **reading)
+    bits = []
+    for d in SPACE:
+        v, dv = r[d.name], d.default
+        if isinstance(d, Range):
+            if d.integer and int(v) != int(dv):
+                bits.append(f"{d.name} = {int(v)}")
+            elif not d.integer and not math.isclose(v, dv, rel_tol=1e-9):
+                bits.append(f"{d.name} = {v:.3g}")
+        elif v != dv:
+            bits.append(f"{d.name} = {v}")
+    return ", ".join(bits) if bits else "the book's default reading"
+
+
+def summary(res):
+    """Returns the search in a few lines: its size, the default reading's and the best
+    reading's scores, and the claims that hold under no reading.
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    str
+    """
+    full = res.held()
+    n_full = int(np.sum(full >= 0))
+    best = rank(res)[0]
+    b31 = rank(res, SECTIONS["3.1"])[0]
+    none = [s.id for s in settle(res) if s.reproduced + s.qualitative == 0]
+    n31 = len(SECTIONS["3.1"])
+    return "\n".join([
+        f"{len(res.readings)} readings (the default and {res.meta['n']} drawn, seed "
+        f"{res.meta['seed']}); {n_full} judged on all {len(SEARCHED)} searched claims",
+        f"default reading: {full[0]} of {len(SEARCHED)} claims hold",
+        f"best reading ({best}): {full[best]} of {len(SEARCHED)} hold; "
+        f"{describe(res.readings[best])}",
+        f"best on section 3.1 ({b31}): {res.held(SECTIONS['3.1'])[b31]} of {n31} hold; "
+        f"{describe(res.readings[b31])}",
+        "hold under no reading: " + (", ".join(none) if none else "none")])
+
+
+# -----------------------------------------------------------------------------------------
+# the chapter's tables
+
+def space_rows():
+    """Returns the search space as table rows: name, what is drawn, the book's default and
+    why.
+
+    Returns
+    -------
+    list of tuple of str
+    """
+    rows = []
+    for d in SPACE:
+        if isinstance(d, Range):
+            drawn = (f"[{d.lo:g}, {d.hi:g}]" + (", log-uniform" if d.log else ", uniform")
+                     + (", integer" if d.integer else ""))
+            default = f"{d.default:g}"
+        else:
+            drawn = ", ".join(f"{lev} ({100 * s:g} %)" for lev, s in zip(d.levels, d.shares))
+            default = d.default
+        rows.append((f"`{d.name}`", drawn, default, d.why))
+    return rows
+
+
+def verdict_rows(res, book=None):
+    """Returns per searched claim: id, the paper's claim, the book's verdict, the default
+    reading's verdict at the search's resolution, and the settled verdict.
+
+    Parameters
+    ----------
+    res : SearchResult
+    book : sequence of gearmodel.book.claims.Verdict, optional
+        The scorecard's verdicts (default None: that column says "-").
+
+    Returns
+    -------
+    list of tuple of str
+    """
+    by_id = {v.id: v.verdict for v in (book or ())}
+    return [(s.id, claims.CLAIMS[s.id].claim, by_id.get(s.id, "-"), s.default, s.text)
+            for s in settle(res)]
+
+
+def compare_rows(res, picks):
+    """Returns per searched claim the verdict of each picked reading, for a side-by-side
+    scorecard.
+
+    Parameters
+    ----------
+    res : SearchResult
+    picks : sequence of int
+        Reading indices (0 = the default).
+
+    Returns
+    -------
+    list of tuple of str
+        ``(id, verdict of picks[0], verdict of picks[1], ...)``; "not judged" where a
+        reading was judged on section 3.1 only.
+    """
+    out = []
+    for cid in SEARCHED:
+        col = res.column(cid)
+        out.append((cid,) + tuple(VERDICTS.get(int(col[i]), "not judged") for i in picks))
+    return out
+
+
+def reproducing(res, ids):
+    """Returns the readings under which every claim of ``ids`` holds, best first.
+
+    Parameters
+    ----------
+    res : SearchResult
+    ids : sequence of str
+        Claim ids.
+
+    Returns
+    -------
+    list of int
+        Reading indices where each of ``ids`` is reproduced or reproduced qualitatively,
+        ranked as :func:`rank` ranks section 3.1.
+    """
+    ok = np.ones(len(res.readings), dtype=bool)
+    for cid in ids:
+        ok &= np.isin(res.column(cid), (1, 2))
+    order = rank(res, SECTIONS["3.1"])
+    return [int(i) for i in order if ok[i]]
+
+
+def _unit(d, v):
+    """The unit coordinate of a range's values (log for a log range)."""
+    v = np.asarray(v, float)
+    if d.log:
+        return np.log(v / d.lo) / np.log(d.hi / d.lo)
+    return (v - d.lo) / (d.hi - d.lo)
+
+
+def apart(res, idx, top=3):
+    """Returns, in words, the unknowns that most set the readings ``idx`` apart from the
+    whole design: for a range the holders' median against the design's, for a choice the
+    level over-represented among them.
+
+    Parameters
+    ----------
+    res : SearchResult
+    idx : sequence of int
+        Reading indices (e.g. those under which a claim holds).
+    top : int, optional
+        How many unknowns to name (default 3).
+
+    Returns
+    -------
+    str
+        E.g. "e_v: median 0.31 (design 0.1); mesh_sign: literal in 92 % (design 50 %)",
+        or "" for no readings.
+    """
+    idx = np.asarray(idx, dtype=int)
+    if idx.size == 0:
+        return ""
+    drawn = np.arange(1, len(res.readings))
+    found = []
+    for d in SPACE:
+        v = res.values(d.name)
+        if isinstance(d, Range):
+            u_all, u_sel = _unit(d, v[drawn]), _unit(d, v[idx])
+            gap = abs(np.median(u_sel) - np.median(u_all))
+            found.append((gap, f"{d.name}: median {np.median(v[idx].astype(float)):.3g} "
+                               f"(design {np.median(v[drawn].astype(float)):.3g})"))
+        else:
+            best = max(d.levels, key=lambda lev: np.mean(v[idx] == lev) - np.mean(v[drawn] == lev))
+            gap = np.mean(v[idx] == best) - np.mean(v[drawn] == best)
+            found.append((gap, f"{d.name}: {best} in {100 * np.mean(v[idx] == best):.0f} % "
+                               f"(design {100 * np.mean(v[drawn] == best):.0f} %)"))
+    found.sort(key=lambda t: -t[0])
+    return "; ".join(text for _, text in found[:top])
+
+
+def _divergence_note(res, div):
+    """A sentence on the mesh sign of the diverging readings, when it sets them apart."""
+    lit = float(np.mean(res.values("mesh_sign")[div] == "literal"))
+    if lit < 0.9:
+        return ""
+    alone = not reproducing(res, ("B7", "B1"))
+    return (f" {100 * lit:.0f} % of them take the sign of (11) as printed: the mesh force "
+            f"then acts on the pinion and the gear in the same direction, not as an "
+            f"action-reaction pair, and such a coupling can feed energy into a damped "
+            f"model with bounded forcing until it leaves any bound. The model page keeps "
+            f"the corrected sign (Newton's law)."
+            + (" With the printed sign the model diverges below 163.3 as well, so it "
+               "gives divergence, not the paper's sequence that ends in it." if alone
+               else ""))
+
+
+def conclusions(res, robust_rows=None):
+    """Returns the chapter's conclusions in Markdown, every number from ``res``: the claims
+    that hold under no reading, those that hold only away from the default reading (with
+    the best reading), the periodic-point bands and the divergence, and (given
+    ``robust_rows``) which verdicts depend on the rules' thresholds.
+
+    Parameters
+    ----------
+    res : SearchResult
+    robust_rows : list, optional
+        :func:`gearmodel.book.robustness.table` rows.
+
+    Returns
+    -------
+    str
+    """
+    st = {s.id: s for s in settle(res)}
+    none = [s for s in st.values() if s.reproduced + s.qualitative == 0]
+    gained = [s for s in st.values() if s.reproduced + s.qualitative > 0 and
+              s.default not in (claims.R, claims.Q)]
+    out = [f"**Searched:** {len(res.readings)} readings (the default and {res.meta['n']} "
+           f"drawn); section 3.1's claims judged on all of them, sections 3.2-3.3 on "
+           f"{int((res.held() >= 0).sum())}."]
+    if none:
+        out.append("**Hold under none of the readings searched:** " + "; ".join(
+            f"{s.id} ({claims.CLAIMS[s.id].claim}; {s.judged} readings)" for s in none)
+            + ". For these the negative verdict is not an artefact of our readings: no "
+              "reading in the stated space reproduces them.")
+    if gained:
+        out.append("**Hold under some reading but not the default reading** (at the "
+                   "search's resolution): " + "; ".join(
+            f"{s.id} under {s.reproduced + s.qualitative} of {s.judged} (best: reading "
+            f"{s.best}, {describe(res.readings[s.best])})" for s in gained) + ".")
+    bands = reproducing(res, ("B2", "B4"))
+    if bands:
+        out.append(f"**The periodic-point bands** (B2's four points and B4's nine points "
+                   f"together) hold under {len(bands)} readings; the best is reading "
+                   f"{bands[0]} ({describe(res.readings[bands[0]])}); these readings "
+                   f"differ from the design by {apart(res, bands, top=5)}.")
+    else:
+        n4, n9 = len(reproducing(res, ("B2",))), len(reproducing(res, ("B4",)))
+        out.append(f"**The periodic-point bands:** no reading gives both B2's four points "
+                   f"and B4's nine points (B2 alone holds under {n4} readings, B4 alone "
+                   f"under {n9}).")
+    b31 = int(rank(res, SECTIONS["3.1"])[0])
+    fails = [c for c in SECTIONS["3.1"] if res.column(c)[b31] not in (1, 2)]
+    out.append(f"**The whole of section 3.1:** the best reading on its nine claims "
+               f"(reading {b31}) has {res.held(SECTIONS['3.1'])[b31]} of them hold"
+               + (f"; {', '.join(fails)} do not." if fails else ": all of them."))
+    div = reproducing(res, ("B7",))
+    if div:
+        with_b1, with_b5 = reproducing(res, ("B7", "B1")), reproducing(res, ("B7", "B5"))
+        out.append(f"**Divergence** (B7, w > 264.7) holds under {len(div)} readings "
+                   f"({len(with_b1)} of which also keep B1's period-1 below 163.3 and "
+                   f"{len(with_b5)} B5's chaos in 213-240), "
+                   f"which differ from the design by {apart(res, div)}; the best is "
+                   f"reading {div[0]} ({describe(res.readings[div[0]])})."
+                   + _divergence_note(res, div))
+    else:
+        out.append("**Divergence** (B7) holds under no reading searched.")
+    if robust_rows:
+        dep = [r[0] for r in robust_rows if r[3] != "robust"]
+        out.append(f"**Thresholds:** {len(robust_rows) - len(dep)} of {len(robust_rows)} "
+                   f"scorecard verdicts are the same at all 27 combinations of the rules' "
+                   f"thresholds" + (f"; {', '.join(dep)} depend on them." if dep else "."))
+    return "\n\n".join(out)
+
+
+def scorecard_column(res):
+    """Returns the scorecard's column "under other readings": per claim id, the settled
+    verdict of the search in a few words.
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    dict
+        Claim id -> text, e.g. "none of 1025 readings", "312 of 1025 (best: reading 17)";
+        section 3.4's claims, not searched, say so.
+    """
+    out = {}
+    for s in settle(res):
+        n = s.reproduced + s.qualitative
+        out[s.id] = (f"holds under none of {s.judged} readings" if n == 0 else
+                     f"holds under {n} of {s.judged} readings ({s.reproduced} reproduced; "
+                     f"best: reading {s.best})")
+    for cid in claims.CLAIMS:
+        out.setdefault(cid, "not searched (no reading of the search is about noise)")
+    return out
+
+
+def model_page_note(res):
+    """Returns the model page's paragraph on the search: whether any reading reproduces the
+    paper's periodic-point bands (B2's 4 and B4's 9 points) or its divergence (B7), under
+    which readings, and why the defaults stay.
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    str
+        Markdown, every number from ``res``.
+    """
+    n = len(res.readings)
+    b2, b4 = reproducing(res, ("B2",)), reproducing(res, ("B4",))
+    both = reproducing(res, ("B2", "B4"))
+    div = reproducing(res, ("B7",))
+    parts = [f"**What the search over readings found** (chapter 11, {n} readings)."]
+    if both:
+        n_r = int(np.sum((res.column("B2")[both] == 2) & (res.column("B4")[both] == 2)))
+        parts.append(f"The paper's four and nine periodic points (B2 and B4) hold together "
+                     f"under {len(both)} readings ({n_r} reproduced, the others "
+                     f"qualitatively), the best {describe(res.readings[both[0]])}; "
+                     f"{len(reproducing(res, ('B2', 'B4', 'B7')))} of them also diverge "
+                     f"above 264.7.")
+    else:
+        parts.append(f"No reading reproduces the paper's four and nine periodic points "
+                     f"together: the four-point band (B2) holds under {len(b2)} readings, "
+                     f"the nine-point band (B4) under {len(b4)}.")
+    if div:
+        lit = float(np.mean(res.values("mesh_sign")[div] == "literal"))
+        parts.append(f"The divergence above w = 264.7 (B7) holds under {len(div)} readings; "
+                     f"{100 * lit:.0f} % of them take the sign of (11) as printed, and "
+                     f"{len(reproducing(res, ('B7', 'B1')))} of them keep the period-1 "
+                     f"orbit below 163.3 (B1).")
+    else:
+        parts.append("No reading reproduces the divergence above w = 264.7 (B7).")
+    parts.append("The defaults stay as they are: a reading is changed here only when it is "
+                 "the better reading of the paper's text, not the better fit. The printed "
+                 "sign of (11) breaks Newton's third law for the mesh force (reading 2), and "
+                 "the other unknowns have no text that picks a value in their ranges.")
+    return " ".join(parts)
