@@ -66,7 +66,7 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 # %% [markdown]
 # ## The claims
 #
-# The last two columns read each claim against chapter 10's bifurcation scenario
+# The fifth and sixth columns read each claim against chapter 10's bifurcation scenario
 # (`gearmodel.book.explain`): what the model does where the claim is made — which
 # branch of periodic orbits is stable there, which fold, period doubling,
 # Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
