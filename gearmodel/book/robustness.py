@@ -20,11 +20,18 @@ class _Rethresholded:
     def __init__(self, inputs, chaos):
         self._inputs, self._chaos = inputs, chaos
         self.ref, self.quick = inputs.ref, getattr(inputs, "quick", False)
+        self._relabelled = {}
 
     def diagram(self, case, kind="main"):
-        d = self._inputs.diagram(case, kind)
-        lam = None if d.curve is None else d.curve.lam
-        return dataclasses.replace(d, regimes=d.bif.regimes(lam, chaos_threshold=self._chaos))
+        # relabelled once per diagram: the judges of the nine share combinations at this
+        # threshold ask for the same diagrams again
+        key = (case, kind)
+        if key not in self._relabelled:
+            d = self._inputs.diagram(case, kind)
+            lam = None if d.curve is None else d.curve.lam
+            self._relabelled[key] = dataclasses.replace(
+                d, regimes=d.bif.regimes(lam, chaos_threshold=self._chaos))
+        return self._relabelled[key]
 
     def __getattr__(self, name):            # compare_sections, spectra, structure
         return getattr(self._inputs, name)
@@ -71,8 +78,9 @@ def verdicts(inputs=None, grid=None, quick=False, ids=None):
     inputs = claims.Inputs(quick) if inputs is None else inputs
     g = GRID if grid is None else grid
     out = []
+    relabelled = {chaos: at(inputs, chaos) for chaos in g["chaos"]}
     for rep, qual, chaos in itertools.product(g["reproduced"], g["qualitative"], g["chaos"]):
-        inp = at(inputs, chaos)
+        inp = relabelled[chaos]
         qi = claims.QUALITATIVE_INTERVAL * qual / claims.QUALITATIVE
         with claims.thresholds(reproduced=rep, qualitative=qual, qualitative_interval=qi,
                                chaos=chaos):
