@@ -15,14 +15,16 @@ from .integrate import (BOUND, Trajectory, integrate, schedule, step_size, step_
 from .lyapunov import lyapunov_spectrum, max_lyapunov
 from .noise import ArrayNoise
 from .shooting import PeriodicOrbit, shoot
+from .simd import aligned_zeros, prefer_wide_vectors
 from .spectrum import peak_frequencies, power_spectrum
 from .sweep import sweep_max_lyapunov, sweep_stroboscopic
 from .threads import strided
 
 __all__ = ["ArrayNoise", "BOUND", "Branch", "EVENT_KINDS", "Event", "NONFINITE", "OK",
-           "OUT_OF_BOUND", "PeriodicOrbit", "REGIMES", "Regime", "STATUS_NAMES", "Trajectory",
-           "classify", "compile_kernels", "continuation", "copy_function", "count_distinct",
-           "integrate", "kernels", "lyapunov_spectrum", "max_lyapunov", "monodromy",
-           "multipliers", "peak_frequencies", "period_doubled_branch", "power_spectrum",
-           "schedule", "shoot", "step_size", "step_sizes", "strided", "stroboscopic",
+           "OUT_OF_BOUND", "PeriodicOrbit", "REGIMES", "Regime", "STATUS_NAMES",
+           "Trajectory", "aligned_zeros", "classify", "compile_kernels", "continuation",
+           "copy_function", "count_distinct", "integrate", "kernels", "lyapunov_spectrum",
+           "max_lyapunov", "monodromy", "multipliers", "peak_frequencies",
+           "period_doubled_branch", "power_spectrum", "prefer_wide_vectors", "schedule",
+           "shoot", "step_size", "step_sizes", "strided", "stroboscopic",
            "surface_extremes", "sweep_max_lyapunov", "sweep_stroboscopic", "template"]

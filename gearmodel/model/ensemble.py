@@ -12,12 +12,15 @@ addition theorem) and only the factor ``w_j^2`` differs per lane. Frequencies so
 fill blocks of :data:`LANES` lanes stored structure-of-arrays in flat buffers (component j
 of lane l at j LANES + l); each lane keeps its own N, phase index and schedule, so a
 block may mix frequencies of different N (a coarse grid has one N per frequency) and runs
-until its slowest lane is done. The forcing of a stage is gathered lane by lane; the
-right-hand side and the RK4 update then run over the lanes with no branches (dead zones
-are selects), no calls and no run-time alias checks, and LLVM vectorises them (AVX2 /
-AVX-512). Friction with its own passage time is evaluated per lane from the lane's time,
-as the direct path does. Blocks, sorted by cost, run on Python threads over nogil
-kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
+until its slowest lane is done; the plan fills whole blocks with one N where it can.
+The forcing of each half-step is gathered lane by lane once (a step's last stage is the
+next step's first), a step ahead, into a ring of six half-step slots; a block whose lanes
+share one N gathers it once for all of them. The right-hand side and the RK4 update run
+over the lanes with no branches (dead zones are selects) and no calls, and LLVM
+vectorises them, with 512-bit vectors on AVX-512 processors
+(:func:`gearmodel.dynamics.prefer_wide_vectors`) over 64-byte aligned buffers. Friction
+with its own passage time is evaluated per lane from the lane's time, at every stage, as
+the direct path does. Blocks, sorted by cost, run on Python threads over nogil kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
 al. 2024, DiffEqGPU).
 
 Differences from the direct path (:func:`gearmodel.bifurcation`): the phase is exact
@@ -35,7 +38,8 @@ import numpy as np
 from numba import njit
 
 from . import layout as L
-from ..dynamics import NONFINITE, OK, OUT_OF_BOUND, step_sizes, strided
+from ..dynamics import (NONFINITE, OK, OUT_OF_BOUND, aligned_zeros, prefer_wide_vectors,
+                        step_sizes, strided)
 from .gear import friction_coefficient, mesh_stiffness
 
 #: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
@@ -153,17 +157,20 @@ DONE = -1
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac):
-    """Writes the forcing of every lane at the half-step phase 2 i + dq (dq = 0, 1, 2)
+def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac, nu):
+    """Writes the forcing of every lane at the half-step phase 2 i + dq (0 <= dq <= 4)
     into F[fo:]: a gather from each lane's table rows, the eccentric angle by the addition
     theorem, and the passage-time friction (``tpass``) at the lane's own time
-    ``i h + frac h``, the time the direct path gives :func:`gearmodel.model.gear.friction_coefficient`."""
-    for l in range(L8):
+    ``i h + frac h``, the time the direct path gives
+    :func:`gearmodel.model.gear.friction_coefficient`. With ``nu == 1`` (every lane has
+    lane 0's N, see :func:`_distinct`) lane 0's row is evaluated and copied to the others;
+    otherwise ``nu == LANES``."""
+    for l in range(nu):
         n2 = 2 * I[I_N * L8 + l]
         q = I[I_Q * L8 + l] + dq
         u1 = I[I_U1 * L8 + l]
         u2 = I[I_U2 * L8 + l]
-        if q >= n2:
+        while q >= n2:
             q -= n2
             u1 = u1 + 1 if u1 + 1 < z1 else 0
             u2 = u2 + 1 if u2 + 1 < z2 else 0
@@ -177,6 +184,12 @@ def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac):
         su, cu, sv, cv = g2[u2, 0], g2[u2, 1], rows[r, 5], rows[r, 6]
         F[fo + F_S2 * L8 + l] = su * cv + cu * sv
         F[fo + F_C2 * L8 + l] = cu * cv - su * sv
+    if nu == 1:
+        # every lane has lane 0's N, hence its phase indices: the same forcing
+        for row in range(NF):
+            v = F[fo + row * L8]
+            for l in range(1, L8):
+                F[fo + row * L8 + l] = v
     if tpass:
         for l in range(L8):
             h = A[HR * L8 + l]
@@ -189,11 +202,32 @@ def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A):
-    """The forcing of the three stage phases of step ``i`` (F rows 0, 1, 2 of NF L8)."""
-    _forcing(F, 0, I, 0, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0)
-    _forcing(F, NF * L8, I, 1, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5)
-    _forcing(F, 2 * NF * L8, I, 2, rows, g1, g2, z1, z2, tpass, pk, i, A, 1.0)
+def _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu):
+    """The forcing of the three stage phases of step ``i`` (F slots 0, 1, 2 of NF L8)."""
+    _forcing(F, 0, I, 0, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0, nu)
+    _forcing(F, NF * L8, I, 1, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5, nu)
+    _forcing(F, 2 * NF * L8, I, 2, rows, g1, g2, z1, z2, tpass, pk, i, A, 1.0, nu)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu):
+    """Returns the offsets in F of the forcing of step ``i``'s stages at half-steps
+    2i, 2i + 1 and 2i + 2, after writing what is missing. With passage-time friction the
+    three are evaluated now (the friction needs the lane's own stage time). Otherwise F
+    is a ring of six half-step slots (slot k mod 6): step i finds 2i .. 2i + 2 written
+    and writes 2i + 3 and 2i + 4 for step i + 1, so each half-step is evaluated once
+    (the last stage's phase is the next step's first) and a step's gather is done a step
+    ahead, its scalar stores retired before the vector loads of the right-hand side read
+    them. The same numbers either way: the table rows of half-step k depend on k only."""
+    if tpass:
+        _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
+        return 0, NF * L8, 2 * NF * L8
+    k = 2 * i
+    if i == 0:
+        _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
+    _forcing(F, ((k + 3) % 6) * NF * L8, I, 3, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0, nu)
+    _forcing(F, ((k + 4) % 6) * NF * L8, I, 4, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0, nu)
+    return (k % 6) * NF * L8, ((k + 1) % 6) * NF * L8, ((k + 2) % 6) * NF * L8
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -257,22 +291,23 @@ def _rhs(X, K, A, F, fo, c):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _step(X, A, F, c, k1, k2, k3, k4, xt):
-    """One RK4 step of every lane with the stage forcing F (see _stage_forcing)."""
+def _step(X, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt):
+    """One RK4 step of every lane with the stage forcing of F[f0:], F[f1:] (stages 2 and
+    3) and F[f2:]."""
     nl = X.shape[0] // 10
-    _rhs(X, k1, A, F, 0, c)
+    _rhs(X, k1, A, F, f0, c)
     for j in range(10):
         for l in range(nl):
             xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k1[j * L8 + l]
-    _rhs(xt, k2, A, F, NF * L8, c)
+    _rhs(xt, k2, A, F, f1, c)
     for j in range(10):
         for l in range(nl):
             xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k2[j * L8 + l]
-    _rhs(xt, k3, A, F, NF * L8, c)
+    _rhs(xt, k3, A, F, f1, c)
     for j in range(10):
         for l in range(nl):
             xt[j * L8 + l] = X[j * L8 + l] + A[HR * L8 + l] * k3[j * L8 + l]
-    _rhs(xt, k4, A, F, 2 * NF * L8, c)
+    _rhs(xt, k4, A, F, f2, c)
     for j in range(10):
         for l in range(nl):
             m = j * L8 + l
@@ -330,6 +365,16 @@ def _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _distinct(I):
+    """Returns 1 if every lane of the block has lane 0's steps per period (then they
+    share their phase indices and forcing rows at every step), else LANES."""
+    for l in range(1, L8):
+        if I[I_N * L8 + l] != I[I_N * L8]:
+            return L8
+    return 1
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _first(blocks, b, l):
     """True for the first lane of block ``b`` holding its frequency (a padded block
     repeats its last frequency: computed, written once)."""
@@ -352,8 +397,10 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
     block repeats its last index; only first occurrences are written). Lanes may have
     different N: each samples every N of its own steps and is done after
     (n_transient + n_points - 1) N of them; a block runs until its last lane is done."""
+    prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
     for b in range(first, blocks.shape[0], stride):
         _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        nu = _distinct(I)
         st[:] = OK
         total = 0
         for l in range(L8):
@@ -378,8 +425,8 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
                     st[l] = DONE
             if i == total:
                 break
-            _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A)
-            _step(X, A, F, c, k1, k2, k3, k4, xt)
+            f0, f1, f2 = _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
+            _step(X, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
             _advance_phase(I, z1, z2)
             _check(X, st, bound, acc_s)
 
@@ -413,8 +460,10 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
     Lane l starts its companion after n_transient N_l steps and renormalises after every
     N_l further steps, n_periods times (I_K: 0 before the start, then 1 +
     renormalisations)."""
+    prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
     for b in range(first, blocks.shape[0], stride):
         _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        nu = _distinct(I)
         st[:] = OK
         acc[:] = 0.0
         e = d0 / math.sqrt(10.0)
@@ -434,13 +483,13 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
                         Y[q * L8 + l] = X[q * L8 + l] + e
                     I[I_NEXT * L8 + l] += I[I_N * L8 + l]
                     I[I_K * L8 + l] = 1
-            _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A)
-            _step(X, A, F, c, k1, k2, k3, k4, xt)
+            f0, f1, f2 = _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
+            _step(X, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
             _check(X, st, bound, acc_s)
             if i >= i_first:
                 # the companion: the same step and forcing (lanes not yet started carry
                 # X + e, reset when they start)
-                _step(Y, A, F, c, k1, k2, k3, k4, xt)
+                _step(Y, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
             _advance_phase(I, z1, z2)
             for l in range(L8):
                 if I[I_K * L8 + l] == 0 or i + 1 != I[I_NEXT * L8 + l] or st[l] == DONE:
@@ -477,18 +526,19 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
 
 # as _section_blocks
 def _padded(n, dtype=np.float64):
-    # 512 bytes of padding at each end: no cache line shared with another thread's
-    # buffers (the stage and forcing buffers are written every step)
-    return np.zeros(n + 128, dtype=dtype)[64:64 + n]
+    # 64-byte aligned (a 512-bit load that crosses a cache line costs two), 512 bytes of
+    # padding at each end: no cache line shared with another thread's buffers (the
+    # stage and forcing buffers are written every step)
+    return aligned_zeros(n, dtype, align=64, pad=512)
 
 
 def _buffers():
     """Returns one thread's lane buffers: state, per-lane constants, statuses, check
-    scratch, the four RK4 stages, the trial state, the three stages' forcing, the integer
-    lane data, the companion state and the Benettin sums."""
+    scratch, the four RK4 stages, the trial state, the forcing ring (six half-steps), the
+    integer lane data, the companion state and the Benettin sums."""
     f = _padded
     return (f(10 * L8), f(5 * L8), f(L8, np.int64), f(2 * L8), f(10 * L8), f(10 * L8),
-            f(10 * L8), f(10 * L8), f(10 * L8), f(3 * NF * L8), f(NI * L8, np.int64),
+            f(10 * L8), f(10 * L8), f(10 * L8), f(6 * NF * L8), f(NI * L8, np.int64),
             f(10 * L8), f(2 * L8))
 
 
@@ -531,13 +581,23 @@ class Plan:
         self.W2 = omegas * omegas
         # costly frequencies first (threads take strided blocks), ties in grid order
         order = np.lexsort((np.arange(omegas.size), -self.N))
-        blocks = []
-        for a in range(0, order.size, lanes):
-            part = order[a:a + lanes]
-            # a block not filled repeats its last frequency (computed, not written)
-            blocks.append(np.concatenate([part, np.full(LANES - part.size, part[-1])]))
-        self.blocks = np.array(blocks, dtype=np.int64)
-        self.block_n = self.N[self.blocks].max(axis=1)
+        # the full blocks of each N first, then the rest of every N: a block of one N
+        # evaluates its forcing once for all its lanes (_distinct)
+        uniform, rest = [], []
+        for n in np.unique(self.N)[::-1]:
+            group = order[self.N[order] == n]
+            cut = group.size - group.size % lanes
+            uniform += [group[a:a + lanes] for a in range(0, cut, lanes)]
+            rest.append(group[cut:])
+        rest = np.concatenate(rest)
+        parts = uniform + [rest[a:a + lanes] for a in range(0, rest.size, lanes)]
+        # a block not filled repeats its last frequency (computed, not written)
+        blocks = np.array([np.concatenate([q, np.full(LANES - q.size, q[-1])])
+                           for q in parts], dtype=np.int64)
+        cost = self.N[blocks].max(axis=1)
+        keep = np.argsort(-cost, kind="stable")     # costly blocks first
+        self.blocks = blocks[keep]
+        self.block_n = cost[keep]
         uniq = sorted(set(self.N.tolist()))
         start = np.cumsum([0] + [2 * n for n in uniq])
         where = dict(zip(uniq, start[:-1]))

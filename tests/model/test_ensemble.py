@@ -150,3 +150,36 @@ def test_auto_shares_cache_entries_with_the_engine_it_picks(tmp_path, monkeypatc
     n = len(list(tmp_path.glob("*.npz")))
     b = cache.bifurcation(P, OMS[:4], 5, 2, engine="ensemble")      # a hit: no new entry
     assert len(list(tmp_path.glob("*.npz"))) == n and np.array_equal(a.points, b.points)
+
+
+def test_the_plan_fills_whole_blocks_of_one_n_first():
+    om = np.linspace(1.0, 3.1, 351)
+    plan = ensemble.Plan(P, om, 0.05)
+    counts = np.unique(plan.N, return_counts=True)[1]
+    n_blocks = plan.N[plan.blocks]
+    one_n = (n_blocks == n_blocks[:, :1]).all(axis=1)
+    assert one_n.sum() >= (counts // ensemble.LANES).sum()
+    # every frequency in exactly one block (a padded block repeats its last one)
+    firsts = [j for b in plan.blocks for i, j in enumerate(b) if i == 0 or b[i - 1] != j]
+    assert sorted(firsts) == list(range(om.size))
+    assert np.all(np.diff(plan.block_n) <= 0)            # costly blocks first
+
+
+@pytest.mark.parametrize("p", [P, P.replace(friction="coulomb", t_pass=0.054)],
+                         ids=["paper", "coulomb_t"])
+def test_a_block_of_one_n_equals_a_mixed_block_bitwise(p):
+    # seven frequencies with one N and one with another: one mixed block; with lanes=1
+    # each runs in a block of its own (one N, forcing evaluated once for all lanes)
+    h = 0.005 if p.t_pass else 0.05
+    T = 2 * np.pi / np.linspace(1.5, 1.5004, 7)
+    n = np.ceil(T / h)
+    assert len(set(n.tolist())) == 1
+    om = np.append(np.linspace(1.5, 1.5004, 7), 2.2)
+    plan = ensemble.Plan(p, om, h)
+    assert plan.blocks.shape[0] == 1 and len(set(plan.N[plan.blocks[0]].tolist())) == 2
+    mixed = ensemble.section(p, om, 10, 3, h, gm.PAPER_X0, 1e6)
+    alone = ensemble.section(p, om, 10, 3, h, gm.PAPER_X0, 1e6, lanes=1)
+    assert np.array_equal(mixed[0], alone[0]) and np.array_equal(mixed[1], alone[1])
+    lam_m = ensemble.max_lyapunov(p, om, 5, 6, h, gm.PAPER_X0, 1e-8, 1e6)[0]
+    lam_a = ensemble.max_lyapunov(p, om, 5, 6, h, gm.PAPER_X0, 1e-8, 1e6, lanes=1)[0]
+    assert np.array_equal(lam_m, lam_a)
