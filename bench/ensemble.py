@@ -28,10 +28,13 @@ LANES = gm_ensemble.LANES
 ENS_GRIDS = (("fine", 1.0, 3.1, 2048), ("coarse", 1.0, 3.1, 141))
 ENS_CHECK = (20, 8, 64)       # n_transient, n_points, omegas in [1.0, 3.1] of the checks
 ENS_LANES_CHECK = (1, 3, 8)   # gearmodel.model.ensemble.section(..., lanes=k)
-TARGET_ENS = 5.0              # ensemble sweep per core >= 5x the scalar C loop
+TARGET_ENS = 8.0              # ensemble sweep per core >= 8x the scalar C loop
+TARGET_VS_CSIMD = 1.25        # ensemble / C SIMD with the same tables <= 1.25
 TOL_ENS_DIRECT = 1e-9         # max |ensemble - direct| (and libmvec C - direct) of a point
 TOL_ENS_C = 1e-10             # max |C tabulated - numba ensemble| (rounding)
 QUIET = 0.1                   # other processes' CPU use (cores) of a "quiet" round
+#: the numba variants of the ensemble (full run): name -> label
+VARIANTS = {"nonrt": "`_nrt=True`", "nohint": "without the code-generation hints"}
 
 
 def ens_plan(p, omegas, periods):
@@ -62,9 +65,13 @@ def ens_rows(cfg):
                  (f"ens_{g}", g, "numba: `gm.bifurcation(engine=\"ensemble\")` (8 lanes, "
                                  "tabulated forcing), 1 thread")]
         if g == "fine" and cfg["ens_variant"]:
-            rows.append((f"ens_nonrt_{g}", g, "numba variant: ensemble block kernel with "
-                                              "numba's reference counting (`_nrt=True`, "
-                                              "`bench/variants.py`)"))
+            rows += [(f"ens_nonrt_{g}", g, "numba variant: ensemble block kernel with "
+                                           "numba's reference counting (`_nrt=True`, "
+                                           "`bench/variants.py`)"),
+                     (f"ens_nohint_{g}", g, "numba variant: ensemble without the package's "
+                                            "code-generation hints (LLVM's 256-bit "
+                                            "preference for this CPU, numpy-aligned "
+                                            "buffers; `bench/variants.py`)")]
         rows.append((f"ctab_{g}", g, "C SIMD: `gear_ensemble.c`, " + ENS_BUILDS["tab"][2]))
         if g == "fine":
             rows += [(f"ctab256_{g}", g, "C SIMD: " + ENS_BUILDS["tab256"][2]),
@@ -94,8 +101,8 @@ class Throughput:
     wall ns, real steps, computed lane-steps); the C builds' own block plans are collected
     in ``c_plans[(build key, grouping, grid)]``."""
 
-    def __init__(self, cexe, ens_exe, variant, cfg):
-        self.cexe, self.ens_exe, self.variant, self.cfg = cexe, ens_exe, variant, cfg
+    def __init__(self, cexe, ens_exe, variants, cfg):
+        self.cexe, self.ens_exe, self.variants, self.cfg = cexe, ens_exe, variants, cfg
         self.params = gm.GearParams.paper()
         self.n_tr, self.n_pts = cfg["ens_sizes"]
         self.periods = self.n_tr + self.n_pts - 1
@@ -129,10 +136,11 @@ class Throughput:
             return self.sweep(self.bifurcation(g, "direct"), g, scalar=True)
         if key.startswith("plan_"):             # the ensemble's plan and forcing tables
             return self.sweep(lambda: gm_ensemble.Plan(self.params, self.grids[g], H_MAX), g)
-        if key.startswith("ens_nonrt_"):
-            return self.sweep(lambda: self.variant.section(
-                self.params, self.grids[g], self.n_tr, self.n_pts, H_MAX, gm.PAPER_X0,
-                BOUND), g)
+        for name in VARIANTS:
+            if key.startswith(f"ens_{name}_"):
+                return self.sweep(lambda: self.variants[name].section(
+                    self.params, self.grids[g], self.n_tr, self.n_pts, H_MAX, gm.PAPER_X0,
+                    BOUND), g)
         if key.startswith("ens_"):
             return self.sweep(self.bifurcation(g, "ensemble"), g)
         build = c_build_of(key)
@@ -159,9 +167,9 @@ class Throughput:
                 small = self.grids[g][:8]
                 if key.startswith("direct_"):
                     gm.bifurcation(self.params, small, 1, 1, h_max=H_MAX, engine="direct")
-                elif key.startswith("ens_nonrt_"):
-                    self.variant.section(self.params, small, 1, 1, H_MAX, gm.PAPER_X0,
-                                         BOUND)
+                elif key.startswith(("ens_nonrt_", "ens_nohint_")):
+                    self.variants[key.split("_")[1]].section(self.params, small, 1, 1,
+                                                             H_MAX, gm.PAPER_X0, BOUND)
                 else:
                     gm.bifurcation(self.params, small, 1, 1, h_max=H_MAX, engine="ensemble")
 
@@ -188,10 +196,10 @@ def throughput_rounds(tp, rows, cfg):
     return cpu, wall, lane, load.cores()
 
 
-def time_ensemble(cexe, ens_exe, variant, cfg):
+def time_ensemble(cexe, ens_exe, variants, cfg):
     """Interleaved rounds of every row of ens_rows(cfg); returns dict(rows, cpu, wall,
     lane, plans, other, fill, c_plans)."""
-    tp = Throughput(cexe, ens_exe, variant, cfg)
+    tp = Throughput(cexe, ens_exe, variants, cfg)
     rows = ens_rows(cfg)
     nthreads_max = numba.config.NUMBA_NUM_THREADS
     numba.set_num_threads(1)
@@ -207,9 +215,9 @@ def time_ensemble(cexe, ens_exe, variant, cfg):
 
 # ---------------------------------------------------------------------------------------
 # agreement and bitwise checks
-def agreement_rows(ens_exe, variant, params, om, ens, direct):
+def agreement_rows(ens_exe, variants, params, om, ens, direct):
     """Returns [(label, max abs diff, bitwise, statuses equal, tol)]: numba ensemble vs
-    direct, each C build vs numba, the `_nrt=True` variant vs the shipped ensemble."""
+    direct, each C build vs numba, the numba variants vs the shipped ensemble."""
     n_tr, n_pts, _ = ENS_CHECK
     codes = {v: k for k, v in STATUS_NAMES.items()}
     st_ens = np.array([codes[s] for s in ens.status])
@@ -232,10 +240,10 @@ def agreement_rows(ens_exe, variant, params, om, ens, direct):
                   points=True)
         row(f"C SIMD libmvec, per-step forcing ({what}) vs numba direct", c["points"],
             direct.points, c["status"], st_dir, TOL_ENS_DIRECT)
-    if variant is not None:
-        pts, st, _ = variant.section(params, om, n_tr, n_pts, H_MAX, gm.PAPER_X0, BOUND)
-        row("numba variant `_nrt=True` vs numba ensemble (shipped)", pts, ens.points, st,
-            st_ens, 0.0)
+    for name, v in variants.items():
+        pts, st, _ = v.section(params, om, n_tr, n_pts, H_MAX, gm.PAPER_X0, BOUND)
+        row(f"numba variant {VARIANTS[name]} vs numba ensemble (shipped)", pts, ens.points,
+            st, st_ens, 0.0)
     return rows
 
 
@@ -273,7 +281,7 @@ def fill_and_threads(params, om, lyap):
     return ok, runs, ref[0], None if ref_l is None else ref_l[0]
 
 
-def check_ensemble(ens_exe, variant, cfg):
+def check_ensemble(ens_exe, variants, cfg):
     """Agreement runs (ENS_CHECK) and the bitwise checks over lanes and threads; returns
     dict(rows=[(label, max abs diff, bitwise, statuses equal, tol)], lanes=..., lyap=...)."""
     params = gm.GearParams.paper()
@@ -283,7 +291,7 @@ def check_ensemble(ens_exe, variant, cfg):
     numba.set_num_threads(min(2, nthreads_max))
     ens = gm.bifurcation(params, om, n_tr, n_pts, h_max=H_MAX, engine="ensemble")
     direct = gm.bifurcation(params, om, n_tr, n_pts, h_max=H_MAX, engine="direct")
-    rows = agreement_rows(ens_exe, variant, params, om, ens, direct)
+    rows = agreement_rows(ens_exe, variants, params, om, ens, direct)
     # bitwise independence of the block fill and of the thread count
     lyap = cfg["ens_thr_lyap"] is not None
     lanes_ok, runs, ref, ref_l = fill_and_threads(params, om, lyap)
@@ -361,17 +369,18 @@ def measure(cfg, exe):
     log("ensemble: building bench/gear_ensemble.c ...")
     ens_exe = build_ensemble_c()
     layout_bad = c_layout(ens_exe["tab"]["exe"])
-    variant = V.EnsembleVariant(_nrt=True) if cfg["ens_variant"] else None
+    variants = (dict(nonrt=V.EnsembleVariant(_nrt=True), nohint=V.EnsembleVariant(hints=False))
+                if cfg["ens_variant"] else {})
     log("ensemble: agreement and bitwise checks ...")
-    chk = check_ensemble(ens_exe, variant, cfg)
+    chk = check_ensemble(ens_exe, variants, cfg)
     log("ensemble: timing the sweeps (1 thread, interleaved rounds) ...")
-    tp = time_ensemble(exe, ens_exe, variant, cfg)
+    tp = time_ensemble(exe, ens_exe, variants, cfg)
     log("ensemble: thread scaling (1 vs 2 threads) ...")
     thr = time_ens_threads(cfg)
     diag = None
     if cfg["ens_variant"]:
         log("ensemble: IR diagnostics of the block kernel ...")
-        diag = llvm.ensemble_diagnostics(variant)
+        diag = llvm.ensemble_diagnostics(variants["nonrt"])
     return dict(ens_exe=ens_exe, layout_bad=layout_bad, tp=tp, chk=chk, thr=thr, diag=diag,
                 load0=load0, load1=loadavg(), elapsed=time.perf_counter() - t0)
 

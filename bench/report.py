@@ -11,6 +11,7 @@ import numpy as np
 
 from common import BOUND, H_MAX, OMEGA, TARGET_THREADS, TIMER, fmt_x, med, normwise
 from ensemble import (ENS_CHECK, ENS_GRIDS, ENS_LANES_CHECK, LANES, QUIET, TARGET_ENS,
+                      TARGET_VS_CSIMD,
                       c_build_of)
 from ensemble_c import ENS_BUILDS, ENS_LOOPS
 from kernel import TARGET_C, VARIANTS
@@ -339,19 +340,26 @@ def throughput_verdict(tp):
         f"theta / z from a z-row coarse table by the addition theorem.")
     add("")
     sp = {g: c_med / med(tp["cpu"][f"ens_{g}"]) for g, *_ in ENS_GRIDS}
+    vs_c = {g: med(tp["cpu"][f"ens_{g}"]) / med(tp["cpu"][f"ctab_{g}"]) for g, *_ in ENS_GRIDS}
     spc = c_med / med(tp["cpu"]["ctab_fine"])
     spv = c_med / med(tp["cpu"]["cmvec1_fine"])
+    met8 = all(v >= TARGET_ENS for v in sp.values())
+    met_c = all(v <= TARGET_VS_CSIMD for v in vs_c.values())
     add(f"**Target: ensemble sweep per core >= {TARGET_ENS:g}x the scalar C loop with "
-        f"per-step forcing: {'MET' if sp['fine'] >= TARGET_ENS else 'MISSED'}** on the fine "
-        f"grid ({sp['fine']:.1f}x; coarse grid {sp['coarse']:.1f}x, where the step fill is "
+        f"per-step forcing, on both grids: {'MET' if met8 else 'MISSED'}** (fine grid "
+        f"{sp['fine']:.1f}x, coarse grid {sp['coarse']:.1f}x, where the step fill is "
         f"{coarse['real'] / coarse['computed']:.2f}). For comparison, C SIMD with the same "
-        f"tables: {spc:.1f}x; C SIMD with libmvec (consecutive blocks): {spv:.1f}x. "
-        f"numba ensemble / C SIMD tabulated = "
-        f"{med(tp['cpu']['ens_fine']) / med(tp['cpu']['ctab_fine']):.2f} (fine grid, "
-        f"ns/step/omega)" + (
-            f"; the `_nrt=True` variant: "
-            f"{med(tp['cpu']['ens_nonrt_fine']) / med(tp['cpu']['ctab_fine']):.2f}"
-            if "ens_nonrt_fine" in tp["cpu"] else "") + ".")
+        f"tables: {spc:.1f}x; C SIMD with libmvec (consecutive blocks): {spv:.1f}x.")
+    add("")
+    add(f"**Target: numba ensemble / C SIMD tabulated (ns/step/omega) <= "
+        f"{TARGET_VS_CSIMD:g} on both grids: {'MET' if met_c else 'MISSED'}** (fine grid "
+        f"{vs_c['fine']:.2f}, coarse grid {vs_c['coarse']:.2f}, where the C build's "
+        f"equal-N blocks are mostly padding)" + "".join(
+            f"; the {what} variant: "
+            f"{med(tp['cpu'][key]) / med(tp['cpu']['ctab_fine']):.2f} on the fine grid"
+            for key, what in (("ens_nonrt_fine", "`_nrt=True`"),
+                              ("ens_nohint_fine", "no-hints"))
+            if key in tp["cpu"]) + ".")
     return out
 
 
@@ -485,7 +493,7 @@ def ensemble_threads_table(cfg, thr):
 
 def ensemble_why_slower(tp, diag):
     """NRT call sites of the block kernel's time loop and what they cost."""
-    out, add = lines("### Why the numba ensemble is slower than the C SIMD build", "")
+    out, add = lines("### Where the numba ensemble stands against the C SIMD build", "")
     add("| kernel | NRT_incref / NRT_decref call sites in the time loop | NRT_incref "
         "calls in the loop header (run every step) | basic blocks in the loop |")
     add("|---|---:|---:|---:|")
@@ -495,6 +503,8 @@ def ensemble_why_slower(tp, diag):
     add("")
     ratio_v = (med(tp["cpu"]["ens_nonrt_fine"]) / med(tp["cpu"]["ens_fine"])
                if "ens_nonrt_fine" in tp["cpu"] else float("nan"))
+    nohint = (med(tp["cpu"]["ens_nohint_fine"]) / med(tp["cpu"]["ens_fine"])
+              if "ens_nohint_fine" in tp["cpu"] else float("nan"))
     add(f"`_step` and `_check` are inlined at numba-IR level (`inline=\"always\"`) and "
         f"take the lane buffers as arrays; numba increfs every array argument of an "
         f"inlined call and decrefs it at the end of its life, and its refcount-pruning "
@@ -506,11 +516,19 @@ def ensemble_why_slower(tp, diag):
         f"read-modify-writes, which also serialise the pipeline). The shipped block "
         f"kernel is compiled without reference counting (`_nrt=False`; it allocates "
         f"nothing): bitwise identical to the `_nrt=True` variant and {ratio_v:.2f}x "
-        f"faster here. The rest of the gap is code generation: "
-        f"the lane count `nl = X.shape[0] // 10` is a run-time value and the buffers may "
-        f"alias, so every lane loop gets run-time checks and a scalar remainder, and "
-        f"LLVM's tuning for this CPU prefers 256-bit vectors; the C build with the same "
-        f"handicaps (\"built like numba's code\") is "
+        f"faster here. The rest is code generation, which the package now steers itself "
+        f"(`gearmodel.dynamics.simd`): LLVM's tuning for this CPU prefers 256-bit vectors, "
+        f"so the block kernels carry the function attribute "
+        f"`\"prefer-vector-width\"=\"512\"` (what `-mprefer-vector-width=512` sets in "
+        f"C), and the lane buffers start on 64-byte boundaries, so that a 512-bit load "
+        f"does not straddle two cache lines. Without both (the no-hints variant) the "
+        f"ensemble is {nohint:.2f}x slower, bitwise identical. The forcing is gathered once "
+        f"per half-step a step ahead (a ring of six slots), and once per block when its "
+        f"lanes share N. What is left: the lane count of the right-hand side's loops is "
+        f"a run-time value (a literal 8 is unrolled into scalar code, which numba's SLP "
+        f"vectoriser, off by default, does not pack), so they keep their run-time alias "
+        f"checks; the C build with those handicaps and 256-bit vectors (\"built like "
+        f"numba's code\") is "
         f"{med(tp['cpu']['ctab_numba_fine']) / med(tp['cpu']['ctab_fine']):.2f}x slower "
         f"than the reference C build (256-bit alone: "
         f"{med(tp['cpu']['ctab256_fine']) / med(tp['cpu']['ctab_fine']):.2f}x).")

@@ -38,6 +38,8 @@ import types
 import numba
 import numpy as np
 from numba import njit
+from numba.core import types as nb_types
+from numba.extending import intrinsic
 
 import gearmodel as gm
 from gearmodel.model import layout as L
@@ -211,12 +213,30 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
 
 # ---------------------------------------------------------------------------------------
 # ensemble engine (gearmodel.model.ensemble)
+@intrinsic
+def _no_hint(typingctx):
+    """gearmodel.dynamics.prefer_wide_vectors without its attribute."""
+    def codegen(context, builder, signature, args):
+        return context.get_dummy_value()
+    return nb_types.none(), codegen
+
+
+def _numpy_padded(n, dtype=np.float64):
+    """The ensemble's lane buffers as they were: numpy's alignment, 512 bytes of padding."""
+    return np.zeros(n + 128, dtype=dtype)[64:64 + n]
+
+
 class EnsembleVariant:
     """``gearmodel.model.ensemble`` with its block kernel ``_section_blocks`` rebuilt from
     gearmodel's current source with ``changes`` applied to its options (uncached; the
     IR-inlined helpers are gearmodel's own, compiled with the block kernel's options, so
     only the changes differ). ``section(...)`` has the signature of
     ``gearmodel.model.ensemble.section`` and runs on the same Python threads.
+
+    ``hints=False`` rebuilds it without the package's code-generation hints: the call of
+    ``gearmodel.dynamics.prefer_wide_vectors`` compiles to nothing (LLVM keeps its own
+    vector width for the CPU, 256 bits on many AVX-512 processors) and the lane buffers
+    have numpy's alignment instead of 64 bytes.
 
     ``_nrt=True`` (numba's reference counting, which the shipped kernel turns off with the
     private option ``_nrt=False``) is what the benchmark measures: the block kernel
@@ -225,9 +245,15 @@ class EnsembleVariant:
     ``_check`` in the time loop (atomic operations, every RK4 step of every block).
     """
 
-    def __init__(self, **changes):
+    def __init__(self, hints=True, **changes):
         from gearmodel.model import ensemble as E
         g = dict(E.__dict__)
+        if not hints:
+            # LLVM's own vector width for this CPU and numpy's alignment, as before the
+            # package set them (gearmodel.dynamics.simd)
+            g["prefer_wide_vectors"] = _no_hint
+            g["_padded"] = _numpy_padded
+            g["_buffers"] = types.FunctionType(E._buffers.__code__, g, "_buffers")
         self.block = njit(**_options(E._section_blocks, **changes))(
             types.FunctionType(E._section_blocks.py_func.__code__, g, "_section_blocks"))
         g["_section_blocks"] = self.block
@@ -242,6 +268,7 @@ class EnsembleVariant:
             plan = E.Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
             nl = E.LANES
             out = np.full((4, 1, 10), np.nan)
-            self.block(0, 1, *plan.args(), gm.PAPER_X0.copy(), 1, 1, p.bound, out,
+            x0 = np.tile(gm.PAPER_X0, (4, 1))        # one initial state per frequency
+            self.block(0, 1, *plan.args(), x0, 1, 1, p.bound, out,
                        np.zeros(4, dtype=np.int64), *E._buffers())
         return self.block.inspect_llvm(self.block.signatures[-1])
