@@ -202,31 +202,25 @@ def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac, nu):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu):
-    """The forcing of the three stage phases of step ``i`` (F slots 0, 1, 2 of NF L8)."""
-    _forcing(F, 0, I, 0, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0, nu)
-    _forcing(F, NF * L8, I, 1, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5, nu)
-    _forcing(F, 2 * NF * L8, I, 2, rows, g1, g2, z1, z2, tpass, pk, i, A, 1.0, nu)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
 def _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu):
     """Returns the offsets in F of the forcing of step ``i``'s stages at half-steps
     2i, 2i + 1 and 2i + 2, after writing what is missing. With passage-time friction the
-    three are evaluated now (the friction needs the lane's own stage time). Otherwise F
-    is a ring of six half-step slots (slot k mod 6): step i finds 2i .. 2i + 2 written
-    and writes 2i + 3 and 2i + 4 for step i + 1, so each half-step is evaluated once
-    (the last stage's phase is the next step's first) and a step's gather is done a step
-    ahead, its scalar stores retired before the vector loads of the right-hand side read
-    them. The same numbers either way: the table rows of half-step k depend on k only."""
-    if tpass:
-        _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
-        return 0, NF * L8, 2 * NF * L8
+    three are evaluated now, into slots 0, 1, 2 (the friction needs the lane's own stage
+    time, i h + dq h / 2). Otherwise F is a ring of six half-step slots (slot k mod 6):
+    step i finds 2i .. 2i + 2 written and writes 2i + 3 and 2i + 4 for step i + 1, so
+    each half-step is evaluated once (the last stage's phase is the next step's first)
+    and a step's gather is done a step ahead. The same numbers either way: the table rows
+    of half-step k depend on k only. One loop over the half-steps, so that the gather is
+    inlined once (each inlined copy costs seconds of compilation)."""
     k = 2 * i
-    if i == 0:
-        _stage_forcing(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
-    _forcing(F, ((k + 3) % 6) * NF * L8, I, 3, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0, nu)
-    _forcing(F, ((k + 4) % 6) * NF * L8, I, 4, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.0, nu)
+    first = 0 if tpass or i == 0 else 3
+    last = 3 if tpass else 5
+    for dq in range(first, last):
+        slot = dq if tpass else (k + dq) % 6
+        _forcing(F, slot * NF * L8, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5 * dq,
+                 nu)
+    if tpass:
+        return 0, NF * L8, 2 * NF * L8
     return (k % 6) * NF * L8, ((k + 1) % 6) * NF * L8, ((k + 2) % 6) * NF * L8
 
 
@@ -484,12 +478,14 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
                     I[I_NEXT * L8 + l] += I[I_N * L8 + l]
                     I[I_K * L8 + l] = 1
             f0, f1, f2 = _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
-            _step(X, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
-            _check(X, st, bound, acc_s)
-            if i >= i_first:
-                # the companion: the same step and forcing (lanes not yet started carry
-                # X + e, reset when they start)
-                _step(Y, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
+            # the fiducial, then (from i_first) the companion: the same step and forcing
+            # (lanes not yet started carry X + e, reset when they start); one loop, so
+            # that the step is inlined once
+            for which in range(2 if i >= i_first else 1):
+                Z = X if which == 0 else Y
+                _step(Z, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
+                if which == 0:
+                    _check(X, st, bound, acc_s)
             _advance_phase(I, z1, z2)
             for l in range(L8):
                 if I[I_K * L8 + l] == 0 or i + 1 != I[I_NEXT * L8 + l] or st[l] == DONE:
