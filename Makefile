@@ -2,6 +2,7 @@
 #   make book        venv + jupytext -> papermill -> jupyter-book build (HTML in _build/html)
 #   make book QUICK=1   the same at reduced resolution, into _build/quick (book/ untouched)
 #   make book FORCE=1   execute every chapter even when its executed notebook is up to date
+#   make book JOBS=1    one chapter at a time (default: two at once on two cores or more)
 #   make test        venv + architecture contracts (lint-imports) + unit tests + nbval on
 #                    book/*.ipynb + sources/outputs drift check + the browser tests
 #   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
@@ -19,6 +20,14 @@ export PYDEVD_DISABLE_FILE_VALIDATION = 1
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.py))
 QUICK ?=
+# chapters executed at once by make book and make nbval (the machine's cores, at most 2)
+JOBS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -ge 2 ] && echo 2 || echo 1)
+# nbval's order: the longest chapters first, chapter 10 before chapter 8 (which reads its
+# results), so that two workers finish together and never compute the same results twice
+NB_FIRST := 01_baseline 05_perturbation 09_maps 10_scenario 11_readings 03_coulomb
+NB_ORDER := $(foreach n,$(NB_FIRST),book/$(n).ipynb) \
+            $(filter-out $(foreach n,$(NB_FIRST),book/$(n).ipynb) %.src.ipynb,\
+              $(sort $(wildcard book/*.ipynb)))
 
 .PHONY: venv lint test unit nbval browser book bench search clean clean-cache
 
@@ -37,9 +46,11 @@ lint: venv
 unit: venv
 	$(PY) -m pytest -q tests --ignore=tests/browser
 
+# one notebook per worker (--dist loadscope keeps a notebook's cells in order, in one kernel)
 nbval: venv
 	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
-	    --nbval-cell-timeout=3000 book/*.ipynb
+	    --nbval-cell-timeout=3000 $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadscope,) \
+	    $(NB_ORDER)
 
 # the HTML is built from the committed book/*.ipynb with warnings as errors (-W); Chromium
 # is Debian's (CI runs as root); Playwright never downloads a browser
@@ -52,7 +63,7 @@ browser: venv
 test: lint unit nbval browser
 
 book: venv
-	$(PY) tools/build_book.py $(if $(QUICK),--quick,) $(if $(FORCE),--force,)
+	$(PY) tools/build_book.py $(if $(QUICK),--quick,) $(if $(FORCE),--force,) --jobs $(JOBS)
 
 bench: venv
 	$(PY) bench/run.py

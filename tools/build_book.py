@@ -6,6 +6,8 @@
     python tools/build_book.py --only 01_baseline   re-execute one chapter, then build
     python tools/build_book.py --no-execute build the HTML from the committed book/*.ipynb
     python tools/build_book.py --force      execute every chapter, even an up-to-date one
+    python tools/build_book.py --jobs 1     one chapter at a time (default: two at once on
+                                            a machine with two cores or more)
 
 A chapter whose executed notebook carries the key of its source, its parameters, the
 package's source, the committed data and the requirements (gearmodel.book.chapters.build_key)
@@ -15,15 +17,23 @@ keyed by the package code as well as the cells). Heavy results are cached
 """
 
 import argparse
+import multiprocessing
 import os
 import shutil
 import subprocess
 import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
+
+import nbformat
 
 from gearmodel.book import chapters
 
 ROOT = Path(__file__).resolve().parent.parent
+#: chapter -> the chapter whose cached results it reads: run after it, so that the two
+#: do not compute the same results at the same time (chapter 8's columns read chapter
+#: 10's branches and locking scan)
+AFTER = {"08_scorecard": "10_scenario"}
 
 
 def execute(src, out_dir, quick, force=False):
@@ -37,6 +47,49 @@ def execute(src, out_dir, quick, force=False):
     return chapters.execute(src, out, parameters=params, cwd=out_dir)
 
 
+def last_duration(out):
+    """Returns the seconds papermill recorded for the executed notebook ``out`` (0 if none):
+    the longest chapters start first."""
+    try:
+        return float(nbformat.read(out, as_version=4).metadata["papermill"]["duration"])
+    except (OSError, KeyError, TypeError, ValueError):
+        return 0.0
+
+
+def execute_all(srcs, out_dir, quick, jobs):
+    """Executes ``srcs`` (chapters not up to date) ``jobs`` at a time, each in its own
+    process (papermill runs its kernel from there), longest first, chapter 8 after
+    chapter 10 (:data:`AFTER`); returns {stem: seconds}, printing each as it ends.
+
+    Chapters share only the results cache, whose writes are atomic, so the order changes
+    no output; it only decides how much of the two cores' time is spent waiting."""
+    params = {"quick": True} if quick else {}
+    todo = sorted(srcs, key=lambda s: -last_duration(out_dir / (s.stem + ".ipynb")))
+    stems = {s.stem for s in todo}
+    done, timings, running = set(), {}, {}
+    ctx = multiprocessing.get_context("spawn")      # no numba threads inherited by a fork
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+        while todo or running:
+            for src in list(todo):
+                if len(running) >= jobs:
+                    break
+                dep = AFTER.get(src.stem)
+                if dep in stems and dep not in done:
+                    continue
+                todo.remove(src)
+                print(f"executing {src.name} ...", flush=True)
+                fut = pool.submit(chapters.execute, src, out_dir / (src.stem + ".ipynb"),
+                                  params, out_dir)
+                running[fut] = src.stem
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                stem = running.pop(fut)
+                timings[stem] = fut.result()    # a failed chapter stops the build here
+                done.add(stem)
+                print(f"  {stem}: {timings[stem]:.0f} s", flush=True)
+    return timings
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -45,7 +98,11 @@ def main():
     ap.add_argument("--only", action="append", default=[], help="chapter(s) to execute")
     ap.add_argument("--force", action="store_true",
                     help="execute every chapter, even one that is up to date")
+    ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
+                    help="chapters executed at once (default: 2, or 1 on one core)")
     args = ap.parse_args()
+    if args.jobs < 1:
+        ap.error(f"--jobs must be >= 1, got {args.jobs}")
     os.environ.setdefault("GEARMODEL_CACHE", str(ROOT / ".cache" / "gearmodel"))
     os.environ.setdefault("TQDM_DISABLE", "1")
     src_dir = ROOT / "book"
@@ -57,22 +114,38 @@ def main():
         shutil.copytree(ROOT / "book", src_dir)
         out = ROOT / "_build" / "quick"
     timings = {}
+    t0 = time.time()
     if not args.no_execute:
+        params = {"quick": True} if args.quick else {}
+        stale = []
         for src in sorted((ROOT / "notebooks").glob("*.py")):
             if args.only and src.stem not in {chapters.resolve(n) for n in args.only}:
                 continue
-            print(f"executing {src.name} ...", flush=True)
-            timings[src.stem] = execute(src, src_dir, args.quick,
-                                        force=args.force or bool(args.only))
-            print("  up to date (same source, code and data): not executed"
-                  if timings[src.stem] is None else f"  {timings[src.stem]:.0f} s", flush=True)
+            out_nb = src_dir / (src.stem + ".ipynb")
+            if args.force or args.only or not chapters.up_to_date(src, out_nb, params):
+                stale.append(src)
+            else:
+                timings[src.stem] = None
+                print(f"{src.name}: up to date (same source, code and data): not executed",
+                      flush=True)
+        if args.jobs == 1:
+            for src in stale:
+                print(f"executing {src.name} ...", flush=True)
+                timings[src.stem] = execute(src, src_dir, args.quick, force=True)
+                print(f"  {timings[src.stem]:.0f} s", flush=True)
+        elif stale:
+            timings.update(execute_all(stale, src_dir, args.quick, args.jobs))
+    executed = time.time() - t0
     cmd = [chapters.jupyter_book(), "build", str(src_dir),
            "--config", str(ROOT / "_config.yml"), "--toc", str(ROOT / "_toc.yml"),
            "--path-output", str(out), "-W", "-n", "--keep-going"]
     t = time.time()
     subprocess.run(cmd, check=True)
-    for name, sec in timings.items():
+    for name in sorted(timings):
+        sec = timings[name]
         print(f"{name:28s} " + ("up to date" if sec is None else f"{sec:7.0f} s"))
+    if not args.no_execute:
+        print(f"{'chapters, wall time':28s} {executed:7.0f} s ({args.jobs} at a time)")
     print(f"{'jupyter-book build':28s} {time.time() - t:7.0f} s")
     print(f"HTML: {out / '_build' / 'html' / 'index.html'}")
 
