@@ -22,12 +22,9 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.py))
 QUICK ?=
 # chapters executed at once by make book and make nbval (the machine's cores, at most 2)
 JOBS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -ge 2 ] && echo 2 || echo 1)
-# nbval's order: the longest chapters first, chapter 10 before chapter 8 (which reads its
-# results), so that two workers finish together and never compute the same results twice
-NB_FIRST := 01_baseline 05_perturbation 09_maps 10_scenario 11_readings 03_coulomb
-NB_ORDER := $(foreach n,$(NB_FIRST),book/$(n).ipynb) \
-            $(filter-out $(foreach n,$(NB_FIRST),book/$(n).ipynb) %.src.ipynb,\
-              $(sort $(wildcard book/*.ipynb)))
+# nbval's order: the chapters that cost most first, as make book runs them (FIRST in
+# tools/build_book.py), so that two workers finish together
+NB_ORDER = $(shell $(PY) tools/build_book.py --print-order)
 
 .PHONY: venv lint test unit nbval browser book bench search clean clean-cache
 

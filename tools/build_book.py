@@ -25,7 +25,6 @@ import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 
-import nbformat
 
 from gearmodel.book import chapters
 
@@ -34,6 +33,12 @@ ROOT = Path(__file__).resolve().parent.parent
 #: do not compute the same results at the same time (chapter 8's columns read chapter
 #: 10's branches and locking scan)
 AFTER = {"08_scorecard": "10_scenario"}
+#: the chapters that cost most from an empty results cache, most first (measured: 90, 80,
+#: 70, 60, 55 and 40 s on 2 cores), started first so that two at a time finish together;
+#: the others follow in name order. make nbval runs the notebooks in the same order
+#: (--print-order).
+FIRST = ("05_perturbation", "09_maps", "01_baseline", "10_scenario", "11_readings",
+         "03_coulomb")
 
 
 def execute(src, out_dir, quick, force=False):
@@ -47,24 +52,23 @@ def execute(src, out_dir, quick, force=False):
     return chapters.execute(src, out, parameters=params, cwd=out_dir)
 
 
-def last_duration(out):
-    """Returns the seconds papermill recorded for the executed notebook ``out`` (0 if none):
-    the longest chapters start first."""
-    try:
-        return float(nbformat.read(out, as_version=4).metadata["papermill"]["duration"])
-    except (OSError, KeyError, TypeError, ValueError):
-        return 0.0
+def ordered(stems):
+    """Returns ``stems`` with :data:`FIRST` first, in its order, then the rest sorted."""
+    first = [s for s in FIRST if s in stems]
+    return first + sorted(s for s in stems if s not in FIRST)
 
 
 def execute_all(srcs, out_dir, quick, jobs):
     """Executes ``srcs`` (chapters not up to date) ``jobs`` at a time, each in its own
-    process (papermill runs its kernel from there), longest first, chapter 8 after
-    chapter 10 (:data:`AFTER`); returns {stem: seconds}, printing each as it ends.
+    process (papermill runs its kernel from there), the costly ones first
+    (:func:`ordered`), chapter 8 after chapter 10 (:data:`AFTER`); returns {stem:
+    seconds}, printing each as it ends.
 
     Chapters share only the results cache, whose writes are atomic, so the order changes
     no output; it only decides how much of the two cores' time is spent waiting."""
     params = {"quick": True} if quick else {}
-    todo = sorted(srcs, key=lambda s: -last_duration(out_dir / (s.stem + ".ipynb")))
+    by_stem = {s.stem: s for s in srcs}
+    todo = [by_stem[s] for s in ordered(by_stem)]
     stems = {s.stem for s in todo}
     done, timings, running = set(), {}, {}
     ctx = multiprocessing.get_context("spawn")      # no numba threads inherited by a fork
@@ -100,7 +104,14 @@ def main():
                     help="execute every chapter, even one that is up to date")
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="chapters executed at once (default: 2, or 1 on one core)")
+    ap.add_argument("--print-order", action="store_true",
+                    help="print book/*.ipynb in execution order (for make nbval) and exit")
     args = ap.parse_args()
+    if args.print_order:
+        stems = [p.stem for p in (ROOT / "book").glob("*.ipynb")
+                 if not p.stem.endswith(".src")]
+        print(" ".join(f"book/{s}.ipynb" for s in ordered(stems)))
+        return
     if args.jobs < 1:
         ap.error(f"--jobs must be >= 1, got {args.jobs}")
     os.environ.setdefault("GEARMODEL_CACHE", str(ROOT / ".cache" / "gearmodel"))
