@@ -471,12 +471,15 @@ def execute(src, out, parameters=None, cwd=None):
     convert(src, tmp)
     t = time.time()
     try:
-        # the kernel's own log (a warning about unencrypted local TCP at every start)
-        # is not the chapter's output: only errors pass
+        # the kernel's own log is not the chapter's output: a warning about unencrypted
+        # local TCP at every start, and "KeyboardInterrupt caught in kernel" when the
+        # client's shutdown interrupts it after the last cell (an ERROR record, more
+        # often with two chapters at once). A failing cell or a dead kernel still raises
+        # in papermill, whatever the kernel logs
         papermill.execute_notebook(str(tmp), str(out), parameters=parameters or {},
                                    cwd=str(cwd or out.parent), kernel_name="python3",
                                    progress_bar=False, request_save_on_cell_execute=False,
-                                   extra_arguments=["--IPKernelApp.log_level=ERROR"])
+                                   extra_arguments=["--IPKernelApp.log_level=CRITICAL"])
     finally:
         tmp.unlink(missing_ok=True)
     hide_injected_parameters(out)
