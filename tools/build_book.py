@@ -21,6 +21,7 @@ import multiprocessing
 import os
 import shutil
 import subprocess
+import sys
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
@@ -39,6 +40,8 @@ AFTER = {"08_scorecard": "10_scenario"}
 #: (--print-order).
 FIRST = ("05_perturbation", "09_maps", "01_baseline", "10_scenario", "11_readings",
          "03_coulomb")
+#: the chapters executed so far in this run (for the message after a Ctrl-C)
+DONE = []
 
 
 def execute(src, out_dir, quick, force=False):
@@ -90,6 +93,7 @@ def execute_all(srcs, out_dir, quick, jobs):
                 stem = running.pop(fut)
                 timings[stem] = fut.result()    # a failed chapter stops the build here
                 done.add(stem)
+                DONE.append(stem)
                 print(f"  {stem}: {timings[stem]:.0f} s", flush=True)
     return timings
 
@@ -143,6 +147,7 @@ def main():
             for src in stale:
                 print(f"executing {src.name} ...", flush=True)
                 timings[src.stem] = execute(src, src_dir, args.quick, force=True)
+                DONE.append(src.stem)
                 print(f"  {timings[src.stem]:.0f} s", flush=True)
         elif stale:
             timings.update(execute_all(stale, src_dir, args.quick, args.jobs))
@@ -162,4 +167,12 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except KeyboardInterrupt:
+        # the chapter processes and their kernels got the same Ctrl-C; an interrupted
+        # chapter's notebook carries no build key, so the next make book executes it
+        print(f"\ninterrupted: {len(DONE)} chapter(s) executed in this run"
+              + (f" ({', '.join(DONE)})" if DONE else "") + "; make book executes the "
+              "others again", file=sys.stderr)
+        sys.exit(130)
