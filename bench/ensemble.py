@@ -115,6 +115,11 @@ class Throughput:
         self.span = cfg["ens_ivp_periods"] * T15
         self.c_plans = {}
 
+    def variant_of(self, key):
+        """Returns the numba variant a row key ``ens_<name>_<grid>`` times, else None."""
+        name = next((n for n in VARIANTS if key.startswith(f"ens_{n}_")), None)
+        return None if name is None else self.variants[name]
+
     def sweep(self, fn, g, scalar=False):
         _, cpu, wall = timed_cpu(fn)
         real = self.plans[g]["real"]
@@ -136,11 +141,11 @@ class Throughput:
             return self.sweep(self.bifurcation(g, "direct"), g, scalar=True)
         if key.startswith("plan_"):             # the ensemble's plan and forcing tables
             return self.sweep(lambda: gm_ensemble.Plan(self.params, self.grids[g], H_MAX), g)
-        for name in VARIANTS:
-            if key.startswith(f"ens_{name}_"):
-                return self.sweep(lambda: self.variants[name].section(
-                    self.params, self.grids[g], self.n_tr, self.n_pts, H_MAX, gm.PAPER_X0,
-                    BOUND), g)
+        variant = self.variant_of(key)
+        if variant is not None:
+            return self.sweep(lambda: variant.section(
+                self.params, self.grids[g], self.n_tr, self.n_pts, H_MAX, gm.PAPER_X0,
+                BOUND), g)
         if key.startswith("ens_"):
             return self.sweep(self.bifurcation(g, "ensemble"), g)
         build = c_build_of(key)
@@ -167,9 +172,9 @@ class Throughput:
                 small = self.grids[g][:8]
                 if key.startswith("direct_"):
                     gm.bifurcation(self.params, small, 1, 1, h_max=H_MAX, engine="direct")
-                elif key.startswith(("ens_nonrt_", "ens_nohint_")):
-                    self.variants[key.split("_")[1]].section(self.params, small, 1, 1,
-                                                             H_MAX, gm.PAPER_X0, BOUND)
+                elif self.variant_of(key) is not None:
+                    self.variant_of(key).section(self.params, small, 1, 1, H_MAX,
+                                                 gm.PAPER_X0, BOUND)
                 else:
                     gm.bifurcation(self.params, small, 1, 1, h_max=H_MAX, engine="ensemble")
 

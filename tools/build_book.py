@@ -44,15 +44,17 @@ FIRST = ("05_perturbation", "09_maps", "01_baseline", "10_scenario", "11_reading
 DONE = []
 
 
-def execute(src, out_dir, quick, force=False):
+def parameters(quick):
+    """Returns the papermill parameters of a build: ``{"quick": True}`` or none."""
+    return {"quick": True} if quick else {}
+
+
+def execute(src, out_dir, quick):
     """Returns the seconds taken to convert and execute one chapter into ``out_dir``
-    (the same steps as ``gearmodel chapter``: :func:`gearmodel.book.chapters.execute`),
-    or None when its executed notebook is up to date and ``force`` is False."""
-    out = out_dir / (src.stem + ".ipynb")
-    params = {"quick": True} if quick else {}
-    if not force and chapters.up_to_date(src, out, params):
-        return None
-    return chapters.execute(src, out, parameters=params, cwd=out_dir)
+    (the same steps as ``gearmodel chapter``: :func:`gearmodel.book.chapters.execute`);
+    whether it is up to date is decided before (:func:`main`)."""
+    return chapters.execute(src, out_dir / (src.stem + ".ipynb"),
+                            parameters=parameters(quick), cwd=out_dir)
 
 
 def ordered(stems):
@@ -69,11 +71,9 @@ def execute_all(srcs, out_dir, quick, jobs):
 
     Chapters share only the results cache, whose writes are atomic, so the order changes
     no output; it only decides how much of the two cores' time is spent waiting."""
-    params = {"quick": True} if quick else {}
     by_stem = {s.stem: s for s in srcs}
     todo = [by_stem[s] for s in ordered(by_stem)]
-    stems = {s.stem for s in todo}
-    done, timings, running = set(), {}, {}
+    timings, running = {}, {}
     ctx = multiprocessing.get_context("spawn")      # no numba threads inherited by a fork
     with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
         while todo or running:
@@ -81,18 +81,17 @@ def execute_all(srcs, out_dir, quick, jobs):
                 if len(running) >= jobs:
                     break
                 dep = AFTER.get(src.stem)
-                if dep in stems and dep not in done:
+                if dep in by_stem and dep not in timings:
                     continue
                 todo.remove(src)
                 print(f"executing {src.name} ...", flush=True)
                 fut = pool.submit(chapters.execute, src, out_dir / (src.stem + ".ipynb"),
-                                  params, out_dir)
+                                  parameters(quick), out_dir)
                 running[fut] = src.stem
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for fut in finished:
                 stem = running.pop(fut)
                 timings[stem] = fut.result()    # a failed chapter stops the build here
-                done.add(stem)
                 DONE.append(stem)
                 print(f"  {stem}: {timings[stem]:.0f} s", flush=True)
     return timings
@@ -131,7 +130,7 @@ def main():
     timings = {}
     t0 = time.time()
     if not args.no_execute:
-        params = {"quick": True} if args.quick else {}
+        params = parameters(args.quick)
         stale = []
         for src in sorted((ROOT / "notebooks").glob("*.py")):
             if args.only and src.stem not in {chapters.resolve(n) for n in args.only}:
@@ -146,7 +145,7 @@ def main():
         if args.jobs == 1:
             for src in stale:
                 print(f"executing {src.name} ...", flush=True)
-                timings[src.stem] = execute(src, src_dir, args.quick, force=True)
+                timings[src.stem] = execute(src, src_dir, args.quick)
                 DONE.append(src.stem)
                 print(f"  {timings[src.stem]:.0f} s", flush=True)
         elif stale:

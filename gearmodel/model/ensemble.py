@@ -20,7 +20,8 @@ over the lanes with no branches (dead zones are selects) and no calls, and LLVM
 vectorises them, with 512-bit vectors on AVX-512 processors
 (:func:`gearmodel.dynamics.prefer_wide_vectors`) over 64-byte aligned buffers. Friction
 with its own passage time is evaluated per lane from the lane's time, at every stage, as
-the direct path does. Blocks, sorted by cost, run on Python threads over nogil kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
+the direct path does. Blocks, sorted by cost, run on Python threads over nogil
+kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
 al. 2024, DiffEqGPU).
 
 Differences from the direct path (:func:`gearmodel.bifurcation`): the phase is exact
@@ -219,6 +220,8 @@ def _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu):
         slot = dq if tpass else (k + dq) % 6
         _forcing(F, slot * NF * L8, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, 0.5 * dq,
                  nu)
+    # the passage-time offsets written out: one ring expression for both cases was
+    # measured 20 % slower on sweeps without passage time (LLVM lays out the step anew)
     if tpass:
         return 0, NF * L8, 2 * NF * L8
     return (k % 6) * NF * L8, ((k + 1) % 6) * NF * L8, ((k + 2) % 6) * NF * L8
