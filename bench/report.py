@@ -553,3 +553,45 @@ def ensemble_part(env, cfg, quick, res):
         sections.append(ensemble_why_slower(tp, res["diag"]))
     sections.append([f"Time of the ensemble part: {res['elapsed']:.0f} s."])
     return "\n\n".join("\n".join(s) for s in sections)
+
+
+# ---------------------------------------------------------------------------------------
+# the perturbed part
+def perturbed_part(env, cfg, quick, res):
+    """Returns the perturbed part of RESULTS.md from perturbed.measure()'s results."""
+    ns, t = res["ns"], res["threads"]
+    out, add = lines("## Perturbed sweeps (`gearmodel.model.perturbed_lanes`)", "")
+    add(f"Date: {env['date']}; run: {'--quick' if quick else 'full'}. The chapter-5 case "
+        f"(figure 48: every section-3.4 perturbation, sd of delta_F* 0.12, noise drawn "
+        f"every step), {res['n_om']} frequencies in [1.0, 3.1], {res['ntr']} transient "
+        f"periods and {res['npts']} section points, `gm.bifurcation(..., engine=...)`; "
+        f"wall time per RK4 step and frequency, median of {res['rounds']} interleaved "
+        f"rounds (order rotated each round). Other processes used {res['other']:.2f} "
+        f"cores on average.")
+    add("")
+    add("| threads | direct path (ns/step) | lanes (ns/step) | lanes vs direct |")
+    add("|---:|---:|---:|---:|")
+    for k in t:
+        d, e = ns[("direct", k)], ns[("ensemble", k)]
+        add(f"| {k} | {d:.0f} | {e:.0f} | {d / e:.2f}x |")
+    noise = ns[("noise", 1)]
+    add("")
+    add(f"Drawing the noise alone (the same `Perturbation` sources, 2 048 steps per "
+        f"call, one thread): **{noise:.0f} ns per step**, {noise / ns[('ensemble', 1)]:.0%} "
+        f"of the lanes' one-thread time and {noise / ns[('direct', 1)]:.0%} of the direct "
+        f"path's: ten Gaussian draws per step (numpy's ziggurat on PCG64, the seeded "
+        f"stream the results depend on), which no engine can skip. The lanes' stepping "
+        f"costs the rest, {ns[('ensemble', 1)] - noise:.0f} ns per step, against "
+        f"{ns[('direct', 1)] - noise:.0f} ns on the direct path.")
+    add("")
+    add(f"The lanes' sine and cosine (`gearmodel.dynamics.vmath.sincos`, vectorised): "
+        f"{res['trig']['sincos']:.1f} ns per (sin, cos) pair in a loop over 10^6 "
+        f"arguments in [-3e4, 3e4], against {res['trig']['libm']:.1f} ns for libm's "
+        f"`math.sin` and `math.cos` ({res['trig']['libm'] / res['trig']['sincos']:.0f}x).")
+    add("")
+    add(f"Checks: the lanes' results bitwise the same on {' and '.join(map(str, t))} "
+        f"thread(s): **{res['threads_bitwise']}**; after one mesh period they differ from "
+        f"the direct path by {res['one_period']:.1e} (check: < 1e-13); after the whole "
+        f"sweep {res['close']} of {res['n_om']} frequencies are within 1e-8 of the direct "
+        f"path (the others are sensitive orbits, where the rounding differences grow).")
+    return "\n".join(out)

@@ -7,7 +7,8 @@ SIMD references (bench/gear_ensemble.c). See bench/README.md.
     python bench/run.py                  # full run (~3-5 min), writes bench/RESULTS.md
     python bench/run.py --quick          # short run (< ~1 min), writes nothing
     python bench/run.py --only ensemble  # only the ensemble part (full: rewrites that
-                                         # part of RESULTS.md); --only kernel: the rest
+                                         # part of RESULTS.md); --only kernel: the RK4
+                                         # kernel; --only perturbed: perturbed sweeps
 
 Exit status 1 if a correctness check fails (C/numba layout, right-hand side or final-state
 disagreement, thread-count dependence of the sweeps, ensemble vs direct / C, block-fill
@@ -27,6 +28,7 @@ from common import HERE, build_c, environment, log
 
 import ensemble
 import kernel
+import perturbed
 import report
 
 FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
@@ -38,7 +40,9 @@ FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
             # the `_nrt=True` variant and the IR diagnostics (~30 s of compiling)
             ens_sizes=(15, 6), ens_rounds=7, ens_c_steps=500_000, ens_ivp_periods=30,
             ens_thr_bif=(40, 20), ens_thr_lyap=(10, 20), ens_thr_rounds=5,
-            ens_variant=True)
+            ens_variant=True,
+            # perturbed part: frequencies, n_transient, n_points, rounds
+            pert=(48, 300, 16, 3))
 # --quick skips the variants that are slow to compile (~10 s each for the IR-inlined loops)
 # and the ensemble Lyapunov sweep (its parallel kernel takes ~20-30 s to compile)
 QUICK = dict(n_time=200_000, rounds=3, n_check=100_000, n_check_var=20_000,
@@ -46,7 +50,7 @@ QUICK = dict(n_time=200_000, rounds=3, n_check=100_000, n_check_var=20_000,
              variants=("base", "rhs_other"), sweeps=("1", "2", "2s", "2p"),
              ens_sizes=(4, 3), ens_rounds=3, ens_c_steps=200_000, ens_ivp_periods=10,
              ens_thr_bif=(15, 10), ens_thr_lyap=None, ens_thr_rounds=2,
-             ens_variant=False)
+             ens_variant=False, pert=(24, 40, 8, 2))
 
 
 def run_kernel_part(env, cfg, quick, exe, build_cmd):
@@ -64,7 +68,15 @@ def run_ensemble_part(env, cfg, quick, exe):
     return report.ensemble_part(env, cfg, quick, res), ensemble.failures(res)
 
 
+def run_perturbed_part(env, cfg, quick):
+    """The perturbed sweep's table; returns (text, failures)."""
+    res = perturbed.measure(cfg)
+    return report.perturbed_part(env, cfg, quick, res), perturbed.failures(res)
+
+
 PART_MARK = "<!-- part: {} -->"
+#: the parts, in the order of RESULTS.md
+PARTS = ("kernel", "ensemble", "perturbed")
 
 
 def write_results(parts):
@@ -73,7 +85,7 @@ def write_results(parts):
     path = HERE / "RESULTS.md"
     old = path.read_text() if path.exists() else ""
     texts = {}
-    for name in ("kernel", "ensemble"):
+    for name in PARTS:
         if name in parts:
             texts[name] = parts[name]
             continue
@@ -94,9 +106,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="short run (< ~1 min), no RESULTS.md")
     ap.add_argument("--no-write", action="store_true", help="do not write bench/RESULTS.md")
-    ap.add_argument("--only", choices=("kernel", "ensemble"),
+    ap.add_argument("--only", choices=PARTS,
                     help="run only one part: the RK4 kernel tables and the direct sweep's "
-                         "thread scaling (kernel), or the ensemble engine (ensemble)")
+                         "thread scaling (kernel), the ensemble engine (ensemble), or "
+                         "perturbed sweeps on the lanes against the direct path "
+                         "(perturbed)")
     args = ap.parse_args(argv)
     cfg = dict(QUICK if args.quick else FULL, only=args.only)
     t_start = time.perf_counter()
@@ -105,13 +119,17 @@ def main(argv=None):
         f"{', only ' + args.only if args.only else ''}); {env['nproc']} CPUs, "
         f"{env['machine']}, {env['gcc']}")
 
-    exe, build_cmd = build_c()
     parts, failures = {}, []
-    if args.only != "ensemble":
+    if args.only in (None, "kernel", "ensemble"):
+        exe, build_cmd = build_c()
+    if args.only in (None, "kernel"):
         parts["kernel"], f = run_kernel_part(env, cfg, args.quick, exe, build_cmd)
         failures += f
-    if args.only != "kernel":
+    if args.only in (None, "ensemble"):
         parts["ensemble"], f = run_ensemble_part(env, cfg, args.quick, exe)
+        failures += f
+    if args.only in (None, "perturbed"):
+        parts["perturbed"], f = run_perturbed_part(env, cfg, args.quick)
         failures += f
     log("")
     log("\n\n".join(parts.values()), stamp=False)

@@ -15,7 +15,7 @@ import numpy as np
 
 from .dynamics import checks as v
 from . import dynamics as dyn
-from .model import ensemble
+from .model import ensemble, perturbed_lanes
 from .model import layout as L
 from .dynamics import STATUS_NAMES
 from .dynamics.classify import classify
@@ -260,7 +260,8 @@ class Bifurcation:
     params : dict
         The model's parameters (:meth:`GearParams.to_dict`).
     settings : dict
-        n_transient, n_points, h_max, seed_entropy (None on the ensemble) and engine.
+        n_transient, n_points, h_max, seed_entropy (None for an unperturbed model on
+        the ensemble) and engine.
     """
     omega: np.ndarray
     points: np.ndarray
@@ -350,24 +351,29 @@ def regime(points, status="ok", lyapunov=None, **kw):
 
 
 #: sweep engines: "auto" (the default of every sweep) takes the ensemble when the model
-#: allows it and the direct path otherwise; "ensemble" advances lanes of frequencies on
-#: tabulated forcing (:mod:`gearmodel.model.ensemble`; unperturbed, mesh-synchronous
-#: models; equal to the direct path to rounding, several times faster); "direct"
-#: evaluates the forcing at every stage (any model; the bitwise reference)
+#: allows it and the direct path otherwise; "ensemble" advances lanes of frequencies
+#: together (:mod:`gearmodel.model.ensemble`: unperturbed, mesh-synchronous models on
+#: tabulated forcing; :mod:`gearmodel.model.perturbed_lanes`: bifurcation sweeps of
+#: perturbed models, the forcing evaluated per lane; equal to the direct path to rounding,
+#: several times faster); "direct" evaluates the forcing at every stage (any model; the
+#: bitwise reference)
 ENGINES = ("direct", "ensemble", "auto")
+#: the sweeps an engine is chosen for: bifurcation sections and exponent curves
+SWEEPS = ("section", "lyapunov")
 
 
-def _engine(p, engine):
+def _engine(p, engine, sweep="section"):
     """Returns True when the sweep should run on the ensemble engine."""
     v.choice("engine", engine, ENGINES)
-    why = ensemble.supported(p)
+    v.choice("sweep", sweep, SWEEPS)
+    why = ensemble.supported(p, perturbed_ok=sweep == "section")
     if engine == "ensemble" and why is not None:
         raise ValueError(f"engine 'ensemble' cannot run this model: {why}; use "
                          f"engine='direct' or 'auto'")
     return engine != "direct" and why is None
 
 
-def engine_used(p, engine, renorm_periods=1):
+def engine_used(p, engine, renorm_periods=1, sweep="section"):
     """Returns the engine ("direct" or "ensemble") a sweep of ``p`` with ``engine`` runs
     on (ValueError as the sweeps raise it); the cache keys results by it, so "auto" and
     the engine it picks share entries.
@@ -378,12 +384,15 @@ def engine_used(p, engine, renorm_periods=1):
         The model (e.g. ``GearParams.paper()``).
     engine : {"direct", "ensemble", "auto"}, optional
         The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
-        unperturbed, mesh-synchronous models on tabulated forcing, several times faster
-        and equal to "direct" to rounding; "ensemble" raises ValueError for any other
-        model, "auto" falls back to "direct".
+        the lanes for every model they can (perturbed ones in bifurcation sweeps only),
+        several times faster and equal to "direct" to rounding; "ensemble" raises
+        ValueError for any other model, "auto" falls back to "direct".
     renorm_periods : int, optional
-        The sweep's renormalisation interval in mesh periods (default 1); the ensemble
-        runs only with 1, so any other value means "direct".
+        The exponent sweep's renormalisation interval in mesh periods (default 1); the
+        ensemble runs only with 1, so any other value means "direct".
+    sweep : {"section", "lyapunov"}, optional
+        The sweep: a bifurcation diagram (default) or an exponent curve
+        (:data:`SWEEPS`).
 
     Returns
     -------
@@ -395,11 +404,11 @@ def engine_used(p, engine, renorm_periods=1):
     TypeError
         If ``p`` is not a :class:`GearParams`.
     ValueError
-        If ``engine`` is not one of :data:`ENGINES`, or is "ensemble" for a model the
-        ensemble cannot run.
+        If ``engine`` is not one of :data:`ENGINES`, ``sweep`` not one of
+        :data:`SWEEPS`, or ``engine`` is "ensemble" for a model the ensemble cannot run.
     """
     p = _params(p)
-    return "ensemble" if _engine(p, engine) and renorm_periods == 1 else "direct"
+    return "ensemble" if _engine(p, engine, sweep) and renorm_periods == 1 else "direct"
 
 
 def _seeds(seed, n):
@@ -534,8 +543,10 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
     about :data:`BLOCK_STEPS` steps per thread (Ctrl-C or :data:`STOP` ends it after the
     current block; a tqdm bar inside :func:`progress_bars`), with the same bits.
     Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
-    ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run unperturbed models on tabulated
-    forcing, several times faster and equal to "direct" to rounding.
+    ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run lanes of frequencies, unperturbed
+    models on tabulated forcing (:mod:`gearmodel.model.ensemble`), perturbed ones with
+    the forcing evaluated per lane and the same noise (:mod:`gearmodel.model.perturbed_lanes`);
+    both several times faster and equal to "direct" to rounding.
 
     Parameters
     ----------
@@ -559,10 +570,11 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
         Initial state of every frequency, in backlash units, finite (default None: the
         paper's :data:`gearmodel.model.params.PAPER_X0`).
     engine : {"direct", "ensemble", "auto"}, optional
-        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
-        unperturbed, mesh-synchronous models on tabulated forcing, several times faster
-        and equal to "direct" to rounding; "ensemble" raises ValueError for any other
-        model, "auto" falls back to "direct".
+        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run the
+        lanes for every model they can run (perturbed ones too), several times faster and
+        equal to "direct" to rounding; "ensemble" raises ValueError for the others
+        ("nearest" sampling; non-integer tooth numbers without perturbations), "auto"
+        falls back to "direct".
 
     Returns
     -------
@@ -592,16 +604,26 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
         n_points = v.integer("n_points", n_points, 1)
         pts = np.empty((omegas.size, n_points, x.size))
         codes, H = np.empty(omegas.size, np.int64), np.empty(omegas.size)
+        root, noises = None, None
+        if p.perturbed:
+            # frequency j's noise from child j, as on the direct path (the same draws)
+            root, kids = _seeds(seed, omegas.size)
+            noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)]
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
-            pts[blk], codes[blk], H[blk] = ensemble.section(
-                p, omegas[blk], n_transient, n_points, h_max, x, p.bound)
+            if noises is None:
+                pts[blk], codes[blk], H[blk] = ensemble.section(
+                    p, omegas[blk], n_transient, n_points, h_max, x, p.bound)
+            else:
+                pts[blk], codes[blk], H[blk] = perturbed_lanes.section(
+                    p, omegas[blk], n_transient, n_points, h_max, x, p.bound, noises[blk])
 
         _by_blocks((n_transient + n_points) * _steps(p, omegas, h_max)[1], "bifurcation",
                    run_lanes, ENSEMBLE_BLOCK_FACTOR)
         settings = dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
-                        seed_entropy=None, engine="ensemble")
+                        seed_entropy=None if root is None else str(root.entropy),
+                        engine="ensemble")
         return Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H,
                            p.to_dict(), settings)
     periods = 2.0 * np.pi / omegas
@@ -746,7 +768,8 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
         The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
         unperturbed, mesh-synchronous models on tabulated forcing, several times faster
         and equal to "direct" to rounding; "ensemble" raises ValueError for any other
-        model, "auto" falls back to "direct".
+        model (perturbed ones included: their exponents have no lanes), "auto" falls
+        back to "direct".
 
     Returns
     -------
@@ -780,7 +803,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     if engine == "ensemble" and renorm_periods != 1:
         raise ValueError("engine 'ensemble' renormalises every mesh period: "
                          "renorm_periods must be 1")
-    if _engine(p, engine) and renorm_periods == 1:
+    if _engine(p, engine, "lyapunov") and renorm_periods == 1:
         lam, codes = np.empty(omegas.size), np.empty(omegas.size, np.int64)
 
         def run_lanes(blk):

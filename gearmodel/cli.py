@@ -128,10 +128,11 @@ def _sweep_options(ap, n_default):
     ap.add_argument("--no-cache", action="store_true", help="do not use the results cache")
     ap.add_argument("--engine", choices=("direct", "ensemble", "auto"), default="auto",
                     help="auto (default): the ensemble engine when the model allows it, "
-                         "else direct; ensemble: lanes of frequencies on tabulated forcing "
-                         "(unperturbed, mesh-synchronous models; several times faster, equal "
-                         "to direct to rounding); direct: forcing evaluated every stage (any "
-                         "model; the bitwise reference)")
+                         "else direct; ensemble: lanes of frequencies, on tabulated forcing "
+                         "for unperturbed models, with the forcing per lane for perturbed "
+                         "sections (exponents of perturbed models: direct only); several "
+                         "times faster, equal to direct to rounding; direct: forcing "
+                         "evaluated every stage (any model; the bitwise reference)")
     _param_options(ap)
 
 

@@ -123,10 +123,12 @@ print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Bene
 # %% [markdown]
 # ## The two sweep engines
 #
-# The diagrams of the unperturbed cases are computed on the ensemble engine
-# (`gearmodel.model.ensemble`: the forcing read from tables, eight frequencies per group of SIMD
-# lanes); the perturbed ones on the direct path, which evaluates the forcing at every RK4
-# stage. Both take the same steps and differ by rounding (the table's exact phase
+# Every diagram of the book is computed on the ensemble engine: eight frequencies per group
+# of SIMD lanes, the forcing read from tables for the unperturbed cases
+# (`gearmodel.model.ensemble`) and evaluated per lane, with the direct path's noise, for the
+# perturbed ones (`gearmodel.model.perturbed_lanes`). The direct path evaluates the forcing
+# at every RK4 stage, one frequency at a time. Both take the same steps and differ by
+# rounding (the table's exact phase
 # $\pi q/N$ against the rounded $\omega\, i h$). On an attracting periodic orbit that
 # difference stays at rounding level. On a chaotic one it grows until the sampled points
 # are different points of the same attractor, so there only the regime can be compared;
@@ -147,6 +149,28 @@ print(f"periodic (direct path): {cmp['periodic']}; section points equal within 1
 for w, per, d, la, lb in cmp["others"]:
     print(f"  w = {w * ref:.1f}: period-{per}, points differ by {d:.1e}; lambda "
           f"{la:+.4f} (direct) vs {lb:+.4f} (ensemble)")
+
+# %% [markdown]
+# The perturbed diagrams (chapter 5) are compared in the same way on the case of figure 48
+# (every section-3.4 perturbation, $\delta_F^*$ with standard deviation 0.12), on every
+# third frequency of the sensitivity grid. Both engines draw the same noise (child $j$ of
+# the seed drives frequency $j$); the lanes evaluate the sines and cosines with their own
+# vectorised routine (within 2 ulp of the C library's), so the two runs differ by rounding
+# from the first step. Where the noisy orbit is strongly attracting they stay together;
+# elsewhere the noise and the dynamics amplify that rounding until the sampled points are
+# different draws of the same noisy orbit, and what can be compared is the spread of the
+# section, the quantity chapter 5 reads.
+
+# %%
+cmp_p = study.perturbed_engine_comparison(
+    "sigmaF_0.12", study.settings(quick, "sensitivity").coarser(3))
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+print(f"{cmp_p['n']} frequencies, statuses equal: {cmp_p['status_equal']}; section points "
+      f"equal within 1e-8 (relative) at {cmp_p['same']}")
+print(f"median spread of x10 at the section: {cmp_p['spread'][0]:.4f} (direct) vs "
+      f"{cmp_p['spread'][1]:.4f} (ensemble)")
 
 # %% [markdown]
 # ## The exponent against the bifurcation diagram

@@ -29,9 +29,10 @@ from .cases import (CASES, FULL, KINDS, MAP_FULL, MAP_QUICK, MAPS, QUICK,  # noq
 #: by a few 1e-4 here, the weakest chaos in the baseline is ~5e-3.
 CHAOS_THRESHOLD = 2e-3
 
-#: the sweeps' engine: the ensemble (tabulated forcing, :mod:`gearmodel.model.ensemble`) for
-#: every unperturbed case, the direct path for the perturbed ones; equal to the direct
-#: path to rounding (tests/test_ensemble.py; chapter 7 compares the two on a diagram)
+#: the sweeps' engine: the ensemble for every case (tabulated forcing,
+#: :mod:`gearmodel.model.ensemble`, for the unperturbed ones; the forcing per lane,
+#: :mod:`gearmodel.model.perturbed_lanes`, for the perturbed diagrams); equal to the direct
+#: path to rounding (tests/model/; chapter 7 compares the two on diagrams)
 ENGINE = "auto"
 
 
@@ -230,6 +231,37 @@ def engine_comparison(case, s, tol=1e-8):
                 max_point_diff=float(diff[same].max()) if same.any() else float("nan"),
                 max_lam_diff=float(dlam[same].max()) if same.any() else float("nan"),
                 others=others)
+
+
+def perturbed_engine_comparison(case, s, tol=1e-8):
+    """Returns a dict comparing the lanes and the direct path on the perturbed ``case``
+    under Settings ``s`` (both cached; the same seed, so the same noise).
+
+    Parameters
+    ----------
+    case : str
+        A perturbed case of :data:`CASES`.
+    s : Settings
+        Frequency grid, sweep lengths and seed.
+    tol : float
+        A frequency's section points are "the same" when they differ by at most ``tol``
+        relative to the largest |x| of the direct diagram.
+
+    Returns
+    -------
+    dict
+        ``n`` (frequencies), ``status_equal``, ``same`` (frequencies whose points are the
+        same), ``spread`` (direct, ensemble): the median over the frequencies of the
+        standard deviation of x10 at the section, the noise spread chapter 5 reads.
+    """
+    dd, de = (diagram(case, s, lyapunov=False, engine=e) for e in ("direct", "ensemble"))
+    a, b = dd.bif.points, de.bif.points
+    d = np.abs(a - b)
+    d[np.isnan(a) & np.isnan(b)] = 0.0      # diverged on both: the same
+    diff = np.max(d, axis=(1, 2)) / float(np.nanmax(np.abs(a)))
+    spread = tuple(float(np.nanmedian(np.nanstd(x[:, :, 9], axis=1))) for x in (a, b))
+    return dict(n=int(s.omegas.size), status_equal=dd.bif.status == de.bif.status,
+                same=int(np.sum(diff <= tol)), spread=spread)
 
 
 def fit_omega_ref(d):

@@ -19,6 +19,7 @@ from .simd import aligned_zeros, prefer_wide_vectors
 from .spectrum import peak_frequencies, power_spectrum
 from .sweep import sweep_max_lyapunov, sweep_stroboscopic
 from .threads import strided
+from .vmath import sincos
 
 __all__ = ["ArrayNoise", "BOUND", "Branch", "EVENT_KINDS", "Event", "NONFINITE", "OK",
            "OUT_OF_BOUND", "PeriodicOrbit", "REGIMES", "Regime", "STATUS_NAMES",
@@ -26,5 +27,5 @@ __all__ = ["ArrayNoise", "BOUND", "Branch", "EVENT_KINDS", "Event", "NONFINITE",
            "copy_function", "count_distinct", "integrate", "kernels", "lyapunov_spectrum",
            "max_lyapunov", "monodromy", "multipliers", "peak_frequencies",
            "period_doubled_branch", "power_spectrum", "prefer_wide_vectors", "schedule",
-           "shoot", "step_size", "step_sizes", "strided", "stroboscopic",
+           "shoot", "sincos", "step_size", "step_sizes", "strided", "stroboscopic",
            "surface_extremes", "sweep_max_lyapunov", "sweep_stroboscopic", "template"]

@@ -30,7 +30,8 @@ addition theorem, and no FMA contraction is used (so a lane's arithmetic does no
 on its position in a vectorised loop). Results are therefore equal to the direct path to
 rounding (tests and bench/ measure it), and bitwise independent of the block fill and the
 thread count. Requires an unperturbed model, integer tooth numbers and "exact" sampling;
-:func:`supported` says why not otherwise, and the API falls back to the direct path.
+:func:`supported` says why not otherwise, and the API falls back to the direct path
+(perturbed bifurcation sweeps run on :mod:`gearmodel.model.perturbed_lanes`).
 """
 
 import math
@@ -52,23 +53,31 @@ LANES = 8
 NC = 18
 
 
-def supported(p):
-    """Returns None if the ensemble path can run ``p``, else the reason it cannot.
+def supported(p, perturbed_ok=False):
+    """Returns None if the lanes can run ``p``, else the reason they cannot.
+
+    Unperturbed models run on this module's tabulated forcing; with ``perturbed_ok``
+    (bifurcation sweeps), perturbed ones run on :mod:`gearmodel.model.perturbed_lanes`,
+    which evaluates the forcing per lane and needs no tables.
 
     Parameters
     ----------
     p : GearParams
         The model.
+    perturbed_ok : bool, optional
+        True when the caller can run perturbed models on the perturbed lanes (default
+        False: the exponent lanes and the basins run unperturbed models only).
 
     Returns
     -------
     str or None
         Why not (perturbed model, "nearest" sampling, non-integer tooth numbers), or None.
     """
-    if p.perturbed:
-        return "random perturbations break the periodicity of the forcing"
     if p.sampling != "exact":
         return "nearest-step sampling has no integer number of steps per period"
+    if p.perturbed:
+        return None if perturbed_ok else \
+            "random perturbations: the lanes run perturbed bifurcation sweeps only"
     if p.z1 != round(p.z1) or p.z2 != round(p.z2) or p.z1 < 1 or p.z2 < 1:
         return "non-integer tooth numbers give no finite eccentric period"
     return None

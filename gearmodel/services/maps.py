@@ -267,14 +267,16 @@ def warm(p=None, engine="auto"):
     p : GearParams, optional
         The map's model (default None: the paper's, on both engines).
     engine : {"direct", "ensemble", "auto"}, optional
-        The map's engine (default "auto"), resolved by :func:`gearmodel.api.engine_used`.
+        The map's engine (default "auto"): the row runs with it, so it compiles what the
+        map's rows run on (with "auto", a perturbed model's sections on the lanes and its
+        exponents on the direct path).
 
     Raises
     ------
     ValueError
         If ``engine`` is not allowed for ``p`` (see :func:`gearmodel.api.engine_used`).
     """
-    engines = ("direct", "ensemble") if p is None else (api.engine_used(p, engine),)
+    engines = ("direct", "ensemble") if p is None else (engine,)
     q = GearParams.paper() if p is None else p
     for e in engines:
         compute_row(q, np.array([1.5]),

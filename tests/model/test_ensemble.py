@@ -123,14 +123,20 @@ def test_divergence_is_flagged_like_the_direct_path():
 
 def test_unsupported_models_are_refused_or_fall_back():
     pp = gm.GearParams.paper_perturbed()
+    # perturbed models: bifurcation sweeps on the perturbed lanes, exponents direct
     assert "perturbations" in ensemble.supported(pp)
+    assert ensemble.supported(pp, perturbed_ok=True) is None
     assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is None
     assert ensemble.supported(P.replace(sampling="nearest")) is not None
+    assert ensemble.supported(pp.replace(sampling="nearest"), perturbed_ok=True) is not None
     assert ensemble.supported(P.replace(z1=20.5)) is not None
     with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
-        gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="ensemble")
-    auto = gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="auto")
-    direct = gm.bifurcation(pp, OMS[:3], 5, 2, seed=1, engine="direct")
+        gm.lyapunov_curve(pp, OMS[:3], 5, 2, seed=1, engine="ensemble")
+    with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
+        gm.bifurcation(P.replace(sampling="nearest"), OMS[:3], 5, 2, engine="ensemble")
+    nearest = P.replace(sampling="nearest")
+    auto = gm.bifurcation(nearest, OMS[:3], 5, 2, engine="auto")
+    direct = gm.bifurcation(nearest, OMS[:3], 5, 2, engine="direct")
     assert np.array_equal(auto.points, direct.points)
     with pytest.raises(ValueError, match="engine must be one of"):
         gm.bifurcation(P, OMS[:3], 5, 2, engine="simd")
@@ -143,7 +149,9 @@ def test_auto_shares_cache_entries_with_the_engine_it_picks(tmp_path, monkeypatc
     from gearmodel.services import cache
     monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
     assert api.engine_used(P, "auto") == "ensemble"
-    assert api.engine_used(gm.GearParams.paper_perturbed(), "auto") == "direct"
+    pp = gm.GearParams.paper_perturbed()
+    assert api.engine_used(pp, "auto") == "ensemble"
+    assert api.engine_used(pp, "auto", sweep="lyapunov") == "direct"
     assert api.engine_used(P, "auto", renorm_periods=2) == "direct"
     a = cache.bifurcation(P, OMS[:4], 5, 2, engine="auto")
     assert list(tmp_path.glob("*.npz"))
