@@ -42,7 +42,7 @@ FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
             ens_thr_bif=(40, 20), ens_thr_lyap=(10, 20), ens_thr_rounds=5,
             ens_variant=True,
             # perturbed part: frequencies, n_transient, n_points, rounds
-            pert=(48, 300, 16, 3))
+            pert=(160, 200, 16, 3))
 # --quick skips the variants that are slow to compile (~10 s each for the IR-inlined loops)
 # and the ensemble Lyapunov sweep (its parallel kernel takes ~20-30 s to compile)
 QUICK = dict(n_time=200_000, rounds=3, n_check=100_000, n_check_var=20_000,
