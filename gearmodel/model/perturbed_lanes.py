@@ -22,9 +22,10 @@ the noise of the lane it repeats.
 
 Differences from the direct path: ``sincos`` instead of libm (within 2 ulp), and no FMA
 contraction (as on the unperturbed lanes). Results agree with the direct path to rounding
-over a few periods; over long runs the perturbed trajectories, like any sensitive ones,
-separate, and the tests compare what the book reads from them (section statistics).
-Drawing the noise, not stepping, is then most of the cost (bench/).
+over a few periods, and over hundreds on attracting orbits (tests/model); elsewhere the
+perturbed trajectories, like any sensitive ones, separate, and chapter 7 of the book
+compares the section spread chapter 5 reads. Drawing the noise, not stepping, is then
+most of the cost (bench/).
 """
 
 import numpy as np
