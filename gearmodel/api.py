@@ -416,6 +416,13 @@ def _seeds(seed, n):
     return root, root.spawn(n)
 
 
+def _noises(p, seed, hs):
+    """Returns (root SeedSequence, noise sources or None): frequency j's Perturbation from
+    child j of ``seed`` with its step ``hs[j]``, when ``p`` is perturbed (both engines)."""
+    root, kids = _seeds(seed, len(hs))
+    return root, [Perturbation(p, h, s) for h, s in zip(hs, kids)] if p.perturbed else None
+
+
 #: RK4 steps per thread in one block of a direct-path sweep (about 0.1 s of work on a quiet
 #: core, 0.5 s on a loaded one): the sweeps run their frequencies block after block, so
 #: Ctrl-C stops one within about that time and a progress bar moves. Frequencies are
@@ -604,11 +611,8 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
         n_points = v.integer("n_points", n_points, 1)
         pts = np.empty((omegas.size, n_points, x.size))
         codes, H = np.empty(omegas.size, np.int64), np.empty(omegas.size)
-        root, noises = None, None
-        if p.perturbed:
-            # frequency j's noise from child j, as on the direct path (the same draws)
-            root, kids = _seeds(seed, omegas.size)
-            noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)]
+        # frequency j's noise from child j, as on the direct path (the same draws)
+        root, noises = _noises(p, seed, hs)
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
@@ -622,14 +626,13 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
         _by_blocks((n_transient + n_points) * _steps(p, omegas, h_max)[1], "bifurcation",
                    run_lanes, ENSEMBLE_BLOCK_FACTOR)
         settings = dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
-                        seed_entropy=None if root is None else str(root.entropy),
+                        seed_entropy=None if noises is None else str(root.entropy),
                         engine="ensemble")
         return Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H,
                            p.to_dict(), settings)
     periods = 2.0 * np.pi / omegas
     P = np.stack([p.pack(w) for w in omegas])
-    root, kids = _seeds(seed, omegas.size)
-    noises = [Perturbation(p, h, s) for h, s in zip(hs, kids)] if p.perturbed else None
+    root, noises = _noises(p, seed, hs)
     n = omegas.size
     pts = np.empty((n, v.integer("n_points", n_points, 1), x.size))
     status, H = [None] * n, np.empty(n)
@@ -820,8 +823,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     NS = np.maximum(1, np.rint(n_periods * nper)).astype(np.int64)
     R = np.maximum(1, np.rint(renorm_periods * nper)).astype(np.int64)
     P = np.stack([p.pack(w) for w in omegas])
-    root, kids = _seeds(seed, omegas.size)
-    noises = [Perturbation(p, h, s) for h, s in zip(H, kids)] if p.perturbed else None
+    root, noises = _noises(p, seed, H)
     n = omegas.size
     lam, status = np.empty(n), [None] * n
 
