@@ -560,7 +560,8 @@ def ensemble_part(env, cfg, quick, res):
 def perturbed_part(env, cfg, quick, res):
     """Returns the perturbed part of RESULTS.md from perturbed.measure()'s results."""
     ns, t = res["ns"], res["threads"]
-    out, add = lines("## Perturbed sweeps (`gearmodel.model.perturbed_lanes`)", "")
+    out, add = lines("## Lanes with the forcing per lane (`gearmodel.model.perturbed_lanes`)",
+                     "")
     add(f"Date: {env['date']}; run: {'--quick' if quick else 'full'}. The chapter-5 case "
         f"(figure 48: every section-3.4 perturbation, sd of delta_F* 0.12, noise drawn "
         f"every step), {res['n_om']} frequencies in [1.0, 3.1], {res['ntr']} transient "
@@ -583,6 +584,16 @@ def perturbed_part(env, cfg, quick, res):
         f"stream the results depend on), which no engine can skip. The lanes' stepping "
         f"costs the rest, {ns[('ensemble', 1)] - noise:.0f} ns per step, against "
         f"{ns[('direct', 1)] - noise:.0f} ns on the direct path.")
+    add("")
+    nd, ne = ns[("nearest-direct", 1)], ns[("nearest-ensemble", 1)]
+    add(f"The nearest-step sweep of chapter 6 (`GearParams.paper(sampling=\"nearest\")`: "
+        f"unperturbed, h = 0.05 and the step nearest to each kT, which the tables cannot "
+        f"run) on the same frequencies, a diagram and an exponent curve of "
+        f"{res['ntr']} + {res['npts']} periods each, one thread: **{nd:.0f} ns per step "
+        f"on the direct path, {ne:.0f} on the lanes ({nd / ne:.1f}x)**. After the sweep "
+        f"{res['near_close']} of {res['n_om']} diagrams' points agree within 1e-8; the "
+        f"exponents differ by at most {res['near_lam']:.1e}; divergence flags equal: "
+        f"{res['near_status']}.")
     add("")
     add(f"The lanes' sine and cosine (`gearmodel.dynamics.vmath.sincos`, vectorised): "
         f"{res['trig']['sincos']:.1f} ns per (sin, cos) pair in a loop over 10^6 "

@@ -350,49 +350,43 @@ def regime(points, status="ok", lyapunov=None, **kw):
     return classify(pts[:, comps], status, lyapunov, **opts)
 
 
-#: sweep engines: "auto" (the default of every sweep) takes the ensemble when the model
-#: allows it and the direct path otherwise; "ensemble" advances lanes of frequencies
-#: together (:mod:`gearmodel.model.ensemble`: unperturbed, mesh-synchronous models on
-#: tabulated forcing; :mod:`gearmodel.model.perturbed_lanes`: bifurcation sweeps of
-#: perturbed models, the forcing evaluated per lane; equal to the direct path to rounding,
-#: several times faster); "direct" evaluates the forcing at every stage (any model; the
-#: bitwise reference)
+#: sweep engines: "auto" (the default of every sweep) and "ensemble" advance lanes of
+#: frequencies together: unperturbed, mesh-synchronous models with exact sampling on
+#: tabulated forcing (:mod:`gearmodel.model.ensemble`), every other model (perturbed,
+#: nearest-step sampling, non-integer tooth numbers, exponents renormalised over several
+#: periods) with the forcing evaluated per lane (:mod:`gearmodel.model.perturbed_lanes`);
+#: both equal to the direct path to rounding and several times faster; "direct"
+#: evaluates the forcing at every stage of one trajectory at a time (the bitwise
+#: reference)
 ENGINES = ("direct", "ensemble", "auto")
-#: the sweeps an engine is chosen for: bifurcation sections and exponent curves
-SWEEPS = ("section", "lyapunov")
 
 
-def _engine(p, engine, sweep="section"):
-    """Returns True when the sweep should run on the ensemble engine."""
+def _lanes(p, engine, renorm_periods=1):
+    """Returns the lanes module a sweep runs on (:mod:`~gearmodel.model.ensemble` or
+    :mod:`~gearmodel.model.perturbed_lanes`), or None for the direct path."""
     v.choice("engine", engine, ENGINES)
-    v.choice("sweep", sweep, SWEEPS)
-    why = ensemble.supported(p, perturbed_ok=sweep == "section")
-    if engine == "ensemble" and why is not None:
-        raise ValueError(f"engine 'ensemble' cannot run this model: {why}; use "
-                         f"engine='direct' or 'auto'")
-    return engine != "direct" and why is None
+    if engine == "direct":
+        return None
+    if ensemble.supported(p) is None and renorm_periods == 1:
+        return ensemble
+    return perturbed_lanes
 
 
-def engine_used(p, engine, renorm_periods=1, sweep="section"):
+def engine_used(p, engine, renorm_periods=1):
     """Returns the engine ("direct" or "ensemble") a sweep of ``p`` with ``engine`` runs
-    on (ValueError as the sweeps raise it); the cache keys results by it, so "auto" and
-    the engine it picks share entries.
+    on; the cache keys results by it, so "auto" and "ensemble" share entries.
 
     Parameters
     ----------
     p : GearParams
         The model (e.g. ``GearParams.paper()``).
     engine : {"direct", "ensemble", "auto"}, optional
-        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
-        the lanes for every model they can (perturbed ones in bifurcation sweeps only),
-        several times faster and equal to "direct" to rounding; "ensemble" raises
-        ValueError for any other model, "auto" falls back to "direct".
+        The sweep engine (:data:`ENGINES`): "ensemble" and "auto" (the same) run every
+        model on lanes, "direct" one trajectory at a time.
     renorm_periods : int, optional
-        The exponent sweep's renormalisation interval in mesh periods (default 1); the
-        ensemble runs only with 1, so any other value means "direct".
-    sweep : {"section", "lyapunov"}, optional
-        The sweep: a bifurcation diagram (default) or an exponent curve
-        (:data:`SWEEPS`).
+        The exponent sweep's renormalisation interval in mesh periods (default 1); it
+        chooses the kind of lanes (tabulated forcing renormalises every period), not the
+        engine.
 
     Returns
     -------
@@ -404,11 +398,10 @@ def engine_used(p, engine, renorm_periods=1, sweep="section"):
     TypeError
         If ``p`` is not a :class:`GearParams`.
     ValueError
-        If ``engine`` is not one of :data:`ENGINES`, ``sweep`` not one of
-        :data:`SWEEPS`, or ``engine`` is "ensemble" for a model the ensemble cannot run.
+        If ``engine`` is not one of :data:`ENGINES`.
     """
     p = _params(p)
-    return "ensemble" if _engine(p, engine, sweep) and renorm_periods == 1 else "direct"
+    return "direct" if _lanes(p, engine, renorm_periods) is None else "ensemble"
 
 
 def _seeds(seed, n):
@@ -550,10 +543,11 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
     about :data:`BLOCK_STEPS` steps per thread (Ctrl-C or :data:`STOP` ends it after the
     current block; a tqdm bar inside :func:`progress_bars`), with the same bits.
     Perturbed runs draw frequency j's noise from child j of ``SeedSequence(seed)``.
-    ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run lanes of frequencies, unperturbed
-    models on tabulated forcing (:mod:`gearmodel.model.ensemble`), perturbed ones with
-    the forcing evaluated per lane and the same noise (:mod:`gearmodel.model.perturbed_lanes`);
-    both several times faster and equal to "direct" to rounding.
+    ``engine`` (:data:`ENGINES`): "ensemble"/"auto" run lanes of frequencies: unperturbed,
+    mesh-synchronous models with exact sampling on tabulated forcing
+    (:mod:`gearmodel.model.ensemble`), every other model with the forcing evaluated per
+    lane and the same noise (:mod:`gearmodel.model.perturbed_lanes`); both several times
+    faster and equal to "direct" to rounding.
 
     Parameters
     ----------
@@ -577,11 +571,9 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
         Initial state of every frequency, in backlash units, finite (default None: the
         paper's :data:`gearmodel.model.params.PAPER_X0`).
     engine : {"direct", "ensemble", "auto"}, optional
-        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run the
-        lanes for every model they can run (perturbed ones too), several times faster and
-        equal to "direct" to rounding; "ensemble" raises ValueError for the others
-        ("nearest" sampling; non-integer tooth numbers without perturbations), "auto"
-        falls back to "direct".
+        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" (the
+        same) run every model on lanes, several times faster than "direct" and equal to
+        it to rounding; "direct" is the bitwise reference.
 
     Returns
     -------
@@ -595,7 +587,7 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
     ValueError
         If ``omegas`` is not a strictly increasing grid of positive numbers, ``h_max`` is
         not in ``(0, 2 pi / max(omegas)]``, ``n_transient < 0``, ``n_points < 1``, ``x0``
-        is not 10 finite numbers or ``engine`` is not allowed (see ``engine``).
+        is not 10 finite numbers or ``engine`` is not one of :data:`ENGINES`.
     KeyboardInterrupt
         When :data:`STOP` is set (or Ctrl-C), at the end of the current block.
     """
@@ -606,7 +598,8 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
     seed = v.seed("seed", seed)
     x = _x0(x0)
     hs = _steps(p, omegas, h_max)[0]
-    if _engine(p, engine):
+    lanes = _lanes(p, engine)
+    if lanes is not None:
         n_transient = v.integer("n_transient", n_transient, 0)
         n_points = v.integer("n_points", n_points, 1)
         pts = np.empty((omegas.size, n_points, x.size))
@@ -616,12 +609,13 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
-            if noises is None:
+            if lanes is ensemble:
                 pts[blk], codes[blk], H[blk] = ensemble.section(
                     p, omegas[blk], n_transient, n_points, h_max, x, p.bound)
             else:
                 pts[blk], codes[blk], H[blk] = perturbed_lanes.section(
-                    p, omegas[blk], n_transient, n_points, h_max, x, p.bound, noises[blk])
+                    p, omegas[blk], n_transient, n_points, h_max, x, p.bound,
+                    None if noises is None else noises[blk])
 
         _by_blocks((n_transient + n_points) * _steps(p, omegas, h_max)[1], "bifurcation",
                    run_lanes, ENSEMBLE_BLOCK_FACTOR)
@@ -737,8 +731,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     """Returns a :class:`LyapunovCurve`: :func:`max_lyapunov` at every frequency of
     ``omegas``, parallel over frequencies. Child j of ``SeedSequence(seed)`` drives the
     perturbations of frequency j (both trajectories see the same noise). ``engine`` as
-    for :func:`bifurcation` (the ensemble renormalises every mesh period); the direct path
-    runs in blocks as :func:`bifurcation` does.
+    for :func:`bifurcation`; the direct path runs in blocks as :func:`bifurcation` does.
 
     Parameters
     ----------
@@ -762,17 +755,14 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
         Initial state of every frequency, in backlash units, finite (default None: the
         paper's :data:`gearmodel.model.params.PAPER_X0`).
     renorm_periods : int, optional
-        Mesh periods between renormalisations of the separation, >= 1 (default 1; the
-        ensemble engine needs 1, "auto" falls back to "direct" otherwise).
+        Mesh periods between renormalisations of the separation, >= 1 (default 1).
     d0 : float, optional
         Initial (and renormalised) separation of the companion, in backlash units, > 0
         (default 1e-8).
     engine : {"direct", "ensemble", "auto"}, optional
-        The sweep engine (:data:`ENGINES`; default "auto"): "ensemble" and "auto" run
-        unperturbed, mesh-synchronous models on tabulated forcing, several times faster
-        and equal to "direct" to rounding; "ensemble" raises ValueError for any other
-        model (perturbed ones included: their exponents have no lanes), "auto" falls
-        back to "direct".
+        The sweep engine (:data:`ENGINES`; default "auto"), as for :func:`bifurcation`:
+        "ensemble" and "auto" run every model on lanes (both trajectories of a lane see
+        its frequency's noise), "direct" is the bitwise reference.
 
     Returns
     -------
@@ -787,8 +777,8 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     ValueError
         If ``omegas`` is not a strictly increasing grid of positive numbers, ``h_max`` is
         not in ``(0, 2 pi / max(omegas)]``, ``n_transient < 0``, ``n_periods < 1``,
-        ``renorm_periods < 1`` (or not 1 with engine "ensemble"), ``d0 <= 0``, ``x0`` is
-        not 10 finite numbers or ``engine`` is not allowed (see ``engine``).
+        ``renorm_periods < 1``, ``d0 <= 0``, ``x0`` is not 10 finite numbers or
+        ``engine`` is not one of :data:`ENGINES`.
     KeyboardInterrupt
         When :data:`STOP` is set (or Ctrl-C), at the end of the current block.
     """
@@ -803,20 +793,27 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     seed = v.seed("seed", seed)
     x = _x0(x0)
     H, nper = _steps(p, omegas, h_max)
-    if engine == "ensemble" and renorm_periods != 1:
-        raise ValueError("engine 'ensemble' renormalises every mesh period: "
-                         "renorm_periods must be 1")
-    if _engine(p, engine, "lyapunov") and renorm_periods == 1:
+    lanes = _lanes(p, engine, renorm_periods)
+    if lanes is not None:
         lam, codes = np.empty(omegas.size), np.empty(omegas.size, np.int64)
+        root, noises = _noises(p, seed, H)
 
         def run_lanes(blk):
-            lam[blk], codes[blk] = ensemble.max_lyapunov(
-                p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound)
+            # the lanes' results do not depend on which frequencies share a call (tested)
+            if lanes is ensemble:
+                lam[blk], codes[blk] = ensemble.max_lyapunov(
+                    p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound)
+            else:
+                lam[blk], codes[blk] = perturbed_lanes.max_lyapunov(
+                    p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound,
+                    None if noises is None else noises[blk], renorm_periods)
 
         _by_blocks(2 * (n_transient + n_periods) * nper, "lyapunov", run_lanes,
                    ENSEMBLE_BLOCK_FACTOR)
         settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
-                        renorm_periods=1, seed_entropy=None, engine="ensemble")
+                        renorm_periods=renorm_periods,
+                        seed_entropy=None if noises is None else str(root.entropy),
+                        engine="ensemble")
         return LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in codes],
                              p.to_dict(), settings)
     I_acc = np.rint(n_transient * nper).astype(np.int64)

@@ -127,12 +127,13 @@ def _sweep_options(ap, n_default):
                          "parameters beside it); a .png beside either")
     ap.add_argument("--no-cache", action="store_true", help="do not use the results cache")
     ap.add_argument("--engine", choices=("direct", "ensemble", "auto"), default="auto",
-                    help="auto (default): the ensemble engine when the model allows it, "
-                         "else direct; ensemble: lanes of frequencies, on tabulated forcing "
-                         "for unperturbed models, with the forcing per lane for perturbed "
-                         "sections (exponents of perturbed models: direct only); several "
-                         "times faster, equal to direct to rounding; direct: forcing "
-                         "evaluated every stage (any model; the bitwise reference)")
+                    help="auto (default) or ensemble (the same): lanes of frequencies, "
+                         "on tabulated forcing for unperturbed mesh-synchronous models "
+                         "with exact sampling, with the forcing evaluated per lane for "
+                         "every other model (perturbed, nearest sampling, non-integer "
+                         "teeth, --renorm-periods > 1); several times faster, equal to "
+                         "direct to rounding; direct: one trajectory at a time, the "
+                         "forcing evaluated every stage (the bitwise reference)")
     _param_options(ap)
 
 

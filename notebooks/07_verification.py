@@ -125,8 +125,9 @@ print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Bene
 #
 # Every diagram of the book is computed on the ensemble engine: eight frequencies per group
 # of SIMD lanes, the forcing read from tables for the unperturbed cases
-# (`gearmodel.model.ensemble`) and evaluated per lane, with the direct path's noise, for the
-# perturbed ones (`gearmodel.model.perturbed_lanes`). The direct path evaluates the forcing
+# (`gearmodel.model.ensemble`) and evaluated per lane for the others: the perturbed ones,
+# with the direct path's noise, and the nearest-step sampling of chapter 6 and of some
+# readings of chapter 11 (`gearmodel.model.perturbed_lanes`). The direct path evaluates the forcing
 # at every RK4 stage, one frequency at a time. Both take the same steps and differ by
 # rounding (the table's exact phase
 # $\pi q/N$ against the rounded $\omega\, i h$). On an attracting periodic orbit that

@@ -147,8 +147,8 @@ SPACE = (
            "centre of every clearance (note 22)"),
     Choice("sampling", ("exact", "nearest"), (0.9375, 0.0625), "exact",
            "the section: exactly at kT, or the nearest step of a fixed h = 0.05 (the "
-           "paper's literal scheme, note 18); 1 reading in 16, since it runs on the direct "
-           "path, five times slower"),
+           "paper's literal scheme, note 18); 1 reading in 16, a share set when it ran on "
+           "the direct path, five times slower (it now runs on lanes too)"),
 )
 
 NAMES = tuple(d.name for d in SPACE)
@@ -660,8 +660,9 @@ def _task(reading, sections, grid, tpass):
 
 
 def _warm():
-    """Compiles both engines' sweep kernels on a worker (a two-frequency, few-period
-    sweep of each), before the readings start."""
+    """Compiles the sweep kernels of both kinds of lanes on a worker (a two-frequency,
+    few-period sweep on the tables and one with the forcing per lane), before the
+    readings start."""
     om = np.array([1.5, 2.0])
     for p in (GearParams.paper(), GearParams.paper(sampling="nearest")):
         api.bifurcation(p, om, 2, 2)

@@ -30,8 +30,8 @@ addition theorem, and no FMA contraction is used (so a lane's arithmetic does no
 on its position in a vectorised loop). Results are therefore equal to the direct path to
 rounding (tests and bench/ measure it), and bitwise independent of the block fill and the
 thread count. Requires an unperturbed model, integer tooth numbers and "exact" sampling;
-:func:`supported` says why not otherwise, and the API falls back to the direct path
-(perturbed bifurcation sweeps run on :mod:`gearmodel.model.perturbed_lanes`).
+:func:`supported` says why not otherwise, and the API runs every other model on
+:mod:`gearmodel.model.perturbed_lanes` (the forcing evaluated per lane).
 """
 
 import math
@@ -53,20 +53,16 @@ LANES = 8
 NC = 18
 
 
-def supported(p, perturbed_ok=False):
-    """Returns None if the lanes can run ``p``, else the reason they cannot.
+def supported(p):
+    """Returns None if the tabulated lanes can run ``p``, else the reason they cannot.
 
-    Unperturbed models run on this module's tabulated forcing; with ``perturbed_ok``
-    (bifurcation sweeps), perturbed ones run on :mod:`gearmodel.model.perturbed_lanes`,
-    which evaluates the forcing per lane and needs no tables.
+    Every other model runs on :mod:`gearmodel.model.perturbed_lanes`, which evaluates the
+    forcing per lane and needs no tables (:func:`gearmodel.api.bifurcation` chooses).
 
     Parameters
     ----------
     p : GearParams
         The model.
-    perturbed_ok : bool, optional
-        True when the caller can run perturbed models on the perturbed lanes (default
-        False: the exponent lanes and the basins run unperturbed models only).
 
     Returns
     -------
@@ -76,8 +72,7 @@ def supported(p, perturbed_ok=False):
     if p.sampling != "exact":
         return "nearest-step sampling has no integer number of steps per period"
     if p.perturbed:
-        return None if perturbed_ok else \
-            "random perturbations: the lanes run perturbed bifurcation sweeps only"
+        return "random perturbations move the mesh phase off the tables' grid"
     if p.z1 != round(p.z1) or p.z2 != round(p.z2) or p.z1 < 1 or p.z2 < 1:
         return "non-integer tooth numbers give no finite eccentric period"
     return None
@@ -349,6 +344,38 @@ def _check(X, status, bound, scr):
                 break
 
 
+#: separations below this (times d0) are flushed to 0 at a renormalisation: subnormal
+#: components slow the arithmetic several times (the direct kernel's rule)
+_FLUSH = 1e-200
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _renormalise(X, Y, l, d0, e, acc):
+    """Benettin's renormalisation of lane l: its companion Y is moved back to the distance
+    d0 from X along Y - X and ``acc[l]`` gains log(d / d0), as
+    :func:`gearmodel.dynamics._lyapunov._benettin` does it; a companion merged with
+    (d = 0: the largest representable contraction counted) or run away from the fiducial
+    restarts on the diagonal, X + e."""
+    d2 = 0.0
+    for q in range(10):
+        dq = Y[q * L8 + l] - X[q * L8 + l]
+        d2 += dq * dq
+    d = math.sqrt(d2)
+    if d > 0.0 and np.isfinite(d):
+        acc[l] += math.log(d / d0)
+        s = d0 / d
+        for q in range(10):
+            dq = (Y[q * L8 + l] - X[q * L8 + l]) * s
+            if abs(dq) < _FLUSH * d0:
+                dq = 0.0
+            Y[q * L8 + l] = X[q * L8 + l] + dq
+    else:
+        if d == 0.0:
+            acc[l] += math.log(1e-300)
+        for q in range(10):
+            Y[q * L8 + l] = X[q * L8 + l] + e
+
+
 @njit(cache=True, inline="always", error_model="numpy")
 def _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit):
     for l in range(L8):
@@ -443,9 +470,6 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
 # bench/RESULTS.md: 1.57x, bitwise identical). nogil: Python threads run them in parallel
 # (see dynamics.threads.strided), which unlike numba's prange lets numba cache them on
 # disk, so a new process does not recompile them (25 s per process otherwise).
-_FLUSH = 1e-200
-
-
 @njit(cache=True, inline="always", error_model="numpy")
 def _finish(blocks, b, l, st, acc, lam, status_out):
     if _first(blocks, b, l):
@@ -502,25 +526,7 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
             for l in range(L8):
                 if I[I_K * L8 + l] == 0 or i + 1 != I[I_NEXT * L8 + l] or st[l] == DONE:
                     continue
-                d2 = 0.0
-                for q in range(10):
-                    dq = Y[q * L8 + l] - X[q * L8 + l]
-                    d2 += dq * dq
-                d = math.sqrt(d2)
-                if d > 0.0 and np.isfinite(d):
-                    acc[l] += math.log(d / d0)
-                    s = d0 / d
-                    for q in range(10):
-                        dq = (Y[q * L8 + l] - X[q * L8 + l]) * s
-                        if abs(dq) < _FLUSH * d0:
-                            dq = 0.0
-                        Y[q * L8 + l] = X[q * L8 + l] + dq
-                else:
-                    # merged with or ran away from the fiducial: as the direct kernel
-                    if d == 0.0:
-                        acc[l] += math.log(1e-300)
-                    for q in range(10):
-                        Y[q * L8 + l] = X[q * L8 + l] + e
+                _renormalise(X, Y, l, d0, e, acc)
                 N = I[I_N * L8 + l]
                 acc[L8 + l] += N * A[HR * L8 + l]
                 I[I_NEXT * L8 + l] += N

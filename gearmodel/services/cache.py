@@ -148,7 +148,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
         "lyapunov_curve", p, omegas,
         _settings(seed, x0, n_transient=int(n_transient), n_periods=int(n_periods),
                   h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0),
-                  engine=api.engine_used(p, engine, renorm_periods, sweep="lyapunov")),
+                  engine=api.engine_used(p, engine, renorm_periods)),
         compute,
         lambda c: dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
                        settings=np.array(json.dumps(c.settings))),

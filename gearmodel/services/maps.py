@@ -268,13 +268,13 @@ def warm(p=None, engine="auto"):
         The map's model (default None: the paper's, on both engines).
     engine : {"direct", "ensemble", "auto"}, optional
         The map's engine (default "auto"): the row runs with it, so it compiles what the
-        map's rows run on (with "auto", a perturbed model's sections on the lanes and its
-        exponents on the direct path).
+        map's rows run on (the tabulated lanes or the lanes with the forcing per lane,
+        :func:`gearmodel.api.engine_used`).
 
     Raises
     ------
     ValueError
-        If ``engine`` is not allowed for ``p`` (see :func:`gearmodel.api.engine_used`).
+        If ``engine`` is not one of :data:`gearmodel.api.ENGINES`.
     """
     engines = ("direct", "ensemble") if p is None else (engine,)
     q = GearParams.paper() if p is None else p

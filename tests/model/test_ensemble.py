@@ -121,27 +121,28 @@ def test_divergence_is_flagged_like_the_direct_path():
     assert np.array_equal(np.isnan(la), np.isnan(lb))
 
 
-def test_unsupported_models_are_refused_or_fall_back():
+def test_every_model_runs_on_lanes_and_the_tables_say_which_they_cannot_run():
+    from gearmodel import api
+    from gearmodel.model import perturbed_lanes
     pp = gm.GearParams.paper_perturbed()
-    # perturbed models: bifurcation sweeps on the perturbed lanes, exponents direct
-    assert "perturbations" in ensemble.supported(pp)
-    assert ensemble.supported(pp, perturbed_ok=True) is None
-    assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is None
-    assert ensemble.supported(P.replace(sampling="nearest")) is not None
-    assert ensemble.supported(pp.replace(sampling="nearest"), perturbed_ok=True) is not None
-    assert ensemble.supported(P.replace(z1=20.5)) is not None
-    with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
-        gm.lyapunov_curve(pp, OMS[:3], 5, 2, seed=1, engine="ensemble")
-    with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
-        gm.bifurcation(P.replace(sampling="nearest"), OMS[:3], 5, 2, engine="ensemble")
     nearest = P.replace(sampling="nearest")
-    auto = gm.bifurcation(nearest, OMS[:3], 5, 2, engine="auto")
-    direct = gm.bifurcation(nearest, OMS[:3], 5, 2, engine="direct")
-    assert np.array_equal(auto.points, direct.points)
+    assert "perturbations" in ensemble.supported(pp)
+    assert "nearest" in ensemble.supported(nearest)
+    assert "tooth" in ensemble.supported(P.replace(z1=20.5))
+    assert ensemble.supported(P.replace(friction="coulomb", t_pass=0.05)) is None
+    # the tables for what they can run, the forcing per lane for the rest
+    assert api._lanes(P, "auto") is ensemble
+    for p in (pp, nearest, pp.replace(sampling="nearest"), P.replace(z1=20.5)):
+        assert api._lanes(p, "auto") is perturbed_lanes
+        assert api._lanes(p, "ensemble") is perturbed_lanes
+    assert api._lanes(P, "auto", renorm_periods=2) is perturbed_lanes
+    assert api._lanes(P, "direct") is None
+    b = gm.bifurcation(nearest, OMS[:3], 5, 2, engine="ensemble")
+    assert b.settings["engine"] == "ensemble"
     with pytest.raises(ValueError, match="engine must be one of"):
         gm.bifurcation(P, OMS[:3], 5, 2, engine="simd")
-    with pytest.raises(ValueError, match="renorm_periods must be 1"):
-        gm.lyapunov_curve(P, OMS[:3], 5, 5, renorm_periods=2, engine="ensemble")
+    with pytest.raises(ValueError, match="engine must be one of"):
+        api.engine_used(P, "lanes")
 
 
 def test_auto_shares_cache_entries_with_the_engine_it_picks(tmp_path, monkeypatch):
@@ -151,8 +152,8 @@ def test_auto_shares_cache_entries_with_the_engine_it_picks(tmp_path, monkeypatc
     assert api.engine_used(P, "auto") == "ensemble"
     pp = gm.GearParams.paper_perturbed()
     assert api.engine_used(pp, "auto") == "ensemble"
-    assert api.engine_used(pp, "auto", sweep="lyapunov") == "direct"
-    assert api.engine_used(P, "auto", renorm_periods=2) == "direct"
+    assert api.engine_used(P, "auto", renorm_periods=2) == "ensemble"
+    assert api.engine_used(pp, "direct") == "direct"
     a = cache.bifurcation(P, OMS[:4], 5, 2, engine="auto")
     assert list(tmp_path.glob("*.npz"))
     n = len(list(tmp_path.glob("*.npz")))

@@ -1,4 +1,5 @@
-"""Perturbed models on the lanes (gearmodel.model.perturbed_lanes) against the direct path."""
+"""The lanes with the forcing evaluated per lane (gearmodel.model.perturbed_lanes) against the
+direct path: perturbed models, nearest-step sampling, non-integer tooth numbers."""
 
 import numba
 import numpy as np
@@ -25,6 +26,11 @@ CASES = {
     "literal_eccentric": PP.replace(eccentric="literal"),
     "unequal_teeth": PP.replace(z2=37.0),
     "per_run": PP.replace(noise_mode="per_run", sigma_F=0.05),
+    # unperturbed models the tables cannot run: h = h_max and the step nearest to kT,
+    # and an eccentric angle theta / z with no finite period
+    "nearest": P.replace(sampling="nearest"),
+    "nearest_perturbed": PP.replace(sampling="nearest"),
+    "non_integer_teeth": P.replace(z2=37.5),
 }
 
 
@@ -36,7 +42,8 @@ def test_section_equals_the_direct_path_to_rounding(name):
     a = gm.bifurcation(p, OMS, 22, 8, seed=11, engine="direct")
     b = gm.bifurcation(p, OMS, 22, 8, seed=11, engine="ensemble")
     assert b.settings["engine"] == "ensemble"
-    assert b.settings["seed_entropy"] == a.settings["seed_entropy"]
+    if p.perturbed:
+        assert b.settings["seed_entropy"] == a.settings["seed_entropy"]
     assert np.array_equal(a.h, b.h) and a.status == b.status
     scale = 1.0 + np.max(np.abs(a.points))
     # 30 mesh periods: the ulps of the first grow with the dynamics, fastest at k_w = 0.32
@@ -113,11 +120,79 @@ def test_divergence_is_flagged_like_the_direct_path():
     assert np.array_equal(np.isnan(a.points), np.isnan(b.points))
 
 
-def test_perturbed_exponents_stay_on_the_direct_path():
-    assert api.engine_used(PP, "auto") == "ensemble"
-    assert api.engine_used(PP, "auto", sweep="lyapunov") == "direct"
-    with pytest.raises(ValueError, match="engine 'ensemble' cannot run"):
-        gm.lyapunov_curve(PP, OMS[:3], 5, 5, seed=1, engine="ensemble")
-    auto = gm.lyapunov_curve(PP, OMS[:3], 5, 5, seed=1, engine="auto")
-    direct = gm.lyapunov_curve(PP, OMS[:3], 5, 5, seed=1, engine="direct")
-    assert np.array_equal(auto.lam, direct.lam)
+EXPONENT_CASES = {
+    "section_3_4": (PP, 1),
+    "nearest": (P.replace(sampling="nearest"), 1),
+    "nearest_perturbed_coulomb": (PP.replace(sampling="nearest", friction="coulomb"), 1),
+    "non_integer_teeth": (P.replace(z2=37.5), 1),
+    # three periods between renormalisations (the tables renormalise every period)
+    "renorm_3": (P, 3),
+    "renorm_2_nearest": (P.replace(sampling="nearest"), 2),
+}
+
+
+@pytest.mark.parametrize("name", EXPONENT_CASES)
+def test_exponents_equal_the_direct_path_to_rounding(name):
+    # Benettin's schedule of the direct path (companion start, renormalisation steps,
+    # averaging time): a step or an interval off would move the 24-period average by
+    # 1e-4 or more; rounding moves it by about 1e-7
+    p, r = EXPONENT_CASES[name]
+    a = gm.lyapunov_curve(p, OMS, 12, 24, seed=5, renorm_periods=r, engine="direct")
+    b = gm.lyapunov_curve(p, OMS, 12, 24, seed=5, renorm_periods=r, engine="ensemble")
+    assert b.settings["engine"] == "ensemble" and a.status == b.status
+    if p.perturbed:
+        assert b.settings["seed_entropy"] == a.settings["seed_entropy"]
+    assert b.settings["renorm_periods"] == r
+    assert np.max(np.abs(a.lam - b.lam)) < 1e-6
+
+
+def _exponents(p, omegas, seed, **kw):
+    return perturbed_lanes.max_lyapunov(p, omegas, 10, 12, 0.05, gm.PAPER_X0, 1e-8, p.bound,
+                                        _noises(p, omegas, seed), **kw)
+
+
+def test_exponents_do_not_depend_on_block_fill_segments_or_threads(monkeypatch):
+    p = CASES["nearest_perturbed"]
+    ref = _exponents(p, OMS, 3, renorm_periods=2)
+    assert np.all(np.isfinite(ref[0]))
+    for lanes in (1, 5):
+        got = _exponents(p, OMS, 3, renorm_periods=2, lanes=lanes)
+        assert np.array_equal(got[0], ref[0]) and np.array_equal(got[1], ref[1])
+    old = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = _exponents(p, OMS, 3, renorm_periods=2)
+    finally:
+        numba.set_num_threads(old)
+    assert np.array_equal(one[0], ref[0])
+    monkeypatch.setattr(perturbed_lanes, "SEGMENT", 100)
+    assert np.array_equal(_exponents(p, OMS, 3, renorm_periods=2)[0], ref[0])
+
+
+def test_exponent_divergence_is_flagged_like_the_direct_path():
+    lit = PP.replace(mesh_sign="literal", eccentric="literal")
+    a = gm.lyapunov_curve(lit, OMS[::4], 100, 50, seed=1, engine="direct")
+    b = gm.lyapunov_curve(lit, OMS[::4], 100, 50, seed=1, engine="ensemble")
+    assert a.status == b.status and any(s != "ok" for s in b.status)
+    assert np.array_equal(np.isnan(a.lam), np.isnan(b.lam))
+
+
+def test_unperturbed_lanes_draw_no_noise():
+    # an unperturbed model needs no noise sources; its lanes read zero rows, so the
+    # per-lane parameters are the model's own (the same section with and without a
+    # source that draws nothing but zeros)
+    p = P.replace(sampling="nearest")
+    a = perturbed_lanes.section(p, OMS, 15, 5, 0.05, gm.PAPER_X0, p.bound)
+    b = perturbed_lanes.section(p, OMS, 15, 5, 0.05, gm.PAPER_X0, p.bound,
+                                _noises(p, OMS, 1))
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
+def test_samples_are_the_direct_schedule():
+    from gearmodel.dynamics.integrate import schedule
+    om = np.array([1.0, 1.37, 2.9])
+    for p in (P, P.replace(sampling="nearest")):
+        H, S = perturbed_lanes.samples(p, om, 7, 5, 0.05)
+        for j, w in enumerate(om):
+            h, steps = schedule(2.0 * np.pi / w, 0.05, 7, 5, p.sampling)
+            assert H[j] == h and np.array_equal(S[j], steps)
