@@ -34,7 +34,8 @@ TOL_ENS_DIRECT = 1e-9         # max |ensemble - direct| (and libmvec C - direct)
 TOL_ENS_C = 1e-10             # max |C tabulated - numba ensemble| (rounding)
 QUIET = 0.1                   # other processes' CPU use (cores) of a "quiet" round
 #: the numba variants of the ensemble (full run): name -> label
-VARIANTS = {"nonrt": "`_nrt=True`", "nohint": "without the code-generation hints"}
+VARIANTS = {"nonrt": "`_nrt=True`", "norestrict": "without the no-aliasing declaration",
+            "nohint": "without the code-generation hints"}
 
 
 def ens_plan(p, omegas, periods):
@@ -68,10 +69,14 @@ def ens_rows(cfg):
             rows += [(f"ens_nonrt_{g}", g, "numba variant: ensemble block kernel with "
                                            "numba's reference counting (`_nrt=True`, "
                                            "`bench/variants.py`)"),
+                     (f"ens_norestrict_{g}", g, "numba variant: ensemble without the "
+                                                "no-aliasing declaration (run-time "
+                                                "overlap checks; `bench/variants.py`)"),
                      (f"ens_nohint_{g}", g, "numba variant: ensemble without the package's "
                                             "code-generation hints (LLVM's 256-bit "
-                                            "preference for this CPU, numpy-aligned "
-                                            "buffers; `bench/variants.py`)")]
+                                            "preference for this CPU, run-time overlap "
+                                            "checks, numpy-aligned buffers; "
+                                            "`bench/variants.py`)")]
         rows.append((f"ctab_{g}", g, "C SIMD: `gear_ensemble.c`, " + ENS_BUILDS["tab"][2]))
         if g == "fine":
             rows += [(f"ctab256_{g}", g, "C SIMD: " + ENS_BUILDS["tab256"][2]),
@@ -374,7 +379,9 @@ def measure(cfg, exe):
     log("ensemble: building bench/gear_ensemble.c ...")
     ens_exe = build_ensemble_c()
     layout_bad = c_layout(ens_exe["tab"]["exe"])
-    variants = (dict(nonrt=V.EnsembleVariant(_nrt=True), nohint=V.EnsembleVariant(hints=False))
+    variants = (dict(nonrt=V.EnsembleVariant(_nrt=True),
+                     norestrict=V.EnsembleVariant(restrict=False),
+                     nohint=V.EnsembleVariant(hints=False))
                 if cfg["ens_variant"] else {})
     log("ensemble: agreement and bitwise checks ...")
     chk = check_ensemble(ens_exe, variants, cfg)

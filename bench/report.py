@@ -358,6 +358,7 @@ def throughput_verdict(tp):
             f"; the {what} variant: "
             f"{med(tp['cpu'][key]) / med(tp['cpu']['ctab_fine']):.2f} on the fine grid"
             for key, what in (("ens_nonrt_fine", "`_nrt=True`"),
+                              ("ens_norestrict_fine", "no-restrict"),
                               ("ens_nohint_fine", "no-hints"))
             if key in tp["cpu"]) + ".")
     return out
@@ -505,6 +506,8 @@ def ensemble_why_slower(tp, diag):
                if "ens_nonrt_fine" in tp["cpu"] else float("nan"))
     nohint = (med(tp["cpu"]["ens_nohint_fine"]) / med(tp["cpu"]["ens_fine"])
               if "ens_nohint_fine" in tp["cpu"] else float("nan"))
+    norestrict = (med(tp["cpu"]["ens_norestrict_fine"]) / med(tp["cpu"]["ens_fine"])
+                  if "ens_norestrict_fine" in tp["cpu"] else float("nan"))
     add(f"`_step` and `_check` are inlined at numba-IR level (`inline=\"always\"`) and "
         f"take the lane buffers as arrays; numba increfs every array argument of an "
         f"inlined call and decrefs it at the end of its life, and its refcount-pruning "
@@ -516,19 +519,30 @@ def ensemble_why_slower(tp, diag):
         f"read-modify-writes, which also serialise the pipeline). The shipped block "
         f"kernel is compiled without reference counting (`_nrt=False`; it allocates "
         f"nothing): bitwise identical to the `_nrt=True` variant and {ratio_v:.2f}x "
-        f"faster here. The rest is code generation, which the package now steers itself "
-        f"(`gearmodel.dynamics.simd`): LLVM's tuning for this CPU prefers 256-bit vectors, "
-        f"so the block kernels carry the function attribute "
+        f"faster here. The rest is code generation, which the package steers itself "
+        f"(`gearmodel.dynamics.simd`) and checks in the optimised IR "
+        f"(tests/dynamics/test_simd.py): "
+        f"(1) the block kernels carry the function attribute "
         f"`\"prefer-vector-width\"=\"512\"` (what `-mprefer-vector-width=512` sets in "
-        f"C), and the lane buffers start on 64-byte boundaries, so that a 512-bit load "
-        f"does not straddle two cache lines. Without both (the no-hints variant) the "
-        f"ensemble is {nohint:.2f}x slower, bitwise identical. The forcing is gathered once "
-        f"per half-step a step ahead (a ring of six slots), and once per block when its "
-        f"lanes share N. What is left: the lane count of the right-hand side's loops is "
-        f"a run-time value (a literal 8 is unrolled into scalar code, which numba's SLP "
-        f"vectoriser, off by default, does not pack), so they keep their run-time alias "
-        f"checks; the C build with those handicaps and 256-bit vectors (\"built like "
-        f"numba's code\") is "
+        f"C; LLVM's tuning for this CPU prefers 256-bit vectors), over lane buffers that "
+        f"start on 64-byte boundaries; (2) `restrict_arrays` gives the data pointers of "
+        f"the kernels' array arguments LLVM's `noalias` (C's `restrict`), so the lane "
+        f"loops carry no run-time overlap checks: without it (the no-restrict variant) "
+        f"the ensemble is {norestrict:.2f}x slower; without both (the no-hints variant) "
+        f"{nohint:.2f}x, all bitwise identical. The lane loops themselves are written "
+        f"for the vectoriser: their trip count is a run-time value bounded by 8 "
+        f"(`min(n, LANES)`: a literal 8 is unrolled into scalar code, an unbounded one "
+        f"is vectorised for 32 lanes and falls back to a 4-wide remainder), lanes are "
+        f"the outer loop and the ten components the inner one in the RK4 stage updates "
+        f"and the divergence screen (one 512-bit iteration does all ten, the running "
+        f"maxima stay in registers), and the forcing slot is a view, so its indices are "
+        f"provably non-negative and need no wrap-around select (the copy of a uniform "
+        f"block's forcing to its lanes is then seven broadcast stores). "
+        f"The forcing is gathered once per half-step a step ahead (a ring of six "
+        f"slots), and once per block when its lanes share N; in blocks of mixed N it is "
+        f"gathered lane by lane, scalar, which is most of the coarse grid's extra cost "
+        f"per lane-step. For scale, the C build with numba's old handicaps (256-bit "
+        f"vectors, run-time lane count, no restrict: \"built like numba's code\") is "
         f"{med(tp['cpu']['ctab_numba_fine']) / med(tp['cpu']['ctab_fine']):.2f}x slower "
         f"than the reference C build (256-bit alone: "
         f"{med(tp['cpu']['ctab256_fine']) / med(tp['cpu']['ctab_fine']):.2f}x).")

@@ -215,7 +215,7 @@ def sweep_strided(p, omegas, n_transient, n_points, h_max=0.05, private=False):
 # ensemble engine (gearmodel.model.ensemble)
 @intrinsic
 def _no_hint(typingctx):
-    """gearmodel.dynamics.prefer_wide_vectors without its attribute."""
+    """gearmodel.dynamics.prefer_wide_vectors (or restrict_arrays) without its attribute."""
     def codegen(context, builder, signature, args):
         return context.get_dummy_value()
     return nb_types.none(), codegen
@@ -233,10 +233,12 @@ class EnsembleVariant:
     only the changes differ). ``section(...)`` has the signature of
     ``gearmodel.model.ensemble.section`` and runs on the same Python threads.
 
-    ``hints=False`` rebuilds it without the package's code-generation hints: the call of
-    ``gearmodel.dynamics.prefer_wide_vectors`` compiles to nothing (LLVM keeps its own
-    vector width for the CPU, 256 bits on many AVX-512 processors) and the lane buffers
-    have numpy's alignment instead of 64 bytes.
+    ``hints=False`` rebuilds it without the package's code-generation hints: the calls of
+    ``gearmodel.dynamics.prefer_wide_vectors`` and ``restrict_arrays`` compile to nothing
+    (LLVM keeps its own vector width for the CPU, 256 bits on many AVX-512 processors,
+    and checks at run time that the lane buffers do not overlap) and the lane buffers
+    have numpy's alignment instead of 64 bytes. ``restrict=False`` drops only the
+    no-aliasing declaration (``restrict_arrays``).
 
     ``_nrt=True`` (numba's reference counting, which the shipped kernel turns off with the
     private option ``_nrt=False``) is what the benchmark measures: the block kernel
@@ -245,9 +247,11 @@ class EnsembleVariant:
     ``_check`` in the time loop (atomic operations, every RK4 step of every block).
     """
 
-    def __init__(self, hints=True, **changes):
+    def __init__(self, hints=True, restrict=True, **changes):
         from gearmodel.model import ensemble as E
         g = dict(E.__dict__)
+        if not (hints and restrict):
+            g["restrict_arrays"] = _no_hint
         if not hints:
             # LLVM's own vector width for this CPU and numpy's alignment, as before the
             # package set them (gearmodel.dynamics.simd)

@@ -15,7 +15,7 @@ from .integrate import (BOUND, Trajectory, integrate, schedule, step_size, step_
 from .lyapunov import lyapunov_spectrum, max_lyapunov
 from .noise import ArrayNoise
 from .shooting import PeriodicOrbit, shoot
-from .simd import aligned_zeros, prefer_wide_vectors
+from .simd import aligned_zeros, prefer_wide_vectors, restrict_arrays
 from .spectrum import peak_frequencies, power_spectrum
 from .sweep import sweep_max_lyapunov, sweep_stroboscopic
 from .threads import strided
@@ -26,6 +26,6 @@ __all__ = ["ArrayNoise", "BOUND", "Branch", "EVENT_KINDS", "Event", "NONFINITE",
            "Trajectory", "aligned_zeros", "classify", "compile_kernels", "continuation",
            "copy_function", "count_distinct", "integrate", "kernels", "lyapunov_spectrum",
            "max_lyapunov", "monodromy", "multipliers", "peak_frequencies",
-           "period_doubled_branch", "power_spectrum", "prefer_wide_vectors", "schedule",
+           "period_doubled_branch", "power_spectrum", "prefer_wide_vectors", "restrict_arrays", "schedule",
            "shoot", "sincos", "step_size", "step_sizes", "strided", "stroboscopic",
            "surface_extremes", "sweep_max_lyapunov", "sweep_stroboscopic", "template"]

@@ -19,13 +19,18 @@ Neither changes a result: IEEE arithmetic per lane is the same whatever the vect
 (the kernels use no fast-math and no contraction), which the ensemble's tests check bitwise.
 """
 
+import re
+
 import numpy as np
+from llvmlite import ir
 from numba.core import types
 from numba.extending import intrinsic
 
 #: the vector width asked for, in bits
 VECTOR_BITS = 512
 _ATTRIBUTE = f'"prefer-vector-width"="{VECTOR_BITS}"'
+#: the name numba gives the data pointer of a top-level array argument
+_DATA = re.compile(r"^arg\.[^.]+\.4$")
 
 
 @intrinsic
@@ -50,6 +55,37 @@ def prefer_wide_vectors(typingctx):
         # llvmlite's FunctionAttributes accepts only its list of keyword attributes; a
         # string attribute is rendered as written, so it is added to the set directly
         set.add(builder.function.attributes, _ATTRIBUTE)
+        return context.get_dummy_value()
+    return types.none(), codegen
+
+
+@intrinsic
+def restrict_arrays(typingctx):
+    """Returns nothing; declares the calling function's array arguments free of aliasing.
+
+    The data pointer of every array argument of the numba function being lowered gets
+    LLVM's ``noalias`` attribute (what C99's ``restrict`` on a pointer parameter gives):
+    memory written through one array is not reached through another argument during the
+    call. LLVM then vectorises the lane loops without run-time overlap checks. The
+    caller's promise: no array the kernel writes shares memory with another array
+    argument (read-only arrays may overlap each other).
+
+    Parameters
+    ----------
+    typingctx : numba typing context
+        Supplied by numba (the call takes no argument).
+
+    Returns
+    -------
+    tuple
+        The intrinsic's signature (``none()``) and code generator.
+    """
+    def codegen(context, builder, signature, args):
+        # numba passes an array argument flattened into its members, named
+        # arg.<name>.<k>; member 4 is the data pointer (numba.core.datamodel ArrayModel)
+        for a in builder.function.args:
+            if _DATA.match(a.name) and isinstance(a.type, ir.PointerType):
+                a.add_attribute("noalias")
         return context.get_dummy_value()
     return types.none(), codegen
 

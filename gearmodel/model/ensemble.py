@@ -18,7 +18,10 @@ next step's first), a step ahead, into a ring of six half-step slots; a block wh
 share one N gathers it once for all of them. The right-hand side and the RK4 update run
 over the lanes with no branches (dead zones are selects) and no calls, and LLVM
 vectorises them, with 512-bit vectors on AVX-512 processors
-(:func:`gearmodel.dynamics.prefer_wide_vectors`) over 64-byte aligned buffers. Friction
+(:func:`gearmodel.dynamics.prefer_wide_vectors`) over 64-byte aligned buffers that the
+kernels declare free of aliasing (:func:`gearmodel.dynamics.restrict_arrays`), each lane
+loop one vector iteration (a trip count bounded by :data:`LANES`, lanes outer and
+components inner). Friction
 with its own passage time is evaluated per lane from the lane's time, at every stage, as
 the direct path does. Blocks, sorted by cost, run on Python threads over nogil
 kernels. This is the CPU analogue of the ensemble kernels of GPU ODE solvers (Utkarsh et
@@ -41,7 +44,7 @@ from numba import njit
 
 from . import layout as L
 from ..dynamics import (NONFINITE, OK, OUT_OF_BOUND, aligned_zeros, prefer_wide_vectors,
-                        step_sizes, strided)
+                        restrict_arrays, step_sizes, strided)
 from .gear import friction_coefficient, mesh_stiffness
 
 #: frequencies per block (8 doubles = one AVX-512 register, two AVX2 registers)
@@ -170,6 +173,9 @@ def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac, nu):
     :func:`gearmodel.model.gear.friction_coefficient`. With ``nu == 1`` (every lane has
     lane 0's N, see :func:`_distinct`) lane 0's row is evaluated and copied to the others;
     otherwise ``nu == LANES``."""
+    # a view of the slot and unsigned table indices: indices that LLVM can prove
+    # non-negative need no wrap-around select, so the stores below may be vectors
+    G = F[fo:fo + NF * L8]
     for l in range(nu):
         n2 = 2 * I[I_N * L8 + l]
         q = I[I_Q * L8 + l] + dq
@@ -179,22 +185,30 @@ def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac, nu):
             q -= n2
             u1 = u1 + 1 if u1 + 1 < z1 else 0
             u2 = u2 + 1 if u2 + 1 < z2 else 0
-        r = I[I_OFF * L8 + l] + q
-        F[fo + F_ETA * L8 + l] = rows[r, 0]
-        F[fo + F_MU * L8 + l] = rows[r, 1]
-        F[fo + F_STH * L8 + l] = rows[r, 2]
-        su, cu, sv, cv = g1[u1, 0], g1[u1, 1], rows[r, 3], rows[r, 4]
-        F[fo + F_S1 * L8 + l] = su * cv + cu * sv
-        F[fo + F_C1 * L8 + l] = cu * cv - su * sv
-        su, cu, sv, cv = g2[u2, 0], g2[u2, 1], rows[r, 5], rows[r, 6]
-        F[fo + F_S2 * L8 + l] = su * cv + cu * sv
-        F[fo + F_C2 * L8 + l] = cu * cv - su * sv
+        r = np.uint64(I[I_OFF * L8 + l] + q)
+        v1, v2 = np.uint64(u1), np.uint64(u2)
+        G[F_ETA * L8 + l] = rows[r, 0]
+        G[F_MU * L8 + l] = rows[r, 1]
+        G[F_STH * L8 + l] = rows[r, 2]
+        su, cu, sv, cv = g1[v1, 0], g1[v1, 1], rows[r, 3], rows[r, 4]
+        G[F_S1 * L8 + l] = su * cv + cu * sv
+        G[F_C1 * L8 + l] = cu * cv - su * sv
+        su, cu, sv, cv = g2[v2, 0], g2[v2, 1], rows[r, 5], rows[r, 6]
+        G[F_S2 * L8 + l] = su * cv + cu * sv
+        G[F_C2 * L8 + l] = cu * cv - su * sv
     if nu == 1:
-        # every lane has lane 0's N, hence its phase indices: the same forcing
-        for row in range(NF):
-            v = F[fo + row * L8]
-            for l in range(1, L8):
-                F[fo + row * L8 + l] = v
+        # every lane has lane 0's N, hence its phase indices: the same forcing, stored
+        # as broadcasts (lane 0's values read first, so that the stores may be vectors)
+        eta, mu, sth = G[F_ETA * L8], G[F_MU * L8], G[F_STH * L8]
+        s1, c1, s2, c2 = G[F_S1 * L8], G[F_C1 * L8], G[F_S2 * L8], G[F_C2 * L8]
+        for l in range(min(I.shape[0] // NI, L8)):
+            G[F_ETA * L8 + l] = eta
+            G[F_MU * L8 + l] = mu
+            G[F_STH * L8 + l] = sth
+            G[F_S1 * L8 + l] = s1
+            G[F_C1 * L8 + l] = c1
+            G[F_S2 * L8 + l] = s2
+            G[F_C2 * L8 + l] = c2
     if tpass:
         for l in range(L8):
             h = A[HR * L8 + l]
@@ -203,7 +217,7 @@ def _forcing(F, fo, I, dq, rows, g1, g2, z1, z2, tpass, pk, i, A, frac, nu):
                 t = t + 0.5 * h
             elif frac == 1.0:
                 t = t + h
-            F[fo + F_MU * L8 + l] = friction_coefficient(t, 0.0, pk)
+            G[F_MU * L8 + l] = friction_coefficient(t, 0.0, pk)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -246,6 +260,14 @@ def _advance_phase(I, z1, z2):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _lanes(X):
+    """Returns the number of lanes of the structure-of-arrays state X (10 rows)."""
+    # a run-time trip count bounded by LANES: a literal 8 would be unrolled into scalar
+    # code; the bound lets LLVM vectorise each lane loop as one 512-bit iteration
+    return min(X.shape[0] // 10, L8)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _rhs(X, K, A, F, fo, c):
     """Writes dX/dt of every lane into K with the lanes' forcing F[fo:]: the expressions
     and their order are those of :func:`gearmodel.model.gear.gear_rhs`."""
@@ -256,8 +278,7 @@ def _rhs(X, K, A, F, fo, c):
     gh1, gh2 = c[C_GH1], c[C_GH2]
     epy, epx, egy, egx = c[C_EPY], c[C_EPX], c[C_EGY], c[C_EGX]
     fpy, fpx, fgy, fgx, f0, df = c[C_FPY], c[C_FPX], c[C_FGY], c[C_FGX], c[C_F0], c[C_DF]
-    nl = X.shape[0] // 10      # a run-time trip count: a literal 8 is unrolled, not vectorised
-    for l in range(nl):
+    for l in range(_lanes(X)):
         x1 = X[l]
         x2 = X[L8 + l]
         x3 = X[2 * L8 + l]
@@ -292,28 +313,38 @@ def _rhs(X, K, A, F, fo, c):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _trial(xt, X, A, hrow, a, k):
+    """Writes the RK4 trial state ``xt = X + (a h) k`` of every lane (h in row ``hrow`` of
+    A). Lanes outer, components inner: one vector iteration over the lanes does all ten
+    components (an inner lane loop per component was vectorised at half width)."""
+    for l in range(_lanes(X)):
+        ah = a * A[hrow * L8 + l]
+        for j in range(10):
+            xt[j * L8 + l] = X[j * L8 + l] + ah * k[j * L8 + l]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _update(X, A, hrow, k1, k2, k3, k4):
+    """Applies the RK4 update ``X += (h / 6) (k1 + 2 k2 + 2 k3 + k4)`` to every lane."""
+    for l in range(_lanes(X)):
+        h6 = A[hrow * L8 + l] / 6.0
+        for j in range(10):
+            m = j * L8 + l
+            X[m] = X[m] + h6 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _step(X, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt):
     """One RK4 step of every lane with the stage forcing of F[f0:], F[f1:] (stages 2 and
     3) and F[f2:]."""
-    nl = X.shape[0] // 10
     _rhs(X, k1, A, F, f0, c)
-    for j in range(10):
-        for l in range(nl):
-            xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k1[j * L8 + l]
+    _trial(xt, X, A, HR, 0.5, k1)
     _rhs(xt, k2, A, F, f1, c)
-    for j in range(10):
-        for l in range(nl):
-            xt[j * L8 + l] = X[j * L8 + l] + (0.5 * A[HR * L8 + l]) * k2[j * L8 + l]
+    _trial(xt, X, A, HR, 0.5, k2)
     _rhs(xt, k3, A, F, f1, c)
-    for j in range(10):
-        for l in range(nl):
-            xt[j * L8 + l] = X[j * L8 + l] + A[HR * L8 + l] * k3[j * L8 + l]
+    _trial(xt, X, A, HR, 1.0, k3)
     _rhs(xt, k4, A, F, f2, c)
-    for j in range(10):
-        for l in range(nl):
-            m = j * L8 + l
-            h = A[HR * L8 + l]
-            X[m] = X[m] + (h / 6.0) * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+    _update(X, A, HR, k1, k2, k3, k4)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -321,16 +352,18 @@ def _check(X, status, bound, scr):
     """Sets the status of lanes that left |x| <= bound or turned non-finite (the codes of
     :func:`gearmodel.dynamics._rk4._check`, first offending component first). ``scr``
     (2 LANES) is scratch for the vectorised screen."""
-    nl = X.shape[0] // 10
-    # screen, vectorised over lanes: the largest |x| and sum(0 * x), NaN on inf/NaN
+    nl = _lanes(X)
+    # the screen, vectorised over the lanes (kept in registers across the components):
+    # the largest |x| and sum(0 * x), NaN on inf/NaN
     for l in range(nl):
-        scr[l] = 0.0
-        scr[L8 + l] = 0.0
-    for j in range(10):
-        for l in range(nl):
+        big = 0.0
+        nan = 0.0
+        for j in range(10):
             a = abs(X[j * L8 + l])
-            scr[l] = a if a > scr[l] else scr[l]
-            scr[L8 + l] += 0.0 * X[j * L8 + l]
+            big = a if a > big else big
+            nan += 0.0 * X[j * L8 + l]
+        scr[l] = big
+        scr[L8 + l] = nan
     for l in range(nl):
         if (scr[L8 + l] == 0.0 and scr[l] <= bound) or status[l] != OK:
             continue
@@ -431,6 +464,7 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
     different N: each samples every N of its own steps and is done after
     (n_transient + n_points - 1) N of them; a block runs until its last lane is done."""
     prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
+    restrict_arrays()
     for b in range(first, blocks.shape[0], stride):
         _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
         nu = _distinct(I)
@@ -491,6 +525,7 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
     N_l further steps, n_periods times (I_K: 0 before the start, then 1 +
     renormalisations)."""
     prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
+    restrict_arrays()
     for b in range(first, blocks.shape[0], stride):
         _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
         nu = _distinct(I)

@@ -42,9 +42,10 @@ import numpy as np
 from numba import njit
 
 from . import layout as L
-from ..dynamics import OK, prefer_wide_vectors, sincos, step_sizes, strided
+from ..dynamics import OK, prefer_wide_vectors, restrict_arrays, sincos, step_sizes, strided
 from ..dynamics.noise import segments
-from .ensemble import DONE, LANES, _check, _dz, _padded, _renormalise, _states
+from .ensemble import (DONE, LANES, _check, _dz, _lanes, _padded, _renormalise, _states,
+                       _trial, _update)
 from .gear import friction_coefficient
 
 L8 = LANES
@@ -125,7 +126,7 @@ def _forcing(F, fo, t0, frac, A, Q, pk, kwa, kwp):
     eta_h = pk[L.ETA_H]
     z1 = pk[L.Z1]
     z2 = pk[L.Z2]
-    nl = Q.shape[0] // NQ      # a run-time trip count: a literal 8 is unrolled, not vectorised
+    nl = min(Q.shape[0] // NQ, L8)
     for l in range(nl):
         h = A[A_H * L8 + l]
         t = t0 * h
@@ -160,8 +161,7 @@ def _rhs(X, K, Q, F, fo, c):
     (``c``: eta_py, eta_px, eta_gy, eta_gx, F_py, F_px, F_gy, F_gx, F0, the mesh sign)."""
     epy, epx, egy, egx = c[0], c[1], c[2], c[3]
     fpy, fpx, fgy, fgx, f0, sm = c[4], c[5], c[6], c[7], c[8], c[9]
-    nl = X.shape[0] // 10
-    for l in range(nl):
+    for l in range(_lanes(X)):
         x1 = X[l]
         x2 = X[L8 + l]
         x3 = X[2 * L8 + l]
@@ -203,25 +203,14 @@ def _rhs(X, K, Q, F, fo, c):
 def _step(X, A, Q, F, c, k1, k2, k3, k4, xt):
     """One RK4 step of every lane with the stage forcing of F's slots 0, 1 (stages 2 and
     3) and 2, as :func:`gearmodel.model.ensemble._step`."""
-    nq = Q.shape[0] // NQ
     _rhs(X, k1, Q, F, 0, c)
-    for m in range(10):
-        for l in range(nq):
-            xt[m * L8 + l] = X[m * L8 + l] + (0.5 * A[A_H * L8 + l]) * k1[m * L8 + l]
+    _trial(xt, X, A, A_H, 0.5, k1)
     _rhs(xt, k2, Q, F, NF * L8, c)
-    for m in range(10):
-        for l in range(nq):
-            xt[m * L8 + l] = X[m * L8 + l] + (0.5 * A[A_H * L8 + l]) * k2[m * L8 + l]
+    _trial(xt, X, A, A_H, 0.5, k2)
     _rhs(xt, k3, Q, F, NF * L8, c)
-    for m in range(10):
-        for l in range(nq):
-            xt[m * L8 + l] = X[m * L8 + l] + A[A_H * L8 + l] * k3[m * L8 + l]
+    _trial(xt, X, A, A_H, 1.0, k3)
     _rhs(xt, k4, Q, F, 2 * NF * L8, c)
-    for m in range(10):
-        for l in range(nq):
-            q = m * L8 + l
-            h = A[A_H * L8 + l]
-            X[q] = X[q] + (h / 6.0) * (k1[q] + 2.0 * k2[q] + 2.0 * k3[q] + k4[q])
+    _update(X, A, A_H, k1, k2, k3, k4)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -243,6 +232,7 @@ def _segment(i_start, i_end, total, js, first, S, NZ, pk, c, kwa, kwp, bound, ou
     lanes stop at step ``total``. Resumable: the state stays in the buffers between
     calls."""
     prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
+    restrict_arrays()
     n_points = out.shape[1]
     for i in range(i_start, i_end):
         for l in range(L8):
@@ -278,6 +268,7 @@ def _benettin_segment(i_start, i_end, js, first, NZ, pk, c, kwa, kwp, bound, d0,
     the time of the completed intervals; NaN after a divergence of the fiducial).
     Resumable, as :func:`_segment`."""
     prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
+    restrict_arrays()
     e = d0 / math.sqrt(10.0)
     i_first = I[I_ACC * L8]
     for l in range(1, L8):

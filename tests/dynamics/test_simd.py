@@ -1,10 +1,13 @@
-"""Code-generation hints of the lane kernels: the vector-width attribute and aligned buffers."""
+"""Code-generation hints of the lane kernels: the vector-width attribute, the no-aliasing
+declaration and aligned buffers."""
+
+import re
 
 import numpy as np
 import pytest
 from numba import njit
 
-from gearmodel.dynamics import aligned_zeros, prefer_wide_vectors
+from gearmodel.dynamics import aligned_zeros, prefer_wide_vectors, restrict_arrays
 
 
 def test_the_attribute_lands_on_the_calling_function_only():
@@ -22,6 +25,33 @@ def test_the_attribute_lands_on_the_calling_function_only():
     ir_plain = next(iter(plain.inspect_llvm().values()))
     assert '"prefer-vector-width"="512"' in ir_wide
     assert "prefer-vector-width" not in ir_plain
+
+
+def test_restricted_arrays_are_noalias_and_their_loop_needs_no_overlap_check():
+    @njit(cache=False)
+    def axpy(a, x, y):
+        restrict_arrays()
+        for i in range(x.shape[0]):
+            y[i] += a * x[i]
+
+    @njit(cache=False)
+    def axpy_plain(a, x, y):
+        for i in range(x.shape[0]):
+            y[i] += a * x[i]
+
+    x, y, z = np.arange(100.0), np.ones(100), np.ones(100)
+    axpy(2.0, x, y)
+    axpy_plain(2.0, x, z)
+    assert np.array_equal(y, 1.0 + 2.0 * x) and np.array_equal(y, z)
+    ir = next(iter(axpy.inspect_llvm().values()))
+    ir_plain = next(iter(axpy_plain.inspect_llvm().values()))
+    # the data pointers (member 4 of numba's array) of both arrays, and nothing else
+    noalias = set(re.findall(r"ptr noalias[a-z() ]* %(arg\.[a-z]+\.\d+)", ir))
+    assert noalias == {"arg.x.4", "arg.y.4"}
+    assert not re.findall(r"ptr noalias[a-z() ]* %arg", ir_plain)
+    # without the declaration LLVM vectorises y += a x behind a run-time overlap test
+    assert "vector.memcheck" in ir_plain and "vector.memcheck" not in ir
+    assert "vector.body" in ir
 
 
 @pytest.mark.parametrize("dtype", [np.float64, np.int64])
