@@ -609,13 +609,9 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
-            if lanes is ensemble:
-                pts[blk], codes[blk], H[blk] = ensemble.section(
-                    p, omegas[blk], n_transient, n_points, h_max, x, p.bound)
-            else:
-                pts[blk], codes[blk], H[blk] = perturbed_lanes.section(
-                    p, omegas[blk], n_transient, n_points, h_max, x, p.bound,
-                    None if noises is None else noises[blk])
+            pts[blk], codes[blk], H[blk] = lanes.section(
+                p, omegas[blk], n_transient, n_points, h_max, x, p.bound,
+                None if noises is None else noises[blk])
 
         _by_blocks((n_transient + n_points) * _steps(p, omegas, h_max)[1], "bifurcation",
                    run_lanes, ENSEMBLE_BLOCK_FACTOR)
@@ -800,13 +796,9 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
-            if lanes is ensemble:
-                lam[blk], codes[blk] = ensemble.max_lyapunov(
-                    p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound)
-            else:
-                lam[blk], codes[blk] = perturbed_lanes.max_lyapunov(
-                    p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound,
-                    None if noises is None else noises[blk], renorm_periods)
+            lam[blk], codes[blk] = lanes.max_lyapunov(
+                p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound,
+                None if noises is None else noises[blk], renorm_periods)
 
         _by_blocks(2 * (n_transient + n_periods) * nper, "lyapunov", run_lanes,
                    ENSEMBLE_BLOCK_FACTOR)

@@ -687,7 +687,13 @@ def _states(x0, n):
     return np.ascontiguousarray(x)
 
 
-def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
+def _unperturbed(noises):
+    if noises is not None:
+        raise ValueError("noises must be None: the tabulated lanes run unperturbed models "
+                         "(gearmodel.model.perturbed_lanes runs the others)")
+
+
+def section(p, omegas, n_transient, n_points, h_max, x0, bound, noises=None, lanes=LANES):
     """Returns ``(points (n, n_points, 10), status codes (n,), h (n,))`` of the ensemble path.
 
     Fixed-step RK4 (Hairer, Nørsett & Wanner 1993, sect. II.1) on tabulated forcing, lanes
@@ -711,6 +717,9 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
         (a frequency may be repeated: many initial states at one omega, as for basins).
     bound : float
         Divergence bound on every ``|x_i|``, > 0.
+    noises : None
+        Accepted for the signature of :func:`gearmodel.model.perturbed_lanes.section`
+        (the tables run unperturbed models only): must be None.
     lanes : int, optional
         ``lanes <= LANES`` fills blocks only that far (to check that results do not depend
         on the block fill); default :data:`LANES`.
@@ -724,6 +733,7 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     h : numpy.ndarray, shape (n,)
         The step of each frequency.
     """
+    _unperturbed(noises)
     plan = Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
@@ -732,7 +742,8 @@ def section(p, omegas, n_transient, n_points, h_max, x0, bound, lanes=LANES):
     return out, status, plan.H
 
 
-def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=LANES):
+def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, noises=None,
+                 renorm_periods=1, lanes=LANES):
     """Returns ``(lam (n,), status codes (n,))`` of the ensemble path.
 
     Benettin et al. (1980), renormalising every mesh period, on the lanes of
@@ -757,6 +768,11 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=
         Initial separation of the companion, > 0.
     bound : float
         Divergence bound on every ``|x_i|``, > 0.
+    noises : None
+        Must be None, as for :func:`section`.
+    renorm_periods : int, optional
+        Mesh periods between renormalisations: must be 1 (the signature of
+        :func:`gearmodel.model.perturbed_lanes.max_lyapunov`, which runs the others).
     lanes : int, optional
         Frequencies per block, ``<= LANES`` (default :data:`LANES`), as for :func:`section`.
 
@@ -767,6 +783,10 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, lanes=
     status : numpy.ndarray, shape (n,), int64
         Status codes (keys of :data:`gearmodel.dynamics.STATUS_NAMES`).
     """
+    _unperturbed(noises)
+    if renorm_periods != 1:
+        raise ValueError(f"renorm_periods must be 1 on the tabulated lanes, got "
+                         f"{renorm_periods}")
     plan = Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
