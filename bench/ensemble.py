@@ -369,11 +369,44 @@ def time_ens_threads(cfg):
                 identical=identical, load=(load0, loadavg()))
 
 
+def time_pair(cfg):
+    """A chapter-9 map row's diagram and exponent curve (the fine grid's frequencies,
+    MapSettings' sweep lengths scaled by ``cfg["ens_pair_scale"]``) as two calls
+    (:func:`gearmodel.bifurcation`, :func:`gearmodel.lyapunov_curve`) and as one run of the
+    lanes (:func:`gearmodel.bifurcation_and_lyapunov`), alternating, 1 thread (CPU time);
+    returns dict(sizes, two, one, identical)."""
+    from gearmodel.services.maps import MapSettings
+    params = gm.GearParams.paper()
+    om = grid("fine")
+    s, k = MapSettings(), cfg["ens_pair_scale"]
+    sizes = (max(1, int(s.n_transient * k)), s.n_points, max(1, int(s.lyap_transient * k)),
+             max(1, int(s.lyap_periods * k)))
+    numba.set_num_threads(1)
+    try:
+        gm.bifurcation_and_lyapunov(params, om[:8], 1, 1, 1, 1, h_max=H_MAX)     # compile
+        two, one, identical = [], [], True
+        for _ in range(cfg["ens_pair_rounds"]):
+            (b, c), t2, _ = timed_cpu(lambda: (
+                gm.bifurcation(params, om, sizes[0], sizes[1], h_max=H_MAX),
+                gm.lyapunov_curve(params, om, sizes[2], sizes[3], h_max=H_MAX)))
+            (b1, c1), t1, _ = timed_cpu(lambda: gm.bifurcation_and_lyapunov(
+                params, om, *sizes, h_max=H_MAX))
+            two.append(t2)
+            one.append(t1)
+            identical &= bool(np.array_equal(b.points, b1.points, equal_nan=True)
+                              and np.array_equal(c.lam, c1.lam, equal_nan=True)
+                              and b.status == b1.status and c.status == c1.status)
+            log(f"  pair: two calls {t2:.2f} s, one run {t1:.2f} s")
+    finally:
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+    return dict(sizes=sizes, n=om.size, two=two, one=one, identical=identical)
+
+
 # ---------------------------------------------------------------------------------------
 # the part
 def measure(cfg, exe):
-    """Runs the ensemble part; returns dict(ens_exe, layout_bad, tp, chk, thr, diag, load0,
-    load1, elapsed)."""
+    """Runs the ensemble part; returns dict(ens_exe, layout_bad, tp, chk, thr, pair, diag,
+    load0, load1, elapsed)."""
     t0 = time.perf_counter()
     load0 = loadavg()
     log("ensemble: building bench/gear_ensemble.c ...")
@@ -389,12 +422,14 @@ def measure(cfg, exe):
     tp = time_ensemble(exe, ens_exe, variants, cfg)
     log("ensemble: thread scaling (1 vs 2 threads) ...")
     thr = time_ens_threads(cfg)
+    log("ensemble: a diagram and its exponents, two calls vs one run ...")
+    pair = time_pair(cfg)
     diag = None
     if cfg["ens_variant"]:
         log("ensemble: IR diagnostics of the block kernel ...")
         diag = llvm.ensemble_diagnostics(variants["nonrt"])
-    return dict(ens_exe=ens_exe, layout_bad=layout_bad, tp=tp, chk=chk, thr=thr, diag=diag,
-                load0=load0, load1=loadavg(), elapsed=time.perf_counter() - t0)
+    return dict(ens_exe=ens_exe, layout_bad=layout_bad, tp=tp, chk=chk, thr=thr, pair=pair,
+                diag=diag, load0=load0, load1=loadavg(), elapsed=time.perf_counter() - t0)
 
 
 def failures(res):
@@ -410,6 +445,8 @@ def failures(res):
         out.append("ensemble results depend on the block fill (lanes) or threads")
     if not res["thr"]["identical"]:
         out.append("ensemble sweep results depend on the thread count")
+    if not res["pair"]["identical"]:
+        out.append("gm.bifurcation_and_lyapunov differs from the two calls")
     for g, *_ in ENS_GRIDS:
         pl = res["tp"]["plans"][g]
         # the C equal-N grouping packs blocks differently from the numba plan (blocks of

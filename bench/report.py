@@ -549,6 +549,24 @@ def ensemble_why_slower(tp, diag):
     return out
 
 
+def ensemble_pair(pair):
+    """Returns the lines on a diagram and its exponent curve from one run of the lanes."""
+    ntr, npt, lt, lp = pair["sizes"]
+    two, one = np.median(pair["two"]), np.median(pair["one"])
+    return [
+        "### A diagram and its exponents from one run",
+        "",
+        f"A map row's sweeps on the fine grid ({pair['n']} frequencies, 1 thread, CPU time, "
+        f"median of {len(pair['two'])} alternating rounds): `gm.bifurcation(..., {ntr}, "
+        f"{npt})` then `gm.lyapunov_curve(..., {lt}, {lp})` take {two:.2f} s; "
+        f"`gm.bifurcation_and_lyapunov(..., {ntr}, {npt}, {lt}, {lp})`, whose exponent "
+        f"reuses the diagram's trajectory as its fiducial, {one:.2f} s "
+        f"(**{two / one:.2f}x**; {ntr + npt + lt + 2 * lp} against "
+        f"{max(ntr + npt, lt + lp) + lp} trajectory-periods per frequency, "
+        f"{(ntr + npt + lt + 2 * lp) / (max(ntr + npt, lt + lp) + lp):.2f}x). "
+        f"Results bitwise those of the two calls: **{pair['identical']}**."]
+
+
 def ensemble_part(env, cfg, quick, res):
     """Returns the ensemble part of RESULTS.md from ensemble.measure()'s results."""
     tp = res["tp"]
@@ -563,6 +581,7 @@ def ensemble_part(env, cfg, quick, res):
     if res["thr"] is not None:
         sections.append(ensemble_threads_text(cfg, tp, res["thr"]))
         sections.append(ensemble_threads_table(cfg, res["thr"]))
+    sections.append(ensemble_pair(res["pair"]))
     if res["diag"]:
         sections.append(ensemble_why_slower(tp, res["diag"]))
     sections.append([f"Time of the ensemble part: {res['elapsed']:.0f} s."])

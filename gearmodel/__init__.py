@@ -24,7 +24,8 @@ import importlib
 
 from . import dynamics
 from ._version import __version__
-from .api import (X10, Bifurcation, LyapunovCurve, bifurcation, contact_growth_rate,
+from .api import (X10, Bifurcation, LyapunovCurve, bifurcation,
+                  bifurcation_and_lyapunov, contact_growth_rate,
                   friction_trace, lyapunov_curve, lyapunov_spectrum, max_lyapunov,
                   poincare, portrait, regime, simulate, stiffness_trace)
 from .dynamics import Regime, classify, power_spectrum
@@ -32,7 +33,8 @@ from .model.gear import dead_zone, gear_jac, gear_rhs
 from .model import axis, layout
 from .model.params import PAPER_X0, GearParams
 from .orbits import (Basins, BranchEvent, Orbit, OrbitBranch, Rotation, basins, continuation,
-                     forcing_periods, periodic_orbit, rotation_number, sweep_carried)
+                     forcing_periods, periodic_orbit, rotation_number, rotation_numbers,
+                     sweep_carried)
 
 #: module names of the flat layout -> their module now (imported on first use)
 _MOVED = {"_validate": "dynamics.checks", "params": "model.params", "layout": "model.layout",
@@ -53,10 +55,11 @@ def __getattr__(name):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-__all__ = ["Basins", "Bifurcation", "BranchEvent", "GearParams", "LyapunovCurve", "Orbit",
-           "OrbitBranch", "PAPER_X0", "Regime", "Rotation", "X10", "__version__", "axis",
-           "basins", "bifurcation", "classify", "contact_growth_rate", "continuation",
-           "dead_zone", "dynamics", "forcing_periods", "friction_trace", "gear_jac",
-           "gear_rhs", "layout", "lyapunov_curve", "lyapunov_spectrum", "max_lyapunov",
-           "periodic_orbit", "poincare", "portrait", "power_spectrum", "regime",
-           "rotation_number", "simulate", "stiffness_trace", "sweep_carried"]
+__all__ = ["Basins", "Bifurcation", "BranchEvent", "GearParams", "LyapunovCurve",
+           "Orbit", "OrbitBranch", "PAPER_X0", "Regime", "Rotation", "X10",
+           "__version__", "axis", "basins", "bifurcation", "bifurcation_and_lyapunov",
+           "classify", "contact_growth_rate", "continuation", "dead_zone", "dynamics",
+           "forcing_periods", "friction_trace", "gear_jac", "gear_rhs", "layout",
+           "lyapunov_curve", "lyapunov_spectrum", "max_lyapunov", "periodic_orbit",
+           "poincare", "portrait", "power_spectrum", "regime", "rotation_number",
+           "rotation_numbers", "simulate", "stiffness_trace", "sweep_carried"]

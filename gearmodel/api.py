@@ -829,6 +829,106 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     return LyapunovCurve(omegas, lam, status, p.to_dict(), settings)
 
 
+def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=2000,
+                             lyap_periods=2000, *, h_max=0.05, seed=None, x0=None,
+                             renorm_periods=1, d0=1e-8, engine="auto"):
+    """Returns ``(Bifurcation, LyapunovCurve)``: :func:`bifurcation` and
+    :func:`lyapunov_curve` of the same frequencies, each equal to its own call.
+
+    Both start from ``x0`` with the same steps (and the same noise), so the exponent's
+    fiducial trajectory is the diagram's. On the tabulated lanes (an unperturbed model,
+    ``engine`` "auto" or "ensemble", ``renorm_periods`` 1) one run of the lanes gives
+    both (:func:`gearmodel.model.ensemble.diagram`: bitwise the two calls' results, in
+    ``max(n_transient + n_points, lyap_transient + lyap_periods) + lyap_periods`` mesh
+    periods per frequency instead of ``n_transient + n_points + lyap_transient +
+    2 lyap_periods``); any other sweep makes the two calls.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model (e.g. ``GearParams.paper()``).
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    n_transient : int
+        Mesh periods skipped before the first sample, >= 0.
+    n_points : int
+        Samples per frequency, >= 1.
+    lyap_transient : int, optional
+        Mesh periods before the exponent's companion starts, >= 0 (default 2000).
+    lyap_periods : int, optional
+        Mesh periods the exponent averages over, >= 1 (default 2000).
+    h_max : float, optional
+        Largest RK4 step, as for :func:`bifurcation` (default 0.05).
+    seed : None, int or numpy.random.SeedSequence, optional
+        Root of the perturbations, as for :func:`bifurcation` (both sweeps use it).
+    x0 : array_like, shape (10,), optional
+        Initial state of every frequency (default None: the paper's
+        :data:`gearmodel.model.params.PAPER_X0`).
+    renorm_periods : int, optional
+        Mesh periods between the exponent's renormalisations, >= 1 (default 1).
+    d0 : float, optional
+        Initial separation of the companion, > 0 (default 1e-8).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (:data:`ENGINES`; default "auto"), as for :func:`bifurcation`.
+
+    Returns
+    -------
+    Bifurcation
+        As :func:`bifurcation` returns it.
+    LyapunovCurve
+        As :func:`lyapunov_curve` returns it.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`bifurcation` and :func:`lyapunov_curve`.
+    KeyboardInterrupt
+        When :data:`STOP` is set (or Ctrl-C), at the end of the current block.
+    """
+    p = _params(p)
+    renorm_periods = v.integer("renorm_periods", renorm_periods, 1)
+    if p.perturbed or _lanes(p, engine, renorm_periods) is not ensemble:
+        # the fiducial would be shared too, but only the tabulated lanes run both at once
+        return (bifurcation(p, omegas, n_transient, n_points, h_max=h_max, seed=seed, x0=x0,
+                            engine=engine),
+                lyapunov_curve(p, omegas, lyap_transient, lyap_periods, h_max=h_max,
+                               seed=seed, x0=x0, renorm_periods=renorm_periods, d0=d0,
+                               engine=engine))
+    omegas = v.grid("omegas", omegas)
+    if np.any(omegas <= 0):
+        raise ValueError("omegas must be > 0")
+    n_transient = v.integer("n_transient", n_transient, 0)
+    n_points = v.integer("n_points", n_points, 1)
+    lyap_transient = v.integer("lyap_transient", lyap_transient, 0)
+    lyap_periods = v.integer("lyap_periods", lyap_periods, 1)
+    d0 = v.positive("d0", d0)
+    v.seed("seed", seed)
+    x = _x0(x0)
+    nper = _steps(p, omegas, h_max)[1]
+    n = omegas.size
+    pts = np.empty((n, n_points, x.size))
+    codes, H = np.empty(n, np.int64), np.empty(n)
+    lam, lam_codes = np.empty(n), np.empty(n, np.int64)
+
+    def run_lanes(blk):
+        # the lanes' results do not depend on which frequencies share a call (tested)
+        pts[blk], codes[blk], H[blk], lam[blk], lam_codes[blk] = ensemble.diagram(
+            p, omegas[blk], n_transient, n_points, lyap_transient, lyap_periods, h_max, x,
+            d0, p.bound)
+
+    periods = max(n_transient + n_points, lyap_transient + lyap_periods) + lyap_periods
+    _by_blocks(periods * nper, "diagram", run_lanes, ENSEMBLE_BLOCK_FACTOR)
+    bif = Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H, p.to_dict(),
+                      dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
+                           seed_entropy=None, engine="ensemble"))
+    curve = LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in lam_codes],
+                          p.to_dict(),
+                          dict(n_transient=lyap_transient, n_periods=lyap_periods,
+                               h_max=float(h_max), renorm_periods=1, seed_entropy=None,
+                               engine="ensemble"))
+    return bif, curve
+
+
 def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, x0=None,
                       renorm_periods=1):
     """Returns the ten Lyapunov exponents at ``omega`` (QR method on the variational

@@ -539,19 +539,22 @@ class Rotation:
 
 
 def rotation_number(p, omega, n_transient=3000, n_points=3000, h_max=0.05,
-                    components=(8, 9), x0=None, x_guess=None, forcing="exact"):
+                    components=(8, 9), x0=None, x_guess=None, forcing="exact",
+                    engine="auto"):
     """Returns a :class:`Rotation`: the rotation number per mesh period of the attractor
     reached from ``x0`` around the period-1 orbit at ``omega`` (on an invariant circle
     born at a Neimark-Sacker point, the fixed point inside it is unstable).
 
-    Method: the brute-force section points x_i (:func:`gearmodel.poincare`, after a
-    transient rounded up to a multiple of the forcing period) are computed first; the
-    period-1 orbit is shot (:func:`periodic_orbit`, ``forcing``) from their centroid
-    (or ``x_guess``), and its section points x*_j at the mesh periods j = 0 .. periods - 1
-    are integrated; the x_i turn around x*_(i mod periods); the mean angle increment
-    per mesh period in the ``components`` plane is :func:`rotation_of`. Just past the
-    Neimark-Sacker point at omega = 1.7966 (paper parameters) it equals the angle of the
-    critical multiplier per mesh period, 0.2645 turns (tests/test_orbits.py).
+    Method: the brute-force section points x_i (after a transient rounded up to a
+    multiple of the forcing period; on the ensemble lanes or the direct path,
+    ``engine``) are computed first; the period-1 orbit is shot (:func:`periodic_orbit`,
+    ``forcing``) from their centroid (or ``x_guess``), and its section points x*_j at the
+    mesh periods j = 0 .. periods - 1 are integrated; the x_i turn around
+    x*_(i mod periods); the mean angle increment per mesh period in the ``components``
+    plane is :func:`rotation_of`. Just past the Neimark-Sacker point at omega = 1.7966
+    (paper parameters) it equals the angle of the critical multiplier per mesh period,
+    0.2645 turns (tests/test_orbits.py). It is :func:`rotation_numbers` at one frequency
+    (bitwise the same result as within any batch).
 
     Parameters
     ----------
@@ -566,18 +569,101 @@ def rotation_number(p, omega, n_transient=3000, n_points=3000, h_max=0.05,
     x_guess : None or (10,) array_like, guess of the orbit (default the centroid of the
         section points).
     forcing : {"exact", "mesh"} (default "exact")
+    engine : {"auto", "ensemble", "direct"} (default "auto"), the brute-force run's
+        engine, as for :func:`gearmodel.bifurcation` ("auto": the tabulated lanes when
+        they run the model, else the direct path; "ensemble" refuses a model they
+        cannot run).
 
     Returns
     -------
     Rotation
     """
-    p = _model(p)
     omega = v.positive("omega", omega)
+    return rotation_numbers(p, [omega], n_transient, n_points, h_max, components,
+                            None if x0 is None else [x0], [x_guess], forcing, engine)[0]
+
+
+def rotation_numbers(p, omegas, n_transient=3000, n_points=3000, h_max=0.05,
+                     components=(8, 9), x0=None, x_guess=None, forcing="exact",
+                     engine="auto"):
+    """Returns a list of :class:`Rotation`, :func:`rotation_number` at each frequency of
+    ``omegas``, the brute-force runs of all of them advanced together on the ensemble
+    lanes (:func:`gearmodel.model.ensemble.section`, one initial state per lane; a
+    frequency's result does not depend on the others, bitwise) or one after another on
+    the direct path (``engine``). On the lanes the runs agree with the direct path to
+    rounding, which a chaotic run amplifies: its rotation number is then that of another
+    equally valid trajectory. The orbit shooting and its section points are per
+    frequency, as in :func:`rotation_number`.
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omegas : (n,) array_like
+        Mesh frequencies w_h*, finite and > 0 (any order, repeats allowed).
+    n_transient : int >= 0 (default 3000)
+        Mesh periods before the points, rounded up to a multiple of the forcing period.
+    n_points : int >= 2 (default 3000)
+        Section points per frequency.
+    h_max : float > 0 (default 0.05)
+        Largest RK4 step, at most the shortest mesh period.
+    components : pair of ints (default (8, 9))
+        The plane the angle is measured in.
+    x0 : None, (10,) or (n, 10) array_like
+        Initial state(s) of the brute-force runs (default the paper's for all).
+    x_guess : None or sequence of n (None or (10,) array_like)
+        Guess of each frequency's orbit (default: the centroid of its section points).
+    forcing : {"exact", "mesh"} (default "exact")
+        The orbit's period (:func:`periodic_orbit`).
+    engine : {"auto", "ensemble", "direct"} (default "auto")
+        The brute-force runs' engine, as for :func:`rotation_number`.
+
+    Returns
+    -------
+    list of Rotation
+        One per frequency, in the order of ``omegas``.
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of its range (naming it), ``x0`` or ``x_guess`` has the
+        wrong length, or ``engine`` is "ensemble" for a model the lanes cannot run.
+    """
+    p = _model(p)
+    om = np.atleast_1d(np.asarray(omegas, dtype=np.float64))
+    if om.ndim != 1 or om.size == 0 or not np.all(np.isfinite(om)) or np.any(om <= 0):
+        raise ValueError(f"omegas must be a non-empty 1-D array of finite numbers > 0, "
+                         f"got {omegas!r}")
     n_points = v.integer("n_points", n_points, 2)
     n_transient = v.integer("n_transient", n_transient, 0)
+    _n_steps(float(om.max()), h_max)
+    lanes = _engine(p, engine)
+    n = om.size
+    if x0 is None:
+        X0 = np.tile(PAPER_X0, (n, 1))
+    else:
+        X0 = np.asarray(x0, dtype=np.float64)
+        X0 = np.tile(X0, (n, 1)) if X0.ndim == 1 else X0
+        if X0.shape != (n, 10):
+            raise ValueError(f"x0 must have shape (10,) or ({n}, 10), got {X0.shape}")
+        X0 = np.stack([v.state("x0", x, 10) for x in X0])
+    guesses = [None] * n if x_guess is None else list(x_guess)
+    if len(guesses) != n:
+        raise ValueError(f"x_guess must hold {n} guesses (one per frequency), got "
+                         f"{len(guesses)}")
     Z = forcing_periods(p) if forcing == "exact" else 1
     n_tr = -(-n_transient // Z) * Z
-    pts = api.poincare(p, omega, n_tr, n_points, h_max=h_max, x0=x0)
+    if lanes:
+        pts, _, _ = ensemble.section(p, om, n_tr, n_points, h_max, X0, p.bound)
+    else:
+        pts = np.stack([api.poincare(p, w, n_tr, n_points, h_max=h_max, x0=x)
+                        for w, x in zip(om, X0)])
+    return [_rotation(p, float(w), pts[j], guesses[j], n_points, Z, h_max, components,
+                      forcing) for j, w in enumerate(om)]
+
+
+def _rotation(p, omega, pts, x_guess, n_points, Z, h_max, components, forcing):
+    """The :class:`Rotation` at ``omega`` from its brute-force section points ``pts``."""
     if x_guess is None and np.all(np.isfinite(pts)):
         # the centroid of an invariant circle lies near the fixed point inside it
         x_guess = pts[:(n_points // Z) * Z or n_points].mean(axis=0)

@@ -128,7 +128,11 @@ print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Bene
 # (`gearmodel.model.ensemble`) and evaluated per lane for the others: the perturbed ones,
 # with the direct path's noise, and the nearest-step sampling of chapter 6 and of some
 # readings of chapter 11 (`gearmodel.model.perturbed_lanes`). The direct path evaluates the forcing
-# at every RK4 stage, one frequency at a time. Both take the same steps and differ by
+# at every RK4 stage, one frequency at a time. A diagram and its exponent curve come from
+# one run of the lanes (`gm.bifurcation_and_lyapunov`): the exponent's fiducial trajectory
+# is the diagram's, so only Benettin's companion is extra, and both results are bitwise
+# those of the two separate sweeps (`tests/model/test_ensemble.py`). Both engines take the
+# same steps and differ by
 # rounding (the table's exact phase
 # $\pi q/N$ against the rounded $\omega\, i h$). On an attracting periodic orbit that
 # difference stays at rounding level. On a chaotic one it grows until the sampled points

@@ -30,8 +30,8 @@
 # attraction at one frequency between the folds (`gm.basins`) find the attractors that
 # coexist there, and every one of period $q > 1$ is continued as a period-$q$ branch;
 # sweeps that carry the state from one frequency to the next (`gm.sweep_carried`) show
-# the hysteresis; the rotation number (`gm.rotation_number`) measures how the points
-# turn on the torus. The paper's axis is $\omega = \omega_{ref}\,\omega_h^*$ with the
+# the hysteresis; the rotation number (`gm.rotation_numbers`: the runs of all the
+# frequencies together on the ensemble lanes) measures how the points turn on the torus. The paper's axis is $\omega = \omega_{ref}\,\omega_h^*$ with the
 # model's default $\omega_{ref}$ (`GearParams.omega_ref`).
 
 # %% tags=["parameters", "hide-input"]

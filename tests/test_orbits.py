@@ -196,3 +196,24 @@ def test_basins_find_the_coexisting_attractors_between_the_folds():
     # the ensemble lanes and the direct rows give the same labels
     direct = gm.basins(P, 1.7, (b.u, b.v), x0=lower.x, n_transient=3000, engine="direct")
     np.testing.assert_array_equal(direct.labels, b.labels)
+
+
+def test_rotation_numbers_in_a_batch_equal_each_alone_and_the_direct_path_closely():
+    # the brute-force runs share the lanes; a frequency's result does not depend on the
+    # batch (bitwise), and on the quasi-periodic circle the lanes agree with the direct
+    # path (rounding differences do not grow there)
+    w = [1.803, 1.80, 1.805]
+    guess = [gm.periodic_orbit(P, x).x for x in w]
+    kw = dict(n_transient=1000, n_points=400)
+    batch = gm.rotation_numbers(P, w, x_guess=guess, **kw)
+    alone = gm.rotation_number(P, w[1], x_guess=guess[1], **kw)
+    assert alone.status == "ok"
+    assert np.array_equal(batch[1].points, alone.points) and batch[1].rho == alone.rho
+    direct = gm.rotation_number(P, w[1], x_guess=guess[1], engine="direct", **kw)
+    assert np.max(np.abs(direct.points - alone.points)) < 1e-8
+    assert direct.rho == pytest.approx(alone.rho, abs=1e-9)
+    assert [r.omega for r in batch] == w
+    with pytest.raises(ValueError, match="x_guess"):
+        gm.rotation_numbers(P, w, x_guess=[None], **kw)
+    with pytest.raises(ValueError, match="omega"):
+        gm.rotation_number(P, -1.0)

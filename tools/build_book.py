@@ -34,12 +34,12 @@ ROOT = Path(__file__).resolve().parent.parent
 #: do not compute the same results at the same time (chapter 8's columns read chapter
 #: 10's branches and locking scan)
 AFTER = {"08_scorecard": "10_scenario"}
-#: the chapters that cost most from an empty results cache, most first (measured: 90, 80,
-#: 70, 60, 55 and 40 s on 2 cores), started first so that two at a time finish together;
-#: the others follow in name order. make nbval runs the notebooks in the same order
-#: (--print-order).
-FIRST = ("05_perturbation", "09_maps", "01_baseline", "10_scenario", "11_readings",
-         "03_coulomb")
+#: the chapters that cost most from an empty results cache, most first (measured
+#: 2026-12-21: 92, 87, 63, 59, 31, 16 and 16 s on 2 cores, two at a time), started first
+#: so that two at a time finish together; the others follow in name order. make nbval
+#: runs the notebooks in the same order (--print-order).
+FIRST = ("05_perturbation", "09_maps", "11_readings", "10_scenario", "07_verification",
+         "01_baseline", "04_smoothed")
 #: the chapters executed so far in this run (for the message after a Ctrl-C)
 DONE = []
 

@@ -398,6 +398,15 @@ class Inputs:
         self._settings = {"main": study.settings(quick), "tpass": study.settings(quick, "tpass")}
         self.ref, _ = study.fit_omega_ref(study.diagram("baseline", self._settings["main"]))
         self._diagrams = {}
+        # the section-3.4 results, computed once: the robustness table judges every
+        # claim again at 27 combinations of thresholds, and the direct-path section
+        # pairs of claim R1 alone took 15 s per chapter when recomputed each time
+        self._memo = {}
+
+    def _once(self, key, compute):
+        if key not in self._memo:
+            self._memo[key] = compute()
+        return self._memo[key]
 
     def diagram(self, case, kind="main"):
         """Returns the :class:`gearmodel.book.study.Diagram` of ``case`` on the fitted axis.
@@ -427,7 +436,7 @@ class Inputs:
         list of dict
         """
         from . import perturbation_study as ps
-        return ps.compare_sections(self.quick, self.ref)
+        return self._once("compare_sections", lambda: ps.compare_sections(self.quick, self.ref))
 
     def spectra(self):
         """Returns :func:`gearmodel.book.perturbation_study.spectra` (claim R2).
@@ -437,7 +446,7 @@ class Inputs:
         dict
         """
         from . import perturbation_study as ps
-        return ps.spectra(self.quick, self.ref)
+        return self._once("spectra", lambda: ps.spectra(self.quick, self.ref))
 
     def structure(self, case):
         """Returns :func:`gearmodel.book.perturbation_study.structure` of ``case`` (R3).
@@ -452,7 +461,7 @@ class Inputs:
         float
         """
         from . import perturbation_study as ps
-        return ps.structure(self.quick, case)
+        return self._once(("structure", case), lambda: ps.structure(self.quick, case))
 
 
 # 3.1 baseline ----------------------------------------------------------------------------

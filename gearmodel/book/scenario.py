@@ -103,7 +103,7 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     period > 1 found there is continued with its period ``s.span`` down and up; the
     carried sweeps (:func:`gearmodel.sweep_carried`) run over ``s.n_omega`` frequencies
     from the paper's initial state; the rotation numbers
-    (:func:`gearmodel.rotation_number`) at ``s.rotation_omegas``: the period-1 orbit
+    (:func:`gearmodel.rotation_numbers`) at ``s.rotation_omegas``: the period-1 orbit
     is shot from the branch's last pass through each frequency (:func:`last_pass`) and
     the run starts :data:`OFFSET` off it in delta (on the torus born at the
     Neimark-Sacker point, not on whatever the paper's initial state reaches); the same
@@ -143,7 +143,7 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
                               n_points=s.n_points)
     down = cache.sweep_carried(p, omegas, "down", n_transient=s.n_transient,
                                 n_points=s.n_points)
-    rot = tuple(_rotation(p, branch, w, s) for w in s.rotation_omegas)
+    rot = rotation_scan(p, branch, s.rotation_omegas, s)
     scan = rotation_scan(p, branch, lock_scan_omegas(branch, s), s)
     return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p, scan)
 
@@ -152,16 +152,21 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
 OFFSET = 1e-3
 
 
-def _rotation(p, branch, w, s):
-    """The rotation number at ``w`` from a state OFFSET off the period-1 orbit."""
-    o = cache.periodic_orbit(p, w, x_guess=last_pass(branch, w))
-    x0 = None
-    if o.converged:
-        x0 = o.x.copy()
-        x0[8] += OFFSET
-    return cache.rotation_number(p, w, n_transient=s.rotation_transient,
-                                  n_points=s.rotation_points,
-                                  x_guess=o.x if o.converged else None, x0=x0)
+def _rotations(p, branch, omegas, s):
+    """The rotation numbers at ``omegas``, each from a state OFFSET off the period-1
+    orbit shot from the branch's last pass (the brute-force runs together on lanes)."""
+    x0s, guesses = [], []
+    for w in omegas:
+        o = cache.periodic_orbit(p, w, x_guess=last_pass(branch, w))
+        x0 = None
+        if o.converged:
+            x0 = o.x.copy()
+            x0[8] += OFFSET
+        x0s.append(x0)
+        guesses.append(o.x if o.converged else None)
+    return cache.rotation_numbers(p, omegas, x0=x0s, x_guess=guesses,
+                                  n_transient=s.rotation_transient,
+                                  n_points=s.rotation_points)
 
 
 def last_pass(br, omega):
@@ -745,7 +750,8 @@ LOCK_TOL = 0.05
 def rotation_scan(p, branch, omegas, s):
     """Returns the :class:`gearmodel.orbits.Rotation` at each of ``omegas``, each run
     started :data:`OFFSET` off the period-1 orbit shot from the branch's last pass
-    (as the rotation numbers of :func:`compute`; cached).
+    (as the rotation numbers of :func:`compute`; cached), the brute-force runs of all
+    of them together on the ensemble lanes (:func:`gearmodel.rotation_numbers`).
 
     Parameters
     ----------
@@ -760,7 +766,7 @@ def rotation_scan(p, branch, omegas, s):
     -------
     tuple of Rotation
     """
-    return tuple(_rotation(p, branch, float(w), s) for w in omegas)
+    return tuple(_rotations(p, branch, [float(w) for w in omegas], s))
 
 
 def lock_scan_omegas(branch, s):

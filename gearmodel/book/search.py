@@ -338,9 +338,10 @@ class ReadingInputs:
         p = self.case_params(case)
         s = self._settings[kind]
         h = study.step(case, s, p)
-        bif = api.bifurcation(p, s.omegas, s.n_transient, s.n_points, h_max=h, x0=self.x0)
-        curve = api.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h_max=h,
-                                   x0=self.x0)
+        # one run of the lanes for both (the exponent's fiducial is the diagram's)
+        bif, curve = api.bifurcation_and_lyapunov(p, s.omegas, s.n_transient, s.n_points,
+                                                  s.lyap_transient, s.lyap_periods, h_max=h,
+                                                  x0=self.x0)
         regimes = bif.regimes(curve.lam, chaos_threshold=study.CHAOS_THRESHOLD)
         return study.Diagram(case, bif, curve, regimes, self.ref)
 
@@ -377,9 +378,9 @@ class CachedReadingInputs(ReadingInputs):
         p = self.case_params(case)
         s = self._settings[kind]
         h = study.step(case, s, p)
-        bif = cache.bifurcation(p, s.omegas, s.n_transient, s.n_points, h_max=h, x0=self.x0)
-        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods, h_max=h,
-                                     x0=self.x0)
+        bif, curve = cache.bifurcation_and_lyapunov(p, s.omegas, s.n_transient, s.n_points,
+                                                    s.lyap_transient, s.lyap_periods,
+                                                    h_max=h, x0=self.x0)
         regimes = bif.regimes(curve.lam, chaos_threshold=study.CHAOS_THRESHOLD)
         return study.Diagram(case, bif, curve, regimes, self.ref)
 
@@ -665,8 +666,7 @@ def _warm():
     readings start."""
     om = np.array([1.5, 2.0])
     for p in (GearParams.paper(), GearParams.paper(sampling="nearest")):
-        api.bifurcation(p, om, 2, 2)
-        api.lyapunov_curve(p, om, 1, 2)
+        api.bifurcation_and_lyapunov(p, om, 2, 2, 1, 2)
 
 
 def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=True,

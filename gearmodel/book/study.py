@@ -104,13 +104,17 @@ def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=Non
     h = step(case, s, p)
     ntr = s.n_transient if n_transient is None else n_transient
     seed = s.seed if p.perturbed else None
-    bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h_max=h, seed=seed, engine=engine)
     curve = None
     lam = None
     if lyapunov:
-        curve = cache.lyapunov_curve(p, s.omegas, s.lyap_transient, s.lyap_periods,
-                                     h_max=h, seed=seed, engine=engine)
+        # one run for both where the lanes allow (the exponent's fiducial is the diagram's)
+        bif, curve = cache.bifurcation_and_lyapunov(p, s.omegas, ntr, s.n_points,
+                                                    s.lyap_transient, s.lyap_periods,
+                                                    h_max=h, seed=seed, engine=engine)
         lam = curve.lam
+    else:
+        bif = cache.bifurcation(p, s.omegas, ntr, s.n_points, h_max=h, seed=seed,
+                                engine=engine)
     regimes = bif.regimes(lam, chaos_threshold=CHAOS_THRESHOLD)
     return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
 

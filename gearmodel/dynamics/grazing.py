@@ -8,11 +8,30 @@ branch, an extreme passes through 0, i.e. the orbit starts or stops touching the
 ch. 4).
 """
 
+import math
+
 import numpy as np
 
 from . import checks as a
 from .floquet import switching_surfaces
 from .integrate import BOUND, check_params, check_rhs, integrate
+
+
+def _stationary(a, b, c):
+    """Returns the real zeros of a s^2 + b s + c (a tuple, none for complex ones), by the
+    cancellation-free form of the quadratic formula (Press et al., *Numerical Recipes*,
+    sect. 5.6): q = -(b + sign(b) sqrt(b^2 - 4 a c)) / 2, s = q / a and c / q. Closed
+    form, not numpy.roots: a 2 x 2 eigenvalue problem per interval cost 70 us, most of a
+    grazing scan's time."""
+    if a == 0.0:
+        return (-c / b,) if b != 0.0 else ()
+    disc = b * b - 4.0 * a * c
+    if disc < 0.0:
+        return ()
+    q = -0.5 * (b + math.copysign(math.sqrt(disc), b))
+    if q == 0.0:                # b = 0 and c = 0: a double zero at s = 0
+        return (0.0,)
+    return (q / a, c / q)
 
 
 def _hermite_extreme(g0, g1, d0, d1, h, maximum):
@@ -21,14 +40,10 @@ def _hermite_extreme(g0, g1, d0, d1, h, maximum):
     # g(s) = g0 + d0 s + c2 s^2 + c3 s^3 on s in [0, h]
     c2 = (3.0 * (g1 - g0) / h - 2.0 * d0 - d1) / h
     c3 = (d0 + d1 - 2.0 * (g1 - g0) / h) / (h * h)
-    # zeros of g'(s) = d0 + 2 c2 s + 3 c3 s^2
-    roots = np.roots([3.0 * c3, 2.0 * c2, d0]) if c3 != 0.0 else (
-        np.array([-d0 / (2.0 * c2)]) if c2 != 0.0 else np.array([]))
     best = None
-    for s in roots:
-        if abs(s.imag) > 0.0 or not 0.0 < s.real < h:
+    for s in _stationary(3.0 * c3, 2.0 * c2, d0):
+        if not 0.0 < s < h:
             continue
-        s = s.real
         v = g0 + s * (d0 + s * (c2 + s * c3))
         if best is None or (v > best if maximum else v < best):
             best = v

@@ -505,11 +505,18 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
 # (see dynamics.threads.strided), which unlike numba's prange lets numba cache them on
 # disk, so a new process does not recompile them (25 s per process otherwise).
 @njit(cache=True, inline="always", error_model="numpy")
-def _finish(blocks, b, l, st, acc, lam, status_out):
+def _conclude(blocks, b, l, st, acc, lam, status_out):
+    """Writes lane l's exponent (NaN unless its fiducial stayed OK) and status, once per
+    frequency."""
     if _first(blocks, b, l):
         j = blocks[b, l]
         status_out[j] = st[l]
         lam[j] = acc[l] / acc[L8 + l] if st[l] == OK else np.nan
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _finish(blocks, b, l, st, acc, lam, status_out):
+    _conclude(blocks, b, l, st, acc, lam, status_out)
     st[l] = DONE
 
 
@@ -574,6 +581,92 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
 
 
 # as _section_blocks
+@njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
+def _diagram_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit,
+                    z1, z2, tpass, pk, X0, n_transient, n_points, e_transient, n_periods,
+                    d0, bound, out, status_s, lam, status_e, X, A, st, acc_s, k1, k2, k3,
+                    k4, xt, F, I, Y, acc, J):
+    """The samples of :func:`_section_blocks` and the exponents of
+    :func:`_benettin_blocks` from one fiducial trajectory per lane: the two kernels step
+    the fiducial alike (same step, forcing and divergence screen from the same state), so
+    each result is bitwise theirs. The section's schedule is kept in J (next sample step,
+    samples taken, done), the exponent's in I (I_NEXT, I_K) as there; ``st`` holds only
+    the fiducial's divergence status (each part reads it when it ends, as its own kernel
+    does); the companion is stepped only while an exponent is running."""
+    prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
+    restrict_arrays()
+    for b in range(first, blocks.shape[0], stride):
+        _block_setup(b, blocks, Ns, offs, W2s, Hs, c_p, X0, A, X, I, lit)
+        nu = _distinct(I)
+        st[:] = OK
+        acc[:] = 0.0
+        e = d0 / math.sqrt(10.0)
+        i_first = e_transient * I[I_N * L8]
+        s_total = 0
+        e_total = 0
+        for l in range(L8):
+            N = I[I_N * L8 + l]
+            i_first = min(i_first, e_transient * N)
+            s_total = max(s_total, (n_transient + n_points - 1) * N)
+            e_total = max(e_total, e_transient * N + max(1, n_periods * N))
+            I[I_NEXT * L8 + l] = e_transient * N
+            J[l] = n_transient * N
+            J[L8 + l] = 0
+            J[2 * L8 + l] = 0
+            J[3 * L8 + l] = 0
+        total = max(s_total, e_total)
+        for m in range(10 * L8):
+            Y[m] = X[m] + e
+        for i in range(total + 1):
+            for l in range(L8):
+                # the section's samples due after i steps (_section_blocks)
+                if J[2 * L8 + l] == 0 and i == J[l]:
+                    k = J[L8 + l]
+                    j = blocks[b, l]
+                    if _first(blocks, b, l) and st[l] == OK:
+                        for q in range(10):
+                            out[j, k, q] = X[q * L8 + l]
+                    J[L8 + l] = k + 1
+                    J[l] += I[I_N * L8 + l]
+                    if k + 1 == n_points:
+                        if _first(blocks, b, l):
+                            status_s[j] = st[l]
+                        J[2 * L8 + l] = 1
+                # the companion's start (_benettin_blocks)
+                if I[I_K * L8 + l] == 0 and i == I[I_NEXT * L8 + l]:
+                    for q in range(10):
+                        Y[q * L8 + l] = X[q * L8 + l] + e
+                    I[I_NEXT * L8 + l] += I[I_N * L8 + l]
+                    I[I_K * L8 + l] = 1
+            if i == total:
+                break
+            f0, f1, f2 = _schedule(F, I, rows, g1, g2, z1, z2, tpass, pk, i, A, nu)
+            for which in range(2 if i_first <= i < e_total else 1):
+                Z = X if which == 0 else Y
+                _step(Z, A, F, f0, f1, f2, c, k1, k2, k3, k4, xt)
+                if which == 0:
+                    _check(X, st, bound, acc_s)
+            _advance_phase(I, z1, z2)
+            if i >= e_total:
+                continue
+            for l in range(L8):
+                if (I[I_K * L8 + l] == 0 or i + 1 != I[I_NEXT * L8 + l]
+                        or J[3 * L8 + l] != 0):
+                    continue
+                _renormalise(X, Y, l, d0, e, acc)
+                N = I[I_N * L8 + l]
+                acc[L8 + l] += N * A[HR * L8 + l]
+                I[I_NEXT * L8 + l] += N
+                I[I_K * L8 + l] += 1
+                if I[I_K * L8 + l] > n_periods:
+                    _conclude(blocks, b, l, st, acc, lam, status_e)
+                    J[3 * L8 + l] = 1
+        for l in range(L8):
+            if J[3 * L8 + l] == 0:
+                _conclude(blocks, b, l, st, acc, lam, status_e)
+
+
+# as _section_blocks
 def _padded(n, dtype=np.float64):
     # 64-byte aligned (a 512-bit load that crosses a cache line costs two), 512 bytes of
     # padding at each end: no cache line shared with another thread's buffers (the
@@ -589,6 +682,12 @@ def _buffers():
     return (f(10 * L8), f(5 * L8), f(L8, np.int64), f(2 * L8), f(10 * L8), f(10 * L8),
             f(10 * L8), f(10 * L8), f(10 * L8), f(6 * NF * L8), f(NI * L8, np.int64),
             f(10 * L8), f(2 * L8))
+
+
+def _diagram_buffers():
+    """Returns :func:`_buffers` and the section schedule of :func:`_diagram_blocks` (next
+    sample step, samples taken, section done, exponent done: 4 LANES integers)."""
+    return _buffers() + (_padded(4 * L8, np.int64),)
 
 
 class Plan:
@@ -793,3 +892,66 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, noises
     strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(), _states(x0, omegas.size),
             n_transient, n_periods, d0, bound, lam, status, buffers=_buffers)
     return lam, status
+
+
+def diagram(p, omegas, n_transient, n_points, lyap_transient, lyap_periods, h_max, x0, d0,
+            bound, lanes=LANES):
+    """Returns ``(points, status, h, lam, lam_status)``: :func:`section` and
+    :func:`max_lyapunov` (renormalising every mesh period) from one run of the lanes.
+
+    The exponent's fiducial trajectory is the section's (the same initial state, steps and
+    forcing), so one fiducial serves both and each result is bitwise what its own
+    function returns (tested); only the companion is extra. A bifurcation diagram with
+    its exponent curve then costs ``max(n_transient + n_points, lyap_transient +
+    lyap_periods) + lyap_periods`` mesh periods per frequency instead of their sum plus
+    ``lyap_transient + 2 lyap_periods``. The arguments are validated by the caller
+    (:func:`gearmodel.bifurcation_and_lyapunov`).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model, one :func:`supported` accepts.
+    omegas : numpy.ndarray, shape (n,), float64
+        Mesh frequencies w_h*, > 0.
+    n_transient : int
+        Mesh periods before the first sample, >= 0.
+    n_points : int
+        Samples per frequency, >= 1.
+    lyap_transient : int
+        Mesh periods before the companion starts, >= 0.
+    lyap_periods : int
+        Mesh periods averaged over (one renormalisation each), >= 1.
+    h_max : float
+        Largest RK4 step, ``0 < h_max <= 2 pi / max(omegas)``.
+    x0 : array_like, shape (10,) or (n, 10)
+        Initial state(s), in backlash units, as for :func:`section`.
+    d0 : float
+        Initial separation of the companion, > 0.
+    bound : float
+        Divergence bound on every ``|x_i|``, > 0.
+    lanes : int, optional
+        Frequencies per block, ``<= LANES`` (default :data:`LANES`), as for :func:`section`.
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n, n_points, 10)
+        As :func:`section`.
+    status : numpy.ndarray, shape (n,), int64
+        The section's status codes, as :func:`section`.
+    h : numpy.ndarray, shape (n,)
+        The step of each frequency.
+    lam : numpy.ndarray, shape (n,)
+        As :func:`max_lyapunov`.
+    lam_status : numpy.ndarray, shape (n,), int64
+        The exponents' status codes, as :func:`max_lyapunov` (the fiducial may diverge
+        after the samples and before the exponent's end, or the other way round).
+    """
+    plan = Plan(p, omegas, h_max, lanes)
+    out = np.full((omegas.size, n_points, 10), np.nan)
+    status = np.zeros(omegas.size, dtype=np.int64)
+    lam = np.full(omegas.size, np.nan)
+    lam_status = np.zeros(omegas.size, dtype=np.int64)
+    strided(_diagram_blocks, plan.blocks.shape[0], *plan.args(), _states(x0, omegas.size),
+            n_transient, n_points, lyap_transient, lyap_periods, d0, bound, out, status,
+            lam, lam_status, buffers=_diagram_buffers)
+    return out, status, plan.H, lam, lam_status

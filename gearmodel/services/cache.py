@@ -1,8 +1,10 @@
-"""The public analyses, cached: :func:`bifurcation` and :func:`lyapunov_curve` return
-:func:`gearmodel.bifurcation` and :func:`gearmodel.lyapunov_curve` from the on-disk store
-(:mod:`gearmodel.services.store`) when an identical computation is stored; so do
-:func:`periodic_orbit`, :func:`continuation`, :func:`rotation_number`, :func:`basins` and
-:func:`sweep_carried` for those of :mod:`gearmodel.orbits`.
+"""The public analyses, cached: :func:`bifurcation`, :func:`lyapunov_curve` and
+:func:`bifurcation_and_lyapunov` return :func:`gearmodel.bifurcation`,
+:func:`gearmodel.lyapunov_curve` and :func:`gearmodel.bifurcation_and_lyapunov` from the
+on-disk store (:mod:`gearmodel.services.store`) when an identical computation is
+stored; so do :func:`periodic_orbit`, :func:`continuation`, :func:`rotation_number`,
+:func:`rotation_numbers`, :func:`basins` and :func:`sweep_carried` for those of
+:mod:`gearmodel.orbits`.
 
 The store's functions (:func:`directory`, :func:`clear`, :func:`lookup`, :func:`store`,
 :func:`code_version`) are re-exported here.
@@ -13,12 +15,14 @@ import json
 import numpy as np
 
 from .. import api
+from ..model.params import PAPER_X0
 from .. import orbits as _orbit_module
 from .store import clear, code_version, directory, files_version, lookup, store
 
-__all__ = ["basins", "bifurcation", "clear", "code_version", "continuation", "directory",
-           "files_version", "lookup", "lyapunov_curve", "periodic_orbit", "rotation_number",
-           "store", "sweep_carried"]
+__all__ = ["basins", "bifurcation", "bifurcation_and_lyapunov", "clear", "code_version",
+           "continuation", "directory", "files_version", "lookup", "lyapunov_curve",
+           "periodic_orbit", "rotation_number", "rotation_numbers", "store",
+           "sweep_carried"]
 
 
 def _cached(kind, p, omegas, settings, compute, arrays, rebuild):
@@ -85,15 +89,24 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
 
     if p.perturbed and seed is None:
         return compute()
-    return _cached(
-        "bifurcation", p, omegas,
-        _settings(seed, x0, n_transient=int(n_transient), n_points=int(n_points),
-                  h_max=float(h_max), engine=api.engine_used(p, engine)),
-        compute,
-        lambda b: dict(omega=b.omega, points=b.points, status=np.array(b.status), h=b.h,
-                       settings=np.array(json.dumps(b.settings))),
-        lambda z: api.Bifurcation(z["omega"], z["points"], list(z["status"]), z["h"],
-                                  p.to_dict(), json.loads(str(z["settings"]))))
+    return _cached("bifurcation", p, omegas,
+                   _bif_key(p, n_transient, n_points, h_max, seed, x0, engine), compute,
+                   _bif_arrays, lambda z: _bif_rebuild(p, z))
+
+
+def _bif_key(p, n_transient, n_points, h_max, seed, x0, engine):
+    return _settings(seed, x0, n_transient=int(n_transient), n_points=int(n_points),
+                     h_max=float(h_max), engine=api.engine_used(p, engine))
+
+
+def _bif_arrays(b):
+    return dict(omega=b.omega, points=b.points, status=np.array(b.status), h=b.h,
+                settings=np.array(json.dumps(b.settings)))
+
+
+def _bif_rebuild(p, z):
+    return api.Bifurcation(z["omega"], z["points"], list(z["status"]), z["h"], p.to_dict(),
+                           json.loads(str(z["settings"])))
 
 
 def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
@@ -144,16 +157,98 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
 
     if p.perturbed and seed is None:
         return compute()
-    return _cached(
-        "lyapunov_curve", p, omegas,
-        _settings(seed, x0, n_transient=int(n_transient), n_periods=int(n_periods),
-                  h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0),
-                  engine=api.engine_used(p, engine, renorm_periods)),
-        compute,
-        lambda c: dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
-                       settings=np.array(json.dumps(c.settings))),
-        lambda z: api.LyapunovCurve(z["omega"], z["lam"], list(z["status"]), p.to_dict(),
-                                    json.loads(str(z["settings"]))))
+    return _cached("lyapunov_curve", p, omegas,
+                   _curve_key(p, n_transient, n_periods, h_max, seed, x0, renorm_periods,
+                              d0, engine),
+                   compute, _curve_arrays, lambda z: _curve_rebuild(p, z))
+
+
+def _curve_key(p, n_transient, n_periods, h_max, seed, x0, renorm_periods, d0, engine):
+    return _settings(seed, x0, n_transient=int(n_transient), n_periods=int(n_periods),
+                     h_max=float(h_max), renorm_periods=int(renorm_periods), d0=float(d0),
+                     engine=api.engine_used(p, engine, renorm_periods))
+
+
+def _curve_arrays(c):
+    return dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
+                settings=np.array(json.dumps(c.settings)))
+
+
+def _curve_rebuild(p, z):
+    return api.LyapunovCurve(z["omega"], z["lam"], list(z["status"]), p.to_dict(),
+                             json.loads(str(z["settings"])))
+
+
+def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=2000,
+                             lyap_periods=2000, *, h_max=0.05, seed=None, x0=None,
+                             renorm_periods=1, d0=1e-8, engine="auto"):
+    """Returns :func:`gearmodel.bifurcation_and_lyapunov` (same arguments): the pair
+    :func:`bifurcation`, :func:`lyapunov_curve`, stored under their own entries.
+
+    When neither is stored both come from one run of the lanes (the function's shared
+    fiducial trajectory); when one is, only the other is computed. Either way a later
+    :func:`bifurcation` or :func:`lyapunov_curve` of the same arguments is a hit.
+
+    Parameters
+    ----------
+    p : GearParams
+        The model.
+    omegas : array_like, shape (n,)
+        Mesh frequencies w_h* (dimensionless), strictly increasing and > 0.
+    n_transient : int
+        Mesh periods before the first sample, >= 0.
+    n_points : int
+        Samples per frequency, >= 1.
+    lyap_transient : int, optional
+        Mesh periods before the companion starts, >= 0 (default 2000).
+    lyap_periods : int, optional
+        Mesh periods the exponent averages over, >= 1 (default 2000).
+    h_max : float, optional
+        Largest RK4 step in dimensionless time (default 0.05).
+    seed : None or int, optional
+        Root of the perturbations, as for :func:`bifurcation` (None: a perturbed model is
+        computed every time, uncached).
+    x0 : array_like, shape (10,), optional
+        Initial state in backlash units (default None: the paper's).
+    renorm_periods : int, optional
+        Mesh periods between renormalisations, >= 1 (default 1).
+    d0 : float, optional
+        Initial separation of Benettin's companion, > 0 (default 1e-8).
+    engine : {"direct", "ensemble", "auto"}, optional
+        The sweep engine (default "auto"); entries keyed by the engine used.
+
+    Returns
+    -------
+    gearmodel.api.Bifurcation
+    gearmodel.api.LyapunovCurve
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`gearmodel.bifurcation_and_lyapunov` (and
+        :func:`gearmodel.services.store.lookup`).
+    """
+    both = dict(h_max=h_max, seed=seed, x0=x0, engine=engine)
+    one = dict(both, renorm_periods=renorm_periods, d0=d0)
+    if p.perturbed and seed is None:
+        return api.bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient,
+                                            lyap_periods, **one)
+    kb = _bif_key(p, n_transient, n_points, h_max, seed, x0, engine)
+    kc = _curve_key(p, lyap_transient, lyap_periods, h_max, seed, x0, renorm_periods, d0,
+                    engine)
+    hb, hc = lookup("bifurcation", p, omegas, kb), lookup("lyapunov_curve", p, omegas, kc)
+    if hb is not None or hc is not None:
+        # one is stored: the other alone (its own cached function stores it)
+        bif = _bif_rebuild(p, hb) if hb is not None else \
+            bifurcation(p, omegas, n_transient, n_points, **both)
+        curve = _curve_rebuild(p, hc) if hc is not None else \
+            lyapunov_curve(p, omegas, lyap_transient, lyap_periods, **one)
+        return bif, curve
+    bif, curve = api.bifurcation_and_lyapunov(p, omegas, n_transient, n_points,
+                                              lyap_transient, lyap_periods, **one)
+    store("bifurcation", p, omegas, kb, _bif_arrays(bif))
+    store("lyapunov_curve", p, omegas, kc, _curve_arrays(curve))
+    return bif, curve
 
 
 # --------------------------------------------------------------------------------------
@@ -301,14 +396,18 @@ def _sweep_rebuild(z, meta):
 def _cached_orbit(kind, p, grid, settings, compute, pack, rebuild):
     """:func:`_cached` for the results of :mod:`gearmodel.orbits`: ``pack(result)``
     gives (arrays, meta), ``rebuild(arrays, meta)`` the result."""
-    settings = dict(_jsonable(settings), orbits=files_version(*ORBIT_SOURCES))
+    return _cached(kind, p, np.asarray(grid, dtype=np.float64).ravel(),
+                   _orbit_key(settings), compute, lambda r: _orbit_entry(pack, r),
+                   lambda z: rebuild(z, json.loads(str(z["meta"]))))
 
-    def arrays(result):
-        arr, meta = pack(result)
-        return dict(arr, meta=np.array(json.dumps(meta)))
 
-    return _cached(kind, p, np.asarray(grid, dtype=np.float64).ravel(), settings,
-                   compute, arrays, lambda z: rebuild(z, json.loads(str(z["meta"]))))
+def _orbit_key(settings):
+    return dict(_jsonable(settings), orbits=files_version(*ORBIT_SOURCES))
+
+
+def _orbit_entry(pack, result):
+    arr, meta = pack(result)
+    return dict(arr, meta=np.array(json.dumps(meta)))
 
 
 def periodic_orbit(p, omega, k=1, x_guess=None, **kw):
@@ -395,6 +494,61 @@ def rotation_number(p, omega, **kw):
     return _cached_orbit("rotation_number", p, [omega], kw,
                          lambda: o.rotation_number(p, omega, **kw),
                          _rotation_arrays, _rotation_rebuild)
+
+
+def rotation_numbers(p, omegas, x0=None, x_guess=None, **kw):
+    """Returns :func:`gearmodel.orbits.rotation_numbers` (same arguments), each
+    frequency's :class:`gearmodel.orbits.Rotation` from the cache when stored, the others
+    computed together (one run of the lanes) and stored: under the entry of
+    :func:`rotation_number` with the frequency's own ``x0`` and ``x_guess``, so either
+    function finds what the other stored.
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    omegas : (n,) array_like
+        Mesh frequencies w_h*.
+    x0 : None or sequence of n (None or (10,) array_like)
+        Each frequency's initial state (None: the paper's), keyed per frequency.
+    x_guess : None or sequence of n (None or (10,) array_like)
+        Each frequency's orbit guess (None: the centroid of its points).
+    **kw
+        The other keywords of :func:`gearmodel.orbits.rotation_numbers` (``n_transient``,
+        ``n_points``, ``engine`` ...), keyed as given.
+
+    Returns
+    -------
+    list of gearmodel.orbits.Rotation
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`gearmodel.orbits.rotation_numbers`.
+    """
+    o = _orbits()
+    om = np.atleast_1d(np.asarray(omegas, dtype=np.float64))
+    x0s = [None] * om.size if x0 is None else list(x0)
+    guesses = [None] * om.size if x_guess is None else list(x_guess)
+    if len(x0s) != om.size or len(guesses) != om.size:
+        raise ValueError(f"x0 and x_guess must hold one entry per frequency ({om.size})")
+    keys = [_orbit_key(dict(kw, x0=x, x_guess=g)) for x, g in zip(x0s, guesses)]
+    out = []
+    for w, key in zip(om, keys):
+        hit = lookup("rotation_number", p, np.array([w]), key)
+        out.append(None if hit is None else
+                   _rotation_rebuild(hit, json.loads(str(hit["meta"]))))
+    todo = [j for j, r in enumerate(out) if r is None]
+    if todo:
+        X0 = np.array([PAPER_X0 if x0s[j] is None else x0s[j] for j in todo],
+                      dtype=np.float64)
+        new = o.rotation_numbers(p, om[todo], x0=X0, x_guess=[guesses[j] for j in todo],
+                                 **kw)
+        for j, r in zip(todo, new):
+            store("rotation_number", p, np.array([om[j]]), keys[j],
+                  _orbit_entry(_rotation_arrays, r))
+            out[j] = r
+    return out
 
 
 def basins(p, omega, grid, **kw):

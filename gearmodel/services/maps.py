@@ -215,10 +215,10 @@ def compute_row(p, omegas, s):
     TypeError, ValueError
         As :func:`gearmodel.bifurcation` and :func:`gearmodel.lyapunov_curve`.
     """
-    bif = api.bifurcation(p, omegas, s.n_transient, s.n_points, h_max=s.h_max, seed=s.seed,
-                          engine=s.engine)
-    curve = api.lyapunov_curve(p, omegas, s.lyap_transient, s.lyap_periods, h_max=s.h_max,
-                               seed=s.seed, engine=s.engine)
+    # one run of the lanes for both (gearmodel.bifurcation_and_lyapunov)
+    bif, curve = api.bifurcation_and_lyapunov(p, omegas, s.n_transient, s.n_points,
+                                              s.lyap_transient, s.lyap_periods,
+                                              h_max=s.h_max, seed=s.seed, engine=s.engine)
     regs = bif.regimes(curve.lam, chaos_threshold=s.chaos_threshold)
     code = np.array([REGIMES.index(r.label) for r in regs], dtype=np.int8)
     lam = np.where(code == DIVERGED, np.nan, curve.lam)

@@ -277,3 +277,19 @@ def test_structure_thresholds():
     for sd, expected in ((0.25, R), (0.2499, Q), (0.125, Q), (0.1249, N)):
         assert verdict("R3", structure={"sigmaF_0.01": 0.0,
                                         "sigmaF_0.12": sd}).verdict == expected
+
+
+def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
+    # the robustness table judges R1-R3 at 27 combinations of thresholds: the inputs
+    # serve the same results again instead of recomputing them
+    from gearmodel.book import perturbation_study as ps
+    calls = []
+    monkeypatch.setattr(ps, "compare_sections", lambda q, r: calls.append("c") or [1])
+    monkeypatch.setattr(ps, "spectra", lambda q, r: calls.append("s") or {"a": 1})
+    monkeypatch.setattr(ps, "structure", lambda q, case: calls.append(case) or 0.5)
+    inp = claims.Inputs.__new__(claims.Inputs)         # no diagrams needed
+    inp.quick, inp.ref, inp._memo = True, 97.43, {}
+    for _ in range(3):
+        assert inp.compare_sections() == [1] and inp.spectra() == {"a": 1}
+        assert inp.structure("sigmaF_0.01") == inp.structure("sigmaF_0.12") == 0.5
+    assert sorted(calls) == ["c", "s", "sigmaF_0.01", "sigmaF_0.12"]

@@ -283,3 +283,18 @@ def test_continuation_locates_the_grazing_of_a_growing_orbit():
     assert br.extremes.shape == (br.values.size, 2, 2)
     assert np.all(np.diff(br.extremes[:, 0, 1]) > 0)
     assert np.all(br.extremes[:, 1, 0] > 0)
+
+
+def test_the_stationary_points_are_the_real_zeros_of_the_quadratic():
+    from gearmodel.dynamics.grazing import _stationary
+    rng = np.random.default_rng(5)
+    for a, b, c in rng.normal(size=(200, 3)) * np.array([1.0, 1.0, 1e-3]):
+        want = np.roots([a, b, c])
+        got = _stationary(a, b, c)
+        if np.iscomplexobj(want) and np.any(want.imag != 0):
+            assert got == ()
+        else:
+            np.testing.assert_allclose(sorted(got), sorted(want.real), rtol=1e-12,
+                                       atol=0)
+    assert _stationary(0.0, 2.0, -1.0) == (0.5,) and _stationary(0.0, 0.0, 1.0) == ()
+    assert _stationary(1.0, 0.0, 0.0) == (0.0,)

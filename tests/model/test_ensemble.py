@@ -192,3 +192,59 @@ def test_a_block_of_one_n_equals_a_mixed_block_bitwise(p):
     lam_m = ensemble.max_lyapunov(p, om, 5, 6, h, gm.PAPER_X0, 1e-8, 1e6)[0]
     lam_a = ensemble.max_lyapunov(p, om, 5, 6, h, gm.PAPER_X0, 1e-8, 1e6, lanes=1)[0]
     assert np.array_equal(lam_m, lam_a)
+
+
+LIT = P.replace(mesh_sign="literal", eccentric="literal")      # diverges on OMS
+
+
+@pytest.mark.parametrize("p, sweep, lanes", [
+    (P, (300, 20, 100, 150), 8),            # the exponent ends before the samples
+    (P, (20, 5, 30, 40), 3),                # ... after them; blocks filled to 3 lanes
+    (LIT, (200, 4, 10, 20), 8),             # diverges after the exponent, before the samples
+    (LIT, (5, 3, 100, 150), 8),             # ... after the samples, before the exponent ends
+    (P.replace(friction="coulomb", t_pass=0.054), (10, 3, 5, 6), 8)],
+    ids=["exponent_first", "samples_first_3_lanes", "lit_samples_fail",
+         "lit_exponent_fails", "coulomb_t"])
+def test_one_run_gives_the_section_and_the_exponents_bitwise(p, sweep, lanes):
+    ntr, npt, lt, lp = sweep
+    h = 0.005 if p.t_pass else 0.05
+    pts, st, H = ensemble.section(p, OMS, ntr, npt, h, gm.PAPER_X0, p.bound, lanes=lanes)
+    lam, lst = ensemble.max_lyapunov(p, OMS, lt, lp, h, gm.PAPER_X0, 1e-8, p.bound,
+                                     lanes=lanes)
+    got = ensemble.diagram(p, OMS, ntr, npt, lt, lp, h, gm.PAPER_X0, 1e-8, p.bound,
+                           lanes=lanes)
+    for a, b in zip((pts, st, H, lam, lst), got):
+        assert np.array_equal(a, b, equal_nan=True)
+    if p is LIT:
+        # the case the parametrisation is for: one part fails where the other does not
+        assert np.any((st != 0) != (lst != 0))
+
+
+@pytest.mark.parametrize("p", [P, gm.GearParams.paper_perturbed()], ids=["tables", "perturbed"])
+def test_bifurcation_and_lyapunov_equals_the_two_calls(p):
+    om = OMS[::4]
+    bif, curve = gm.bifurcation_and_lyapunov(p, om, 30, 4, 20, 25, seed=3)
+    b = gm.bifurcation(p, om, 30, 4, seed=3)
+    c = gm.lyapunov_curve(p, om, 20, 25, seed=3)
+    assert np.array_equal(bif.points, b.points) and bif.status == b.status
+    assert np.array_equal(bif.h, b.h) and bif.settings == b.settings
+    assert np.array_equal(curve.lam, c.lam) and curve.status == c.status
+    assert curve.settings == c.settings
+    with pytest.raises(ValueError, match="lyap_periods"):
+        gm.bifurcation_and_lyapunov(P, om, 30, 4, 20, 0)
+
+
+def test_the_cached_pair_fills_both_entries(tmp_path, monkeypatch):
+    from gearmodel.services import cache
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
+    om = OMS[:6]
+    bif, curve = cache.bifurcation_and_lyapunov(P, om, 10, 3, 5, 8)
+    assert len(list(tmp_path.glob("*.npz"))) == 2
+    b = cache.bifurcation(P, om, 10, 3)                              # hits
+    c = cache.lyapunov_curve(P, om, 5, 8)
+    assert len(list(tmp_path.glob("*.npz"))) == 2
+    assert np.array_equal(b.points, bif.points) and np.array_equal(c.lam, curve.lam)
+    # one stored, the other computed alone and stored
+    b2, c2 = cache.bifurcation_and_lyapunov(P, om, 10, 3, 6, 8)
+    assert len(list(tmp_path.glob("*.npz"))) == 3 and np.array_equal(b2.points, b.points)
+    assert np.array_equal(c2.lam, gm.lyapunov_curve(P, om, 6, 8).lam)

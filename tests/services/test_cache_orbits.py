@@ -88,3 +88,16 @@ def test_rotation_basins_orbit_and_sweep_round_trip(_tmp_cache, monkeypatch):
         _same(f(), a)
     assert first[0].orbit.multipliers.dtype == complex
     assert isinstance(first[1].attractors, tuple) and first[1].components == (8, 9)
+
+
+def test_rotation_numbers_share_the_entries_of_rotation_number(_tmp_cache, monkeypatch):
+    kw = dict(n_transient=60, n_points=60)
+    x0 = gm.PAPER_X0.copy()
+    one = cache.rotation_number(P, 1.81, x0=x0, x_guess=None, **kw)
+    n = len(list(_tmp_cache.glob("*.npz")))
+    both = cache.rotation_numbers(P, [1.80, 1.81], x0=[None, x0], x_guess=[None, None],
+                                  **kw)
+    assert len(list(_tmp_cache.glob("*.npz"))) == n + 1       # 1.81 was a hit
+    _same(both[1], one)
+    _no_compute(monkeypatch, "rotation_number")
+    _same(cache.rotation_number(P, 1.80, x0=None, x_guess=None, **kw), both[0])
