@@ -3,9 +3,9 @@
 #   make book QUICK=1   the same at reduced resolution, into _build/quick (book/ untouched)
 #   make book FORCE=1   execute every chapter even when its executed notebook is up to date
 #   make book JOBS=1    one chapter at a time (default: two at once on two cores or more)
-#   make test        venv + architecture contracts (lint-imports) + unit tests (JOBS
-#                    workers) + nbval on book/*.ipynb + sources/outputs drift check +
-#                    the browser tests
+#   make test        venv + architecture contracts (lint-imports) + the kernels compiled
+#                    once (tools/warm_kernels.py) + unit tests (JOBS workers) + nbval on
+#                    book/*.ipynb + sources/outputs drift check + the browser tests
 #   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
 #   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
@@ -42,8 +42,11 @@ lint: venv
 	$(VENV)/bin/lint-imports
 
 # the unit tests on JOBS workers (pytest-xdist): the tests are independent, and the
-# results cache and numba's disk cache, shared by the workers, take concurrent writers
+# results cache and numba's disk cache, shared by the workers, take concurrent writers;
+# the package's kernels are compiled first, once, JOBS processes at once
+# (tools/warm_kernels.py: otherwise each worker compiled them all)
 unit: venv
+	$(PY) tools/warm_kernels.py --jobs $(JOBS)
 	$(PY) -m pytest -q tests --ignore=tests/browser $(if $(filter-out 1,$(JOBS)),-n $(JOBS),)
 
 # one notebook per worker (--dist loadscope keeps a notebook's cells in order, in one kernel)
