@@ -383,7 +383,10 @@ def time_pair(cfg):
              max(1, int(s.lyap_periods * k)))
     numba.set_num_threads(1)
     try:
-        gm.bifurcation_and_lyapunov(params, om[:8], 1, 1, 1, 1, h_max=H_MAX)     # compile
+        # compile (or load) all three kernels before timing
+        gm.bifurcation_and_lyapunov(params, om[:8], 1, 1, 1, 1, h_max=H_MAX)
+        gm.bifurcation(params, om[:8], 1, 1, h_max=H_MAX)
+        gm.lyapunov_curve(params, om[:8], 1, 1, h_max=H_MAX)
         two, one, identical = [], [], True
         for _ in range(cfg["ens_pair_rounds"]):
             (b, c), t2, _ = timed_cpu(lambda: (
