@@ -17,7 +17,6 @@ import argparse
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 
 
@@ -53,11 +52,14 @@ GROUPS = (_per_lane_forcing, _the_rest)
 def _run(i):
     t = time.perf_counter()
     GROUPS[i]()
-    return GROUPS[i].__name__.strip("_"), time.perf_counter() - t
+    name = GROUPS[i].__name__.strip("_").replace("_", " ")
+    print(f"  compiled: {name:20s} {time.perf_counter() - t:5.0f} s", flush=True)
 
 
 def main(argv=None):
-    """Compiles every group of :data:`GROUPS`, ``--jobs`` at a time; returns 0."""
+    """Compiles every group of :data:`GROUPS`, ``--jobs`` processes at once; returns 0, or
+    130 after Ctrl-C (the processes are stopped at once: a compilation in LLVM does not
+    see the interrupt)."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="processes at once (default: 2, or 1 on a one-core machine)")
@@ -65,10 +67,33 @@ def main(argv=None):
     if args.jobs < 1:
         ap.error(f"--jobs must be >= 1, got {args.jobs}")
     t = time.perf_counter()
+    # a process stopped by Ctrl-C leaves its semaphores to multiprocessing's resource
+    # tracker, which warns about them at exit: not news after an interrupt
+    os.environ.setdefault("PYTHONWARNINGS", "ignore:resource_tracker:UserWarning")
     # spawned processes: numba's threads are not inherited half-initialised by a fork
-    with ProcessPoolExecutor(args.jobs, mp_context=get_context("spawn")) as pool:
-        for name, sec in pool.map(_run, range(len(GROUPS))):
-            print(f"  compiled: {name.replace('_', ' '):20s} {sec:5.0f} s")
+    ctx = get_context("spawn")
+    todo, running = list(range(len(GROUPS))), []
+    try:
+        while todo or running:
+            while todo and len(running) < args.jobs:
+                proc = ctx.Process(target=_run, args=(todo.pop(0),))
+                proc.start()
+                running.append(proc)
+            running[0].join()
+            done = [p for p in running if not p.is_alive()]
+            for p in done:
+                if p.exitcode != 0:
+                    raise SystemExit(f"warm_kernels: a compilation failed (exit code "
+                                     f"{p.exitcode})")
+            running = [p for p in running if p.is_alive()]
+    except KeyboardInterrupt:
+        for p in running:
+            p.terminate()
+        for p in running:
+            p.join()
+        print("warm_kernels: interrupted; the kernels compiled so far are cached",
+              file=sys.stderr)
+        return 130
     print(f"numba kernels in {os.environ.get('NUMBA_CACHE_DIR', 'numba default cache')}: "
           f"{time.perf_counter() - t:.0f} s")
     return 0
