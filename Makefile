@@ -49,10 +49,13 @@ unit: venv
 	$(PY) tools/warm_kernels.py --jobs $(JOBS)
 	$(PY) -m pytest -q tests --ignore=tests/browser $(if $(filter-out 1,$(JOBS)),-n $(JOBS),)
 
-# one notebook per worker (--dist loadscope keeps a notebook's cells in order, in one kernel)
+# one notebook per worker (--dist loadscope keeps a notebook's cells in order, in one
+# kernel), handed out in NB_ORDER: without --no-loadscope-reorder pytest-xdist (>= 3.5)
+# hands out the notebooks with the most cells first, and the two costliest came last
 nbval: venv
 	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
-	    --nbval-cell-timeout=3000 $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadscope,) \
+	    --nbval-cell-timeout=3000 \
+	    $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadscope --no-loadscope-reorder,) \
 	    $(NB_ORDER)
 
 # the HTML is built from the committed book/*.ipynb with warnings as errors (-W); Chromium
