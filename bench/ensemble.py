@@ -333,6 +333,35 @@ def thread_sweeps(cfg, params, om):
     return kinds
 
 
+class KernelClock:
+    """Wall time spent inside the threaded block kernels of the lanes while active: wraps
+    ``strided`` in gearmodel.model.ensemble (``with KernelClock() as k: ...``, then
+    ``k.threaded``). A call over one block runs on the calling thread: it is serial work
+    and not counted. The rest of a sweep's wall time (validation, the plan and forcing
+    tables, the lone first row of the API's first block, result objects) is its serial
+    part."""
+
+    def __init__(self):
+        self.threaded = 0.0
+
+    def __enter__(self):
+        self._orig = gm_ensemble.strided
+
+        def timed(kernel, n, *args, **kw):
+            t0 = time.perf_counter()
+            try:
+                return self._orig(kernel, n, *args, **kw)
+            finally:
+                if n > 1:
+                    self.threaded += time.perf_counter() - t0
+
+        gm_ensemble.strided = timed
+        return self
+
+    def __exit__(self, *exc):
+        gm_ensemble.strided = self._orig
+
+
 def time_ens_threads(cfg):
     """1 vs 2 threads of the ensemble sweeps on the fine grid (wall time); returns dict."""
     params = gm.GearParams.paper()
@@ -354,8 +383,10 @@ def time_ens_threads(cfg):
         for k, _, fn in kinds:
             for nt in threads:
                 numba.set_num_threads(nt)
-                res, use = timed_wall(fn)
-                runs[(k, nt)].append(use)
+                with KernelClock() as clock:
+                    res, use = timed_wall(fn)
+                # (wall, own CPU, others' CPU, wall inside the threaded kernels)
+                runs[(k, nt)].append(use + (clock.threaded,))
                 val = (res.points if k == "bif" else res.lam, tuple(res.status))
                 if k not in ref:
                     ref[k] = val
@@ -406,6 +437,48 @@ def time_pair(cfg):
 
 
 # ---------------------------------------------------------------------------------------
+#: (label, frequencies in [1.0, 3.1], mesh periods per frequency) of the partition table
+PARTITION_CASES = (("a map row of the book (diagram and exponent, 1048 + 48, 50 + 1100)",
+                    281, 2250),
+                   ("the fine grid, 2048 frequencies, 1048 + 48 periods", 2048, 1096))
+
+
+def partition_work(threads=2):
+    """Counts, without timing, what the API's split of a sweep into blocks costs: for each
+    case of PARTITION_CASES and each split (the earlier one: factor 8 and a lone first
+    row; the shipped one; one call), the lane-steps computed (every lane of every lane
+    block of every call, in units of 1e6) and the wall time on ``threads`` ideal cores
+    in the same units (a call over one lane block runs alone; a call over more is as
+    long as its busiest thread's strided share). Returns [(label, [(split, lane-steps,
+    wall)])]."""
+    from gearmodel import api
+    p = gm.GearParams.paper()
+    saved = numba.get_num_threads()
+    numba.set_num_threads(threads)
+    try:
+        out = []
+        for label, n, periods in PARTITION_CASES:
+            om = np.linspace(1.0, 3.1, n)
+            steps = periods * api._steps(p, om, H_MAX)[1]
+            rows = []
+            for split, blocks in (
+                    ("factor 8, one row first (before)", api._blocks(steps, 8, 1)),
+                    (f"factor {api.ENSEMBLE_BLOCK_FACTOR}, one lane block of the cheap end first (shipped)",
+                     api._blocks(steps, api.ENSEMBLE_BLOCK_FACTOR, LANES)),
+                    ("one call", [slice(0, n)])):
+                work = wall = 0.0
+                for b in blocks:
+                    cost = gm_ensemble.Plan(p, om[b], H_MAX).block_n * float(periods)
+                    work += cost.sum()
+                    wall += cost.sum() if cost.size == 1 else max(
+                        cost[c::threads].sum() for c in range(threads))
+                rows.append((split, LANES * work / 1e6, LANES * wall / 1e6))
+            out.append((label, rows))
+        return out
+    finally:
+        numba.set_num_threads(saved)
+
+
 # the part
 def measure(cfg, exe):
     """Runs the ensemble part; returns dict(ens_exe, layout_bad, tp, chk, thr, pair, diag,
@@ -427,12 +500,13 @@ def measure(cfg, exe):
     thr = time_ens_threads(cfg)
     log("ensemble: a diagram and its exponents, two calls vs one run ...")
     pair = time_pair(cfg)
+    part = partition_work()
     diag = None
     if cfg["ens_variant"]:
         log("ensemble: IR diagnostics of the block kernel ...")
         diag = llvm.ensemble_diagnostics(variants["nonrt"])
     return dict(ens_exe=ens_exe, layout_bad=layout_bad, tp=tp, chk=chk, thr=thr, pair=pair,
-                diag=diag, load0=load0, load1=loadavg(), elapsed=time.perf_counter() - t0)
+                part=part, diag=diag, load0=load0, load1=loadavg(), elapsed=time.perf_counter() - t0)
 
 
 def failures(res):

@@ -485,11 +485,56 @@ def ensemble_threads_table(cfg, thr):
     add(f"**Target >= {TARGET_THREADS}x on 2 threads**: " + "; ".join(verdicts) + ". "
         f"Results bitwise identical across thread counts and rounds: "
         f"**{thr['identical']}**.")
+    add("")
+    add(serial_fraction_text(thr))
     if cfg["ens_thr_lyap"] is None:
         add("")
         add("The Lyapunov sweep is skipped in --quick: its parallel kernel takes "
             "~20-30 s to compile.")
     return out
+
+
+def ensemble_partition(part):
+    """The table of what the API's split of a sweep into blocks costs (counted, not timed)."""
+    out, add = lines("### What the split into blocks costs (counted, not timed)", "")
+    add("The API runs a sweep's frequencies block after block (Ctrl-C, progress bars), "
+        "and each call packs its own frequencies into lane blocks of one N where it can: a "
+        "call ends with part-filled blocks, and its last blocks run on one thread. "
+        "Lane-steps = every lane of every lane block of every call times its steps "
+        "(1e6); wall on 2 ideal cores in the same unit (a call over one lane block runs "
+        "alone, a longer one lasts as long as its busiest thread's strided share). "
+        "Deterministic: `bench/ensemble.partition_work`.")
+    add("")
+    add("| sweep | split | lane-steps (1e6) | vs one call | wall on 2 ideal cores (1e6) "
+        "| speed-up bound on 2 threads |")
+    add("|---|---|---:|---:|---:|---:|")
+    for label, rows in part:
+        one = rows[-1][1]
+        for split, work, wall in rows:
+            add(f"| {label} | {split} | {work:.1f} | {work / one:.3f} | {wall:.1f} | "
+                f"{work / wall:.2f} |")
+    return out
+
+
+def serial_fraction_text(thr):
+    """The serial fraction of each sweep (Amdahl) and the speed-up of its threaded part."""
+    parts = []
+    for k, label in thr["kinds"]:
+        one, two = thr["runs"][(k, 1)], thr["runs"][(k, max(thr["threads"]))]
+        if len(one[0]) < 4 or max(thr["threads"]) == 1:
+            continue
+        f = med([(w - inside) / w for w, _, _, inside in one])
+        par = med([a[3] / b[3] for a, b in zip(one, two) if b[3] > 0])
+        bound = 1.0 / (f + (1.0 - f) / 2.0)
+        parts.append(f"{k}: serial fraction {100 * f:.1f}% of the 1-thread time "
+                     f"(Amdahl bound on 2 threads {bound:.2f}x), the threaded kernels "
+                     f"alone {par:.2f}x")
+    return ("**Serial part** (wall time outside the threaded block kernels: validation, "
+            "the plan and forcing tables, the API's lone first row, which runs on the "
+            "calling thread so that Ctrl-C can stop a compilation, and the result "
+            "objects; medians over the rounds): " + "; ".join(parts) + ". What the "
+            "threaded part loses beyond that is the tail of each call (its last blocks "
+            "on one thread) and the machine (two cores' clock against one's).")
 
 
 def ensemble_why_slower(tp, diag):
@@ -582,6 +627,7 @@ def ensemble_part(env, cfg, quick, res):
         sections.append(ensemble_threads_text(cfg, tp, res["thr"]))
         sections.append(ensemble_threads_table(cfg, res["thr"]))
     sections.append(ensemble_pair(res["pair"]))
+    sections.append(ensemble_partition(res["part"]))
     if res["diag"]:
         sections.append(ensemble_why_slower(tp, res["diag"]))
     sections.append([f"Time of the ensemble part: {res['elapsed']:.0f} s."])

@@ -412,8 +412,12 @@ def _seeds(seed, n):
 def _noises(p, seed, hs):
     """Returns (root SeedSequence, noise sources or None): frequency j's Perturbation from
     child j of ``seed`` with its step ``hs[j]``, when ``p`` is perturbed (both engines)."""
+    if not p.perturbed:
+        # no children: spawning them costs 12 us each, serial work (15 % of a short
+        # 2048-frequency sweep on one thread, bench/RESULTS.md), for nothing
+        return root_sequence(seed), None
     root, kids = _seeds(seed, len(hs))
-    return root, [Perturbation(p, h, s) for h, s in zip(hs, kids)] if p.perturbed else None
+    return root, [Perturbation(p, h, s) for h, s in zip(hs, kids)]
 
 
 #: RK4 steps per thread in one block of a direct-path sweep (about 0.1 s of work on a quiet
@@ -484,39 +488,50 @@ def bar_disabled(on):
 
 
 #: the ensemble engine advances a frequency-step several times faster than the direct
-#: path, and each call builds a plan and tables: its blocks hold this many times more steps
-#: (about the same wall time per block, and enough lane blocks to keep every thread busy)
-ENSEMBLE_BLOCK_FACTOR = 8
+#: path, and each call builds a plan and tables and packs its own frequencies into lane
+#: blocks: its blocks hold this many times more steps (about one second of work on two
+#: quiet cores). Each call ends with part-filled lane blocks and a tail on one thread, so
+#: smaller blocks cost CPU: at a factor of 8 a 281-frequency diagram over 2200 mesh
+#: periods computed 12 % more lane-steps than in one call, at 32 0.4 % more.
+ENSEMBLE_BLOCK_FACTOR = 32
 
 
-def _blocks(steps, factor=1):
-    """Returns consecutive slices of the rows of a sweep whose rows cost ``steps`` RK4
-    steps each: first one row alone, then blocks that close once they hold
-    ``factor`` * :data:`BLOCK_STEPS` per thread and at least one row per thread."""
+def _blocks(steps, factor=1, first=1):
+    """Returns slices of the rows of a sweep whose rows cost ``steps`` RK4 steps each: a
+    first block of ``first`` rows (the cheaper end of the grid when ``first > 1``), then
+    consecutive blocks of the others that close once they hold ``factor`` *
+    :data:`BLOCK_STEPS` per thread and at least one row per thread."""
     from numba import get_num_threads
     nt = max(1, get_num_threads())
     budget = BLOCK_STEPS * factor * nt
-    # the lone first row runs on the calling thread (threads.strided with one item), so
-    # numba loads or compiles the kernels there, where Ctrl-C can stop it
-    out, a, acc = [slice(0, 1)], 1, 0.0
-    for j, c in enumerate(np.asarray(steps, dtype=np.float64)[1:], start=1):
-        acc += c
+    steps = np.asarray(steps, dtype=np.float64)
+    n = len(steps)
+    # the first block runs on the calling thread (threads.strided with one item: one row,
+    # or one lane block of the ensemble, which computes LANES rows for the price of one),
+    # so numba loads or compiles the kernels there, where Ctrl-C can stop it; it runs
+    # alone, so a lane block is taken where the steps are fewest (high frequencies)
+    first = max(1, min(int(first), n))
+    tail = first > 1 and steps[n - first:].sum() < steps[:first].sum()
+    lo, hi = (0, n - first) if tail else (first, n)
+    out, a, acc = [slice(n - first, n) if tail else slice(0, first)], lo, 0.0
+    for j in range(lo, hi):
+        acc += steps[j]
         if acc >= budget and j + 1 - a >= nt:
             out.append(slice(a, j + 1))
             a, acc = j + 1, 0.0
-    if a < len(steps):
-        out.append(slice(a, len(steps)))
+    if a < hi:
+        out.append(slice(a, hi))
     return out
 
 
-def _by_blocks(steps, desc, run, factor=1):
-    """Calls ``run(block)`` for the blocks of :func:`_blocks` (``factor`` as there) in
-    order, with a tqdm bar over the rows when :func:`progress_bars` is on."""
+def _by_blocks(steps, desc, run, factor=1, first=1):
+    """Calls ``run(block)`` for the blocks of :func:`_blocks` (``factor``, ``first`` as
+    there) in order, with a tqdm bar over the rows when :func:`progress_bars` is on."""
     from tqdm import tqdm
     bar = tqdm(total=len(steps), desc=desc, unit="freq", disable=bar_disabled(_PROGRESS.get()))
     counted = False
     try:
-        for k, blk in enumerate(_blocks(steps, factor)):
+        for k, blk in enumerate(_blocks(steps, factor, first)):
             if STOP.is_set():
                 raise KeyboardInterrupt
             if k == 1:
@@ -530,6 +545,24 @@ def _by_blocks(steps, desc, run, factor=1):
     finally:
         _RUNNING[0] -= counted
         bar.close()
+
+
+def _entropy(root):
+    """Returns the seed entropy recorded in a sweep's settings: None without noise."""
+    return None if root is None else str(root.entropy)
+
+
+def _bif_settings(n_transient, n_points, h_max, root, engine):
+    """Returns the ``settings`` of a :class:`Bifurcation` (every engine, and the pair of
+    :func:`bifurcation_and_lyapunov`, records the same keys)."""
+    return dict(n_transient=int(n_transient), n_points=int(n_points), h_max=float(h_max),
+                seed_entropy=_entropy(root), engine=engine)
+
+
+def _curve_settings(n_transient, n_periods, h_max, renorm_periods, root, engine):
+    """Returns the ``settings`` of a :class:`LyapunovCurve` (as :func:`_bif_settings`)."""
+    return dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
+                renorm_periods=renorm_periods, seed_entropy=_entropy(root), engine=engine)
 
 
 def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=None,
@@ -614,12 +647,11 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
                 None if noises is None else noises[blk])
 
         _by_blocks((n_transient + n_points) * _steps(p, omegas, h_max)[1], "bifurcation",
-                   run_lanes, ENSEMBLE_BLOCK_FACTOR)
-        settings = dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
-                        seed_entropy=None if noises is None else str(root.entropy),
-                        engine="ensemble")
+                   run_lanes, ENSEMBLE_BLOCK_FACTOR, ensemble.LANES)
+        drawn = None if noises is None else root
         return Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H,
-                           p.to_dict(), settings)
+                           p.to_dict(),
+                           _bif_settings(n_transient, n_points, h_max, drawn, "ensemble"))
     periods = 2.0 * np.pi / omegas
     P = np.stack([p.pack(w) for w in omegas])
     root, noises = _noises(p, seed, hs)
@@ -636,9 +668,8 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
     nper = _steps(p, omegas, h_max)[1]
     _by_blocks((v.integer("n_transient", n_transient, 0) + n_points) * nper,
                "bifurcation", run)
-    settings = dict(n_transient=int(n_transient), n_points=int(n_points),
-                    h_max=float(h_max), seed_entropy=str(root.entropy), engine="direct")
-    return Bifurcation(omegas, pts, status, H, p.to_dict(), settings)
+    return Bifurcation(omegas, pts, status, H, p.to_dict(),
+                       _bif_settings(n_transient, n_points, h_max, root, "direct"))
 
 
 def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
@@ -801,13 +832,12 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
                 None if noises is None else noises[blk], renorm_periods)
 
         _by_blocks(2 * (n_transient + n_periods) * nper, "lyapunov", run_lanes,
-                   ENSEMBLE_BLOCK_FACTOR)
-        settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
-                        renorm_periods=renorm_periods,
-                        seed_entropy=None if noises is None else str(root.entropy),
-                        engine="ensemble")
+                   ENSEMBLE_BLOCK_FACTOR, ensemble.LANES)
+        drawn = None if noises is None else root
         return LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in codes],
-                             p.to_dict(), settings)
+                             p.to_dict(),
+                             _curve_settings(n_transient, n_periods, h_max, renorm_periods,
+                                             drawn, "ensemble"))
     I_acc = np.rint(n_transient * nper).astype(np.int64)
     NS = np.maximum(1, np.rint(n_periods * nper)).astype(np.int64)
     R = np.maximum(1, np.rint(renorm_periods * nper)).astype(np.int64)
@@ -823,10 +853,9 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
 
     # two trajectories per frequency
     _by_blocks(2 * (I_acc + NS), "lyapunov", run)
-    settings = dict(n_transient=n_transient, n_periods=n_periods, h_max=float(h_max),
-                    renorm_periods=renorm_periods, seed_entropy=str(root.entropy),
-                    engine="direct")
-    return LyapunovCurve(omegas, lam, status, p.to_dict(), settings)
+    return LyapunovCurve(omegas, lam, status, p.to_dict(),
+                         _curve_settings(n_transient, n_periods, h_max, renorm_periods, root,
+                                         "direct"))
 
 
 def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=2000,
@@ -917,15 +946,13 @@ def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=20
             d0, p.bound)
 
     periods = max(n_transient + n_points, lyap_transient + lyap_periods) + lyap_periods
-    _by_blocks(periods * nper, "diagram", run_lanes, ENSEMBLE_BLOCK_FACTOR)
+    _by_blocks(periods * nper, "diagram", run_lanes, ENSEMBLE_BLOCK_FACTOR,
+               ensemble.LANES)
     bif = Bifurcation(omegas, pts, [STATUS_NAMES[int(c)] for c in codes], H, p.to_dict(),
-                      dict(n_transient=n_transient, n_points=n_points, h_max=float(h_max),
-                           seed_entropy=None, engine="ensemble"))
+                      _bif_settings(n_transient, n_points, h_max, None, "ensemble"))
     curve = LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in lam_codes],
-                          p.to_dict(),
-                          dict(n_transient=lyap_transient, n_periods=lyap_periods,
-                               h_max=float(h_max), renorm_periods=1, seed_entropy=None,
-                               engine="ensemble"))
+                          p.to_dict(), _curve_settings(lyap_transient, lyap_periods, h_max,
+                                                       1, None, "ensemble"))
     return bif, curve
 
 

@@ -48,9 +48,40 @@ class _Parser(argparse.ArgumentParser):
         kw.setdefault("allow_abbrev", False)
         super().__init__(*a, **kw)
 
+    def parse_known_args(self, args=None, namespace=None):
+        # kept for error(): a missing required option is reported after a mistyped one
+        self._argv = list(sys.argv[1:] if args is None else args)
+        return super().parse_known_args(args, namespace)
+
+    def _unknown_option(self):
+        """Returns the first token of this parser's command line that looks like a long
+        option but is none of its options (``--n-omgea`` for ``--n-omega``), or None."""
+        known = self._option_string_actions
+        for t in getattr(self, "_argv", ()):
+            word = t.split("=")[0]
+            if word.startswith("--") and len(word) > 2 and word not in known:
+                return word
+        return None
+
     def error(self, message):
+        if message.startswith("the following arguments are required") and not any(
+                isinstance(a, argparse._SubParsersAction) for a in self._actions):
+            # argparse checks the required options before it hands back the unknown
+            # ones: "--n-omgea 5" would be reported as a missing -o, not as the typo
+            word = self._unknown_option()
+            if word:
+                options = [o for a in self._actions for o in a.option_strings
+                           if o.startswith("--")]
+                message = (f"unrecognized argument {word}"
+                           f"{_did_you_mean(word, options)}")
         m = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
-        if m:
+        argv = getattr(self, "_argv", [])
+        if m and message.startswith("argument command") and argv and \
+                argv[0].startswith("-") and argv[0] not in self._option_string_actions:
+            # "gearmodel --n 3 ...": argparse took the option's value for the command
+            message = (f"{argv[0]} is an option of a command, not of {self.prog}: give "
+                       f"the command first (e.g. {self.prog} bifurcation {argv[0]} ...)")
+        elif m:
             options = re.findall(r"'([^']*)'", m.group(2))
             message += _did_you_mean(m.group(1), options)
         self.exit(2, f"{self.prog}: error: {message}; see '{self.prog} --help'\n")

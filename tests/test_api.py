@@ -153,19 +153,36 @@ def test_contact_growth_rate_is_negative_for_the_model_and_positive_for_printed_
 def test_sweeps_in_blocks_equal_one_block_bitwise(monkeypatch, p):
     # the sweeps run their frequencies block after block (Ctrl-C, progress bars); a block
     # of one thread's worth of rows must give the same bits as the whole grid at once
-    oms = np.linspace(1.0, 3.0, 7)
+    # (19 rows: the lanes' first block is one lane block, 8 rows, then blocks of others)
+    oms = np.linspace(1.0, 3.0, 19)
     whole = gm.bifurcation(p, oms, 30, 6, seed=4), gm.lyapunov_curve(p, oms, 20, 30, seed=4)
     monkeypatch.setattr(gm.api, "BLOCK_STEPS", 1)
-    blocks = gm.api._blocks(np.full(7, 100.0))
-    assert blocks[0] == slice(0, 1) and blocks[-1].stop == 7
+    blocks = gm.api._blocks(np.full(19, 100.0))
+    assert blocks[0] == slice(0, 1) and blocks[-1].stop == 19
     assert all(a.stop == b.start for a, b in zip(blocks, blocks[1:]))
-    assert len(blocks) == 1 + -(-6 // max(1, numba.get_num_threads()))
+    assert len(blocks) == 1 + -(-18 // max(1, numba.get_num_threads()))
     with gm.api.progress_bars():
         parts = gm.bifurcation(p, oms, 30, 6, seed=4), gm.lyapunov_curve(p, oms, 20, 30, seed=4)
     assert np.array_equal(whole[0].points, parts[0].points, equal_nan=True)
     assert whole[0].status == parts[0].status and np.array_equal(whole[0].h, parts[0].h)
     assert np.array_equal(whole[1].lam, parts[1].lam, equal_nan=True)
     assert whole[1].status == parts[1].status
+
+
+@pytest.mark.parametrize("first", [1, 3, 8, 40])
+def test_blocks_cover_every_row_once_and_a_first_lane_block_takes_the_cheap_end(first):
+    # steps falling with the row, as along an increasing frequency grid (N = T / h)
+    steps = np.linspace(5000.0, 1500.0, 30)
+    blocks = gm.api._blocks(steps, 2, first)
+    rows = np.concatenate([np.arange(30)[b] for b in blocks])
+    assert sorted(rows.tolist()) == list(range(30))            # each row exactly once
+    lead = blocks[0]
+    assert lead.stop - lead.start == min(first, 30)
+    # one row: row 0 (so the kernels load where Ctrl-C can stop them); a lane block:
+    # the cheapest end, since it runs alone on the calling thread
+    assert lead == (slice(0, 1) if first == 1 else slice(30 - min(first, 30), 30)
+                    if first < 30 else slice(0, 30))
+    assert all(a.stop == b.start for a, b in zip(blocks[1:], blocks[2:]))
 
 
 def test_progress_bars_obey_tqdm_disable(monkeypatch):

@@ -67,6 +67,11 @@ def test_top_level_help_gives_each_command_its_purpose_and_an_example(tmp_path):
     (("bifurcation", "--n-tran", "3", "-o", "x.npz"), "did you mean --n-transient?"),
     (("bifurcation", "--sigma_f", "0.1", "-o", "x.npz"), "did you mean --sigma-F?"),
     (("mapp", "--n", "2"), "did you mean map?"),
+    # a typo is named before the missing -o that argparse checks first
+    (("bifurcation", "--w_mn", "5"), "unrecognized argument --w_mn (did you mean --w-min?)"),
+    (("lyapunov", "--n-tran=3"), "unrecognized argument --n-tran (did you mean --n-transient?)"),
+    (("bifurcation", "--k-w", "0.2"), "required: -o/--output"),
+    (("--n", "3", "bifurcation"), "give the command first"),
     (("bifurcation", "--friction", "colomb", "-o", "x.npz"), "did you mean coulomb?"),
     (("bifurcation", "--eps", "abc", "-o", "x.npz"), "invalid float value: 'abc'"),
     (("bifurcation", "--eps", "2", "-o", "x.npz"), "eps must be in [0, 1)"),

@@ -98,7 +98,7 @@ def execute_all(srcs, out_dir, quick, jobs):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__,
+    ap = argparse.ArgumentParser(description=__doc__, allow_abbrev=False,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="reduced resolution")
     ap.add_argument("--no-execute", action="store_true", help="do not run the notebooks")

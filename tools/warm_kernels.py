@@ -60,7 +60,7 @@ def main(argv=None):
     """Compiles every group of :data:`GROUPS`, ``--jobs`` processes at once; returns 0, or
     130 after Ctrl-C (the processes are stopped at once: a compilation in LLVM does not
     see the interrupt)."""
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="processes at once (default: 2, or 1 on a one-core machine)")
     args = ap.parse_args(argv)
