@@ -13,7 +13,7 @@ import numba
 import numpy as np
 
 from common import (BOUND, H_MAX, OMEGA, OtherLoad, c_layout, c_run, loadavg, log, maxdiff,
-                    rotated, solve_rk45, step_of, timed_cpu, timed_wall)
+                    numbers, rotated, solve_rk45, step_of, timed_cpu, timed_wall)
 from ensemble_c import ENS_BUILDS, build_ensemble_c, ens_c
 import gearmodel as gm
 from gearmodel.dynamics import STATUS_NAMES
@@ -362,8 +362,35 @@ class KernelClock:
         gm_ensemble.strided = self._orig
 
 
-def time_ens_threads(cfg):
-    """1 vs 2 threads of the ensemble sweeps on the fine grid (wall time); returns dict."""
+def machine_pair(exe, steps):
+    """Returns (wall s of one scalar C run alone, wall s of two at once): the machine's
+    own scaling to two cores for two independent processes (no shared data, no threads),
+    2 alone / two, the reference for a 2-thread speed-up measured in the same round."""
+    import subprocess
+    _, _, h = step_of(OMEGA)
+    inp = numbers([0, steps, 1, 0.0, h, BOUND, *gm.GearParams.paper().pack(OMEGA),
+                   *gm.PAPER_X0])
+
+    def start():
+        pr = subprocess.Popen([str(exe), "run"], stdin=subprocess.PIPE,
+                              stdout=subprocess.DEVNULL, text=True)
+        pr.stdin.write(inp)
+        pr.stdin.close()
+        return pr
+
+    t0 = time.perf_counter()
+    start().wait()
+    alone = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for pr in [start(), start()]:
+        pr.wait()
+    return alone, time.perf_counter() - t0
+
+
+def time_ens_threads(cfg, exe=None):
+    """1 vs 2 threads of the ensemble sweeps on the fine grid (wall time), and with the
+    scalar C program ``exe`` the machine's own 2-process scaling in the same rounds
+    (:func:`machine_pair`); returns dict."""
     params = gm.GearParams.paper()
     om = grid("fine")
     nthreads_max = numba.config.NUMBA_NUM_THREADS
@@ -379,6 +406,7 @@ def time_ens_threads(cfg):
         else:
             gm.lyapunov_curve(params, om[:8], 1, 1, h_max=H_MAX, engine="ensemble")
     load0 = loadavg()
+    machine = []
     for r in range(cfg["ens_thr_rounds"]):
         for k, _, fn in kinds:
             for nt in threads:
@@ -393,11 +421,14 @@ def time_ens_threads(cfg):
                 else:
                     identical &= bool(np.array_equal(val[0], ref[k][0], equal_nan=True)) \
                         and val[1] == ref[k][1]
+        if exe is not None and max(threads) > 1:
+            machine.append(machine_pair(exe, cfg["ens_machine_steps"]))
         log(f"  round {r + 1}/{cfg['ens_thr_rounds']}: " + ", ".join(
-            f"{k}/{nt} {v[-1][0]:.2f} s" for (k, nt), v in runs.items()))
+            f"{k}/{nt} {v[-1][0]:.2f} s" for (k, nt), v in runs.items())
+            + (f", machine {2 * machine[-1][0] / machine[-1][1]:.2f}x" if machine else ""))
     numba.set_num_threads(nthreads_max)
     return dict(kinds=[(k, label) for k, label, _ in kinds], runs=runs, threads=threads,
-                identical=identical, load=(load0, loadavg()))
+                identical=identical, load=(load0, loadavg()), machine=machine)
 
 
 def time_pair(cfg):
@@ -497,7 +528,7 @@ def measure(cfg, exe):
     log("ensemble: timing the sweeps (1 thread, interleaved rounds) ...")
     tp = time_ensemble(exe, ens_exe, variants, cfg)
     log("ensemble: thread scaling (1 vs 2 threads) ...")
-    thr = time_ens_threads(cfg)
+    thr = time_ens_threads(cfg, exe["C"])
     log("ensemble: a diagram and its exponents, two calls vs one run ...")
     pair = time_pair(cfg)
     part = partition_work()

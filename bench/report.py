@@ -516,6 +516,12 @@ def ensemble_partition(part):
     return out
 
 
+def _over_machine(thr, k, machine):
+    """Median over the rounds of sweep k's 2-thread speed-up / the machine's scaling."""
+    one, two = thr["runs"][(k, 1)], thr["runs"][(k, max(thr["threads"]))]
+    return med([(a[0] / b[0]) / x for a, b, x in zip(one, two, machine)])
+
+
 def serial_fraction_text(thr):
     """The serial fraction of each sweep (Amdahl) and the speed-up of its threaded part."""
     parts = []
@@ -529,8 +535,18 @@ def serial_fraction_text(thr):
         parts.append(f"{k}: serial fraction {100 * f:.1f}% of the 1-thread time "
                      f"(Amdahl bound on 2 threads {bound:.2f}x), the threaded kernels "
                      f"alone {par:.2f}x")
+    machine = thr.get("machine") or []
+    if machine:
+        m = [2 * a / b for a, b in machine]
+        parts.append(f"the machine itself: two scalar C runs at once "
+                     f"(`bench/gear_rk4.c`, independent processes) against one alone, in the "
+                     f"same rounds, {med(m):.2f}x (rounds: "
+                     f"{', '.join(f'{x:.2f}' for x in m)}), about the most a 2-thread sweep can "
+                     f"show in those rounds; each sweep's speed-up over the machine's, "
+                     f"round by round (median): " + ", ".join(
+                         f"{k} {_over_machine(thr, k, m):.2f}" for k, _ in thr["kinds"]))
     return ("**Serial part** (wall time outside the threaded block kernels: validation, "
-            "the plan and forcing tables, the API's lone first row, which runs on the "
+            "the plan and forcing tables, the API's first lane block, which runs on the "
             "calling thread so that Ctrl-C can stop a compilation, and the result "
             "objects; medians over the rounds): " + "; ".join(parts) + ". What the "
             "threaded part loses beyond that is the tail of each call (its last blocks "

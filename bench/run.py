@@ -40,6 +40,8 @@ FULL = dict(n_time=2_000_000, rounds=7, n_check=100_000, n_check_var=20_000,
             # the `_nrt=True` variant and the IR diagnostics (~30 s of compiling)
             ens_sizes=(15, 6), ens_rounds=7, ens_c_steps=500_000, ens_ivp_periods=30,
             ens_thr_bif=(40, 20), ens_thr_lyap=(10, 20), ens_thr_rounds=5,
+            # steps of each scalar C run of the machine's own 2-process scaling
+            ens_machine_steps=1_500_000,
             # a map row's diagram and exponents, two calls vs one run: MapSettings' sweep
             # lengths times this scale, rounds
             ens_pair_scale=0.1, ens_pair_rounds=5,
@@ -53,6 +55,7 @@ QUICK = dict(n_time=200_000, rounds=3, n_check=100_000, n_check_var=20_000,
              variants=("base", "rhs_other"), sweeps=("1", "2", "2s", "2p"),
              ens_sizes=(4, 3), ens_rounds=3, ens_c_steps=200_000, ens_ivp_periods=10,
              ens_thr_bif=(15, 10), ens_thr_lyap=None, ens_thr_rounds=2,
+             ens_machine_steps=300_000,
              ens_pair_scale=0.02, ens_pair_rounds=2, ens_variant=False, pert=(24, 40, 8, 2))
 
 
