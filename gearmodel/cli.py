@@ -53,6 +53,12 @@ class _Parser(argparse.ArgumentParser):
         self._argv = list(sys.argv[1:] if args is None else args)
         return super().parse_known_args(args, namespace)
 
+    def _hint(self, word):
+        """Returns " (did you mean --x?)" for the long option of this parser closest to
+        ``word`` (its own spellings, not the underscore aliases), or ""."""
+        return _did_you_mean(word, [o for a in self._actions for o in a.option_strings
+                                    if o.startswith("--")])
+
     def _unknown_option(self):
         """Returns the first token of this parser's command line that looks like a long
         option but is none of its options (``--n-omgea`` for ``--n-omega``), or None."""
@@ -70,10 +76,7 @@ class _Parser(argparse.ArgumentParser):
             # ones: "--n-omgea 5" would be reported as a missing -o, not as the typo
             word = self._unknown_option()
             if word:
-                options = [o for a in self._actions for o in a.option_strings
-                           if o.startswith("--")]
-                message = (f"unrecognized argument {word}"
-                           f"{_did_you_mean(word, options)}")
+                message = f"unrecognized argument {word}{self._hint(word)}"
         m = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
         argv = getattr(self, "_argv", [])
         if m and message.startswith("argument command") and argv and \
@@ -90,11 +93,9 @@ class _Parser(argparse.ArgumentParser):
         args, extra = self.parse_known_args(args, namespace)
         if extra:
             sub = self._subparser(args)
-            options = [o for a in sub._actions for o in a.option_strings
-                       if o.startswith("--")]
             bad = [t for t in extra if t.startswith("-")] or extra
             word = bad[0].split("=")[0]
-            hint = _did_you_mean(word, options) if word.startswith("--") else ""
+            hint = sub._hint(word) if word.startswith("--") else ""
             sub.error(f"unrecognized argument{'s' if len(extra) > 1 else ''} "
                       f"{' '.join(extra)}{hint}")
         return args

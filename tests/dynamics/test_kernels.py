@@ -76,11 +76,11 @@ def test_an_inlined_right_hand_side_keeps_its_own_floating_point_flags():
         _forced_fma(t, np.array(x), p, o1)
         _forced_plain(t, np.array(x), p, o2)
         fused += not np.array_equal(o1, o2)
-    if not fused:
-        pytest.skip("this CPU has no fused multiply-add")
     x, y, z = run(_forced_fma_inlined), run(_forced_fma), run(_forced_plain)
     # one Python function under two sets of flags is two right-hand sides, two kernels
-    assert not np.array_equal(y, z)
+    # (their trajectories differ where the CPU fuses multiply-adds; without FMA the two
+    # flag sets give the same numbers, and the inlined copy must still equal its own)
+    assert fused == 0 or not np.array_equal(y, z)
     assert np.array_equal(x, y)
     assert kernels(_decay_inlined).run is not kernels(_decay).run
 
