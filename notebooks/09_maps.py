@@ -46,10 +46,9 @@ n_points = None           # section points per point (None: 48, or 24 with quick
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
-import numpy as np
 from IPython.display import Markdown
 
-from gearmodel.book import analysis, chapters, claims, figures, plotting, study
+from gearmodel.book import chapters, figures, map_study, plotting, study
 
 run = chapters.check("09_maps", globals())
 plotting.use()
@@ -113,55 +112,16 @@ plotting.caption("M3", f"Regime (a) and maximal exponent (b) over the paper's ax
 # diverged frequency, on the paper's axis.
 
 # %% tags=["hide-input"]
-rows = []
-for name, (ch, dv) in (("k_w", (chaos_kw, div_kw)), ("mu0", (chaos_mu, div_mu)),
-                       ("bearing", (chaos_b, div_b))):
-    m = maps[name]
-    for val, c, d, fr in zip(m.values, ch, dv, m.fraction("chaotic")):
-        rows.append((name, f"{val:g}", f"{c:.1f}" if np.isfinite(c) else "none",
-                     f"{d:.1f}" if np.isfinite(d) else "none", f"{100 * fr:.0f}%"))
-plotting.table(rows, ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
+onsets = {"k_w": (chaos_kw, div_kw), "mu0": (chaos_mu, div_mu),
+          "bearing": (chaos_b, div_b)}
+plotting.table(map_study.table_rows(maps, onsets), ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
                       "chaotic share of the row"))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for name, m in maps.items():
-    c = m.counts()
-    print(f"{name}: {m.values.size} x {m.omega.size} points; " + ", ".join(
-        f"{k} {v}" for k, v in c.items() if v))
-kw = maps["k_w"]
-hi = kw.values >= 0.32 - 1e-12
-print(f"k_w >= 0.32: chaotic share {100 * kw.fraction('chaotic')[hi].mean():.0f}%, "
-      f"periodic share {100 * kw.fraction('period-1', 'period-n')[hi].mean():.0f}%")
-print(f"k_w = 0 row: onset of sustained chaos at w = {analysis.w_text(chaos_kw[0])} "
-      "(the paper: 213)")
-finite = np.isfinite(chaos_kw)
-print(f"onset over k_w: min {np.min(chaos_kw[finite]):.1f}, max {np.max(chaos_kw[finite]):.1f}"
-      if finite.any() else f"onset over k_w: {analysis.NONE_FOUND}")
+print(map_study.summary_text(maps, chaos_kw))
 
 # %% tags=["hide-input"]
-kw = maps["k_w"]
-hi = kw.values >= 0.32 - 1e-12
-share_hi = kw.fraction("chaotic")[hi].mean()
-per_hi = kw.fraction("period-1", "period-n")[hi].mean()
-lo_rows = kw.values < 0.32 - 1e-12
-Markdown(f"""
+Markdown("""
 ## What the maps say about the paper's safe-speed claim
-
-* **X1 ($\\omega < 213$ is safe).** In the $k_w = 0$ row the onset of sustained chaos is at
-  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the scorecard's finer 1-D sweep gives the
-  value of claim X1).
-  Over the $k_w$ map the onset moves between {np.nanmin(chaos_kw):.1f} and
-  {np.nanmax(chaos_kw):.1f}; over the bearing map between {np.nanmin(chaos_b):.1f} and
-  {np.nanmax(chaos_b):.1f}; over the friction map between {np.nanmin(chaos_mu):.1f} and
-  {np.nanmax(chaos_mu):.1f}. A single speed limit is therefore only as good as the
-  parameters it was computed at, and the bearing stiffness, which the paper does not give,
-  moves it by {np.nanmax(chaos_b) - np.nanmin(chaos_b):.0f} units of the paper's axis.
-* **Conclusion (2) ($k_w \\ge 0.32$ always chaotic).** In the rows $k_w \\ge 0.32$,
-  {100 * share_hi:.0f}% of the frequencies are chaotic and {100 * per_hi:.0f}% periodic
-  (rows below 0.32: {100 * kw.fraction('chaotic')[lo_rows].mean():.0f}% chaotic), so
-  the model {'supports' if share_hi >= claims.REPRODUCED else 'does not support'} "always chaos" above
-  the threshold.
-* Divergence: {sum(m.counts()['diverged'] for m in maps.values())} of
-  {sum(m.code.size for m in maps.values())} map points diverge.
-""")
+""" + map_study.findings_markdown(maps, onsets))

@@ -43,7 +43,6 @@ n_grid = None             # basin grid per side (None: 80, or 24 with quick)
 import dataclasses
 
 import matplotlib.pyplot as plt
-import numpy as np
 from IPython.display import Markdown
 
 import gearmodel as gm
@@ -104,9 +103,7 @@ plotting.table([(k, scenario.EVENT_MEANING[k]) for k in scenario.EVENT_MEANING
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for r in rows:
-    print(f"{r['label']:5s} {r['kind']:16s} {r['branch']:9s} w_h* = {r['omega']:.4f}"
-          f"  paper {r['paper']:.4f}")
+print(scenario.transitions_text(rows))
 
 # %% [markdown]
 # ## The torus past the Neimark–Sacker point
@@ -130,11 +127,7 @@ plotting.caption("S2", f"(a) Rotation number per mesh period of the attractor re
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for r in sc.rotations:
-    print(f"w_h* = {r.omega:.4f} (paper {r.omega * ref:.2f}): rho = {abs(r.rho):.4f}, "
-          f"radius {np.nanmin(r.radius):.1e}-{np.nanmax(r.radius):.1e}, "
-          + ("on a circle around the orbit" if scenario.winds(r) else
-             f"not on a circle around the orbit (status: {r.status})"))
+print(scenario.rotations_text(sc, ref))
 
 # %% [markdown]
 # ## Locked windows on the torus
@@ -150,9 +143,7 @@ Markdown(scenario.locking_markdown(sc, rows, ref))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for x in scenario.locked_windows(sc.lock_scan):
-    print(f"{x['p']}/{x['q']}: w_h* {x['lo']:.3f}-{x['hi']:.3f}, paper "
-          f"{x['lo'] * ref:.1f}-{x['hi'] * ref:.1f}, width {x['width'] * ref:.1f}")
+print(scenario.windows_text(sc, ref))
 
 # %% [markdown]
 # ## Coexisting attractors between the folds
@@ -169,8 +160,7 @@ plotting.caption("S3", f"Basins of attraction at $\\omega_h^*$ = {w_basins:g} "
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for a in sorted(sc.basins.attractors, key=lambda a: (a["period"], a["point"][8])):
-    print(f"period-{a['period']} attractor, delta = {a['centroid'][8]:.3f}")
+print(scenario.attractors_text(sc))
 
 # %% tags=["hide-input"]
 Markdown(scenario.claims_markdown(sc, rows, d.bif, ref, w_basins))
@@ -204,6 +194,4 @@ plotting.table([(f"figure {fig_no}", r["label"], r["kind"], f"{r['omega']:.6f}",
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for case, fig_no in CASES:
-    print(f"figure {fig_no}: " + ", ".join(f"{r['label']} {r['paper']:.4f}"
-                                         for r in case_rows[case]))
+print(scenario.cases_text(CASES, case_rows))

@@ -1042,3 +1042,103 @@ def locked_windows(rotations, max_q=30, rel_tol=LOCK_TOL):
     for c in out:
         c["width"] = c["hi"] - c["lo"]
     return out
+
+
+# --- the chapter's printed summaries (one line per item, as the book shows them) ---
+
+def transitions_text(rows):
+    """Returns one line per transition of :func:`transitions`: label, kind, branch, w_h*
+    and the paper's axis.
+
+    Parameters
+    ----------
+    rows : list of dict
+        As :func:`transitions` returns them.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"{r['label']:5s} {r['kind']:16s} {r['branch']:9s} w_h* = "
+                     f"{r['omega']:.4f}  paper {r['paper']:.4f}" for r in rows)
+
+
+def rotations_text(sc, omega_ref):
+    """Returns one line per rotation of ``sc.rotations``: the frequency, |rho|, the
+    radius range and whether the points wind around the orbit (:func:`winds`).
+
+    Parameters
+    ----------
+    sc : Scenario
+        As :func:`compute` returns it.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(
+        f"w_h* = {r.omega:.4f} (paper {r.omega * omega_ref:.2f}): rho = {abs(r.rho):.4f}, "
+        f"radius {np.nanmin(r.radius):.1e}-{np.nanmax(r.radius):.1e}, "
+        + ("on a circle around the orbit" if winds(r) else
+           f"not on a circle around the orbit (status: {r.status})")
+        for r in sc.rotations)
+
+
+def windows_text(sc, omega_ref):
+    """Returns one line per locked window of the locking scan (:func:`locked_windows`):
+    p/q, its w_h* and paper-axis range and its width.
+
+    Parameters
+    ----------
+    sc : Scenario
+        As :func:`compute` returns it.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"{x['p']}/{x['q']}: w_h* {x['lo']:.3f}-{x['hi']:.3f}, paper "
+                     f"{x['lo'] * omega_ref:.1f}-{x['hi'] * omega_ref:.1f}, width "
+                     f"{x['width'] * omega_ref:.1f}" for x in locked_windows(sc.lock_scan))
+
+
+def attractors_text(sc):
+    """Returns one line per attractor of the basins, by period then delta: its period and
+    the delta of its centroid.
+
+    Parameters
+    ----------
+    sc : Scenario
+        As :func:`compute` returns it.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"period-{a['period']} attractor, delta = {a['centroid'][8]:.3f}"
+                     for a in sorted(sc.basins.attractors,
+                                     key=lambda a: (a["period"], a["point"][8])))
+
+
+def cases_text(cases, case_rows):
+    """Returns one line per redrawn figure of :func:`case_branches`: its transitions on
+    the paper's axis.
+
+    Parameters
+    ----------
+    cases : sequence of (case, figure number)
+        The cases, as passed to :func:`case_branches`.
+    case_rows : dict of str to list of dict
+        Per case, its transitions (the second result of :func:`case_branches`).
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"figure {fig_no}: " + ", ".join(f"{r['label']} {r['paper']:.4f}"
+                                                    for r in case_rows[case])
+                     for case, fig_no in cases)

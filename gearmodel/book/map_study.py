@@ -1,0 +1,129 @@
+"""Chapter 9's readings of the regime maps: the per-row table, the counts, the shares above
+the paper's k_w threshold and the verdicts on claim X1 and conclusion (2)."""
+
+import numpy as np
+
+from . import analysis, claims
+
+#: conclusion (2) of the paper: from this k_w on the system is "always" chaotic
+KW_THRESHOLD = 0.32
+
+
+def table_rows(maps, onsets):
+    """Returns the rows of the per-row table: (map, value, onset of sustained chaos,
+    first divergence, chaotic share), the onsets as text ("none" where a row has none).
+
+    Parameters
+    ----------
+    maps : dict of str to gearmodel.services.maps.RegimeMap
+        The chapter's maps by name, in the table's order.
+    onsets : dict of str to (ndarray (m,), ndarray (m,))
+        Per map, the rows' onsets of sustained chaos and first divergences on the paper's
+        axis (as :func:`gearmodel.book.figures.map_figure` returns them; NaN: none).
+
+    Returns
+    -------
+    list of tuple of str
+    """
+    rows = []
+    for name, m in maps.items():
+        ch, dv = onsets[name]
+        for val, c, d, fr in zip(m.values, ch, dv, m.fraction("chaotic")):
+            rows.append((name, f"{val:g}", f"{c:.1f}" if np.isfinite(c) else "none",
+                         f"{d:.1f}" if np.isfinite(d) else "none", f"{100 * fr:.0f}%"))
+    return rows
+
+
+def kw_shares(kw, threshold=KW_THRESHOLD):
+    """Returns (chaotic share, periodic share) of the rows ``k_w >= threshold`` and the
+    chaotic share of the rows below, each the mean of the rows' fractions.
+
+    Parameters
+    ----------
+    kw : gearmodel.services.maps.RegimeMap
+        The k_w map.
+    threshold : float, optional
+        The k_w from which the paper calls the system always chaotic (default
+        :data:`KW_THRESHOLD`).
+
+    Returns
+    -------
+    tuple of float
+        ``(chaotic above, periodic above, chaotic below)``, in [0, 1] (NaN without rows).
+    """
+    hi = kw.values >= threshold - 1e-12
+    return (kw.fraction("chaotic")[hi].mean(), kw.fraction("period-1", "period-n")[hi].mean(),
+            kw.fraction("chaotic")[~hi].mean())
+
+
+def summary_text(maps, chaos_kw, threshold=KW_THRESHOLD):
+    """Returns the lines the chapter prints under its table: each map's regime counts, the
+    shares above ``threshold``, the k_w = 0 row's onset and the onset's range over k_w.
+
+    Parameters
+    ----------
+    maps : dict of str to gearmodel.services.maps.RegimeMap
+        The maps by name (one named "k_w").
+    chaos_kw : ndarray (m,)
+        The k_w map's onsets of sustained chaos per row (paper's axis; NaN: none).
+    threshold : float, optional
+        As for :func:`kw_shares`.
+
+    Returns
+    -------
+    str
+        Newline-separated lines.
+    """
+    lines = [f"{name}: {m.values.size} x {m.omega.size} points; " + ", ".join(
+        f"{k} {v}" for k, v in m.counts().items() if v) for name, m in maps.items()]
+    chaotic, periodic, _ = kw_shares(maps["k_w"], threshold)
+    lines.append(f"k_w >= {threshold:g}: chaotic share {100 * chaotic:.0f}%, "
+                 f"periodic share {100 * periodic:.0f}%")
+    lines.append(f"k_w = 0 row: onset of sustained chaos at w = "
+                 f"{analysis.w_text(chaos_kw[0])} (the paper: 213)")
+    finite = np.isfinite(chaos_kw)
+    lines.append(f"onset over k_w: min {np.min(chaos_kw[finite]):.1f}, max "
+                 f"{np.max(chaos_kw[finite]):.1f}" if finite.any() else
+                 f"onset over k_w: {analysis.NONE_FOUND}")
+    return "\n".join(lines)
+
+
+def findings_markdown(maps, onsets, threshold=KW_THRESHOLD):
+    """Returns the chapter's Markdown on claim X1 (a safe speed below w = 213), conclusion
+    (2) (k_w >= ``threshold`` always chaotic, judged against
+    :data:`gearmodel.book.claims.REPRODUCED`) and the maps' divergences.
+
+    Parameters
+    ----------
+    maps : dict of str to gearmodel.services.maps.RegimeMap
+        The maps "k_w", "mu0" and "bearing".
+    onsets : dict of str to (ndarray (m,), ndarray (m,))
+        As for :func:`table_rows`.
+    threshold : float, optional
+        As for :func:`kw_shares`.
+
+    Returns
+    -------
+    str
+    """
+    chaos_kw, chaos_mu, chaos_b = (onsets[k][0] for k in ("k_w", "mu0", "bearing"))
+    share_hi, per_hi, share_lo = kw_shares(maps["k_w"], threshold)
+    verdict = "supports" if share_hi >= claims.REPRODUCED else "does not support"
+    return f"""
+* **X1 ($\\omega < 213$ is safe).** In the $k_w = 0$ row the onset of sustained chaos is at
+  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the scorecard's finer 1-D sweep gives the
+  value of claim X1).
+  Over the $k_w$ map the onset moves between {np.nanmin(chaos_kw):.1f} and
+  {np.nanmax(chaos_kw):.1f}; over the bearing map between {np.nanmin(chaos_b):.1f} and
+  {np.nanmax(chaos_b):.1f}; over the friction map between {np.nanmin(chaos_mu):.1f} and
+  {np.nanmax(chaos_mu):.1f}. A single speed limit is therefore only as good as the
+  parameters it was computed at, and the bearing stiffness, which the paper does not give,
+  moves it by {np.nanmax(chaos_b) - np.nanmin(chaos_b):.0f} units of the paper's axis.
+* **Conclusion (2) ($k_w \\ge {threshold:g}$ always chaotic).** In the rows $k_w \\ge {threshold:g}$,
+  {100 * share_hi:.0f}% of the frequencies are chaotic and {100 * per_hi:.0f}% periodic
+  (rows below {threshold:g}: {100 * share_lo:.0f}% chaotic), so
+  the model {verdict} "always chaos" above
+  the threshold.
+* Divergence: {sum(m.counts()['diverged'] for m in maps.values())} of
+  {sum(m.code.size for m in maps.values())} map points diverge.
+"""
