@@ -2,6 +2,7 @@
 
 from concurrent.futures import ThreadPoolExecutor
 
+import numpy as np
 from numba import get_num_threads
 
 
@@ -22,7 +23,8 @@ def strided(kernel, n, *args, buffers=tuple):
     n : int
         Number of items; with ``n <= 1`` the kernel runs once, on the calling thread.
     *args
-        Passed to every call, shared by the threads.
+        Passed to every call, shared by the threads; a read-only array (a broadcast view,
+        a memory map) is passed as a writeable copy.
     buffers : callable, optional
         Called once per thread, returns a tuple of that thread's private work arrays,
         appended to the arguments (default ``tuple``: none).
@@ -32,6 +34,10 @@ def strided(kernel, n, *args, buffers=tuple):
     Exception
         Whatever a call of ``kernel`` raises, re-raised in the calling thread.
     """
+    # numba types an array's writeability: a read-only argument would compile (and cache)
+    # a second copy of the kernel, about 20 s for each kernel of the lanes
+    args = tuple(np.array(a) if isinstance(a, np.ndarray) and not a.flags.writeable else a
+                 for a in args)
     nc = max(1, min(n, get_num_threads()))
     if nc == 1:
         kernel(0, 1, *args, *buffers())

@@ -783,7 +783,8 @@ def _states(x0, n):
         x = np.broadcast_to(x, (n, x.size))
     if x.shape != (n, 10):
         raise ValueError(f"x0 must have shape (10,) or ({n}, 10), got {x.shape}")
-    return np.ascontiguousarray(x)
+    # a copy: with n = 1 the broadcast view is already contiguous, but read-only
+    return np.array(x, order="C")
 
 
 def _unperturbed(noises):

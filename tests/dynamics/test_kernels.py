@@ -10,7 +10,7 @@ import textwrap
 
 import numpy as np
 import pytest
-from numba import njit
+from numba import njit, types
 
 from gearmodel import dynamics as dyn
 from gearmodel.dynamics._specialise import _tag, kernels
@@ -107,3 +107,25 @@ def test_a_new_process_loads_the_gear_kernels_from_the_disk_cache(tmp_path):
         assert r.returncode == 0, r.stderr
     # the first process may compile (and store); the second must only load
     assert runs[1].stdout.split()[-1] == "0", runs[1].stdout
+
+
+@njit(nogil=True)
+def _sum_rows(first, stride, x, out):
+    for i in range(first, x.shape[0], stride):
+        out[i] = x[i].sum()
+
+
+def _read_only_types(dispatcher):
+    """The argument types of ``dispatcher``'s compiled signatures that are read-only
+    arrays (numba types an array's writeability, so each one is a second compilation)."""
+    return [t for sig in dispatcher.signatures for t in sig
+            if isinstance(t, types.Array) and not t.mutable]
+
+
+def test_threads_pass_a_read_only_array_as_a_writeable_copy():
+    x = np.broadcast_to(np.arange(3.0), (4, 3))
+    assert not x.flags.writeable
+    out = np.zeros(4)
+    dyn.strided(_sum_rows, 4, x, out)
+    assert np.array_equal(out, np.full(4, 3.0))
+    assert _read_only_types(_sum_rows) == []

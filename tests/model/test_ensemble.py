@@ -248,3 +248,19 @@ def test_the_cached_pair_fills_both_entries(tmp_path, monkeypatch):
     b2, c2 = cache.bifurcation_and_lyapunov(P, om, 10, 3, 6, 8)
     assert len(list(tmp_path.glob("*.npz"))) == 3 and np.array_equal(b2.points, b.points)
     assert np.array_equal(c2.lam, gm.lyapunov_curve(P, om, 6, 8).lam)
+
+
+def test_a_one_frequency_sweep_compiles_no_read_only_signature():
+    # with one frequency the lanes' initial states were a read-only broadcast view, and
+    # each lane kernel compiled (and cached) a second signature: ~20 s on first use
+    from gearmodel.model import perturbed_lanes
+    pp = gm.GearParams.paper_perturbed()
+    gm.lyapunov_curve(P, [1.7], 4, 4)
+    gm.bifurcation(P, [1.7], 4, 2)
+    gm.bifurcation(pp, [1.7], 4, 2, seed=1)
+    gm.lyapunov_curve(pp, [1.7], 4, 4, seed=1)
+    kernels = [ensemble._benettin_blocks, ensemble._section_blocks, perturbed_lanes._setup]
+    assert all(k.signatures for k in kernels)
+    ro = [(k.py_func.__name__, t) for k in kernels for sig in k.signatures for t in sig
+          if isinstance(t, numba.types.Array) and not t.mutable]
+    assert ro == []
