@@ -101,6 +101,29 @@ def test_noise_stream_does_not_depend_on_the_block_size():
         src.block(0, 10)
 
 
+@pytest.mark.parametrize("sig", [{}, dict(sigma_px=0.0, sigma_F=0.0), dict(sigma_omega=0.0)],
+                         ids=["all", "some", "no_frequency"])
+def test_noise_rows_are_the_scaled_draws_and_the_summed_phase(sig):
+    # the reference: section 3.4's deltas, z sigma, and the phase offset
+    # phi[k] = h sum_{j<k} d_w[j] - d_w[k] t_k, computed with numpy from the same stream
+    pp = gm.GearParams.paper_perturbed(**sig)
+    h, t0 = 0.05, 2.0
+    src = Perturbation(pp, h, root_sequence(4), t0=t0)
+    got = np.concatenate([src.block(0, 300), src.block(300, 1000)])
+    sigma = np.array([getattr(pp, n) for n in gm.model.layout.SIGMA_FIELDS])
+    active = np.flatnonzero(sigma > 0)
+    gen = np.random.Generator(np.random.PCG64(root_sequence(4)))
+    z = np.concatenate([gen.standard_normal((300, active.size)),
+                        gen.standard_normal((700, active.size))])
+    want = np.zeros((1000, 11))
+    want[:, active] = z * sigma[active]
+    if sigma[9] > 0:
+        dw = want[:, 9]
+        tk = t0 + np.arange(1000) * h
+        want[:, 10] = np.cumsum(np.concatenate(([0.0], h * dw)))[:-1] - dw * tk
+    assert np.array_equal(got, want)
+
+
 def test_per_run_noise_is_constant_over_the_run():
     pp = gm.GearParams.paper_perturbed(noise_mode="per_run")
     blk = Perturbation(pp, 0.05, root_sequence(1)).block(0, 50)

@@ -22,11 +22,13 @@ from multiprocessing import get_context
 
 def _per_lane_forcing():
     # the lanes with the forcing per lane (perturbed and nearest-step sweeps): the
-    # section and the exponent kernels, about 90 s
+    # section and the exponent kernels, and the noise rows of the perturbed models, about
+    # 90 s
     import numpy as np
     import gearmodel as gm
     gm.bifurcation_and_lyapunov(gm.GearParams.paper(sampling="nearest"),
                                 np.array([1.5, 2.0]), 2, 2, 1, 2)
+    gm.bifurcation(gm.GearParams.paper_perturbed(), np.array([1.5, 2.0]), 2, 2, seed=1)
 
 
 def _the_rest():

@@ -16,6 +16,7 @@ whatever the block size, and sums run sequentially for the same reason.
 """
 
 import numpy as np
+from numba import njit
 
 from . import layout as L
 
@@ -140,19 +141,35 @@ class Perturbation:
         if self.per_run:
             out[:] = self._const
             return
-        if self.active.size == L.N_NOISE - 1:
-            # every delta active: the draws land in their columns without fancy indexing
-            z = self._gen.standard_normal((rows, self.active.size))
-            np.multiply(z, self.sigma, out=out[:, :-1])
-        else:
-            out[:] = 0.0
-            if self.active.size:
-                z = self._gen.standard_normal((rows, self.active.size))
-                out[:, self.active] = z * self.sigma[self.active]
-        out[:, 10] = 0.0
-        dw = out[:, 9]
-        if self.sigma[9] > 0:
-            c = np.cumsum(np.concatenate(([self._phase], self.h * dw)))
-            tk = self.t0 + np.arange(i_start, i_end) * self.h
-            out[:, 10] = c[:-1] - dw * tk
-            self._phase = c[-1]
+        z = self._gen.standard_normal((rows, self.active.size))
+        self._phase = _rows(z, self.active, self.sigma, self.sigma[9] > 0, self.h,
+                            self.t0, i_start, self._phase, out)
+
+
+@njit(cache=True, nogil=True)
+def _rows(z, active, sigma, frequency, h, t0, i_start, phase, out):
+    """Writes the noise rows of steps ``i_start ..`` into ``out`` (rows, 11) and returns
+    the phase sum after them: column ``active[c]`` is ``z[:, c] * sigma[active[c]]``,
+    the other deltas 0; column 10 is ``phi[k] = h * sum_{j<k} d_w[j] - d_w[k] t_k`` (0
+    without a frequency perturbation), summed in order from ``phase``. The arithmetic of
+    the numpy expressions it replaces, operation for operation (numpy's broadcast into
+    the strided columns cost more than the draws' half)."""
+    n = active.size
+    if n == 10:
+        # every delta active (the common case): the draws land in their columns
+        for r in range(out.shape[0]):
+            for c in range(10):
+                out[r, c] = z[r, c] * sigma[c]
+            out[r, 10] = 0.0
+    else:
+        for r in range(out.shape[0]):
+            for c in range(11):
+                out[r, c] = 0.0
+            for c in range(n):
+                out[r, active[c]] = z[r, c] * sigma[active[c]]
+    if frequency:
+        for r in range(out.shape[0]):
+            dw = out[r, 9]
+            out[r, 10] = phase - dw * (t0 + float(i_start + r) * h)
+            phase = phase + h * dw
+    return phase
