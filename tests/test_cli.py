@@ -28,6 +28,17 @@ def test_bifurcation_writes_data_and_png(tmp_path):
     assert (tmp_path / "b.png").stat().st_size > 1000
 
 
+@pytest.mark.parametrize("command", ["bifurcation", "lyapunov"])
+def test_one_frequency_writes_its_png_without_a_warning(tmp_path, command):
+    # --n 1 runs w_min alone: the plot keeps matplotlib's limits (equal ones warned)
+    r = run(command, "--n", "1", "--n-transient", "5", "-o", "one.npz", tmp_path=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "Warning" not in r.stderr, r.stderr
+    with np.load(tmp_path / "one.npz") as z:
+        assert z["omega"].tolist() == [1.0]
+    assert (tmp_path / "one.png").stat().st_size > 1000
+
+
 @pytest.mark.parametrize("args,message", [
     (("bifurcation", "--k_w", "nan", "-o", "x.npz"), "k_w must be finite"),
     (("bifurcation", "--friction", "foo", "-o", "x.npz"), "invalid choice"),

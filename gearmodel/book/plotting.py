@@ -79,7 +79,7 @@ def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=N
         ax.legend(loc="upper left")
     ax.set_xlabel(OMEGA_LABEL)
     ax.set_ylabel(SYMBOLS[component] + " at $t = kT$")
-    ax.set_xlim(w[0], w[-1])
+    _xlim(ax, w)
     _secondary(ax, omega_ref)
     if title:
         ax.set_title(title)
@@ -117,10 +117,17 @@ def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
         ax.plot(w[bad], np.zeros(bad.sum()), "x", color="red", label="diverged")
     ax.set_xlabel(OMEGA_LABEL)
     ax.set_ylabel(r"$\lambda_{max}$ (per unit time)")
-    ax.set_xlim(w[0], w[-1])
+    _xlim(ax, w)
     _secondary(ax, omega_ref)
     if title:
         ax.set_title(title)
+
+
+def _xlim(ax, w):
+    """Sets the x-limits to the grid's ends; a one-frequency grid keeps matplotlib's own
+    (equal limits make a singular transform and a warning)."""
+    if w[-1] > w[0]:
+        ax.set_xlim(w[0], w[-1])
 
 
 def regime_strip(ax, omega, regimes, omega_ref):
@@ -145,7 +152,7 @@ def regime_strip(ax, omega, regimes, omega_ref):
     for j, r in enumerate(regimes):
         ax.axvspan(edges[j], edges[j + 1], color=COLORS[r.label], lw=0)
     ax.set_yticks([])
-    ax.set_xlim(w[0], w[-1])
+    _xlim(ax, w)
     handles = [mpl.patches.Patch(color=c, label=k) for k, c in COLORS.items()
                if any(r.label == k for r in regimes)]
     ax.legend(handles=handles, ncol=len(handles), loc="upper center",
