@@ -98,6 +98,10 @@ def client(scheduler, n_workers=None):
         with _restored_log_levels(), \
                 LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                              host="127.0.0.1", dashboard_address=None,
+                             # the scheduler's HTTP server, dashboard or not, on a free
+                             # port: its default 8787, taken by another cluster (two
+                             # chapters of make book at once), printed a UserWarning
+                             scheduler_kwargs={"dashboard_address": ":0"},
                              env={"OMP_NUM_THREADS": "1"}) as lc, \
                 Client(lc) as c:
             try:

@@ -1,8 +1,10 @@
 """Regime maps: rows equal the 1-D analyses, the cache resumes, dask gives the same bits."""
 
 import os
+import socket
 import threading
 import time
+import warnings
 
 import numpy as np
 import pytest
@@ -153,3 +155,22 @@ def test_default_local_cluster_path(_tmp_cache):
     assert _same(ref, m)
     assert len(list(_tmp_cache.glob("*.npz"))) == len(KW)   # workers stored their rows
     assert cache.lookup("regime_row", P.replace(k_w=KW[0]), OMS, S.__dict__) is not None
+
+
+def test_a_local_cluster_beside_another_one_prints_no_warning():
+    # port 8787 taken (another cluster, or make book's other chapter): the scheduler's
+    # HTTP server takes a free port instead of warning "Port 8787 is already in use"
+    held = socket.socket()
+    try:
+        held.bind(("", 8787))
+        held.listen()
+    except OSError:
+        pass                        # already taken by someone else: the case itself
+    try:
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            with distributed.client("local", n_workers=1) as c:
+                assert c.submit(int, "7").result() == 7
+        assert not [w for w in seen if "already in use" in str(w.message)]
+    finally:
+        held.close()
