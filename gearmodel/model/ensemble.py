@@ -783,8 +783,7 @@ def _states(x0, n):
         x = np.broadcast_to(x, (n, x.size))
     if x.shape != (n, 10):
         raise ValueError(f"x0 must have shape (10,) or ({n}, 10), got {x.shape}")
-    # a copy: with n = 1 the broadcast view is already contiguous, but read-only
-    return np.array(x, order="C")
+    return np.ascontiguousarray(x)
 
 
 def _unperturbed(noises):
