@@ -1,4 +1,4 @@
-"""Throughput of the search over the paper's readings (gearmodel/book/search.py, issue 15:
+"""Throughput of the search over the paper's readings (gearmodel/paper/search.py, issue 15:
 1000 readings in <= 20 min on 2 cores): readings per minute, section 3.1 only and on every
 searched section, serially (numba's threads) and on a LocalCluster of single-threaded
 workers, measured side by side in one run on a fresh results cache. Not a timed test.
@@ -27,7 +27,7 @@ def main(argv=None):
                     help="readings judged on every searched section")
     args = ap.parse_args(argv)
     os.environ["GEARMODEL_CACHE"] = tempfile.mkdtemp(prefix="gm-bench-search-")
-    from gearmodel.book import search
+    from gearmodel.paper import search
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.2f}")
     search._warm()
     rows = search.design(args.n + args.n_full, 99)[1:]

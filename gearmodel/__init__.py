@@ -9,18 +9,15 @@ The package is layered; each folder imports only the ones below it (checked by
 import-linter, ``pyproject.toml``)::
 
     cli.py       the command line
-    book/        the book's support: study, claims, figures, plotting, chapter reruns
+    paper/       the paper's study: cases, claims and their rules, the search over its
+                 readings, the chapters' runner
+    viz/         every figure, in the one style of the book and the command line
     services/    the results store and cached analyses, regime maps, the dask runner
     orbits.py    periodic orbits of the gear model: shooting, continuation, basins
     api.py       the public analyses of the gear model (re-exported here)
     model/       the systems: the gear model (params, layout, gear, ...) and textbook ones
     dynamics/    the generic engine: any numba right-hand side
-
-The modules of the flat layout before this one stay importable by their old names
-(``from gearmodel import study``, ``gm.maps``) through :func:`__getattr__`.
 """
-
-import importlib
 
 from . import dynamics
 from ._version import __version__
@@ -35,25 +32,6 @@ from .model.params import PAPER_X0, GearParams
 from .orbits import (Basins, BranchEvent, Orbit, OrbitBranch, Rotation, basins, continuation,
                      forcing_periods, periodic_orbit, rotation_number, rotation_numbers,
                      sweep_carried)
-
-#: module names of the flat layout -> their module now (imported on first use)
-_MOVED = {"_validate": "dynamics.checks", "params": "model.params", "layout": "model.layout",
-          "gear": "model.gear", "perturbation": "model.perturbation", "axis": "model.axis",
-          "ensemble": "model.ensemble", "textbook": "model.textbook",
-          "cache": "services.cache", "maps": "services.maps",
-          "distributed": "services.distributed", "study": "book.study",
-          "claims": "book.claims", "figures": "book.figures", "plotting": "book.plotting",
-          "schematics": "book.schematics", "analysis": "book.analysis",
-          "perturbation_study": "book.perturbation_study", "chapters": "book.chapters"}
-
-
-def __getattr__(name):
-    """Returns the module ``name`` of the former flat layout (PEP 562), so that
-    ``from gearmodel import maps`` and ``gm.textbook`` keep working."""
-    if name in _MOVED:
-        return importlib.import_module(f"{__name__}.{_MOVED[name]}")
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
 
 __all__ = ["Basins", "Bifurcation", "BranchEvent", "GearParams", "LyapunovCurve",
            "Orbit", "OrbitBranch", "PAPER_X0", "Regime", "Rotation", "X10",

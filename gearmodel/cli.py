@@ -310,7 +310,7 @@ def _save(out, p, data, plot, table):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .book import plotting
+    from .viz import plotting
     meta = {"params": p.to_dict(), **data.pop("meta")}
     written = [out]
     if out.suffix == ".csv":
@@ -351,7 +351,7 @@ def bifurcation_figure(b, p, title):
     """
     import matplotlib.pyplot as plt
 
-    from .book import plotting
+    from .viz import plotting
     fig, ax = plt.subplots()
     plotting.bifurcation(ax, b, p.omega_ref, title=title)
     return fig
@@ -377,7 +377,7 @@ def lyapunov_figure(c, p, title, threshold):
     """
     import matplotlib.pyplot as plt
 
-    from .book import plotting
+    from .viz import plotting
     fig, ax = plt.subplots()
     plotting.lyapunov(ax, c, p.omega_ref, title=title, threshold=threshold)
     return fig
@@ -403,7 +403,7 @@ def map_figure(m, p, axis, title):
     """
     import matplotlib.pyplot as plt
 
-    from .book import plotting
+    from .viz import plotting
     fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4))
     plotting.regime_map(a, m, p.omega_ref, axis, title=f"(a) regime; {title}")
     mesh = plotting.exponent_map(b, m, p.omega_ref, axis,
@@ -587,7 +587,7 @@ def _figure(args):
     import matplotlib
     matplotlib.use("Agg")
 
-    from .book import figures
+    from .paper import figures
     out = _output(args.output, csv=False)
     fig, data = figures.make(args.number, args.quick)
     meta = data.pop("meta")
@@ -627,7 +627,7 @@ def _search(args):
     import matplotlib
     matplotlib.use("Agg")
 
-    from .book import search, search_figures, search_report
+    from .paper import search, search_figures, search_report
     out = _output(args.output, csv=False)
     for name, value, low in (("--n", args.n, 1), ("--n-full", args.n_full, 0),
                              ("--seed", args.seed, 0), ("--workers", args.workers, 1)):
@@ -649,7 +649,7 @@ def _search(args):
 
 def _continue(args):
     from . import orbits
-    from .book import scenario
+    from .paper import scenario
     p = _params(args)
     out = _output(args.output, csv=False)
     if not (args.start > 0 and args.end > 0) or args.start == args.end:
@@ -692,7 +692,7 @@ def _continue(args):
 def _chapter(args):
     import papermill
 
-    from .book import chapters
+    from .paper import chapters
     try:
         nb, page = chapters.run(args.name, args.parameter, quick=args.quick, html=args.html,
                                 out_dir=args.output)

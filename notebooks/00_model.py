@@ -26,7 +26,8 @@ quick = False   # (no heavy computation on this page)
 import matplotlib.pyplot as plt
 
 import gearmodel as gm
-from gearmodel.book import chapters, plotting, schematics
+from gearmodel.paper import chapters
+from gearmodel.viz import plotting, schematics
 
 run = chapters.check("00_model", globals())
 plotting.use()
@@ -156,6 +157,6 @@ plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
 # %% tags=["hide-input"]
 from IPython.display import Markdown  # noqa: E402
 
-from gearmodel.book import search, search_report  # noqa: E402
+from gearmodel.paper import search, search_report  # noqa: E402
 
 Markdown(search_report.model_page_note(search.load(search.COMMITTED)))

@@ -35,7 +35,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel.book import analysis, chapters, claims, figures, plotting, study
+from gearmodel.paper import analysis, chapters, claims, figures, study
+from gearmodel.viz import plotting
 
 run = chapters.check("02_temperature", globals())
 plotting.use()

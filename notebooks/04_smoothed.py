@@ -34,7 +34,8 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 import matplotlib.pyplot as plt
 
 import gearmodel as gm
-from gearmodel.book import analysis, chapters, claims, figures, plotting, study
+from gearmodel.paper import analysis, chapters, claims, figures, study
+from gearmodel.viz import plotting
 
 run = chapters.check("04_smoothed", globals())
 plotting.use()

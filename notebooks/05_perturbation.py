@@ -35,8 +35,9 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 import matplotlib.pyplot as plt
 
 import gearmodel as gm
-from gearmodel.book import chapters, claims, plotting, study
-from gearmodel.book import perturbation_study as ps
+from gearmodel.paper import chapters, claims, study
+from gearmodel.viz import plotting
+from gearmodel.paper import perturbation as ps
 
 run = chapters.check("05_perturbation", globals())
 plotting.use()

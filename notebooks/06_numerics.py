@@ -28,7 +28,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import gearmodel as gm
-from gearmodel.book import chapters, plotting, study
+from gearmodel.paper import chapters, study
+from gearmodel.viz import plotting
 
 run = chapters.check("06_numerics", globals())
 plotting.use()

@@ -30,8 +30,9 @@ import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
 import gearmodel as gm
-from gearmodel.book import chapters, plotting, study
-from gearmodel.book import verification as ver
+from gearmodel.paper import chapters, study
+from gearmodel.viz import plotting
+from gearmodel.paper import verification as ver
 
 run = chapters.check("07_verification", globals())
 plotting.use()

@@ -24,7 +24,8 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.book import chapters, claims, explain, figures, plotting, search, search_report
+from gearmodel.paper import chapters, claims, explain, figures, search, search_report
+from gearmodel.viz import plotting
 
 run = chapters.check("08_scorecard", globals())
 
@@ -67,7 +68,7 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 # ## The claims
 #
 # The fifth and sixth columns read each claim against chapter 10's bifurcation scenario
-# (`gearmodel.book.explain`): what the model does where the claim is made — which
+# (`gearmodel.paper.explain`): what the model does where the claim is made — which
 # branch of periodic orbits is stable there, which fold, period doubling,
 # Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
 # not reproduced, what the model would need for it to hold. Every number is computed

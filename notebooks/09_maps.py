@@ -48,7 +48,9 @@ n_points = None           # section points per point (None: 48, or 24 with quick
 import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
-from gearmodel.book import chapters, figures, map_study, plotting, study
+from gearmodel.paper import chapters, figures, study
+from gearmodel.viz import plotting
+from gearmodel.paper import maps as map_study
 
 run = chapters.check("09_maps", globals())
 plotting.use()

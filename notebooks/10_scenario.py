@@ -46,7 +46,8 @@ import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
 import gearmodel as gm
-from gearmodel.book import chapters, plotting, scenario, study
+from gearmodel.paper import chapters, scenario, study
+from gearmodel.viz import plotting
 
 run = chapters.check("10_scenario", globals())
 plotting.use()

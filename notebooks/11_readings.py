@@ -22,10 +22,10 @@
 # …" (naming the best) or "holds under none of the N readings searched", a negative
 # result with its search space stated (the ReScience [¬Re] standard).
 #
-# **Method.** `gearmodel search` (`gearmodel.book.search`) draws the readings with a
+# **Method.** `gearmodel search` (`gearmodel.paper.search`) draws the readings with a
 # scrambled Sobol sequence (`scipy.stats.qmc`, seeded), the discrete readings as
 # dimensions of the same sequence; each reading is judged by the scorecard's own judges
-# (`gearmodel.book.claims`, the same functions, not a copy) on 300-frequency diagrams
+# (`gearmodel.paper.claims`, the same functions, not a copy) on 300-frequency diagrams
 # with exponents, on the reading's own frequency axis (its first period-4 orbit fitted
 # onto 163.3, the scorecard's rule). The search ran on the ensemble engine through the
 # dask path; its result is committed (`data/search.npz`, readings and verdicts only, with
@@ -39,8 +39,9 @@ search_file = None        # the search result (None: the committed data/search.n
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.book import (chapters, claims, plotting, robustness, search, search_figures,
-                            search_report, study)
+from gearmodel.paper import (chapters, claims, robustness, search, search_figures, search_report,
+                             study)
+from gearmodel.viz import plotting
 
 run = chapters.check("11_readings", globals())
 plotting.use()

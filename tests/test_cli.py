@@ -124,7 +124,7 @@ def test_the_title_says_what_differs_from_the_paper():
 
 def test_the_cli_threshold_is_the_books():
     from gearmodel.services import maps
-    from gearmodel.book import study
+    from gearmodel.paper import study
     assert maps.MapSettings.chaos_threshold == study.CHAOS_THRESHOLD
 
 
@@ -293,7 +293,7 @@ def test_an_unwritable_output_path_exits_2(tmp_path):
 
 
 def test_every_result_figure_has_a_recipe():
-    from gearmodel.book import figures
+    from gearmodel.paper import figures
     assert figures.numbers() == [4, 5] + list(range(6, 49))
 
 
@@ -349,7 +349,7 @@ def test_search_writes_scores_and_a_png_and_resumes_from_the_cache(tmp_path):
             "-o", "s.npz")
     r = run(*args, tmp_path=tmp_path)
     assert r.returncode == 0, r.stderr
-    from gearmodel.book import claims, search
+    from gearmodel.paper import claims, search
     res = search.load(tmp_path / "s.npz")
     assert len(res.readings) == 3 and res.readings[0] == search.defaults()
     assert res.readings[1:] == search.design(2, 5)[1:]

@@ -10,7 +10,7 @@
                                             a machine with two cores or more)
 
 A chapter whose executed notebook carries the key of its source, its parameters, the
-package's source, the committed data and the requirements (gearmodel.book.chapters.build_key)
+package's source, the committed data and the requirements (gearmodel.paper.chapters.build_key)
 is up to date and is not executed again (as Jupyter Book's own execution cache does, but
 keyed by the package code as well as the cells). Heavy results are cached
 ($GEARMODEL_CACHE), so an executed chapter only recomputes what changed.
@@ -27,7 +27,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 
 
-from gearmodel.book import chapters
+from gearmodel.paper import chapters
 
 ROOT = Path(__file__).resolve().parent.parent
 #: chapter -> the chapter whose cached results it reads: run after it, so that the two
@@ -51,7 +51,7 @@ def parameters(quick):
 
 def execute(src, out_dir, quick):
     """Returns the seconds taken to convert and execute one chapter into ``out_dir``
-    (the same steps as ``gearmodel chapter``: :func:`gearmodel.book.chapters.execute`);
+    (the same steps as ``gearmodel chapter``: :func:`gearmodel.paper.chapters.execute`);
     whether it is up to date is decided before (:func:`main`)."""
     return chapters.execute(src, out_dir / (src.stem + ".ipynb"),
                             parameters=parameters(quick), cwd=out_dir)

@@ -5,10 +5,10 @@ import pytest
 
 import gearmodel as gm
 from gearmodel import dynamics as dyn
-from gearmodel.book import verification as ver
+from gearmodel.paper import verification as ver
 from gearmodel.model.textbook import linear_jac, linear_rhs
 
-# the checks of chapter 7 (07_verification) are the functions of gearmodel.book.verification;
+# the checks of chapter 7 (07_verification) are the functions of gearmodel.paper.verification;
 # the known answers are written here, not taken from that module
 LAMBDA1 = 0.9056          # Sprott (2003), table A.1
 SUM = -(10.0 + 1.0 + 8.0 / 3.0)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import gearmodel as gm
-from gearmodel.book import verification as ver
+from gearmodel.paper import verification as ver
 
 P = gm.GearParams.paper()
 W = 1.2          # a period-1 regime; on the orbit no dead-zone kink is crossed

@@ -30,7 +30,7 @@ def section_pair(w_paper, omega_ref, quick=False, seed=None):
     w_paper : float
         Frequency on the paper's axis.
     omega_ref : float
-        The paper's axis per unit w_h* (:func:`gearmodel.book.study.omega_ref`).
+        The paper's axis per unit w_h* (:func:`gearmodel.paper.study.omega_ref`).
     quick : bool
         The book's reduced resolution (transient and number of points).
     seed : int, optional
@@ -93,7 +93,7 @@ def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
     Parameters
     ----------
     case : str
-        A case of :data:`gearmodel.book.study.CASES`.
+        A case of :data:`gearmodel.paper.study.CASES`.
     w_paper : float
         Frequency on the paper's axis.
     omega_ref : float
@@ -168,7 +168,7 @@ def structure(quick, case, params=None, seed=None):
     quick : bool
         The book's reduced resolution.
     case : str
-        A perturbed case of :data:`gearmodel.book.study.CASES` (e.g. "sigmaF_0.12").
+        A perturbed case of :data:`gearmodel.paper.study.CASES` (e.g. "sigmaF_0.12").
     params : GearParams, optional
         Parameters replacing the case's.
     seed : int, optional

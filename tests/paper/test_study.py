@@ -8,7 +8,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from gearmodel.book import analysis, cases, study
+from gearmodel.paper import analysis, cases, study
 from gearmodel.dynamics import Regime
 from gearmodel.model.params import GearParams
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 #: the repository (notebooks/, book/, _config.yml) of an editable install
-ROOT = Path(__file__).resolve().parents[2]      # the repository (gearmodel/book/../..)
+ROOT = Path(__file__).resolve().parents[2]      # the repository (gearmodel/paper/../..)
 NOTEBOOKS = ROOT / "notebooks"
 
 #: chapter parameters that are not GearParams fields, with their checks: the GearParams

@@ -1,4 +1,4 @@
-"""The scenario chapter's computations (gearmodel/book/scenario.py): the table of
+"""The scenario chapter's computations (gearmodel/paper/scenario.py): the table of
 transitions, stable intervals, band regimes, winding, and the figures."""
 
 from types import SimpleNamespace
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import gearmodel as gm
-from gearmodel.book import scenario
+from gearmodel.paper import scenario
 
 matplotlib.use("Agg")
 P = gm.GearParams.paper()

@@ -2,7 +2,7 @@
 the fitted frequency axis, the engines compared, the readings of a case, the regime maps.
 
 The catalogue they run on (the named cases, the sweep settings, the maps) is
-:mod:`gearmodel.book.cases`; its names are re-exported here, so ``study.CASES``,
+:mod:`gearmodel.paper.cases`; its names are re-exported here, so ``study.CASES``,
 ``study.settings`` and ``study.QUICK`` keep working. ``diagram(case, settings)`` returns
 the bifurcation data, the exponent curve and the regimes, computed once and then read from
 the cache (:mod:`gearmodel.services.cache`).
@@ -152,7 +152,7 @@ def _band(d, end):
 
 
 #: the columns :func:`summary` can report for a diagram, with how each is computed (a
-#: frequency not found on the grid reads :data:`gearmodel.book.analysis.NONE_FOUND`)
+#: frequency not found on the grid reads :data:`gearmodel.paper.analysis.NONE_FOUND`)
 SUMMARY_COLUMNS = {
     "first period-4": lambda d: analysis.w_text(analysis.first_period(d.paper_omega,
                                                                       d.regimes, 4)),

@@ -273,7 +273,7 @@ def regimes_at(d, paper_omegas):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
         A diagram with its exponent curve (``paper_omega``, ``regimes``, ``curve.lam``).
     paper_omegas : sequence of float
         Frequencies on the paper's axis; each is returned as given.
@@ -296,7 +296,7 @@ def regime_lines(d, paper_omegas):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
         As for :func:`regimes_at`.
     paper_omegas : sequence of float
         Frequencies on the paper's axis.

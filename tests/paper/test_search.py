@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gearmodel.book import claims, robustness, search, search_report
+from gearmodel.paper import claims, robustness, search, search_report
 from gearmodel.model.params import GearParams
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -11,7 +11,8 @@ matplotlib.use("Agg")
 import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from gearmodel.book import claims, plotting  # noqa: E402
+from gearmodel.paper import claims  # noqa: E402
+from gearmodel.viz import plotting  # noqa: E402
 from gearmodel.dynamics import Regime  # noqa: E402
 
 P1, CH = Regime("period-1", 1, 1), Regime("chaotic", 0, 64)

@@ -10,8 +10,7 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import api
-from .. import orbits
+from .. import api, orbits
 from ..services import cache
 from . import study
 from ..api import X10
@@ -313,7 +312,7 @@ def scenario_figure(sc, bif, omega_ref):
     -------
     matplotlib.figure.Figure
     """
-    from . import plotting
+    from ..viz import plotting
     rows = transitions(sc, omega_ref)
     fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.6), sharex=True)
     plotting.bifurcation(a, bif, omega_ref, color="0.6", size=0.3,
@@ -354,7 +353,7 @@ def rotation_figure(sc, omega_ref, ns_turns=None):
     -------
     matplotlib.figure.Figure
     """
-    from . import plotting
+    from ..viz import plotting
     fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.4))
     w = np.array([r.omega for r in sc.rotations]) * omega_ref
     rho = np.array([abs(r.rho) for r in sc.rotations])
@@ -396,7 +395,7 @@ def basin_figure(sc, omega_ref):
     """
     from matplotlib.colors import ListedColormap
 
-    from . import plotting
+    from ..viz import plotting
     b = sc.basins
     n = len(b.attractors)
     cmap = ListedColormap(["k"] + [f"C{i}" for i in range(n)])
@@ -492,7 +491,7 @@ def branch_figure(br, p, title):
     -------
     matplotlib.figure.Figure
     """
-    from . import plotting
+    from ..viz import plotting
     fig, ax = plt.subplots()
     _draw_branch(ax, p, br, p.omega_ref, "k", f"period-{br.k} branch")
     seen = set()
@@ -544,7 +543,7 @@ def cases_figure(panels, omega_ref):
     -------
     matplotlib.figure.Figure
     """
-    from . import plotting
+    from ..viz import plotting
     fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 3.0 * len(panels)), sharex=True,
                              squeeze=False)
     for ax, (title, bif, br, p) in zip(axes[:, 0], panels):
@@ -715,7 +714,7 @@ def case_branches(cases, quick, omega_ref):
     Parameters
     ----------
     cases : sequence of (str, str)
-        Study case names (:data:`gearmodel.book.cases.CASES`) and the paper's figure each
+        Study case names (:data:`gearmodel.paper.cases.CASES`) and the paper's figure each
         redraws.
     quick : bool
         The book's reduced resolution for the diagrams.

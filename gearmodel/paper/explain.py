@@ -1,5 +1,5 @@
 """What the model does where each of the paper's 22 claims is made, in the language of
-bifurcation theory, read from chapter 10's computations (:mod:`gearmodel.book.scenario`):
+bifurcation theory, read from chapter 10's computations (:mod:`gearmodel.paper.scenario`):
 the period-1 branch of the baseline over the mesh map and its events (folds,
 Neimark–Sacker points, grazings), the period-4 branch born at a fold and its period
 doubling, the rotation numbers and locked windows on the torus, and the period-1
@@ -8,7 +8,7 @@ reproduced it also says what the model would need for the claim to hold.
 
 Every number is computed (from the cached scenario); nothing is typed in, so the text
 follows a rerun with other parameters. :func:`explain` returns one
-:class:`Explanation` per verdict; :func:`gearmodel.book.claims.markdown` puts them in
+:class:`Explanation` per verdict; :func:`gearmodel.paper.claims.markdown` puts them in
 the scorecard's table.
 """
 
@@ -18,7 +18,9 @@ import numpy as np
 
 from ..model.params import GearParams
 from ..services import cache
-from . import claims, perturbation_study, scenario, study
+from . import claims
+from . import perturbation as perturbation_study
+from . import scenario, study
 
 #: the cases whose period-1 branch the claims of sections 3.2 and 3.3 are read from
 #: (friction switching with the mesh stands in for the passage-time cases: a passage
@@ -40,9 +42,9 @@ class Explanation:
 @dataclass(frozen=True)
 class Facts:
     """The computed numbers the explanations are read from: ``ref`` (the paper's axis
-    per unit w_h*), the baseline :class:`gearmodel.book.scenario.Scenario` ``sc`` and
+    per unit w_h*), the baseline :class:`gearmodel.paper.scenario.Scenario` ``sc`` and
     its transition ``rows``, the ``locking`` facts
-    (:func:`gearmodel.book.scenario.locking_facts`) and ``cases``: case name ->
+    (:func:`gearmodel.paper.scenario.locking_facts`) and ``cases``: case name ->
     (OrbitBranch, rows) of its period-1 branch over w_h* 1.0-3.1."""
     ref: float
     sc: object
@@ -58,7 +60,7 @@ def facts(quick=False, omega_ref=None, params=None):
     Parameters
     ----------
     quick : bool
-        The book's reduced resolution (:func:`gearmodel.book.scenario.settings`).
+        The book's reduced resolution (:func:`gearmodel.paper.scenario.settings`).
     omega_ref : None or float
         The paper's axis per unit w_h* (default: ``params.omega_ref``).
     params : None or GearParams
@@ -499,7 +501,7 @@ def explain(verdicts, f):
 
     Parameters
     ----------
-    verdicts : sequence of gearmodel.book.claims.Verdict
+    verdicts : sequence of gearmodel.paper.claims.Verdict
     f : Facts
         From :func:`facts`.
 

@@ -9,7 +9,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-from gearmodel.book import figures, study  # noqa: E402
+from gearmodel.paper import figures, study  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -140,7 +140,7 @@ class _Diagram:
 
 
 def test_regimes_at_reads_the_nearest_grid_frequency():
-    from gearmodel.book import analysis
+    from gearmodel.paper import analysis
     d = _Diagram()
     got = analysis.regimes_at(d, (104, 196, 206))
     assert [(w, str(r), lam) for w, r, lam in got] == [

@@ -41,8 +41,8 @@ def thresholds(reproduced=None, qualitative=None, qualitative_interval=None, cha
         The shares :data:`REPRODUCED`, :data:`QUALITATIVE`, :data:`QUALITATIVE_INTERVAL`
         (each in (0, 1]; None keeps the rule's own).
     chaos : float, optional
-        :data:`gearmodel.book.study.CHAOS_THRESHOLD` (> 0; None keeps it). Regimes already
-        computed keep their labels: rebuild them (:func:`gearmodel.book.robustness.at`).
+        :data:`gearmodel.paper.study.CHAOS_THRESHOLD` (> 0; None keeps it). Regimes already
+        computed keep their labels: rebuild them (:func:`gearmodel.paper.robustness.at`).
 
     Yields
     ------
@@ -86,7 +86,7 @@ RULES = {
 @dataclass(frozen=True)
 class Span:
     """One interval a claim is judged on: [lo, hi] on the paper's axis of ``diagram`` (a
-    :class:`gearmodel.book.study.Diagram`), what the paper claims there and the verdict of that
+    :class:`gearmodel.paper.study.Diagram`), what the paper claims there and the verdict of that
     part (a claim of several parts has one Span per part, each with its own verdict)."""
     diagram: object = field(repr=False, compare=False)
     lo: float
@@ -151,7 +151,7 @@ def interval_claim(d, lo, hi, pred, what):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
     lo, hi : float
         The paper's interval, on the paper's axis.
     pred : callable
@@ -180,7 +180,7 @@ def exponent_claim(d, boundary, lo=None, hi=None):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
         With an exponent curve.
     boundary : float
         The paper's boundary, on the paper's axis.
@@ -217,7 +217,7 @@ def divergence_claim(d, lo, hi=None):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
     lo : float
         The start of the claimed divergence, on the paper's axis.
     hi : float, optional
@@ -242,12 +242,12 @@ def divergence_claim(d, lo, hi=None):
 
 def chaos_everywhere_claim(d, label):
     """Returns (verdict, evidence) for "max LE > 0 (chaos) over the whole range": the
-    :func:`gearmodel.book.study.chaotic_fraction` f >= 0.7 reproduced, >= 0.4 reproduced
+    :func:`gearmodel.paper.study.chaotic_fraction` f >= 0.7 reproduced, >= 0.4 reproduced
     qualitatively, otherwise not reproduced.
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
         With an exponent curve.
     label : str
         What was run (the evidence starts with it).
@@ -272,7 +272,7 @@ def sequence_claim(d, intervals, divergence_from):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
     intervals : list of (float, float, callable, str)
         The parts, each judged by :func:`interval_claim`.
     divergence_from : float
@@ -334,7 +334,7 @@ def judged_note(cid, ran):
         A claim id (B1 ... X1).
     ran : dict or None
         A chapter's parameter values, ``{name: value}`` (e.g. ``Run.values`` of
-        :func:`gearmodel.book.chapters.check`); names the claim does not depend on are ignored.
+        :func:`gearmodel.paper.chapters.check`); names the claim does not depend on are ignored.
 
     Returns
     -------
@@ -409,18 +409,18 @@ class Inputs:
         return self._memo[key]
 
     def diagram(self, case, kind="main"):
-        """Returns the :class:`gearmodel.book.study.Diagram` of ``case`` on the fitted axis.
+        """Returns the :class:`gearmodel.paper.study.Diagram` of ``case`` on the fitted axis.
 
         Parameters
         ----------
         case : str
-            A key of :data:`gearmodel.book.study.CASES`.
+            A key of :data:`gearmodel.paper.study.CASES`.
         kind : {"main", "tpass"}
-            The sweep settings (:func:`gearmodel.book.study.settings`).
+            The sweep settings (:func:`gearmodel.paper.study.settings`).
 
         Returns
         -------
-        gearmodel.book.study.Diagram
+        gearmodel.paper.study.Diagram
         """
         key = (case, kind)
         if key not in self._diagrams:
@@ -429,38 +429,38 @@ class Inputs:
         return self._diagrams[key]
 
     def compare_sections(self):
-        """Returns :func:`gearmodel.book.perturbation_study.compare_sections` (claim R1).
+        """Returns :func:`gearmodel.paper.perturbation.compare_sections` (claim R1).
 
         Returns
         -------
         list of dict
         """
-        from . import perturbation_study as ps
+        from . import perturbation as ps
         return self._once("compare_sections", lambda: ps.compare_sections(self.quick, self.ref))
 
     def spectra(self):
-        """Returns :func:`gearmodel.book.perturbation_study.spectra` (claim R2).
+        """Returns :func:`gearmodel.paper.perturbation.spectra` (claim R2).
 
         Returns
         -------
         dict
         """
-        from . import perturbation_study as ps
+        from . import perturbation as ps
         return self._once("spectra", lambda: ps.spectra(self.quick, self.ref))
 
     def structure(self, case):
-        """Returns :func:`gearmodel.book.perturbation_study.structure` of ``case`` (R3).
+        """Returns :func:`gearmodel.paper.perturbation.structure` of ``case`` (R3).
 
         Parameters
         ----------
         case : str
-            A perturbed case of :data:`gearmodel.book.study.CASES`.
+            A perturbed case of :data:`gearmodel.paper.study.CASES`.
 
         Returns
         -------
         float
         """
-        from . import perturbation_study as ps
+        from . import perturbation as ps
         return self._once(("structure", case), lambda: ps.structure(self.quick, case))
 
 
@@ -946,13 +946,13 @@ def tally(verdicts):
 def markdown(verdicts, explanations=None, others=None):
     """Returns a Markdown table of verdicts (id, claim, verdict, evidence) and, with
     ``explanations``, the columns "what the model does there" and "what the claim would
-    need" (:func:`gearmodel.book.explain.explain`); with ``others``, the column "under
-    other readings" (:func:`gearmodel.book.search_report.scorecard_column`).
+    need" (:func:`gearmodel.paper.explain.explain`); with ``others``, the column "under
+    other readings" (:func:`gearmodel.paper.search_report.scorecard_column`).
 
     Parameters
     ----------
     verdicts : sequence of Verdict
-    explanations : None or sequence of gearmodel.book.explain.Explanation
+    explanations : None or sequence of gearmodel.paper.explain.Explanation
         One per verdict, in their order (default None: no extra columns).
     others : None or dict
         Claim id -> the search's settled verdict (default None: no such column).
@@ -960,9 +960,9 @@ def markdown(verdicts, explanations=None, others=None):
     Returns
     -------
     IPython.display.Markdown
-        As :func:`gearmodel.book.plotting.table`.
+        As :func:`gearmodel.viz.plotting.table`.
     """
-    from .plotting import table
+    from ..viz.plotting import table
     head = ("id", "the paper's claim", "verdict", "what the model computes")
     rows = [[v.id, v.claim, f"**{v.verdict}**", v.evidence] for v in verdicts]
     if explanations is not None:

@@ -1,9 +1,9 @@
-"""What the search over readings says (:mod:`gearmodel.book.search` computes it): the
+"""What the search over readings says (:mod:`gearmodel.paper.search` computes it): the
 readings ranked, each claim's settled verdict ("holds under N of the M readings searched",
 or "under none of them"), the readings described by what differs from the default, what
 sets a group of readings apart from the design, and the tables and prose of chapter 11,
 the scorecard's column and the model page's paragraph. Every number is read from a
-:class:`gearmodel.book.search.SearchResult`; nothing here computes a diagram."""
+:class:`gearmodel.paper.search.SearchResult`; nothing here computes a diagram."""
 
 import math
 from dataclasses import dataclass
@@ -178,7 +178,7 @@ def verdict_rows(res, book=None):
     Parameters
     ----------
     res : SearchResult
-    book : sequence of gearmodel.book.claims.Verdict, optional
+    book : sequence of gearmodel.paper.claims.Verdict, optional
         The scorecard's verdicts (default None: that column says "-").
 
     Returns
@@ -309,7 +309,7 @@ def conclusions(res, robust_rows=None):
     ----------
     res : SearchResult
     robust_rows : list, optional
-        :func:`gearmodel.book.robustness.table` rows.
+        :func:`gearmodel.paper.robustness.table` rows.
 
     Returns
     -------

@@ -1,5 +1,5 @@
 """How the scorecard's verdicts depend on the rules' own thresholds: every claim judged
-again with the shares of :data:`gearmodel.book.claims.RULES` and the chaos threshold moved
+again with the shares of :data:`gearmodel.paper.claims.RULES` and the chaos threshold moved
 over a grid of values (:func:`verdicts`), so a reader sees which verdicts are robust."""
 
 import dataclasses
@@ -43,8 +43,8 @@ def at(inputs, chaos):
 
     Parameters
     ----------
-    inputs : gearmodel.book.claims.Inputs
-        Or any object with its interface (:class:`gearmodel.book.search.ReadingInputs`).
+    inputs : gearmodel.paper.claims.Inputs
+        Or any object with its interface (:class:`gearmodel.paper.search.ReadingInputs`).
     chaos : float
         The exponent above which a non-periodic orbit is chaotic, > 0.
 
@@ -61,7 +61,7 @@ def verdicts(inputs=None, grid=None, quick=False, ids=None):
 
     Parameters
     ----------
-    inputs : gearmodel.book.claims.Inputs, optional
+    inputs : gearmodel.paper.claims.Inputs, optional
         What the claims are judged on (default ``claims.Inputs(quick)``: the book's).
     grid : dict, optional
         Values of "reproduced", "qualitative" and "chaos" (default :data:`GRID`).
@@ -72,7 +72,7 @@ def verdicts(inputs=None, grid=None, quick=False, ids=None):
 
     Returns
     -------
-    list of (dict, list of gearmodel.book.claims.Verdict)
+    list of (dict, list of gearmodel.paper.claims.Verdict)
         One entry per combination: the thresholds and the verdicts.
     """
     inputs = claims.Inputs(quick) if inputs is None else inputs

@@ -5,7 +5,7 @@ settings and the two-parameter maps, defined once so that chapters and the score
 A case is a :class:`Case` (what it is, its :class:`GearParams`, the largest step it needs);
 a :class:`Settings` holds the frequency grid and the transient/averaging lengths; a
 :class:`MapCase` is one regime map of chapter 9. This module only names things: the
-computations on them are in :mod:`gearmodel.book.study`, which re-exports these names.
+computations on them are in :mod:`gearmodel.paper.study`, which re-exports these names.
 """
 
 import dataclasses

@@ -19,7 +19,7 @@ def table_rows(maps, onsets):
         The chapter's maps by name, in the table's order.
     onsets : dict of str to (ndarray (m,), ndarray (m,))
         Per map, the rows' onsets of sustained chaos and first divergences on the paper's
-        axis (as :func:`gearmodel.book.figures.map_figure` returns them; NaN: none).
+        axis (as :func:`gearmodel.paper.figures.map_figure` returns them; NaN: none).
 
     Returns
     -------
@@ -91,7 +91,7 @@ def summary_text(maps, chaos_kw, threshold=KW_THRESHOLD):
 def findings_markdown(maps, onsets, threshold=KW_THRESHOLD):
     """Returns the chapter's Markdown on claim X1 (a safe speed below w = 213), conclusion
     (2) (k_w >= ``threshold`` always chaotic, judged against
-    :data:`gearmodel.book.claims.REPRODUCED`) and the maps' divergences.
+    :data:`gearmodel.paper.claims.REPRODUCED`) and the maps' divergences.
 
     Parameters
     ----------

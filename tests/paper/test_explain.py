@@ -1,11 +1,11 @@
-"""The locking-window readers of gearmodel.book.scenario and the registry of
-gearmodel.book.explain (the text itself is checked under nbval in chapter 8)."""
+"""The locking-window readers of gearmodel.paper.scenario and the registry of
+gearmodel.paper.explain (the text itself is checked under nbval in chapter 8)."""
 
 from types import SimpleNamespace
 
 import numpy as np
 
-from gearmodel.book import claims, explain, scenario
+from gearmodel.paper import claims, explain, scenario
 
 
 def _rotation(omega, rho, q=None, n=400, periods=1, radius=0.1):

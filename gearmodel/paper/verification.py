@@ -301,7 +301,7 @@ def exponent_against_diagram(d, threshold):
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
         With its exponent curve.
     threshold : float
         The chaos threshold of lambda.

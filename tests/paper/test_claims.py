@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from gearmodel.book import claims, study
+from gearmodel.paper import claims, study
 from gearmodel.dynamics import Regime
 
 R, Q, N, U = claims.R, claims.Q, claims.N, claims.U
@@ -282,7 +282,7 @@ def test_structure_thresholds():
 def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
     # the robustness table judges R1-R3 at 27 combinations of thresholds: the inputs
     # serve the same results again instead of recomputing them
-    from gearmodel.book import perturbation_study as ps
+    from gearmodel.paper import perturbation as ps
     calls = []
     monkeypatch.setattr(ps, "compare_sections", lambda q, r: calls.append("c") or [1])
     monkeypatch.setattr(ps, "spectra", lambda q, r: calls.append("s") or {"a": 1})

@@ -306,12 +306,12 @@ def table(rows, header):
 
 
 def diagram_figure(d, omega_ref, title, threshold=None, strip=True):
-    """Returns the standard two-panel figure of a :class:`gearmodel.book.study.Diagram`:
+    """Returns the standard two-panel figure of a :class:`gearmodel.paper.study.Diagram`:
     (a) the bifurcation diagram of x10, (b) the maximal exponent, and a regime strip.
 
     Parameters
     ----------
-    d : gearmodel.book.study.Diagram
+    d : gearmodel.paper.study.Diagram
         ``bif``, ``curve`` and ``regimes``.
     omega_ref : float
         The paper's axis per unit w_h*.
@@ -344,7 +344,7 @@ def small_multiples(diagrams, titles, omega_ref):
 
     Parameters
     ----------
-    diagrams : sequence of gearmodel.book.study.Diagram
+    diagrams : sequence of gearmodel.paper.study.Diagram
     titles : sequence of str
         One panel title per diagram.
     omega_ref : float
@@ -376,7 +376,7 @@ def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
     Parameters
     ----------
     spectra : dict
-        As returned by :func:`gearmodel.book.perturbation_study.spectra`: arrays
+        As returned by :func:`gearmodel.paper.perturbation.spectra`: arrays
         ``f_<name>`` and ``psd_<name>`` for each name.
     names : sequence of str
         The spectra to draw, top to bottom (e.g. "perturbed", "clean").
@@ -560,13 +560,13 @@ def scorecard(verdicts, titles=None, width=7.5):
     """Returns the scorecard figure: one row (axes) per diagram that claims are judged on,
     in the order the claims first use it; in each row the model's regime strip (bottom)
     and, above it on the same frequency axis, one box per claimed interval
-    (:class:`gearmodel.book.claims.Span`) in its verdict's colour (:data:`VERDICT_COLORS`),
+    (:class:`gearmodel.paper.claims.Span`) in its verdict's colour (:data:`VERDICT_COLORS`),
     labelled with the claim's id, its verdict mark and, where it fits, what is claimed.
 
     Parameters
     ----------
-    verdicts : list of gearmodel.book.claims.Verdict
-        As returned by :func:`gearmodel.book.claims.evaluate`; claims without spans (no
+    verdicts : list of gearmodel.paper.claims.Verdict
+        As returned by :func:`gearmodel.paper.claims.evaluate`; claims without spans (no
         interval on a diagram) are listed under the rows.
     titles : dict, optional
         ``{case: title}`` of the rows (default: the case names).
@@ -586,7 +586,7 @@ def scorecard(verdicts, titles=None, width=7.5):
             rows.setdefault(s.diagram.case, (s.diagram, []))[1].append((v.id, s))
     if not rows:
         raise ValueError("verdicts must hold at least one claim with spans (from "
-                         "gearmodel.book.claims.evaluate)")
+                         "gearmodel.paper.claims.evaluate)")
     w_lo = min(float(d.paper_omega[0]) for d, _ in rows.values())
     w_hi = max(float(d.paper_omega[-1]) for d, _ in rows.values())
     # axis units taken by one character of the boxes' 6.5 pt labels

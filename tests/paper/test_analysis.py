@@ -4,7 +4,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from gearmodel.book import analysis, claims
+from gearmodel.paper import analysis, claims
 from gearmodel.dynamics import Regime
 
 P1, P4, QP, CH = (Regime("period-1", 1, 1), Regime("period-n", 4, 4),

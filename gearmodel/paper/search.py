@@ -12,9 +12,9 @@ mapped to their levels, so every level gets its share of every continuous range.
 
 :func:`score` judges one reading with the scorecard's own rules: it builds the diagrams the
 claims read (the baseline, k_w, Coulomb and smoothed-Coulomb cases of
-:mod:`gearmodel.book.cases`, each with the reading's parameters), fits the reading's own
+:mod:`gearmodel.paper.cases`, each with the reading's parameters), fits the reading's own
 frequency axis by the scorecard's rule (its first period-4 orbit onto 163.3, claim B1/B2)
-and calls every claim's judge of :data:`gearmodel.book.claims.CLAIMS`, the same functions
+and calls every claim's judge of :data:`gearmodel.paper.claims.CLAIMS`, the same functions
 the scorecard calls. :func:`run` scores a whole design on the dask path of
 :mod:`gearmodel.services.distributed` (a LocalCluster by default, or a scheduler address),
 each reading cached on disk as it finishes (an interrupted search resumes), and returns a
@@ -30,7 +30,7 @@ effect of noise on a period-1 orbit) are not searched: they hold under the defau
 already (the scorecard), and no reading here is about noise.
 
 What a result says (rankings, settled verdicts, the chapter's tables and prose) is in
-:mod:`gearmodel.book.search_report`, its figures in :mod:`gearmodel.book.search_figures`.
+:mod:`gearmodel.paper.search_report`, its figures in :mod:`gearmodel.paper.search_figures`.
 """
 
 import dataclasses
@@ -291,13 +291,13 @@ def _case_changes(case):
 class ReadingInputs:
     """What the claims are judged on for one reading: the diagrams of the scorecard's
     cases with the reading's parameters, on the reading's own fitted axis (the interface
-    of :class:`gearmodel.book.claims.Inputs`, so the scorecard's judges run unchanged).
+    of :class:`gearmodel.paper.claims.Inputs`, so the scorecard's judges run unchanged).
 
     Parameters
     ----------
     reading : dict
         Values over :data:`NAMES`.
-    grid, tpass : gearmodel.book.cases.Settings, optional
+    grid, tpass : gearmodel.paper.cases.Settings, optional
         The sweeps of the mesh-synchronous and the passage-time cases (default
         :data:`GRID`, :data:`TPASS`); the transient is the reading's ``n_transient``
         (at most ``tpass.n_transient`` for the passage-time cases).
@@ -325,7 +325,7 @@ class ReadingInputs:
         Parameters
         ----------
         case : str
-            A key of :data:`gearmodel.book.cases.CASES`.
+            A key of :data:`gearmodel.paper.cases.CASES`.
 
         Returns
         -------
@@ -346,19 +346,19 @@ class ReadingInputs:
         return study.Diagram(case, bif, curve, regimes, self.ref)
 
     def diagram(self, case, kind="main"):
-        """Returns the :class:`gearmodel.book.study.Diagram` of ``case`` on the reading's
+        """Returns the :class:`gearmodel.paper.study.Diagram` of ``case`` on the reading's
         axis, computed on first use.
 
         Parameters
         ----------
         case : str
-            A key of :data:`gearmodel.book.cases.CASES`.
+            A key of :data:`gearmodel.paper.cases.CASES`.
         kind : {"main", "tpass"}
             The sweep: :data:`GRID` or :data:`TPASS`.
 
         Returns
         -------
-        gearmodel.book.study.Diagram
+        gearmodel.paper.study.Diagram
         """
         key = (case, kind)
         if key not in self._diagrams:
@@ -387,7 +387,7 @@ class CachedReadingInputs(ReadingInputs):
 
 @dataclass(frozen=True)
 class Score:
-    """One reading's verdicts: ``codes`` over :data:`gearmodel.book.claims.CLAIMS`
+    """One reading's verdicts: ``codes`` over :data:`gearmodel.paper.claims.CLAIMS`
     (:data:`CODES`, -1 not judged), the fitted ``omega_ref`` and the reading."""
     reading: dict
     codes: np.ndarray
@@ -414,7 +414,7 @@ def score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None, inputs
         Values over :data:`NAMES` (missing names take their default).
     sections : sequence of str, optional
         Keys of :data:`SECTIONS` (default all three).
-    grid, tpass : gearmodel.book.cases.Settings, optional
+    grid, tpass : gearmodel.paper.cases.Settings, optional
         The sweeps (default :data:`GRID`, :data:`TPASS`).
     inputs : ReadingInputs, optional
         Diagrams already computed for this reading (the book reuses them for figures).
@@ -448,7 +448,7 @@ def rules_version():
     """Returns a hash (16 hex digits) of what a score depends on beyond the computational
     core (:func:`gearmodel.services.store.code_version`): the source of every claim's
     judge and of the rules they call, the rules' shares and chaos threshold, the regimes'
-    analysis (:mod:`gearmodel.book.analysis`), the cases and this module's sweeps and
+    analysis (:mod:`gearmodel.paper.analysis`), the cases and this module's sweeps and
     scoring. Prose elsewhere in those modules does not change it.
 
     Returns
@@ -500,7 +500,7 @@ def cached_score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None)
         Values over :data:`NAMES`.
     sections : sequence of str, optional
         Keys of :data:`SECTIONS`.
-    grid, tpass : gearmodel.book.cases.Settings, optional
+    grid, tpass : gearmodel.paper.cases.Settings, optional
         The sweeps (default :data:`GRID`, :data:`TPASS`).
 
     Returns
@@ -535,7 +535,7 @@ class SearchInterrupted(KeyboardInterrupt):
 @dataclass
 class SearchResult:
     """A scored design: ``readings`` (list of dict, row 0 the default reading),
-    ``codes`` (n, 22) over :data:`gearmodel.book.claims.CLAIMS` (:data:`CODES`, -1 not
+    ``codes`` (n, 22) over :data:`gearmodel.paper.claims.CLAIMS` (:data:`CODES`, -1 not
     judged), ``omega_ref`` (n,), and what produced it (``meta``: seed, n, n_full, code
     and rules versions, the sweeps, the elapsed time)."""
     readings: list
@@ -694,7 +694,7 @@ def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=
         Workers of a "local" cluster, >= 1 (default one per core).
     progress : bool, optional
         A tqdm bar over readings (default True; off with ``TQDM_DISABLE``).
-    grid, tpass : gearmodel.book.cases.Settings, optional
+    grid, tpass : gearmodel.paper.cases.Settings, optional
         The sweeps (default :data:`GRID`, :data:`TPASS`).
 
     Returns

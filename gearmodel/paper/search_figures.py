@@ -1,4 +1,4 @@
-"""The figures of the search over readings (:mod:`gearmodel.book.search`): how many claims
+"""The figures of the search over readings (:mod:`gearmodel.paper.search`): how many claims
 hold per reading, which unknowns matter, and each claim's share of readings."""
 
 import matplotlib.pyplot as plt
@@ -14,7 +14,7 @@ def histogram(res):
 
     Parameters
     ----------
-    res : gearmodel.book.search.SearchResult
+    res : gearmodel.paper.search.SearchResult
 
     Returns
     -------
@@ -42,7 +42,7 @@ def parameters(res, ids=None):
 
     Parameters
     ----------
-    res : gearmodel.book.search.SearchResult
+    res : gearmodel.paper.search.SearchResult
     ids : sequence of str, optional
         The claims counted (default section 3.1's, judged on every reading).
 
@@ -93,7 +93,7 @@ def claim_shares(res):
 
     Parameters
     ----------
-    res : gearmodel.book.search.SearchResult
+    res : gearmodel.paper.search.SearchResult
 
     Returns
     -------

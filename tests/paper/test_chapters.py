@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from gearmodel.book import analysis, chapters, claims, study
+from gearmodel.paper import analysis, chapters, claims, study
 
 from gearmodel import cli
 from gearmodel.dynamics.classify import Regime

@@ -11,7 +11,7 @@ import yaml
 
 jupytext = pytest.importorskip("jupytext")
 
-from gearmodel.book import chapters  # noqa: E402
+from gearmodel.paper import chapters  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 SOURCES = sorted((ROOT / "notebooks").glob("*.py"))

@@ -114,7 +114,7 @@ def _misleading(texts, pattern):
 
 
 def test_every_chapter_parameter_is_rerun_or_states_nothing():
-    from gearmodel.book import chapters
+    from gearmodel.paper import chapters
     for stem in chapters.names():
         names = set(chapters.parameters(stem))
         if stem in NOTHING_TO_STATE:
@@ -132,10 +132,10 @@ def test_misleading_finds_a_stated_default():
 @pytest.mark.slow
 @pytest.mark.parametrize("chapter", sorted(RERUNS))
 def test_rerun_never_states_the_default_of_a_changed_parameter(tmp_path, chapter):
-    from gearmodel.book import chapters
+    from gearmodel.paper import chapters
     params, patterns = RERUNS[chapter]
     if params.get("search_file") == "SMALL_SEARCH":
-        from gearmodel.book import search
+        from gearmodel.paper import search
         small = search.run(2, 1, seed=3, scheduler="serial", progress=False)
         params = dict(params, search_file=str(small.save(tmp_path / "small.npz")))
     out = tmp_path / f"{chapter}.ipynb"

@@ -2,14 +2,16 @@
 parameters and settings: ``make(n, quick)`` returns the matplotlib figure and its data.
 
 This is what ``gearmodel figure N`` writes; the book's chapters draw the same figures
-(with their sensitivity variants and prose) from the same cases of :mod:`gearmodel.book.study`.
+(with their sensitivity variants and prose) from the same cases of :mod:`gearmodel.paper.study`.
 """
 
 import numpy as np
 
 from .. import api
-from . import analysis, plotting, study
-from . import perturbation_study as ps
+from . import analysis
+from ..viz import plotting
+from . import study
+from . import perturbation as ps
 
 #: bifurcation diagram + exponent figures: number -> study case
 DIAGRAMS = {6: "baseline", 13: "kw_0.248", 20: "kw_0.32", 22: "coulomb",
@@ -57,7 +59,7 @@ def friction_figure(curves, omega_ref, title=None, ncol=1):
         Per line: the parameters (their friction law), the legend label (None: no
         label) and keyword arguments of ``Axes.plot`` (e.g. ``dict(lw=0.5)``).
     omega_ref : float
-        The paper's axis per unit w_h* (:func:`gearmodel.book.study.omega_ref`).
+        The paper's axis per unit w_h* (:func:`gearmodel.paper.study.omega_ref`).
     title : str, optional
         Axes title.
     ncol : int
@@ -115,7 +117,7 @@ def map_figure(rmap, label, omegas, omega_ref):
         Two axes (a), (b) and the colour bar of (b).
     chaos, divergence : ndarray (m,)
         Per row, the onset of sustained chaos and the first diverged frequency on the
-        paper's axis (:func:`gearmodel.book.analysis.map_onsets`; NaN where none).
+        paper's axis (:func:`gearmodel.paper.analysis.map_onsets`; NaN where none).
     """
     import matplotlib.pyplot as plt
     chaos, div = analysis.map_onsets(omegas * omega_ref, rmap)
@@ -139,7 +141,7 @@ def make(number, quick=False):
     number : int
         One of :func:`numbers` (4-48; 1-3 are photographs).
     quick : bool
-        The book's reduced resolution (:func:`gearmodel.book.study.settings`).
+        The book's reduced resolution (:func:`gearmodel.paper.study.settings`).
 
     Returns
     -------
@@ -160,7 +162,7 @@ def make(number, quick=False):
                          f"(1-3 are photographs), got {number!r}")
     plotting.use()
     if number in SCHEMATICS:
-        from . import schematics
+        from ..viz import schematics
         fig = schematics.figure4() if number == 4 else schematics.figure5()
         return fig, dict(meta=dict(figure=number, kind="schematic"))
     S = study.settings(quick)
@@ -211,13 +213,13 @@ def make(number, quick=False):
 
 
 def scorecard(verdicts):
-    """Returns the scorecard figure of ``verdicts`` (:func:`gearmodel.book.plotting.scorecard`)
+    """Returns the scorecard figure of ``verdicts`` (:func:`gearmodel.viz.plotting.scorecard`)
     with each row titled by its paper figure and case.
 
     Parameters
     ----------
-    verdicts : list of gearmodel.book.claims.Verdict
-        From :func:`gearmodel.book.claims.evaluate`.
+    verdicts : list of gearmodel.paper.claims.Verdict
+        From :func:`gearmodel.paper.claims.evaluate`.
 
     Returns
     -------
