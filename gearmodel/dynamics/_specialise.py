@@ -2,7 +2,7 @@
 
 A kernel that receives its right-hand side as an argument cannot be cached by numba: the
 function value is lowered as a pointer to a Python object ("dynamic globals"), so every
-new process compiled every kernel again (5-10 s each, in every notebook and worker). A
+new process compiled every kernel again, in every notebook and worker. A
 kernel that *calls a global* function is cached like any other. So the kernels of
 ``_rk4``, ``_lyapunov`` and ``_sweep`` are written as templates that call the global
 names ``rhs`` and ``jac``, and :func:`kernels` compiles, for one ``(rhs, jac)`` pair, a

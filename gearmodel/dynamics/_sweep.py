@@ -4,10 +4,10 @@ A call integrates the strided slice of rows ``first, first + stride, ...``; the 
 ``sweep`` run one call per thread on Python threads (the kernels release the GIL), which,
 unlike a numba ``prange``, numba can cache on disk. Striding, not a contiguous split: a
 contiguous split would hand the first thread all the low-frequency rows, which need the
-most steps per period (158 at w = 0.8 against 42 at 3.0): 65 % of the work, capping two
-threads at 1.53x. Each row is integrated in thread-private copies of its state and
+most steps per period, and cap the speed-up of two threads well below two (``bench/``
+measures it). Each row is integrated in thread-private copies of its state and
 parameters, copied back after the row, so no thread writes to a cache line holding
-another thread's row while it steps (bench/: 1.56x -> 1.84x).
+another thread's row while it steps (false sharing).
 
 Row ``j`` reads ``X[j]``, ``P[j]``, ``H[j]``, ``noise[j]`` and writes only its own slots,
 so results are bitwise identical for any thread count. The work arrays are allocated once

@@ -21,7 +21,7 @@ def _stationary(a, b, c):
     """Returns the real zeros of a s^2 + b s + c (a tuple, none for complex ones), by the
     cancellation-free form of the quadratic formula (Press et al., *Numerical Recipes*,
     sect. 5.6): q = -(b + sign(b) sqrt(b^2 - 4 a c)) / 2, s = q / a and c / q. Closed
-    form, not numpy.roots: a 2 x 2 eigenvalue problem per interval cost 70 us, most of a
+    form, not numpy.roots, whose 2 x 2 eigenvalue problem per interval was most of a
     grazing scan's time."""
     if a == 0.0:
         return (-c / b,) if b != 0.0 else ()

@@ -6,7 +6,7 @@ from . import checks as v
 
 
 def _scipy_signal():
-    # imported on first use: scipy.signal takes ~2 s to import, and most users (and
+    # imported on first use: scipy.signal is slow to import, and most users (and
     # chapters) of gearmodel never compute a spectrum
     from scipy import signal
     return signal

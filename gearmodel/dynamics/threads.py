@@ -35,7 +35,7 @@ def strided(kernel, n, *args, buffers=tuple):
         Whatever a call of ``kernel`` raises, re-raised in the calling thread.
     """
     # numba types an array's writeability: a read-only argument would compile (and cache)
-    # a second copy of the kernel, about 20 s for each kernel of the lanes
+    # a second copy of the kernel
     args = tuple(np.array(a) if isinstance(a, np.ndarray) and not a.flags.writeable else a
                  for a in args)
     nc = max(1, min(n, get_num_threads()))

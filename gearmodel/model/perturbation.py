@@ -152,9 +152,8 @@ def _rows(z, active, sigma, frequency, h, t0, i_start, phase, out):
     the phase sum after them: column ``active[c]`` is ``z[:, c] * sigma[active[c]]``,
     the other deltas 0; column 10 is ``phi[k] = h * sum_{j<k} d_w[j] - d_w[k] t_k`` (0
     without a frequency perturbation), summed in order from ``phase``. The arithmetic of
-    the numpy expressions it replaces, operation for operation (numpy's broadcast into
-    the strided columns and the phase's temporaries took 226 us per 2048-row block,
-    against 390 us for the draws themselves)."""
+    the numpy expressions it replaces, operation for operation, without their temporaries
+    (a broadcast into strided columns and the phase's cumulative sum)."""
     n = active.size
     if n == 10:
         # every delta active (the common case): the draws land in their columns

@@ -8,8 +8,8 @@ core, each task single-threaded), the address of a running scheduler
 ``$GEARMODEL_SCHEDULER`` and otherwise "local".
 
 Numba is warmed on every worker before the tasks start (the kernels load from numba's
-disk cache when a worker shares the client's file system, and are compiled once, 10-30 s,
-when it does not). A worker that dies has its task rerun elsewhere by the scheduler; the
+disk cache when a worker shares the client's file system, and are compiled once when it
+does not). A worker that dies has its task rerun elsewhere by the scheduler; the
 caller stores every finished task as it arrives, so even a lost client resumes from the
 cache.
 """
