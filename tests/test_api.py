@@ -41,6 +41,25 @@ def test_bad_inputs_raise_clear_errors(call, exc, message):
         call()
 
 
+def test_the_shared_argument_checks_and_the_meaning_of_engine():
+    a = gm.api.arguments
+    # the orbit analyses' step count is the exact rule of the trajectories and sweeps
+    for w in (0.9, 1.85, 2.3):
+        assert a.mesh_steps(w, 0.05) == int(a.steps(P, np.array([w]), 0.05)[1][0])
+    with pytest.raises(ValueError, match="h_max must be <= the mesh period"):
+        a.mesh_steps(1.0, 7.0)
+    with pytest.raises(ValueError, match="omegas must be > 0"):
+        a.frequency_grid([0.0, 1.0])
+    with pytest.raises(ValueError, match="engine must be one of"):
+        a.sweep_engine("lanes")
+    # the analyses that have only the tabulated lanes: "auto" falls back, "ensemble" insists
+    pp = gm.GearParams.paper_perturbed()
+    assert a.uses_tabulated_lanes(P, "auto") and a.uses_tabulated_lanes(P, "ensemble")
+    assert not a.uses_tabulated_lanes(P, "direct") and not a.uses_tabulated_lanes(pp, "auto")
+    with pytest.raises(ValueError, match="engine 'ensemble' cannot run this model"):
+        a.uses_tabulated_lanes(pp, "ensemble")
+
+
 def test_bifurcation_row_equals_a_single_poincare_call():
     # the direct engine is the bitwise reference (the default "auto" runs the ensemble,
     # equal to it to rounding: tests/model/test_ensemble.py)
@@ -179,8 +198,8 @@ def test_sweeps_in_blocks_equal_one_block_bitwise(monkeypatch, p):
     # (19 rows: the lanes' first block is one lane block, 8 rows, then blocks of others)
     oms = np.linspace(1.0, 3.0, 19)
     whole = gm.bifurcation(p, oms, 30, 6, seed=4), gm.lyapunov_curve(p, oms, 20, 30, seed=4)
-    monkeypatch.setattr(gm.api, "BLOCK_STEPS", 1)
-    blocks = gm.api._blocks(np.full(19, 100.0))
+    monkeypatch.setattr(gm.api.sweeps, "BLOCK_STEPS", 1)
+    blocks = gm.api.row_blocks(np.full(19, 100.0))
     assert blocks[0] == slice(0, 1) and blocks[-1].stop == 19
     assert all(a.stop == b.start for a, b in zip(blocks, blocks[1:]))
     assert len(blocks) == 1 + -(-18 // max(1, numba.get_num_threads()))
@@ -196,7 +215,7 @@ def test_sweeps_in_blocks_equal_one_block_bitwise(monkeypatch, p):
 def test_blocks_cover_every_row_once_and_a_first_lane_block_takes_the_cheap_end(first):
     # steps falling with the row, as along an increasing frequency grid (N = T / h)
     steps = np.linspace(5000.0, 1500.0, 30)
-    blocks = gm.api._blocks(steps, 2, first)
+    blocks = gm.api.row_blocks(steps, 2, first)
     rows = np.concatenate([np.arange(30)[b] for b in blocks])
     assert sorted(rows.tolist()) == list(range(30))            # each row exactly once
     lead = blocks[0]
@@ -231,9 +250,9 @@ def test_every_sweep_defaults_to_the_fast_engine_and_its_blocks_change_nothing(m
     b = gm.bifurcation(P, oms, 40, 6)
     c = gm.lyapunov_curve(P, oms, 20, 40)
     assert b.settings["engine"] == c.settings["engine"] == "ensemble"
-    monkeypatch.setattr(api, "BLOCK_STEPS", 50)          # blocks of two or three rows
-    assert len(api._blocks((40 + 6) * np.full(oms.size, 60.0),
-                           api.ENSEMBLE_BLOCK_FACTOR)) > 5
+    monkeypatch.setattr(api.sweeps, "BLOCK_STEPS", 50)   # blocks of two or three rows
+    assert len(api.row_blocks((40 + 6) * np.full(oms.size, 60.0),
+                              api.ENSEMBLE_BLOCK_FACTOR)) > 5
     b2 = gm.bifurcation(P, oms, 40, 6)
     c2 = gm.lyapunov_curve(P, oms, 20, 40)
     assert np.array_equal(b.points, b2.points, equal_nan=True) and b.status == b2.status

@@ -50,7 +50,7 @@ def directory():
 
 #: the modules whose code determines computed numbers (plots, summaries and the book's
 #: helpers are left out, so editing them does not invalidate results)
-COMPUTATIONAL = ("api.py", "model", "dynamics", "services/maps.py")
+COMPUTATIONAL = ("api", "model", "dynamics", "services/maps.py")
 
 
 def code_version():
