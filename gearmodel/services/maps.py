@@ -55,7 +55,7 @@ class MapSettings:
         v.seed("seed", self.seed)
         if isinstance(self.seed, np.random.SeedSequence):
             raise TypeError("MapSettings.seed must be None or a non-negative integer")
-        v.choice("engine", self.engine, api.ENGINES)
+        api.sweep_engine(self.engine)
 
 
 @dataclass(frozen=True)
@@ -344,12 +344,10 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, *, use_ca
         On Ctrl-C (or :data:`gearmodel.api.STOP`): how many rows finished, and whether
         they are cached.
     """
-    p = api._params(p)
+    p = api.gear_params(p)
     axis = _check_axis(p, axis)
     values = v.grid("values", values)
-    omegas = v.grid("omegas", omegas)
-    if np.any(omegas <= 0):
-        raise ValueError("omegas must be > 0")
+    omegas = api.frequency_grid(omegas)
     s = MapSettings() if settings is None else settings
     if not isinstance(s, MapSettings):
         raise TypeError(f"settings must be a MapSettings, got {type(s).__name__}")
