@@ -116,9 +116,10 @@ def test_both_spellings_set_the_parameter_and_options_are_never_abbreviated():
 
 
 def test_the_title_says_what_differs_from_the_paper():
-    from gearmodel import GearParams, cli
-    assert cli._changes(GearParams.paper()) == "the paper's values"
-    assert cli._changes(GearParams.paper(k_w=0.3, friction="coulomb")) == \
+    from gearmodel import GearParams
+    from gearmodel.cli import outputs
+    assert outputs.changes(GearParams.paper()) == "the paper's values"
+    assert outputs.changes(GearParams.paper(k_w=0.3, friction="coulomb")) == \
         "k_w = 0.3 (paper: 0), friction = coulomb (paper: none)"
 
 
@@ -131,19 +132,21 @@ def test_the_cli_threshold_is_the_books():
 def test_the_pngs_carry_the_threshold_line_and_both_maps():
     import matplotlib
     matplotlib.use("Agg")
-    from gearmodel import GearParams, api, cli
+    from gearmodel import GearParams, api
+    from gearmodel.cli import outputs
     from gearmodel.services import maps
+    from gearmodel.viz import sweeps
     p = GearParams.paper(k_w=0.248)
     c = api.LyapunovCurve(np.array([1.0, 2.0]), np.array([0.01, -0.01]), ["ok", "ok"],
                           p.to_dict())
-    fig = cli.lyapunov_figure(c, p, cli._changes(p), 2e-3)
+    fig = sweeps.lyapunov_figure(c, p, outputs.changes(p), 2e-3)
     ax = fig.axes[0]
     assert "k_w = 0.248 (paper: 0)" in ax.get_title()
     assert any(np.allclose(line.get_ydata(), 2e-3) for line in ax.get_lines())
     m = maps.RegimeMap("k_w", np.array([0.0, 0.1]), np.array([1.0, 2.0]),
                        np.zeros((2, 2), dtype=np.int8), np.ones((2, 2), dtype=np.int16),
                        np.array([[0.1, -0.1], [np.nan, 0.0]]), p.to_dict(), {})
-    fig = cli.map_figure(m, p, "k_w", "t")
+    fig = sweeps.map_figure(m, p, "k_w", "t")
     titles = [a.get_title() for a in fig.axes]
     assert titles[0].startswith("(a) regime") and titles[1].startswith("(b) maximal")
     assert len(fig.axes) == 3 and fig.axes[2].get_ylabel() == r"$\lambda_{max}$"  # colour bar
@@ -200,12 +203,11 @@ def _interrupt(proc, ready):
 def test_ctrl_c_stops_a_sweep_at_once_with_one_line_and_status_130(tmp_path):
     proc = _start(["bifurcation", "--n", "3000", "--no-cache", "-o", "int.npz"], tmp_path,
                   tmp_path / "cache")
-    # interrupt once it has spent 3 CPU-seconds, well inside the sweep (the imports
-    # take about 1.5)
+    # interrupt once it has spent 3 CPU-seconds: past the imports, well inside the sweep
     dt, out, err = _interrupt(proc, lambda: _cpu_seconds(proc.pid) > 3.0)
     assert proc.returncode == 130
     assert err.strip().splitlines() == ["gearmodel: interrupted; nothing written"]
-    assert dt < 2.5           # ~0.1-0.5 s a block; allows a machine shared with others
+    assert dt < 2.5           # a block or two, on a machine shared with others
     assert not (tmp_path / "int.npz").exists()
 
 
