@@ -8,7 +8,7 @@ numba dynamics engine.
 The package is layered; each folder imports only the ones below it (checked by
 import-linter, ``pyproject.toml``)::
 
-    cli.py       the command line
+    cli/         the command line
     paper/       the paper's study: cases, claims and their rules, the search over its
                  readings, the chapters' runner
     viz/         every figure, in the one style of the book and the command line
