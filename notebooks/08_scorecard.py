@@ -24,8 +24,8 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.paper import chapters, claims, explain, figures, search, search_report
-from gearmodel.viz import plotting
+from gearmodel.paper import chapters, claims, figures, search, search_report
+from gearmodel.paper.claims import explain
 
 run = chapters.check("08_scorecard", globals())
 
@@ -49,8 +49,7 @@ fig.savefig("scorecard.png")        # also on the book's first page
 plt.show()
 
 # %% tags=["hide-input"]
-plotting.table([(v, n) for v, n in claims.tally(verdicts).items()]
-               + [("**all claims**", len(verdicts))], ("verdict", "claims"))
+claims.tally_table(verdicts)
 
 # %% [markdown]
 # ## The rules
@@ -62,13 +61,13 @@ plotting.table([(v, n) for v, n in claims.tally(verdicts).items()]
 # first form R3 would read "not reproduced" (ratio 0.17).
 
 # %% tags=["hide-input"]
-plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
+claims.rules_table()
 
 # %% [markdown]
 # ## The claims
 #
 # The fifth and sixth columns read each claim against chapter 10's bifurcation scenario
-# (`gearmodel.paper.explain`): what the model does where the claim is made — which
+# (`gearmodel.paper.claims.explain`): what the model does where the claim is made — which
 # branch of periodic orbits is stable there, which fold, period doubling,
 # Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
 # not reproduced, what the model would need for it to hold. Every number is computed
@@ -83,13 +82,8 @@ claims.markdown(verdicts, explain.explain(verdicts, facts), others)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for v in verdicts:
-    print(f"{v.id}: {v.verdict}")
-print(claims.tally(verdicts))
+print(claims.verdict_text(verdicts), end="")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for r in facts.rows:
-    print(f"{r['label']:5s} {r['kind']:16s} {r['branch']:9s} paper {r['paper']:.1f}")
-for w in facts.locking["windows"]:
-    print(f"locked {w['p']}/{w['q']}: paper {w['lo'] * facts.ref:.1f}-{w['hi'] * facts.ref:.1f}")
+print(explain.fact_lines(facts), end="")

@@ -39,8 +39,8 @@ search_file = None        # the search result (None: the committed data/search.n
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.paper import (chapters, claims, robustness, search, search_figures, search_report,
-                             study)
+from gearmodel.paper import chapters, claims, search, search_figures, search_report, study
+from gearmodel.paper.claims import robustness
 from gearmodel.viz import plotting
 
 run = chapters.check("11_readings", globals())

@@ -160,9 +160,7 @@ SEED = 20261216
 COMMITTED = Path(__file__).resolve().parents[2] / "data" / "search.npz"
 
 #: the claims searched, by section
-SECTIONS = {"3.1": ("B1", "B2", "B3", "B4", "B5", "B6", "B7", "B8", "X1"),
-            "3.2": ("K1", "K2", "K3"),
-            "3.3": ("C1", "C2", "C3", "C4", "S1", "S2", "S3")}
+SECTIONS = claims.SEARCH_SECTIONS
 SEARCHED = tuple(c for ids in SECTIONS.values() for c in ids)
 
 #: verdict codes in the result file (-1: not judged for that reading)

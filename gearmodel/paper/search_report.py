@@ -309,7 +309,7 @@ def conclusions(res, robust_rows=None):
     ----------
     res : SearchResult
     robust_rows : list, optional
-        :func:`gearmodel.paper.robustness.table` rows.
+        :func:`gearmodel.paper.claims.robustness.table` rows.
 
     Returns
     -------

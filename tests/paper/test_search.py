@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gearmodel.paper import claims, robustness, search, search_report
+from gearmodel.paper import claims, search, search_report
+from gearmodel.paper.claims import robustness
 from gearmodel.model.params import GearParams
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -1,11 +1,13 @@
 """How the scorecard's verdicts depend on the rules' own thresholds: every claim judged
-again with the shares of :data:`gearmodel.paper.claims.RULES` and the chaos threshold moved
-over a grid of values (:func:`verdicts`), so a reader sees which verdicts are robust."""
+again under :class:`Rules` whose shares and chaos threshold are moved over a grid of
+values (:func:`verdicts`), so a reader sees which verdicts are robust."""
 
 import dataclasses
 import itertools
 
-from . import claims, study
+from .inputs import Inputs
+from .registry import judge_all
+from .rules import BOOK
 
 #: the thresholds moved: the share for "reproduced", the share for "qualitatively" (the
 #: interval rule's share scaled with it, 0.25 at 0.4) and the exponent of chaos
@@ -23,7 +25,7 @@ class _Rethresholded:
         self._relabelled = {}
 
     def diagram(self, case, kind="main"):
-        # relabelled once per diagram: the judges of the nine share combinations at this
+        # relabelled once per diagram: the judges of every share combination at this
         # threshold ask for the same diagrams again
         key = (case, kind)
         if key not in self._relabelled:
@@ -56,13 +58,33 @@ def at(inputs, chaos):
     return _Rethresholded(inputs, chaos)
 
 
+def rules_at(reproduced, qualitative, chaos):
+    """Returns the book's rules with the shares and chaos threshold of one combination of
+    the grid, the interval rule's share scaled with ``qualitative`` as the book's is.
+
+    Parameters
+    ----------
+    reproduced, qualitative : float
+        The shares for "reproduced" and for "qualitatively".
+    chaos : float
+        The chaos threshold.
+
+    Returns
+    -------
+    Rules
+    """
+    qi = BOOK.qualitative_interval * qualitative / BOOK.qualitative
+    return BOOK.replace(reproduced=reproduced, qualitative=qualitative,
+                        qualitative_interval=qi, chaos=chaos)
+
+
 def verdicts(inputs=None, grid=None, quick=False, ids=None):
     """Returns every claim's verdict at every combination of thresholds of ``grid``.
 
     Parameters
     ----------
     inputs : gearmodel.paper.claims.Inputs, optional
-        What the claims are judged on (default ``claims.Inputs(quick)``: the book's).
+        What the claims are judged on (default ``Inputs(quick)``: the book's).
     grid : dict, optional
         Values of "reproduced", "qualitative" and "chaos" (default :data:`GRID`).
     quick : bool, optional
@@ -75,19 +97,13 @@ def verdicts(inputs=None, grid=None, quick=False, ids=None):
     list of (dict, list of gearmodel.paper.claims.Verdict)
         One entry per combination: the thresholds and the verdicts.
     """
-    inputs = claims.Inputs(quick) if inputs is None else inputs
+    inputs = Inputs(quick) if inputs is None else inputs
     g = GRID if grid is None else grid
-    out = []
     relabelled = {chaos: at(inputs, chaos) for chaos in g["chaos"]}
-    for rep, qual, chaos in itertools.product(g["reproduced"], g["qualitative"], g["chaos"]):
-        inp = relabelled[chaos]
-        qi = claims.QUALITATIVE_INTERVAL * qual / claims.QUALITATIVE
-        with claims.thresholds(reproduced=rep, qualitative=qual, qualitative_interval=qi,
-                               chaos=chaos):
-            vs = [claims.judge(c, inp) for c in claims.CLAIMS.values()
-                  if ids is None or c.id in ids]
-        out.append((dict(reproduced=rep, qualitative=qual, chaos=chaos), vs))
-    return out
+    return [(dict(reproduced=rep, qualitative=qual, chaos=chaos),
+             judge_all(relabelled[chaos], rules_at(rep, qual, chaos), ids))
+            for rep, qual, chaos in itertools.product(g["reproduced"], g["qualitative"],
+                                                      g["chaos"])]
 
 
 def table(runs):
@@ -105,8 +121,7 @@ def table(runs):
         ``(id, verdict at the book's thresholds, "n x verdict, ...", "robust" or "depends
         on the thresholds")``, in the claims' order.
     """
-    own = dict(reproduced=claims.REPRODUCED, qualitative=claims.QUALITATIVE,
-               chaos=study.CHAOS_THRESHOLD)
+    own = dict(reproduced=BOOK.reproduced, qualitative=BOOK.qualitative, chaos=BOOK.chaos)
     base = next(vs for th, vs in runs if th == own)
     rows = []
     for j, v in enumerate(base):

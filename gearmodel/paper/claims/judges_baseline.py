@@ -1,0 +1,284 @@
+"""The claims of the paper's section 3.1, the baseline (B1-B8): each judge registered
+with its explanation (:mod:`gearmodel.paper.claims.registry`). The values they are judged
+at, :data:`BASELINE_AT`, are also those of the conclusion's X1."""
+
+import numpy as np
+
+from .. import analysis, scenario
+from .explain import (COEXIST, count_text, exponent_story, max_mu_at, ns_rows, on_text,
+                      paper_range, widest)
+from .findings import Finding, finding
+from .kinds import (count_changes, divergence_claim, exponent_claim, interval_claim, is_label,
+                    is_period)
+from .registry import claim
+from .rules import N, R, U
+
+#: the baseline's values: no temperature term, the book's bearing stiffness ratio, the
+#: paper's e_v, exact sampling of the section
+BASELINE_AT = {"k_w": 0.0, "bearing": 1.1, "e_v": 0.05, "sampling": "exact"}
+
+
+def _unstable_between_ns(f, rows):
+    ns = ns_rows(rows)
+    if len(ns) >= 2:
+        return f"between its Neimark–Sacker points at {ns[0]['paper']:.1f} and " \
+               f"{ns[-1]['paper']:.1f}"
+    if ns:
+        return f"past its Neimark–Sacker point at {ns[0]['paper']:.1f}"
+    return ""
+
+
+def _b1(f, v):
+    rows, br = f.rows, f.sc.branch
+    lo = paper_range(f, br)[0]
+    folds = scenario.of_kind(rows, "fold")
+    p4 = [r for r in rows if r["k"] > 1 and r["kind"] == "fold"]
+    does = (f"a stable period-1 orbit (a fixed point of the mesh-period map) "
+            f"{on_text(f, br, lo, 163.3)}")
+    if folds:
+        does += (f"; the branch folds at {folds[0]['paper']:.1f}, so from there a second "
+                 f"stable period-1 orbit (mesh contact lost) coexists with it (hysteresis)")
+    if p4:
+        does += (f"; a period-{p4[0]['k']} orbit is born at a fold at "
+                 f"{p4[0]['paper']:.1f}, {163.3 - p4[0]['paper']:.1f} below the paper's "
+                 f"163.3")
+    return does, "a unique period-1 attractor below 163.3: no fold below it"
+
+
+@claim("B1", "3.1", "one periodic point (period-1) for w < 163.3",
+       judged_at=BASELINE_AT, explain=_b1, search="3.1")
+def claim_b1(inputs, rules):
+    """Returns the :class:`Finding` of claim B1 (interval rule; the evidence says where the
+    first period-4 orbit is, since omega_ref is fitted to it).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    base, ref = inputs.diagram("baseline"), inputs.ref
+    w4 = analysis.first_period(base.paper_omega, base.regimes, 4)
+    b1 = interval_claim(base, base.paper_omega[0], 163.3, is_label("period-1"), "period-1",
+                        rules=rules)
+    fit = (f"; the first period-4 orbit is at w = {analysis.w_text(w4)}, used to fit "
+           f"omega_ref = {ref:.2f} (agreement of this boundary is by construction)"
+           if np.isfinite(w4) else
+           f"; no period-4 orbit on this grid ({analysis.NONE_FOUND}): omega_ref keeps "
+           f"its default {ref:.2f}")
+    return Finding(b1[0], b1[1] + fit, b1.spans)
+
+
+def _b2(f, v):
+    rows = f.rows
+    p4f = [r for r in rows if r["k"] > 1 and r["kind"] == "fold"]
+    p4d = [r for r in rows if r["k"] > 1 and r["kind"] == "period-doubling"]
+    ns = ns_rows(rows)
+    if not p4f:
+        return ("no attractor of period > 1 is found by the basins", "a period-4 orbit")
+    k = p4f[0]["k"]
+    end = p4d[0]["paper"] if p4d else float("nan")
+    does = (f"a stable period-{k} branch born at the fold at {p4f[0]['paper']:.1f}"
+            + (f", losing stability by a period doubling at {end:.1f}" if p4d else "")
+            + f"; it coexists with the stable period-1 orbits"
+            + (f" (the torus appears only at the Neimark–Sacker point at "
+               f"{ns[0]['paper']:.1f})" if ns else "")
+            + f"; not a locking window: {count_text(f, 4)}")
+    needs = (f"the period-{k} orbit stable over all of 163.3–186.5: its period doubling "
+             f"moved from {end:.1f} to beyond 186.5 ({186.5 - end:.1f} later), or a 1:4 "
+             f"locking window {186.5 - 163.3:.1f} wide on the torus (none is found; "
+             f"{widest(f)})")
+    return does, needs
+
+
+@claim("B2", "3.1", "four periodic points for 163.3 < w < 186.5",
+       judged_at=BASELINE_AT, explain=_b2, search="3.1")
+def claim_b2(inputs, rules):
+    """Returns the :class:`Finding` of claim B2 (interval rule, period-4).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    return interval_claim(inputs.diagram("baseline"), 163.3, 186.5, is_period(4),
+                          "period-4", rules=rules)
+
+
+def _inside_torus(f, lo, hi, q=None):
+    rows, br = f.rows, f.sc.branch
+    does = (f"the period-1 branch is stable {on_text(f, br, lo, hi)}: it is unstable "
+            f"{_unstable_between_ns(f, rows)}, where the "
+            f"attractor is the torus born there or what it breaks into")
+    if q is not None:
+        does += f"; for {q} points: {count_text(f, q)}"
+    return does
+
+
+def _b3(f, v):
+    return (_inside_torus(f, 186.5, 190.0) + "; the point count changes as the torus's "
+            f"rotation number does ({f.locking['rho_lo']:.4f}–{f.locking['rho_hi']:.4f} "
+            f"turns per mesh period on the scan)",
+            "a change of the attractor in 186.5–190")
+
+
+@claim("B3", "3.1", "the number of periodic points changes for 186.5 < w < 190",
+       judged_at=BASELINE_AT, explain=_b3, search="3.1")
+def claim_b3(inputs, rules):
+    """Returns the :class:`Finding` of claim B3: reproduced if more than one point count
+    occurs in [186.5, 190], not checkable without a grid frequency there.
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    base = inputs.diagram("baseline")
+    k, nd = count_changes(base, 186.5, 190)
+    return finding(base, 186.5, 190, "point count changes", (R if k > 1 else N) if nd else U,
+                    f"{k} different point counts among {len(nd)} grid frequencies: "
+                    f"{sorted(set(nd))}")
+
+
+def _b4(f, v):
+    cand = f.locking["counts"].get(9, [])
+    return (_inside_torus(f, 190.0, 213.0, 9),
+            f"a p/9 locking window covering 190–213 ({213 - 190} wide) on a torus that "
+            "survives there" + (f"; the model's {cand[0]['p']}/9 = {cand[0]['value']:.4f} window "
+                       f"lies elsewhere and {widest(f)}" if cand else ""))
+
+
+@claim("B4", "3.1", "nine periodic points for 190 < w < 213",
+       judged_at=BASELINE_AT, explain=_b4, search="3.1")
+def claim_b4(inputs, rules):
+    """Returns the :class:`Finding` of claim B4 (interval rule, period-9).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    return interval_claim(inputs.diagram("baseline"), 190, 213, is_period(9), "period-9",
+                          rules=rules)
+
+
+def _b5(f, v):
+    return (_inside_torus(f, 213.0, 240.0) + f"; {widest(f)}, so the torus breaks up "
+            f"rather than locking", "no stable orbit over 213–240")
+
+
+@claim("B5", "3.1", "chaos for 213 < w < 240",
+       judged_at=BASELINE_AT, explain=_b5, search="3.1")
+def claim_b5(inputs, rules):
+    """Returns the :class:`Finding` of claim B5 (interval rule, chaos).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    return interval_claim(inputs.diagram("baseline"), 213, 240, is_label("chaotic"), "chaos",
+                          rules=rules)
+
+
+def _b6(f, v):
+    br, rows = f.sc.branch, f.rows
+    ns = ns_rows(rows)
+    does = (f"the period-1 branch is stable {on_text(f, br, 240.0, 264.7)}: the attractor "
+            f"is a stable period-1 orbit, a limit cycle of the flow (one point on the "
+            f"section), not a closed curve on the section; " + COEXIST)
+    if ns:
+        does += (f"; the torus ends at the Neimark–Sacker point at {ns[-1]['paper']:.1f}, "
+                 f"where the branch regains stability")
+    return does, (f"the torus (an invariant circle of the section) to persist to 264.7: "
+                  f"the last Neimark–Sacker point at 264.7 or beyond instead of "
+                  f"{ns[-1]['paper']:.1f}" if ns else "a Neimark–Sacker point")
+
+
+@claim("B6", "3.1", "limit cycle (quasi-periodic) for 240 < w < 264.7",
+       judged_at=BASELINE_AT, explain=_b6, search="3.1")
+def claim_b6(inputs, rules):
+    """Returns the :class:`Finding` of claim B6 (interval rule, quasi-periodic).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    return interval_claim(inputs.diagram("baseline"), 240, 264.7,
+                          is_label("quasi-periodic"), "quasi-periodic", rules=rules)
+
+
+def _b7(f, v):
+    br = f.sc.branch
+    a, b = paper_range(f, br)
+    mu, _ = max_mu_at(br, b / f.ref)
+    return (f"the period-1 branch is stable {on_text(f, br, 264.7, b)}, bounded (largest "
+            f"multiplier per mesh period {mu:.4f} at {b:.1f}); " + COEXIST,
+            "an unbounded solution: in this damped model, with bounded forcing and "
+            "restoring forces that grow with the deformation outside the clearances, "
+            "that needs a multiplier leaving the unit circle with no bounded attractor to "
+            "take over (a parametric instability of the full-contact system); no "
+            f"multiplier of the branch leaves the unit circle there (largest {mu:.4f}), "
+            "so the model has no route to divergence there")
+
+
+@claim("B7", "3.1", "divergence for w > 264.7",
+       judged_at=BASELINE_AT, explain=_b7, search="3.1")
+def claim_b7(inputs, rules):
+    """Returns the :class:`Finding` of claim B7 (divergence rule above 264.7).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    return divergence_claim(inputs.diagram("baseline"), 264.7, rules=rules)
+
+
+def _b8(f, v):
+    return exponent_story(f, f.sc.branch, f.rows, 213.0)
+
+
+@claim("B8", "3.1", "max LE <= ~0 for w < 213, > 0 above",
+       judged_at=BASELINE_AT, explain=_b8, search="3.1")
+def claim_b8(inputs, rules):
+    """Returns the :class:`Finding` of claim B8 (exponent rule, boundary 213).
+
+    Parameters
+    ----------
+    inputs : Inputs
+    rules : Rules
+
+    Returns
+    -------
+    Finding
+    """
+    return exponent_claim(inputs.diagram("baseline"), 213, rules=rules)
