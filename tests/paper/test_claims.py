@@ -1,6 +1,8 @@
 """The claims' registry and each claim's rule on synthetic diagrams with known verdicts
 (nothing here integrates: the claims read a fake of :class:`claims.Inputs`)."""
 
+import dataclasses
+import re
 from types import SimpleNamespace
 
 import numpy as np
@@ -79,6 +81,29 @@ def test_registry_covers_exactly_the_papers_22_claims_in_order():
     assert len(claims.CLAIMS) == 22
     assert {c.id: c.section for c in claims.CLAIMS.values()} == PAPER_CLAIMS
     assert all(cid == c.id for cid, c in claims.CLAIMS.items())
+
+
+def test_a_registration_holds_the_values_judged_at_and_the_search_section():
+    baseline = {"k_w": 0.0, "bearing": 1.1, "e_v": 0.05, "sampling": "exact"}
+    assert claims.JUDGED_AT == {
+        **{f"B{i}": baseline for i in range(1, 9)},
+        "K1": {"k_w": 0.248, "kw_mode": "amplitude"},
+        "K2": {"k_w": 0.248, "kw_mode": "amplitude"},
+        "K3": {"k_w_large": 0.32, "kw_mode": "amplitude"},
+        **{c: {"mu0": 0.05, "t_pass": 0.0} for c in ("C1", "C2", "C3", "C4")},
+        **{c: {"mu0": 0.05, "kappa": 50.0, "t_pass": 0.0} for c in ("S1", "S2", "S3")},
+        "R1": {"seed": 20240611}, "R2": {"seed": 20240611},
+        "R3": {"seed": 20240611, "sigma_F_small": 0.01, "sigma_F_large": 0.12},
+        "X1": baseline}
+    assert all(claims.CLAIMS[cid].judged_at is at for cid, at in claims.JUDGED_AT.items())
+
+
+def test_the_search_sections_are_the_registrys():
+    from gearmodel.paper import search
+    assert search.SECTIONS == {"3.1": ("B1", "B2", "B3", "B4", "B5", "B6", "B7", "B8", "X1"),
+                               "3.2": ("K1", "K2", "K3"),
+                               "3.3": ("C1", "C2", "C3", "C4", "S1", "S2", "S3")}
+    assert search.SECTIONS == claims.SEARCH_SECTIONS
 
 
 def test_evaluate_loops_over_the_registry(monkeypatch):
@@ -280,7 +305,7 @@ def test_structure_thresholds():
 
 
 def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
-    # the robustness table judges R1-R3 at 27 combinations of thresholds: the inputs
+    # the robustness table judges R1-R3 at every combination of thresholds: the inputs
     # serve the same results again instead of recomputing them
     from gearmodel.paper import perturbation as ps
     calls = []
@@ -293,3 +318,84 @@ def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
         assert inp.compare_sections() == [1] and inp.spectra() == {"a": 1}
         assert inp.structure("sigmaF_0.01") == inp.structure("sigmaF_0.12") == 0.5
     assert sorted(calls) == ["c", "s", "sigmaF_0.01", "sigmaF_0.12"]
+
+
+# the rules as one value ------------------------------------------------------------------
+def test_the_books_rules():
+    b = claims.Rules()
+    assert b == claims.BOOK
+    assert (b.reproduced, b.qualitative, b.qualitative_interval) == (0.7, 0.4, 0.25)
+    assert (claims.REPRODUCED, claims.QUALITATIVE, claims.QUALITATIVE_INTERVAL) == \
+        (0.7, 0.4, 0.25)
+    assert b.chaos == study.CHAOS_THRESHOLD        # one definition, the study's
+    assert b.describe() == claims.RULES
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        b.reproduced = 0.5
+    moved = b.replace(reproduced=0.8, nearby_run=7)
+    assert "f >= 0.8 reproduced" in moved.describe()["interval"]
+    assert ">= 7 consecutive grid points" in moved.describe()["interval"]
+    assert ">= 80% of the interval diverges" in moved.describe()["divergence"]
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("reproduced", 1.5, "reproduced must be in (0, 1]"),
+    ("reproduced", 0.0, "reproduced must be in (0, 1]"),
+    ("qualitative", -0.1, "qualitative must be in (0, 1]"),
+    ("qualitative_interval", 2, "qualitative_interval must be in (0, 1]"),
+    ("chaos", 0.0, "chaos must be > 0"),
+    ("chaos", float("nan"), "chaos must be a finite number"),
+    ("nearby_margin", -1.0, "nearby_margin must be >= 0"),
+    ("nearby_run", 0, "nearby_run must be an integer >= 1"),
+    ("nearby_run", 2.5, "nearby_run must be an integer >= 1"),
+    ("sequence_misses", -1, "sequence_misses must be an integer >= 0"),
+    ("onset_within", 0, "onset_within must be > 0"),
+    ("spread_qualitative", "0.3", "spread_qualitative must be a finite number"),
+    ("band_reproduced", True, "band_reproduced must be a finite number"),
+    ("qualitative", 0.8, "qualitative must be <= reproduced"),
+    ("limit_reproduced", 0.2, "limit_reproduced must be <= limit_qualitative"),
+])
+def test_rules_reject_invalid_values_naming_the_field(field, value, message):
+    with pytest.raises(ValueError, match=re.escape(message)):
+        claims.Rules(**{field: value})
+    with pytest.raises(ValueError, match=re.escape(message)):
+        claims.BOOK.replace(**{field: value})
+
+
+def test_other_rules_change_the_verdicts_where_they_must():
+    # period-4 at 30 of the 46 grid points in (163.3, 186.5): 65 %
+    d = paper([(163.3, 178.3, P4)])
+    inp = FakeInputs({"baseline": d, "kw_0.32": paper(default=CH)})
+    book = {v.id: v.verdict for v in claims.judge_all(inp, ids=("B2", "K3"))}
+    assert book == {"B2": Q, "K3": R}
+    lower = claims.judge_all(inp, claims.Rules(reproduced=0.6), ids=("B2", "K3"))
+    assert [v.verdict for v in lower] == [R, R]
+    # the exponent 0.05 of the synthetic chaos is below a chaos threshold of 0.06
+    above = claims.judge_all(inp, claims.Rules(chaos=0.06), ids=("B2", "K3"))
+    assert [v.verdict for v in above] == [Q, N]
+    assert "lambda > 0.06 at 0% of the grid" in above[1].evidence
+    # the margins of single claims: R1's spread, R3's band, X1's limit, K1's onset
+    sections = [dict(w_paper=200.0, regime="period-9", shift=0.2)]
+    assert verdict("R1", sections=sections).verdict == Q
+    assert claims.judge(claims.CLAIMS["R1"], FakeInputs(sections=sections),
+                        claims.Rules(spread_reproduced=0.25)).verdict == R
+    x1 = FakeInputs({"baseline": paper([(240, 300, CH)])})
+    assert claims.judge(claims.CLAIMS["X1"], x1).verdict == Q
+    assert claims.judge(claims.CLAIMS["X1"], x1, claims.Rules(limit_qualitative=0.1)).verdict == N
+
+
+def test_evaluate_judges_under_the_books_rules(monkeypatch):
+    d = paper([(163.3, 178.3, P4)])
+    monkeypatch.setattr(claims, "Inputs", lambda quick: FakeInputs({"baseline": d}))
+    (b2,) = [v for v in claims.evaluate(True, ("3.1",)) if v.id == "B2"]
+    assert b2.verdict == Q
+    assert "judged" not in b2.evidence
+
+
+def test_robustness_builds_rules_values():
+    from gearmodel.paper.claims import robustness
+    assert robustness.rules_at(0.7, 0.4, study.CHAOS_THRESHOLD) == claims.BOOK
+    r = robustness.rules_at(0.6, 0.5, 5e-3)
+    assert (r.reproduced, r.qualitative, r.chaos) == (0.6, 0.5, 5e-3)
+    assert r.qualitative_interval == 0.25 * 0.5 / 0.4
+    assert r.replace(reproduced=0.7, qualitative=0.4, qualitative_interval=0.25,
+                     chaos=2e-3) == claims.BOOK

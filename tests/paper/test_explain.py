@@ -1,11 +1,12 @@
-"""The locking-window readers of gearmodel.paper.scenario and the registry of
-gearmodel.paper.explain (the text itself is checked under nbval in chapter 8)."""
+"""The locking-window readers of gearmodel.paper.scenario and the claims' explanations of
+gearmodel.paper.claims.explain (the text itself is checked under nbval in chapter 8)."""
 
 from types import SimpleNamespace
 
 import numpy as np
 
-from gearmodel.paper import claims, explain, scenario
+from gearmodel.paper import claims, scenario
+from gearmodel.paper.claims import explain
 
 
 def _rotation(omega, rho, q=None, n=400, periods=1, radius=0.1):
@@ -21,7 +22,17 @@ def _rotation(omega, rho, q=None, n=400, periods=1, radius=0.1):
 
 
 def test_every_claim_has_an_explanation():
-    assert set(explain.EXPLAIN) == set(claims.CLAIMS)
+    assert list(claims.EXPLAIN) == list(claims.CLAIMS)
+    assert all(callable(c.explain) for c in claims.CLAIMS.values())
+
+
+def test_fact_lines_are_the_transitions_then_the_locked_windows():
+    f = SimpleNamespace(ref=2.0, rows=[dict(label="F1", kind="fold", branch="period-1",
+                                            paper=170.04)],
+                        locking={"windows": [dict(p=2, q=9, lo=100.0, hi=100.5)]})
+    assert explain.fact_lines(f) == ("F1    fold             period-1  paper 170.0\n"
+                                     "locked 2/9: paper 200.0-201.0\n")
+    assert explain.fact_lines(SimpleNamespace(ref=1.0, rows=[], locking={"windows": []})) == ""
 
 
 def test_rationals_between():
