@@ -94,7 +94,7 @@ def claim_c1(inputs, rules):
 
 
 @claim("C2", "3.3", "Coulomb: period-1 < 163.3; 4 points 163.3-186.5; 9 points 190-203; "
-        "finite 203-210; limit cycle 210-230; 13 points 230-272; divergence >= 272",
+       "finite 203-210; limit cycle 210-230; 13 points 230-272; divergence >= 272",
        judged_at=COULOMB_AT, explain=_C[1], search="3.3")
 def claim_c2(inputs, rules):
     """Returns the :class:`Finding` of claim C2 (sequence rule).
@@ -152,7 +152,7 @@ def claim_c4(inputs, rules):
 
 
 @claim("S1", "3.3", "smoothed Coulomb: period-1 < 163.3; 4 points 163.3-182; 9 points "
-        "190-201; limit cycle 201-229; 13 points 229-272; divergence > 272",
+       "190-201; limit cycle 201-229; 13 points 229-272; divergence > 272",
        judged_at=SMOOTHED_AT, explain=_S[1], search="3.3")
 def claim_s1(inputs, rules):
     """Returns the :class:`Finding` of claim S1 (sequence rule).

@@ -70,7 +70,7 @@ def _r2(f, v):
 
 
 @claim("R2", "3.4", "spectra of x10 with and without perturbation have the same trend; "
-        "more fluctuation with perturbation",
+       "more fluctuation with perturbation",
        judged_at=SEED_AT, explain=_r2, search=None)
 def claim_r2(inputs, rules):
     """Returns the :class:`Finding` of claim R2: reproduced if the top peaks agree and the
