@@ -13,7 +13,7 @@ import-linter, ``pyproject.toml``)::
                  readings, the chapters' runner
     viz/         every figure, in the one style of the book and the command line
     services/    the results store and cached analyses, regime maps, the dask runner
-    orbits.py    periodic orbits of the gear model: shooting, continuation, basins
+    orbits/      periodic orbits of the gear model: shooting, continuation, basins
     api.py       the public analyses of the gear model (re-exported here)
     model/       the systems: the gear model (params, layout, gear, ...) and textbook ones
     dynamics/    the generic engine: any numba right-hand side

@@ -1,4 +1,4 @@
-"""Periodic orbits of the gear model (gearmodel/orbits.py): Floquet against Benettin, the
+"""Periodic orbits of the gear model (gearmodel/orbits/): Floquet against Benettin, the
 shooting against the brute-force section, the transitions of the period-1 branch, the
 rotation number on the torus, carried sweeps and basins in the hysteresis interval."""
 

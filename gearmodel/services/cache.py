@@ -258,12 +258,15 @@ def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=20
 # arrays plus one JSON string ("meta") holding the scalars, the nesting (a Rotation's
 # Orbit, a branch's events, the basins' attractors) and which fields were None, so that
 # a stored result rebuilds field for field (floats round-trip exactly through JSON).
-# Their key adds the hash of gearmodel/orbits.py (:data:`ORBIT_SOURCES`) to the code
-# version, so editing the orbit code recomputes them without invalidating the other
-# entries (orbits.py is not in :data:`gearmodel.services.store.COMPUTATIONAL`).
+# Their key adds the hash of the gearmodel/orbits/ package (:data:`ORBIT_SOURCES`) to the
+# code version, so editing the orbit code recomputes them without invalidating the other
+# entries (orbits/ is not in :data:`gearmodel.services.store.COMPUTATIONAL`).
 
-#: the source files, besides the store's code version, that orbit results are keyed by
-ORBIT_SOURCES = ("orbits.py",)
+#: the source files, besides the store's code version, that orbit results are keyed by:
+#: every module of gearmodel/orbits/ (tests/services/test_cache_orbits.py checks it)
+ORBIT_SOURCES = ("orbits/__init__.py", "orbits/basins.py", "orbits/branches.py",
+                 "orbits/carried.py", "orbits/forcing.py", "orbits/rotation.py",
+                 "orbits/shooting.py")
 
 
 def _orbits():

@@ -3,6 +3,7 @@ basins, periodic_orbit, sweep_carried): a stored result equals a fresh one field
 and a changed parameter or setting is a new entry."""
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -101,3 +102,9 @@ def test_rotation_numbers_share_the_entries_of_rotation_number(_tmp_cache, monke
     _same(both[1], one)
     _no_compute(monkeypatch, "rotation_number")
     _same(cache.rotation_number(P, 1.80, x0=None, x_guess=None, **kw), both[0])
+
+
+def test_orbit_sources_cover_exactly_the_orbit_package():
+    root = Path(gm.__file__).parent
+    found = sorted(f.relative_to(root).as_posix() for f in (root / "orbits").rglob("*.py"))
+    assert sorted(cache.ORBIT_SOURCES) == found
