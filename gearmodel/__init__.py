@@ -25,7 +25,7 @@ from .api import (X10, Bifurcation, LyapunovCurve, bifurcation,
                   bifurcation_and_lyapunov, contact_growth_rate,
                   friction_trace, lyapunov_curve, lyapunov_spectrum, max_lyapunov,
                   poincare, portrait, regime, simulate, stiffness_trace)
-from .dynamics import Regime, classify, power_spectrum
+from .dynamics import ContinuationSettings, Regime, classify, power_spectrum
 from .model.gear import dead_zone, gear_jac, gear_rhs
 from .model import axis, layout
 from .model.params import PAPER_X0, GearParams
@@ -33,7 +33,8 @@ from .orbits import (Basins, BranchEvent, Orbit, OrbitBranch, Rotation, basins, 
                      forcing_periods, periodic_orbit, rotation_number, rotation_numbers,
                      sweep_carried)
 
-__all__ = ["Basins", "Bifurcation", "BranchEvent", "GearParams", "LyapunovCurve",
+__all__ = ["Basins", "Bifurcation", "BranchEvent", "ContinuationSettings", "GearParams",
+           "LyapunovCurve",
            "Orbit", "OrbitBranch", "PAPER_X0", "Regime", "Rotation", "X10",
            "__version__", "axis", "basins", "bifurcation", "bifurcation_and_lyapunov",
            "classify", "contact_growth_rate", "continuation", "dead_zone", "dynamics",

@@ -122,6 +122,14 @@ def test_continuation_rejects_bad_arguments(kwargs, message):
         gm.continuation(P, **args)
 
 
+def test_continuation_takes_its_settings_as_one_value():
+    # the engine's defaults but for max_points, and nothing computed before the check
+    assert gm.orbits.BRANCH_SETTINGS == gm.ContinuationSettings(max_points=2000)
+    assert gm.dynamics.ContinuationSettings is gm.ContinuationSettings
+    with pytest.raises(TypeError, match="settings must be a ContinuationSettings"):
+        gm.continuation(P, 1.0, 1.2, settings=dict(ds=0.05))
+
+
 def test_periodic_orbit_rejects_bad_arguments_and_reports_failure_as_a_status():
     with pytest.raises(ValueError, match="h_max must be <= the mesh period"):
         gm.periodic_orbit(P, 1.5, h_max=10.0)

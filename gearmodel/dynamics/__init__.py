@@ -8,6 +8,7 @@ from ._specialise import compile_kernels, copy_function, kernels
 from ._templates import template
 from .classify import REGIMES, Regime, classify, count_distinct
 from .continuation import EVENT_KINDS, Branch, Event, continuation, period_doubled_branch
+from .continuation_settings import ContinuationSettings
 from .floquet import monodromy, multipliers
 from .grazing import surface_extremes
 from .integrate import (BOUND, Trajectory, integrate, schedule, step_size, step_sizes,
@@ -21,7 +22,8 @@ from .sweep import sweep_max_lyapunov, sweep_stroboscopic
 from .threads import strided
 from .vmath import sincos
 
-__all__ = ["ArrayNoise", "BOUND", "Branch", "EVENT_KINDS", "Event", "NONFINITE", "OK",
+__all__ = ["ArrayNoise", "BOUND", "Branch", "ContinuationSettings", "EVENT_KINDS", "Event",
+           "NONFINITE", "OK",
            "OUT_OF_BOUND", "PeriodicOrbit", "REGIMES", "Regime", "STATUS_NAMES",
            "Trajectory", "aligned_zeros", "classify", "compile_kernels", "continuation",
            "copy_function", "count_distinct", "integrate", "kernels", "lyapunov_spectrum",

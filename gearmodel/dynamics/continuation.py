@@ -35,6 +35,7 @@ import numpy as np
 from . import checks as a
 from ._rk4 import OK
 from ._specialise import kernels
+from .continuation_settings import ContinuationSettings, check_settings
 from .floquet import flow, multipliers, switching_surfaces
 from .grazing import extremes
 from .integrate import BOUND, check_params, check_rhs
@@ -142,7 +143,7 @@ class _Problem:
         the map whose fixed points the corrector finds, so with switching surfaces the
         split steps (an unsplit G_lam differs from the split map's derivative by O(h)
         wherever the orbit crosses a surface, and the corrector then converges only
-        linearly, about tenfold per iteration on the gear model)."""
+        linearly)."""
         if self.switch is not None:
             y, _, st = flow(self.rhs, self.jac, x, self.p_of(lam), self.t0, self.h(lam),
                             self.k * self.n_steps, self.bound, self.switch)
@@ -162,10 +163,9 @@ class _Problem:
             return None
         # central difference: the error is O(d^2) + O(eps / d) (G_lam only enters the
         # Newton matrix, never the residual). d is small because a map over many periods
-        # with a large multiplier is strongly curved in lam: on the gear model's 30-period
-        # map past its fold (|mu| ~ 160) d = 1e-6 made G_lam 0.2 % wrong and the corrector
-        # converge only linearly (rate 0.36); 1e-8 gives the same G_lam as 1e-7 to 5e-5.
-        # (Further on, |mu| ~ 2e3, single shooting stalls even so: multiple shooting.)
+        # with a large multiplier is strongly curved in lam: a larger d makes G_lam wrong
+        # enough that the corrector converges only linearly (and with still larger
+        # multipliers single shooting stalls even so: that needs multiple shooting).
         d = 1e-7 * max(1.0, abs(lam))
         hi = self.phi(x, lam + d)
         lo = self.phi(x, lam - d)
@@ -234,8 +234,7 @@ def _tangent(M, Gl, tau_prev):
     return t / norm if np.isfinite(norm) and norm > 0 else None
 
 
-def _problem(rhs, jac, p, parameter, period, n_steps, k, t0, tol, max_iter, bound,
-             switch, n):
+def _problem(rhs, jac, p, parameter, period, n_steps, k, t0, settings, bound, switch, n):
     """Returns the :class:`_Problem` of validated arguments (see :func:`continuation`)."""
     check_rhs("rhs", rhs)
     check_rhs("jac", jac)
@@ -266,8 +265,7 @@ def _problem(rhs, jac, p, parameter, period, n_steps, k, t0, tol, max_iter, boun
             return T
     return _Problem(rhs, jac, p_of, period_of, a.integer("n_steps", n_steps, 1),
                     a.integer("k", k, 1), a.finite_real("t0", t0), a.positive("bound", bound),
-                    a.positive("tol", tol), a.integer("max_iter", max_iter, 1),
-                    switching_surfaces(switch, n))
+                    settings.tol, settings.max_iter, switching_surfaces(switch, n))
 
 
 def _interval(start, end):
@@ -278,18 +276,6 @@ def _interval(start, end):
     return start, end
 
 
-def _steps(ds, ds_min, ds_max, max_points, event_tol, jump_tol):
-    """Returns the validated step-control settings."""
-    ds_min = a.positive("ds_min", ds_min)
-    ds_max = a.positive("ds_max", ds_max)
-    ds = a.positive("ds", ds)
-    if not ds_min <= ds <= ds_max:
-        raise ValueError(f"ds must lie in [ds_min, ds_max] = [{ds_min!r}, {ds_max!r}], "
-                         f"got {ds!r}")
-    return (ds, ds_min, ds_max, a.integer("max_points", max_points, 2),
-            a.positive("event_tol", event_tol), a.positive("jump_tol", jump_tol))
-
-
 def _empty(n, k, status):
     empty = np.empty((0, n))
     return Branch(np.empty(0), empty, empty.astype(complex), np.empty(0, bool), (), status,
@@ -297,8 +283,7 @@ def _empty(n, k, status):
 
 
 def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k=1,
-                 t0=0.0, ds=0.01, ds_min=1e-6, ds_max=0.1, max_points=1000, tol=1e-10,
-                 max_iter=8, event_tol=1e-8, jump_tol=1e-3, bound=BOUND, switch=None):
+                 t0=0.0, settings=ContinuationSettings(), bound=BOUND, switch=None):
     """Returns a :class:`Branch`: the k-periodic orbits continued in one parameter from
     ``start`` toward ``end`` by Keller's pseudo-arclength method, with their multipliers,
     stability and bifurcation events located by the test functions of Seydel / Kuznetsov.
@@ -308,7 +293,8 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
     Keller's pseudo-arclength predictor-corrector (see the module docstring), so it passes
     folds. Step control: the arclength step grows by 1.3 (up to ``ds_max``) after a
     corrector that needed at most 3 Newton steps and is halved when the corrector fails or
-    the tangent turns by more than about 25 degrees; continuation stops at ``ds_min``. The
+    the tangent turns by more than about 25 degrees; continuation stops at ``ds_min``
+    (``ds``, ``ds_min``, ``ds_max`` and the tolerances are the fields of ``settings``). The
     branch ends where the parameter leaves the interval between ``start`` and ``end``: the
     last point is then corrected at that boundary value exactly. Events (fold, branch
     point, period doubling, Neimark-Sacker) are located to ``event_tol`` in the arclength
@@ -334,15 +320,9 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
         smooth in the parameter).
     k : int >= 1, periods per orbit (default 1).
     t0 : float, section time (default 0.0).
-    ds, ds_min, ds_max : floats > 0, initial, smallest and largest arclength step
-        (defaults 0.01, 1e-6, 0.1; ds_min <= ds <= ds_max).
-    max_points : int >= 2, the most branch points (default 1000).
-    tol : float > 0, Newton tolerance |G|_inf <= tol * (1 + |x|_inf) (default 1e-10).
-    max_iter : int >= 1, Newton steps per corrector (default 8).
-    event_tol : float > 0, location tolerance of events in arclength (default 1e-8).
-    jump_tol : float > 0, the largest residual of a located event (default 1e-3; a
-        double multiplier at -1, as at Mathieu's tongue edges, has a residual of about
-        sqrt(event_tol)).
+    settings : ContinuationSettings, the step control and tolerances (``ds``, ``ds_min``,
+        ``ds_max``, ``max_points``, ``tol``, ``max_iter``, ``event_tol``, ``jump_tol``;
+        default ``ContinuationSettings()``).
     bound : float > 0, divergence bound on |x_i| (default 1e8).
     switch : None or ``(C, d)``, switching surfaces ``C[j] . x = d[j]`` at whose crossings
         the RK4 steps are split (see :func:`gearmodel.dynamics.monodromy`) and whose
@@ -358,21 +338,20 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
     ------
     TypeError
         If ``rhs`` or ``jac`` is not a numba function, ``parameter`` is neither an int nor
-        a callable, an argument has the wrong type, or ``switch`` is not None or a pair of
-        real arrays.
+        a callable, ``settings`` is not a :class:`ContinuationSettings`, an argument has
+        the wrong type, or ``switch`` is not None or a pair of real arrays.
     ValueError
         If ``parameter`` is an index outside ``0 <= i < len(p)``, ``start == end`` or
-        either is not finite, ``period`` (or ``period(lam)``), ``tol``, ``bound``,
-        ``event_tol`` or ``jump_tol`` is not > 0, ``n_steps`` or ``k`` is < 1,
-        ``max_iter`` < 1, ``max_points`` < 2, ``ds_min <= ds <= ds_max`` fails, ``t0`` is
-        not finite, ``p`` is not 1-D, ``switch`` has the wrong shapes or non-finite
-        values, or ``x_guess`` is empty or not finite.
+        either is not finite, ``period`` (or ``period(lam)``) or ``bound`` is not > 0,
+        ``n_steps`` or ``k`` is < 1, ``t0`` is not finite, ``p`` is not 1-D, ``switch``
+        has the wrong shapes or non-finite values, or ``x_guess`` is empty or not finite
+        (the fields of ``settings`` are checked when it is made).
     """
     x = a.vector("x_guess", x_guess)
-    prob = _problem(rhs, jac, p, parameter, period, n_steps, k, t0, tol, max_iter, bound,
+    settings = check_settings(settings)
+    prob = _problem(rhs, jac, p, parameter, period, n_steps, k, t0, settings, bound,
                     switch, x.size)
     start, end = _interval(start, end)
-    steps = _steps(ds, ds_min, ds_max, max_points, event_tol, jump_tol)
     n = x.size
     # first point: Newton at the fixed parameter value
     status, x, _, _, _ = newton(rhs, jac, x, prob.p_of(start), prob.t0, prob.h(start),
@@ -388,13 +367,13 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
     tau = _tangent(M, Gl, e)
     if tau is None:
         return _empty(n, prob.k, "start not converged")
-    return _follow(prob, y, M, Gl, tau, min(start, end), max(start, end), *steps)
+    return _follow(prob, y, M, Gl, tau, min(start, end), max(start, end), settings,
+                   settings.ds)
 
 
 def period_doubled_branch(rhs, jac, event, p, parameter, start, end, period, n_steps, k=1,
-                          t0=0.0, ds=0.01, ds_min=1e-6, ds_max=0.1, max_points=1000,
-                          tol=1e-10, max_iter=8, event_tol=1e-8, jump_tol=1e-3,
-                          bound=BOUND, switch=None):
+                          t0=0.0, settings=ContinuationSettings(), bound=BOUND,
+                          switch=None):
     """Returns the :class:`Branch` of 2k-periodic orbits born at a period-doubling
     ``event`` of a branch of k-periodic orbits, switched onto by the eigenvector of the
     multiplier -1 (Kuznetsov 2004; Seydel 2010) and continued away from it by Keller's
@@ -426,15 +405,10 @@ def period_doubled_branch(rhs, jac, event, p, parameter, start, end, period, n_s
         ``2 k n_steps``).
     k : int >= 1, the periods of the old orbit (the new one has ``2 k``; default 1).
     t0 : float, section time (default 0.0).
-    ds, ds_min, ds_max : floats > 0, initial, smallest and largest arclength step
-        (defaults 0.01, 1e-6, 0.1; ds_min <= ds <= ds_max). ``ds`` is also the distance
-        of the first point from the bifurcation along v; it is halved (down to
-        ``ds_min``) until that first corrector converges.
-    max_points : int >= 2, the most branch points (default 1000).
-    tol : float > 0, Newton tolerance |G|_inf <= tol * (1 + |x|_inf) (default 1e-10).
-    max_iter : int >= 1, Newton steps per corrector (default 8).
-    event_tol : float > 0, location tolerance of events in arclength (default 1e-8).
-    jump_tol : float > 0, the largest residual of a located event (default 1e-3).
+    settings : ContinuationSettings, the step control and tolerances, as for
+        :func:`continuation` (default ``ContinuationSettings()``). ``settings.ds`` is also
+        the distance of the first point from the bifurcation along v; it is halved (down
+        to ``settings.ds_min``) until that first corrector converges.
     bound : float > 0, divergence bound on |x_i| (default 1e8).
     switch : None or ``(C, d)``, switching surfaces ``C[j] . x = d[j]`` at whose crossings
         the RK4 steps are split and whose grazings are located (default None).
@@ -450,27 +424,26 @@ def period_doubled_branch(rhs, jac, event, p, parameter, start, end, period, n_s
     ------
     TypeError
         If ``rhs`` or ``jac`` is not a numba function, ``parameter`` is neither an int nor
-        a callable, an argument has the wrong type, or ``switch`` is not None or a pair of
-        real arrays.
+        a callable, ``settings`` is not a :class:`ContinuationSettings`, an argument has
+        the wrong type, or ``switch`` is not None or a pair of real arrays.
     ValueError
         If ``parameter`` is an index outside ``0 <= i < len(p)``, ``start == end`` or
-        either is not finite, ``period`` (or ``period(lam)``), ``tol``, ``bound``,
-        ``event_tol`` or ``jump_tol`` is not > 0, ``n_steps`` or ``k`` is < 1,
-        ``max_iter`` < 1, ``max_points`` < 2, ``ds_min <= ds <= ds_max`` fails, ``t0`` is
-        not finite, ``p`` is not 1-D, ``switch`` has the wrong shapes or non-finite
-        values, ``event`` is not an :class:`Event` of kind "period-doubling",
-        ``event.x`` is not finite, or ``event.value`` lies outside the interval.
+        either is not finite, ``period`` (or ``period(lam)``) or ``bound`` is not > 0,
+        ``n_steps`` or ``k`` is < 1, ``t0`` is not finite, ``p`` is not 1-D, ``switch``
+        has the wrong shapes or non-finite values, ``event`` is not an :class:`Event` of
+        kind "period-doubling", ``event.x`` is not finite, or ``event.value`` lies
+        outside the interval.
     """
     if not isinstance(event, Event) or event.kind != "period-doubling":
         raise ValueError(f"event must be a period-doubling Event, got {event!r}")
     x = a.vector("event.x", event.x)
-    old = _problem(rhs, jac, p, parameter, period, n_steps, k, t0, tol, max_iter, bound,
+    settings = check_settings(settings)
+    old = _problem(rhs, jac, p, parameter, period, n_steps, k, t0, settings, bound, switch,
+                   x.size)
+    new = _problem(rhs, jac, p, parameter, period, n_steps, 2 * old.k, t0, settings, bound,
                    switch, x.size)
-    new = _problem(rhs, jac, p, parameter, period, n_steps, 2 * old.k, t0, tol, max_iter,
-                   bound, switch, x.size)
     start, end = _interval(start, end)
-    ds, ds_min, ds_max, max_points, event_tol, jump_tol = _steps(
-        ds, ds_min, ds_max, max_points, event_tol, jump_tol)
+    ds, ds_min = settings.ds, settings.ds_min
     lo, hi = min(start, end), max(start, end)
     lam = event.value
     if not lo <= lam <= hi:
@@ -500,15 +473,15 @@ def period_doubled_branch(rhs, jac, event, p, parameter, start, end, period, n_s
         return _empty(n, new.k, "no doubled branch")
     if not lo <= y[-1] <= hi:
         return _empty(n, new.k, "outside interval")
-    return _follow(new, y, M, Gl, tau, lo, hi, ds, ds_min, ds_max, max_points, event_tol,
-                   jump_tol)
+    return _follow(new, y, M, Gl, tau, lo, hi, settings, ds)
 
 
-def _follow(prob, y, M, Gl, tau, lo, hi, ds, ds_min, ds_max, max_points, event_tol,
-            jump_tol):
+def _follow(prob, y, M, Gl, tau, lo, hi, settings, ds):
     """Returns the :class:`Branch` followed from the point ``y`` (monodromy ``M``,
-    parameter derivative ``Gl``, unit tangent ``tau``) until the parameter leaves
-    ``[lo, hi]`` (see :func:`continuation`)."""
+    parameter derivative ``Gl``, unit tangent ``tau``) with the first step ``ds`` until
+    the parameter leaves ``[lo, hi]`` (see :func:`continuation`)."""
+    ds_min, ds_max, max_points = settings.ds_min, settings.ds_max, settings.max_points
+    event_tol, jump_tol = settings.event_tol, settings.jump_tol
     mu = multipliers(M)
     points = [(y, mu, tau, prob.psi(y, mu))]
     events = []

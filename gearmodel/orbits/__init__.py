@@ -5,7 +5,7 @@
   and :data:`SURFACES`, :func:`per_mesh_period`;
 - one orbit (:mod:`.shooting`): :class:`Orbit`, :func:`periodic_orbit`;
 - branches (:mod:`.branches`): :class:`OrbitBranch`, :class:`BranchEvent`,
-  :func:`continuation`;
+  :func:`continuation` and its default settings :data:`BRANCH_SETTINGS`;
 - rotation numbers (:mod:`.rotation`): :class:`Rotation`, :func:`rotation_of`,
   :func:`rotation_number`, :func:`rotation_numbers`;
 - carried sweeps (:mod:`.carried`): :func:`sweep_carried`;
@@ -13,14 +13,14 @@
 """
 
 from .basins import Basins, basins
-from .branches import CONTINUABLE, BranchEvent, OrbitBranch, continuation
+from .branches import BRANCH_SETTINGS, CONTINUABLE, BranchEvent, OrbitBranch, continuation
 from .carried import DIRECTIONS, sweep_carried
 from .forcing import (CLEARANCES, FORCING, SURFACES, forcing_periods, per_mesh_period,
                       switching_surfaces)
 from .rotation import Rotation, rotation_number, rotation_numbers, rotation_of
 from .shooting import Orbit, periodic_orbit
 
-__all__ = ["Basins", "BranchEvent", "CLEARANCES", "CONTINUABLE", "DIRECTIONS", "FORCING",
-           "Orbit", "OrbitBranch", "Rotation", "SURFACES", "basins", "continuation",
+__all__ = ["BRANCH_SETTINGS", "Basins", "BranchEvent", "CLEARANCES", "CONTINUABLE",
+           "DIRECTIONS", "FORCING", "Orbit", "OrbitBranch", "Rotation", "SURFACES", "basins", "continuation",
            "forcing_periods", "per_mesh_period", "periodic_orbit", "rotation_number",
            "rotation_numbers", "rotation_of", "sweep_carried", "switching_surfaces"]

@@ -10,6 +10,7 @@ import numpy as np
 from .. import api
 from .. import dynamics as dyn
 from ..dynamics import checks as v
+from ..dynamics.continuation_settings import ContinuationSettings, check_settings
 from ..model import layout as L
 from ..model.gear import gear_jac, gear_rhs
 from ..model.params import PAPER_X0
@@ -20,6 +21,8 @@ from .forcing import (CLEARANCES, SURFACES, _model, _n_steps, _periods, per_mesh
 #: (the tooth numbers and t_pass change the forcing period and are excluded)
 CONTINUABLE = tuple(sorted(set(L.FIELD_INDEX) - {"z1", "z2", "t_pass"})) + ("bearing",)
 _BEARING = ("eta_px", "eta_py", "eta_gx", "eta_gy")
+#: the default settings of :func:`continuation`: the engine's, with up to 2000 points
+BRANCH_SETTINGS = ContinuationSettings(max_points=2000)
 
 
 @dataclass(frozen=True)
@@ -84,9 +87,8 @@ def _parameter(parameter):
 
 
 def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=None,
-                 x_guess=None, h_max=0.05, forcing="mesh", n_transient=600, ds=0.01,
-                 ds_min=1e-6, ds_max=0.1, max_points=2000, tol=1e-10, max_iter=8,
-                 event_tol=1e-8, jump_tol=1e-3):
+                 x_guess=None, h_max=0.05, forcing="mesh", n_transient=600,
+                 settings=BRANCH_SETTINGS):
     """Returns an :class:`OrbitBranch`: the k-periodic orbits of the gear model continued
     in ``parameter`` from ``omega_start`` to ``omega_end`` (for a parameter other than
     omega these are its start and end values, at the fixed frequency ``omega``), with
@@ -96,7 +98,7 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     (:func:`gearmodel.dynamics.continuation`), the steps split at the ten dead-zone
     boundaries, with fold, period-doubling, Neimark-Sacker and grazing events located by
     test functions. A parameter other than omega is continued as u = lam / |end - start|
-    so that ``ds`` is a fraction of the interval. The number of steps per mesh period is
+    so that ``settings.ds`` is a fraction of the interval. The number of steps per mesh period is
     fixed along the branch: ceil(T / h_max) at the lowest frequency.
 
     ``forcing`` defaults to "mesh" here (the first mesh period's map): single shooting
@@ -129,15 +131,24 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
         The map continued (default "mesh", see above).
     n_transient : int >= 0
         Mesh periods before the default guess (default 600).
-    ds, ds_min, ds_max, max_points, tol, max_iter, event_tol, jump_tol
-        Step control and tolerances of :func:`gearmodel.dynamics.continuation`
-        (defaults 0.01, 1e-6, 0.1, 2000, 1e-10, 8, 1e-8, 1e-3).
+    settings : ContinuationSettings
+        Step control and tolerances of :func:`gearmodel.dynamics.continuation` (default
+        :data:`BRANCH_SETTINGS`: the engine's defaults with ``max_points=2000``; e.g.
+        ``BRANCH_SETTINGS.replace(ds_max=0.05)``).
 
     Returns
     -------
     OrbitBranch
+
+    Raises
+    ------
+    TypeError
+        If ``settings`` is not a :class:`gearmodel.dynamics.ContinuationSettings`.
+    ValueError
+        If an argument is out of its range (naming it).
     """
     p = _model(p)
+    settings = check_settings(settings)
     if omega_end is None:
         raise ValueError("omega_end must be given (the end of the interval)")
     start = v.finite_real("omega_start", omega_start)
@@ -192,10 +203,7 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
         period = 2.0 * math.pi / w0
     C, d = switching_surfaces()
     br = dyn.continuation(gear_rhs, gear_jac, x, pk, p_of, start / scale, end / scale,
-                          period, n, k=m, ds=ds, ds_min=ds_min, ds_max=ds_max,
-                          max_points=max_points, tol=tol, max_iter=max_iter,
-                          event_tol=event_tol, jump_tol=jump_tol, bound=p.bound,
-                          switch=(C, d))
+                          period, n, k=m, settings=settings, bound=p.bound, switch=(C, d))
     values = br.values * scale
     per = np.array([per_mesh_period(mu, m) for mu in br.multipliers]) if values.size \
         else np.empty((0, 10), complex)

@@ -6,15 +6,20 @@ stored; so do :func:`periodic_orbit`, :func:`continuation`, :func:`rotation_numb
 :func:`rotation_numbers`, :func:`basins` and :func:`sweep_carried` for those of
 :mod:`gearmodel.orbits`.
 
-The store's functions (:func:`directory`, :func:`clear`, :func:`lookup`, :func:`store`,
+Each cached function takes the arguments of the function it wraps, with the same names,
+defaults and order (tests/services/test_cache.py compares the signatures). The store's
+functions (:func:`directory`, :func:`clear`, :func:`lookup`, :func:`store`,
 :func:`code_version`) are re-exported here.
 """
 
+import dataclasses
+import inspect
 import json
 
 import numpy as np
 
 from .. import api
+from ..dynamics import ContinuationSettings
 from ..model.params import PAPER_X0
 from .. import orbits as _orbit_module
 from .store import clear, code_version, directory, files_version, lookup, store
@@ -303,7 +308,6 @@ def _unjson(x):
 def _flat(obj, prefix, arrays, skip=()):
     """Puts the array fields of the dataclass ``obj`` into ``arrays`` (as
     ``prefix + name``) and returns the other fields as a JSON-able dict."""
-    import dataclasses
     meta = {}
     for f in dataclasses.fields(obj):
         if f.name in skip:
@@ -317,7 +321,6 @@ def _flat(obj, prefix, arrays, skip=()):
 
 
 def _unflat(cls, prefix, z, meta, **extra):
-    import dataclasses
     kw = {}
     for f in dataclasses.fields(cls):
         if f.name in extra:
@@ -413,51 +416,77 @@ def _orbit_entry(pack, result):
     return dict(arr, meta=np.array(json.dumps(meta)))
 
 
-def periodic_orbit(p, omega, k=1, x_guess=None, **kw):
+def _given(fn, args, always=()):
+    """Returns the settings key of a call of the cached ``fn`` with the arguments ``args``
+    (by name): those that differ from ``fn``'s defaults (the wrapped function's:
+    tests/services/test_cache.py checks the signatures), and those named in ``always``; a
+    :class:`gearmodel.ContinuationSettings` gives its fields that differ from those of the
+    default settings. A call is keyed as it was written, whether a default is passed or
+    left out; a value is a default only if it has the default's type and equals it, so a
+    doubtful one is keyed (a miss, never a wrong hit)."""
+    params = inspect.signature(fn).parameters
+    key = {}
+    for name, val in args.items():
+        default = params[name].default
+        if isinstance(val, ContinuationSettings) and isinstance(default,
+                                                                 ContinuationSettings):
+            fields = dataclasses.asdict(default)
+            key.update((f, x) for f, x in dataclasses.asdict(val).items()
+                       if not _is_default(x, fields[f]))
+        elif name in always or not _is_default(val, default):
+            key[name] = val
+    return key
+
+
+def _is_default(val, default):
+    return type(val) is type(default) and bool(val == default)
+
+
+def periodic_orbit(p, omega, k=1, x_guess=None, h_max=0.05, forcing="exact",
+                   n_transient=600, tol=1e-10, max_iter=30, split=True):
     """Returns :func:`gearmodel.periodic_orbit` (same arguments), from the cache when
     stored (keyed as :func:`bifurcation`, plus the orbit code's hash).
 
     Parameters
     ----------
-    p : GearParams
-        The unperturbed model.
-    omega : float
-        Mesh frequency w_h*.
-    k : int, optional
-        Section period in mesh periods (default 1).
-    x_guess : None or array_like, shape (10,), optional
-        Initial guess (default None: from a brute-force run).
-    **kw
-        The other keywords of :func:`gearmodel.periodic_orbit`, keyed as given.
+    p, omega, k, x_guess, h_max, forcing, n_transient, tol, max_iter, split
+        As for :func:`gearmodel.periodic_orbit`; the key holds ``k``, ``x_guess`` and
+        the others that differ from their defaults.
 
     Returns
     -------
     gearmodel.orbits.Orbit
     """
+    args = dict(locals())                  # the arguments by name (nothing else is local)
     o = _orbits()
     return _cached_orbit(
-        "periodic_orbit", p, [omega], dict(kw, k=k, x_guess=x_guess),
-        lambda: o.periodic_orbit(p, omega, k, x_guess, **kw),
+        "periodic_orbit", p, [omega],
+        _given(periodic_orbit, _without(args, "p", "omega"), always=("k", "x_guess")),
+        lambda: o.periodic_orbit(**args),
         lambda r: (lambda a: (a, _orbit_arrays(r, "", a)))({}),
         lambda z, m: _unflat(o.Orbit, "", z, m))
 
 
-def continuation(p, omega_start, omega_end=None, k=1, **kw):
+def _without(args, *names):
+    return {k: v for k, v in args.items() if k not in names}
+
+
+def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=None,
+                 x_guess=None, h_max=0.05, forcing="mesh", n_transient=600,
+                 settings=_orbit_module.BRANCH_SETTINGS):
     """Returns :func:`gearmodel.continuation` (same arguments), from the cache when
     stored: the branch round-trips field for field (values, x, multipliers, stable,
     extremes and every event).
 
     Parameters
     ----------
-    p : GearParams
-        The unperturbed model.
-    omega_start, omega_end : float
-        The interval of the continued parameter.
-    k : int, optional
-        Section period in mesh periods (default 1).
-    **kw
-        The other keywords of :func:`gearmodel.continuation` (``parameter``, ``omega``,
-        ``x_guess``, step control ...), keyed as given.
+    p, omega_start, omega_end, k, parameter, omega, x_guess, h_max, forcing, n_transient
+        As for :func:`gearmodel.continuation`; the key holds ``k`` and the others that
+        differ from their defaults (the interval is the grid).
+    settings : gearmodel.ContinuationSettings
+        The step control and tolerances (default
+        :data:`gearmodel.orbits.BRANCH_SETTINGS`), keyed by the fields that differ from
+        the default's.
 
     Returns
     -------
@@ -468,38 +497,48 @@ def continuation(p, omega_start, omega_end=None, k=1, **kw):
     TypeError, ValueError
         As :func:`gearmodel.continuation`.
     """
+    args = dict(locals())                  # the arguments by name (nothing else is local)
     o = _orbits()
     return _cached_orbit(
         "continuation", p, [omega_start, np.nan if omega_end is None else omega_end],
-        dict(kw, k=k), lambda: o.continuation(p, omega_start, omega_end, k, **kw),
-        _branch_arrays, _branch_rebuild)
+        _given(continuation, _without(args, "p", "omega_start", "omega_end"),
+               always=("k",)),
+        lambda: o.continuation(**args), _branch_arrays, _branch_rebuild)
 
 
-def rotation_number(p, omega, **kw):
+def rotation_number(p, omega, n_transient=3000, n_points=3000, h_max=0.05,
+                    components=(8, 9), x0=None, x_guess=None, forcing="exact",
+                    engine="auto"):
     """Returns :func:`gearmodel.rotation_number` (same arguments), from the cache when
     stored (with its orbit and section points).
 
     Parameters
     ----------
-    p : GearParams
-        The unperturbed model.
-    omega : float
-        Mesh frequency w_h*.
-    **kw
-        The keywords of :func:`gearmodel.rotation_number` (``n_transient``,
-        ``n_points``, ``x0``, ``x_guess`` ...), keyed as given.
+    p, omega, n_transient, n_points, h_max, components, x0, x_guess, forcing, engine
+        As for :func:`gearmodel.rotation_number`; the key holds those that differ from
+        their defaults.
 
     Returns
     -------
     gearmodel.orbits.Rotation
     """
+    args = dict(locals())                  # the arguments by name (nothing else is local)
     o = _orbits()
-    return _cached_orbit("rotation_number", p, [omega], kw,
-                         lambda: o.rotation_number(p, omega, **kw),
+    return _cached_orbit("rotation_number", p, [omega], _rotation_key(args),
+                         lambda: o.rotation_number(**args),
                          _rotation_arrays, _rotation_rebuild)
 
 
-def rotation_numbers(p, omegas, x0=None, x_guess=None, **kw):
+def _rotation_key(args):
+    """The settings key of a :func:`rotation_number` call, or of one frequency of a
+    :func:`rotation_numbers` call (``args`` holding that frequency's ``x0`` and
+    ``x_guess``)."""
+    return _given(rotation_number, _without(args, "p", "omega", "omegas"))
+
+
+def rotation_numbers(p, omegas, n_transient=3000, n_points=3000, h_max=0.05,
+                     components=(8, 9), x0=None, x_guess=None, forcing="exact",
+                     engine="auto"):
     """Returns :func:`gearmodel.orbits.rotation_numbers` (same arguments), each
     frequency's :class:`gearmodel.orbits.Rotation` from the cache when stored, the others
     computed together (one run of the lanes) and stored: under the entry of
@@ -508,17 +547,12 @@ def rotation_numbers(p, omegas, x0=None, x_guess=None, **kw):
 
     Parameters
     ----------
-    p : GearParams
-        The unperturbed model.
-    omegas : (n,) array_like
-        Mesh frequencies w_h*.
+    p, omegas, n_transient, n_points, h_max, components, forcing, engine
+        As for :func:`gearmodel.orbits.rotation_numbers`.
     x0 : None or sequence of n (None or (10,) array_like)
         Each frequency's initial state (None: the paper's), keyed per frequency.
     x_guess : None or sequence of n (None or (10,) array_like)
         Each frequency's orbit guess (None: the centroid of its points).
-    **kw
-        The other keywords of :func:`gearmodel.orbits.rotation_numbers` (``n_transient``,
-        ``n_points``, ``engine`` ...), keyed as given.
 
     Returns
     -------
@@ -529,13 +563,15 @@ def rotation_numbers(p, omegas, x0=None, x_guess=None, **kw):
     TypeError, ValueError
         As :func:`gearmodel.orbits.rotation_numbers`.
     """
+    args = dict(locals())                  # the arguments by name (nothing else is local)
     o = _orbits()
     om = np.atleast_1d(np.asarray(omegas, dtype=np.float64))
     x0s = [None] * om.size if x0 is None else list(x0)
     guesses = [None] * om.size if x_guess is None else list(x_guess)
     if len(x0s) != om.size or len(guesses) != om.size:
         raise ValueError(f"x0 and x_guess must hold one entry per frequency ({om.size})")
-    keys = [_orbit_key(dict(kw, x0=x, x_guess=g)) for x, g in zip(x0s, guesses)]
+    keys = [_orbit_key(_rotation_key(dict(args, x0=x, x_guess=g)))
+            for x, g in zip(x0s, guesses)]
     out = []
     for w, key in zip(om, keys):
         hit = lookup("rotation_number", p, np.array([w]), key)
@@ -545,8 +581,8 @@ def rotation_numbers(p, omegas, x0=None, x_guess=None, **kw):
     if todo:
         X0 = np.array([PAPER_X0 if x0s[j] is None else x0s[j] for j in todo],
                       dtype=np.float64)
-        new = o.rotation_numbers(p, om[todo], x0=X0, x_guess=[guesses[j] for j in todo],
-                                 **kw)
+        new = o.rotation_numbers(**dict(args, omegas=om[todo], x0=X0,
+                                        x_guess=[guesses[j] for j in todo]))
         for j, r in zip(todo, new):
             store("rotation_number", p, np.array([om[j]]), keys[j],
                   _orbit_entry(_rotation_arrays, r))
@@ -554,52 +590,51 @@ def rotation_numbers(p, omegas, x0=None, x_guess=None, **kw):
     return out
 
 
-def basins(p, omega, grid, **kw):
+def basins(p, omega, grid, components=(8, 9), x0=None, n_transient=600, n_points=None,
+           h_max=0.05, tol=1e-2, period_tol=1e-3, max_period=32, engine="auto"):
     """Returns :func:`gearmodel.basins` (same arguments), from the cache when stored.
 
     Parameters
     ----------
-    p : GearParams
-        The unperturbed model.
-    omega : float
-        Mesh frequency w_h*.
-    grid : pair (u, v) of 1-D array_like
-        The grid of the two state components.
-    **kw
-        The keywords of :func:`gearmodel.basins`, keyed as given.
+    p, omega, grid, components, x0, n_transient, n_points, h_max, tol, period_tol
+        As for :func:`gearmodel.basins`; the key holds the grid's sizes and the
+        arguments that differ from their defaults (omega and the grid are the grid).
+    max_period, engine
+        As for :func:`gearmodel.basins`.
 
     Returns
     -------
     gearmodel.orbits.Basins
     """
+    args = dict(locals())                  # the arguments by name (nothing else is local)
     o = _orbits()
     gu, gv = (np.asarray(g, dtype=np.float64).ravel() for g in grid)
     return _cached_orbit("basins", p, np.concatenate([[omega], gu, gv]),
-                         dict(kw, n_u=int(gu.size), n_v=int(gv.size)),
-                         lambda: o.basins(p, omega, (gu, gv), **kw),
+                         dict(_given(basins, _without(args, "p", "omega", "grid")),
+                              n_u=int(gu.size), n_v=int(gv.size)),
+                         lambda: o.basins(**dict(args, grid=(gu, gv))),
                          _basins_arrays, _basins_rebuild)
 
 
-def sweep_carried(p, omegas, direction="up", **kw):
+def sweep_carried(p, omegas, direction="up", n_transient=300, n_points=60, h_max=0.05,
+                  x0=None):
     """Returns :func:`gearmodel.sweep_carried` (same arguments), from the cache when
     stored.
 
     Parameters
     ----------
-    p : GearParams
-        The unperturbed model.
-    omegas : array_like, shape (n,)
-        The frequencies, strictly increasing.
-    direction : {"up", "down"}, optional
-        The order they are visited in (default "up").
-    **kw
-        The keywords of :func:`gearmodel.sweep_carried`, keyed as given.
+    p, omegas, direction, n_transient, n_points, h_max, x0
+        As for :func:`gearmodel.sweep_carried`; the key holds ``direction`` and the
+        others that differ from their defaults (the frequencies are the grid).
 
     Returns
     -------
     gearmodel.api.Bifurcation
     """
+    args = dict(locals())                  # the arguments by name (nothing else is local)
     o = _orbits()
-    return _cached_orbit("sweep_carried", p, omegas, dict(kw, direction=direction),
-                         lambda: o.sweep_carried(p, omegas, direction, **kw),
+    return _cached_orbit("sweep_carried", p, omegas,
+                         _given(sweep_carried, _without(args, "p", "omegas"),
+                                always=("direction",)),
+                         lambda: o.sweep_carried(**args),
                          _sweep_arrays, _sweep_rebuild)

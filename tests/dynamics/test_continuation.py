@@ -1,6 +1,7 @@
 """Pseudo-arclength continuation (dynamics/continuation.py): branches through folds, and
 the fold, period-doubling and Neimark-Sacker points at analytic and published values."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -10,6 +11,7 @@ import scipy.optimize
 import scipy.special
 
 from gearmodel import dynamics as dyn
+from gearmodel.dynamics import ContinuationSettings as Settings
 from gearmodel.model.textbook import (dead_zone_jac, dead_zone_rhs, duffing_jac, duffing_rhs,
                                 forced_oscillator_jac, forced_oscillator_rhs, linear_jac,
                                 linear_rhs, mathieu_duffing_jac, mathieu_duffing_rhs,
@@ -20,7 +22,7 @@ def test_the_branch_passes_the_saddle_node_fold_at_lambda_zero():
     # x' = lambda - x^2: the stable branch +sqrt(lambda) turns at the fold (0, 0) into the
     # unstable one -sqrt(lambda); continued from lambda = 1 "toward" -1 it comes back
     br = dyn.continuation(saddle_node_rhs, saddle_node_jac, [0.8], [1.0], 0, 1.0, -1.0,
-                          1.0, 100, ds=0.05, ds_max=0.2, event_tol=1e-10)
+                          1.0, 100, settings=Settings(ds=0.05, ds_max=0.2, event_tol=1e-10))
     assert br.status == "completed"
     assert br.values[0] == 1.0 and br.values[-1] == 1.0
     assert br.x[0, 0] == pytest.approx(1.0, abs=1e-10)
@@ -41,7 +43,7 @@ def test_mathieu_tongue_boundaries_are_period_doublings_and_branch_points():
     # (Abramowitz & Stegun 1964, table 20.1; scipy.special.mathieu_a/b)
     q = 1.0
     br = dyn.continuation(mathieu_rhs, mathieu_jac, [0.0, 0.0], [0.0, q], 0, -0.3, 4.6,
-                          math.pi, 400, ds=0.05, ds_max=0.1)
+                          math.pi, 400, settings=Settings(ds=0.05, ds_max=0.1))
     assert br.status == "completed"
     kinds = [e.kind for e in br.events]
     assert kinds == ["period-doubling", "period-doubling", "branch-point", "branch-point"]
@@ -64,7 +66,7 @@ def test_a_complex_pair_leaving_the_unit_circle_is_a_neimark_sacker_point():
         return np.array([[lam, -2.0, 0.0], [2.0, lam, 0.0], [0.0, 0.0, -1.0]]).ravel()
 
     br = dyn.continuation(linear_rhs, linear_jac, [0.0, 0.0, 0.0], params(0.0), params,
-                          -0.5, 0.5, 1.0, 100, ds=0.05, ds_max=0.1)
+                          -0.5, 0.5, 1.0, 100, settings=Settings(ds=0.05, ds_max=0.1))
     assert br.status == "completed" and br.values[-1] == 0.5
     assert [e.kind for e in br.events] == ["neimark-sacker"]
     ns = br.events[0]
@@ -84,7 +86,7 @@ def test_a_forced_oscillators_branch_in_the_forcing_frequency_is_the_analytic_or
 
     br = dyn.continuation(forced_oscillator_rhs, forced_oscillator_jac, [0.0, 0.0],
                           [zeta, force, 0.6], 2, 0.6, 1.6, lambda w: 2 * math.pi / w, 400,
-                          ds=0.05, ds_max=0.5)
+                          settings=Settings(ds=0.05, ds_max=0.5))
     assert br.status == "completed" and br.values[-1] == 1.6
     assert len(br.values) > 10 and np.all(np.diff(br.values) > 0)
     np.testing.assert_allclose(br.x, [section_point(w) for w in br.values], rtol=0,
@@ -96,9 +98,7 @@ def test_a_forced_oscillators_branch_in_the_forcing_frequency_is_the_analytic_or
     (dict(parameter=5), ValueError, "parameter must be an index 0 <= i < 1"),
     (dict(parameter="lambda"), TypeError, "parameter must be an index into p"),
     (dict(end=1.0), ValueError, "end must differ from start"),
-    (dict(ds=1.0), ValueError, r"ds must lie in \[ds_min, ds_max\]"),
-    (dict(max_points=1), ValueError, "max_points must be an integer >= 2"),
-    (dict(event_tol=0.0), ValueError, "event_tol must be > 0"),
+    (dict(settings=dict(ds=0.05)), TypeError, "settings must be a ContinuationSettings"),
 ])
 def test_continuation_rejects_bad_arguments(kwargs, error, message):
     args = dict(x_guess=[1.0], p=[1.0], parameter=0, start=1.0, end=0.5, period=1.0,
@@ -106,6 +106,37 @@ def test_continuation_rejects_bad_arguments(kwargs, error, message):
     args.update(kwargs)
     with pytest.raises(error, match=message):
         dyn.continuation(saddle_node_rhs, saddle_node_jac, **args)
+
+
+@pytest.mark.parametrize("kwargs, error, message", [
+    (dict(ds=1.0), ValueError, r"ds must lie in \[ds_min, ds_max\]"),
+    (dict(ds_min=0.0), ValueError, "ds_min must be > 0"),
+    (dict(max_points=1), ValueError, "max_points must be an integer >= 2"),
+    (dict(max_points=2.0), TypeError, "max_points"),
+    (dict(tol=-1.0), ValueError, "tol must be > 0"),
+    (dict(max_iter=0), ValueError, "max_iter must be an integer >= 1"),
+    (dict(event_tol=0.0), ValueError, "event_tol must be > 0"),
+    (dict(jump_tol=float("nan")), ValueError, "jump_tol must be"),
+])
+def test_settings_reject_a_field_out_of_its_range_naming_it(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        Settings(**kwargs)
+    with pytest.raises(error, match=message):
+        Settings().replace(**kwargs)
+
+
+def test_settings_are_one_frozen_value_with_the_defaults_of_the_engine():
+    s = Settings()
+    assert (s.ds, s.ds_min, s.ds_max, s.max_points, s.tol, s.max_iter, s.event_tol,
+            s.jump_tol) == (0.01, 1e-6, 0.1, 1000, 1e-10, 8, 1e-8, 1e-3)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        s.ds = 0.02
+    t = s.replace(ds=0.05, ds_max=0.2)
+    assert (t.ds, t.ds_max, t.max_points) == (0.05, 0.2, 1000) and s.ds == 0.01
+    assert Settings(ds=1, ds_max=1).ds == 1.0 and type(Settings(ds=1, ds_max=1).ds) is float
+    assert Settings(ds=0.05, ds_max=0.2) == t
+    with pytest.raises(TypeError):
+        s.replace(step=0.1)
 
 
 def test_a_start_without_orbit_is_a_status():
@@ -137,7 +168,7 @@ def test_period_doubling_of_a_damped_oscillator_and_the_doubled_branch():
     q, zeta = 1.0, 0.05
     p = [0.0, q, zeta, 1.0]
     br = dyn.continuation(mathieu_duffing_rhs, mathieu_duffing_jac, [0.0, 0.0], p, 0,
-                          -0.5, 2.5, math.pi, 400, ds=0.05, ds_max=0.1)
+                          -0.5, 2.5, math.pi, 400, settings=Settings(ds=0.05, ds_max=0.1))
     pd = [e for e in br.events if e.kind == "period-doubling"]
     assert [e.kind for e in br.events] == ["branch-point", "period-doubling",
                                            "period-doubling"]
@@ -150,7 +181,8 @@ def test_period_doubling_of_a_damped_oscillator_and_the_doubled_branch():
     # (a < a_PD) and are stable, their amplitude growing like sqrt(a_PD - a)
     upper = pd[1]
     b2 = dyn.period_doubled_branch(mathieu_duffing_rhs, mathieu_duffing_jac, upper, p, 0,
-                                   -0.5, 2.5, math.pi, 400, ds=0.02, ds_max=0.1)
+                                   -0.5, 2.5, math.pi, 400,
+                                   settings=Settings(ds=0.02, ds_max=0.1))
     assert b2.k == 2 and b2.status == "completed" and len(b2.values) > 5
     assert np.all(b2.values < upper.value) and b2.stable[:5].all()
     ratio = np.sum(b2.x[:4] ** 2, axis=1) / (upper.value - b2.values[:4])
@@ -164,7 +196,8 @@ def test_period_doubling_of_a_damped_oscillator_and_the_doubled_branch():
         assert np.max(np.abs(x1 - x)) > 1e-2          # ... and not period 1
     # at the lower edge they leave the tongue (a < a_PD) unstable: a subcritical doubling
     b2 = dyn.period_doubled_branch(mathieu_duffing_rhs, mathieu_duffing_jac, pd[0], p, 0,
-                                   -0.5, 2.5, math.pi, 400, ds=0.02, ds_max=0.1)
+                                   -0.5, 2.5, math.pi, 400,
+                                   settings=Settings(ds=0.02, ds_max=0.1))
     assert b2.values[0] < pd[0].value and not b2.stable[:5].any()
 
 
@@ -189,8 +222,8 @@ def _harmonic_balance_folds(zeta, beta, force, guesses):
 def test_the_forced_duffing_response_has_two_folds_with_hysteresis_between_them():
     zeta, beta, force = 0.02, 0.1, 0.05
     br = dyn.continuation(duffing_rhs, duffing_jac, [0.0, 0.0], [zeta, beta, force, 0.9],
-                          3, 0.9, 1.2, lambda w: 2 * math.pi / w, 200, ds=0.02,
-                          ds_max=0.05)
+                          3, 0.9, 1.2, lambda w: 2 * math.pi / w, 200,
+                          settings=Settings(ds=0.02, ds_max=0.05))
     assert br.status == "completed" and br.values[-1] == 1.2
     assert [e.kind for e in br.events] == ["fold", "fold"]
     jump_down, jump_up = (e.value for e in br.events)
@@ -215,7 +248,7 @@ def test_a_multiplier_jumping_across_one_is_a_jump_not_a_bifurcation():
         return np.array([-0.5 if lam < 0.25 else 0.5])
 
     br = dyn.continuation(linear_rhs, linear_jac, [0.0], params(0.0), params, 0.0, 1.0,
-                          1.0, 50, ds=0.05, ds_max=0.1)
+                          1.0, 50, settings=Settings(ds=0.05, ds_max=0.1))
     assert br.status == "completed" and br.events == ()
     assert [e.kind for e in br.jumps] == ["branch-point"]
     assert br.jumps[0].value == pytest.approx(0.25, abs=1e-8)
@@ -228,7 +261,8 @@ def test_continuation_splits_the_steps_at_switching_surfaces_when_given_them():
     switch = (np.array([[1.0, 0.0], [1.0, 0.0]]), np.array([0.5, -0.5]))
     p = [0.05, 0.5, 0.3, 0.78]
     br = dyn.continuation(dead_zone_rhs, dead_zone_jac, [1.0, 0.0], p, 3, 0.78, 0.82,
-                          lambda w: 2 * math.pi / w, 256, ds=0.01, ds_max=0.02,
+                          lambda w: 2 * math.pi / w, 256,
+                          settings=Settings(ds=0.01, ds_max=0.02),
                           switch=switch)
     assert br.status == "completed" and br.values[-1] == 0.82
     T = 2 * math.pi / 0.82
@@ -273,8 +307,8 @@ def test_continuation_locates_the_grazing_of_a_growing_orbit():
     zeta, w, c = 0.05, 1.4, 0.5
     switch = (np.array([[1.0, 0.0], [1.0, 0.0]]), np.array([c, -10.0]))
     br = dyn.continuation(forced_oscillator_rhs, forced_oscillator_jac, [0.0, 0.0],
-                          [zeta, 0.1, w], 1, 0.1, 2.0, 2 * math.pi / w, 500, ds=0.05,
-                          ds_max=0.2, switch=switch)
+                          [zeta, 0.1, w], 1, 0.1, 2.0, 2 * math.pi / w, 500,
+                          settings=Settings(ds=0.05, ds_max=0.2), switch=switch)
     assert br.status == "completed"
     assert [(e.kind, e.surface, e.extreme) for e in br.events] == [("grazing", 0, "max")]
     assert br.events[0].value == pytest.approx(c * abs(1.0 - w**2 + 2j * zeta * w),

@@ -1,5 +1,6 @@
 """The results cache: hits, invalidation, corruption and atomic writes."""
 
+import inspect
 import json
 import os
 import signal
@@ -146,3 +147,26 @@ def test_concurrent_writers_of_one_entry_never_expose_a_bad_one(_tmp_cache):
     assert reads > 10 and hits > 0
     z = store._load("c" * 24, {"x": 1})
     assert z is not None and not list(_tmp_cache.glob("*.tmp"))
+
+
+#: each cached function and the function it wraps (no cached function adds arguments)
+WRAPPED = {"bifurcation": api.bifurcation, "lyapunov_curve": api.lyapunov_curve,
+           "bifurcation_and_lyapunov": api.bifurcation_and_lyapunov,
+           "periodic_orbit": gm.orbits.periodic_orbit, "continuation": gm.orbits.continuation,
+           "rotation_number": gm.orbits.rotation_number,
+           "rotation_numbers": gm.orbits.rotation_numbers, "basins": gm.orbits.basins,
+           "sweep_carried": gm.orbits.sweep_carried}
+
+
+@pytest.mark.parametrize("name", sorted(WRAPPED))
+def test_a_cached_function_takes_the_arguments_of_the_function_it_wraps(name):
+    # names, order, kinds and defaults: a drift in either fails here
+    def shape(fn):
+        return [(q.name, q.kind, q.default) for q in inspect.signature(fn).parameters.values()]
+    assert shape(getattr(cache, name)) == shape(WRAPPED[name])
+
+
+def test_every_cached_function_is_checked_against_its_api():
+    cached = {n for n in cache.__all__ if n not in ("clear", "code_version", "directory",
+                                                    "files_version", "lookup", "store")}
+    assert cached == set(WRAPPED)

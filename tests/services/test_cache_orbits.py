@@ -65,12 +65,26 @@ def test_a_changed_parameter_or_setting_changes_the_key(_tmp_cache):
     cache.continuation(P, 1.78, 1.80)
     n = len(list(_tmp_cache.glob("*.npz")))
     cache.continuation(P.replace(k_w=0.01), 1.78, 1.80)
-    cache.continuation(P, 1.78, 1.80, ds=0.005)
+    finer = gm.orbits.BRANCH_SETTINGS.replace(ds=0.005)
+    cache.continuation(P, 1.78, 1.80, settings=finer)
     cache.continuation(P, 1.78, 1.81)
     assert len(list(_tmp_cache.glob("*.npz"))) == n + 3
     meta = [store._meta("continuation", q, [1.78, 1.80], {}) for q in
             (P, P.replace(k_w=0.01))]
     assert store._key(meta[0]) != store._key(meta[1])
+
+
+def test_the_key_holds_the_arguments_and_settings_fields_that_differ_from_the_defaults():
+    # a default passed or left out is the same entry; the settings key as their fields
+    base = dict(k=1, parameter="omega", omega=None, x_guess=None, h_max=0.05,
+                forcing="mesh", n_transient=600, settings=gm.orbits.BRANCH_SETTINGS)
+    assert cache._given(cache.continuation, base, always=("k",)) == {"k": 1}
+    changed = dict(base, h_max=0.025, settings=gm.ContinuationSettings(ds=0.005))
+    assert cache._given(cache.continuation, changed, always=("k",)) == {
+        "k": 1, "h_max": 0.025, "ds": 0.005, "max_points": 1000}
+    # a value of another type than the default's is keyed (a miss, never a wrong hit)
+    assert cache._given(cache.continuation, dict(base, h_max=np.float64(0.05))) == {
+        "h_max": 0.05}
 
 
 def test_rotation_basins_orbit_and_sweep_round_trip(_tmp_cache, monkeypatch):
