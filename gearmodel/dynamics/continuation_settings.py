@@ -1,8 +1,9 @@
-"""The settings of a pseudo-arclength continuation as one value: :class:`ContinuationSettings`
-(step control, corrector and event tolerances), validated once when it is made and passed
-unchanged through every layer (:func:`gearmodel.dynamics.continuation`,
-:func:`gearmodel.orbits.continuation`, :func:`gearmodel.services.cache.continuation`), as
-BifurcationKit's ``ContinuationPar`` is, instead of the same keywords repeated in each."""
+"""The settings of a pseudo-arclength continuation as one value,
+:class:`ContinuationSettings` (step control, corrector and event tolerances), validated
+once when it is made and passed unchanged through every layer
+(:func:`gearmodel.dynamics.continuation`, :func:`gearmodel.orbits.continuation`,
+:func:`gearmodel.services.cache.continuation`), as BifurcationKit's ``ContinuationPar``
+is, instead of the same keywords repeated in each."""
 
 import dataclasses
 from dataclasses import dataclass

@@ -21,6 +21,7 @@ from .rotation import Rotation, rotation_number, rotation_numbers, rotation_of
 from .shooting import Orbit, periodic_orbit
 
 __all__ = ["BRANCH_SETTINGS", "Basins", "BranchEvent", "CLEARANCES", "CONTINUABLE",
-           "DIRECTIONS", "FORCING", "Orbit", "OrbitBranch", "Rotation", "SURFACES", "basins", "continuation",
-           "forcing_periods", "per_mesh_period", "periodic_orbit", "rotation_number",
-           "rotation_numbers", "rotation_of", "sweep_carried", "switching_surfaces"]
+           "DIRECTIONS", "FORCING", "Orbit", "OrbitBranch", "Rotation", "SURFACES", "basins",
+           "continuation", "forcing_periods", "per_mesh_period", "periodic_orbit",
+           "rotation_number", "rotation_numbers", "rotation_of", "sweep_carried",
+           "switching_surfaces"]

@@ -32,7 +32,7 @@ class BranchEvent:
     point ``x``, the ``multipliers`` (of the map over ``periods`` mesh periods) and
     ``multipliers_per_mesh_period``, ``residual`` (distance of the critical multiplier
     or extreme from its critical value), and for a grazing the ``surface`` index into
-    :data:`~gearmodel.orbits.SURFACES`, its name ``surface_name``, the ``clearance`` and ``extreme``
+    :data:`SURFACES`, its name ``surface_name``, the ``clearance`` and ``extreme``
     ("min" or "max": which extreme of x_i -+ 1 along the orbit passes 0)."""
     kind: str
     value: float
@@ -98,8 +98,8 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     (:func:`gearmodel.dynamics.continuation`), the steps split at the ten dead-zone
     boundaries, with fold, period-doubling, Neimark-Sacker and grazing events located by
     test functions. A parameter other than omega is continued as u = lam / |end - start|
-    so that ``settings.ds`` is a fraction of the interval. The number of steps per mesh period is
-    fixed along the branch: ceil(T / h_max) at the lowest frequency.
+    so that ``settings.ds`` is a fraction of the interval. The number of steps per mesh
+    period is fixed along the branch: ceil(T / h_max) at the lowest frequency.
 
     ``forcing`` defaults to "mesh" here (the first mesh period's map): single shooting
     over the exact 30-period map works on stable and mildly unstable orbits but not on

@@ -22,9 +22,9 @@ def sweep_carried(p, omegas, direction="up", n_transient=300, n_points=60, h_max
     every frequency from ``x0``.
 
     The carried state is a sample at t = 0 modulo the forcing period (Z mesh periods,
-    :func:`~gearmodel.orbits.forcing_periods`), where every forcing term has phase 0, so restarting the
-    clock at the next frequency keeps the phases continuous. Sequential over the
-    frequencies (each needs the previous one's end).
+    :func:`gearmodel.orbits.forcing_periods`), where every forcing term has phase 0, so
+    restarting the clock at the next frequency keeps the phases continuous. Sequential
+    over the frequencies (each needs the previous one's end).
 
     Parameters
     ----------

@@ -25,7 +25,8 @@ class Orbit:
     ``periods``-th roots; ``stable``; ``residual`` |phi(x) - x|_inf; ``status``
     ("converged", "not converged", "diverged"); ``iterations``; ``n_steps`` RK4 steps per
     mesh period; ``forcing``; ``extremes`` (10, 2): min and max of g_j = x_i -+ 1 along
-    the orbit (surface j of :data:`~gearmodel.orbits.SURFACES` is crossed iff min < 0 < max).
+    the orbit (surface j of :data:`gearmodel.orbits.SURFACES` is crossed iff
+    min < 0 < max).
     """
     omega: float
     k: int
@@ -72,7 +73,7 @@ def periodic_orbit(p, omega, k=1, x_guess=None, h_max=0.05, forcing="exact",
 
     Method: damped Newton on x -> phi(x) - x, phi the RK4 map over ``periods`` =
     lcm(k, Z) mesh periods (``forcing="exact"``; Z =
-    :func:`~gearmodel.orbits.forcing_periods`, 30 on the paper's parameters) or over k
+    :func:`gearmodel.orbits.forcing_periods`, 30 on the paper's parameters) or over k
     mesh periods (``"mesh"``; :mod:`gearmodel.orbits.forcing`), with the
     monodromy advanced with the state and the steps split at the ten dead-zone
     boundaries (:func:`gearmodel.dynamics.shoot`). Not converging is a status.

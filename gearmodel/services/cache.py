@@ -421,9 +421,9 @@ def _given(fn, args, always=()):
     (by name): those that differ from ``fn``'s defaults (the wrapped function's:
     tests/services/test_cache.py checks the signatures), and those named in ``always``; a
     :class:`gearmodel.ContinuationSettings` gives its fields that differ from those of the
-    default settings. A call is keyed as it was written, whether a default is passed or
-    left out; a value is a default only if it has the default's type and equals it, so a
-    doubtful one is keyed (a miss, never a wrong hit)."""
+    default settings. A call's key is thus the same whether a default is passed or left
+    out; a value counts as a default only if it has the default's type and equals it, so
+    a doubtful one is keyed (a miss, never a wrong hit)."""
     params = inspect.signature(fn).parameters
     key = {}
     for name, val in args.items():

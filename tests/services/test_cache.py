@@ -152,7 +152,8 @@ def test_concurrent_writers_of_one_entry_never_expose_a_bad_one(_tmp_cache):
 #: each cached function and the function it wraps (no cached function adds arguments)
 WRAPPED = {"bifurcation": api.bifurcation, "lyapunov_curve": api.lyapunov_curve,
            "bifurcation_and_lyapunov": api.bifurcation_and_lyapunov,
-           "periodic_orbit": gm.orbits.periodic_orbit, "continuation": gm.orbits.continuation,
+           "periodic_orbit": gm.orbits.periodic_orbit,
+           "continuation": gm.orbits.continuation,
            "rotation_number": gm.orbits.rotation_number,
            "rotation_numbers": gm.orbits.rotation_numbers, "basins": gm.orbits.basins,
            "sweep_carried": gm.orbits.sweep_carried}
@@ -162,7 +163,8 @@ WRAPPED = {"bifurcation": api.bifurcation, "lyapunov_curve": api.lyapunov_curve,
 def test_a_cached_function_takes_the_arguments_of_the_function_it_wraps(name):
     # names, order, kinds and defaults: a drift in either fails here
     def shape(fn):
-        return [(q.name, q.kind, q.default) for q in inspect.signature(fn).parameters.values()]
+        return [(q.name, q.kind, q.default)
+                for q in inspect.signature(fn).parameters.values()]
     assert shape(getattr(cache, name)) == shape(WRAPPED[name])
 
 
