@@ -25,6 +25,9 @@ opens). In a conservative system a complex pair stays on the unit circle, the bi
 product is zero up to the integration error and its sign means nothing: Neimark-Sacker
 events there are artefacts (none arises on the Mathieu test branch, where RK4's slight
 damping keeps it negative).
+
+The module holds one algorithm past 500 lines: the predictor-corrector, the branch
+switching and the event location share the private corrector :class:`_Problem`.
 """
 
 import numbers

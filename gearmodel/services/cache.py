@@ -9,7 +9,8 @@ stored; so do :func:`periodic_orbit`, :func:`continuation`, :func:`rotation_numb
 Each cached function takes the arguments of the function it wraps, with the same names,
 defaults and order (tests/services/test_cache.py compares the signatures). The store's
 functions (:func:`directory`, :func:`clear`, :func:`lookup`, :func:`store`,
-:func:`code_version`) are re-exported here.
+:func:`code_version`) are re-exported here. The module passes 500 lines because its nine
+wrappers share one keying and one packing of results, which a split would expose.
 """
 
 import dataclasses
