@@ -1,4 +1,4 @@
-"""Periodic orbits of the gear model (gearmodel/orbits.py): Floquet against Benettin, the
+"""Periodic orbits of the gear model (gearmodel/orbits/): Floquet against Benettin, the
 shooting against the brute-force section, the transitions of the period-1 branch, the
 rotation number on the torus, carried sweeps and basins in the hysteresis interval."""
 
@@ -120,6 +120,14 @@ def test_continuation_rejects_bad_arguments(kwargs, message):
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
         gm.continuation(P, **args)
+
+
+def test_continuation_takes_its_settings_as_one_value():
+    # the engine's defaults but for max_points, and nothing computed before the check
+    assert gm.orbits.BRANCH_SETTINGS == gm.ContinuationSettings(max_points=2000)
+    assert gm.dynamics.ContinuationSettings is gm.ContinuationSettings
+    with pytest.raises(TypeError, match="settings must be a ContinuationSettings"):
+        gm.continuation(P, 1.0, 1.2, settings=dict(ds=0.05))
 
 
 def test_periodic_orbit_rejects_bad_arguments_and_reports_failure_as_a_status():

@@ -184,8 +184,10 @@ def run_continue(args):
     if not args.ds_max > 0:
         raise ValueError(f"--ds-max must be > 0, got {args.ds_max}")
     br = orbits.continuation(p, args.start, args.end, k=args.k, h_max=args.h_max,
-                             forcing=args.forcing, ds_max=args.ds_max,
-                             ds=min(0.01, args.ds_max), max_points=args.max_points)
+                             forcing=args.forcing,
+                             settings=orbits.BRANCH_SETTINGS.replace(
+                                 ds=min(0.01, args.ds_max), ds_max=args.ds_max,
+                                 max_points=args.max_points))
     ev = br.events
     events = [dict(kind=e.kind, omega_h=e.value, w_paper=e.value * p.omega_ref,
                    clearance=e.clearance, surface=e.surface_name, extreme=e.extreme,

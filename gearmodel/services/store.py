@@ -86,7 +86,7 @@ def files_version(*names):
 
     Like :func:`code_version` (computed once per process), for results that depend on
     files outside :data:`COMPUTATIONAL` (the orbit results of
-    :mod:`gearmodel.services.cache` key by ``files_version("orbits.py")``).
+    :mod:`gearmodel.services.cache` key by ``files_version("orbits/shooting.py")``).
 
     Parameters
     ----------
