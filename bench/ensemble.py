@@ -17,7 +17,7 @@ from common import (BOUND, H_MAX, OMEGA, OtherLoad, c_layout, c_run, loadavg, lo
 from ensemble_c import ENS_BUILDS, build_ensemble_c, ens_c
 import gearmodel as gm
 from gearmodel.dynamics import STATUS_NAMES
-from gearmodel.model import ensemble as gm_ensemble
+from gearmodel.model.ensemble import sweeps as gm_ensemble
 
 import gear_py
 import llvm
@@ -335,7 +335,7 @@ def thread_sweeps(cfg, params, om):
 
 class KernelClock:
     """Wall time spent inside the threaded block kernels of the lanes while active: wraps
-    ``strided`` in gearmodel.model.ensemble (``with KernelClock() as k: ...``, then
+    ``strided`` in gearmodel.model.ensemble.sweeps (``with KernelClock() as k: ...``, then
     ``k.threaded``). A call over one block runs on the calling thread: it is serial work
     and not counted. The rest of a sweep's wall time (validation, the plan and forcing
     tables, the lone first row of the API's first block, result objects) is its serial

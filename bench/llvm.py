@@ -12,7 +12,7 @@ import numpy as np
 
 from common import BOUND, NOISE
 import gearmodel as gm
-from gearmodel.model import ensemble as gm_ensemble
+from gearmodel.model.ensemble import sweeps as gm_ensemble
 from gearmodel.model import layout as L
 
 import variants as V

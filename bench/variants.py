@@ -248,7 +248,7 @@ class EnsembleVariant:
     """
 
     def __init__(self, hints=True, restrict=True, **changes):
-        from gearmodel.model import ensemble as E
+        from gearmodel.model.ensemble import sweeps as E
         g = dict(E.__dict__)
         if not (hints and restrict):
             g["restrict_arrays"] = _no_hint
@@ -267,7 +267,7 @@ class EnsembleVariant:
     def block_llvm(self, p):
         """Returns the optimised LLVM IR of the block kernel, compiling it (on a tiny
         problem) if the sweep has not been run yet."""
-        from gearmodel.model import ensemble as E
+        from gearmodel.model.ensemble import sweeps as E
         if not self.block.signatures:
             plan = E.Plan(p, np.linspace(1.0, 1.2, 4), 0.05)
             nl = E.LANES

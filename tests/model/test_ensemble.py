@@ -252,14 +252,15 @@ def test_the_cached_pair_fills_both_entries(tmp_path, monkeypatch):
 
 def test_a_one_frequency_sweep_compiles_no_read_only_signature():
     # with one frequency the lanes' initial states were a read-only broadcast view, and
-    # each lane kernel compiled (and cached) a second signature: ~20 s on first use
+    # each lane kernel compiled (and cached) a second signature on first use
     from gearmodel.model import perturbed_lanes
+    from gearmodel.model.ensemble import sweeps
     pp = gm.GearParams.paper_perturbed()
     gm.lyapunov_curve(P, [1.7], 4, 4)
     gm.bifurcation(P, [1.7], 4, 2)
     gm.bifurcation(pp, [1.7], 4, 2, seed=1)
     gm.lyapunov_curve(pp, [1.7], 4, 4, seed=1)
-    kernels = [ensemble._benettin_blocks, ensemble._section_blocks, perturbed_lanes._setup]
+    kernels = [sweeps._benettin_blocks, sweeps._section_blocks, perturbed_lanes._setup]
     assert all(k.signatures for k in kernels)
     ro = [(k.py_func.__name__, t) for k in kernels for sig in k.signatures for t in sig
           if isinstance(t, numba.types.Array) and not t.mutable]
