@@ -5,12 +5,11 @@ the tests, in two processes at once.
     python tools/warm_kernels.py --jobs 1   one after the other
 
 Why: on an empty cache the unit tests' two pytest-xdist workers each compiled every kernel
-they met, the same kernels at the same time (measured 2026-12-21 on a fresh clone: the
-unit tests took 6 min 17 s with an empty cache and 3 min 15 s with a warm one; compiling
-every kernel once takes about 190 s in one process, half of it the two kernels of the
-per-lane forcing). Compiled once here, split in two groups of about equal cost, the
-workers load them from the disk cache. Nothing here is a test: each step runs a tiny
-sweep only for its compilation, and the results are thrown away.
+they met, the same kernels at the same time, and compilation is most of the tests' time
+on a fresh clone (half of it the two kernels of the per-lane forcing). Compiled once
+here, split in two groups of about equal cost, the workers load them from the disk
+cache. Nothing here is a test: each step runs a tiny sweep only for its compilation, and
+the results are thrown away.
 """
 
 import argparse
@@ -22,8 +21,7 @@ from multiprocessing import get_context
 
 def _per_lane_forcing():
     # the lanes with the forcing per lane (perturbed and nearest-step sweeps): the
-    # section and the exponent kernels, and the noise rows of the perturbed models, about
-    # 90 s
+    # section and the exponent kernels, and the noise rows of the perturbed models
     import numpy as np
     import gearmodel as gm
     gm.bifurcation_and_lyapunov(gm.GearParams.paper(sampling="nearest"),
@@ -33,7 +31,7 @@ def _per_lane_forcing():
 
 def _the_rest():
     # the tabulated lanes (section, exponent, both at once), the direct path's sweeps,
-    # trajectories, periodic orbits and continuation, the QR spectrum: about 100 s
+    # trajectories, periodic orbits and continuation, the QR spectrum
     import numpy as np
     import gearmodel as gm
     from gearmodel.services import maps
