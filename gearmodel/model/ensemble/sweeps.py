@@ -1,7 +1,9 @@
 """The sweeps of the tabulated lanes: the block kernels (stroboscopic sections, Benettin's
 maximal exponent, both from one fiducial trajectory), the lane buffers each thread
 passes them, and the public functions that plan a sweep and run the kernels on Python
-threads.
+threads. The kernels and the functions that run them share one namespace, which
+bench/variants.py copies to rebuild a kernel with other options behind the same
+:func:`section`.
 """
 
 import math
