@@ -6,11 +6,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import api
 from .. import dynamics as dyn
 from ..dynamics import checks as v
 from ..model import ensemble
 from ..model.gear import gear_rhs
-from .forcing import _engine, _model, _n_steps, _x0, forcing_periods
+from .forcing import _model, forcing_periods
 
 
 @dataclass(frozen=True)
@@ -96,14 +97,14 @@ def basins(p, omega, grid, components=(8, 9), x0=None, n_transient=600, n_points
     n_tr = -(-v.integer("n_transient", n_transient, 0) // Z) * Z
     n_points = max(2 * Z, 2 * max_period) if n_points is None else \
         v.integer("n_points", n_points, 1)
-    base = _x0(x0)
+    base = api.initial_state(x0)
     X = np.tile(base, (gv.size * gu.size, 1))
     U, V = np.meshgrid(gu, gv)
     X[:, ci] = U.ravel()
     X[:, cj] = V.ravel()
     T = 2.0 * math.pi / omega
-    _n_steps(omega, h_max)
-    if _engine(p, engine):
+    api.mesh_steps(omega, h_max)
+    if api.uses_tabulated_lanes(p, engine):
         pts, codes, _ = ensemble.section(p, np.full(X.shape[0], omega), n_tr, n_points,
                                          h_max, X, p.bound)
         status = [dyn.STATUS_NAMES[int(c)] for c in codes]

@@ -14,7 +14,7 @@ from ..dynamics.continuation_settings import ContinuationSettings, check_setting
 from ..model import layout as L
 from ..model.gear import gear_jac, gear_rhs
 from ..model.params import PAPER_X0
-from .forcing import (CLEARANCES, SURFACES, _model, _n_steps, _periods, per_mesh_period,
+from .forcing import (CLEARANCES, SURFACES, _model, _periods, per_mesh_period,
                       switching_surfaces)
 
 #: parameters that may be continued besides "omega": real fields packed into p
@@ -162,7 +162,7 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
             raise ValueError(f"omega_start and omega_end must be > 0, got {start!r}, "
                              f"{end!r}")
         w_lo = min(start, end)
-        n = _n_steps(w_lo, h_max)
+        n = api.mesh_steps(w_lo, h_max)
         w0 = start
         base = p
         scale = 1.0
@@ -170,7 +170,7 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
         if omega is None:
             raise ValueError(f"omega must be given to continue {parameter!r}")
         w0 = v.positive("omega", omega)
-        n = _n_steps(w0, h_max)
+        n = api.mesh_steps(w0, h_max)
         names = _BEARING if parameter == "bearing" else (parameter,)
         # both ends must be valid values of the field (GearParams validates them)
         for val in (start, end):

@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import api
 from ..dynamics import checks as v
-from .forcing import _model, _n_steps, _x0, forcing_periods
+from .forcing import _model, forcing_periods
 
 #: the orders a carried sweep visits the frequencies in
 DIRECTIONS = ("up", "down")
@@ -46,25 +46,23 @@ def sweep_carried(p, omegas, direction="up", n_transient=300, n_points=60, h_max
         ``direction`` and ``engine`` = "carried".
     """
     p = _model(p)
-    omegas = v.grid("omegas", omegas)
-    if np.any(omegas <= 0):
-        raise ValueError("omegas must be > 0")
+    omegas = api.frequency_grid(omegas)
     v.choice("direction", direction, DIRECTIONS)
     Z = forcing_periods(p)
     n_tr = -(-v.integer("n_transient", n_transient, 0) // Z) * Z
     n_points = v.integer("n_points", n_points, 1)
-    x = _x0(x0)
+    x = api.initial_state(x0)
     order = range(omegas.size) if direction == "up" else range(omegas.size - 1, -1, -1)
     pts = np.full((omegas.size, n_points, 10), np.nan)
     status = ["ok"] * omegas.size
     H = np.empty(omegas.size)
     carry = ((n_points - 1) // Z) * Z
     for j in order:
-        H[j] = 2.0 * math.pi / omegas[j] / _n_steps(omegas[j], h_max)
+        H[j] = 2.0 * math.pi / omegas[j] / api.mesh_steps(omegas[j], h_max)
         pts[j] = api.poincare(p, omegas[j], n_tr, n_points, h_max=h_max, x0=x)
         if not np.all(np.isfinite(pts[j])):
             status[j] = "diverged"
-            x = _x0(x0)
+            x = api.initial_state(x0)
             continue
         x = pts[j, carry]
     settings = dict(n_transient=n_tr, n_points=n_points, h_max=float(h_max),

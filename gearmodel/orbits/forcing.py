@@ -28,10 +28,7 @@ import math
 import numpy as np
 
 from .. import api
-from .. import dynamics as dyn
 from ..dynamics import checks as v
-from ..model import ensemble
-from ..model.params import PAPER_X0, GearParams
 
 #: the ten switching surfaces C[j] . x = d[j] (rows of :func:`switching_surfaces`)
 SURFACES = ("y_p = +1", "y_p = -1", "x_p = +1", "x_p = -1", "y_g = +1", "y_g = -1",
@@ -43,25 +40,10 @@ CLEARANCES = ("bearing p, y", "bearing p, y", "bearing p, x", "bearing p, x",
 FORCING = ("exact", "mesh")
 
 
-def _params(p):
-    if not isinstance(p, GearParams):
-        raise TypeError(f"p must be a GearParams (e.g. GearParams.paper()), got "
-                        f"{type(p).__name__}")
-    return p
 
 
-def _x0(x0):
-    return PAPER_X0.copy() if x0 is None else v.state("x0", x0, 10)
 
 
-def _engine(p, engine):
-    """True when the ensemble lanes run (as :func:`gearmodel.bifurcation` decides)."""
-    v.choice("engine", engine, api.ENGINES)
-    why = ensemble.supported(p)
-    if engine == "ensemble" and why is not None:
-        raise ValueError(f"engine 'ensemble' cannot run this model: {why}; use "
-                         f"engine='direct' or 'auto'")
-    return engine != "direct" and why is None
 
 
 def switching_surfaces():
@@ -93,7 +75,7 @@ def forcing_periods(p):
     -------
     int
     """
-    p = _params(p)
+    p = api.gear_params(p)
     z = [p.z1] if p.rho_p > 0 else []
     z += [p.z2] if p.rho_g > 0 else []
     if any(zi != round(zi) for zi in z):
@@ -104,7 +86,7 @@ def forcing_periods(p):
 
 def _model(p):
     """Returns ``p`` checked for a periodic, deterministic forcing."""
-    p = _params(p)
+    p = api.gear_params(p)
     if p.perturbed:
         raise ValueError("periodic orbits need the unperturbed model: set every sigma_* to 0")
     if p.friction != "none" and p.t_pass > 0:
@@ -120,14 +102,6 @@ def _periods(p, k, forcing):
     return k, (math.lcm(k, forcing_periods(p)) if forcing == "exact" else k)
 
 
-def _n_steps(omega, h_max):
-    """Steps per mesh period: ceil(T / h_max), the rule of :func:`gearmodel.poincare`."""
-    T = 2.0 * math.pi / omega
-    h_max = v.positive("h_max", h_max)
-    if h_max > T:
-        raise ValueError(f"h_max must be <= the mesh period 2*pi/omega = {T:.6g}, got "
-                         f"{h_max!r}")
-    return int(dyn.step_sizes(np.array([T]), h_max)[1][0])
 
 
 def per_mesh_period(mu, m, M1=None):

@@ -10,7 +10,7 @@ from .. import api
 from ..dynamics import checks as v
 from ..model import ensemble
 from ..model.params import PAPER_X0
-from .forcing import _engine, _model, _n_steps, forcing_periods
+from .forcing import _model, forcing_periods
 from .shooting import Orbit, periodic_orbit
 
 
@@ -167,8 +167,8 @@ def rotation_numbers(p, omegas, n_transient=3000, n_points=3000, h_max=0.05,
                          f"got {omegas!r}")
     n_points = v.integer("n_points", n_points, 2)
     n_transient = v.integer("n_transient", n_transient, 0)
-    _n_steps(float(om.max()), h_max)
-    lanes = _engine(p, engine)
+    api.mesh_steps(float(om.max()), h_max)
+    lanes = api.uses_tabulated_lanes(p, engine)
     n = om.size
     if x0 is None:
         X0 = np.tile(PAPER_X0, (n, 1))

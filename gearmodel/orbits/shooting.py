@@ -11,7 +11,7 @@ from .. import dynamics as dyn
 from ..dynamics import checks as v
 from ..model.gear import gear_jac, gear_rhs
 from ..model.params import PAPER_X0
-from .forcing import _model, _n_steps, _periods, per_mesh_period, switching_surfaces
+from .forcing import _model, _periods, per_mesh_period, switching_surfaces
 
 
 @dataclass(frozen=True)
@@ -113,7 +113,7 @@ def periodic_orbit(p, omega, k=1, x_guess=None, h_max=0.05, forcing="exact",
     p = _model(p)
     omega = v.positive("omega", omega)
     k, m = _periods(p, k, forcing)
-    n = _n_steps(omega, h_max)
+    n = api.mesh_steps(omega, h_max)
     n_transient = v.integer("n_transient", n_transient, 0)
     T = 2.0 * math.pi / omega
     if x_guess is None:

@@ -91,7 +91,7 @@ def files_version(*names):
     Parameters
     ----------
     *names : str
-        Paths relative to the ``gearmodel`` package, e.g. "orbits.py".
+        Paths relative to the ``gearmodel`` package, e.g. "orbits/shooting.py".
 
     Returns
     -------
