@@ -1,0 +1,52 @@
+"""The bifurcation scenario of chapter 10 (notebooks/10_scenario.py): the continued
+period-1 branch over the book's frequency range, the period-k branches of the extra
+attractors a basin picture finds, carried up/down sweeps (hysteresis), rotation numbers
+on the torus past the Neimark-Sacker point, the table of every transition, and their
+figures. Everything is computed with :mod:`gearmodel.orbits` (via ``gearmodel``).
+
+By topic:
+
+- the computation (:mod:`.compute`): :class:`Settings`, :data:`FULL`, :data:`QUICK`,
+  :func:`settings`, :class:`Scenario`, :func:`compute`, :func:`case_branches`;
+- the transitions (:mod:`.transitions`): :func:`transitions`, :func:`transition_rows`,
+  :func:`branch_rows`, :func:`of_kind`, :func:`ns_turns`, :func:`stable_intervals`,
+  :func:`last_pass`, :func:`band_regimes`;
+- the rotation numbers (:mod:`.rotations`): :data:`OFFSET`, :func:`rotation_scan`,
+  :func:`winds`;
+- the locking analysis (:mod:`.locking`): :data:`LOCK_TOL`, :func:`lock_scan_omegas`,
+  :func:`locked_ratio`, :func:`repeat_gap`, :func:`locked_windows`,
+  :data:`PAPER_COUNTS`, :func:`rationals_between`, :func:`locking_facts`;
+- the figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.scenario`):
+  :func:`scenario_figure`, :func:`rotation_figure`, :func:`basin_figure`,
+  :func:`branch_figure`, :func:`cases_figure`, :data:`EVENT_STYLE`;
+- the chapter's prose (:mod:`.text`): captions, table cells, printed summaries and the
+  Markdown sections (:func:`claims_markdown`, :func:`locking_markdown`).
+"""
+
+from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
+from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
+from .figures import cases_figure, rotation_figure, scenario_figure
+from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
+                      locked_windows, locking_facts, rationals_between, repeat_gap)
+from .rotations import OFFSET, rotation_scan, winds
+from .text import (B2_HI, B2_LO, CASES_CAPTION, EVENT_MEANING, attractors_text,
+                   basin_caption, cases_table, cases_text, claims_markdown,
+                   locking_markdown, meanings_table, rotation_caption, rotations_text,
+                   scenario_caption, transitions_table, transitions_text, windows_text)
+from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kind,
+                          stable_intervals, transition_rows, transitions)
+
+__all__ = [
+    "EVENT_STYLE", "basin_figure", "branch_figure",
+    "FULL", "QUICK", "Scenario", "Settings", "case_branches", "compute", "settings",
+    "cases_figure", "rotation_figure", "scenario_figure",
+    "LOCK_TOL", "PAPER_COUNTS", "lock_scan_omegas", "locked_ratio", "locked_windows",
+    "locking_facts", "rationals_between", "repeat_gap",
+    "OFFSET", "rotation_scan", "winds",
+    "B2_HI", "B2_LO", "CASES_CAPTION", "EVENT_MEANING", "attractors_text", "basin_caption",
+    "cases_table", "cases_text", "claims_markdown", "locking_markdown", "meanings_table",
+    "rotation_caption", "rotations_text", "scenario_caption", "transitions_table",
+    "transitions_text", "windows_text",
+    "band_regimes", "branch_rows", "last_pass", "ns_turns", "of_kind", "stable_intervals",
+    "transition_rows", "transitions",
+]

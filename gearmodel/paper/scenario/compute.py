@@ -1,0 +1,170 @@
+"""The computation of chapter 10's bifurcation scenario: its resolution
+(:class:`Settings`), its result (:class:`Scenario`) and :func:`compute`, and the
+continued period-1 branches of the other chapters' cases (:func:`case_branches`).
+Everything is computed with :mod:`gearmodel.orbits` and served from the results cache
+(:mod:`gearmodel.services.cache`)."""
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...services import cache
+from .. import study
+from .locking import lock_scan_omegas
+from .rotations import rotation_scan
+from .transitions import branch_rows
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The resolution of the scenario chapter: ``n_omega`` frequencies of the carried
+    sweeps with ``n_transient`` mesh periods and ``n_points`` samples each; the basin
+    grid ``grid`` x ``grid`` with ``basin_transient`` periods; ``rotation_omegas`` and
+    their ``rotation_transient``/``rotation_points``; ``span`` the half-width of the
+    interval over which the extra attractors' branches are continued; the locking scan
+    runs ``lock_span`` into the torus side of each Neimark–Sacker point every
+    ``lock_step`` (:func:`~.locking.lock_scan_omegas`)."""
+    n_omega: int
+    n_transient: int
+    n_points: int
+    grid: int
+    basin_transient: int
+    rotation_omegas: tuple
+    rotation_transient: int
+    rotation_points: int
+    span: float = 0.15
+    lock_step: float = 0.001
+    lock_span: float = 0.1
+
+
+#: the full and the quick resolutions
+FULL = Settings(211, 600, 40, 80, 3000, tuple(np.round(np.linspace(1.798, 1.84, 8), 4)),
+                3000, 3000)
+QUICK = Settings(71, 300, 30, 24, 3000, tuple(np.round(np.linspace(1.798, 1.84, 5), 4)),
+                 1500, 1500, lock_step=0.005)
+
+
+def settings(quick=False, grid=None):
+    """Returns the :class:`Settings` of the chapter.
+
+    Parameters
+    ----------
+    quick : bool
+        The reduced resolution (:data:`QUICK`) instead of :data:`FULL`.
+    grid : None or int
+        The basin grid per side instead of the resolution's (None: the resolution's).
+
+    Returns
+    -------
+    Settings
+    """
+    s = QUICK if quick else FULL
+    return s if grid is None else dataclasses.replace(s, grid=grid)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """:func:`compute`'s result: the period-1 ``branch`` (an
+    :class:`gearmodel.orbits.OrbitBranch`), the ``extra`` branches (tuple of
+    OrbitBranch: each extra attractor of the basin picture continued down and up),
+    the carried sweeps ``up`` and ``down`` (:class:`gearmodel.Bifurcation`), the
+    ``basins`` (:class:`gearmodel.orbits.Basins`) at ``omega_basins``, the
+    ``rotations`` (tuple of :class:`gearmodel.orbits.Rotation`) and the ``params``."""
+    branch: object
+    extra: tuple
+    up: object
+    down: object
+    basins: object
+    omega_basins: float
+    rotations: tuple
+    params: object
+    lock_scan: tuple = ()
+
+
+def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
+    """Returns the :class:`Scenario` of the model ``p`` on [w_min, w_max].
+
+    Method: the period-1 branch is continued from ``w_min`` to ``w_max``
+    (:func:`gearmodel.continuation`, the mesh-period map); the basins at
+    ``omega_basins`` (:func:`gearmodel.basins` on the (delta, delta') plane, the other
+    components those of the period-1 orbit continued from ``w_min``); every attractor of
+    period > 1 found there is continued with its period ``s.span`` down and up; the
+    carried sweeps (:func:`gearmodel.sweep_carried`) run over ``s.n_omega`` frequencies
+    from the paper's initial state; the rotation numbers
+    (:func:`gearmodel.rotation_numbers`) at ``s.rotation_omegas``: the period-1 orbit
+    is shot from the branch's last pass through each frequency (:func:`last_pass`) and
+    the run starts :data:`OFFSET` off it in delta (on the torus born at the
+    Neimark-Sacker point, not on whatever the paper's initial state reaches); the same
+    at the frequencies of the locking scan (:func:`lock_scan_omegas`). Every
+    one of these is served from the results cache when stored
+    (:mod:`gearmodel.services.cache`: keyed by the parameters, the settings and the
+    code version), so a warm rebuild recomputes none of them.
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    s : Settings
+        The resolution (:func:`settings`).
+    w_min, w_max : float
+        The frequency range (w_h*; default the book's 1.0 - 3.1).
+    omega_basins : float
+        The frequency of the basin picture (default 1.7, between the folds).
+
+    Returns
+    -------
+    Scenario
+    """
+    branch = cache.continuation(p, w_min, w_max)
+    start = cache.periodic_orbit(p, w_min)
+    lower = cache.periodic_orbit(p, omega_basins, x_guess=start.x)
+    grid = (np.linspace(0.5, 1.6, s.grid), np.linspace(-0.6, 0.6, s.grid))
+    b = cache.basins(p, omega_basins, grid, x0=lower.x, n_transient=s.basin_transient)
+    extra = []
+    for a in b.attractors:
+        if a["period"] > 1:
+            for end in (max(w_min, omega_basins - s.span), min(w_max, omega_basins + s.span)):
+                extra.append(cache.continuation(p, omega_basins, end, k=a["period"],
+                                                 x_guess=a["point"]))
+    omegas = np.linspace(w_min, w_max, s.n_omega)
+    up = cache.sweep_carried(p, omegas, "up", n_transient=s.n_transient,
+                              n_points=s.n_points)
+    down = cache.sweep_carried(p, omegas, "down", n_transient=s.n_transient,
+                                n_points=s.n_points)
+    rot = rotation_scan(p, branch, s.rotation_omegas, s)
+    scan = rotation_scan(p, branch, lock_scan_omegas(branch, s), s)
+    return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p, scan)
+
+
+def case_branches(cases, quick, omega_ref):
+    """Returns ``(panels, rows)`` for figure S4 and table S2: for each ``(case, figure)``
+    of ``cases``, the brute-force diagram of the study case with its continued period-1
+    branch over w_h* 1.0-3.1 (:func:`gearmodel.orbits.continuation`), and the branch's
+    transitions.
+
+    Parameters
+    ----------
+    cases : sequence of (str, str)
+        Study case names (:data:`gearmodel.paper.cases.CASES`) and the paper's figure each
+        redraws.
+    quick : bool
+        The book's reduced resolution for the diagrams.
+    omega_ref : float
+        The paper's axis scale.
+
+    Returns
+    -------
+    panels : list of (str, Bifurcation, OrbitBranch, GearParams)
+        For :func:`cases_figure`.
+    rows : dict
+        Case name -> the branch's rows (:func:`branch_rows`).
+    """
+    panels, case_rows = [], {}
+    for case, fig_no in cases:
+        pc = study.case_params(case)
+        brc = cache.continuation(pc, 1.0, 3.1)
+        dc = study.diagram(case, study.settings(quick), lyapunov=False)
+        panels.append((f"figure {fig_no}: {study.CASES[case].description}", dc.bif, brc, pc))
+        case_rows[case] = branch_rows(brc, omega_ref)
+    return panels, case_rows

@@ -1,0 +1,472 @@
+"""The prose of chapter 10 (notebooks/10_scenario.py), in one place: the figures'
+captions, the rows of its tables, the printed summaries and the Markdown sections on
+the paper's claims and on locking. Every number in them is computed (passed in or read
+from the :class:`~.compute.Scenario`); every sentence is worded only as the numbers
+support it."""
+
+import numpy as np
+
+from .locking import LOCK_TOL, PAPER_COUNTS, locked_windows, locking_facts, repeat_gap
+from .rotations import OFFSET, winds
+from .transitions import band_regimes, ns_turns, of_kind, stable_intervals
+
+
+#: what each kind of transition means, for the table
+EVENT_MEANING = {
+    "fold": "fold (saddle-node): a multiplier +1; the branch turns, a jump with hysteresis",
+    "period-doubling": "period doubling: a multiplier -1",
+    "neimark-sacker": "Neimark-Sacker: a complex pair crosses |mu| = 1 (a torus)",
+    "grazing": "grazing: the orbit touches a clearance boundary (contact lost or regained)",
+    "branch-point": "branch point",
+}
+
+
+#: the paper's band of claim B2 ("four periodic points"), on its axis
+B2_LO, B2_HI = 163.3, 186.5
+
+
+# --- the figures' captions and the tables' cells, in the chapter's order ---
+
+def scenario_caption(sc, bif, s, omega_basins):
+    """Returns the caption of figure S1 (:func:`~.figures.scenario_figure`).
+
+    Parameters
+    ----------
+    sc : Scenario
+        Its ``extra`` branches give the periods named.
+    bif : gearmodel.Bifurcation
+        The brute-force diagram drawn in panel (a).
+    s : Settings
+        The resolution of the scenario.
+    omega_basins : float
+        The w_h* of the basin picture, where the extra branches start.
+
+    Returns
+    -------
+    str
+    """
+    extra_k = sorted({br.k for br in sc.extra})
+    return (f"(a) The brute-force diagram of $x_{{10}}$ (grey; "
+            f"{bif.omega.size} frequencies, each from the paper's initial state) "
+            f"with the period-1 branch (black) and the period-"
+            f"{', '.join(map(str, extra_k)) or '(none)'} branches "
+            f"(green; continued {s.span:g} in $\\omega_h^*$ either side of "
+            f"$\\omega_h^*$ = {omega_basins:g}, where the basins find them); solid: "
+            f"stable, dashed: unstable; red markers: the transitions of table S1 "
+            f"(F fold, PD period doubling, NS Neimark–Sacker, G grazing). "
+            f"(b) Carried sweeps over {s.n_omega} frequencies, {s.n_transient} "
+            f"transient mesh periods and {s.n_points} samples each, up (red) and "
+            f"down (blue).")
+
+
+def transitions_table(rows):
+    """Returns the cells and the header of table S1: one row per transition.
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`~.transitions.transitions`.
+
+    Returns
+    -------
+    cells : list of tuple
+        Label, kind, branch, w_h*, paper axis, detail.
+    header : tuple of str
+    """
+    return ([(r["label"], r["kind"], r["branch"], f"{r['omega']:.6f}", f"{r['paper']:.2f}",
+              r["detail"]) for r in rows],
+            ("", "transition", "branch", "w_h*", "paper axis", "detail"))
+
+
+def meanings_table(rows):
+    """Returns the cells and the header of the table under table S1: what each kind of
+    transition found means (:data:`EVENT_MEANING`).
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`~.transitions.transitions`.
+
+    Returns
+    -------
+    cells : list of tuple
+        Kind, meaning.
+    header : tuple of str
+    """
+    return ([(k, EVENT_MEANING[k]) for k in EVENT_MEANING if any(r["kind"] == k for r in rows)],
+            ("transition", "meaning"))
+
+
+def rotation_caption(sc, s):
+    """Returns the caption of figure S2 (:func:`~.figures.rotation_figure`).
+
+    Parameters
+    ----------
+    sc : Scenario
+        Its ``rotations`` are counted.
+    s : Settings
+        The resolution of the scenario.
+
+    Returns
+    -------
+    str
+    """
+    return (f"(a) Rotation number per mesh period of the attractor reached "
+            f"from a state {OFFSET:g} off the unstable period-1 orbit in "
+            f"$\\delta$, around that orbit, "
+            f"at {len(sc.rotations)} frequencies past the Neimark–Sacker point "
+            f"({s.rotation_transient} transient mesh periods, "
+            f"{s.rotation_points} points); open circles: the points do not lie on a "
+            f"circle around the orbit (scenario.winds). Dashed: the angle of the "
+            f"critical multiplier "
+            f"at the Neimark–Sacker point. (b) The section points at the first "
+            f"frequency in the $(\\delta, \\dot\\delta)$ plane, at every mesh period "
+            f"(the eccentric terms' phase differs from one to the next, so the "
+            f"circle is drawn once per phase: a band).")
+
+
+def basin_caption(s, omega_basins, omega_ref):
+    """Returns the caption of figure S3 (:func:`gearmodel.viz.scenario.basin_figure`).
+
+    Parameters
+    ----------
+    s : Settings
+        The resolution of the scenario.
+    omega_basins : float
+        The w_h* of the basin picture.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    str
+    """
+    return (f"Basins of attraction at $\\omega_h^*$ = {omega_basins:g} "
+            f"(paper axis {omega_basins * omega_ref:.1f}): the attractor reached from each "
+            f"initial $(\\delta, \\dot\\delta)$ of a {s.grid} × {s.grid} grid, the "
+            f"other components those of the period-1 orbit continued from "
+            f"$\\omega_h^*$ = 1, after {s.basin_transient} mesh periods; stars: "
+            f"the attractors' section points; black: diverged.")
+
+
+#: the caption of figure S4 (:func:`~.figures.cases_figure`)
+CASES_CAPTION = ("Figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, "
+                 "each frequency from the paper's initial state) with the continued "
+                 "period-1 branch (solid: stable, dashed: unstable) and its transitions "
+                 "(labels as in table S2).")
+
+
+def cases_table(cases, case_rows):
+    """Returns the cells and the header of table S2: the transitions of each redrawn
+    figure's period-1 branch.
+
+    Parameters
+    ----------
+    cases : sequence of (case, figure number)
+        The cases, as passed to :func:`~.compute.case_branches`.
+    case_rows : dict of str to list of dict
+        Per case, its transitions (the second result of
+        :func:`~.compute.case_branches`).
+
+    Returns
+    -------
+    cells : list of tuple
+        Figure, label, kind, w_h*, paper axis, detail.
+    header : tuple of str
+    """
+    return ([(f"figure {fig_no}", r["label"], r["kind"], f"{r['omega']:.6f}",
+              f"{r['paper']:.2f}", r["detail"])
+             for case, fig_no in cases for r in case_rows[case]],
+            ("", "", "transition", "w_h*", "paper axis", "detail"))
+
+
+# --- the Markdown sections ---
+
+def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
+    """Returns the Markdown section "What this means for the paper's claims": hysteresis,
+    the torus, and claims B2, B4 and B7 read from the scenario, every number computed and
+    every sentence worded only as the numbers support it.
+
+    Parameters
+    ----------
+    sc : Scenario
+        From :func:`compute`.
+    rows : list of dict
+        Its transitions (:func:`transitions`).
+    bif : gearmodel.api.Bifurcation
+        The brute-force diagram of the same model (figure 6a).
+    omega_ref : float
+        The paper's axis scale, w = omega_ref * w_h*.
+    omega_basins : float
+        The w_h* of the basin picture.
+
+    Returns
+    -------
+    str
+    """
+    ref, w_basins = omega_ref, omega_basins
+    folds1 = of_kind(rows, "fold")
+    ns1 = of_kind(rows, "neimark-sacker")
+    graze1 = of_kind(rows, "grazing")
+    turns = ns_turns(rows)
+    four = [r for r in rows if r["k"] > 1]
+    four_fold = [r for r in four if r["kind"] == "fold"]
+    four_pd = [r for r in four if r["kind"] == "period-doubling"]
+    stable1 = stable_intervals(sc.branch)
+    winding = [r for r in sc.rotations if winds(r)]
+    near_quarter = min((abs(abs(r.rho) - 0.25) for r in winding), default=float("nan"))
+    quarter = [c for c in locking_facts(sc, rows)["counts"].get(4, []) if c["p"] == 1]
+    b4 = {name: band_regimes(sw, 190.0, 213.0, ref)
+          for name, sw in (("brute force", bif), ("up", sc.up), ("down", sc.down))}
+    div = sum(s == "diverged" for sw in (bif, sc.up, sc.down) for s in sw.status)
+    last = stable1[-1] if stable1 else (float("nan"), float("nan"))
+    if len(folds1) >= 2:
+        between = (sc.up.omega > folds1[0]["omega"]) & (sc.up.omega < folds1[-1]["omega"])
+        apart = np.abs(sc.up.points[:, -1, 9] - sc.down.points[:, -1, 9]) > 1e-2
+
+    def w(x):
+        """A frequency on the paper's axis, one decimal."""
+        return f"{x * ref:.1f}"
+
+    lines = []
+    if len(folds1) >= 2:
+        lines.append(
+            f"* **Hysteresis.** The period-1 branch folds at $\\omega$ = {w(folds1[0]['omega'])} "
+            f"and {w(folds1[-1]['omega'])}: between them a full-contact orbit and an orbit "
+            f"that loses mesh contact coexist (the full-contact orbit grazes the mesh "
+            f"clearance at {w(graze1[0]['omega']) if graze1 else '—'}); the up and down "
+            f"sweeps of figure S1b end more than 0.01 apart in $x_{{10}}$ at "
+            f"{np.sum(apart & between)} of their {np.sum(between)} frequencies there.")
+    if ns1:
+        lines.append(
+            f"* **Torus.** The contact-loss orbit loses stability at a Neimark–Sacker point "
+            f"at $\\omega$ = {w(ns1[0]['omega'])} (angle {turns:.4f} turns per mesh "
+            f"period) and regains it at a second one at "
+            f"{w(ns1[-1]['omega'])}; the last interval on which the computed branch is "
+            f"stable is {w(last[0])}–{w(last[1])}.")
+    if four_fold:
+        pd_text = (f" and loses its stability by a period doubling at $\\omega$ = "
+                   f"{w(four_pd[0]['omega'])}" if four_pd else "")
+        inside = four_fold[0]["paper"] <= B2_LO <= (four_pd[0]["paper"] if four_pd else np.inf)
+        torus_text = (f"the two period-1 orbits it coexists with are still stable there (the torus "
+                      f"appears only at {w(ns1[0]['omega'])})" if ns1 and
+                      ns1[0]["paper"] > B2_LO else "")
+        lines.append(
+            f"* **B2 (“four periodic points” for {B2_LO} < $\\omega$ < {B2_HI}).** The "
+            f"model's period-4 orbit is an attractor of its own: it is born at a fold at "
+            f"$\\omega$ = {four_fold[0]['paper']:.1f}{pd_text}. The paper's "
+            f"{B2_LO} lies {'inside' if inside else 'outside'} that interval, and "
+            f"{torus_text}: the period-4 band is not a 1:4 locking on a torus"
+            + (f"; and the paper's band runs on to {B2_HI}, "
+               f"{B2_HI - four_pd[0]['paper']:.1f} past the period doubling"
+               if four_pd and four_pd[0]["paper"] < B2_HI else "")
+            + ". On the torus "
+            f"past the Neimark–Sacker point, "
+            + (f"the locking scan finds 1/4 locked at {len(quarter[0]['windows'])} "
+               f"window(s) (section “Locked windows on the torus”)."
+               if quarter and quarter[0]["windows"] else
+               f"the locking scan finds no 1:4 window (closest |rho - 1/4| = "
+               f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; section "
+               f"“Locked windows on the torus”)."))
+    else:
+        lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
+                     f"of period > 1, so no period-q branch is continued here.")
+    lines.append(
+        "* **B4 (“nine periodic points” for 190 < $\\omega$ < 213).** In that band the regimes "
+        "read from the section points are: " + "; ".join(
+            f"{name} " + (", ".join(f"{k} {v}" for k, v in sorted(c.items())) or "no frequency")
+            for name, c in b4.items())
+        + (f". No stable period-1 orbit exists between the Neimark–Sacker points "
+           f"({w(ns1[0]['omega'])}–{w(ns1[-1]['omega'])}), which contain the band."
+           if len(ns1) >= 2 and ns1[0]["paper"] < 190.0 and ns1[-1]["paper"] > 213.0 else "."))
+    lines.append(
+        f"* **B7 (divergence for $\\omega$ > 264.7).** The period-1 branch is stable from "
+        f"{w(last[0])} to {w(last[1])}, and {div} of the "
+        f"{bif.omega.size + 2 * sc.up.omega.size} runs of figure S1 diverge"
+        + (": the model has a stable, bounded orbit where the paper reports divergence."
+           if last[0] * ref < 264.7 < last[1] * ref else "."))
+    return "## What this means for the paper's claims\n\n" + "\n".join(lines)
+
+
+def locking_markdown(sc, rows, omega_ref):
+    """Returns the Markdown of chapter 10's locking section: the scan, every locked
+    window p/q with its width, and whether a "4-point", "9-point" or "13-point" band can
+    come from locking on this torus, every number computed (:func:`locking_facts`).
+
+    Parameters
+    ----------
+    sc : Scenario
+    rows : list of dict
+        From :func:`transitions`.
+    omega_ref : float
+
+    Returns
+    -------
+    str
+    """
+    f = locking_facts(sc, rows)
+    ref = omega_ref
+    if not f["n"]:
+        return "No Neimark–Sacker point on the period-1 branch: no torus to scan."
+    rng = " and ".join(f"{a * ref:.1f}–{b * ref:.1f}" for a, b in f["ranges"])
+    out = [f"The rotation number was computed at {f['n']} frequencies, every "
+           f"{f['step']:.4g} in $\\omega_h^*$ ({f['step'] * ref:.2f} on the paper's axis) "
+           f"over {rng}, on the torus side of each Neimark–Sacker point. A window is "
+           f"locked at p/q when the attractor winds around the unstable orbit and its "
+           f"section points repeat after lcm(q, 30) mesh periods to "
+           f"{100 * LOCK_TOL:g}% of the circle's size (scenario.locked_ratio); its width "
+           f"is that of the run of consecutive locked frequencies (0: seen at one "
+           f"frequency only, narrower than the step). On the winding points |rho| runs "
+           f"from {f['rho_lo']:.4f} to {f['rho_hi']:.4f}; the Neimark–Sacker angles are "
+           + ", ".join(f"{a:.4f}" for a in f["angles"]) + " turns per mesh period.", ""]
+    if f["windows"]:
+        out.append("| p/q | from (w_h*) | to (w_h*) | paper axis | width (w_h*) | "
+                   "width (paper) |")
+        out.append("|---|---|---|---|---|---|")
+        for x in f["windows"]:
+            out.append(f"| {x['p']}/{x['q']} | {x['lo']:.4f} | {x['hi']:.4f} | "
+                       f"{x['lo'] * ref:.1f}–{x['hi'] * ref:.1f} | {x['width']:.4f} | "
+                       f"{x['width'] * ref:.2f} |")
+        out.append("")
+        out.append("**Table S3.** The locked windows of the scan.")
+        out.append("")
+    else:
+        out.append("No locked window was found.")
+    for q in PAPER_COUNTS:
+        cand = f["counts"][q]
+        if not cand:
+            out.append(f"* **{q} points.** No fraction p/{q} lies between the "
+                       f"Neimark–Sacker angles: a {q}-point band cannot be a locking on "
+                       f"this torus.")
+            continue
+        parts = []
+        for c in cand:
+            if c["windows"]:
+                wd = max(c["windows"], key=lambda x: x["width"])
+                size = (f"width {wd['width'] * ref:.2f} on the paper's axis"
+                        if wd["width"] > 0 else
+                        f"at one scan frequency only: narrower than the step, "
+                        f"{f['step'] * ref:.2f} on the paper's axis")
+                parts.append(f"{c['p']}/{q} = {c['value']:.4f} is locked at "
+                             f"$\\omega$ = {wd['lo'] * ref:.1f}"
+                             + (f"–{wd['hi'] * ref:.1f}" if wd["width"] > 0 else "")
+                             + f" ({size})")
+            else:
+                parts.append(f"{c['p']}/{q} = {c['value']:.4f} is locked at none of the "
+                             f"scan's frequencies (closest |rho - {c['p']}/{q}| = "
+                             f"{c['closest']:.1e})")
+        out.append(f"* **{q} points.** " + "; ".join(parts) + ".")
+    sus = [r for r in sc.rotations if winds(r) and abs(abs(r.rho) - 0.25) < 2e-3]
+    for r in sus:
+        out.append(f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = "
+                   f"{r.omega:g}** (figure S2) is not a 1:4 locking: its points do not "
+                   f"repeat after lcm(4, 30) mesh periods (gap {100 * repeat_gap(r, 4):.0f}% "
+                   f"of the circle's size), their distance from the orbit stays below "
+                   f"{np.max(r.radius):.1e}, under the offset {OFFSET:g} the run started "
+                   f"from (not a settled circle; the orbit is only weakly unstable, largest "
+                   f"multiplier per mesh period "
+                   f"{np.max(np.abs(r.orbit.multipliers_per_mesh_period)):.4f}), and the "
+                   f"scan around it reads "
+                   + ", ".join(f"{abs(x.rho):.4f}" for x in sc.lock_scan
+                               if abs(x.omega - r.omega) <= 2.5 * f["step"]) + ".")
+    return "\n".join(out)
+
+
+# --- the printed summaries (one line per item, as the book shows them) ---
+
+def transitions_text(rows):
+    """Returns one line per transition of :func:`transitions`: label, kind, branch, w_h*
+    and the paper's axis.
+
+    Parameters
+    ----------
+    rows : list of dict
+        As :func:`transitions` returns them.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"{r['label']:5s} {r['kind']:16s} {r['branch']:9s} w_h* = "
+                     f"{r['omega']:.4f}  paper {r['paper']:.4f}" for r in rows)
+
+
+def rotations_text(sc, omega_ref):
+    """Returns one line per rotation of ``sc.rotations``: the frequency, |rho|, the
+    radius range and whether the points wind around the orbit (:func:`winds`).
+
+    Parameters
+    ----------
+    sc : Scenario
+        As :func:`compute` returns it.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(
+        f"w_h* = {r.omega:.4f} (paper {r.omega * omega_ref:.2f}): rho = {abs(r.rho):.4f}, "
+        f"radius {np.nanmin(r.radius):.1e}-{np.nanmax(r.radius):.1e}, "
+        + ("on a circle around the orbit" if winds(r) else
+           f"not on a circle around the orbit (status: {r.status})")
+        for r in sc.rotations)
+
+
+def windows_text(sc, omega_ref):
+    """Returns one line per locked window of the locking scan (:func:`locked_windows`):
+    p/q, its w_h* and paper-axis range and its width.
+
+    Parameters
+    ----------
+    sc : Scenario
+        As :func:`compute` returns it.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"{x['p']}/{x['q']}: w_h* {x['lo']:.3f}-{x['hi']:.3f}, paper "
+                     f"{x['lo'] * omega_ref:.1f}-{x['hi'] * omega_ref:.1f}, width "
+                     f"{x['width'] * omega_ref:.1f}" for x in locked_windows(sc.lock_scan))
+
+
+def attractors_text(sc):
+    """Returns one line per attractor of the basins, by period then delta: its period and
+    the delta of its centroid.
+
+    Parameters
+    ----------
+    sc : Scenario
+        As :func:`compute` returns it.
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"period-{a['period']} attractor, delta = {a['centroid'][8]:.3f}"
+                     for a in sorted(sc.basins.attractors,
+                                     key=lambda a: (a["period"], a["point"][8])))
+
+
+def cases_text(cases, case_rows):
+    """Returns one line per redrawn figure of :func:`case_branches`: its transitions on
+    the paper's axis.
+
+    Parameters
+    ----------
+    cases : sequence of (case, figure number)
+        The cases, as passed to :func:`case_branches`.
+    case_rows : dict of str to list of dict
+        Per case, its transitions (the second result of :func:`case_branches`).
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(f"figure {fig_no}: " + ", ".join(f"{r['label']} {r['paper']:.4f}"
+                                                    for r in case_rows[case])
+                     for case, fig_no in cases)
