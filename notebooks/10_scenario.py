@@ -40,8 +40,6 @@ w_basins = 1.7            # w_h* of the basin picture (between the folds)
 n_grid = None             # basin grid per side (None: 80, or 24 with quick)
 
 # %% tags=["hide-input"]
-import dataclasses
-
 import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
@@ -53,15 +51,10 @@ run = chapters.check("10_scenario", globals())
 plotting.use()
 p = gm.GearParams.paper()
 ref = p.omega_ref
-S = scenario.settings(quick)
-if n_grid is not None:
-    S = dataclasses.replace(S, grid=n_grid)
+S = scenario.settings(quick, grid=n_grid)
 sc = scenario.compute(p, S, omega_basins=w_basins)
 rows = scenario.transitions(sc, ref)
 d = study.diagram("baseline", study.settings(quick), lyapunov=False, params=p)
-
-
-extra_k = sorted({br.k for br in sc.extra})
 
 # %% [markdown]
 # ## Figure 6a with the branches
@@ -74,33 +67,20 @@ extra_k = sorted({br.k for br in sc.extra})
 # %%
 fig = scenario.scenario_figure(sc, d.bif, ref)
 plt.show()
-plotting.caption("S1", f"(a) The brute-force diagram of $x_{{10}}$ (grey; "
-                 f"{d.bif.omega.size} frequencies, each from the paper's initial state) "
-                 f"with the period-1 branch (black) and the period-"
-                 f"{', '.join(map(str, extra_k)) or '(none)'} branches "
-                 f"(green; continued {S.span:g} in $\\omega_h^*$ either side of "
-                 f"$\\omega_h^*$ = {w_basins:g}, where the basins find them); solid: "
-                 f"stable, dashed: unstable; red markers: the transitions of table S1 "
-                 f"(F fold, PD period doubling, NS Neimark–Sacker, G grazing). "
-                 f"(b) Carried sweeps over {S.n_omega} frequencies, {S.n_transient} "
-                 f"transient mesh periods and {S.n_points} samples each, up (red) and "
-                 f"down (blue).")
+plotting.caption("S1", scenario.scenario_caption(sc, d.bif, S, w_basins))
 
 # %% [markdown]
 # ## Every transition on the range
 
 # %% tags=["hide-input"]
-plotting.table([(r["label"], r["kind"], r["branch"], f"{r['omega']:.6f}",
-                 f"{r['paper']:.2f}", r["detail"]) for r in rows],
-               ("", "transition", "branch", "w_h*", "paper axis", "detail"))
+plotting.table(*scenario.transitions_table(rows))
 
 # %% [markdown]
 # **Table S1.** The transitions on the range, by frequency (the labels of figure S1); the
 # kinds found, and what each means:
 
 # %% tags=["hide-input"]
-plotting.table([(k, scenario.EVENT_MEANING[k]) for k in scenario.EVENT_MEANING
-                if any(r["kind"] == k for r in rows)], ("transition", "meaning"))
+plotting.table(*scenario.meanings_table(rows))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -110,21 +90,9 @@ print(scenario.transitions_text(rows))
 # ## The torus past the Neimark–Sacker point
 
 # %%
-ns_turns = scenario.ns_turns(rows)
-fig = scenario.rotation_figure(sc, ref, ns_turns)
+fig = scenario.rotation_figure(sc, ref, scenario.ns_turns(rows))
 plt.show()
-plotting.caption("S2", f"(a) Rotation number per mesh period of the attractor reached "
-                 f"from a state {scenario.OFFSET:g} off the unstable period-1 orbit in "
-                 f"$\\delta$, around that orbit, "
-                 f"at {len(sc.rotations)} frequencies past the Neimark–Sacker point "
-                 f"({S.rotation_transient} transient mesh periods, "
-                 f"{S.rotation_points} points); open circles: the points do not lie on a "
-                 f"circle around the orbit (scenario.winds). Dashed: the angle of the "
-                 f"critical multiplier "
-                 f"at the Neimark–Sacker point. (b) The section points at the first "
-                 f"frequency in the $(\\delta, \\dot\\delta)$ plane, at every mesh period "
-                 f"(the eccentric terms' phase differs from one to the next, so the "
-                 f"circle is drawn once per phase: a band).")
+plotting.caption("S2", scenario.rotation_caption(sc, S))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -152,12 +120,7 @@ print(scenario.windows_text(sc, ref))
 # %%
 fig = scenario.basin_figure(sc, ref)
 plt.show()
-plotting.caption("S3", f"Basins of attraction at $\\omega_h^*$ = {w_basins:g} "
-                 f"(paper axis {w_basins * ref:.1f}): the attractor reached from each "
-                 f"initial $(\\delta, \\dot\\delta)$ of a {S.grid} × {S.grid} grid, the "
-                 f"other components those of the period-1 orbit continued from "
-                 f"$\\omega_h^*$ = 1, after {S.basin_transient} mesh periods; stars: "
-                 f"the attractors' section points; black: diverged.")
+plotting.caption("S3", scenario.basin_caption(S, w_basins, ref))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -179,16 +142,10 @@ CASES = (("kw_0.248", "13a"), ("coulomb", "22a"), ("smoothed", "32a"))
 panels, case_rows = scenario.case_branches(CASES, quick, ref)
 fig = scenario.cases_figure(panels, ref)
 plt.show()
-plotting.caption("S4", "Figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, "
-                 "each frequency from the paper's initial state) with the continued "
-                 "period-1 branch (solid: stable, dashed: unstable) and its transitions "
-                 "(labels as in table S2).")
+plotting.caption("S4", scenario.CASES_CAPTION)
 
 # %% tags=["hide-input"]
-plotting.table([(f"figure {fig_no}", r["label"], r["kind"], f"{r['omega']:.6f}",
-                 f"{r['paper']:.2f}", r["detail"])
-                for case, fig_no in CASES for r in case_rows[case]],
-               ("", "", "transition", "w_h*", "paper axis", "detail"))
+plotting.table(*scenario.cases_table(CASES, case_rows))
 
 # %% [markdown]
 # **Table S2.** The transitions of the period-1 branches of figure S4.

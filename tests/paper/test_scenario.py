@@ -1,5 +1,7 @@
-"""The scenario chapter's computations (gearmodel/paper/scenario.py): the table of
-transitions, stable intervals, band regimes, winding, and the figures."""
+"""The scenario chapter's computations (gearmodel/paper/scenario/): the table of
+transitions, stable intervals, band regimes, winding, the figures
+(gearmodel/viz/scenario.py) and the chapter's captions and tables, against the strings
+the executed book shows (book/10_scenario.ipynb)."""
 
 from types import SimpleNamespace
 
@@ -95,3 +97,99 @@ def test_branch_rows_and_the_cases_figure(branch):
     fig = scenario.cases_figure([("a", bif, branch, P), ("b", bif, branch, P)], P.omega_ref)
     assert len(fig.axes) >= 2 and len(fig.axes[0].texts) == 4
     plt.close(fig)
+
+
+def test_rotation_figure_fills_the_winding_rotations():
+    import matplotlib.pyplot as plt
+    orbit = SimpleNamespace(x=np.zeros(10))
+    rots = [SimpleNamespace(omega=w, rho=0.26, points=np.ones((5, 10)), orbit=orbit,
+                            status=status, radius=np.array([0.01, 0.02]))
+            for w, status in ((1.8, "ok"), (1.81, "diverged"))]
+    fig = scenario.rotation_figure(SimpleNamespace(rotations=rots), 100.0, 0.26)
+    assert fig.axes[0].get_legend_handles_labels()[1] == [
+        "on a circle around the orbit", "not on a circle around it", "NS angle"]
+    assert fig.axes[1].get_title() == "(b) section at $\\omega$ = 180.0"
+    plt.close(fig)
+    # the drawing takes the winding flags as given
+    from gearmodel.viz import scenario as drawing
+    fig = drawing.rotation_figure(rots, [True, True], 100.0)
+    assert fig.axes[0].get_legend_handles_labels()[1] == ["on a circle around the orbit"]
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------------------
+# the chapter's text: the captions and tables of book/10_scenario.ipynb, as executed
+
+def test_figure_captions_read_as_the_book_prints_them():
+    sc = SimpleNamespace(extra=(SimpleNamespace(k=4), SimpleNamespace(k=4)),
+                         rotations=(None,) * 8)
+    bif = SimpleNamespace(omega=np.zeros(1051))
+    assert scenario.scenario_caption(sc, bif, scenario.FULL, 1.7) == (
+        "(a) The brute-force diagram of $x_{10}$ (grey; 1051 frequencies, each from the "
+        "paper's initial state) with the period-1 branch (black) and the period-4 branches "
+        "(green; continued 0.15 in $\\omega_h^*$ either side of $\\omega_h^*$ = 1.7, where "
+        "the basins find them); solid: stable, dashed: unstable; red markers: the "
+        "transitions of table S1 (F fold, PD period doubling, NS Neimark–Sacker, G "
+        "grazing). (b) Carried sweeps over 211 frequencies, 600 transient mesh periods and "
+        "40 samples each, up (red) and down (blue).")
+    none = scenario.scenario_caption(SimpleNamespace(extra=()), bif, scenario.FULL, 1.7)
+    assert "the period-(none) branches" in none
+    assert scenario.rotation_caption(sc, scenario.FULL) == (
+        "(a) Rotation number per mesh period of the attractor reached from a state 0.001 "
+        "off the unstable period-1 orbit in $\\delta$, around that orbit, at 8 frequencies "
+        "past the Neimark–Sacker point (3000 transient mesh periods, 3000 points); open "
+        "circles: the points do not lie on a circle around the orbit (scenario.winds). "
+        "Dashed: the angle of the critical multiplier at the Neimark–Sacker point. (b) The "
+        "section points at the first frequency in the $(\\delta, \\dot\\delta)$ plane, at "
+        "every mesh period (the eccentric terms' phase differs from one to the next, so "
+        "the circle is drawn once per phase: a band).")
+    assert scenario.basin_caption(scenario.FULL, 1.7, P.omega_ref) == (
+        "Basins of attraction at $\\omega_h^*$ = 1.7 (paper axis 165.6): the attractor "
+        "reached from each initial $(\\delta, \\dot\\delta)$ of a 80 × 80 grid, the other "
+        "components those of the period-1 orbit continued from $\\omega_h^*$ = 1, after "
+        "3000 mesh periods; stars: the attractors' section points; black: diverged.")
+    assert scenario.CASES_CAPTION == (
+        "Figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, each frequency "
+        "from the paper's initial state) with the continued period-1 branch (solid: "
+        "stable, dashed: unstable) and its transitions (labels as in table S2).")
+
+
+def test_settings_take_the_chapter_grid():
+    assert scenario.settings(True, grid=12).grid == 12
+    assert scenario.settings(True, grid=12).n_omega == scenario.QUICK.n_omega
+    assert scenario.settings(False, grid=None) is scenario.FULL
+
+
+def _rows():
+    return [dict(label="F1", kind="fold", branch="period-1", omega=1.4927421,
+                 paper=145.43791, detail="mu = 1.000000"),
+            dict(label="NS2", kind="neimark-sacker", branch="period-1", omega=1.7966449,
+                 paper=175.04713, detail="angle 0.2645 turns per mesh period")]
+
+
+def test_tables_read_as_the_book_prints_them():
+    from gearmodel.viz import plotting
+    assert plotting.table(*scenario.transitions_table(_rows())).data == (
+        "|  | transition | branch | w_h* | paper axis | detail |\n"
+        "|---|---|---|---|---|---|\n"
+        "| F1 | fold | period-1 | 1.492742 | 145.44 | mu = 1.000000 |\n"
+        "| NS2 | neimark-sacker | period-1 | 1.796645 | 175.05 | angle 0.2645 turns per "
+        "mesh period |")
+    # the meanings in the order of EVENT_MEANING, of the kinds found only
+    assert plotting.table(*scenario.meanings_table(_rows()[::-1])).data == (
+        "| transition | meaning |\n"
+        "|---|---|\n"
+        "| fold | fold (saddle-node): a multiplier +1; the branch turns, a jump with "
+        "hysteresis |\n"
+        "| neimark-sacker | Neimark-Sacker: a complex pair crosses \\|mu\\| = 1 (a torus) |")
+    cases = (("a", "13a"), ("b", "22a"))
+    rows = {"a": _rows()[:1], "b": _rows()}
+    assert plotting.table(*scenario.cases_table(cases, rows)).data == (
+        "|  |  | transition | w_h* | paper axis | detail |\n"
+        "|---|---|---|---|---|---|\n"
+        "| figure 13a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
+        "| figure 22a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
+        "| figure 22a | NS2 | neimark-sacker | 1.796645 | 175.05 | angle 0.2645 turns per "
+        "mesh period |")
+    assert scenario.cases_text(cases, rows) == ("figure 13a: F1 145.4379\n"
+                                                "figure 22a: F1 145.4379, NS2 175.0471")
