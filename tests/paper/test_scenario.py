@@ -76,6 +76,12 @@ def test_the_branch_figure_marks_every_event(branch):
     plt.close(fig)
 
 
+def test_the_package_names_the_functions_not_their_modules():
+    # compute.py and transitions.py share their names with the functions they define
+    assert callable(scenario.compute) and callable(scenario.transitions)
+    assert scenario.compute.__module__ == "gearmodel.paper.scenario.compute"
+
+
 def test_settings_quick_is_smaller():
     q, f = scenario.settings(True), scenario.settings(False)
     assert q.grid < f.grid and q.n_omega < f.n_omega

@@ -23,6 +23,8 @@ By topic:
   Markdown sections (:func:`claims_markdown`, :func:`locking_markdown`).
 """
 
+# compute and transitions name a module and the function it holds: the from-imports
+# below bind the functions, so scenario.compute(...) and scenario.transitions(...) work
 from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
 from .figures import cases_figure, rotation_figure, scenario_figure
