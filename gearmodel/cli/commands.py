@@ -171,7 +171,7 @@ def run_continue(args):
         The exit status, 0.
     """
     from .. import orbits
-    from ..paper import scenario
+    from ..viz import scenario
     p = _params(args)
     out = output(args.output, csv=False)
     if not (args.start > 0 and args.end > 0) or args.start == args.end:
