@@ -9,7 +9,7 @@
 #   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
 #   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
-#   make search      the search over the paper's readings -> data/search.npz (about 1 h)
+#   make search      the search over the paper's readings -> its package data (about 1 h)
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
@@ -75,9 +75,10 @@ bench: venv
 	$(PY) bench/run.py
 
 # the search over the paper's readings (chapter 11): 1024 readings, resumable from the
-# results cache; rewrites data/search.npz (and data/search.png)
+# results cache; rewrites the package data gearmodel/paper/readings/data/search.npz (and
+# search.png beside it)
 search: venv
-	$(VENV)/bin/gearmodel search --n 1024 --n-full 256 -o data/search.npz
+	$(VENV)/bin/gearmodel search --n 1024 --n-full 256 -o gearmodel/paper/readings/data/search.npz
 
 clean:
 	rm -rf _build

@@ -1,12 +1,13 @@
-"""Throughput of the search over the paper's readings (gearmodel/paper/search.py, issue 15:
-1000 readings in <= 20 min on 2 cores): readings per minute, section 3.1 only and on every
-searched section, serially (numba's threads) and on a LocalCluster of single-threaded
-workers, measured side by side in one run on a fresh results cache. Not a timed test.
+"""Throughput of the search over the paper's readings (gearmodel.paper.readings):
+readings per minute, section 3.1 only and on every searched section, serially (numba's
+threads) and on a LocalCluster of single-threaded workers, measured side by side in one run
+on a fresh results cache. Not a timed test.
 
-    python bench/search.py            # 16 readings on 3.1, 2 on every section (~3 min)
+    python bench/search.py            # 16 readings on 3.1, 2 on every section
     python bench/search.py --n 32     # more readings, steadier numbers
 
-It also prints the committed search's own throughput (data/search.npz records its time).
+It also prints the committed search's own throughput (its package data,
+gearmodel/paper/readings/data/search.npz, records its time).
 """
 
 import argparse
@@ -27,30 +28,30 @@ def main(argv=None):
                     help="readings judged on every searched section")
     args = ap.parse_args(argv)
     os.environ["GEARMODEL_CACHE"] = tempfile.mkdtemp(prefix="gm-bench-search-")
-    from gearmodel.paper import search
+    from gearmodel.paper import readings
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.2f}")
-    search._warm()
-    rows = search.design(args.n + args.n_full, 99)[1:]
+    readings.warm()
+    rows = readings.design(args.n + args.n_full, 99)[1:]
     # the two kinds of readings, serially (numba threads inside each sweep)
     t = time.perf_counter()
     for r in rows[:args.n_full]:
-        search.score(r)
+        readings.score(r)
     full = (time.perf_counter() - t) / args.n_full
     t = time.perf_counter()
     for r in rows[args.n_full:]:
-        search.score(r, ("3.1",))
+        readings.score(r, ("3.1",))
     s31 = (time.perf_counter() - t) / args.n
     print(f"serial, {os.cpu_count()} numba threads: {60 / s31:.1f} readings/min on 3.1, "
           f"{60 / full:.1f} on every section")
     # the search's own driver: a LocalCluster, one single-threaded worker per core
     t = time.perf_counter()
-    res = search.run(args.n, 0, seed=98, progress=False)
+    res = readings.run(args.n, 0, seed=98, progress=False)
     dt = time.perf_counter() - t
     print(f"LocalCluster, {os.cpu_count()} workers: {len(res.readings)} readings (1 on every "
           f"section) in {dt:.1f} s = {60 * len(res.readings) / dt:.1f} readings/min "
           f"(cluster start and warm-up included)")
-    if search.COMMITTED.exists():
-        c = search.load(search.COMMITTED)
+    if readings.COMMITTED.exists():
+        c = readings.load(readings.COMMITTED)
         m = c.meta
         n_full = int((c.held() >= 0).sum())
         if m["readings_computed"]:

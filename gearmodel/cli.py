@@ -627,7 +627,8 @@ def _search(args):
     import matplotlib
     matplotlib.use("Agg")
 
-    from .paper import search, search_figures, search_report
+    from .paper import readings as search
+    from .paper.readings import figures as search_figures, report as search_report
     out = _output(args.output, csv=False)
     for name, value, low in (("--n", args.n, 1), ("--n-full", args.n_full, 0),
                              ("--seed", args.seed, 0), ("--workers", args.workers, 1)):

@@ -157,6 +157,6 @@ plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
 # %% tags=["hide-input"]
 from IPython.display import Markdown  # noqa: E402
 
-from gearmodel.paper import search, search_report  # noqa: E402
+from gearmodel.paper import readings  # noqa: E402
 
-Markdown(search_report.model_page_note(search.load(search.COMMITTED)))
+Markdown(readings.model_page_note(readings.load(readings.COMMITTED)))

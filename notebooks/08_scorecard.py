@@ -24,7 +24,7 @@ quick = False
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.paper import chapters, claims, explain, figures, search, search_report
+from gearmodel.paper import chapters, claims, explain, figures, readings
 from gearmodel.viz import plotting
 
 run = chapters.check("08_scorecard", globals())
@@ -78,7 +78,7 @@ plotting.table(sorted(claims.RULES.items()), ("kind of claim", "rule"))
 
 # %%
 facts = explain.facts(quick, claims.Inputs(quick).ref)
-others = search_report.scorecard_column(search.load(search.COMMITTED))
+others = readings.scorecard_column(readings.load(readings.COMMITTED))
 claims.markdown(verdicts, explain.explain(verdicts, facts), others)
 
 # %% tags=["nbval-check", "hide-input"]

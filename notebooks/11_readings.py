@@ -22,36 +22,36 @@
 # …" (naming the best) or "holds under none of the N readings searched", a negative
 # result with its search space stated (the ReScience [¬Re] standard).
 #
-# **Method.** `gearmodel search` (`gearmodel.paper.search`) draws the readings with a
+# **Method.** `gearmodel search` (`gearmodel.paper.readings`) draws the readings with a
 # scrambled Sobol sequence (`scipy.stats.qmc`, seeded), the discrete readings as
 # dimensions of the same sequence; each reading is judged by the scorecard's own judges
 # (`gearmodel.paper.claims`, the same functions, not a copy) on 300-frequency diagrams
 # with exponents, on the reading's own frequency axis (its first period-4 orbit fitted
 # onto 163.3, the scorecard's rule). The search ran on the ensemble engine through the
-# dask path; its result is committed (`data/search.npz`, readings and verdicts only, with
-# its seed and code version), `make search` recomputes it, and this chapter recomputes
-# the best readings as it is built.
+# dask path; its result is committed as package data
+# (`gearmodel/paper/readings/data/search.npz`, readings and verdicts only, with its seed
+# and code version), `make search` recomputes it, and this chapter recomputes the best
+# readings as it is built.
 
 # %% tags=["parameters", "hide-input"]
 quick = False             # True: the threshold study on the book's reduced resolution
-search_file = None        # the search result (None: the committed data/search.npz)
+search_file = None        # the search result (None: the committed search.npz)
 
 # %% tags=["hide-input"]
 import matplotlib.pyplot as plt
 
-from gearmodel.paper import (chapters, claims, robustness, search, search_figures, search_report,
-                             study)
+from gearmodel.paper import chapters, claims, readings, robustness, study
 from gearmodel.viz import plotting
 
 run = chapters.check("11_readings", globals())
 plotting.use()
-res = search.load(search_file or search.COMMITTED)
+res = readings.load(search_file or readings.COMMITTED)
 m = res.meta
 n_read = len(res.readings)
 n_full = int((res.held() >= 0).sum())
 print(f"{n_read} readings: the book's default and {m['n']} drawn (seed {m['seed']}); "
-      f"{n_full} of them judged on all {len(search.SEARCHED)} searched claims, the others on "
-      f"section 3.1's {len(search.SECTIONS['3.1'])}; code {m['code']}, rules {m['rules']}; "
+      f"{n_full} of them judged on all {len(readings.SEARCHED)} searched claims, the others "
+      f"on section 3.1's {len(readings.SECTIONS['3.1'])}; code {m['code']}, rules {m['rules']}; "
       f"the run that wrote the file took {m['seconds'] / 60:.0f} min on 2 cores: "
       f"{m['readings_computed']} readings computed, {m['readings_cached']} read from the "
       f"cache of an earlier run (bench/README.md gives the throughput)")
@@ -78,7 +78,7 @@ print(f"the default reading's fitted omega_ref at the search's 300 frequencies: 
 # scorecard's rule, so each is judged on its best axis.
 
 # %% tags=["hide-input"]
-plotting.table(search_report.space_rows(), ("unknown", "drawn", "default", "why this range"))
+plotting.table(readings.space_rows(), ("unknown", "drawn", "default", "why this range"))
 
 # %% [markdown]
 # ## How many claims hold under how many readings
@@ -88,7 +88,7 @@ plotting.table(search_report.space_rows(), ("unknown", "drawn", "default", "why 
 # default reading at the search's resolution.
 
 # %%
-fig = search_figures.histogram(res)
+fig = readings.figures.histogram(res)
 plt.show()
 
 # %% [markdown]
@@ -99,7 +99,7 @@ plt.show()
 # choice). An unknown that matters shows a trend or a gap between levels.
 
 # %%
-fig = search_figures.parameters(res)
+fig = readings.figures.parameters(res)
 plt.show()
 
 # %% [markdown]
@@ -111,12 +111,12 @@ plt.show()
 # threshold can differ), and what the whole search says.
 
 # %%
-fig = search_figures.claim_shares(res)
+fig = readings.figures.claim_shares(res)
 plt.show()
 
 # %% tags=["hide-input"]
 book = claims.evaluate(quick)
-plotting.table(search_report.verdict_rows(res, book),
+plotting.table(readings.verdict_rows(res, book),
                ("id", "the paper's claim", "scorecard", "default reading (search)",
                 "over the readings searched"))
 
@@ -129,41 +129,20 @@ plotting.table(search_report.verdict_rows(res, book),
 # are computed once per code version and then read from the results cache.)
 
 # %%
-best = int(search_report.rank(res)[0])
-best31 = int(search_report.rank(res, search.SECTIONS["3.1"])[0])
-picks = [0] + [i for i in dict.fromkeys((best, best31)) if i != 0]
-recomputed = {}
-for i in picks[1:]:
-    secs = ("3.1", "3.2", "3.3") if res.held()[i] >= 0 else ("3.1",)
-    inp = search.CachedReadingInputs(res.readings[i])
-    recomputed[i] = (inp, search.score(res.readings[i], secs, inputs=inp))
-default_inputs = search.CachedReadingInputs(res.readings[0])
-for i in picks:
-    print(f"reading {i}: {search_report.describe(res.readings[i])}")
+picks = readings.picks(res)
+recomputed = readings.recompute(res, picks)
+print(readings.picked(res, picks))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for i, (inp, sc) in recomputed.items():
-    same = bool((sc.codes == res.codes[i]).all())
-    print(f"reading {i}: recomputed verdicts {'identical to' if same else 'DIFFER from'} "
-          f"the file; {sc.held} claims hold")
+print(readings.agreement(res, recomputed), end="")
 
 # %%
-ncol = len(picks)
-fig, axes = plt.subplots(2, ncol, figsize=(5 * ncol, 5.5), sharex="col",
-                         constrained_layout=True, squeeze=False)
-for k, i in enumerate(picks):
-    inp = default_inputs if i == 0 else recomputed[i][0]
-    d = inp.diagram("baseline")
-    what = "default reading" if i == 0 else f"reading {i}"
-    plotting.bifurcation(axes[0, k], d.bif, inp.ref, size=0.3,
-                         title=f"{what}: omega_ref = {inp.ref:.1f}")
-    plotting.lyapunov(axes[1, k], d.curve, inp.ref, threshold=study.CHAOS_THRESHOLD)
+fig = readings.figures.best_readings(recomputed)
 plt.show()
 
 # %% tags=["hide-input"]
-plotting.table(search_report.compare_rows(res, picks),
-               ["id"] + [("default" if i == 0 else f"reading {i}") for i in picks])
+plotting.table(readings.compare_rows(res, picks), readings.compare_columns(picks))
 
 # %% [markdown]
 # ## How the verdicts depend on the rules' own thresholds
@@ -185,9 +164,9 @@ plotting.table(rob, ("id", "at the book's thresholds", "over the 27 combinations
 # %% tags=["hide-input"]
 from IPython.display import Markdown  # noqa: E402
 
-Markdown(search_report.conclusions(res, rob))
+Markdown(readings.conclusions(res, rob))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(search_report.summary(res))
-print("robust verdicts:", sum(r[3] == "robust" for r in rob), "of", len(rob))
+print(readings.summary(res))
+print(readings.robust_count(rob))

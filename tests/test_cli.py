@@ -349,7 +349,7 @@ def test_search_writes_scores_and_a_png_and_resumes_from_the_cache(tmp_path):
             "-o", "s.npz")
     r = run(*args, tmp_path=tmp_path)
     assert r.returncode == 0, r.stderr
-    from gearmodel.paper import claims, search
+    from gearmodel.paper import claims, readings as search
     res = search.load(tmp_path / "s.npz")
     assert len(res.readings) == 3 and res.readings[0] == search.defaults()
     assert res.readings[1:] == search.design(2, 5)[1:]

@@ -29,7 +29,8 @@ from pathlib import Path
 
 from gearmodel.paper import chapters
 
-ROOT = Path(__file__).resolve().parent.parent
+#: the repository this tool belongs to (named to the chapters' code by main())
+ROOT = chapters.repository(Path(__file__).resolve().parent.parent)
 #: chapter -> the chapter whose cached results it reads: run after it, so that the two
 #: do not compute the same results at the same time (chapter 8's columns read chapter
 #: 10's branches and locking scan)
@@ -117,6 +118,9 @@ def main():
         return
     if args.jobs < 1:
         ap.error(f"--jobs must be >= 1, got {args.jobs}")
+    # the chapters' code, here, in the worker processes and in the kernels, finds the
+    # chapters of this repository whatever the working directory
+    os.environ[chapters.ROOT_VARIABLE] = str(ROOT)
     os.environ.setdefault("GEARMODEL_CACHE", str(ROOT / ".cache" / "gearmodel"))
     os.environ.setdefault("TQDM_DISABLE", "1")
     src_dir = ROOT / "book"

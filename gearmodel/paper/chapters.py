@@ -22,9 +22,8 @@ import time
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
-#: the repository (notebooks/, book/, _config.yml) of an editable install
-ROOT = Path(__file__).resolve().parents[2]      # the repository (gearmodel/paper/../..)
-NOTEBOOKS = ROOT / "notebooks"
+#: the environment variable that names the repository when it is not passed
+ROOT_VARIABLE = "GEARMODEL_ROOT"
 
 #: chapter parameters that are not GearParams fields, with their checks: the GearParams
 #: field whose range applies, or (kind, minimum) for lengths and frequencies
@@ -39,6 +38,45 @@ _RANGES = {
 
 #: parameters whose default is None but whose values are integers
 _INT_OR_NONE = ("n_omega", "n_transient", "n_points", "n_grid")
+
+
+def repository(root=None):
+    """Returns the repository whose chapters are run: the folder of the chapters' sources
+    (``notebooks/``), the executed book (``book/``), ``_toc.yml`` and ``_config.yml``. The
+    package does not hold them, so an installed package runs the chapters of a clone.
+
+    Parameters
+    ----------
+    root : path-like, optional
+        The repository (default None: the folder named by ``$GEARMODEL_ROOT``, else the
+        nearest ancestor of the working directory, itself included, that holds
+        ``_toc.yml`` and ``notebooks/``).
+
+    Returns
+    -------
+    pathlib.Path
+        Absolute.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``root`` or ``$GEARMODEL_ROOT`` is not a folder, or neither is given and no
+        ancestor of the working directory is a repository.
+    """
+    given = root if root is not None else os.environ.get(ROOT_VARIABLE)
+    if given:
+        path = Path(given).resolve()
+        if not path.is_dir():
+            where = "root" if root is not None else f"${ROOT_VARIABLE}"
+            raise FileNotFoundError(f"{where} is not a folder: {given}")
+        return path
+    cwd = Path.cwd().resolve()
+    for folder in (cwd, *cwd.parents):
+        if (folder / "_toc.yml").is_file() and (folder / "notebooks").is_dir():
+            return folder
+    raise FileNotFoundError(f"no repository of the book at or above {cwd} (a folder "
+                            f"holding _toc.yml and notebooks/): run from a clone of the "
+                            f"repository or set {ROOT_VARIABLE} to one")
 
 
 class ParameterError(ValueError):
@@ -69,10 +107,11 @@ def names():
     ValueError
         If the notebooks folder is missing (an installed, not cloned, package).
     """
-    if not NOTEBOOKS.is_dir():
-        raise ValueError(f"the chapters' sources are not at {NOTEBOOKS}: chapters are "
+    notebooks = repository() / "notebooks"
+    if not notebooks.is_dir():
+        raise ValueError(f"the chapters' sources are not at {notebooks}: chapters are "
                          "rerun from a clone of the repository (pip install -e .)")
-    return sorted(p.stem for p in NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+    return sorted(p.stem for p in notebooks.glob("[0-9][0-9]_*.py"))
 
 
 def resolve(name):
@@ -111,7 +150,7 @@ def source(chapter):
     -------
     pathlib.Path
     """
-    return NOTEBOOKS / f"{resolve(chapter)}.py"
+    return repository() / "notebooks" / f"{resolve(chapter)}.py"
 
 
 def _parameters_cell(text):
@@ -390,7 +429,7 @@ def convert(src, dst):
 def build_key(src, parameters=None):
     """Returns the key of an executed chapter: a SHA-256 (16 hex digits) of everything its
     outputs depend on, the chapter's source, its parameters, every source file of the
-    package, the committed data (``data/``) and the pinned requirements.
+    package, its data (the committed search) and the pinned requirements.
 
     Parameters
     ----------
@@ -408,11 +447,13 @@ def build_key(src, parameters=None):
     import hashlib
     h = hashlib.sha256(Path(src).read_bytes())
     h.update(repr(sorted((parameters or {}).items())).encode())
-    files = sorted((ROOT / "gearmodel").rglob("*.py")) + sorted((ROOT / "data").glob("*")) \
-        + [ROOT / "requirements.txt"]
+    root = repository()
+    package = root / "gearmodel"
+    files = sorted(package.rglob("*.py")) + sorted(package.rglob("data/*")) \
+        + [root / "requirements.txt"]
     for f in files:
         if f.is_file():
-            h.update(f.relative_to(ROOT).as_posix().encode())
+            h.update(f.relative_to(root).as_posix().encode())
             h.update(f.read_bytes())
     return h.hexdigest()[:16]
 
@@ -466,6 +507,8 @@ def execute(src, out, parameters=None, cwd=None):
         Wall time; ``papermill.PapermillExecutionError`` if a cell fails.
     """
     import papermill
+    # the kernel runs in ``cwd``, maybe outside the repository: name it for the chapter
+    os.environ.setdefault(ROOT_VARIABLE, str(repository()))
     out = Path(out)
     tmp = out.with_name(Path(src).stem + ".src.ipynb")
     convert(src, tmp)
@@ -551,10 +594,11 @@ def render_html(notebook, out_dir):
         shutil.rmtree(src)
     src.mkdir(parents=True)
     shutil.copy(notebook, src / notebook.name)
-    shutil.copytree(ROOT / "book" / "_assets", src / "_assets")
+    root = repository()
+    shutil.copytree(root / "book" / "_assets", src / "_assets")
     toc = src / "_toc.yml"
     toc.write_text(f"format: jb-book\nroot: {notebook.stem}\n")
-    cmd = [jupyter_book(), "build", str(src), "--config", str(ROOT / "_config.yml"),
+    cmd = [jupyter_book(), "build", str(src), "--config", str(root / "_config.yml"),
            "--toc", str(toc), "--path-output", str(out_dir), "-W", "-n", "--keep-going"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0:

@@ -947,7 +947,7 @@ def markdown(verdicts, explanations=None, others=None):
     """Returns a Markdown table of verdicts (id, claim, verdict, evidence) and, with
     ``explanations``, the columns "what the model does there" and "what the claim would
     need" (:func:`gearmodel.paper.explain.explain`); with ``others``, the column "under
-    other readings" (:func:`gearmodel.paper.search_report.scorecard_column`).
+    other readings" (:func:`gearmodel.paper.readings.scorecard_column`).
 
     Parameters
     ----------

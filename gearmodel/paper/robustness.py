@@ -44,7 +44,7 @@ def at(inputs, chaos):
     Parameters
     ----------
     inputs : gearmodel.paper.claims.Inputs
-        Or any object with its interface (:class:`gearmodel.paper.search.ReadingInputs`).
+        Or any object with its interface (:class:`gearmodel.paper.readings.ReadingInputs`).
     chaos : float
         The exponent above which a non-periodic orbit is chaotic, > 0.
 

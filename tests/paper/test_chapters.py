@@ -205,7 +205,7 @@ def test_judged_note_number_formatting():
 
 def test_build_book_executes_through_the_shared_code(monkeypatch, tmp_path):
     import importlib.util
-    spec = importlib.util.spec_from_file_location("build_book", chapters.ROOT / "tools" /
+    spec = importlib.util.spec_from_file_location("build_book", chapters.repository() / "tools" /
                                                   "build_book.py")
     bb = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bb)
@@ -220,7 +220,7 @@ def test_build_book_executes_through_the_shared_code(monkeypatch, tmp_path):
 def test_cli_chapter_html_uses_the_books_theme_and_offline_mathjax(tmp_path):
     import subprocess
     import sys
-    exe = chapters.ROOT / ".venv" / "bin" / "gearmodel"
+    exe = chapters.repository() / ".venv" / "bin" / "gearmodel"
     cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "gearmodel"]
     res = subprocess.run(cmd + ["chapter", "model", "--quick", "--html", "-o", str(tmp_path)],
                          capture_output=True, text=True, timeout=600)
@@ -255,10 +255,29 @@ def test_build_key_follows_source_parameters_and_code(tmp_path, monkeypatch):
     (fake / "gearmodel").mkdir(parents=True)
     (fake / "gearmodel" / "a.py").write_text("A = 1\n")
     (fake / "requirements.txt").write_text("numpy\n")
-    monkeypatch.setattr(chapters, "ROOT", fake)
+    monkeypatch.setenv(chapters.ROOT_VARIABLE, str(fake))
     k1 = chapters.build_key(src)
     (fake / "gearmodel" / "a.py").write_text("A = 2\n")
-    assert chapters.build_key(src) != k1
-    (fake / "data").mkdir()
-    (fake / "data" / "search.npz").write_bytes(b"x")
-    assert chapters.build_key(src) not in (k1,)
+    k2 = chapters.build_key(src)
+    assert k2 != k1
+    data = fake / "gearmodel" / "paper" / "readings" / "data"     # the package's data
+    data.mkdir(parents=True)
+    (data / "search.npz").write_bytes(b"x")
+    assert chapters.build_key(src) not in (k1, k2)
+
+
+def test_repository_is_explicit_or_named_or_found_above_the_working_directory(
+        tmp_path, monkeypatch):
+    here = chapters.repository()
+    assert (here / "_toc.yml").is_file() and (here / "notebooks").is_dir()
+    assert chapters.repository(tmp_path) == tmp_path.resolve()
+    monkeypatch.setenv(chapters.ROOT_VARIABLE, str(tmp_path))
+    assert chapters.repository() == tmp_path.resolve()
+    monkeypatch.delenv(chapters.ROOT_VARIABLE)
+    monkeypatch.chdir(here / "notebooks")                   # found above the folder
+    assert chapters.repository() == here
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(FileNotFoundError, match="no repository of the book at or above"):
+        chapters.repository()
+    with pytest.raises(FileNotFoundError, match="root is not a folder"):
+        chapters.repository(tmp_path / "missing")

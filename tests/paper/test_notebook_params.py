@@ -135,7 +135,7 @@ def test_rerun_never_states_the_default_of_a_changed_parameter(tmp_path, chapter
     from gearmodel.paper import chapters
     params, patterns = RERUNS[chapter]
     if params.get("search_file") == "SMALL_SEARCH":
-        from gearmodel.paper import search
+        from gearmodel.paper import readings as search
         small = search.run(2, 1, seed=3, scheduler="serial", progress=False)
         params = dict(params, search_file=str(small.save(tmp_path / "small.npz")))
     out = tmp_path / f"{chapter}.ipynb"

@@ -4,26 +4,22 @@ verdicts to the thresholds, and (slow) the committed result recomputed."""
 
 import dataclasses
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from gearmodel.paper import claims, robustness, search, search_report
+from gearmodel.paper import claims, readings, robustness
 from gearmodel.model.params import GearParams
-
-ROOT = Path(__file__).resolve().parents[2]
-COMMITTED = ROOT / "data" / "search.npz"
 
 
 def test_design_is_seeded_balanced_and_in_range():
-    a, b = search.design(64, 7), search.design(64, 7)
+    a, b = readings.design(64, 7), readings.design(64, 7)
     assert a == b                                       # seeded
-    assert a != search.design(64, 8)
-    assert a[0] == search.defaults() and len(a) == 65   # the default reading first
-    for d in search.SPACE:
+    assert a != readings.design(64, 8)
+    assert a[0] == readings.defaults() and len(a) == 65   # the default reading first
+    for d in readings.SPACE:
         vals = [r[d.name] for r in a[1:]]
-        if isinstance(d, search.Range):
+        if isinstance(d, readings.Range):
             assert min(vals) >= d.lo and max(vals) <= d.hi
             # a scrambled Sobol prefix of 2^6 points puts one point in each 1/64 stratum
             # of every coordinate: in particular 32 below and 32 above the (log) middle
@@ -35,34 +31,34 @@ def test_design_is_seeded_balanced_and_in_range():
 
 
 def test_params_of_a_reading():
-    assert search.params(search.defaults()) == GearParams.paper()
-    r = dict(search.defaults(), bearing=0.7, gamma_bearing=0.02, gamma_mesh=0.03,
+    assert readings.params(readings.defaults()) == GearParams.paper()
+    r = dict(readings.defaults(), bearing=0.7, gamma_bearing=0.02, gamma_mesh=0.03,
              mesh_sign="literal", sampling="nearest")
-    p = search.params(r)
+    p = readings.params(r)
     assert (p.eta_px, p.eta_py, p.eta_gx, p.eta_gy) == (0.7,) * 4
     assert (p.gamma_px, p.gamma_gy, p.gamma_h1, p.gamma_h3) == (0.02, 0.02, 0.03, 0.03)
     assert p.mesh_sign == "literal" and p.sampling == "nearest"
     with pytest.raises(ValueError, match="unknown reading names"):
-        search.params({"bearings": 1.0})
+        readings.params({"bearings": 1.0})
     with pytest.raises(ValueError, match="mesh_sign must be one of"):
-        search.params({"mesh_sign": "printed"})
+        readings.params({"mesh_sign": "printed"})
     with pytest.raises(ValueError, match=r"e_v must be in \[0.02, 0.5\]"):
-        search.params({"e_v": 0.9})
+        readings.params({"e_v": 0.9})
 
 
 def test_case_changes_apply_on_top_of_a_reading():
-    inp = object.__new__(search.ReadingInputs)          # no diagrams computed
-    inp.p = search.params(dict(search.defaults(), kw_mode="phase", mu0=0.3))
-    p = search.ReadingInputs.case_params(inp, "kw_0.32")
+    inp = object.__new__(readings.ReadingInputs)          # no diagrams computed
+    inp.p = readings.params(dict(readings.defaults(), kw_mode="phase", mu0=0.3))
+    p = readings.ReadingInputs.case_params(inp, "kw_0.32")
     assert (p.k_w, p.kw_mode) == (0.32, "phase")        # the reading's k_w mode is kept
-    p = search.ReadingInputs.case_params(inp, "coulomb_t0.054")
+    p = readings.ReadingInputs.case_params(inp, "coulomb_t0.054")
     assert (p.friction, p.t_pass, p.mu0) == ("coulomb", 0.054, 0.3)
 
 
 def _synthetic(codes):
     codes = np.array(codes, dtype=np.int8)
-    rows = [search.defaults()] * codes.shape[0]
-    return search.SearchResult(rows, codes, np.full(codes.shape[0], 97.0),
+    rows = [readings.defaults()] * codes.shape[0]
+    return readings.SearchResult(rows, codes, np.full(codes.shape[0], 97.0),
                                dict(claims=list(claims.CLAIMS), n=codes.shape[0] - 1,
                                     seed=0, n_full=1))
 
@@ -70,30 +66,62 @@ def _synthetic(codes):
 def test_held_rank_and_settle_on_a_synthetic_result():
     n = len(claims.CLAIMS)
     ids = list(claims.CLAIMS)
-    c = np.full((3, n), search.NOT_JUDGED)
-    for cid in search.SEARCHED:
+    c = np.full((3, n), readings.NOT_JUDGED)
+    for cid in readings.SEARCHED:
         c[0, ids.index(cid)] = 0                        # default: nothing holds
         c[1, ids.index(cid)] = 1 if cid in ("B2", "K2") else 0
-    for cid in search.SECTIONS["3.1"]:
+    for cid in readings.SECTIONS["3.1"]:
         c[2, ids.index(cid)] = 2 if cid == "B2" else 0  # 3.1 only: B2 reproduced
     res = _synthetic(c)
     assert list(res.held()) == [0, 2, -1]
-    assert list(res.held(search.SECTIONS["3.1"])) == [0, 1, 1]
-    assert list(search_report.rank(res)) == [1, 0]
-    st = {s.id: s for s in search_report.settle(res)}
+    assert list(res.held(readings.SECTIONS["3.1"])) == [0, 1, 1]
+    assert list(readings.rank(res)) == [1, 0]
+    st = {s.id: s for s in readings.settle(res)}
     assert (st["B2"].reproduced, st["B2"].qualitative, st["B2"].best) == (1, 1, 2)
     assert st["K2"].judged == 2 and st["K2"].best == 1
     assert st["B4"].text == "holds under none of the 3 readings searched"
     assert st["K1"].text == "holds under none of the 2 readings searched"
-    assert "hold under no reading: B1, B3" in search_report.summary(res)
+    assert "hold under no reading: B1, B3" in readings.summary(res)
+
+
+def test_best_picks_and_the_lines_printed_about_them():
+    n = len(claims.CLAIMS)
+    ids = list(claims.CLAIMS)
+    c = np.full((3, n), readings.NOT_JUDGED)
+    for cid in readings.SEARCHED:
+        c[0, ids.index(cid)] = 0
+        c[1, ids.index(cid)] = 1 if cid == "K2" else 0
+    for cid in readings.SECTIONS["3.1"]:
+        c[2, ids.index(cid)] = 2 if cid == "B2" else 0
+    res = _synthetic(c)
+    assert readings.picks(res) == [0, 1, 2]          # best overall, then best on 3.1
+    assert readings.compare_columns([0, 2]) == ["id", "default", "reading 2"]
+    assert readings.picked(res, [0]) == "reading 0: the book's default reading"
+    other = c[2].astype(np.int8)
+    other[ids.index("B2")] = 0
+    done = (readings.Recomputed(0, None),
+            readings.Recomputed(1, None, readings.Score({}, c[1].astype(np.int8), 97.0)),
+            readings.Recomputed(2, None, readings.Score({}, other, 97.0)))
+    assert readings.agreement(res, done) == (
+        "reading 1: recomputed verdicts identical to the file; 1 claims hold\n"
+        "reading 2: recomputed verdicts DIFFER from the file; 0 claims hold\n")
+    assert readings.agreement(res, done[:1]) == ""      # only the default: nothing
+    rows = [("B1", "", "", "robust"), ("B2", "", "", "depends on the thresholds")]
+    assert readings.robust_count(rows) == "robust verdicts: 1 of 2"
+
+
+def test_committed_search_is_package_data():
+    from importlib import resources
+    path = resources.files("gearmodel.paper.readings") / "data" / "search.npz"
+    assert readings.COMMITTED == path and path.is_file()
 
 
 def test_save_and_load_round_trip(tmp_path):
-    rows = search.design(4, 1)
+    rows = readings.design(4, 1)
     c = np.random.default_rng(0).integers(-1, 3, (5, len(claims.CLAIMS))).astype(np.int8)
-    res = search.SearchResult(rows, c, np.linspace(80, 120, 5),
+    res = readings.SearchResult(rows, c, np.linspace(80, 120, 5),
                               dict(claims=list(claims.CLAIMS), seed=1, n=4, n_full=1))
-    back = search.load(res.save(tmp_path / "s.npz"))
+    back = readings.load(res.save(tmp_path / "s.npz"))
     assert back.readings == rows and np.array_equal(back.codes, c)
     assert np.array_equal(back.omega_ref, res.omega_ref) and back.meta == res.meta
     with np.load(tmp_path / "s.npz", allow_pickle=False) as z:     # no pickled objects
@@ -115,7 +143,7 @@ def test_thresholds_are_restored_and_checked():
 def test_robustness_moves_a_verdict_across_its_threshold():
     # B2 on a diagram with period-4 at 65 % of its interval: not reproduced at the share
     # 0.7, reproduced at 0.6; chaos claims follow the exponent threshold
-    from tests.book.test_claims import CH, P4, QP, FakeInputs, paper
+    from tests.paper.test_claims import CH, P4, QP, FakeInputs, paper
     # period-4 at 30 of the 46 grid points in (163.3, 186.5), weak chaos in (250, 260)
     d = paper([(163.3, 178.3, P4), (250.1, 259.9, CH)])
     # the synthetic regimes are relabelled by the exponent: chaotic above the threshold
@@ -147,19 +175,19 @@ def test_committed_search_reproduces(tmp_path, monkeypatch):
     verdict codes and fitted axis (the last through the cached inputs the book uses, twice:
     computed, then read back)."""
     monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
-    assert COMMITTED.exists(), "data/search.npz is missing: run make search"
-    res = search.load(COMMITTED)
+    assert readings.COMMITTED.exists(), "the committed search is missing: run make search"
+    res = readings.load(readings.COMMITTED)
     assert res.meta["n"] >= 1000 and len(res.readings) == res.meta["n"] + 1
     assert res.meta["claims"] == list(claims.CLAIMS)
     rng = np.random.default_rng(np.random.SeedSequence(15))
     full = np.flatnonzero(res.held() >= 0)
     picks = [int(rng.choice(full[1:]))] + \
         [int(i) for i in rng.choice(np.flatnonzero(res.held() < 0), 2, replace=False)]
-    grid = dataclasses.replace(search.GRID, **res.meta["grid"])
-    tpass = dataclasses.replace(search.TPASS, **res.meta["tpass"])
+    grid = dataclasses.replace(readings.GRID, **res.meta["grid"])
+    tpass = dataclasses.replace(readings.TPASS, **res.meta["tpass"])
     for k, i in enumerate(picks + picks[-1:]):
         secs = ("3.1", "3.2", "3.3") if res.held()[i] >= 0 else ("3.1",)
-        inputs = search.CachedReadingInputs(res.readings[i], grid, tpass) if k >= 2 else None
-        sc = search.score(res.readings[i], secs, grid, tpass, inputs=inputs)
+        inputs = readings.CachedReadingInputs(res.readings[i], grid, tpass) if k >= 2 else None
+        sc = readings.score(res.readings[i], secs, grid, tpass, inputs=inputs)
         assert np.array_equal(sc.codes, res.codes[i]), (i, res.readings[i])
         assert sc.omega_ref == pytest.approx(res.omega_ref[i], rel=1e-12)
