@@ -110,6 +110,24 @@ def test_best_picks_and_the_lines_printed_about_them():
     assert readings.robust_count(rows) == "robust verdicts: 1 of 2"
 
 
+def test_figures_of_a_synthetic_result():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    n = len(claims.CLAIMS)
+    c = np.zeros((3, n), dtype=np.int8)
+    c[1, list(claims.CLAIMS).index("B2")] = 2
+    res = _synthetic(c)
+    fig = readings.figures.histogram(res)
+    assert [ax.get_title() for ax in fig.axes] == ["section 3.1's claims, 3 readings",
+                                                   "all searched claims, 3 readings"]
+    fig = readings.figures.parameters(res)
+    assert [ax.get_title() for ax in fig.axes[:len(readings.SPACE)]] == list(readings.NAMES)
+    fig = readings.figures.claim_shares(res)
+    assert [t.get_text() for t in fig.axes[0].get_yticklabels()] == list(readings.SEARCHED)
+    plt.close("all")
+
+
 def test_committed_search_is_package_data():
     from importlib import resources
     path = resources.files("gearmodel.paper.readings") / "data" / "search.npz"
