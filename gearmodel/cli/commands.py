@@ -230,7 +230,7 @@ def run_search(args):
     import matplotlib
     matplotlib.use("Agg")
 
-    from ..paper import search, search_figures, search_report
+    from ..paper import readings
     out = output(args.output, csv=False)
     for name, value, low in (("--n", args.n, 1), ("--n-full", args.n_full, 0),
                              ("--seed", args.seed, 0), ("--workers", args.workers, 1)):
@@ -238,15 +238,15 @@ def run_search(args):
             raise ValueError(f"{name} must be >= {low}, got {value}")
     if args.n_full > args.n:
         raise ValueError(f"--n-full must be <= --n = {args.n}, got {args.n_full}")
-    res = search.run(args.n, args.n_full, args.seed, scheduler=args.scheduler,
-                     n_workers=args.workers)
+    res = readings.run(args.n, args.n_full, args.seed, scheduler=args.scheduler,
+                       n_workers=args.workers)
     res.save(out)
-    fig = search_figures.histogram(res)
+    fig = readings.figures.histogram(res)
     fig.savefig(out.with_suffix(".png"))
     m = res.meta
     print(f"wrote {out} and {out.with_suffix('.png')}: {len(res.readings)} readings "
           f"({m['readings_cached']} from the cache) in {m['seconds']:g} s")
-    print(search_report.summary(res))
+    print(readings.summary(res))
     return 0
 
 

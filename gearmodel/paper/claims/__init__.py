@@ -57,7 +57,7 @@ SEARCH_SECTIONS = search_sections()
 #: the book's shares, as :data:`BOOK` has them (for the modules that print or hash them)
 REPRODUCED, QUALITATIVE, QUALITATIVE_INTERVAL = (BOOK.reproduced, BOOK.qualitative,
                                                  BOOK.qualitative_interval)
-#: the old private name of :func:`count_changes` (gearmodel.paper.search hashes it)
+#: the old private name of :func:`count_changes` (gearmodel.paper.readings hashes it)
 _count_changes = count_changes
 
 
