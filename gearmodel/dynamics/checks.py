@@ -63,33 +63,6 @@ def positive(name, value):
     return v
 
 
-def nonnegative(name, value):
-    """Returns ``value`` as a float, or raises unless it is finite and >= 0.
-
-    Parameters
-    ----------
-    name : str
-        The argument's name, quoted in the error message.
-    value : numbers.Real
-        The value to check.
-
-    Returns
-    -------
-    float
-
-    Raises
-    ------
-    TypeError
-        If ``value`` is a bool or not a real number.
-    ValueError
-        If ``value`` is not finite or is < 0.
-    """
-    v = finite_real(name, value)
-    if v < 0.0:
-        raise ValueError(f"{name} must be >= 0, got {value!r}")
-    return v
-
-
 def integer(name, value, minimum=0):
     """Returns ``value`` as an int, or raises unless it is an integer >= ``minimum``.
 

@@ -13,58 +13,6 @@ from ..dynamics import checks as v
 PAPER_FIRST_TRANSITION = 163.3
 
 
-def to_paper(omega_h, omega_ref):
-    """Returns the paper-axis value(s) omega_ref * w_h*.
-
-    Parameters
-    ----------
-    omega_h : float or numpy.ndarray
-        Dimensionless mesh frequency w_h*.
-    omega_ref : float
-        The map's factor, a field of :class:`GearParams`; finite and > 0.
-
-    Returns
-    -------
-    float or numpy.ndarray
-        The paper's w, same shape as ``omega_h``.
-
-    Raises
-    ------
-    TypeError
-        If ``omega_ref`` is not a real number.
-    ValueError
-        If ``omega_ref`` is not finite and > 0.
-    """
-    v.positive("omega_ref", omega_ref)
-    return omega_h * omega_ref
-
-
-def from_paper(omega_paper, omega_ref):
-    """Returns w_h* = w_paper / omega_ref.
-
-    Parameters
-    ----------
-    omega_paper : float or numpy.ndarray
-        Frequency on the paper's axis (about 100-280).
-    omega_ref : float
-        The map's factor, a field of :class:`GearParams`; finite and > 0.
-
-    Returns
-    -------
-    float or numpy.ndarray
-        The dimensionless w_h*, same shape as ``omega_paper``.
-
-    Raises
-    ------
-    TypeError
-        If ``omega_ref`` is not a real number.
-    ValueError
-        If ``omega_ref`` is not finite and > 0.
-    """
-    v.positive("omega_ref", omega_ref)
-    return omega_paper / omega_ref
-
-
 def fit_omega_ref(omega_h_transition, paper_value=PAPER_FIRST_TRANSITION):
     """Returns omega_ref, mapping ``omega_h_transition`` onto the paper's ``paper_value``.
 

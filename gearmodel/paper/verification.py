@@ -19,8 +19,6 @@ from ..model.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
 
 #: Lorenz parameters (sigma, rho, beta) of the chaotic textbook case
 LORENZ = np.array([10.0, 28.0, 8.0 / 3.0])
-#: its largest exponent, Sprott (2003), table A.1
-LORENZ_LAMBDA1 = 0.9056
 #: the exact sum of its exponents, -(sigma + 1 + beta) (the divergence of the flow)
 LORENZ_SUM = -(10.0 + 1.0 + 8.0 / 3.0)
 #: rho = 20 < 24.74: the fixed points C+- are stable attractors
