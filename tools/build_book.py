@@ -30,16 +30,6 @@ from pathlib import Path
 from gearmodel.paper import chapters
 
 ROOT = Path(__file__).resolve().parent.parent
-#: chapter -> the chapter whose cached results it reads: run after it, so that the two
-#: do not compute the same results at the same time (chapter 8's columns read chapter
-#: 10's branches and locking scan)
-AFTER = {"08_scorecard": "10_scenario"}
-#: the chapters that cost most from an empty results cache, most first (measured
-#: 2026-12-21: 92, 87, 63, 59, 31, 16 and 16 s on 2 cores, two at a time), started first
-#: so that two at a time finish together; the others follow in name order. make nbval
-#: runs the notebooks in the same order (--print-order).
-FIRST = ("05_perturbation", "09_maps", "11_readings", "10_scenario", "07_verification",
-         "01_baseline", "04_smoothed")
 #: the chapters executed so far in this run (for the message after a Ctrl-C)
 DONE = []
 
@@ -57,22 +47,17 @@ def execute(src, out_dir, quick):
                             parameters=parameters(quick), cwd=out_dir)
 
 
-def ordered(stems):
-    """Returns ``stems`` with :data:`FIRST` first, in its order, then the rest sorted."""
-    first = [s for s in FIRST if s in stems]
-    return first + sorted(s for s in stems if s not in FIRST)
-
-
 def execute_all(srcs, out_dir, quick, jobs):
     """Executes ``srcs`` (chapters not up to date) ``jobs`` at a time, each in its own
-    process (papermill runs its kernel from there), the costly ones first
-    (:func:`ordered`), chapter 8 after chapter 10 (:data:`AFTER`); returns {stem:
-    seconds}, printing each as it ends.
+    process (papermill runs its kernel from there), the costly ones first and each after
+    the chapter whose results it reads (:func:`gearmodel.paper.chapters.build_order`,
+    :data:`gearmodel.paper.chapters.BUILD_AFTER`); returns {stem: seconds}, printing each
+    as it ends.
 
     Chapters share only the results cache, whose writes are atomic, so the order changes
     no output; it only decides how much of the two cores' time is spent waiting."""
     by_stem = {s.stem: s for s in srcs}
-    todo = [by_stem[s] for s in ordered(by_stem)]
+    todo = [by_stem[s] for s in chapters.build_order(by_stem)]
     timings, running = {}, {}
     ctx = multiprocessing.get_context("spawn")      # no numba threads inherited by a fork
     with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
@@ -80,7 +65,7 @@ def execute_all(srcs, out_dir, quick, jobs):
             for src in list(todo):
                 if len(running) >= jobs:
                     break
-                dep = AFTER.get(src.stem)
+                dep = chapters.BUILD_AFTER.get(src.stem)
                 if dep in by_stem and dep not in timings:
                     continue
                 todo.remove(src)
@@ -113,7 +98,7 @@ def main():
     if args.print_order:
         stems = [p.stem for p in (ROOT / "book").glob("*.ipynb")
                  if not p.stem.endswith(".src")]
-        print(" ".join(f"book/{s}.ipynb" for s in ordered(stems)))
+        print(" ".join(f"book/{s}.ipynb" for s in chapters.build_order(stems)))
         return
     if args.jobs < 1:
         ap.error(f"--jobs must be >= 1, got {args.jobs}")
@@ -132,7 +117,7 @@ def main():
     if not args.no_execute:
         params = parameters(args.quick)
         stale = []
-        for src in sorted((ROOT / "notebooks").glob("*.py")):
+        for src in map(chapters.source, chapters.names()):
             if args.only and src.stem not in {chapters.resolve(n) for n in args.only}:
                 continue
             out_nb = src_dir / (src.stem + ".ipynb")

@@ -26,8 +26,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]      # the repository (gearmodel/paper/../..)
 NOTEBOOKS = ROOT / "notebooks"
 
-#: chapter parameters that are not GearParams fields, with their checks: the GearParams
-#: field whose range applies, or (kind, minimum) for lengths and frequencies
+#: the checks of the chapter parameters that are not GearParams fields, by parameter name
+#: (not by chapter: a name means the same in every chapter): the GearParams field whose
+#: range applies, or (kind, minimum) for lengths and frequencies. A parameter named after
+#: a GearParams field (``k_w``, ``mu0``, ``bearing``) is checked by GearParams and needs no
+#: entry; a new parameter of any other name needs one here, else only its type is checked.
 _RANGES = {
     "k_w_large": "k_w", "sigma_F_small": "sigma_F", "sigma_F_large": "sigma_F",
     "n_omega": ("int", 2), "n_transient": ("int", 1), "n_points": ("int", 2),
@@ -39,6 +42,16 @@ _RANGES = {
 
 #: parameters whose default is None but whose values are integers
 _INT_OR_NONE = ("n_omega", "n_transient", "n_points", "n_grid")
+
+#: the chapters a build of the book (``tools/build_book.py``, and ``make nbval`` through
+#: its ``--print-order``) starts first, the costliest from an empty results cache first,
+#: so that two at a time finish together; the others follow in name order
+BUILD_FIRST = ("05_perturbation", "09_maps", "11_readings", "10_scenario", "07_verification",
+               "01_baseline", "04_smoothed")
+#: chapter -> the chapter whose cached results it reads: a build runs it after that one,
+#: so that the two do not compute the same results at the same time (chapter 8's columns
+#: read chapter 10's branches and locking scan)
+BUILD_AFTER = {"08_scorecard": "10_scenario"}
 
 
 class ParameterError(ValueError):
@@ -57,8 +70,40 @@ class Parameter:
     comment: str = ""
 
 
+def toc_files(path):
+    """Returns the ``file:`` entries of a Jupyter Book table of contents, in book order.
+
+    Parameters
+    ----------
+    path : path-like
+        A ``_toc.yml`` (format ``jb-book``: parts of chapters, each chapter possibly
+        with sections); its ``root`` page is not an entry.
+
+    Returns
+    -------
+    list of str
+        The entries as written (file names without their suffix), depth first.
+    """
+    import yaml
+    out = []
+
+    def walk(node):
+        if isinstance(node, dict):
+            if "file" in node:
+                out.append(str(node["file"]))
+            for key in ("parts", "chapters", "sections"):
+                walk(node.get(key, []))
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk(yaml.safe_load(Path(path).read_text()))
+    return out
+
+
 def names():
-    """Returns the chapter names (notebook stems, e.g. "02_temperature"), in book order.
+    """Returns the chapter names (notebook stems, e.g. "02_temperature"), in book order:
+    the ``file:`` entries of the book's ``_toc.yml`` (:func:`toc_files`).
 
     Returns
     -------
@@ -72,7 +117,27 @@ def names():
     if not NOTEBOOKS.is_dir():
         raise ValueError(f"the chapters' sources are not at {NOTEBOOKS}: chapters are "
                          "rerun from a clone of the repository (pip install -e .)")
-    return sorted(p.stem for p in NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+    return toc_files(NOTEBOOKS.parent / "_toc.yml")
+
+
+def build_order(stems):
+    """Returns ``stems`` in the order a build of the book executes them.
+
+    Parameters
+    ----------
+    stems : iterable of str
+        Chapter names (notebook stems).
+
+    Returns
+    -------
+    list of str
+        Those of :data:`BUILD_FIRST` first, in its order, then the others sorted by name
+        (a chapter of :data:`BUILD_AFTER` additionally waits for its chapter to finish
+        when chapters run at once).
+    """
+    stems = list(stems)
+    return [s for s in BUILD_FIRST if s in stems] + sorted(s for s in stems
+                                                            if s not in BUILD_FIRST)
 
 
 def resolve(name):

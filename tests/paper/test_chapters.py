@@ -262,3 +262,26 @@ def test_build_key_follows_source_parameters_and_code(tmp_path, monkeypatch):
     (fake / "data").mkdir()
     (fake / "data" / "search.npz").write_bytes(b"x")
     assert chapters.build_key(src) not in (k1,)
+
+
+def test_toc_files_reads_the_file_entries_in_book_order(tmp_path):
+    toc = tmp_path / "_toc.yml"
+    toc.write_text("format: jb-book\nroot: intro\nparts:\n"
+                   "  - caption: A\n    chapters:\n      - file: 00_a\n      - file: 01_b\n"
+                   "        sections:\n          - file: 01_b_more\n"
+                   "  - caption: B\n    chapters:\n      - file: 02_c\n")
+    assert chapters.toc_files(toc) == ["00_a", "01_b", "01_b_more", "02_c"]
+
+
+def test_every_notebook_is_a_chapter_of_the_toc_and_back():
+    on_disk = sorted(p.stem for p in chapters.NOTEBOOKS.glob("*.py"))
+    assert sorted(chapters.names()) == on_disk
+    assert len(set(chapters.names())) == len(chapters.names())
+
+
+def test_build_schedule_names_chapters_of_the_book():
+    known = set(chapters.names())
+    assert set(chapters.BUILD_FIRST) <= known
+    assert set(chapters.BUILD_AFTER) | set(chapters.BUILD_AFTER.values()) <= known
+    assert chapters.build_order(["08_scorecard", "00_model", "09_maps", "05_perturbation"]) \
+        == ["05_perturbation", "09_maps", "00_model", "08_scorecard"]
