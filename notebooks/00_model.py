@@ -23,11 +23,9 @@
 quick = False   # (no heavy computation on this page)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-
-import gearmodel as gm
-from gearmodel.paper import chapters
+from gearmodel.paper import chapters, summaries
 from gearmodel.viz import plotting, schematics
+from gearmodel.viz import figures as draw
 
 run = chapters.check("00_model", globals())
 plotting.use()
@@ -37,18 +35,16 @@ plotting.use()
 
 # %%
 schematics.figure4()
-plt.show()
-plotting.caption("4", "Dynamic model of the gear pair (redrawn): two gears on bearings with "
-                 "stiffness, damping and backlash in x and y, joined by the time-varying mesh "
-                 "stiffness $k_h(t)$, the mesh damping $c_h$ and the backlash $b$; excited by "
-                 "the transmission error $e(t)$, eccentric forces, tooth friction and the "
-                 "torques.")
+draw.show_with_caption("4", "Dynamic model of the gear pair (redrawn): two gears on bearings "
+                       "with stiffness, damping and backlash in x and y, joined by the "
+                       "time-varying mesh stiffness $k_h(t)$, the mesh damping $c_h$ and the "
+                       "backlash $b$; excited by the transmission error $e(t)$, eccentric "
+                       "forces, tooth friction and the torques.")
 
 # %%
 schematics.figure5()
-plt.show()
-plotting.caption("5", "Spread angles of the driving gear (redrawn, values of section 2.3.1); "
-                 "the friction coefficient changes sign at the pitch point C.")
+draw.show_with_caption("5", "Spread angles of the driving gear (redrawn, values of section 2.3.1); "
+                       "the friction coefficient changes sign at the pitch point C.")
 
 # %% [markdown]
 # ## Equations as computed
@@ -85,9 +81,7 @@ plotting.caption("5", "Spread angles of the driving gear (redrawn, values of sec
 # ## Parameters
 
 # %%
-plotting.table([(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
-                for r in gm.GearParams.describe()],
-               ("field", "default", "range", "meaning", "source"))
+plotting.table(summaries.parameter_rows(), ("field", "default", "range", "meaning", "source"))
 
 # %% [markdown]
 # ## Readings of the paper's gaps and typos

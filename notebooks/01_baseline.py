@@ -32,11 +32,10 @@ n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
 n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-
 import gearmodel as gm
-from gearmodel.paper import analysis, chapters, claims, figures, study
+from gearmodel.paper import chapters, claims, figures, study, summaries
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 
 run = chapters.check("01_baseline", globals())
 plotting.use()
@@ -60,41 +59,30 @@ fit_here, w4 = study.fit_omega_ref(d)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"omega_ref = {ref:.2f}: the paper's 163.3 <-> w_h* = {163.3 / ref:.3f}")
-print(f"first period-4 orbit with these parameters at w_h* = {analysis.w_text(w4, '.3f')}"
-      f" (paper axis {analysis.w_text(w4 * ref)})")
-print(f"default GearParams.omega_ref = {p.omega_ref:.2f}")
+print(summaries.axis_text(ref, w4, p.omega_ref))
 
 # %% [markdown]
 # ## Figure 6: bifurcation diagram and maximal Lyapunov exponent
 
 # %%
 plotting.diagram_figure(d, ref, "bifurcation diagram of $x_{10}$", study.CHAOS_THRESHOLD)
-plt.show()
-plotting.caption("6", "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
-                 "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's initial "
-                 "state; (b) maximal Lyapunov exponent (Benettin); bottom: regime by "
-                 f"frequency. No perturbation, k_w = {k_w:g}{run.paper_note('k_w')}. "
-                 "Readings: " + study.readings(p, S))
+draw.show_with_caption("6", "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
+                       "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's initial "
+                       "state; (b) maximal Lyapunov exponent (Benettin); bottom: regime by "
+                       f"frequency. No perturbation, k_w = {k_w:g}{run.paper_note('k_w')}. "
+                       "Readings: " + study.readings(p, S))
 
 # %% [markdown]
 # The regimes the model finds, interval by interval on the paper's axis (the first 60 runs
 # of equal labels along the grid):
 
 # %%
-segs = analysis.segments(d.paper_omega, d.regimes)
-rows = [(f"{lo:.1f}", f"{hi:.1f}", lab) for lo, hi, lab in segs]
-plotting.table(rows[:60], ("from w", "to w", "regime"))
+plotting.table(summaries.segment_rows(d)[:60], ("from w", "to w", "regime"))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
-print(f"first and last chaotic frequency: w = {analysis.w_text(lo)}, {analysis.w_text(hi)}")
-print("onset of sustained chaos: w = "
-      + analysis.w_text(analysis.chaos_onset(d.paper_omega, d.regimes)))
-print(f"diverged frequencies: {int(d.bif.diverged.sum())} of {d.bif.omega.size}")
-for line in analysis.regime_lines(d, (110, 170, 200, 232, 243, 265)):
-    print(line)
+print(summaries.baseline_text(d))
+print(summaries.regimes_text(d, (110, 170, 200, 232, 243, 265)))
 
 # %% [markdown]
 # ## Figures 7–12: phase trajectories and Poincaré maps
@@ -103,13 +91,9 @@ for line in analysis.regime_lines(d, (110, 170, 200, 232, 243, 265)):
 # the transient and (b) 100 successive stroboscopic samples.
 
 # %%
-_, ws = figures.PORTRAITS[7]      # the paper's w of figures 7, 8, ...
-for fig_no, wp in enumerate(ws, 7):
-    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
-    plotting.phase_and_poincare(tr, sec, f"w = {wp} (w_h* = {wp / ref:.3f})")
-    plt.show()
-    display(plotting.caption(fig_no, f"w = {wp} without random perturbation: {gm.regime(sec)}"
-                             f" ({tr.status}). Readings: " + study.readings(p)))
+draw.show_portraits(figures.portraits(7, p, ref, S.n_transient), "w = {w} (w_h* = {w_h:.3f})",
+                    "w = {w} without random perturbation: {regime} ({status}). Readings: "
+                    "{readings}", readings=study.readings(p))
 
 # %% [markdown]
 # ## Sensitivity to the readings that matter most
@@ -123,21 +107,19 @@ for fig_no, wp in enumerate(ws, 7):
 # %%
 cases = ["baseline", "bearing_0.8", "bearing_1.5", "ev_0.5", "mesh_mean_1.0",
          "literal_signs"]
-diagrams = [study.diagram(case, SS, omega_ref=ref) for case in cases]
-plotting.small_multiples(diagrams, [study.CASES[c].description for c in cases], ref)
+diagrams = study.diagrams(cases, SS, omega_ref=ref)
+plotting.small_multiples(diagrams, study.descriptions(cases), ref)
 columns = ("first period-4", "first chaos", "last chaos", "diverged")
 summary = study.summary(diagrams, columns)
-plt.show()
-plotting.caption("6 (sensitivity)", "The diagram of figure 6(a) under other readings of "
-                 "the paper's gaps, on the same fitted axis.")
+draw.show_with_caption("6 (sensitivity)", "The diagram of figure 6(a) under other readings of "
+                       "the paper's gaps, on the same fitted axis.")
 
 # %% tags=["hide-input"]
 plotting.table(summary, ("case",) + columns)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for row in summary:
-    print(*row)
+print(summaries.rows_text(summary))
 
 # %% [markdown]
 # The signs as printed (last panel) diverge at every frequency: the printed sign of the

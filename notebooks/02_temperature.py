@@ -31,12 +31,10 @@ n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
 n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-import numpy as np
-
 import gearmodel as gm
-from gearmodel.paper import analysis, chapters, claims, figures, study
+from gearmodel.paper import chapters, claims, figures, study, summaries
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 
 run = chapters.check("02_temperature", globals())
 plotting.use()
@@ -59,32 +57,21 @@ d_large = study.diagram("kw_0.32", S, params=p_large, omega_ref=ref)
 
 # %%
 plotting.diagram_figure(d, ref, f"bifurcation diagram, k_w = {k_w:g}", study.CHAOS_THRESHOLD)
-plt.show()
-plotting.caption("13", f"Bifurcation diagram of $x_{{10}}$ (a) and maximal exponent (b) with "
-                 f"k_w = {k_w:g}{run.paper_note('k_w')}. Readings: " + study.readings(p, S))
+draw.show_with_caption("13", f"Bifurcation diagram of $x_{{10}}$ (a) and maximal exponent (b) with "
+                       f"k_w = {k_w:g}{run.paper_note('k_w')}. Readings: " + study.readings(p, S))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for name, dd in (("k_w = 0", base), (f"k_w = {k_w:g}", d), (f"k_w = {k_w_large:g}", d_large)):
-    lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
-    amp = np.nanmax(np.abs(dd.bif.points[:, :, 9]))
-    frac = study.chaotic_fraction(dd)
-    print(f"{name:10s} max|x10| = {amp:.3f}  chaos from w = {analysis.w_text(lo)} to "
-          f"{analysis.w_text(hi)}  "
-          f"lambda > threshold at {100 * frac:.0f}% of the grid; "
-          f"diverged {int(dd.bif.diverged.sum())}")
+print(summaries.amplitude_text((("k_w = 0", base), (f"k_w = {k_w:g}", d),
+                                (f"k_w = {k_w_large:g}", d_large))))
 
 # %% [markdown]
 # ## Figures 14–19: phase trajectories and Poincaré maps
 
 # %%
-_, ws = figures.PORTRAITS[14]     # the paper's w of figures 14, 15, ...
-for fig_no, wp in enumerate(ws, 14):
-    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
-    plotting.phase_and_poincare(tr, sec, f"w = {wp}, k_w = {k_w:g}")
-    plt.show()
-    display(plotting.caption(fig_no, f"w = {wp} and k_w = {k_w:g}{run.paper_note('k_w')} "
-                             f"without random perturbation: {gm.regime(sec)} ({tr.status})."))
+draw.show_portraits(figures.portraits(14, p, ref, S.n_transient), "w = {w}, k_w = {k_w:g}",
+                    "w = {w} and k_w = {k_w:g}{note} without random perturbation: {regime} "
+                    "({status}).", k_w=k_w, note=run.paper_note("k_w"))
 
 # %% [markdown]
 # ## Figure 20: a larger temperature term
@@ -94,10 +81,9 @@ for fig_no, wp in enumerate(ws, 14):
 # %%
 plotting.diagram_figure(d_large, ref, f"bifurcation diagram, k_w = {k_w_large:g}",
                         study.CHAOS_THRESHOLD)
-plt.show()
-plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}"
-                 f"{run.paper_note('k_w_large')}. Readings: "
-                 + study.readings(p_large, S))
+draw.show_with_caption("20", f"As figure 13 with k_w = {k_w_large:g}"
+                       f"{run.paper_note('k_w_large')}. Readings: "
+                       + study.readings(p_large, S))
 
 # %% [markdown]
 # ## $k_w$ as a phase (the literal formula)
@@ -107,21 +93,18 @@ plotting.caption("20", f"As figure 13 with k_w = {k_w_large:g}"
 # initial state sees the shift (coexisting attractors can then be picked differently).
 
 # %%
-phase = (("kw_0.248_phase", p.replace(kw_mode="phase"), k_w),
-         ("kw_0.32_phase", p_large.replace(kw_mode="phase"), k_w_large))
-diagrams = [study.diagram(case, SS, params=pp, omega_ref=ref) for case, pp, _ in phase]
-plotting.small_multiples(diagrams, [f"k_w = {v:g} as a phase (literal formula)"
-                                    for *_, v in phase], ref)
+diagrams = study.diagrams(("kw_0.248_phase", "kw_0.32_phase"), SS, omega_ref=ref,
+                          params=(p.replace(kw_mode="phase"), p_large.replace(kw_mode="phase")))
+plotting.small_multiples(diagrams, (f"k_w = {k_w:g} as a phase (literal formula)",
+                                    f"k_w = {k_w_large:g} as a phase (literal formula)"), ref)
 rows = study.summary(diagrams, ("first chaos", "last chaos", "chaotic fraction"),
-                     names=[f"kw_{v:g}_phase" for *_, v in phase])
-plt.show()
-plotting.caption("13/20 (phase reading)", f"Figures 13(a) and 20(a) with k_w = {k_w:g} and "
-                 f"{k_w_large:g} read as a phase{run.paper_note('k_w', 'k_w_large')}.")
+                     names=(f"kw_{k_w:g}_phase", f"kw_{k_w_large:g}_phase"))
+draw.show_with_caption("13/20 (phase reading)", f"Figures 13(a) and 20(a) with k_w = {k_w:g} and "
+                       f"{k_w_large:g} read as a phase{run.paper_note('k_w', 'k_w_large')}.")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for row in rows:
-    print(*row)
+print(summaries.rows_text(rows))
 
 # %% [markdown]
 # ## The paper's claims for this section

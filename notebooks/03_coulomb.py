@@ -33,11 +33,10 @@ n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
 n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-
 import gearmodel as gm
-from gearmodel.paper import analysis, chapters, claims, figures, study
+from gearmodel.paper import chapters, claims, figures, study, summaries
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 
 run = chapters.check("03_coulomb", globals())
 plotting.use()
@@ -51,13 +50,11 @@ ref = study.omega_ref(quick)
 # ## Figure 21: the friction coefficient in time
 
 # %%
-figures.friction_figure(
-    [(p, "synchronous with the mesh" if t_pass == 0 else f"passage time t = {t_pass:g}", {}),
-     (p.replace(t_pass=0.054), "passage time t = 0.054", dict(lw=0.5, alpha=0.7))], ref)
-plt.show()
-plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}"
-                 f"{run.paper_note('mu0')}, at w = 200: positive over the approach (22.6 % "
-                 "of the base pitch), negative after the pitch point.")
+draw.friction_figure([(p, figures.passage(t_pass), {}), (p.replace(t_pass=0.054),
+                      "passage time t = 0.054", dict(lw=0.5, alpha=0.7))], ref)
+draw.show_with_caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}"
+                       f"{run.paper_note('mu0')}, at w = 200: positive over the approach (22.6 % "
+                       "of the base pitch), negative after the pitch point.")
 
 # %% [markdown]
 # ## Figure 22: bifurcation diagram and exponent
@@ -65,33 +62,23 @@ plotting.caption("21", f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}"
 # %%
 d = study.diagram("coulomb", S, params=p, omega_ref=ref)
 plotting.diagram_figure(d, ref, "bifurcation diagram, Coulomb friction", study.CHAOS_THRESHOLD)
-plt.show()
-plotting.caption("22", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with "
-                 f"Coulomb friction{run.paper_note('mu0', 't_pass')}. Readings: "
-                 + study.readings(p, S))
+draw.show_with_caption("22", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with "
+                       f"Coulomb friction{run.paper_note('mu0', 't_pass')}. Readings: "
+                       + study.readings(p, S))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
-print(f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
-      f"diverged {int(d.bif.diverged.sum())}")
-for line in analysis.regime_lines(d, (110, 174, 192, 206, 220, 237, 273)):
-    print(line)
+print(summaries.band_text(d))
+print(summaries.regimes_text(d, (110, 174, 192, 206, 220, 237, 273)))
 
 # %% [markdown]
 # ## Figures 23–29: phase trajectories and Poincaré maps
 
 # %%
-_, ws = figures.PORTRAITS[23]     # the paper's w of figures 23, 24, ...
-for fig_no, wp in enumerate(ws, 23):
-    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
-    plotting.phase_and_poincare(tr, sec, f"w = {wp}, Coulomb friction")
-    plt.show()
-    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, Coulomb model (mu0 = {mu0:g}, "
-                             + ("synchronous with the mesh" if t_pass == 0
-                                else f"passage time t = {t_pass:g}")
-                             + f"{run.paper_note('mu0', 't_pass')}): {gm.regime(sec)} "
-                             f"({tr.status})."))
+draw.show_portraits(figures.portraits(23, p, ref, S.n_transient), "w = {w}, Coulomb friction",
+                    "w = {w}, k_w = 0, Coulomb model (mu0 = {mu0:g}, {passage}{note}): "
+                    "{regime} ({status}).", mu0=mu0, passage=figures.passage(t_pass),
+                    note=run.paper_note("mu0", "t_pass"))
 
 # %% [markdown]
 # ## Figure 30: passage time in $[0.0581, 0.1009]$
@@ -106,33 +93,28 @@ p30 = p.replace(t_pass=0.0795)
 d30 = study.diagram("coulomb_t0.0795", ST, params=p30, omega_ref=ref)
 plotting.diagram_figure(d30, ref, "bifurcation diagram, t = 0.0795", study.CHAOS_THRESHOLD,
                         strip=False)
-plt.show()
-plotting.caption("30", "Coulomb friction with passage time t = 0.0795. Readings: "
-                 + study.readings(p30, ST, study.step("coulomb_t0.0795", ST, p30)))
+draw.show_with_caption("30", "Coulomb friction with passage time t = 0.0795. Readings: "
+                       + study.readings(p30, ST, study.step("coulomb_t0.0795", ST, p30)))
 
 # %% [markdown]
 # ## Sensitivity: the passage time in $[0.05, 0.0581]$ and the literal $S_{avg}$
 
 # %%
-sens = (("coulomb_t0.054", ST, p.replace(t_pass=0.054)),
-        ("coulomb_mu0.991", SS, p.replace(mu0=0.991)))
-diagrams = [study.diagram(case, s, params=pp, omega_ref=ref) for case, s, pp in sens]
-plotting.small_multiples(diagrams, [study.CASES[c].description for c, *_ in sens], ref)
+sens = ("coulomb_t0.054", "coulomb_mu0.991")
+diagrams = study.diagrams(sens, (ST, SS), ref, (p.replace(t_pass=0.054), p.replace(mu0=0.991)))
+plotting.small_multiples(diagrams, study.descriptions(sens), ref)
 columns = ("first chaos", "last chaos", "periodic fraction", "diverged")
 rows = study.summary(diagrams, columns)
-plt.show()
-plotting.caption("22 (sensitivity)", "Figure 22(a) with the passage-time reading t = 0.054 "
-                 f"(mu0 = {mu0:g}) and with mu0 = 0.991.")
+draw.show_with_caption("22 (sensitivity)", "Figure 22(a) with the passage-time reading t = 0.054 "
+                       f"(mu0 = {mu0:g}) and with mu0 = 0.991.")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(", ".join(("case",) + columns))
-for row in rows:
-    print(*row)
+print(summaries.rows_text(rows))
 
 # %% [markdown]
 # ## The paper's claims (Coulomb)
 
 # %%
-claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",), ran=run.values)
-                 if v.id.startswith("C")])
+claims.markdown(summaries.claims_of(claims.evaluate(quick, ("3.3",), run.values), "C"))

@@ -31,11 +31,10 @@ n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
 n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-
 import gearmodel as gm
-from gearmodel.paper import analysis, chapters, claims, figures, study
+from gearmodel.paper import chapters, claims, figures, study, summaries
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 
 run = chapters.check("04_smoothed", globals())
 plotting.use()
@@ -48,14 +47,11 @@ ref = study.omega_ref(quick)
 # ## Figure 31: the friction coefficient in time
 
 # %%
-figures.friction_figure(
-    [(p.replace(kappa=k), f"kappa = {k:g}", {}) for k in (kappa, 500.0, 5e4)]
-    + [(p.replace(friction="coulomb"), "Coulomb", dict(color="k", ls=":", lw=0.7))],
-    ref, ncol=4)
-plt.show()
-plotting.caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, "
-                 f"R_p = 0.06, sigma = 1.6, at w = 200{run.paper_note('mu0', 'kappa', 't_pass')}"
-                 "; larger kappa tends to the Coulomb law.")
+draw.friction_figure(figures.kappa_curves(p, (kappa, 500.0, 5e4)), ref, ncol=4)
+draw.show_with_caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, "
+                       "R_p = 0.06, sigma = 1.6, at w = 200"
+                       f"{run.paper_note('mu0', 'kappa', 't_pass')}"
+                       "; larger kappa tends to the Coulomb law.")
 
 # %% [markdown]
 # ## Figure 32: bifurcation diagram and exponent
@@ -63,34 +59,25 @@ plotting.caption("31", f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p
 # %%
 d = study.diagram("smoothed", S, params=p, omega_ref=ref)
 plotting.diagram_figure(d, ref, "bifurcation diagram, smoothed Coulomb", study.CHAOS_THRESHOLD)
-plt.show()
-plotting.caption("32", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) with the "
-                 f"smoothed Coulomb law (kappa = {kappa:g})"
-                 f"{run.paper_note('mu0', 'kappa', 't_pass')}. Readings: "
-                 + study.readings(p, S))
+draw.show_with_caption("32", "Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) "
+                       f"with the smoothed Coulomb law (kappa = {kappa:g})"
+                       f"{run.paper_note('mu0', 'kappa', 't_pass')}. Readings: "
+                       + study.readings(p, S))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
-print(f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
-      f"diverged {int(d.bif.diverged.sum())}")
-for line in analysis.regime_lines(d, (110, 174, 192, 210, 230, 273)):
-    print(line)
+print(summaries.band_text(d))
+print(summaries.regimes_text(d, (110, 174, 192, 210, 230, 273)))
 
 # %% [markdown]
 # ## Figures 33–38: phase trajectories and Poincaré maps
 
 # %%
-_, ws = figures.PORTRAITS[33]     # the paper's w of figures 33, 34, ...
-for fig_no, wp in enumerate(ws, 33):
-    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100)
-    plotting.phase_and_poincare(tr, sec, f"w = {wp}, smoothed Coulomb")
-    plt.show()
-    display(plotting.caption(fig_no, f"w = {wp}, k_w = 0, smoothed Coulomb model (mu0 = "
-                             f"{mu0:g}, kappa = {kappa:g}"
-                             + ("" if t_pass == 0 else f", passage time t = {t_pass:g}")
-                             + f"{run.paper_note('mu0', 'kappa', 't_pass')}): "
-                             f"{gm.regime(sec)} ({tr.status})."))
+draw.show_portraits(figures.portraits(33, p, ref, S.n_transient), "w = {w}, smoothed Coulomb",
+                    "w = {w}, k_w = 0, smoothed Coulomb model (mu0 = {mu0:g}, kappa = {kappa:g}"
+                    "{passage}{note}): {regime} ({status}).", mu0=mu0, kappa=kappa,
+                    passage=figures.passage(t_pass, "", ", "),
+                    note=run.paper_note("mu0", "kappa", "t_pass"))
 
 # %% [markdown]
 # ## Figure 39: passage time in $[0.0597, 0.0921]$
@@ -103,34 +90,24 @@ p39 = p.replace(t_pass=0.0759)
 d39 = study.diagram("smoothed_t0.0759", ST, params=p39, omega_ref=ref)
 plotting.diagram_figure(d39, ref, "bifurcation diagram, t = 0.0759", study.CHAOS_THRESHOLD,
                         strip=False)
-plt.show()
-plotting.caption("39", "Smoothed Coulomb friction with passage time t = 0.0759. Readings: "
-                 + study.readings(p39, ST, study.step("smoothed_t0.0759", ST, p39)))
+draw.show_with_caption("39", "Smoothed Coulomb friction with passage time t = 0.0759. Readings: "
+                       + study.readings(p39, ST, study.step("smoothed_t0.0759", ST, p39)))
 
 # %% [markdown]
 # ## Sensitivity: passage time in $[0.05, 0.0597]$
 
 # %%
 d5 = study.diagram("smoothed_t0.0549", ST, params=p.replace(t_pass=0.0549), omega_ref=ref)
-fig, ax = plt.subplots(figsize=(7.5, 2.6))
-plotting.bifurcation(ax, d5.bif, ref, size=0.3,
-                     title=study.CASES["smoothed_t0.0549"].description)
-plt.show()
-plotting.caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading t = 0.0549 "
-                 f"(mu0 = {mu0:g}, kappa = {kappa:g}).")
+draw.stacked_bifurcations([d5], study.descriptions(["smoothed_t0.0549"]), ref, 2.6, 0.3)
+draw.show_with_caption("32 (sensitivity)", "Figure 32(a) with the passage-time reading t = 0.0549 "
+                       f"(mu0 = {mu0:g}, kappa = {kappa:g}).")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for name, dd in (("t = 0.0549", d5), ("t = 0.0759", d39)):
-    lo, hi = analysis.chaotic_band(dd.paper_omega, dd.regimes)
-    frac = study.chaotic_fraction(dd)
-    print(f"{name}: chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}, "
-          "lambda > threshold at "
-          f"{100 * frac:.0f}% of the grid")
+print(summaries.chaos_text((("t = 0.0549", d5), ("t = 0.0759", d39))))
 
 # %% [markdown]
 # ## The paper's claims (smoothed Coulomb)
 
 # %%
-claims.markdown([v for v in claims.evaluate(quick, sections=("3.3",), ran=run.values)
-                 if v.id.startswith("S")])
+claims.markdown(summaries.claims_of(claims.evaluate(quick, ("3.3",), run.values), "S"))

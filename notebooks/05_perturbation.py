@@ -32,11 +32,10 @@ n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
 n_points = None        # section points per frequency (None: 64, or 32 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-
 import gearmodel as gm
-from gearmodel.paper import chapters, claims, study
+from gearmodel.paper import chapters, claims, figures, study
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 from gearmodel.paper import perturbation as ps
 
 run = chapters.check("05_perturbation", globals())
@@ -46,26 +45,20 @@ clean = gm.GearParams.paper()
 S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_points,
                    seed=seed)
 ref = study.omega_ref(quick)
+sigmas = (sigma_F_small, sigma_F_large)
 
 # %% [markdown]
 # ## Figures 40–44: phase trajectories and Poincaré maps with perturbation
 
 # %%
-for fig_no, wp in zip(range(40, 45), ps.SECTION_OMEGAS):
-    tr, sec = gm.portrait(p, wp / ref, S.n_transient, 20, 100, seed=seed)
-    _, sec0 = gm.portrait(clean, wp / ref, S.n_transient, 20, 100)
-    plotting.phase_and_poincare(tr, sec, f"w = {wp} with random perturbation",
-                                reference=sec0)
-    plt.show()
-    display(plotting.caption(fig_no, f"w = {wp} with random perturbation (red, seed "
-                             f"{seed}{run.paper_note('seed')}), the unperturbed section "
-                             "(black +). Readings: " + study.readings(p)))
+draw.show_portraits(figures.portraits(40, p, ref, S.n_transient, seed, ps.SECTION_OMEGAS, clean),
+                    "w = {w} with random perturbation", "w = {w} with random perturbation (red, "
+                    "seed {seed}{note}), the unperturbed section (black +). Readings: {readings}",
+                    seed=seed, note=run.paper_note("seed"), readings=study.readings(p))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for row in ps.compare_sections(quick, ref, seed):
-    print(f"w = {row['w_paper']:.0f}: {row['regime']:15s} perturbed points lie "
-          f"{row['shift']:.3f} of the orbit size from the clean section")
+print(ps.sections_text(ps.compare_sections(quick, ref, seed)))
 
 # %% [markdown]
 # ## Figures 45 and 46: power spectra of $x_{10}$ at $\omega = 175$
@@ -79,45 +72,27 @@ sp = ps.spectra(quick, ref, seed)
 plotting.spectrum_figure(sp, ("perturbed", "clean"), ("Figure 45: with perturbation",
                                                      "Figure 46: without perturbation"),
                          figsize=(7.5, 5.0))
-plt.show()
-plotting.caption("45 (top) and Figure 46 (bottom)", "Power spectral density of $x_{10}$ at w = 175 (Hann-windowed "
-                 "periodogram of 256 mesh periods after the transient), with (top) and "
-                 "without (bottom) random perturbation.")
+draw.show_with_caption("45 (top) and Figure 46 (bottom)", "Power spectral density of $x_{10}$ "
+                       "at w = 175 (Hann-windowed periodogram of 256 mesh periods after the "
+                       "transient), with (top) and without (bottom) random perturbation.")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print("peaks without perturbation:", sp["peaks_clean"])
-print("peaks with perturbation:   ", sp["peaks_perturbed"])
-print(f"fluctuation of log10 PSD: {sp['fluct_clean']:.2f} without, "
-      f"{sp['fluct_perturbed']:.2f} with perturbation")
+print(ps.spectra_text(sp))
 
 # %% [markdown]
 # ## Figures 47 and 48: load perturbation $\delta_F^*$
 
 # %%
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 6.0), sharex=True)
-spread = {}
-for ax, case, no in zip(axes, ("sigmaF_0.01", "sigmaF_0.12"), ("47", "48")):
-    pc = study.case_params(case).replace(sigma_F=sigma_F_small if no == "47"
-                                         else sigma_F_large)
-    dd = study.diagram(case, S, lyapunov=False, omega_ref=ref, params=pc)
-    plotting.bifurcation(ax, dd.bif, ref, size=0.2,
-                         title=f"Figure {no}: delta_F* ~ N(0, {pc.sigma_F:g}^2)")
-    ax.set_xlabel("")
-axes[-1].set_xlabel(plotting.OMEGA_LABEL)
-plt.show()
-plotting.caption("47 (top) and Figure 48 (bottom)", "Bifurcation diagrams of $x_{10}$ with all section-3.4 "
-                 f"perturbations and the load perturbation raised (seed {seed})"
-                 f"{run.paper_note('sigma_F_small', 'sigma_F_large')}. Readings: "
-                 + study.readings(study.case_params("sigmaF_0.12").replace(
-                     sigma_F=sigma_F_large), S))
+draw.stacked_bifurcations(ps.noisy_diagrams(S, ref, sigmas), ps.noisy_titles(sigmas), ref, 6.0)
+draw.show_with_caption("47 (top) and Figure 48 (bottom)", "Bifurcation diagrams of $x_{10}$ "
+                       "with all section-3.4 perturbations and the load perturbation raised "
+                       f"(seed {seed}){run.paper_note('sigma_F_small', 'sigma_F_large')}. "
+                       "Readings: " + study.readings(ps.noisy_params(sigmas)[1], S))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for case, sd in (("sigmaF_0.01", sigma_F_small), ("sigmaF_0.12", sigma_F_large)):
-    pc = study.case_params(case).replace(sigma_F=sd)
-    print(f"sigmaF_{sd:g}: noise spread / structure size = "
-          f"{ps.structure(quick, case, pc, seed):.3f}")
+print(ps.structure_text(quick, sigmas, seed))
 
 # %% [markdown]
 # ## The paper's claims for this section

@@ -24,12 +24,10 @@ short_transient = 50      # mesh periods: a plausible "short" transient
 w_demo = 110.0            # paper axis value for the sampling demonstration
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-import numpy as np
-
 import gearmodel as gm
-from gearmodel.paper import chapters, study
+from gearmodel.paper import chapters, study, summaries
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 
 run = chapters.check("06_numerics", globals())
 plotting.use()
@@ -50,37 +48,23 @@ p = gm.GearParams.paper()
 w = w_demo / ref
 exact = gm.poincare(p, w, S.n_transient, 100)
 near = gm.poincare(p.replace(sampling="nearest"), w, S.n_transient, 100)
-fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.0))
-a.plot(exact[:, 8], exact[:, 9], "o", ms=4)
-a.set_title(f"exact sampling: {gm.regime(exact)}")
-b.plot(near[:, 8], near[:, 9], ".", ms=3, color="tab:red")
-b.set_title(f"nearest step of h = 0.05: {gm.regime(near).n_distinct} distinct points")
-for ax in (a, b):
-    ax.set_xlabel(plotting.SYMBOLS[8])
-    ax.set_ylabel(plotting.SYMBOLS[9])
-plt.show()
-plotting.caption("N1", f"The same orbit ({gm.regime(exact)} with exact sampling) at w = "
-                 f"{w_demo:g}{run.paper_note('w_demo')}, sampled exactly at t = kT (left) and "
-                 "at the nearest step of a fixed h = 0.05 (right).")
+draw.sampling_figure(exact, near)
+draw.show_with_caption("N1", f"The same orbit ({gm.regime(exact)} with exact sampling) at w = "
+                       f"{w_demo:g}{run.paper_note('w_demo')}, sampled exactly at t = kT "
+                       "(left) and at the nearest step of a fixed h = 0.05 (right).")
 
 # %%
 dn = study.diagram("nearest", SS, omega_ref=ref)
 de = study.diagram("baseline", SS, omega_ref=ref)
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.6), sharex=True)
-plotting.bifurcation(axes[0], de.bif, ref, size=0.2, title="exact sampling")
-plotting.bifurcation(axes[1], dn.bif, ref, size=0.2,
-                     title="fixed h = 0.05, nearest-step sampling")
-axes[0].set_xlabel("")
-plt.show()
-plotting.caption("N2", "Figure 6(a) computed with exact and with nearest-step sampling.")
+draw.stacked_bifurcations([de, dn], ["exact sampling", "fixed h = 0.05, nearest-step sampling"],
+                          ref)
+draw.show_with_caption("N2", "Figure 6(a) computed with exact and with nearest-step sampling.")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"w = {w_demo:g}: exact {gm.regime(exact)}; nearest-step "
       f"{gm.regime(near).n_distinct} distinct points")
-for name, dd in (("exact", de), ("nearest", dn)):
-    per1 = np.mean([r.label == "period-1" for r in dd.regimes])
-    print(f"{name:8s} period-1 at {100 * per1:.0f}% of the grid")
+print(summaries.period1_text((("exact", de), ("nearest", dn))))
 
 # %% [markdown]
 # ## A short transient
@@ -93,20 +77,14 @@ for name, dd in (("exact", de), ("nearest", dn)):
 # %%
 dt = study.diagram("baseline", SS, lyapunov=False, n_transient=short_transient,
                    omega_ref=ref)
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.6), sharex=True)
-plotting.bifurcation(axes[0], de.bif, ref, size=0.2,
-                     title=f"{SS.n_transient} transient periods")
-plotting.bifurcation(axes[1], dt.bif, ref, size=0.2,
-                     title=f"{short_transient} transient periods")
-axes[0].set_xlabel("")
-plt.show()
-plotting.caption("N3", "Figure 6(a) with a long and with a short transient.")
+draw.stacked_bifurcations([de, dt], [f"{SS.n_transient} transient periods",
+                                     f"{short_transient} transient periods"], ref)
+draw.show_with_caption("N3", "Figure 6(a) with a long and with a short transient.")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-regs = dt.bif.regimes()
-per1 = np.mean([r.label == "period-1" for r in regs])
-print(f"{short_transient} transient periods: period-1 at {100 * per1:.0f}% of the grid")
+print(f"{short_transient} transient periods: period-1 at "
+      f"{100 * summaries.period1_share(dt.bif.regimes()):.0f}% of the grid")
 
 # %% [markdown]
 # ## The literal friction coefficient and divergence
@@ -116,20 +94,14 @@ print(f"{short_transient} transient periods: period-1 at {100 * per1:.0f}% of th
 # non-finite — is counted on every diagram of this book:
 
 # %% tags=["hide-input"]
-rows = []
-for case, s in (("baseline", S), ("kw_0.248", S), ("kw_0.32", S), ("coulomb", S),
-                ("smoothed", S), ("coulomb_mu0.991", SS), ("nearest", SS),
-                ("literal_signs", SS)):
-    dd = study.diagram(case, s, omega_ref=ref)
-    finite = np.isfinite(dd.bif.points)
-    rows.append((case, dd.bif.omega.size, int(dd.bif.diverged.sum()),
-                 f"{np.abs(dd.bif.points[finite]).max():.2f}" if finite.any() else "-"))
+rows = summaries.divergence_rows(study.diagrams(
+    ("baseline", "kw_0.248", "kw_0.32", "coulomb", "smoothed", "coulomb_mu0.991", "nearest",
+     "literal_signs"), (S,) * 5 + (SS,) * 3, omega_ref=ref))
 plotting.table(rows, ("case", "frequencies", "diverged", "max |x_i| at the section"))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for row in rows:
-    print(*row)
+print(summaries.rows_text(rows))
 
 # %% [markdown]
 # A damped system with bounded forcing and piecewise-linear restoring forces stays bounded
@@ -149,9 +121,7 @@ for row in rows:
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for ms in ("corrected", "literal"):
-    rate = gm.contact_growth_rate(study.case_params("baseline").replace(mesh_sign=ms), 1.5)
-    print(f"mesh_sign = {ms!r}: growth rate in contact {rate:+.4f} per unit time")
+print(summaries.growth_text(1.5))
 
 # %% [markdown]
 # The other exception is the literal $\mu_0 = 0.991$ (the table's "diverged" column): the

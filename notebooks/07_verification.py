@@ -26,12 +26,12 @@ w_periodic = 1.2          # w_h*: a period-1 regime in which no dead-zone kink i
 w_chaotic = 2.3           # w_h*: a chaotic regime
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
 import gearmodel as gm
 from gearmodel.paper import chapters, study
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 from gearmodel.paper import verification as ver
 
 run = chapters.check("07_verification", globals())
@@ -48,28 +48,23 @@ ref = study.omega_ref(quick)
 
 # %%
 x_orbit = ver.orbit_point(p, w_periodic)
-rows = [(name, *ver.step_convergence(p, w_periodic, x0))
-        for name, x0 in (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0))]
-plotting.convergence_figure(ver.STEPS, [(name, errs) for name, errs, _ in rows])
-plt.show()
-plotting.caption("V1", f"Step-size convergence of the Poincaré samples at w_h* = {w_periodic}.")
+starts = (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0))
+rows = ver.convergence_rows(p, w_periodic, starts)
+plotting.convergence_figure(ver.STEPS, rows)
+draw.show_with_caption("V1", "Step-size convergence of the Poincaré samples at "
+                       f"w_h* = {w_periodic}.")
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for name, errs, orders in rows:
-    print(f"{name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
-          f"orders {' '.join(f'{o:.1f}' for o in orders)}")
+print(ver.convergence_text(rows))
 
 # %% tags=["hide-input"]
-split_rows = [(name, *ver.split_step_convergence(p, w_periodic, x0))
-              for name, x0 in (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0))]
+split_rows = ver.convergence_rows(p, w_periodic, starts, split=True)
 Markdown(ver.split_text(rows, split_rows))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-for name, errs, orders in split_rows:
-    print(f"split steps, {name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
-          f"orders {' '.join(f'{o:.1f}' for o in orders)}")
+print(ver.convergence_text(split_rows, "split steps, "))
 
 # %% [markdown]
 # ## Cross-check against scipy's DOP853
@@ -97,11 +92,7 @@ stable = ver.lorenz_max_lyapunov(ver.LORENZ_STABLE, 20000, 50000)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"Lorenz, Benettin: lambda_1 = {lam_b:.3f} (published 0.906)")
-print(f"Lorenz, QR: {spec[0]:.3f} {spec[1]:.3f} {spec[2]:.2f}, sum {spec.sum():.3f} "
-      f"(exact -13.667)")
-print(f"linear system: {' '.join(f'{v:.3f}' for v in lin)} (exact -0.500 -1.000 -2.000)")
-print(f"Lorenz rho = 20: lambda_max = {stable:.3f} (<= 0)")
+print(ver.textbook_text(lam_b, spec, lin, stable))
 
 # %% [markdown]
 # ## The gear model's spectrum
@@ -147,14 +138,7 @@ cmp = study.engine_comparison("baseline", study.settings(quick, "sensitivity"))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"{cmp['n']} frequencies, statuses equal: {cmp['status_equal']}; regime labels "
-      f"that differ: {cmp['labels_differ']}")
-print(f"periodic (direct path): {cmp['periodic']}; section points equal within 1e-8 "
-      f"(relative) at {cmp['same']}, largest difference there {cmp['max_point_diff']:.0e}, "
-      f"largest exponent difference {cmp['max_lam_diff']:.0e}")
-for w, per, d, la, lb in cmp["others"]:
-    print(f"  w = {w * ref:.1f}: period-{per}, points differ by {d:.1e}; lambda "
-          f"{la:+.4f} (direct) vs {lb:+.4f} (ensemble)")
+print(ver.engine_text(cmp, ref))
 
 # %% [markdown]
 # The perturbed diagrams (chapter 5) are compared in the same way on the case of figure 48
@@ -173,10 +157,7 @@ cmp_p = study.perturbed_engine_comparison(
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"{cmp_p['n']} frequencies, statuses equal: {cmp_p['status_equal']}; section points "
-      f"equal within 1e-8 (relative) at {cmp_p['same']}")
-print(f"median spread of x10 at the section: {cmp_p['spread'][0]:.4f} (direct) vs "
-      f"{cmp_p['spread'][1]:.4f} (ensemble)")
+print(ver.perturbed_engine_text(cmp_p))
 
 # %% [markdown]
 # ## The exponent against the bifurcation diagram
@@ -191,7 +172,4 @@ counts = ver.exponent_against_diagram(d, study.CHAOS_THRESHOLD)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"periodic frequencies: {counts['periodic']}, of which lambda < 0: "
-      f"{counts['periodic_negative']}")
-print(f"aperiodic frequencies: {counts['aperiodic']}, of which lambda > "
-      f"{study.CHAOS_THRESHOLD:g}: {counts['aperiodic_chaotic']}")
+print(ver.exponent_text(counts, study.CHAOS_THRESHOLD))

@@ -45,23 +45,21 @@ n_transient = None        # transient mesh periods (None: 1000, or 300 with quic
 n_points = None           # section points per point (None: 48, or 24 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
-from gearmodel.paper import chapters, figures, study
+from gearmodel.paper import chapters, study
 from gearmodel.viz import plotting
+from gearmodel.viz import figures as draw
 from gearmodel.paper import maps as map_study
 
 run = chapters.check("09_maps", globals())
 plotting.use()
 resolution = dict(n_omega=n_omega, n_transient=n_transient, n_points=n_points)
 omegas, MS, _ = study.map_settings(quick, **resolution)
-maps = {name: study.regime_map(name, quick, scheduler, **resolution) for name in study.MAPS}
+maps = map_study.regime_maps(quick, scheduler, **resolution)
 ref = study.omega_ref(quick)
-settings_text = (f"{omegas.size} frequencies w_h* = {omegas[0]:g}–{omegas[-1]:g}; "
-                 f"{MS.n_transient} transient periods, {MS.n_points} section points; "
-                 f"exponent over {MS.lyap_periods} periods after {MS.lyap_transient}; "
-                 f"chaos when lambda > {MS.chaos_threshold:g}")
+onsets = map_study.onsets(maps, omegas, ref)
+settings_text = map_study.settings_text(omegas, MS)
 
 # %% [markdown]
 # ## Temperature term $k_w$
@@ -71,12 +69,10 @@ settings_text = (f"{omegas.size} frequencies w_h* = {omegas[0]:g}–{omegas[-1]:
 # ($k_w$ read as an amplitude of the mesh stiffness, note 12 on the model page).
 
 # %%
-_, chaos_kw, div_kw = figures.map_figure(maps["k_w"], study.MAPS["k_w"].label,
-                                         omegas, ref)
-plt.show()
-plotting.caption("M1", f"Regime (a) and maximal exponent (b) over the paper's axis and "
-                 f"k_w; white triangles: the onset of sustained chaos of each row. "
-                 f"{settings_text}. Black: diverged.")
+draw.map_figure(maps["k_w"], study.MAPS["k_w"].label, ref, onsets["k_w"][0])
+draw.show_with_caption("M1", f"Regime (a) and maximal exponent (b) over the paper's axis and "
+                       f"k_w; white triangles: the onset of sustained chaos of each row. "
+                       f"{settings_text}. Black: diverged.")
 
 # %% [markdown]
 # ## Mean friction coefficient $\mu_0$ (Coulomb law)
@@ -86,12 +82,10 @@ plotting.caption("M1", f"Regime (a) and maximal exponent (b) over the paper's ax
 # the diagrams depend on it, from no friction ($\mu_0 = 0$) to four times the default.
 
 # %%
-_, chaos_mu, div_mu = figures.map_figure(maps["mu0"], study.MAPS["mu0"].label,
-                                         omegas, ref)
-plt.show()
-plotting.caption("M2", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
-                 f"Coulomb mean friction coefficient mu0 (friction switching with the "
-                 f"mesh). {settings_text}.")
+draw.map_figure(maps["mu0"], study.MAPS["mu0"].label, ref, onsets["mu0"][0])
+draw.show_with_caption("M2", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
+                       f"Coulomb mean friction coefficient mu0 (friction switching with the "
+                       f"mesh). {settings_text}.")
 
 # %% [markdown]
 # ## Bearing stiffness ratio
@@ -100,11 +94,9 @@ plotting.caption("M2", f"Regime (a) and maximal exponent (b) over the paper's ax
 # This map shows what that unlisted number decides.
 
 # %%
-_, chaos_b, div_b = figures.map_figure(maps["bearing"], study.MAPS["bearing"].label,
-                                       omegas, ref)
-plt.show()
-plotting.caption("M3", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
-                 f"bearing stiffness ratio (all four bearings). {settings_text}.")
+draw.map_figure(maps["bearing"], study.MAPS["bearing"].label, ref, onsets["bearing"][0])
+draw.show_with_caption("M3", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
+                       f"bearing stiffness ratio (all four bearings). {settings_text}.")
 
 # %% [markdown]
 # ## The safe operating limit, row by row
@@ -114,14 +106,13 @@ plotting.caption("M3", f"Regime (a) and maximal exponent (b) over the paper's ax
 # diverged frequency, on the paper's axis.
 
 # %% tags=["hide-input"]
-onsets = {"k_w": (chaos_kw, div_kw), "mu0": (chaos_mu, div_mu),
-          "bearing": (chaos_b, div_b)}
-plotting.table(map_study.table_rows(maps, onsets), ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
-                      "chaotic share of the row"))
+plotting.table(map_study.table_rows(maps, onsets),
+               ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
+                "chaotic share of the row"))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(map_study.summary_text(maps, chaos_kw))
+print(map_study.summary_text(maps, onsets["k_w"][0]))
 
 # %% tags=["hide-input"]
 Markdown("""

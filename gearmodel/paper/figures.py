@@ -1,14 +1,18 @@
-"""The paper's result figures by number (4-48), each recomputed with the book's
-parameters and settings: ``make(n, quick)`` returns the matplotlib figure and its data.
+"""The catalogue of the paper's result figures by number (4-48), each recomputed with the
+book's parameters and settings: ``make(n, quick)`` returns the matplotlib figure and its
+data, and the chapters' portrait series are computed here (:func:`portraits`).
 
 This is what ``gearmodel figure N`` writes; the book's chapters draw the same figures
-(with their sensitivity variants and prose) from the same cases of :mod:`gearmodel.paper.study`.
+(with their sensitivity variants and prose) from the same cases of
+:mod:`gearmodel.paper.study`. The drawing itself is :mod:`gearmodel.viz`'s.
 """
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from .. import api
-from . import analysis
+from ..viz import figures as viz_figures
 from ..viz import plotting
 from . import study
 from . import perturbation as ps
@@ -49,87 +53,93 @@ def numbers():
                   | set(SPECTRA) | set(SCHEMATICS))
 
 
-def friction_figure(curves, omega_ref, title=None, ncol=1):
-    """Returns ``(figure, t, traces)``: friction coefficients mu(t) over three mesh
-    periods at the paper's w = 200 (figures 21 and 31), one line per curve.
+@dataclass(frozen=True)
+class Portrait:
+    """One figure of a chapter's portrait series: its number, the paper's w and w_h*, the
+    phase trajectory, its Poincare section and a section to draw over it (or None)."""
+    number: int
+    w: float
+    w_h: float
+    trajectory: object
+    section: np.ndarray
+    reference: np.ndarray = None
+
+
+def portraits(first, params, omega_ref, n_transient, seed=None, omegas=None,
+              reference=None):
+    """Returns the :class:`Portrait` of each figure of the series that starts at figure
+    ``first``: 20 mesh periods of trajectory and 100 section points after the transient.
 
     Parameters
     ----------
-    curves : sequence of (GearParams, str or None, dict)
-        Per line: the parameters (their friction law), the legend label (None: no
-        label) and keyword arguments of ``Axes.plot`` (e.g. ``dict(lw=0.5)``).
+    first : int
+        A key of :data:`PORTRAITS` (7, 14, 23, 33, 40): the first figure's number.
+    params : GearParams
+        The parameters run.
     omega_ref : float
-        The paper's axis per unit w_h* (:func:`gearmodel.paper.study.omega_ref`).
-    title : str, optional
-        Axes title.
-    ncol : int
-        Columns of the legend (drawn only if some curve has a label).
+        The paper's axis per unit w_h*; each figure is at w_h* = w / omega_ref.
+    n_transient : int
+        Mesh periods discarded first.
+    seed : int, optional
+        Seed of the random perturbations (perturbed ``params``).
+    omegas : sequence of float, optional
+        The paper's w of the figures (default those of :data:`PORTRAITS`).
+    reference : GearParams, optional
+        Parameters whose section (unseeded) each portrait carries as its ``reference``.
 
     Returns
     -------
-    figure : matplotlib.figure.Figure
-    t : ndarray (3001,)
-        Dimensionless time, 0 to three mesh periods.
-    traces : list of ndarray (3001,)
-        mu(t) of each curve, in order.
+    list of Portrait
+        Numbered ``first``, ``first + 1``, ...
     """
-    import matplotlib.pyplot as plt
-    w = 200 / omega_ref
-    T = 2 * np.pi / w
-    t = np.linspace(0, 3 * T, 3001)
-    fig, ax = plt.subplots(figsize=(7.5, 2.8))
-    traces = []
-    for p, label, style in curves:
-        mu = api.friction_trace(p, w, t)
-        traces.append(mu)
-        if label is None:
-            ax.plot(t / T, mu, **style)
-        else:
-            ax.plot(t / T, mu, label=label, **style)
-    ax.set_xlabel("time / mesh period")
-    ax.set_ylabel(r"$\mu(t)$")
-    if title:
-        ax.set_title(title)
-    if any(label is not None for _, label, _ in curves):
-        ax.legend(loc="lower right", ncol=ncol)
-    return fig, t, traces
+    ws = PORTRAITS[first][1] if omegas is None else omegas
+    out = []
+    for number, wp in enumerate(ws, first):
+        tr, sec = api.portrait(params, wp / omega_ref, n_transient, 20, 100, seed=seed)
+        ref = None if reference is None else api.portrait(reference, wp / omega_ref,
+                                                          n_transient, 20, 100)[1]
+        out.append(Portrait(number, wp, wp / omega_ref, tr, sec, ref))
+    return out
 
 
-def map_figure(rmap, label, omegas, omega_ref):
-    """Returns ``(figure, chaos, divergence)``: (a) the regime map over the paper's axis and
-    the map's parameter, (b) its maximal exponent, each row's onset of sustained chaos
-    marked by a triangle (chapter 9).
+def passage(t_pass, synchronous="synchronous with the mesh", prefix=""):
+    """Returns how a caption states the friction's timing: ``synchronous`` when the
+    reversal follows the mesh (``t_pass`` 0), else ``prefix`` + "passage time t = ...".
 
     Parameters
     ----------
-    rmap : gearmodel.services.maps.RegimeMap
-        The map (rows: parameter values, columns: frequencies).
-    label : str
-        The name of the map's parameter (the y-axis label).
-    omegas : ndarray (n,)
-        The map's frequencies w_h* (columns).
-    omega_ref : float
-        The paper's axis per unit w_h*.
+    t_pass : float
+        The passage time of :class:`GearParams` (0: synchronous with the mesh).
+    synchronous : str
+        The text for ``t_pass`` 0.
+    prefix : str
+        Put before the passage time (e.g. ", ").
 
     Returns
     -------
-    figure : matplotlib.figure.Figure
-        Two axes (a), (b) and the colour bar of (b).
-    chaos, divergence : ndarray (m,)
-        Per row, the onset of sustained chaos and the first diverged frequency on the
-        paper's axis (:func:`gearmodel.paper.analysis.map_onsets`; NaN where none).
+    str
     """
-    import matplotlib.pyplot as plt
-    chaos, div = analysis.map_onsets(omegas * omega_ref, rmap)
-    fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4), sharex=True)
-    plotting.regime_map(a, rmap, omega_ref, label, title=f"(a) regime over w and {label}")
-    a.plot(chaos, rmap.values, "w^", ms=4, mec="k", mew=0.5, label="onset of sustained chaos")
-    mesh = plotting.exponent_map(b, rmap, omega_ref, label,
-                                 title="(b) maximal Lyapunov exponent")
-    fig.colorbar(mesh, ax=b, label=r"$\lambda_{max}$")
-    b.plot(chaos, rmap.values, "k^", ms=4, mfc="none", mew=0.7)
-    a.set_xlabel("")
-    return fig, chaos, div
+    return synchronous if t_pass == 0 else f"{prefix}passage time t = {t_pass:g}"
+
+
+def kappa_curves(params, kappas):
+    """Returns the curves of figure 31 for :func:`gearmodel.viz.figures.friction_figure`:
+    the smoothed law of ``params`` at each steepness, then the Coulomb law it tends to
+    (black, dotted).
+
+    Parameters
+    ----------
+    params : GearParams
+        With the smoothed friction law.
+    kappas : sequence of float
+        The steepnesses kappa, each a line labelled "kappa = ...".
+
+    Returns
+    -------
+    list of (GearParams, str, dict)
+    """
+    return [(params.replace(kappa=k), f"kappa = {k:g}", {}) for k in kappas] + [
+        (params.replace(friction="coulomb"), "Coulomb", dict(color="k", ls=":", lw=0.7))]
 
 
 def make(number, quick=False):
@@ -187,7 +197,7 @@ def make(number, quick=False):
                          meta=dict(figure=number, case=case, omega_ref=ref))
     if number in FRICTION:
         p = study.case_params(FRICTION[number])
-        fig, t, (mu,) = friction_figure(
+        fig, t, (mu,) = viz_figures.friction_figure(
             [(p, None, {})], ref,
             title=f"Figure {number}: {p.friction} friction coefficient at w = 200")
         return fig, dict(t=t, mu=mu, meta=dict(figure=number, case=FRICTION[number],

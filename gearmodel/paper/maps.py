@@ -1,12 +1,80 @@
-"""Chapter 9's readings of the regime maps: the per-row table, the counts, the shares above
-the paper's k_w threshold and the verdicts on claim X1 and conclusion (2)."""
+"""Chapter 9's readings of the regime maps: the maps computed, their rows' onsets, the
+settings stated under the figures, the per-row table, the counts, the shares above the
+paper's k_w threshold and the verdicts on claim X1 and conclusion (2)."""
 
 import numpy as np
 
-from . import analysis, claims
+from . import analysis, claims, study
 
 #: conclusion (2) of the paper: from this k_w on the system is "always" chaotic
 KW_THRESHOLD = 0.32
+
+
+def regime_maps(quick=False, scheduler=None, n_omega=None, n_transient=None,
+                n_points=None):
+    """Returns every map of :data:`gearmodel.paper.study.MAPS`, computed or loaded by
+    :func:`gearmodel.paper.study.regime_map` at the same resolution.
+
+    Parameters
+    ----------
+    quick : bool
+        The reduced resolution of :func:`gearmodel.paper.study.map_settings`.
+    scheduler : str or None
+        As for :func:`gearmodel.paper.study.regime_map`.
+    n_omega, n_transient, n_points : int or None
+        As for :func:`gearmodel.paper.study.map_settings`.
+
+    Returns
+    -------
+    dict of str to gearmodel.services.maps.RegimeMap
+        In the order of :data:`gearmodel.paper.study.MAPS`.
+    """
+    return {name: study.regime_map(name, quick, scheduler, n_omega=n_omega,
+                                   n_transient=n_transient, n_points=n_points)
+            for name in study.MAPS}
+
+
+def onsets(maps, omegas, omega_ref):
+    """Returns, per map, its rows' onsets of sustained chaos and first divergences on the
+    paper's axis (:func:`gearmodel.paper.analysis.map_onsets`).
+
+    Parameters
+    ----------
+    maps : dict of str to gearmodel.services.maps.RegimeMap
+        The maps by name.
+    omegas : ndarray (n,)
+        The maps' frequencies w_h* (columns).
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    dict of str to (ndarray (m,), ndarray (m,))
+        ``{name: (chaos, divergence)}``, NaN where a row has none.
+    """
+    return {name: analysis.map_onsets(omegas * omega_ref, m) for name, m in maps.items()}
+
+
+def settings_text(omegas, s):
+    """Returns the sentence on the maps' resolution that the figures' captions end with.
+
+    Parameters
+    ----------
+    omegas : ndarray (n,)
+        The maps' frequencies w_h*.
+    s : gearmodel.services.maps.MapSettings
+        The maps' sweep settings.
+
+    Returns
+    -------
+    str
+        E.g. "36 frequencies w_h* = 1–3.1; 300 transient periods, 24 section points;
+        exponent over 200 periods after 100; chaos when lambda > 0.002".
+    """
+    return (f"{omegas.size} frequencies w_h* = {omegas[0]:g}–{omegas[-1]:g}; "
+            f"{s.n_transient} transient periods, {s.n_points} section points; "
+            f"exponent over {s.lyap_periods} periods after {s.lyap_transient}; "
+            f"chaos when lambda > {s.chaos_threshold:g}")
 
 
 def table_rows(maps, onsets):
@@ -19,7 +87,7 @@ def table_rows(maps, onsets):
         The chapter's maps by name, in the table's order.
     onsets : dict of str to (ndarray (m,), ndarray (m,))
         Per map, the rows' onsets of sustained chaos and first divergences on the paper's
-        axis (as :func:`gearmodel.paper.figures.map_figure` returns them; NaN: none).
+        axis (as :func:`onsets` returns them; NaN: none).
 
     Returns
     -------

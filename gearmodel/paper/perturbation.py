@@ -1,5 +1,6 @@
 """Section 3.4 measurements: perturbed versus clean sections, spectra, and how much of
-the bifurcation structure survives a load perturbation."""
+the bifurcation structure survives a load perturbation; and the lines chapter 5 prints
+of each."""
 
 import numpy as np
 
@@ -10,6 +11,8 @@ from ..dynamics.spectrum import peak_frequencies, power_spectrum
 #: the paper's frequencies of figs 40-44 and 45/46
 SECTION_OMEGAS = (110.0, 200.0, 232.0, 238.0, 285.0)
 SPECTRUM_OMEGA = 175.0
+#: the cases of figures 47 and 48: every section-3.4 perturbation, the load's raised
+NOISY_CASES = ("sigmaF_0.01", "sigmaF_0.12")
 
 
 def _lengths(quick):
@@ -87,6 +90,26 @@ def compare_sections(quick, omega_ref, seed=None):
     return out
 
 
+def sections_text(rows):
+    """Returns the lines chapter 5 prints of :func:`compare_sections`: per frequency, the
+    clean regime and how far the perturbed section points lie from the clean section.
+
+    Parameters
+    ----------
+    rows : sequence of dict
+        As returned by :func:`compare_sections`.
+
+    Returns
+    -------
+    str
+        Newline-separated lines "w = 110: period-1        perturbed points lie 0.012 of
+        the orbit size from the clean section".
+    """
+    return "\n".join(f"w = {row['w_paper']:.0f}: {row['regime']:15s} perturbed points lie "
+                     f"{row['shift']:.3f} of the orbit size from the clean section"
+                     for row in rows)
+
+
 def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
     """Returns (x10 samples at every RK4 step after the transient, sampling rate 1/h).
 
@@ -154,6 +177,103 @@ def spectra(quick, omega_ref, seed=None):
     res["same_peaks"] = bool(np.allclose(res["peaks_clean"], res["peaks_perturbed"],
                                          atol=1.5 * df))
     return res
+
+
+def spectra_text(sp):
+    """Returns the lines chapter 5 prints of :func:`spectra`: the peaks without and with
+    perturbation and the fluctuation of each spectrum.
+
+    Parameters
+    ----------
+    sp : dict
+        As returned by :func:`spectra`.
+
+    Returns
+    -------
+    str
+        Three lines.
+    """
+    return (f"peaks without perturbation: {sp['peaks_clean']}\n"
+            f"peaks with perturbation:    {sp['peaks_perturbed']}\n"
+            f"fluctuation of log10 PSD: {sp['fluct_clean']:.2f} without, "
+            f"{sp['fluct_perturbed']:.2f} with perturbation")
+
+
+def noisy_params(sigmas):
+    """Returns the parameters of figures 47 and 48: each case of :data:`NOISY_CASES` with
+    the standard deviation of its load perturbation replaced.
+
+    Parameters
+    ----------
+    sigmas : sequence of float
+        The standard deviations of delta_F*, one per case.
+
+    Returns
+    -------
+    list of GearParams
+    """
+    return [study.case_params(c).replace(sigma_F=sd) for c, sd in zip(NOISY_CASES, sigmas)]
+
+
+def noisy_diagrams(s, omega_ref, sigmas):
+    """Returns the bifurcation diagrams of figures 47 and 48 (no exponent; cached).
+
+    Parameters
+    ----------
+    s : Settings
+        Frequency grid, sweep lengths and seed.
+    omega_ref : float
+        The paper's axis per unit w_h*.
+    sigmas : sequence of float
+        As for :func:`noisy_params`.
+
+    Returns
+    -------
+    list of gearmodel.paper.study.Diagram
+        One per case of :data:`NOISY_CASES`.
+    """
+    return [study.diagram(c, s, lyapunov=False, omega_ref=omega_ref, params=pc)
+            for c, pc in zip(NOISY_CASES, noisy_params(sigmas))]
+
+
+def noisy_titles(sigmas):
+    """Returns the panel titles of figures 47 and 48.
+
+    Parameters
+    ----------
+    sigmas : sequence of float
+        As for :func:`noisy_params`.
+
+    Returns
+    -------
+    list of str
+        "Figure 47: delta_F* ~ N(0, 0.01^2)" and the like.
+    """
+    return [f"Figure {no}: delta_F* ~ N(0, {pc.sigma_F:g}^2)"
+            for no, pc in zip((47, 48), noisy_params(sigmas))]
+
+
+def structure_text(quick, sigmas, seed=None):
+    """Returns the lines chapter 5 prints of :func:`structure`: per case of figures 47
+    and 48, the noise spread over the structure size.
+
+    Parameters
+    ----------
+    quick : bool
+        The book's reduced resolution.
+    sigmas : sequence of float
+        As for :func:`noisy_params`.
+    seed : int, optional
+        Seed of the random perturbations.
+
+    Returns
+    -------
+    str
+        Newline-separated lines "sigmaF_0.01: noise spread / structure size = 0.123".
+    """
+    return "\n".join(f"sigmaF_{sd:g}: noise spread / structure size = "
+                     f"{structure(quick, case, pc, seed):.3f}"
+                     for case, sd, pc in zip(NOISY_CASES, sigmas, noisy_params(sigmas)))
 
 
 def structure(quick, case, params=None, seed=None):

@@ -119,6 +119,48 @@ def diagram(case, s, lyapunov=True, n_transient=None, omega_ref=None, params=Non
     return Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
 
 
+def diagrams(cases, s, omega_ref=None, params=None):
+    """Returns the :class:`Diagram` of each case (cached), as :func:`diagram` computes it.
+
+    Parameters
+    ----------
+    cases : sequence of str
+        Keys of :data:`CASES`.
+    s : Settings or sequence of Settings
+        The settings of every case, or one per case.
+    omega_ref : float, optional
+        As for :func:`diagram`.
+    params : sequence of GearParams, optional
+        One per case, overriding the case's parameters (as for :func:`diagram`).
+
+    Returns
+    -------
+    list of Diagram
+        In the order of ``cases``.
+    """
+    ss = [s] * len(cases) if isinstance(s, Settings) else list(s)
+    ps = [None] * len(cases) if params is None else list(params)
+    if not len(ss) == len(ps) == len(cases):
+        raise ValueError(f"settings and params must have one entry per case "
+                         f"({len(cases)}), got {len(ss)} and {len(ps)}")
+    return [diagram(c, sj, omega_ref=omega_ref, params=pj) for c, sj, pj in zip(cases, ss, ps)]
+
+
+def descriptions(cases):
+    """Returns what each case is (its :attr:`Case.description`), e.g. for panel titles.
+
+    Parameters
+    ----------
+    cases : sequence of str
+        Keys of :data:`CASES`; ValueError naming the known cases otherwise.
+
+    Returns
+    -------
+    list of str
+    """
+    return [lookup(c).description for c in cases]
+
+
 def chaotic_fraction(d):
     """Returns the fraction of a diagram's frequencies whose maximal exponent is above
     :data:`CHAOS_THRESHOLD`, among those where the exponent is finite.

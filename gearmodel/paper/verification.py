@@ -7,7 +7,9 @@ whose known answers the tests assert.
 - Lyapunov exponents of textbook systems (:func:`lorenz_max_lyapunov`,
   :func:`lorenz_spectrum`, :func:`linear_spectrum`) against published and analytic values,
 - the sum of the gear model's exponents against the mean trace (:func:`damping_trace`),
-- the exponent against the bifurcation diagram (:func:`exponent_against_diagram`).
+- the exponent against the bifurcation diagram (:func:`exponent_against_diagram`);
+
+and the lines the chapter prints of each (``*_text``).
 """
 
 import numpy as np
@@ -132,6 +134,50 @@ def split_step_convergence(params, omega, x0, n_periods=20, steps=STEPS,
     ref = samples(h_reference)
     errs = np.array([np.max(np.abs(samples(h) - ref)) for h in steps])
     return errs, np.log2(errs[:-1] / errs[1:])
+
+
+def convergence_rows(params, omega, starts, split=False):
+    """Returns ``[(name, errors, orders), ...]``: the step-size convergence from each of
+    ``starts`` (:func:`step_convergence`, or :func:`split_step_convergence` with ``split``).
+
+    Parameters
+    ----------
+    params : GearParams
+    omega : float
+        Dimensionless mesh frequency w_h*.
+    starts : sequence of (str, array_like (10,))
+        The initial states, each with its name.
+    split : bool
+        Split every RK4 step at the dead-zone kinks.
+
+    Returns
+    -------
+    list of (str, ndarray, ndarray)
+        In the order of ``starts``.
+    """
+    convergence = split_step_convergence if split else step_convergence
+    return [(name, *convergence(params, omega, x0)) for name, x0 in starts]
+
+
+def convergence_text(rows, prefix=""):
+    """Returns the lines the chapter prints of :func:`convergence_rows`: per initial state
+    its errors and observed orders.
+
+    Parameters
+    ----------
+    rows : sequence of (str, ndarray, ndarray)
+        As returned by :func:`convergence_rows`.
+    prefix : str
+        Put before each line (e.g. "split steps, ").
+
+    Returns
+    -------
+    str
+        Newline-separated lines "name (22 characters) errors 1.2e-05 ...  orders 4.0 ...".
+    """
+    return "\n".join(f"{prefix}{name:22s} errors {' '.join(f'{e:.1e}' for e in errs)}  "
+                     f"orders {' '.join(f'{o:.1f}' for o in orders)}"
+                     for name, errs, orders in rows)
 
 
 def split_text(rows, split_rows, steps=STEPS):
@@ -272,6 +318,105 @@ def linear_spectrum(A=LINEAR_A, n_steps=50000):
     """
     return dyn.lyapunov_spectrum(linear_rhs, linear_jac, [1.0, 1.0, 1.0], A.ravel(), 0.01,
                                  0, n_steps)
+
+
+def textbook_text(lam_b, spec, lin, stable):
+    """Returns the lines the chapter prints on the textbook systems, each beside its
+    published or exact value.
+
+    Parameters
+    ----------
+    lam_b : float
+        Lorenz's largest exponent by Benettin's method (:func:`lorenz_max_lyapunov`).
+    spec : ndarray (3,)
+        Lorenz's spectrum by the QR method (:func:`lorenz_spectrum`).
+    lin : ndarray (3,)
+        The linear system's spectrum (:func:`linear_spectrum`).
+    stable : float
+        Lorenz's largest exponent at :data:`LORENZ_STABLE`.
+
+    Returns
+    -------
+    str
+        Four lines.
+    """
+    return (f"Lorenz, Benettin: lambda_1 = {lam_b:.3f} (published 0.906)\n"
+            f"Lorenz, QR: {spec[0]:.3f} {spec[1]:.3f} {spec[2]:.2f}, sum {spec.sum():.3f} "
+            f"(exact -13.667)\n"
+            f"linear system: {' '.join(f'{v:.3f}' for v in lin)} "
+            f"(exact -0.500 -1.000 -2.000)\n"
+            f"Lorenz rho = 20: lambda_max = {stable:.3f} (<= 0)")
+
+
+def engine_text(cmp, omega_ref):
+    """Returns the lines the chapter prints of
+    :func:`gearmodel.paper.study.engine_comparison`: statuses and labels, the periodic
+    frequencies' agreement, and one line per periodic frequency whose points differ.
+
+    Parameters
+    ----------
+    cmp : dict
+        As returned by :func:`gearmodel.paper.study.engine_comparison`.
+    omega_ref : float
+        The paper's axis per unit w_h* (the frequencies of the last lines).
+
+    Returns
+    -------
+    str
+        Newline-separated lines.
+    """
+    lines = [f"{cmp['n']} frequencies, statuses equal: {cmp['status_equal']}; regime "
+             f"labels that differ: {cmp['labels_differ']}",
+             f"periodic (direct path): {cmp['periodic']}; section points equal within 1e-8 "
+             f"(relative) at {cmp['same']}, largest difference there "
+             f"{cmp['max_point_diff']:.0e}, largest exponent difference "
+             f"{cmp['max_lam_diff']:.0e}"]
+    lines += [f"  w = {w * omega_ref:.1f}: period-{per}, points differ by {d:.1e}; lambda "
+              f"{la:+.4f} (direct) vs {lb:+.4f} (ensemble)"
+              for w, per, d, la, lb in cmp["others"]]
+    return "\n".join(lines)
+
+
+def perturbed_engine_text(cmp):
+    """Returns the lines the chapter prints of
+    :func:`gearmodel.paper.study.perturbed_engine_comparison`.
+
+    Parameters
+    ----------
+    cmp : dict
+        As returned by :func:`gearmodel.paper.study.perturbed_engine_comparison`.
+
+    Returns
+    -------
+    str
+        Two lines: statuses and equal points, the median spreads of x10.
+    """
+    return (f"{cmp['n']} frequencies, statuses equal: {cmp['status_equal']}; section points "
+            f"equal within 1e-8 (relative) at {cmp['same']}\n"
+            f"median spread of x10 at the section: {cmp['spread'][0]:.4f} (direct) vs "
+            f"{cmp['spread'][1]:.4f} (ensemble)")
+
+
+def exponent_text(counts, threshold):
+    """Returns the lines the chapter prints of :func:`exponent_against_diagram`.
+
+    Parameters
+    ----------
+    counts : dict
+        As returned by :func:`exponent_against_diagram`.
+    threshold : float
+        The chaos threshold of lambda it was counted with.
+
+    Returns
+    -------
+    str
+        Two lines: the periodic frequencies with lambda < 0, the aperiodic ones with
+        lambda above the threshold.
+    """
+    return (f"periodic frequencies: {counts['periodic']}, of which lambda < 0: "
+            f"{counts['periodic_negative']}\n"
+            f"aperiodic frequencies: {counts['aperiodic']}, of which lambda > "
+            f"{threshold:g}: {counts['aperiodic_chaotic']}")
 
 
 def damping_trace(params):

@@ -408,8 +408,9 @@ def convergence_figure(steps, curves):
     ----------
     steps : sequence of float
         The step sizes h_max.
-    curves : sequence of (str, ndarray)
-        Per line: its label and the errors (one per step).
+    curves : sequence of (str, ndarray, ...)
+        Per line: its label and the errors (one per step); further items (e.g. the
+        observed orders) are not drawn.
 
     Returns
     -------
@@ -417,7 +418,7 @@ def convergence_figure(steps, curves):
     """
     hs = np.asarray(steps, dtype=np.float64)
     fig, ax = plt.subplots(figsize=(5.5, 3.4))
-    for name, errs in curves:
+    for name, errs, *_ in curves:
         ax.loglog(hs, errs, "o-", label=name)
     ax.loglog(hs, curves[0][1][0] * (hs / hs[0]) ** 4, "k:", label="slope 4")
     ax.set_xlabel("$h_{max}$")

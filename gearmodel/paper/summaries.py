@@ -1,0 +1,287 @@
+"""What chapters 0-6 print and tabulate from the study's results: the parameter table, the
+regime intervals, the chaotic bands and shares, the divergence table, the growth rate of
+the printed signs and the claims of one friction law. Each returns text or table rows;
+the chapter shows it. Chapters 5, 7 and 9 have theirs beside their computations
+(:mod:`gearmodel.paper.perturbation`, :mod:`gearmodel.paper.verification`,
+:mod:`gearmodel.paper.maps`).
+"""
+
+import numpy as np
+
+from .. import api
+from ..model.params import GearParams
+from . import analysis, study
+
+
+def parameter_rows():
+    """Returns the rows of the model page's parameter table: one per :class:`GearParams`
+    field, its name as code, the default, the range, the meaning and the source.
+
+    Returns
+    -------
+    list of tuple
+        ``("`name`", default, range, meaning, source)``, in field order.
+    """
+    return [(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
+            for r in GearParams.describe()]
+
+
+def rows_text(rows):
+    """Returns the rows of a table as printed lines: each row's cells written with
+    ``str`` and separated by one space (as ``print(*row)`` writes them).
+
+    Parameters
+    ----------
+    rows : sequence of sequence
+        At least one row.
+
+    Returns
+    -------
+    str
+        Newline-separated lines, one per row.
+    """
+    return "\n".join(" ".join(str(c) for c in row) for row in rows)
+
+
+def axis_text(omega_ref, w4, default):
+    """Returns chapter 1's lines on the fitted frequency axis: the scale, the first
+    period-4 orbit it was fitted on and the scale :class:`GearParams` holds by default.
+
+    Parameters
+    ----------
+    omega_ref : float
+        The fitted scale of the paper's axis (:func:`gearmodel.paper.study.omega_ref`).
+    w4 : float
+        The w_h* of the first period-4 orbit of the chapter's diagram (NaN if none).
+    default : float
+        ``GearParams.omega_ref``.
+
+    Returns
+    -------
+    str
+        Three lines.
+    """
+    return (f"omega_ref = {omega_ref:.2f}: the paper's 163.3 <-> w_h* = "
+            f"{163.3 / omega_ref:.3f}\n"
+            f"first period-4 orbit with these parameters at w_h* = "
+            f"{analysis.w_text(w4, '.3f')} (paper axis {analysis.w_text(w4 * omega_ref)})\n"
+            f"default GearParams.omega_ref = {default:.2f}")
+
+
+def segment_rows(d):
+    """Returns the rows of a diagram's regime intervals on the paper's axis: (from w,
+    to w, regime), the frequencies with one decimal (:func:`gearmodel.paper.analysis.segments`).
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+        ``paper_omega`` and ``regimes``.
+
+    Returns
+    -------
+    list of (str, str, str)
+    """
+    return [(f"{lo:.1f}", f"{hi:.1f}", lab)
+            for lo, hi, lab in analysis.segments(d.paper_omega, d.regimes)]
+
+
+def baseline_text(d):
+    """Returns chapter 1's lines on a diagram: its first and last chaotic frequency, the
+    onset of sustained chaos and how many frequencies diverged.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+
+    Returns
+    -------
+    str
+        Three lines, the frequencies on the paper's axis
+        (:data:`gearmodel.paper.analysis.NONE_FOUND` where none).
+    """
+    lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+    onset = analysis.chaos_onset(d.paper_omega, d.regimes)
+    return (f"first and last chaotic frequency: w = {analysis.w_text(lo)}, "
+            f"{analysis.w_text(hi)}\n"
+            f"onset of sustained chaos: w = {analysis.w_text(onset)}\n"
+            f"diverged frequencies: {int(d.bif.diverged.sum())} of {d.bif.omega.size}")
+
+
+def band_text(d):
+    """Returns "chaos from w = ... to ...; diverged n": a diagram's chaotic band on the
+    paper's axis and its number of diverged frequencies.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+
+    Returns
+    -------
+    str
+    """
+    lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+    return (f"chaos from w = {analysis.w_text(lo)} to {analysis.w_text(hi)}; "
+            f"diverged {int(d.bif.diverged.sum())}")
+
+
+def regimes_text(d, paper_omegas):
+    """Returns the lines of :func:`gearmodel.paper.analysis.regime_lines`: a diagram's
+    regime and exponent at each of the paper's frequencies.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+    paper_omegas : sequence of float
+        Frequencies on the paper's axis.
+
+    Returns
+    -------
+    str
+        Newline-separated lines.
+    """
+    return "\n".join(analysis.regime_lines(d, paper_omegas))
+
+
+def amplitude_text(named):
+    """Returns chapter 2's line per diagram: the largest |x10| at the section, the
+    chaotic band, the chaotic fraction (:func:`gearmodel.paper.study.chaotic_fraction`)
+    and the diverged frequencies.
+
+    Parameters
+    ----------
+    named : sequence of (str, gearmodel.paper.study.Diagram)
+        Each diagram with its name (written in 10 characters).
+
+    Returns
+    -------
+    str
+        Newline-separated lines.
+    """
+    lines = []
+    for name, d in named:
+        lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+        amp = np.nanmax(np.abs(d.bif.points[:, :, 9]))
+        frac = study.chaotic_fraction(d)
+        lines.append(f"{name:10s} max|x10| = {amp:.3f}  chaos from w = "
+                     f"{analysis.w_text(lo)} to {analysis.w_text(hi)}  "
+                     f"lambda > threshold at {100 * frac:.0f}% of the grid; "
+                     f"diverged {int(d.bif.diverged.sum())}")
+    return "\n".join(lines)
+
+
+def chaos_text(named):
+    """Returns chapter 4's line per diagram: its chaotic band and chaotic fraction.
+
+    Parameters
+    ----------
+    named : sequence of (str, gearmodel.paper.study.Diagram)
+        Each diagram with its name.
+
+    Returns
+    -------
+    str
+        Newline-separated lines "name: chaos from w = ... to ..., lambda > threshold at
+        n% of the grid".
+    """
+    lines = []
+    for name, d in named:
+        lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+        frac = study.chaotic_fraction(d)
+        lines.append(f"{name}: chaos from w = {analysis.w_text(lo)} to "
+                     f"{analysis.w_text(hi)}, lambda > threshold at {100 * frac:.0f}% of "
+                     "the grid")
+    return "\n".join(lines)
+
+
+def period1_share(regimes):
+    """Returns the fraction of ``regimes`` labelled period-1.
+
+    Parameters
+    ----------
+    regimes : sequence of gearmodel.dynamics.Regime
+        At least one.
+
+    Returns
+    -------
+    float
+        In [0, 1].
+    """
+    return np.mean([r.label == "period-1" for r in regimes])
+
+
+def period1_text(named):
+    """Returns chapter 6's line per diagram: the share of its grid on a period-1 orbit.
+
+    Parameters
+    ----------
+    named : sequence of (str, gearmodel.paper.study.Diagram)
+        Each diagram with its name (written in 8 characters).
+
+    Returns
+    -------
+    str
+        Newline-separated lines "name     period-1 at n% of the grid".
+    """
+    return "\n".join(f"{name:8s} period-1 at {100 * period1_share(d.regimes):.0f}% of the grid"
+                     for name, d in named)
+
+
+def divergence_rows(diagrams):
+    """Returns chapter 6's divergence table: per diagram its case, its number of
+    frequencies, how many diverged, and the largest |x_i| at the section.
+
+    Parameters
+    ----------
+    diagrams : sequence of gearmodel.paper.study.Diagram
+
+    Returns
+    -------
+    list of (str, int, int, str)
+        The largest |x_i| with two decimals, "-" when no section point is finite.
+    """
+    rows = []
+    for d in diagrams:
+        finite = np.isfinite(d.bif.points)
+        rows.append((d.case, d.bif.omega.size, int(d.bif.diverged.sum()),
+                     f"{np.abs(d.bif.points[finite]).max():.2f}" if finite.any() else "-"))
+    return rows
+
+
+def growth_text(omega=1.5):
+    """Returns chapter 6's lines on the mesh sign: the growth rate in contact
+    (:func:`gearmodel.api.contact_growth_rate`) of the baseline with the corrected and
+    with the printed (literal) sign.
+
+    Parameters
+    ----------
+    omega : float
+        Dimensionless mesh frequency w_h*.
+
+    Returns
+    -------
+    str
+        Two lines "mesh_sign = '...': growth rate in contact +0.0000 per unit time".
+    """
+    lines = []
+    for ms in ("corrected", "literal"):
+        rate = api.contact_growth_rate(study.case_params("baseline").replace(mesh_sign=ms),
+                                       omega)
+        lines.append(f"mesh_sign = {ms!r}: growth rate in contact {rate:+.4f} per unit time")
+    return "\n".join(lines)
+
+
+def claims_of(verdicts, prefix):
+    """Returns the verdicts whose claim id starts with ``prefix`` (the claims of one
+    friction law in section 3.3: "C" Coulomb, "S" smoothed).
+
+    Parameters
+    ----------
+    verdicts : sequence of gearmodel.paper.claims.Verdict
+    prefix : str
+
+    Returns
+    -------
+    list of gearmodel.paper.claims.Verdict
+        In their order.
+    """
+    return [v for v in verdicts if v.id.startswith(prefix)]
