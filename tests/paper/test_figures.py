@@ -1,5 +1,6 @@
 """figures.make: the paper's figures by number, in quick mode (results from the cache in
-$GEARMODEL_CACHE where present), with the expected panels and data shapes."""
+$GEARMODEL_CACHE where present), with the expected panels and data shapes; the portrait
+series of the chapters; and the drawings of gearmodel.viz.figures on synthetic input."""
 
 import matplotlib
 import numpy as np
@@ -10,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from gearmodel.paper import figures, study  # noqa: E402
+from gearmodel.viz import figures as draw  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -61,7 +63,7 @@ def test_friction_figures_trace_three_mesh_periods_at_w_200(number, law):
 
 def test_friction_figure_draws_one_labelled_line_per_curve():
     p = study.case_params("coulomb")
-    fig, t, traces = figures.friction_figure(
+    fig, t, traces = draw.friction_figure(
         [(p, "a", {}), (p.replace(t_pass=0.054), "b", dict(lw=0.5))], 100.0, ncol=2)
     ax = fig.axes[0]
     assert [ln.get_label() for ln in ax.lines] == ["a", "b"]
@@ -116,8 +118,10 @@ def test_map_figure_marks_the_onset_of_sustained_chaos_of_each_row():
     # row 0: chaotic from column 10 on; row 1: never chaotic
     code = [[p1] * 10 + [ch] * 11, [p1] * 21]
     lam = np.where(np.array(code) == ch, 0.1, -0.1)
-    fig, chaos, div = figures.map_figure(_map([0.0, 0.4], omega, code, lam), "k_w", omega,
-                                         100.0)
+    from gearmodel.paper import maps
+    m = _map([0.0, 0.4], omega, code, lam)
+    chaos, div = maps.onsets({"k_w": m}, omega, 100.0)["k_w"]
+    fig = draw.map_figure(m, "k_w", 100.0, chaos)
     a, b = fig.axes[:2]
     assert a.get_title() == "(a) regime over w and k_w"
     assert b.get_title() == "(b) maximal Lyapunov exponent"
@@ -147,3 +151,92 @@ def test_regimes_at_reads_the_nearest_grid_frequency():
         (104, "period-1", -0.01), (196, "chaotic", 0.05), (206, "chaotic", 0.05)]
     assert analysis.regime_lines(d, (104,)) == [
         f"w = 104: {'period-1':15s} lambda = -0.0100"]
+
+
+# the portrait series and the drawings of given results ----------------------------------
+def test_portraits_number_each_figure_and_carry_the_reference(monkeypatch):
+    from types import SimpleNamespace
+    seen = []
+
+    def fake(p, w, ntr, nper, npts, seed=None):
+        seen.append((p.friction, round(w, 12), ntr, nper, npts, seed))
+        return SimpleNamespace(status="ok"), np.full((2, 10), w)
+
+    monkeypatch.setattr(figures.api, "portrait", fake)
+    clean, rough = study.case_params("baseline"), study.case_params("coulomb")
+    got = figures.portraits(40, rough, 100.0, 30, seed=5, omegas=(110.0, 200.0),
+                            reference=clean)
+    assert [(pt.number, pt.w, pt.w_h) for pt in got] == [(40, 110.0, 1.1), (41, 200.0, 2.0)]
+    assert got[1].reference[0, 0] == 2.0 and got[1].trajectory.status == "ok"
+    assert seen == [("coulomb", 1.1, 30, 20, 100, 5), ("none", 1.1, 30, 20, 100, None),
+                    ("coulomb", 2.0, 30, 20, 100, 5), ("none", 2.0, 30, 20, 100, None)]
+    seen.clear()
+    assert [pt.number for pt in figures.portraits(7, clean, 100.0, 30)] == list(range(7, 13))
+    assert [s[1] for s in seen] == [1.1, 1.7, 2.0, 2.32, 2.43, 2.65]
+
+
+def test_passage_and_kappa_curves():
+    assert figures.passage(0.0) == "synchronous with the mesh"
+    assert figures.passage(0.054) == "passage time t = 0.054"
+    assert figures.passage(0.0, "", ", ") == ""
+    assert figures.passage(0.0759, "", ", ") == ", passage time t = 0.0759"
+    p = study.case_params("smoothed")
+    curves = figures.kappa_curves(p, (50.0, 5e4))
+    assert [(c[0].kappa, c[0].friction, c[1]) for c in curves] == [
+        (50.0, "smoothed", "kappa = 50"), (5e4, "smoothed", "kappa = 50000"),
+        (50.0, "coulomb", "Coulomb")]
+    assert curves[-1][2] == dict(color="k", ls=":", lw=0.7)
+
+
+def test_show_portraits_fills_title_and_caption(monkeypatch):
+    from types import SimpleNamespace
+
+    from gearmodel.dynamics import Regime
+    shown, titles = [], []
+    monkeypatch.setattr(draw.plt, "show", lambda: shown.append("figure"))
+    monkeypatch.setattr("IPython.display.display", lambda x: shown.append(x.data))
+    monkeypatch.setattr(draw.plotting, "phase_and_poincare",
+                        lambda tr, sec, title, reference=None: titles.append(title))
+    monkeypatch.setattr(draw.api, "regime", lambda sec: Regime("period-1", 1, 1))
+    pt = figures.Portrait(7, 110, 1.1, SimpleNamespace(status="ok"), np.zeros((2, 10)))
+    draw.show_portraits([pt], "w = {w} (w_h* = {w_h:.3f})",
+                        "w = {w}, k_w = {k_w:g}: {regime} ({status}).", k_w=0.25)
+    assert titles == ["w = 110 (w_h* = 1.100)"]
+    assert shown == ["figure", "**Figure 7.** w = 110, k_w = 0.25: period-1 (ok)."]
+
+
+def test_show_with_caption_shows_first(monkeypatch):
+    shown = []
+    monkeypatch.setattr(draw.plt, "show", lambda: shown.append("figure"))
+    cap = draw.show_with_caption("N1", "text")
+    assert shown == ["figure"] and cap.data == "**Figure N1.** text"
+
+
+def test_stacked_bifurcations_label_only_the_last_axis():
+    from types import SimpleNamespace
+    bif = SimpleNamespace(omega=np.linspace(1.0, 2.0, 5), points=np.zeros((5, 3, 10)),
+                          diverged=np.zeros(5, bool))
+    d = SimpleNamespace(bif=bif)
+    fig = draw.stacked_bifurcations([d, d], ["a", "b"], 100.0, height=6.0)
+    a, b = [ax for ax in fig.axes if ax.get_title()]
+    assert (a.get_title(), b.get_title()) == ("a", "b")
+    assert a.get_xlabel() == "" and b.get_xlabel().startswith("paper axis")
+    assert tuple(fig.get_size_inches()) == (7.5, 6.0)
+    (one,) = [ax for ax in draw.stacked_bifurcations([d], ["c"], 100.0).axes
+              if ax.get_title()]
+    assert one.get_xlabel().startswith("paper axis")
+
+
+def test_sampling_figure_titles_say_the_regime_and_the_points():
+    exact = np.tile(np.arange(10.0), (20, 1))
+    near = exact + np.arange(20.0)[:, None] * 0.1
+    a, b = draw.sampling_figure(exact, near).axes[:2]
+    assert a.get_title() == "exact sampling: period-1"
+    assert b.get_title() == "nearest step of h = 0.05: 20 distinct points"
+
+
+def test_convergence_figure_takes_rows_with_their_orders():
+    from gearmodel.viz import plotting
+    hs = (0.05, 0.025)
+    fig = plotting.convergence_figure(hs, [("a", np.array([1e-4, 1e-5]), np.array([3.3]))])
+    assert [ln.get_label() for ln in fig.axes[0].lines] == ["a", "slope 4"]

@@ -1,0 +1,208 @@
+"""What the chapters print, on known answers: synthetic diagrams and results (nothing here
+integrates), each text written out in full."""
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from gearmodel.dynamics import Regime
+from gearmodel.model.params import GearParams
+from gearmodel.paper import maps, study, summaries
+from gearmodel.paper import perturbation as ps
+from gearmodel.paper import verification as ver
+
+P1, P4 = Regime("period-1", 1, 1), Regime("period-n", 4, 4)
+CH, DV = Regime("chaotic", 0, 64), Regime("diverged", 0, 0)
+
+
+def _diagram(regimes, lam, case="made-up", amplitude=0.5):
+    """Six frequencies w_h* 1.0-1.5 on the paper's axis 100-150; x10 = +-amplitude at the
+    section, NaN where the regime is diverged."""
+    omega = np.linspace(1.0, 1.5, len(regimes))
+    bad = np.array([r.label == "diverged" for r in regimes])
+    points = np.zeros((len(regimes), 2, 10))
+    points[:, 0, 9], points[:, 1, 9] = amplitude, -amplitude
+    points[bad] = np.nan
+    bif = SimpleNamespace(omega=omega, diverged=bad, points=points,
+                          regimes=lambda: list(regimes))
+    return study.Diagram(case, bif, SimpleNamespace(lam=np.asarray(lam, float)),
+                         list(regimes), 100.0)
+
+
+D = _diagram([P1, P1, CH, P4, CH, DV], [-0.01, -0.01, 0.05, -0.02, 0.03, np.nan])
+QUIET = _diagram([P1] * 6, [-0.01] * 6, case="quiet", amplitude=2.0)
+
+
+def test_parameter_rows_are_the_fields_with_their_names_as_code():
+    rows = summaries.parameter_rows()
+    assert len(rows) == len(GearParams.describe())
+    r = next(row for row in rows if row[0] == "`k_w`")
+    assert r[1] == 0.0 and len(r) == 5
+
+
+def test_rows_text_writes_cells_as_print_does():
+    assert summaries.rows_text([("a", 1, "x y"), ("b", 2.5, None)]) == "a 1 x y\nb 2.5 None"
+
+
+def test_axis_text():
+    assert summaries.axis_text(98.7654, 1.6543, 97.5) == (
+        "omega_ref = 98.77: the paper's 163.3 <-> w_h* = 1.653\n"
+        "first period-4 orbit with these parameters at w_h* = 1.654 (paper axis 163.4)\n"
+        "default GearParams.omega_ref = 97.50")
+    assert "w_h* = none in the range (paper axis none in the range)" in \
+        summaries.axis_text(98.0, float("nan"), 97.5)
+
+
+def test_segments_baseline_band_and_regimes():
+    assert summaries.segment_rows(D) == [("100.0", "110.0", "period-1"),
+                                         ("120.0", "120.0", "chaotic"),
+                                         ("130.0", "130.0", "period-4"),
+                                         ("140.0", "140.0", "chaotic"),
+                                         ("150.0", "150.0", "diverged")]
+    assert summaries.baseline_text(D) == (
+        "first and last chaotic frequency: w = 120.0, 140.0\n"
+        "onset of sustained chaos: w = none in the range\n"
+        "diverged frequencies: 1 of 6")
+    assert summaries.band_text(D) == "chaos from w = 120.0 to 140.0; diverged 1"
+    assert summaries.band_text(QUIET) == \
+        "chaos from w = none in the range to none in the range; diverged 0"
+    assert summaries.regimes_text(D, (101, 139)) == (
+        "w = 101: period-1        lambda = -0.0100\n"
+        "w = 139: chaotic         lambda = +0.0300")
+
+
+def test_amplitude_and_chaos_texts():
+    assert summaries.amplitude_text([("k_w = 0", D), ("k_w = 0.3", QUIET)]) == (
+        "k_w = 0    max|x10| = 0.500  chaos from w = 120.0 to 140.0  lambda > threshold "
+        "at 40% of the grid; diverged 1\n"
+        "k_w = 0.3  max|x10| = 2.000  chaos from w = none in the range to none in the "
+        "range  lambda > threshold at 0% of the grid; diverged 0")
+    assert summaries.chaos_text([("t = 0.05", D)]) == \
+        "t = 0.05: chaos from w = 120.0 to 140.0, lambda > threshold at 40% of the grid"
+
+
+def test_period1_and_divergence():
+    assert summaries.period1_share([P1, CH, P1, P4]) == 0.5
+    assert summaries.period1_text([("exact", D), ("nearest", QUIET)]) == (
+        "exact    period-1 at 33% of the grid\n"
+        "nearest  period-1 at 100% of the grid")
+    gone = _diagram([DV, DV], [np.nan, np.nan], case="gone")
+    assert summaries.divergence_rows([D, QUIET, gone]) == [
+        ("made-up", 6, 1, "0.50"), ("quiet", 6, 0, "2.00"), ("gone", 2, 2, "-")]
+
+
+def test_growth_text_asks_the_baseline_with_each_sign(monkeypatch):
+    seen = []
+    monkeypatch.setattr(summaries.api, "contact_growth_rate",
+                        lambda p, w: seen.append((p.mesh_sign, w)) or
+                        (-0.0012 if p.mesh_sign == "corrected" else 0.25))
+    assert summaries.growth_text(1.5) == (
+        "mesh_sign = 'corrected': growth rate in contact -0.0012 per unit time\n"
+        "mesh_sign = 'literal': growth rate in contact +0.2500 per unit time")
+    assert seen == [("corrected", 1.5), ("literal", 1.5)]
+
+
+def test_claims_of_one_law():
+    vs = [SimpleNamespace(id=i) for i in ("C1", "S1", "C2", "S3")]
+    assert [v.id for v in summaries.claims_of(vs, "S")] == ["S1", "S3"]
+
+
+def test_diagrams_and_descriptions(monkeypatch):
+    seen = []
+    monkeypatch.setattr(study, "diagram", lambda c, s, omega_ref=None, params=None:
+                        seen.append((c, s.n_omega, omega_ref, params)) or c)
+    p = GearParams.paper()
+    assert study.diagrams(["baseline", "nearest"], study.QUICK, omega_ref=90.0) == \
+        ["baseline", "nearest"]
+    study.diagrams(["baseline", "nearest"], (study.QUICK, study.SENS_QUICK), 90.0, (p, None))
+    assert seen == [("baseline", 106, 90.0, None), ("nearest", 106, 90.0, None),
+                    ("baseline", 106, 90.0, p), ("nearest", 71, 90.0, None)]
+    assert study.descriptions(["bearing_0.8", "ev_0.5"]) == [
+        "bearing stiffness ratio 0.8", "e_v* = 0.5 (= e_v / b_c)"]
+
+
+# chapter 5 -------------------------------------------------------------------------------
+def test_perturbation_texts():
+    rows = [dict(w_paper=110.0, regime="period-1", shift=0.01234),
+            dict(w_paper=285.0, regime="diverged", shift=np.inf)]
+    assert ps.sections_text(rows) == (
+        "w = 110: period-1        perturbed points lie 0.012 of the orbit size from the "
+        "clean section\n"
+        "w = 285: diverged        perturbed points lie inf of the orbit size from the "
+        "clean section")
+    sp = dict(peaks_clean=[0.159, 0.318], peaks_perturbed=[0.159, 1.0], fluct_clean=0.123,
+              fluct_perturbed=0.456)
+    assert ps.spectra_text(sp) == ("peaks without perturbation: [0.159, 0.318]\n"
+                                   "peaks with perturbation:    [0.159, 1.0]\n"
+                                   "fluctuation of log10 PSD: 0.12 without, 0.46 with "
+                                   "perturbation")
+    assert ps.noisy_titles((0.02, 0.1)) == ["Figure 47: delta_F* ~ N(0, 0.02^2)",
+                                            "Figure 48: delta_F* ~ N(0, 0.1^2)"]
+    assert [p.sigma_F for p in ps.noisy_params((0.02, 0.1))] == [0.02, 0.1]
+
+
+def test_structure_text_names_each_case_by_its_sd(monkeypatch):
+    seen = []
+    monkeypatch.setattr(ps, "structure", lambda quick, case, p, seed:
+                        seen.append((case, p.sigma_F, seed)) or 0.1234)
+    assert ps.structure_text(True, (0.02, 0.1), 7) == (
+        "sigmaF_0.02: noise spread / structure size = 0.123\n"
+        "sigmaF_0.1: noise spread / structure size = 0.123")
+    assert seen == [("sigmaF_0.01", 0.02, 7), ("sigmaF_0.12", 0.1, 7)]
+
+
+# chapter 7 -------------------------------------------------------------------------------
+def test_verification_texts():
+    rows = [("on the orbit", np.array([1.2e-5, 8e-7]), np.array([3.9])),
+            ("from the paper's x0", np.array([1e-3, 2.5e-4]), np.array([2.0]))]
+    assert ver.convergence_text(rows, "split steps, ") == (
+        "split steps, on the orbit           errors 1.2e-05 8.0e-07  orders 3.9\n"
+        "split steps, from the paper's x0    errors 1.0e-03 2.5e-04  orders 2.0")
+    assert ver.textbook_text(0.9051, np.array([0.906, 0.0001, -14.57]),
+                             np.array([-0.5, -1.0, -2.0]), -0.0012) == (
+        "Lorenz, Benettin: lambda_1 = 0.905 (published 0.906)\n"
+        "Lorenz, QR: 0.906 0.000 -14.57, sum -13.664 (exact -13.667)\n"
+        "linear system: -0.500 -1.000 -2.000 (exact -0.500 -1.000 -2.000)\n"
+        "Lorenz rho = 20: lambda_max = -0.001 (<= 0)")
+    cmp = dict(n=351, status_equal=True, labels_differ=2, periodic=200, same=198,
+               max_point_diff=1e-12, max_lam_diff=3e-9, others=[(1.5, 4, 1e-6, -0.01, -0.012)])
+    assert ver.engine_text(cmp, 100.0) == (
+        "351 frequencies, statuses equal: True; regime labels that differ: 2\n"
+        "periodic (direct path): 200; section points equal within 1e-8 (relative) at 198, "
+        "largest difference there 1e-12, largest exponent difference 3e-09\n"
+        "  w = 150.0: period-4, points differ by 1.0e-06; lambda -0.0100 (direct) vs "
+        "-0.0120 (ensemble)")
+    assert ver.perturbed_engine_text(dict(n=117, status_equal=False, same=30,
+                                          spread=(0.01234, 0.01299))) == (
+        "117 frequencies, statuses equal: False; section points equal within 1e-8 "
+        "(relative) at 30\n"
+        "median spread of x10 at the section: 0.0123 (direct) vs 0.0130 (ensemble)")
+    assert ver.exponent_text(dict(periodic=7, periodic_negative=6, aperiodic=3,
+                                  aperiodic_chaotic=2), 2e-3) == (
+        "periodic frequencies: 7, of which lambda < 0: 6\n"
+        "aperiodic frequencies: 3, of which lambda > 0.002: 2")
+
+
+def test_convergence_rows_run_each_start(monkeypatch):
+    monkeypatch.setattr(ver, "step_convergence", lambda p, w, x0: ("e", x0))
+    monkeypatch.setattr(ver, "split_step_convergence", lambda p, w, x0: ("s", x0))
+    starts = (("a", 1), ("b", 2))
+    assert ver.convergence_rows(None, 1.2, starts) == [("a", "e", 1), ("b", "e", 2)]
+    assert ver.convergence_rows(None, 1.2, starts, split=True) == [("a", "s", 1),
+                                                                   ("b", "s", 2)]
+
+
+# chapter 9 -------------------------------------------------------------------------------
+def test_map_settings_text_and_onsets():
+    omegas, s, _ = study.map_settings(True)
+    assert maps.settings_text(omegas, s) == (
+        "36 frequencies w_h* = 1–3.1; 300 transient periods, 24 section points; exponent "
+        "over 200 periods after 100; chaos when lambda > 0.002")
+    from gearmodel.dynamics.classify import REGIMES
+    from gearmodel.services.maps import RegimeMap
+    ch, p1 = REGIMES.index("chaotic"), REGIMES.index("period-1")
+    code = np.array([[p1] * 10 + [ch] * 11, [p1] * 21])
+    m = RegimeMap("k_w", np.array([0.0, 0.4]), np.linspace(1.0, 3.0, 21), code,
+                  np.zeros_like(code), np.zeros(code.shape), {}, {})
+    chaos, div = maps.onsets({"k_w": m}, np.linspace(1.0, 3.0, 21), 100.0)["k_w"]
+    assert chaos[0] == 200.0 and np.isnan(chaos[1]) and np.isnan(div).all()
