@@ -166,7 +166,6 @@ def make(number, quick=False):
     ValueError
         If ``number`` is not one of :func:`numbers`.
     """
-    import matplotlib.pyplot as plt
     if number not in numbers():
         raise ValueError(f"figure must be one of {numbers()[0]}-{numbers()[-1]} "
                          f"(1-3 are photographs), got {number!r}")
@@ -189,9 +188,8 @@ def make(number, quick=False):
     if number in NOISY:
         case = NOISY[number]
         d = study.diagram(case, S, lyapunov=False, omega_ref=ref)
-        fig, ax = plt.subplots(figsize=(7.5, 3.4))
-        plotting.bifurcation(ax, d.bif, ref, size=0.2,
-                             title=f"Figure {number}: {study.CASES[case].description}")
+        fig = viz_figures.stacked_bifurcations(
+            [d], [f"Figure {number}: {study.CASES[case].description}"], ref, height=3.4)
         return fig, dict(omega=d.bif.omega, points=d.bif.points,
                          status=np.array(d.bif.status),
                          meta=dict(figure=number, case=case, omega_ref=ref))

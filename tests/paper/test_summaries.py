@@ -141,6 +141,14 @@ def test_perturbation_texts():
     assert [p.sigma_F for p in ps.noisy_params((0.02, 0.1))] == [0.02, 0.1]
 
 
+def test_noisy_diagrams_raise_the_load_perturbation(monkeypatch):
+    seen = []
+    monkeypatch.setattr(study, "diagram", lambda c, s, lyapunov, omega_ref, params:
+                        seen.append((c, lyapunov, omega_ref, params.sigma_F)) or c)
+    assert ps.noisy_diagrams(study.QUICK, 90.0, (0.02, 0.1)) == ["sigmaF_0.01", "sigmaF_0.12"]
+    assert seen == [("sigmaF_0.01", False, 90.0, 0.02), ("sigmaF_0.12", False, 90.0, 0.1)]
+
+
 def test_structure_text_names_each_case_by_its_sd(monkeypatch):
     seen = []
     monkeypatch.setattr(ps, "structure", lambda quick, case, p, seed:
@@ -193,6 +201,16 @@ def test_convergence_rows_run_each_start(monkeypatch):
 
 
 # chapter 9 -------------------------------------------------------------------------------
+def test_regime_maps_computes_every_map_at_one_resolution(monkeypatch):
+    seen = []
+    monkeypatch.setattr(study, "regime_map", lambda name, quick, scheduler, **res:
+                        seen.append((name, quick, scheduler, res)) or name.upper())
+    assert maps.regime_maps(True, "serial", n_omega=11) == {"k_w": "K_W", "mu0": "MU0",
+                                                           "bearing": "BEARING"}
+    res = dict(n_omega=11, n_transient=None, n_points=None)
+    assert seen == [(n, True, "serial", res) for n in ("k_w", "mu0", "bearing")]
+
+
 def test_map_settings_text_and_onsets():
     omegas, s, _ = study.map_settings(True)
     assert maps.settings_text(omegas, s) == (
