@@ -281,3 +281,26 @@ def test_repository_is_explicit_or_named_or_found_above_the_working_directory(
         chapters.repository()
     with pytest.raises(FileNotFoundError, match="root is not a folder"):
         chapters.repository(tmp_path / "missing")
+
+
+def test_toc_files_reads_the_file_entries_in_book_order(tmp_path):
+    toc = tmp_path / "_toc.yml"
+    toc.write_text("format: jb-book\nroot: intro\nparts:\n"
+                   "  - caption: A\n    chapters:\n      - file: 00_a\n      - file: 01_b\n"
+                   "        sections:\n          - file: 01_b_more\n"
+                   "  - caption: B\n    chapters:\n      - file: 02_c\n")
+    assert chapters.toc_files(toc) == ["00_a", "01_b", "01_b_more", "02_c"]
+
+
+def test_every_notebook_is_a_chapter_of_the_toc_and_back():
+    on_disk = sorted(p.stem for p in (chapters.repository() / "notebooks").glob("*.py"))
+    assert sorted(chapters.names()) == on_disk
+    assert len(set(chapters.names())) == len(chapters.names())
+
+
+def test_build_schedule_names_chapters_of_the_book():
+    known = set(chapters.names())
+    assert set(chapters.BUILD_FIRST) <= known
+    assert set(chapters.BUILD_AFTER) | set(chapters.BUILD_AFTER.values()) <= known
+    assert chapters.build_order(["08_scorecard", "00_model", "09_maps", "05_perturbation"]) \
+        == ["05_perturbation", "09_maps", "00_model", "08_scorecard"]
