@@ -99,7 +99,7 @@ def test_a_registration_holds_the_values_judged_at_and_the_search_section():
 
 
 def test_the_search_sections_are_the_registrys():
-    from gearmodel.paper import search
+    from gearmodel.paper import readings as search
     assert search.SECTIONS == {"3.1": ("B1", "B2", "B3", "B4", "B5", "B6", "B7", "B8", "X1"),
                                "3.2": ("K1", "K2", "K3"),
                                "3.3": ("C1", "C2", "C3", "C4", "S1", "S2", "S3")}
