@@ -1,6 +1,6 @@
 """Speed of the periodic-orbit tools of the gear model (gearmodel/orbits/), side by side
 with the brute-force paths they replace or use; prints the measured times and ratios
-(targets of issue 14: the period-1 branch over omega 1.0-3.1 in <= 30 s on 2 cores, a
+(targets: the period-1 branch over omega 1.0-3.1 in <= 30 s on 2 cores, a
 200 x 200 basin picture in <= 60 s). Not a timed test: the machine is shared.
 
     python bench/orbits.py            # everything (~2 min)
