@@ -24,7 +24,8 @@ QUICK ?=
 # chapters executed at once by make book and make nbval (the machine's cores, at most 2)
 JOBS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -ge 2 ] && echo 2 || echo 1)
 # nbval's order: the chapters that cost most first, as make book runs them (BUILD_FIRST in
-# gearmodel.paper.chapters), so that two workers finish together
+# gearmodel.paper.chapters), so that two workers finish together; the root page
+# (book/intro.ipynb, whose findings read the other chapters' results) last
 NB_ORDER = $(shell $(PY) tools/build_book.py --print-order)
 
 .PHONY: venv lint test unit nbval browser book bench search clean clean-cache

@@ -1,5 +1,6 @@
 """Builds the book: notebooks/*.py --jupytext--> .ipynb --papermill--> book/*.ipynb
---jupyter-book--> _build/html.
+--jupyter-book--> _build/html. The root page (notebooks/intro.py, the toc's root) is
+executed too, last: its findings read the other chapters' cached results.
 
     python tools/build_book.py              execute every chapter at full resolution
     python tools/build_book.py --quick      reduced resolution, into _build/quick (book/ untouched)
@@ -51,7 +52,7 @@ def execute(src, out_dir, quick):
 def execute_all(srcs, out_dir, quick, jobs):
     """Executes ``srcs`` (chapters not up to date) ``jobs`` at a time, each in its own
     process (papermill runs its kernel from there), the costly ones first and each after
-    the chapter whose results it reads (:func:`gearmodel.paper.chapters.build_order`,
+    the chapters whose results it reads (:func:`gearmodel.paper.chapters.build_order`,
     :data:`gearmodel.paper.chapters.BUILD_AFTER`); returns {stem: seconds}, printing each
     as it ends.
 
@@ -66,8 +67,8 @@ def execute_all(srcs, out_dir, quick, jobs):
             for src in list(todo):
                 if len(running) >= jobs:
                     break
-                dep = chapters.BUILD_AFTER.get(src.stem)
-                if dep in by_stem and dep not in timings:
+                deps = chapters.BUILD_AFTER.get(src.stem, ())
+                if any(d in by_stem and d not in timings for d in deps):
                     continue
                 todo.remove(src)
                 print(f"executing {src.name} ...", flush=True)
@@ -94,12 +95,14 @@ def main():
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="chapters executed at once (default: 2, or 1 on one core)")
     ap.add_argument("--print-order", action="store_true",
-                    help="print book/*.ipynb in execution order (for make nbval) and exit")
+                    help="print book/*.ipynb of every page, the root page included, in "
+                         "execution order (for make nbval) and exit")
     args = ap.parse_args()
     if args.print_order:
-        stems = [p.stem for p in (ROOT / "book").glob("*.ipynb")
-                 if not p.stem.endswith(".src")]
-        print(" ".join(f"book/{s}.ipynb" for s in chapters.build_order(stems)))
+        # every page the build executes, the root page included, whether or not its
+        # executed notebook is there yet (nbval then says which one is missing)
+        os.environ[chapters.ROOT_VARIABLE] = str(ROOT)
+        print(" ".join(f"book/{s}.ipynb" for s in chapters.build_order(chapters.names())))
         return
     if args.jobs < 1:
         ap.error(f"--jobs must be >= 1, got {args.jobs}")
@@ -132,7 +135,9 @@ def main():
                 print(f"{src.name}: up to date (same source, code and data): not executed",
                       flush=True)
         if args.jobs == 1:
-            for src in stale:
+            # the build's order: the root page last, after the chapters it reads
+            by_stem = {s.stem: s for s in stale}
+            for src in (by_stem[s] for s in chapters.build_order(by_stem)):
                 print(f"executing {src.name} ...", flush=True)
                 timings[src.stem] = execute(src, src_dir, args.quick)
                 DONE.append(src.stem)

@@ -47,10 +47,13 @@ _INT_OR_NONE = ("n_omega", "n_transient", "n_points", "n_grid")
 #: so that two at a time finish together; the others follow in name order
 BUILD_FIRST = ("05_perturbation", "09_maps", "11_readings", "10_scenario", "07_verification",
                "01_baseline", "04_smoothed")
-#: chapter -> the chapter whose cached results it reads: a build runs it after that one,
-#: so that the two do not compute the same results at the same time (chapter 8's columns
-#: read chapter 10's branches and locking scan)
-BUILD_AFTER = {"08_scorecard": "10_scenario"}
+#: chapter -> the chapters whose cached results it reads: a build runs it after those,
+#: so that they do not compute the same results at the same time (chapter 8's columns
+#: read chapter 10's branches and locking scan; the root page's findings read chapter 8's
+#: verdicts and explanations and chapter 11's search)
+BUILD_AFTER = {"08_scorecard": ("10_scenario",), "intro": ("08_scorecard", "11_readings")}
+#: the chapters a build executes last, in this order (the root page reads the others)
+BUILD_LAST = ("intro",)
 
 
 def repository(root=None):
@@ -139,9 +142,53 @@ def toc_files(path):
     return out
 
 
+def toc_root(path):
+    """Returns the ``root`` page of a Jupyter Book table of contents.
+
+    Parameters
+    ----------
+    path : path-like
+        A ``_toc.yml``.
+
+    Returns
+    -------
+    str or None
+        The entry as written (a file name without its suffix); None if there is none.
+    """
+    import yaml
+    root = (yaml.safe_load(Path(path).read_text()) or {}).get("root")
+    return None if root is None else str(root)
+
+
+def _toc():
+    notebooks = repository() / "notebooks"
+    if not notebooks.is_dir():
+        raise ValueError(f"the chapters' sources are not at {notebooks}: chapters are "
+                         "rerun from a clone of the repository (pip install -e .)")
+    return notebooks.parent / "_toc.yml"
+
+
+def root():
+    """Returns the book's root page (the ``root`` of ``_toc.yml``, e.g. "intro"): a
+    notebook executed like a chapter, since its findings are computed.
+
+    Returns
+    -------
+    str or None
+        None if the table of contents names no root.
+
+    Raises
+    ------
+    ValueError
+        If the notebooks folder is missing (an installed, not cloned, package).
+    """
+    return toc_root(_toc())
+
+
 def names():
     """Returns the chapter names (notebook stems, e.g. "02_temperature"), in book order:
-    the ``file:`` entries of the book's ``_toc.yml`` (:func:`toc_files`).
+    the book's root page (:func:`root`), then the ``file:`` entries of the book's
+    ``_toc.yml`` (:func:`toc_files`).
 
     Returns
     -------
@@ -152,11 +199,10 @@ def names():
     ValueError
         If the notebooks folder is missing (an installed, not cloned, package).
     """
-    notebooks = repository() / "notebooks"
-    if not notebooks.is_dir():
-        raise ValueError(f"the chapters' sources are not at {notebooks}: chapters are "
-                         "rerun from a clone of the repository (pip install -e .)")
-    return toc_files(notebooks.parent / "_toc.yml")
+    toc = _toc()
+    first = toc_root(toc)
+    files = toc_files(toc)
+    return ([first] if first is not None and first not in files else []) + files
 
 
 def build_order(stems):
@@ -170,13 +216,15 @@ def build_order(stems):
     Returns
     -------
     list of str
-        Those of :data:`BUILD_FIRST` first, in its order, then the others sorted by name
-        (a chapter of :data:`BUILD_AFTER` additionally waits for its chapter to finish
-        when chapters run at once).
+        Those of :data:`BUILD_FIRST` first, in its order, then the others sorted by name,
+        then those of :data:`BUILD_LAST` in its order (a chapter of :data:`BUILD_AFTER`
+        additionally waits for its chapters to finish when chapters run at once).
     """
     stems = list(stems)
-    return [s for s in BUILD_FIRST if s in stems] + sorted(s for s in stems
-                                                            if s not in BUILD_FIRST)
+    fixed = BUILD_FIRST + BUILD_LAST
+    return ([s for s in BUILD_FIRST if s in stems]
+            + sorted(s for s in stems if s not in fixed)
+            + [s for s in BUILD_LAST if s in stems])
 
 
 def resolve(name):
@@ -185,7 +233,7 @@ def resolve(name):
     Parameters
     ----------
     name : str
-        "02", "2", "02_temperature" or "temperature".
+        "02", "2", "02_temperature" or "temperature"; the root page by its name ("intro").
 
     Returns
     -------
@@ -197,7 +245,8 @@ def resolve(name):
     text = Path(text).name
     for stem in known:
         num, _, word = stem.partition("_")
-        if text in (stem, word) or (text.isdigit() and int(text) == int(num)):
+        if text == stem or (word and text == word) or \
+                (text.isdigit() and num.isdigit() and int(text) == int(num)):
             return stem
     raise ValueError(f"unknown chapter {name!r}; known: {', '.join(known)} "
                      "(a number such as 02, or a name such as temperature)")

@@ -65,7 +65,10 @@ def unbracketed(text):
             depth -= 1
         elif depth == 0:
             out.append(ch)
-    return " ".join("".join(out).split()).replace(" ,", ",")
+    text = " ".join("".join(out).split())
+    for mark in ",;:.":
+        text = text.replace(" " + mark, mark)
+    return text
 
 
 def _lower(text):
