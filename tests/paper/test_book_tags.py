@@ -62,8 +62,17 @@ def test_config_leaves_thebe_out_and_wraps_long_lines():
 
 
 def test_intro_shows_the_picture_the_scorecard_chapter_writes():
-    intro = (ROOT / "book" / "intro.md").read_text()
+    intro = (ROOT / "notebooks" / "intro.py").read_text()
     name = re.search(r"```\{image\} (\S+)", intro).group(1)
     assert f'savefig("{name}")' in (ROOT / "notebooks" / "08_scorecard.py").read_text()
     # committed with the executed book, so that a build without execution finds it
     assert (ROOT / "book" / name).is_file()
+
+
+def test_intro_glues_and_shows_its_findings():
+    cells = jupytext.read(ROOT / "notebooks" / "intro.py").cells
+    code = "\n".join(c.source for c in cells if c.cell_type == "code")
+    text = "\n".join(c.source for c in cells if c.cell_type == "markdown")
+    assert 'glue.text("findings", findings.summary(' in code
+    assert "```{glue:md} findings\n:format: myst\n```" in text
+    assert "{doc}`09_maps`" in text and "{doc}`11_readings`" in text

@@ -19,7 +19,7 @@ def test_resolve_accepts_number_stem_and_word(name):
 
 
 def test_resolve_unknown_names_the_chapters():
-    with pytest.raises(ValueError, match="unknown chapter 'xx'; known: 00_model, "):
+    with pytest.raises(ValueError, match="unknown chapter 'xx'; known: intro, 00_model, "):
         chapters.resolve("xx")
 
 
@@ -292,15 +292,40 @@ def test_toc_files_reads_the_file_entries_in_book_order(tmp_path):
     assert chapters.toc_files(toc) == ["00_a", "01_b", "01_b_more", "02_c"]
 
 
+def test_toc_root_reads_the_root_page(tmp_path):
+    toc = tmp_path / "_toc.yml"
+    toc.write_text("format: jb-book\nroot: intro\nchapters:\n  - file: 00_a\n")
+    assert chapters.toc_root(toc) == "intro"
+    toc.write_text("format: jb-book\nchapters:\n  - file: 00_a\n")
+    assert chapters.toc_root(toc) is None
+
+
 def test_every_notebook_is_a_chapter_of_the_toc_and_back():
     on_disk = sorted(p.stem for p in (chapters.repository() / "notebooks").glob("*.py"))
     assert sorted(chapters.names()) == on_disk
     assert len(set(chapters.names())) == len(chapters.names())
+    # the root page is a notebook executed like the chapters, first in book order
+    assert chapters.root() == "intro" == chapters.names()[0]
+
+
+def test_the_root_page_resolves_and_checks_like_a_chapter():
+    assert chapters.resolve("intro") == "intro"
+    assert chapters.resolve("notebooks/intro.py") == "intro"
+    assert list(chapters.parameters("intro")) == ["quick"]
+    assert chapters.check("intro", {"quick": True}).values == {"quick": True}
+    with pytest.raises(chapters.ParameterError, match="unknown parameter 'k_w'"):
+        chapters.check("intro", {"k_w": 0.3})
 
 
 def test_build_schedule_names_chapters_of_the_book():
     known = set(chapters.names())
-    assert set(chapters.BUILD_FIRST) <= known
-    assert set(chapters.BUILD_AFTER) | set(chapters.BUILD_AFTER.values()) <= known
+    assert set(chapters.BUILD_FIRST) | set(chapters.BUILD_LAST) <= known
+    after = {d for deps in chapters.BUILD_AFTER.values() for d in deps}
+    assert set(chapters.BUILD_AFTER) | after <= known
     assert chapters.build_order(["08_scorecard", "00_model", "09_maps", "05_perturbation"]) \
         == ["05_perturbation", "09_maps", "00_model", "08_scorecard"]
+    # the root page reads the scorecard's and the search's results: it comes last
+    assert chapters.build_order(["intro", "11_readings", "08_scorecard", "00_model"]) \
+        == ["11_readings", "00_model", "08_scorecard", "intro"]
+    assert {"08_scorecard", "11_readings"} <= set(chapters.BUILD_AFTER["intro"])
+    assert chapters.build_order(chapters.names())[-1] == chapters.root()
