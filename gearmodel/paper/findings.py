@@ -9,6 +9,8 @@ Everything is read from the scorecard's facts: the verdicts
 sentence is written only when its fact holds.
 """
 
+import re
+
 from .claims.rules import N, Q, R, U
 
 #: the paper's sections, in its order: (title, the chapters that judge its claims)
@@ -47,7 +49,8 @@ def clause(text, stops=";"):
 
 
 def unbracketed(text):
-    """Returns ``text`` without its parenthesised asides (and the space before each).
+    """Returns ``text`` without its parenthesised asides in words (and the space before
+    each); a bracket of numbers and symbols only, as in "(1 - 0.26) f_m", stays.
 
     Parameters
     ----------
@@ -57,14 +60,21 @@ def unbracketed(text):
     -------
     str
     """
-    out, depth = [], 0
-    for ch in text:
+    out, start, depth = [], 0, 0
+    for i, ch in enumerate(text):
         if ch == "(":
+            if depth == 0:
+                start = i
             depth += 1
         elif ch == ")" and depth:
             depth -= 1
+            if depth == 0:
+                aside = text[start:i + 1]
+                out.append("" if re.search(r"[A-Za-z]{3}", aside) else aside)
         elif depth == 0:
             out.append(ch)
+    if depth:                          # an unclosed bracket is kept as written
+        out.append(text[start:])
     text = " ".join("".join(out).split())
     for mark in ",;:.":
         text = text.replace(" " + mark, mark)
@@ -159,10 +169,10 @@ def section_text(section, verdicts, explanations):
     if held:
         rep = [v.id for v in held if v.verdict == R]
         qual = [v.id for v in held if v.verdict == Q]
-        kinds = ([f"{ids_text(rep)} reproduced"] if rep else []) + \
-            ([f"{ids_text(qual)} reproduced qualitatively"] if qual else [])
-        lines[0] += (f" Holding: {' and '.join(kinds)} ("
-                     + "; ".join(f"{v.id}: {v.claim}" for v in held) + ").")
+        kinds = ([f"{ids_text(rep)} (reproduced)"] if rep else []) + \
+            ([f"{ids_text(qual)} (reproduced qualitatively)"] if qual else [])
+        lines[0] += (f" Holding: {', '.join(kinds)}; the paper's words: "
+                     + "; ".join(f"{v.id} “{v.claim}”" for v in held) + ".")
     if unchecked:
         lines[0] += f" Not checkable: {ids_text([v.id for v in unchecked])}."
     if failed:
@@ -171,7 +181,7 @@ def section_text(section, verdicts, explanations):
                      + ". Why:")
         for v in failed:
             e = explanations.get(v.id)
-            line = f"- **{v.id}** ({v.claim})"
+            line = f"- **{v.id}**, “{v.claim}”"
             if e is not None:
                 line += f": in the model, {_lower(unbracketed(clause(e.does)))}"
                 if e.needs:

@@ -37,13 +37,13 @@ def test_summary_groups_by_section_with_the_mechanism():
     assert md.startswith("The paper {cite}`zhang2021braiding` makes 4 claims")
     assert "1 reproduced, 1 reproduced qualitatively and 2 not reproduced." in md
     assert ("**Section 3.1, the baseline system** ({doc}`01_baseline`): 3 claims. "
-            "Holding: B1 reproduced and B6 reproduced qualitatively (B1: period-1 below "
-            "163; B6: limit cycle 240-264). Not holding: B2. Why:\n"
-            "- **B2** (four points 163-186): in the model, a period-4 branch losing "
+            "Holding: B1 (reproduced), B6 (reproduced qualitatively); the paper's words: "
+            "B1 “period-1 below 163”; B6 “limit cycle 240-264”. Not holding: B2. Why:\n"
+            "- **B2**, “four points 163-186”: in the model, a period-4 branch losing "
             "stability at 169.4; the claim would need the period-4 orbit stable over "
             "163–186.\n") in md
-    assert ("Not holding: C1, every claim of the section. Why:\n- **C1** (Coulomb "
-            "periodic below 210): in the model, Coulomb friction switching: stable on "
+    assert ("Not holding: C1, every claim of the section. Why:\n- **C1**, “Coulomb "
+            "periodic below 210”: in the model, Coulomb friction switching: stable on "
             "97–175; the claim would need a stable orbit on all of 97–210.") in md
     assert "Section 3.2" not in md                      # no verdict there
     assert "{numref}`tab-scorecard`" in md and "{numref}`fig-scorecard`" in md
@@ -55,7 +55,7 @@ def test_a_flipped_claim_moves_group_and_the_counts_follow():
     vs[1] = dataclasses.replace(vs[1], verdict=R)           # B2 now reproduced
     md = findings.summary(vs, _explanations(), _settled())
     assert "2 reproduced, 1 reproduced qualitatively and 1 not reproduced." in md
-    assert "Holding: B1 and B2 reproduced and B6 reproduced qualitatively" in md
+    assert "Holding: B1 and B2 (reproduced), B6 (reproduced qualitatively);" in md
     assert "- **B2**" not in md and "Not holding: B2" not in md
     everything = [dataclasses.replace(v, verdict=R) for v in vs]
     md = findings.summary(everything, _explanations(), _settled())
@@ -80,7 +80,21 @@ def test_clause_and_unbracketed():
     assert findings.clause("a (b; c); d") == "a (b; c)"
     assert findings.clause("a: b; c", ":;") == "a"
     assert findings.clause("no stop.") == "no stop"
-    assert findings.unbracketed("x (y (z)) w, u (v).") == "x w, u."
+    assert findings.unbracketed("x (yes (z)) w, u (then).") == "x w, u."
+    assert findings.unbracketed("adds (1 - 0.26) f_m (69%)") == "adds (1 - 0.26) f_m (69%)"
+    assert findings.unbracketed("open (end") == "open (end"
     assert findings.ids_text(["B1"]) == "B1"
     assert findings.ids_text(["B1", "B2", "B3"]) == "B1, B2 and B3"
     assert findings.count_text(1, "claim", "claims") == "1 claim"
+
+
+def test_a_section_without_failures_has_no_why_and_unchecked_claims_are_named():
+    vs = [Verdict("R1", "3.4", "small noise", R, "ev"), Verdict("R2", "3.4", "spectra",
+                                                                "not checkable", "ev")]
+    text = findings.section_text("3.4", vs, {})
+    assert text == ("**Section 3.4, random perturbations** ({doc}`05_perturbation`): "
+                    "2 claims. Holding: R1 (reproduced); the paper's words: R1 “small "
+                    "noise”. Not checkable: R2.")
+    assert findings.section_text("3.1", vs, {}) == ""
+    assert "0 reproduced qualitatively, 0 not reproduced and 1 not checkable." \
+        in findings.opening(vs)
