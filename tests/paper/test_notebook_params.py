@@ -113,6 +113,57 @@ def _misleading(texts, pattern):
     return bad
 
 
+def _chapter_stems():
+    return sorted(p.stem for p in (ROOT / "notebooks").glob("*.py"))
+
+
+def papermill_parameters(src, tmp_path):
+    """(names papermill infers from the parameters cell, its "Unable to parse" warnings)
+    of a percent-format source, converted to a notebook with the python3 kernel."""
+    import logging
+
+    nb = jupytext.read(src)
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    path = tmp_path / f"{Path(src).stem}.ipynb"
+    jupytext.write(nb, path)
+    records = []
+    handler = logging.Handler(logging.WARNING)
+    handler.emit = records.append
+    logger = logging.getLogger("papermill")
+    logger.addHandler(handler)
+    try:
+        found = papermill.inspect_notebook(str(path))
+    finally:
+        logger.removeHandler(handler)
+    return list(found), [r.getMessage() for r in records
+                         if "Unable to parse" in r.getMessage()]
+
+
+@pytest.mark.parametrize("chapter", _chapter_stems())
+def test_papermill_parses_every_parameters_line(tmp_path, chapter):
+    """papermill injects parameters by its own reading of the cell: a line it cannot
+    parse (two "=" on it, e.g. one in a comment) is dropped from its inspection and
+    from `papermill --help-notebook` (BOOK_CONVENTIONS.md, "Parameters cells")."""
+    from gearmodel.paper import chapters
+    names, warnings_ = papermill_parameters(ROOT / "notebooks" / f"{chapter}.py", tmp_path)
+    assert not warnings_, f"{chapter}: papermill cannot parse: " + "; ".join(warnings_)
+    assert names == list(chapters.parameters(chapter))
+
+
+def test_papermill_parameters_finds_an_unparsable_line(tmp_path):
+    src = tmp_path / "demo.py"
+    src.write_text('# %% tags=["parameters"]\nquick = False  # True: fast\n'
+                   'mu0 = 0.05  # (S_avg = 0.991 read literally)\nn = None\n\n# %%\nx = 1\n')
+    names, warnings_ = papermill_parameters(src, tmp_path)
+    assert names == ["quick", "n"]
+    assert warnings_ == ["Unable to parse line 2 'mu0 = 0.05  # (S_avg = 0.991 read "
+                         "literally)'."]
+    src.write_text('# %% tags=["parameters"]\nquick = False  # True: fast\n'
+                   'mu0 = 0.05  # S_avg 0.991 read literally\n')
+    assert papermill_parameters(src, tmp_path) == (["quick", "mu0"], [])
+
+
 def test_every_chapter_parameter_is_rerun_or_states_nothing():
     from gearmodel.paper import chapters
     for stem in chapters.names():
