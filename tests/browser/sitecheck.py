@@ -446,3 +446,249 @@ def check_png(path, min_bytes, min_width, min_height, max_side=100_000):
     if not (min_width <= w <= max_side and min_height <= h <= max_side):
         problems.append(f"{path}: {w}x{h} px, expected at least {min_width}x{min_height}")
     return problems
+
+
+# --------------------------------------------------------------------------- the science book
+# Checks on a page's HTML string (BeautifulSoup, installed with jupyter-book), so that they
+# run without a browser on small pages too (tests/paper/test_sitecheck.py).
+
+#: images that need no numbered figure: the theme's logo and MathJax's own assets
+ALLOWED_IMAGES = (re.compile(r"(^|/)_static/mathjax/|mathjax", re.I),)
+_ALLOWED_IMAGE_CLASSES = ("logo", "logo__image")
+
+
+def _soup(html):
+    from bs4 import BeautifulSoup
+    return BeautifulSoup(html, "html.parser")
+
+
+def _article(soup):
+    """The page's article (the chapter's body), or the whole page if it has none."""
+    return soup.find("article") or soup
+
+
+def _text(el):
+    return " ".join(el.get_text(" ").split())
+
+
+def _allowed_image(img, allowed=ALLOWED_IMAGES):
+    classes = img.get("class") or []
+    src = img.get("src") or ""
+    return (any(c in _ALLOWED_IMAGE_CLASSES for c in classes)
+            or any(p.search(src) for p in allowed))
+
+
+def _caption_text(figcaption):
+    """A figure caption's words without its number and its "#" permalink."""
+    body = figcaption.find(class_="caption-text")
+    if body is None:
+        body = _soup(str(figcaption))
+        for el in body.find_all(class_=("caption-number", "headerlink")):
+            el.decompose()
+    return _text(body)
+
+
+def figure_problems(html, page="", allowed=ALLOWED_IMAGES):
+    """Every <img> of the page's article sits in a <figure> whose own <figcaption> has
+    words (an image the book shows is a numbered, captioned figure).
+
+    Parameters
+    ----------
+    html : str
+        A page of the built book.
+    page : str
+        Its name, for the messages.
+    allowed : sequence of re.Pattern
+        src patterns of images that need no figure (besides the logo).
+
+    Returns
+    -------
+    list of str
+        One message per offending image (empty if none).
+    """
+    out = []
+    for img in _article(_soup(html)).find_all("img"):
+        if _allowed_image(img, allowed):
+            continue
+        src = img.get("src") or "(no src)"
+        fig = img.find_parent("figure")
+        cap = fig.find("figcaption", recursive=False) if fig is not None else None
+        if fig is None:
+            out.append(f"{page}: image {src} is not in a <figure>")
+        elif cap is None:
+            out.append(f"{page}: image {src}: its <figure> has no <figcaption>")
+        elif not _caption_text(cap):
+            out.append(f"{page}: image {src}: its <figcaption> has no text")
+    return out
+
+
+def alt_problems(html, page=""):
+    """Every <img> of the page has an alt text; in the article it is a description, not
+    the image's file (what Sphinx writes when a figure has no :alt:).
+
+    Parameters
+    ----------
+    html : str
+        A page of the built book.
+    page : str
+        Its name, for the messages.
+
+    Returns
+    -------
+    list of str
+        One message per offending image.
+    """
+    soup = _soup(html)
+    article = _article(soup)
+    out = []
+    for img in soup.find_all("img"):
+        src = img.get("src") or "(no src)"
+        alt = (img.get("alt") or "").strip()
+        if not alt:
+            out.append(f"{page}: image {src} has no alt text")
+        elif article is not soup and img in article.find_all("img") and (
+                alt == src.strip() or re.fullmatch(r"\S*\.(png|jpe?g|svg|gif|webp)", alt, re.I)):
+            out.append(f"{page}: image {src}: its alt text is its file name ({alt})")
+    return out
+
+
+_TABLE_RULE = re.compile(r"^\s*\|.*(\|\s*:?-{3,}|\|\s*---\s*\|)")
+_TABLE_ROW = re.compile(r"^\s*\|.*\|\s*$", re.M)
+
+
+def raw_table_lines(text, page=""):
+    """Lines of a page's rendered text (its innerText) that are a Markdown table's rule:
+    a line that starts with "|" and holds "|---" or "| --- |".
+
+    Parameters
+    ----------
+    text : str
+        The text (e.g. ``article.innerText`` in the browser).
+    page : str
+        Its name, for the messages.
+
+    Returns
+    -------
+    list of str
+    """
+    return [f"{page}: raw Markdown table in the text: {line.strip()[:80]}"
+            for line in text.splitlines() if _TABLE_RULE.match(line)]
+
+
+def raw_table_problems(html, page=""):
+    """Markdown table syntax left unrendered on a page: a table rule in the article's
+    text (input cells left out), or a text line "| ... |" inside a <p>.
+
+    Parameters
+    ----------
+    html : str
+        A page of the built book.
+    page : str
+        Its name, for the messages.
+
+    Returns
+    -------
+    list of str
+    """
+    article = _article(_soup(html))
+    for el in article.find_all(["script", "style"]) + article.find_all(class_="cell_input"):
+        el.decompose()
+    for br in article.find_all("br"):
+        br.replace_with("\n")
+    out = raw_table_lines(article.get_text(), page)
+    for p in article.find_all("p"):
+        for line in _TABLE_ROW.findall(p.get_text()):
+            msg = f"{page}: Markdown table row in a paragraph: {line.strip()[:80]}"
+            if msg not in out:
+                out.append(msg)
+    return out
+
+
+def caption_numbers(html):
+    """[(kind, number)] of the numbered figures ("Fig.") and tables ("Table") of a page,
+    in reading order: ("Fig.", (1, 2)) for "Fig. 1.2".
+
+    Parameters
+    ----------
+    html : str
+        A page of the built book.
+
+    Returns
+    -------
+    list of (str, tuple of int)
+    """
+    out = []
+    for span in _article(_soup(html)).find_all("span", class_="caption-number"):
+        m = re.match(r"\s*(.*?)\s*(\d+(?:\.\d+)*)\.?\s*$", span.get_text())
+        if m and span.find_parent(["figcaption", "caption"]) is not None:
+            kind = "Table" if span.find_parent("caption") is not None else m.group(1) or "Fig."
+            out.append((kind, tuple(int(x) for x in m.group(2).split("."))))
+    return out
+
+
+def numbering_problems(html, page=""):
+    """Figure numbers, and table numbers, increase in reading order on the page.
+
+    Parameters
+    ----------
+    html : str
+        A page of the built book.
+    page : str
+        Its name, for the messages.
+
+    Returns
+    -------
+    list of str
+    """
+    last, out = {}, []
+    for kind, num in caption_numbers(html):
+        show = ".".join(map(str, num))
+        if kind in last and num <= last[kind]:
+            out.append(f"{page}: {kind} {show} comes after {kind} "
+                       f"{'.'.join(map(str, last[kind]))}")
+        last[kind] = num
+    return out
+
+
+def citation_problems(pages, references="references.html"):
+    """The references page exists and lists works; every citation rendered on a page
+    (``span.bibtex-citation``) links to an entry of it, and every other link into it
+    names an element of it.
+
+    Parameters
+    ----------
+    pages : dict
+        ``{page name: html}`` of the book's pages (names relative to the site root).
+    references : str
+        The name of the references page.
+
+    Returns
+    -------
+    list of str
+    """
+    from posixpath import dirname, join, normpath
+    if references not in pages:
+        return [f"no references page {references}"]
+    ref_soup = _soup(pages[references])
+    entries = {el["id"] for el in ref_soup.find_all(class_="citation", id=True)}
+    ids = {el["id"] for el in ref_soup.find_all(id=True)}
+    out = [] if entries else [f"{references}: no bibliography entries"]
+    for name, html in pages.items():
+        soup = _article(_soup(html))
+        for a in soup.find_all("a", href=True):
+            target, _, frag = a["href"].partition("#")
+            path = normpath(join(dirname(name), target)) if target else name
+            in_cite = a.find_parent("span", class_="bibtex-citation") is not None
+            if in_cite and (path != references or frag not in entries):
+                out.append(f"{name}: citation {_text(a)} links to {a['href']}, not to an "
+                           f"entry of {references}")
+            elif path == references and frag and frag not in ids:
+                out.append(f"{name}: link {a['href']} names nothing in {references}")
+        for cite in soup.find_all("span", class_="bibtex-citation"):
+            if not cite.find("a", href=True):
+                out.append(f"{name}: unresolved citation {_text(cite) or '(empty)'}")
+        for el in soup.find_all(["p", "li", "td", "figcaption"]):
+            if el.find(["code", "pre"]) is None and re.search(r"\{cite(:\w+)?\}`",
+                                                               el.get_text()):
+                out.append(f"{name}: a {{cite}} role left as text: {_text(el)[:80]}")
+    return out
