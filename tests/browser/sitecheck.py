@@ -448,7 +448,7 @@ def check_png(path, min_bytes, min_width, min_height, max_side=100_000):
     return problems
 
 
-# --------------------------------------------------------------------------- the science book
+# --------------------------------------------------------------------------- science book
 # Checks on a page's HTML string (BeautifulSoup, installed with jupyter-book), so that they
 # run without a browser on small pages too (tests/paper/test_sitecheck.py).
 
@@ -522,6 +522,9 @@ def figure_problems(html, page="", allowed=ALLOWED_IMAGES):
     return out
 
 
+_IMAGE_FILE = r"\S*\.(png|jpe?g|svg|gif|webp)"
+
+
 def alt_problems(html, page=""):
     """Every <img> of the page has an alt text; in the article it is a description, not
     the image's file (what Sphinx writes when a figure has no :alt:).
@@ -547,7 +550,7 @@ def alt_problems(html, page=""):
         if not alt:
             out.append(f"{page}: image {src} has no alt text")
         elif article is not soup and img in article.find_all("img") and (
-                alt == src.strip() or re.fullmatch(r"\S*\.(png|jpe?g|svg|gif|webp)", alt, re.I)):
+                alt == src.strip() or re.fullmatch(_IMAGE_FILE, alt, re.I)):
             out.append(f"{page}: image {src}: its alt text is its file name ({alt})")
     return out
 
@@ -577,7 +580,7 @@ def raw_table_lines(text, page=""):
 
 def raw_table_problems(html, page=""):
     """Markdown table syntax left unrendered on a page: a table rule in the article's
-    text (input cells left out), or a text line "| ... |" inside a <p>.
+    text (input cells and maths left out), or a text line "| ... |" inside a <p>.
 
     Parameters
     ----------
@@ -591,7 +594,9 @@ def raw_table_problems(html, page=""):
     list of str
     """
     article = _article(_soup(html))
-    for el in article.find_all(["script", "style"]) + article.find_all(class_="cell_input"):
+    # code inputs and maths ("|x|", MathJax's assistive MathML) are not prose
+    for el in (article.find_all(["script", "style", "mjx-container", "math"])
+               + article.find_all(class_=("cell_input", "math"))):
         el.decompose()
     for br in article.find_all("br"):
         br.replace_with("\n")
@@ -621,7 +626,8 @@ def caption_numbers(html):
     for span in _article(_soup(html)).find_all("span", class_="caption-number"):
         m = re.match(r"\s*(.*?)\s*(\d+(?:\.\d+)*)\.?\s*$", span.get_text())
         if m and span.find_parent(["figcaption", "caption"]) is not None:
-            kind = "Table" if span.find_parent("caption") is not None else m.group(1) or "Fig."
+            table = span.find_parent("caption") is not None
+            kind = "Table" if table else m.group(1) or "Fig."
             out.append((kind, tuple(int(x) for x in m.group(2).split("."))))
     return out
 

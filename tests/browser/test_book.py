@@ -25,6 +25,7 @@ KNOWN_HARMLESS = {
 OCCASIONAL = {r"^console\.error: Failed to load resource: .*404.* @ favicon\.ico$"}
 
 PAPER_FIGURES = range(6, 49)
+REFERENCES = "references.html"
 SCREENSHOTS = Path(__file__).resolve().parents[2] / "_build" / "screenshots"
 
 
@@ -139,3 +140,63 @@ def test_baseline_chapter_screenshot(site, open_page):
     problems = sitecheck.check_png(path, min_bytes=50_000, min_width=1280, min_height=3000)
     assert not problems, "\n".join(problems)
     print(f"\n{path}: {sitecheck.png_size(path)} px, {path.stat().st_size} bytes")
+
+
+# --------------------------------------------------------------------------- a science book
+# The HTML checks (sitecheck.figure_problems ...) are unit-tested without a browser in
+# tests/paper/test_sitecheck.py; here they run on every page of the built book.
+
+def read_pages(book_html, names):
+    """{page: html} of the pages that exist (a missing page is the load test's failure)."""
+    return {n: (book_html / n).read_text(encoding="utf-8") for n in names
+            if (book_html / n).is_file()}
+
+
+def html_problems(pages, check):
+    return [p for name, html in pages.items() for p in check(html, name)]
+
+
+_ARTICLE_TEXT = "() => (document.querySelector('article') || document.body).innerText"
+
+
+def test_every_image_is_a_numbered_captioned_figure(book_html, toc_pages):
+    problems = html_problems(read_pages(book_html, toc_pages), sitecheck.figure_problems)
+    assert not problems, "images without a captioned <figure>:\n" + "\n".join(problems)
+
+
+def test_every_image_has_alt_text(book_html, toc_pages):
+    problems = html_problems(read_pages(book_html, toc_pages), sitecheck.alt_problems)
+    assert not problems, "\n".join(problems)
+
+
+def test_no_raw_markdown_table_in_the_rendered_text(toc_pages, site, open_page_session):
+    problems = []
+    for name in toc_pages:
+        page, v = open_page_session(site, name)
+        if v.status == 200:
+            problems += sitecheck.raw_table_lines(page.evaluate(_ARTICLE_TEXT), name)
+            problems += [p for p in sitecheck.raw_table_problems(page.content(), name)
+                         if p not in problems]
+        page.context.close()
+    assert not problems, "\n".join(problems)
+
+
+def test_figure_and_table_numbers_increase_on_each_page(book_html, toc_pages):
+    pages = read_pages(book_html, toc_pages)
+    problems = html_problems(pages, sitecheck.numbering_problems)
+    assert not problems, "\n".join(problems)
+    counts = {n: len(sitecheck.caption_numbers(h)) for n, h in pages.items()}
+    assert sum(counts.values()) > 0, "no numbered figure or table in the book"
+    print("\nnumbered figures and tables per page: " + ", ".join(
+        f"{n} {c}" for n, c in counts.items() if c))
+
+
+def test_references_page_and_every_citation_resolve(book_html, toc_pages):
+    assert REFERENCES in toc_pages, f"{REFERENCES} is not in _toc.yml"
+    names = sorted(set(toc_pages) | {p.name for p in book_html.glob("*.html")})
+    pages = read_pages(book_html, names)
+    problems = sitecheck.citation_problems(pages, REFERENCES)
+    assert not problems, "\n".join(problems)
+    cited = sum(h.count('class="bibtex-citation"') for h in pages.values())
+    assert cited, "no page cites a work ({cite} renders span.bibtex-citation)"
+    print(f"\n{cited} citations resolve to {REFERENCES}")

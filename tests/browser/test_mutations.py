@@ -5,8 +5,8 @@ import re
 
 import pytest
 import sitecheck
-from test_book import (KNOWN_HARMLESS, PAPER_FIGURES, figures, page_errors, screenshot,
-                       visit_pages)
+from test_book import (_ARTICLE_TEXT, KNOWN_HARMLESS, PAPER_FIGURES, REFERENCES, figures,
+                       page_errors, read_pages, screenshot, visit_pages)
 
 pytestmark = pytest.mark.browser
 
@@ -168,6 +168,73 @@ def test_caption_parsing():
     assert p("Figure 13(a)") == ({13}, False)
     problems, _ = sitecheck.check_figures({}, PAPER_FIGURES)
     assert len(problems) == len(PAPER_FIGURES)
+
+
+# ----------------------------------------------------------------------------- science book
+
+def mutated(text, old, new, regex=True):
+    """`text` with the first match of `old` replaced (the mutation must bite)."""
+    out, n = re.subn(old, new, text, count=1, flags=re.S) if regex else \
+        (text.replace(old, new, 1), text.count(old))
+    assert n, f"mutation did not apply: {old!r}"
+    return out
+
+
+def test_figure_without_caption_and_without_alt_are_detected(book_html):
+    name = "01_baseline.html"
+    html = read_pages(book_html, [name])[name]
+    assert not sitecheck.figure_problems(html, name)
+    assert not sitecheck.alt_problems(html, name)
+    src = re.search(r"<figure[^>]*>.*?<img [^>]*src=\"([^\"]+)\"", html, re.S).group(1)
+    nocap = mutated(html, r"<figcaption>.*?</figcaption>", "")
+    assert sitecheck.figure_problems(nocap, name) == [
+        f"{name}: image {src}: its <figure> has no <figcaption>"]
+    bare = mutated(html, r"<figure[^>]*>(.*?)<figcaption>.*?</figcaption>\s*</figure>",
+                   r"<div>\1</div>")
+    assert sitecheck.figure_problems(bare, name) == [
+        f"{name}: image {src} is not in a <figure>"]
+    noalt = mutated(html, rf'alt="[^"]*"(\s+src="{re.escape(src)}")', r'alt=""\1')
+    assert sitecheck.alt_problems(noalt, name) == [f"{name}: image {src} has no alt text"]
+
+
+def test_raw_markdown_table_is_detected(broken_site, open_page):
+    raw = "<p>| w | regime |\n|---|---|\n| 1.2 | periodic |</p>"
+    base = broken_site(lambda d: edit(d / "02_temperature.html", "</article>",
+                                      raw + "</article>"))
+    page, v = open_page(base, "02_temperature.html")
+    assert v.status == 200
+    assert sitecheck.raw_table_lines(page.evaluate(_ARTICLE_TEXT), "p") == [
+        "p: raw Markdown table in the text: |---|---|"]
+    assert "p: Markdown table row in a paragraph: | w | regime |" in \
+        sitecheck.raw_table_problems(page.content(), "p")
+
+
+def test_figure_numbers_out_of_order_are_detected(book_html):
+    name = "01_baseline.html"
+    html = read_pages(book_html, [name])[name]
+    nums = [n for k, n in sitecheck.caption_numbers(html) if k == "Fig."]
+    assert len(nums) >= 2 and not sitecheck.numbering_problems(html, name)
+    last = ".".join(map(str, nums[-1]))
+    swapped = mutated(html, r'<span class="caption-number">Fig\. [\d.]+ </span>',
+                      f'<span class="caption-number">Fig. {last} </span>')
+    problems = sitecheck.numbering_problems(swapped, name)
+    assert problems and only_about(problems, f"comes after Fig. {last}"), problems
+
+
+def test_dangling_citation_and_missing_references_page_are_detected(book_html, toc_pages):
+    pages = read_pages(book_html, sorted({p.name for p in book_html.glob("*.html")}))
+    citing = [n for n, h in pages.items() if 'class="bibtex-citation"' in h]
+    assert citing, "no page cites a work"
+    name = citing[0]
+    broken = dict(pages)
+    broken[name] = mutated(pages[name], r'(class="bibtex-citation"[^>]*>.*?href="[^"#]*#)'
+                           r'[^"]+"', r'\1no-such-entry"')
+    problems = sitecheck.citation_problems(broken, REFERENCES)
+    assert len(problems) == 1 and problems[0].startswith(f"{name}: citation ") \
+        and "#no-such-entry, not to an entry of" in problems[0], problems
+    del broken[REFERENCES]
+    assert sitecheck.citation_problems(broken, REFERENCES) == [
+        f"no references page {REFERENCES}"]
 
 
 # ----------------------------------------------------------------------------- math

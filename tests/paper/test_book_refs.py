@@ -20,8 +20,8 @@ CHAPTERS = sorted((ROOT / "notebooks").glob("*.py"))
 # an item number: "6", "09", "6a", "22(a)", "S3", "N1", "7.3", "3.1.2"
 _NUM = r"[A-Z]?\d+(?:\.\d+)*[a-z]?(?:\([a-z]\))?(?![\w.]\d|-[A-Za-z])"
 # a list or range of them: "09-11", "6–48", "2, 8 and 12", "13/20"
-_NUMS = _NUM + r"(?:\s*(?:,\s*(?:and\s+|or\s+)?|and\s+|or\s+|to\s+|through\s+|&\s*|/|[-–—])\s*" \
-    + _NUM + r")*"
+_SEP = r"(?:,\s*(?:and\s+|or\s+)?|and\s+|or\s+|to\s+|through\s+|&\s*|/|[-–—])"
+_NUMS = _NUM + r"(?:\s*" + _SEP + r"\s*" + _NUM + r")*"
 _KINDS = (r"(?:model\s+)?notes?", r"chapters?", r"chaps?\.", r"ch\.",
           r"figures?", r"figs?\.?", r"tables?", r"tabs?\.", r"(?:sub)?sections?",
           r"sects?\.", r"secs?\.")
@@ -148,6 +148,9 @@ def test_matcher_in_a_sentence():
     text = ("As {numref}`fig-paper-6` shows (the paper's figure 6), chapter 6 and "
             "Fig. 7 disagree with\nnote 12; see `table 2` and eq. (11).")
     assert [r for _, r in typed_refs(text)] == ["chapter 6", "Fig. 7", "note 12"]
+    # a directive's body is a caption (prose); a code fence is not
+    fence = "```{glue:figure} fig-x\n:name: fig-x\n\nAs in chapter 3.\n```\n```python\nfig. 4\n```"
+    assert [r for _, r in typed_refs(fence)] == ["chapter 3"]
     # an attribution covers the items it joins, not a later sentence
     assert [r for _, r in typed_refs("The paper's figure 6. Figure 7 is ours.")] == \
         ["Figure 7"]

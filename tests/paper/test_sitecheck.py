@@ -80,6 +80,11 @@ def test_rendered_table_passes():
                 '<div class="cell_input"><pre>print("|---|---|")</pre></div>')
     assert sitecheck.raw_table_problems(html, "p.html") == []
     assert sitecheck.raw_table_lines("a | b\n|x| y", "p.html") == []
+    # an absolute value alone on a line is maths, not a table row
+    maths = page('<p>with\n<span class="math notranslate">\\(|x|\\)</span>\n</p>'
+                 "<p>typeset\n<mjx-container><math><mo>|</mo><mi>x</mi><mo>|</mo></math>"
+                 "</mjx-container></p>")
+    assert sitecheck.raw_table_problems(maths, "p.html") == []
 
 
 def test_raw_markdown_table_fails():
