@@ -264,20 +264,32 @@ def js_problems(visit_, known_harmless, used=None):
 
 # --------------------------------------------------------------------------- figures
 
-_FIGURES_JS = """() => Array.from(document.querySelectorAll('p > strong:first-child'))
-  .filter(s => /^Figures?\\s/.test(s.textContent.trim())
-               && s.parentElement.textContent.trimStart().startsWith(s.textContent.trim()))
-  .map(s => {
-    const p = s.parentElement, prev = p.previousElementSibling;
-    const img = prev && prev.tagName === 'IMG' ? prev : null;
-    const r = img && img.getBoundingClientRect();
-    return {caption: s.textContent.trim(),
-            img: img && {src: img.getAttribute('src'), complete: img.complete,
-                         natural_width: img.naturalWidth, natural_height: img.naturalHeight,
-                         width: r.width, height: r.height,
-                         visible: img.checkVisibility({checkOpacity: true,
-                                                       checkVisibilityCSS: true})}};
-  })"""
+_FIGURES_JS = """() => {
+  const info = img => {
+    if (!img) return null;
+    const r = img.getBoundingClientRect();
+    return {src: img.getAttribute('src'), complete: img.complete,
+            natural_width: img.naturalWidth, natural_height: img.naturalHeight,
+            width: r.width, height: r.height,
+            visible: img.checkVisibility({checkOpacity: true, checkVisibilityCSS: true})};
+  };
+  // a numbered figure of the paper: {glue:figure} with :name: fig-paper-N
+  const glued = Array.from(document.querySelectorAll('figure[id^="fig-paper-"]')).map(f => {
+    const m = f.id.match(/^fig-paper-(\\d+)$/);
+    return {caption: f.id, glued: true, paper: m ? parseInt(m[1], 10) : null,
+            img: info(f.querySelector('img'))};
+  });
+  // a caption printed after its image: <img> then <p><strong>Figure N.</strong> ...
+  const printed = Array.from(document.querySelectorAll('p > strong:first-child'))
+    .filter(s => /^Figures?\\s/.test(s.textContent.trim()) && !s.closest('figcaption')
+                 && s.parentElement.textContent.trimStart().startsWith(s.textContent.trim()))
+    .map(s => {
+      const prev = s.parentElement.previousElementSibling;
+      return {caption: s.textContent.trim(), glued: false,
+              img: info(prev && prev.tagName === 'IMG' ? prev : null)};
+    });
+  return glued.concat(printed);
+}"""
 
 PAPER_CAPTION = re.compile(r"^Figures?\s+\d")
 # parenthesised words that only say which part of a shared image a figure is
@@ -286,9 +298,10 @@ POSITIONS = {"top", "bottom", "left", "right", "upper", "lower", "middle",
 
 
 def figure_captions(page):
-    """The book's figure captions on the open page: a <p> that starts with a bold
-    "Figure ..." and the <img> right before it (how the book's plotting.caption output
-    follows its figure in the same cell output)."""
+    """The book's figures of the paper on the open page: each ``<figure id="fig-paper-N">``
+    (a {glue:figure}; its caption is its id) and its image; and each <p> that starts
+    with a bold "Figure ..." with the <img> right before it (a caption printed after its
+    figure in the same cell output)."""
     return page.evaluate(_FIGURES_JS)
 
 
@@ -311,15 +324,19 @@ def parse_caption(text):
 def check_figures(captions_by_page, required):
     """Problems, and {N: [(page, img src, caption)]} for the paper's figures `required`.
     Every caption's image must exist, be loaded and be visible; every N in `required`
-    must have a (non-variant) caption naming it."""
+    must have a (non-variant) caption naming it, or a figure labelled fig-paper-N."""
     problems, found = [], {}
     for page, caps in captions_by_page.items():
         for c in caps:
-            nums, variant = parse_caption(c["caption"])
+            if c.get("glued"):      # fig-paper-N names the paper's figure N
+                nums, variant = ({c["paper"]}, False) if c.get("paper") else (set(), True)
+            else:
+                nums, variant = parse_caption(c["caption"])
             img = c["img"]
             label = f"{page}: '{c['caption']}'"
             if img is None:
-                problems.append(f"{label}: no <img> right before the caption")
+                problems.append(f"{label}: no <img> " + ("in its <figure>" if c.get("glued")
+                                                         else "right before the caption"))
             elif not (img["complete"] and img["natural_width"] > 0):
                 problems.append(f"{label}: image {img['src']} did not load")
             elif not (img["width"] > 0 and img["height"] > 0 and img["visible"]):

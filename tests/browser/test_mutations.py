@@ -22,11 +22,27 @@ def edit(path, old, new, count=1, regex=False):
     path.write_text(new_text)
 
 
-def image_of(html_file, caption):
-    """src of the <img> right before the caption <p><strong>{caption}</strong>."""
-    m = re.search(r'<img [^>]*src="([^"]+)"[^>]*/>\s*<p><strong>' + re.escape(caption),
-                  html_file.read_text())
-    assert m, f"no image before '{caption}' in {html_file.name}"
+def _glued(text, n):
+    """The <figure id="fig-paper-n"> element of a page's HTML, or None."""
+    m = re.search(rf'<figure [^>]*id="fig-paper-{n}".*?</figure>', text, re.S)
+    return m and m.group(0)
+
+
+def label_of(html_file, n):
+    """How check_figures names the paper's figure n on a page: its glued figure's id,
+    else the bold caption printed after its image."""
+    return f"fig-paper-{n}" if _glued(html_file.read_text(), n) else f"Figure {n}."
+
+
+def image_of(html_file, n):
+    """src of the image of the paper's figure n: the <img> in <figure id="fig-paper-n">,
+    else the <img> right before the caption <p><strong>Figure n.</strong>."""
+    text = html_file.read_text()
+    fig = _glued(text, n)
+    m = (re.search(r'<img [^>]*src="([^"]+)"', fig) if fig else
+         re.search(r'<img [^>]*src="([^"]+)"[^>]*/>\s*<p><strong>Figure ' + str(n) + r"\.",
+                   text))
+    assert m, f"no image of figure {n} in {html_file.name}"
     return m.group(1)
 
 
@@ -38,7 +54,8 @@ def only_about(problems, *needles):
 # ----------------------------------------------------------------------------- images
 
 def test_deleted_figure_image_is_detected(book_html, broken_site, open_page):
-    src = image_of(book_html / "01_baseline.html", "Figure 8.")
+    src = image_of(book_html / "01_baseline.html", 8)
+    label = label_of(book_html / "01_baseline.html", 8)
     base = broken_site(lambda d: (d / src).unlink())
 
     crawl = sitecheck.crawl(base)
@@ -46,7 +63,7 @@ def test_deleted_figure_image_is_detected(book_html, broken_site, open_page):
 
     visits = visit_pages(open_page, base, ["01_baseline.html", "02_temperature.html"])
     problems, _ = figures(visits, range(6, 21))
-    assert problems == [f"01_baseline.html: 'Figure 8.': image {src} did not load"], problems
+    assert problems == [f"01_baseline.html: '{label}': image {src} did not load"], problems
 
     errors = page_errors(visits)
     assert list(errors) == ["01_baseline.html"], errors
@@ -129,10 +146,11 @@ def test_known_harmless_patterns_are_narrow():
 
 # ----------------------------------------------------------------------------- figures
 
-def test_removed_figure_17_caption_is_detected(broken_site, open_page):
-    base = broken_site(lambda d: edit(d / "02_temperature.html",
-                                      r"<p><strong>Figure 17\.</strong>.*?</p>", "",
-                                      regex=True))
+def test_removed_figure_17_caption_is_detected(book_html, broken_site, open_page):
+    glued = label_of(book_html / "02_temperature.html", 17).startswith("fig-")
+    pattern = (r'<figure [^>]*id="fig-paper-17".*?</figure>' if glued
+               else r"<p><strong>Figure 17\.</strong>.*?</p>")
+    base = broken_site(lambda d: edit(d / "02_temperature.html", pattern, "", regex=True))
     visits = visit_pages(open_page, base, ["01_baseline.html", "02_temperature.html"])
     problems, found = figures(visits, range(6, 21))
     assert problems == ["Figure 17: no caption naming it in the book"], problems
@@ -141,18 +159,21 @@ def test_removed_figure_17_caption_is_detected(broken_site, open_page):
 
 def test_caption_without_image_and_hidden_image_are_detected(book_html, broken_site,
                                                             open_page):
-    src8 = image_of(book_html / "01_baseline.html", "Figure 8.")
-    src12 = image_of(book_html / "01_baseline.html", "Figure 12.")
+    html = book_html / "01_baseline.html"
+    src8, src12 = image_of(html, 8), image_of(html, 12)
+    label8, label12 = label_of(html, 8), label_of(html, 12)
+    where = "in its <figure>" if label8.startswith("fig-") else "right before the caption"
 
     def mutate(d):
-        edit(d / "01_baseline.html", f'<img alt="{src8}" src="{src8}" />', "")
+        edit(d / "01_baseline.html", rf'<img [^>]*src="{re.escape(src8)}"[^>]*/?>', "",
+             regex=True)
         edit(d / "01_baseline.html", "</head>",
              f'<style>img[src="{src12}"] {{ visibility: hidden }}</style></head>')
     base = broken_site(mutate)
     problems, _ = figures(visit_pages(open_page, base, ["01_baseline.html"]), range(6, 13))
     assert len(problems) == 2, problems
-    assert problems[0] == "01_baseline.html: 'Figure 8.': no <img> right before the caption"
-    assert problems[1].startswith(f"01_baseline.html: 'Figure 12.': image {src12} is not "
+    assert problems[0] == f"01_baseline.html: '{label8}': no <img> {where}"
+    assert problems[1].startswith(f"01_baseline.html: '{label12}': image {src12} is not "
                                   "visible"), problems
 
 

@@ -169,3 +169,27 @@ def test_unresolved_citations_fail():
         "c.html: citation Kahraman and Singh, 1990 links to other.html#id2, not to an entry "
         "of references.html",
         "d.html: a {cite} role left as text: As {cite}`kahraman1990` shows."]
+
+
+# ------------------------------------------------------------------ the paper's figures
+
+def _img(src="_images/a.png", **kw):
+    return dict(dict(src=src, complete=True, natural_width=40, natural_height=30, width=400,
+                     height=300, visible=True), **kw)
+
+
+def test_check_figures_reads_glued_paper_figures_by_label():
+    caps = {"01_baseline.html": [
+        {"caption": "fig-paper-6", "glued": True, "paper": 6, "img": _img()},
+        {"caption": "fig-paper-7", "glued": True, "paper": 7, "img": None},
+        {"caption": "fig-paper-6-sensitivity", "glued": True, "paper": None,
+         "img": _img("_images/s.png", natural_width=0)},
+        {"caption": "Figure 8.", "glued": False, "img": _img("_images/c.png", visible=False)}]}
+    problems, found = sitecheck.check_figures(caps, [6, 7, 8, 9])
+    assert problems == [
+        "01_baseline.html: 'fig-paper-7': no <img> in its <figure>",
+        "01_baseline.html: 'fig-paper-6-sensitivity': image _images/s.png did not load",
+        "01_baseline.html: 'Figure 8.': image _images/c.png is not visible (400x300)",
+        "Figure 9: no caption naming it in the book"]
+    # a variant (fig-paper-6-sensitivity) is not the paper's figure 6
+    assert found[6] == [("01_baseline.html", "_images/a.png", "fig-paper-6")]
