@@ -214,7 +214,8 @@ def test_figure_without_caption_and_without_alt_are_detected(book_html):
                    r"<div>\1</div>")
     assert sitecheck.figure_problems(bare, name) == [
         f"{name}: image {src} is not in a <figure>"]
-    noalt = mutated(html, rf'alt="[^"]*"(\s+src="{re.escape(src)}")', r'alt=""\1')
+    noalt = mutated(html, rf'(<img [^>]*?)alt="[^"]*"([^>]*src="{re.escape(src)}")',
+                    r'\1alt=""\2')
     assert sitecheck.alt_problems(noalt, name) == [f"{name}: image {src} has no alt text"]
 
 

@@ -28,8 +28,10 @@ _KINDS = (r"(?:model\s+)?notes?", r"chapters?", r"chaps?\.", r"ch\.",
 #: a typed cross-reference to something the book numbers
 TYPED_REF = re.compile(r"(?<![\w\-'’])(?:(?:" + "|".join(_KINDS) + r")\s+|§§?\s*)" + _NUMS,
                        re.IGNORECASE)
-# said to be the paper's: "the paper's [own] figure 6" before, "... of the paper" after
-_PAPERS_BEFORE = re.compile(r"paper['’]s\s+(?:own\s+|original\s+)?$", re.IGNORECASE)
+# said to be the paper's: "the paper's [own] figure 6", "the paper's claims of [its]
+# section 3.1" before, "... of the paper" after
+_PAPERS_BEFORE = re.compile(r"paper['’]s\s+(?:own\s+|original\s+|[a-z]+\s+(?:of|in|from)\s+"
+                            r"(?:its\s+)?)?$", re.IGNORECASE)
 _PAPERS_AFTER = re.compile(r"^\s+(?:of|in|from)\s+(?:the\s+(?:seed\s+|reproduced\s+)?paper\b"
                            r"|\{cite(?::\w+)?\}`)", re.IGNORECASE)
 # what joins the items of one phrase ("the paper's section 3.3, figures 21–30")
@@ -127,7 +129,8 @@ PAPERS = ["the paper's figure 6", "the paper's Fig. 6", "Fig. 6 of the paper",
           "figures 6–48 of the paper", "the paper's section 3.1", "eq. (11)",
           "equation (11)", "eqs. (10)-(19)", "(11)", "the paper’s figures 7–12",
           "the paper's section 3.3, figures 21–30", "section 3.3 and figure 21 of the paper",
-          "figure 6 of {cite}`zhang2021braiding`", "the paper's own table 2"]
+          "figure 6 of {cite}`zhang2021braiding`", "the paper's own table 2",
+          "The paper's claims of section 3.1", "the paper's claims of its section 3.4"]
 NOT_PROSE = ["{numref}`Figure %s <fig-paper-6>`", "{ref}`chapter 6 <ch-maps>`",
              "{doc}`01_baseline`", "{eq}`eq-motion`", "`figure 6`", "$\\text{fig. } 6$",
              "$$\nsection 7.3\n$$", "```\nchapter 6\n```", "(fig-paper-6)=",
@@ -149,17 +152,21 @@ def test_matcher_in_a_sentence():
             "Fig. 7 disagree with\nnote 12; see `table 2` and eq. (11).")
     assert [r for _, r in typed_refs(text)] == ["chapter 6", "Fig. 7", "note 12"]
     # a directive's body is a caption (prose); a code fence is not
-    fence = "```{glue:figure} fig-x\n:name: fig-x\n\nAs in chapter 3.\n```\n```python\nfig. 4\n```"
+    fence = ("```{glue:figure} fig-x\n:name: fig-x\n\nAs in chapter 3.\n```\n"
+             "```python\nfig. 4\n```")
     assert [r for _, r in typed_refs(fence)] == ["chapter 3"]
     # an attribution covers the items it joins, not a later sentence
     assert [r for _, r in typed_refs("The paper's figure 6. Figure 7 is ours.")] == \
         ["Figure 7"]
+    assert [r for _, r in typed_refs("(section 3.1, the paper's figures 6–12)")] == \
+        ["section 3.1"]
+    assert [r for _, r in typed_refs("our claims of its section 3.4")] == ["section 3.4"]
 
 
 def test_offenders_name_notebook_and_line(tmp_path):
     src = tmp_path / "05_demo.py"
     src.write_text("# %% [markdown]\n# # Title\n#\n# As in chapter 3 and\n"
-                   "# the paper's figure 6.\n\n# %%\nx = 1  # figure 9 in code is not prose\n\n"
+                   "# the paper's figure 6.\n\n# %%\nx = 1  # figure 9: code, not prose\n\n"
                    "# %% [markdown]\n# See {numref}`fig-demo` and Figure\n# 12.\n")
     assert offenders(src) == ["05_demo.py: 4: chapter 3", "05_demo.py: 11: Figure 12"]
     src.write_text("# %% [markdown]\n# As {ref}`the maps chapter <ch-maps>` and the "

@@ -145,10 +145,15 @@ def test_papermill_parses_every_parameters_line(tmp_path, chapter):
     """papermill injects parameters by its own reading of the cell: a line it cannot
     parse (two "=" on it, e.g. one in a comment) is dropped from its inspection and
     from `papermill --help-notebook` (BOOK_CONVENTIONS.md, "Parameters cells")."""
+    import re
+
     from gearmodel.paper import chapters
-    names, warnings_ = papermill_parameters(ROOT / "notebooks" / f"{chapter}.py", tmp_path)
+    src = ROOT / "notebooks" / f"{chapter}.py"
+    names, warnings_ = papermill_parameters(src, tmp_path)
     assert not warnings_, f"{chapter}: papermill cannot parse: " + "; ".join(warnings_)
-    assert names == list(chapters.parameters(chapter))
+    # a page without a parameters cell (an appendix) has none
+    tagged = re.search(r"""^# %%.*["']parameters["']""", src.read_text(), re.M)
+    assert names == (list(chapters.parameters(chapter)) if tagged else [])
 
 
 def test_papermill_parameters_finds_an_unparsable_line(tmp_path):
