@@ -156,7 +156,8 @@ def test_missing_references_page_fails():
 def test_unresolved_citations_fail():
     pages = {"references.html": REFERENCES,
              # an unknown key: sphinxcontrib-bibtex writes empty brackets
-             "a.html": page('<p>Missing <span class="bibtex-citation" id="id1">[]</span>.</p>'),
+             "a.html": page('<p>Missing <span class="bibtex-citation" id="id1">[]</span>'
+                            '.</p>'),
              "b.html": page(f"<p>{cite('references.html#id9')}</p>"),
              "c.html": page(f"<p>{cite('other.html#id2')}</p>"),
              # the role was not rendered at all (the extension missing)
@@ -174,8 +175,8 @@ def test_unresolved_citations_fail():
 # ------------------------------------------------------------------ the paper's figures
 
 def _img(src="_images/a.png", **kw):
-    return dict(dict(src=src, complete=True, natural_width=40, natural_height=30, width=400,
-                     height=300, visible=True), **kw)
+    return dict(dict(src=src, complete=True, natural_width=40, natural_height=30,
+                     width=400, height=300, visible=True), **kw)
 
 
 def test_check_figures_reads_glued_paper_figures_by_label():
