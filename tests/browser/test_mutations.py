@@ -5,8 +5,8 @@ import re
 
 import pytest
 import sitecheck
-from test_book import (KNOWN_HARMLESS, PAPER_FIGURES, figures, page_errors, screenshot,
-                       visit_pages)
+from test_book import (_ARTICLE_TEXT, KNOWN_HARMLESS, PAPER_FIGURES, REFERENCES, figures,
+                       page_errors, read_pages, screenshot, visit_pages)
 
 pytestmark = pytest.mark.browser
 
@@ -22,11 +22,27 @@ def edit(path, old, new, count=1, regex=False):
     path.write_text(new_text)
 
 
-def image_of(html_file, caption):
-    """src of the <img> right before the caption <p><strong>{caption}</strong>."""
-    m = re.search(r'<img [^>]*src="([^"]+)"[^>]*/>\s*<p><strong>' + re.escape(caption),
-                  html_file.read_text())
-    assert m, f"no image before '{caption}' in {html_file.name}"
+def _glued(text, n):
+    """The <figure id="fig-paper-n"> element of a page's HTML, or None."""
+    m = re.search(rf'<figure [^>]*id="fig-paper-{n}".*?</figure>', text, re.S)
+    return m and m.group(0)
+
+
+def label_of(html_file, n):
+    """How check_figures names the paper's figure n on a page: its glued figure's id,
+    else the bold caption printed after its image."""
+    return f"fig-paper-{n}" if _glued(html_file.read_text(), n) else f"Figure {n}."
+
+
+def image_of(html_file, n):
+    """src of the image of the paper's figure n: the <img> in <figure id="fig-paper-n">,
+    else the <img> right before the caption <p><strong>Figure n.</strong>."""
+    text = html_file.read_text()
+    fig = _glued(text, n)
+    m = (re.search(r'<img [^>]*src="([^"]+)"', fig) if fig else
+         re.search(r'<img [^>]*src="([^"]+)"[^>]*/>\s*<p><strong>Figure ' + str(n) + r"\.",
+                   text))
+    assert m, f"no image of figure {n} in {html_file.name}"
     return m.group(1)
 
 
@@ -38,7 +54,8 @@ def only_about(problems, *needles):
 # ----------------------------------------------------------------------------- images
 
 def test_deleted_figure_image_is_detected(book_html, broken_site, open_page):
-    src = image_of(book_html / "01_baseline.html", "Figure 8.")
+    src = image_of(book_html / "01_baseline.html", 8)
+    label = label_of(book_html / "01_baseline.html", 8)
     base = broken_site(lambda d: (d / src).unlink())
 
     crawl = sitecheck.crawl(base)
@@ -46,7 +63,7 @@ def test_deleted_figure_image_is_detected(book_html, broken_site, open_page):
 
     visits = visit_pages(open_page, base, ["01_baseline.html", "02_temperature.html"])
     problems, _ = figures(visits, range(6, 21))
-    assert problems == [f"01_baseline.html: 'Figure 8.': image {src} did not load"], problems
+    assert problems == [f"01_baseline.html: '{label}': image {src} did not load"], problems
 
     errors = page_errors(visits)
     assert list(errors) == ["01_baseline.html"], errors
@@ -129,10 +146,11 @@ def test_known_harmless_patterns_are_narrow():
 
 # ----------------------------------------------------------------------------- figures
 
-def test_removed_figure_17_caption_is_detected(broken_site, open_page):
-    base = broken_site(lambda d: edit(d / "02_temperature.html",
-                                      r"<p><strong>Figure 17\.</strong>.*?</p>", "",
-                                      regex=True))
+def test_removed_figure_17_caption_is_detected(book_html, broken_site, open_page):
+    glued = label_of(book_html / "02_temperature.html", 17).startswith("fig-")
+    pattern = (r'<figure [^>]*id="fig-paper-17".*?</figure>' if glued
+               else r"<p><strong>Figure 17\.</strong>.*?</p>")
+    base = broken_site(lambda d: edit(d / "02_temperature.html", pattern, "", regex=True))
     visits = visit_pages(open_page, base, ["01_baseline.html", "02_temperature.html"])
     problems, found = figures(visits, range(6, 21))
     assert problems == ["Figure 17: no caption naming it in the book"], problems
@@ -141,18 +159,21 @@ def test_removed_figure_17_caption_is_detected(broken_site, open_page):
 
 def test_caption_without_image_and_hidden_image_are_detected(book_html, broken_site,
                                                             open_page):
-    src8 = image_of(book_html / "01_baseline.html", "Figure 8.")
-    src12 = image_of(book_html / "01_baseline.html", "Figure 12.")
+    html = book_html / "01_baseline.html"
+    src8, src12 = image_of(html, 8), image_of(html, 12)
+    label8, label12 = label_of(html, 8), label_of(html, 12)
+    where = "in its <figure>" if label8.startswith("fig-") else "right before the caption"
 
     def mutate(d):
-        edit(d / "01_baseline.html", f'<img alt="{src8}" src="{src8}" />', "")
+        edit(d / "01_baseline.html", rf'<img [^>]*src="{re.escape(src8)}"[^>]*/?>', "",
+             regex=True)
         edit(d / "01_baseline.html", "</head>",
              f'<style>img[src="{src12}"] {{ visibility: hidden }}</style></head>')
     base = broken_site(mutate)
     problems, _ = figures(visit_pages(open_page, base, ["01_baseline.html"]), range(6, 13))
     assert len(problems) == 2, problems
-    assert problems[0] == "01_baseline.html: 'Figure 8.': no <img> right before the caption"
-    assert problems[1].startswith(f"01_baseline.html: 'Figure 12.': image {src12} is not "
+    assert problems[0] == f"01_baseline.html: '{label8}': no <img> {where}"
+    assert problems[1].startswith(f"01_baseline.html: '{label12}': image {src12} is not "
                                   "visible"), problems
 
 
@@ -168,6 +189,74 @@ def test_caption_parsing():
     assert p("Figure 13(a)") == ({13}, False)
     problems, _ = sitecheck.check_figures({}, PAPER_FIGURES)
     assert len(problems) == len(PAPER_FIGURES)
+
+
+# ----------------------------------------------------------------------------- science book
+
+def mutated(text, old, new, regex=True):
+    """`text` with the first match of `old` replaced (the mutation must bite)."""
+    out, n = re.subn(old, new, text, count=1, flags=re.S) if regex else \
+        (text.replace(old, new, 1), text.count(old))
+    assert n, f"mutation did not apply: {old!r}"
+    return out
+
+
+def test_figure_without_caption_and_without_alt_are_detected(book_html):
+    name = "01_baseline.html"
+    html = read_pages(book_html, [name])[name]
+    assert not sitecheck.figure_problems(html, name)
+    assert not sitecheck.alt_problems(html, name)
+    src = re.search(r"<figure[^>]*>.*?<img [^>]*src=\"([^\"]+)\"", html, re.S).group(1)
+    nocap = mutated(html, r"<figcaption>.*?</figcaption>", "")
+    assert sitecheck.figure_problems(nocap, name) == [
+        f"{name}: image {src}: its <figure> has no <figcaption>"]
+    bare = mutated(html, r"<figure[^>]*>(.*?)<figcaption>.*?</figcaption>\s*</figure>",
+                   r"<div>\1</div>")
+    assert sitecheck.figure_problems(bare, name) == [
+        f"{name}: image {src} is not in a <figure>"]
+    noalt = mutated(html, rf'(<img [^>]*?)alt="[^"]*"([^>]*src="{re.escape(src)}")',
+                    r'\1alt=""\2')
+    assert sitecheck.alt_problems(noalt, name) == [f"{name}: image {src} has no alt text"]
+
+
+def test_raw_markdown_table_is_detected(broken_site, open_page):
+    raw = "<p>| w | regime |\n|---|---|\n| 1.2 | periodic |</p>"
+    base = broken_site(lambda d: edit(d / "02_temperature.html", "</article>",
+                                      raw + "</article>"))
+    page, v = open_page(base, "02_temperature.html")
+    assert v.status == 200
+    assert sitecheck.raw_table_lines(page.evaluate(_ARTICLE_TEXT), "p") == [
+        "p: raw Markdown table in the text: |---|---|"]
+    assert "p: Markdown table row in a paragraph: | w | regime |" in \
+        sitecheck.raw_table_problems(page.content(), "p")
+
+
+def test_figure_numbers_out_of_order_are_detected(book_html):
+    name = "01_baseline.html"
+    html = read_pages(book_html, [name])[name]
+    nums = [n for k, n in sitecheck.caption_numbers(html) if k == "Fig."]
+    assert len(nums) >= 2 and not sitecheck.numbering_problems(html, name)
+    last = ".".join(map(str, nums[-1]))
+    swapped = mutated(html, r'<span class="caption-number">Fig\. [\d.]+ </span>',
+                      f'<span class="caption-number">Fig. {last} </span>')
+    problems = sitecheck.numbering_problems(swapped, name)
+    assert problems and only_about(problems, f"comes after Fig. {last}"), problems
+
+
+def test_dangling_citation_and_missing_references_page_are_detected(book_html, toc_pages):
+    pages = read_pages(book_html, sorted({p.name for p in book_html.glob("*.html")}))
+    citing = [n for n, h in pages.items() if 'class="bibtex-citation"' in h]
+    assert citing, "no page cites a work"
+    name = citing[0]
+    broken = dict(pages)
+    broken[name] = mutated(pages[name], r'(class="bibtex-citation"[^>]*>.*?href="[^"#]*#)'
+                           r'[^"]+"', r'\1no-such-entry"')
+    problems = sitecheck.citation_problems(broken, REFERENCES)
+    assert len(problems) == 1 and problems[0].startswith(f"{name}: citation ") \
+        and "#no-such-entry, not to an entry of" in problems[0], problems
+    del broken[REFERENCES]
+    assert sitecheck.citation_problems(broken, REFERENCES) == [
+        f"no references page {REFERENCES}"]
 
 
 # ----------------------------------------------------------------------------- math
