@@ -75,7 +75,8 @@ RERUNS = {
 }
 #: chapters whose only parameters change no number or sentence (the resolution switch,
 #: where the maps are computed)
-NOTHING_TO_STATE = {"00_model": {"quick"}, "08_scorecard": {"quick"}}
+NOTHING_TO_STATE = {"00_model": {"quick"}, "08_scorecard": {"quick"}, "intro": {"quick"},
+                    "12_computing": {"quick"}}
 #: a match preceded by one of these (in the same sentence) refers to the stated value
 ALLOWED = ("paper's", "book's")
 
