@@ -123,10 +123,18 @@ def test_the_title_says_what_differs_from_the_paper():
         "k_w = 0.3 (paper: 0), friction = coulomb (paper: none)"
 
 
-def test_the_cli_threshold_is_the_books():
-    from gearmodel.services import maps
+def test_the_cli_threshold_is_the_books_one_definition():
+    from gearmodel import api
+    from gearmodel.cli import parser
     from gearmodel.paper import study
-    assert maps.MapSettings.chaos_threshold == study.CHAOS_THRESHOLD
+    from gearmodel.paper.claims import BOOK
+    from gearmodel.services import maps
+    # one definition (api.CHAOS_THRESHOLD); the others are the same object, not a copy
+    assert maps.MapSettings.chaos_threshold is api.CHAOS_THRESHOLD
+    assert study.CHAOS_THRESHOLD is api.CHAOS_THRESHOLD
+    assert BOOK.chaos == api.CHAOS_THRESHOLD
+    ap = parser.build_parser()
+    assert ap.parse_args(["lyapunov", "-o", "x.npz"]).chaos_threshold == api.CHAOS_THRESHOLD
 
 
 def test_the_pngs_carry_the_threshold_line_and_both_maps():

@@ -23,6 +23,11 @@ X10 = 9
 #: forcing at w/z makes the exact period z*T; its imprint on x9, x10 at the section is
 #: far below ``atol`` in the periodic regimes, so these tolerances see period-1.
 CLASSIFY = dict(components=(8, 9), rtol=1e-3, atol=1e-4, max_period=32)
+#: the gear model's chaos threshold on the maximal exponent (per unit dimensionless time):
+#: above it an aperiodic attractor counts as chaos, below it as quasi-periodic. Finite-time
+#: estimates of a zero exponent over a thousand mesh periods scatter by a few 1e-4, well
+#: below it; the weakest chaos of the baseline lies above it.
+CHAOS_THRESHOLD = 2e-3
 
 
 @dataclass(frozen=True)

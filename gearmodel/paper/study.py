@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import api
 from ..dynamics import checks
 from . import analysis
 from ..model import axis
@@ -24,10 +25,8 @@ from .cases import (CASES, FULL, KINDS, MAP_FULL, MAP_QUICK, MAPS, QUICK,  # noq
                     SENS_FULL, SENS_QUICK, TPASS_FULL, TPASS_QUICK, Case, MapCase,
                     Settings, settings)
 
-#: exponents above this (per unit time) count as chaos; below it (and not periodic) as
-#: quasi-periodic. Finite-time estimates of a zero exponent over 1000 mesh periods scatter
-#: by a few 1e-4 here, the weakest chaos in the baseline is ~5e-3.
-CHAOS_THRESHOLD = 2e-3
+#: the gear model's chaos threshold (:data:`gearmodel.api.CHAOS_THRESHOLD`)
+CHAOS_THRESHOLD = api.CHAOS_THRESHOLD
 
 #: the sweeps' engine: the ensemble for every case (tabulated forcing,
 #: :mod:`gearmodel.model.ensemble`, for the unperturbed ones; the forcing per lane,

@@ -41,7 +41,7 @@ class MapSettings:
     lyap_transient: int = 500
     lyap_periods: int = 600
     h_max: float = 0.05
-    chaos_threshold: float = 2e-3
+    chaos_threshold: float = api.CHAOS_THRESHOLD
     seed: int = None
     engine: str = "auto"
 
