@@ -11,7 +11,10 @@
 # ---
 
 # %% [markdown]
+# (ch-numerics)=
 # # Where the paper's numbers can come from
+#
+# {glue:md}`numerics-opening:myst`
 #
 # The paper integrates "with step size t = 0.05", says nothing of its transient or of how
 # it samples the section, uses a friction "coefficient" of 0.991, and reports divergence.
@@ -25,8 +28,8 @@ w_demo = 110.0            # paper axis value for the sampling demonstration
 
 # %% tags=["hide-input"]
 import gearmodel as gm
-from gearmodel.paper import chapters, study, summaries
-from gearmodel.viz import plotting
+from gearmodel.paper import chapters, model_readings, numerics, study, summaries
+from gearmodel.viz import glue, plotting
 from gearmodel.viz import figures as draw
 
 run = chapters.check("06_numerics", globals())
@@ -35,8 +38,10 @@ S = study.settings(quick)
 SS = study.settings(quick, "sensitivity")
 ref = study.omega_ref(quick)
 p = gm.GearParams.paper()
+glue.text("reading-mesh_sign", model_readings.ref("mesh_sign"))
 
 # %% [markdown]
+# (sec-numerics-sampling)=
 # ## Fixed step 0.05 with nearest-step sampling
 #
 # The mesh period $T = 2\pi/\omega_h^*$ is not a multiple of 0.05. A code that steps with
@@ -44,21 +49,38 @@ p = gm.GearParams.paper()
 # different phase of the orbit every period: a period-1 orbit then shows as a cloud of
 # "periodic points" whose number depends on $\omega$ through $T/h$.
 
-# %%
+# %% tags=["remove-output"]
 w = w_demo / ref
 exact = gm.poincare(p, w, S.n_transient, 100)
 near = gm.poincare(p.replace(sampling="nearest"), w, S.n_transient, 100)
-draw.sampling_figure(exact, near)
-draw.show_with_caption("N1", f"The same orbit ({gm.regime(exact)} with exact sampling) at w = "
-                       f"{w_demo:g}{run.paper_note('w_demo')}, sampled exactly at t = kT "
-                       "(left) and at the nearest step of a fixed h = 0.05 (right).")
+glue.figure("fig-numerics-sampling", draw.sampling_figure(exact, near),
+            f"The same orbit ({gm.regime(exact)} with exact sampling) at w = "
+            f"{w_demo:g}{run.paper_note('w_demo')}, sampled exactly at t = kT "
+            "(left) and at the nearest step of a fixed h = 0.05 (right).")
 
-# %%
+# %% [markdown]
+# ```{glue:figure} fig-numerics-sampling
+# :name: fig-numerics-sampling
+# :alt: Poincaré points of one orbit sampled exactly and at the nearest fixed step
+#
+# {glue:md}`fig-numerics-sampling-caption:myst`
+# ```
+
+# %% tags=["remove-output"]
 dn = study.diagram("nearest", SS, omega_ref=ref)
 de = study.diagram("baseline", SS, omega_ref=ref)
-draw.stacked_bifurcations([de, dn], ["exact sampling", "fixed h = 0.05, nearest-step sampling"],
-                          ref)
-draw.show_with_caption("N2", "Figure 6(a) computed with exact and with nearest-step sampling.")
+glue.figure("fig-numerics-nearest", draw.stacked_bifurcations(
+    [de, dn], ["exact sampling", "fixed h = 0.05, nearest-step sampling"], ref),
+    "The paper's figure 6(a) ({numref}`fig-paper-6`) computed with exact and with "
+    "nearest-step sampling.")
+
+# %% [markdown]
+# ```{glue:figure} fig-numerics-nearest
+# :name: fig-numerics-nearest
+# :alt: Two bifurcation diagrams of x10, with exact and with nearest-step sampling
+#
+# {glue:md}`fig-numerics-nearest-caption:myst`
+# ```
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -67,6 +89,7 @@ print(f"w = {w_demo:g}: exact {gm.regime(exact)}; nearest-step "
 print(summaries.period1_text((("exact", de), ("nearest", dn))))
 
 # %% [markdown]
+# (sec-numerics-transient)=
 # ## A short transient
 #
 # The slowest mode of the model decays at about 0.003 per unit time (the largest exponent
@@ -74,12 +97,21 @@ print(summaries.period1_text((("exact", de), ("nearest", dn))))
 # $\omega_h^* \approx 1$. A transient of a few tens of periods leaves bands of points that
 # look like "many periodic points" or a "limit cycle".
 
-# %%
+# %% tags=["remove-output"]
 dt = study.diagram("baseline", SS, lyapunov=False, n_transient=short_transient,
                    omega_ref=ref)
-draw.stacked_bifurcations([de, dt], [f"{SS.n_transient} transient periods",
-                                     f"{short_transient} transient periods"], ref)
-draw.show_with_caption("N3", "Figure 6(a) with a long and with a short transient.")
+glue.figure("fig-numerics-transient", draw.stacked_bifurcations(
+    [de, dt], [f"{SS.n_transient} transient periods", f"{short_transient} transient periods"],
+    ref), "The paper's figure 6(a) ({numref}`fig-paper-6`) with a long and with a short "
+    "transient.")
+
+# %% [markdown]
+# ```{glue:figure} fig-numerics-transient
+# :name: fig-numerics-transient
+# :alt: Two bifurcation diagrams of x10, after a long and after a short transient
+#
+# {glue:md}`fig-numerics-transient-caption:myst`
+# ```
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -87,17 +119,29 @@ print(f"{short_transient} transient periods: period-1 at "
       f"{100 * summaries.period1_share(dt.bif.regimes()):.0f}% of the grid")
 
 # %% [markdown]
+# (sec-numerics-divergence)=
 # ## The literal friction coefficient and divergence
 #
 # With $\mu_0 = 0.991$ (the roughness read as a coefficient) the friction force is of the
 # order of the mesh force itself. Divergence — a state leaving $|x_i| \le 10^6$ or turning
-# non-finite — is counted on every diagram of this book:
+# non-finite — is counted on every diagram of this book ({numref}`tab-numerics-divergence`):
+#
+# :::{table} Divergence on the diagrams of the book
+# :name: tab-numerics-divergence
+#
+# ```{glue:md} tab-numerics-divergence
+# :format: myst
+# ```
+# :::
 
-# %% tags=["hide-input"]
+# %% tags=["hide-input", "remove-output"]
 rows = summaries.divergence_rows(study.diagrams(
     ("baseline", "kw_0.248", "kw_0.32", "coulomb", "smoothed", "coulomb_mu0.991", "nearest",
      "literal_signs"), (S,) * 5 + (SS,) * 3, omega_ref=ref))
-plotting.table(rows, ("case", "frequencies", "diverged", "max |x_i| at the section"))
+glue.table("tab-numerics-divergence", plotting.table(rows, numerics.DIVERGENCE_HEADER).data)
+glue.text("numerics-opening", numerics.opening(
+    gm.regime(exact), gm.regime(near).n_distinct, numerics.period1_shares((de, dn, dt)),
+    short_transient, rows))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -111,7 +155,7 @@ print(summaries.rows_text(rows))
 # a positive exponent is chaos.
 #
 # **The signs as printed diverge at every frequency** (the "literal_signs" row). With the
-# printed $+\eta_{11} f_h(x_9)$ in equation (11) (model note 2), the mesh force pushes the
+# printed $+\eta_{11} f_h(x_9)$ in equation (11) ({glue:md}`reading-mesh_sign:myst`), the mesh force pushes the
 # pinion the way that deepens the mesh deflection: a negative stiffness. The frozen-time
 # linearisation with every clearance closed then has an eigenvalue with a positive real
 # part (below, the largest over a mesh period, from the model's Jacobian), so the contact

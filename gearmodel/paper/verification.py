@@ -23,6 +23,8 @@ from ..model.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
 LORENZ = np.array([10.0, 28.0, 8.0 / 3.0])
 #: the exact sum of its exponents, -(sigma + 1 + beta) (the divergence of the flow)
 LORENZ_SUM = -(10.0 + 1.0 + 8.0 / 3.0)
+#: the published largest exponent at LORENZ (Sprott 2003)
+LORENZ_LAMBDA = 0.9056
 #: rho = 20 < 24.74: the fixed points C+- are stable attractors
 LORENZ_STABLE = np.array([10.0, 20.0, 8.0 / 3.0])
 #: a non-normal upper-triangular matrix: its exponents are the diagonal, -0.5, -1, -2
@@ -208,12 +210,14 @@ def split_text(rows, split_rows, steps=STEPS):
     return ("**With event location.** Splitting each RK4 step at the times where the "
             "mesh or a bearing enters or leaves its dead zone (the ten switching "
             "functions $x_i = \\pm 1$, located inside the step by the Illinois method: "
-            "the `switch=(C, d)` integrator of the monodromy, which the shooting and the "
-            "continuation of chapter 10 use) restores fourth order where kinks are "
-            "crossed: " + "; ".join(parts) + ". The brute-force sweeps of chapters 1–6 "
-            "and 9 keep the paper's unsplit scheme. At this frequency the orbit itself "
-            "crosses no kink, so there its larger error is that of the transient; on "
-            "orbits that lose contact (chapter 10) every period crosses kinks, so there "
+            "the integrator of the monodromy, which the shooting and the continuation of "
+            "{ref}`the scenario chapter <ch-scenario>` use) restores fourth order where "
+            "kinks are crossed: " + "; ".join(parts) + ". The brute-force sweeps of the "
+            "chapters from {ref}`the baseline <ch-baseline>` to {ref}`the numerics "
+            "<ch-numerics>` and of {ref}`the maps <ch-maps>` keep the paper's unsplit "
+            "scheme. At this frequency the orbit itself crosses no kink, so there its "
+            "larger error is that of the transient; on orbits that lose contact "
+            "({ref}`the scenario chapter <ch-scenario>`) every period crosses kinks, so there "
             "the unsplit scheme's extra error does not die out with the transient.")
 
 
@@ -461,3 +465,39 @@ def exponent_against_diagram(d, threshold):
                 periodic_negative=int(np.sum(periodic & (lam < 0))),
                 aperiodic=int((~periodic).sum()),
                 aperiodic_chaotic=int(np.sum(~periodic & (lam > threshold))))
+
+
+def opening(rows, dop853, lam_b, counts, threshold):
+    """Returns the sentences chapter 7 opens with: the observed order of the scheme on
+    the orbit, its agreement with an adaptive integrator, the Lorenz exponent against
+    the published value, and how the exponent agrees with the diagram.
+
+    Parameters
+    ----------
+    rows : sequence of (str, ndarray, ndarray)
+        As returned by :func:`convergence_rows`; the first is the start on the orbit.
+    dop853 : float
+        :func:`dop853_difference`.
+    lam_b : float
+        :func:`lorenz_max_lyapunov` at :data:`LORENZ`.
+    counts : dict
+        As returned by :func:`exponent_against_diagram`.
+    threshold : float
+        The chaos threshold of the exponent.
+
+    Returns
+    -------
+    str
+        Three sentences.
+    """
+    name, errors, orders = rows[0]
+    first = (f"Started {name}, the fixed-step RK4 scheme converges at an observed order "
+             f"{np.mean(orders):.1f} and agrees with an adaptive eighth-order integrator to "
+             f"{dop853:.0e} over 20 mesh periods.")
+    second = (f"It gives the Lorenz system a largest exponent of {lam_b:.4f}, against the "
+              f"published {LORENZ_LAMBDA:.4f}.")
+    third = (f"On the baseline diagram {counts['periodic_negative']} of the "
+             f"{counts['periodic']} frequencies with a finite set of section points have a "
+             f"negative exponent, and {counts['aperiodic_chaotic']} of the "
+             f"{counts['aperiodic']} with a cloud one above {threshold:g}.")
+    return " ".join((first, second, third))
