@@ -11,14 +11,17 @@
 # ---
 
 # %% [markdown]
+# (ch-verification)=
 # # Numerical verification
+#
+# {glue:md}`verification-opening:myst`
 #
 # Every number in this book comes from the same fixed-step RK4 scheme. Here it is checked:
 # convergence in the step size, agreement with an adaptive high-order integrator, Lyapunov
 # exponents of textbook systems against published values, an invariant of the gear
 # model's spectrum, the two sweep engines against each other, and the exponent against
-# the bifurcation diagram. The unit tests
-# (`tests/`) assert the same properties.
+# the bifurcation diagram. The package's tests assert the same properties
+# ({doc}`12_computing`).
 
 # %% tags=["parameters", "hide-input"]
 quick = False             # True: the book's reduced resolution, for a fast look
@@ -30,8 +33,7 @@ from IPython.display import Markdown
 
 import gearmodel as gm
 from gearmodel.paper import chapters, study
-from gearmodel.viz import plotting
-from gearmodel.viz import figures as draw
+from gearmodel.viz import glue, plotting
 from gearmodel.paper import verification as ver
 
 run = chapters.check("07_verification", globals())
@@ -40,19 +42,27 @@ p = gm.GearParams.paper()
 ref = study.omega_ref(quick)
 
 # %% [markdown]
+# (sec-verification-convergence)=
 # ## Convergence in the step size
 #
 # Poincaré samples over 20 periods from a point on the orbit (smooth: no kink crossed) and
 # from the paper's initial state (every coordinate starts inside its dead zone, so kinks are
 # crossed during the transient), against a reference with $h_{max} = 0.05/16$.
 
-# %%
+# %% tags=["remove-output"]
 x_orbit = ver.orbit_point(p, w_periodic)
 starts = (("on the orbit", x_orbit), ("from the paper's x0", gm.PAPER_X0))
 rows = ver.convergence_rows(p, w_periodic, starts)
-plotting.convergence_figure(ver.STEPS, rows)
-draw.show_with_caption("V1", "Step-size convergence of the Poincaré samples at "
-                       f"w_h* = {w_periodic}.")
+glue.figure("fig-verification-convergence", plotting.convergence_figure(ver.STEPS, rows),
+            f"Step-size convergence of the Poincaré samples at w_h* = {w_periodic}.")
+
+# %% [markdown]
+# ```{glue:figure} fig-verification-convergence
+# :name: fig-verification-convergence
+# :alt: Error of the Poincaré samples against the step size, on a log-log scale
+#
+# {glue:md}`fig-verification-convergence-caption:myst`
+# ```
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -67,7 +77,10 @@ Markdown(ver.split_text(rows, split_rows))
 print(ver.convergence_text(split_rows, "split steps, "))
 
 # %% [markdown]
+# (sec-verification-dop853)=
 # ## Cross-check against scipy's DOP853
+#
+# DOP853 is the adaptive Dormand–Prince integrator of order 8 {cite}`hairer1993`.
 
 # %%
 dop853 = ver.dop853_difference(p, w_periodic, x_orbit)
@@ -78,10 +91,11 @@ print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
       f"{dop853:.0e}")
 
 # %% [markdown]
+# (sec-verification-textbook)=
 # ## Exponents of textbook systems
 #
-# Lorenz ($\sigma = 10$, $\rho = 28$, $\beta = 8/3$): $\lambda_1 \approx 0.9056$, the sum is
-# exactly $-(\sigma + 1 + \beta) = -13.667$ (Sprott 2003). A linear system: the exponents
+# Lorenz {cite}`lorenz1963` ($\sigma = 10$, $\rho = 28$, $\beta = 8/3$): $\lambda_1 \approx 0.9056$, the sum is
+# exactly $-(\sigma + 1 + \beta) = -13.667$ {cite}`sprott2003`. A linear system: the exponents
 # are the real parts of the eigenvalues. Lorenz at $\rho = 20$ has stable fixed points.
 
 # %%
@@ -95,10 +109,11 @@ stable = ver.lorenz_max_lyapunov(ver.LORENZ_STABLE, 20000, 50000)
 print(ver.textbook_text(lam_b, spec, lin, stable))
 
 # %% [markdown]
+# (sec-verification-spectrum)=
 # ## The gear model's spectrum
 #
 # The gear model is piecewise linear, so the variational equations exist almost everywhere
-# and the QR method applies. The sum of the exponents equals the time average of the
+# and the QR method {cite}`shimada1979` applies. The sum of the exponents equals the time average of the
 # Jacobian's trace, $-2\sum\gamma = -0.14$ without friction.
 
 # %%
@@ -113,19 +128,14 @@ print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Bene
       f"sum {gspec_c.sum():.4f}")
 
 # %% [markdown]
+# (sec-verification-engines)=
 # ## The two sweep engines
 #
-# Every diagram of the book is computed on the ensemble engine: eight frequencies per group
-# of SIMD lanes, the forcing read from tables for the unperturbed cases
-# (`gearmodel.model.ensemble`) and evaluated per lane for the others: the perturbed ones,
-# with the direct path's noise, and the nearest-step sampling of chapter 6 and of some
-# readings of chapter 11 (`gearmodel.model.perturbed_lanes`). The direct path evaluates the forcing
-# at every RK4 stage, one frequency at a time. A diagram and its exponent curve come from
-# one run of the lanes (`gm.bifurcation_and_lyapunov`): the exponent's fiducial trajectory
-# is the diagram's, so only Benettin's companion is extra, and both results are bitwise
-# those of the two separate sweeps (`tests/model/test_ensemble.py`). Both engines take the
-# same steps and differ by
-# rounding (the table's exact phase
+# Every diagram of the book is computed by an engine that integrates many frequencies
+# side by side and reads the forcing of the unperturbed cases from a table of its phase; a
+# direct engine integrates one frequency at a time and evaluates the forcing at every RK4
+# stage (how the two are built and tested: {doc}`12_computing`).
+# Both engines take the same steps and differ by rounding (the table's exact phase
 # $\pi q/N$ against the rounded $\omega\, i h$). On an attracting periodic orbit that
 # difference stays at rounding level. On a chaotic one it grows until the sampled points
 # are different points of the same attractor, so there only the regime can be compared;
@@ -141,15 +151,14 @@ cmp = study.engine_comparison("baseline", study.settings(quick, "sensitivity"))
 print(ver.engine_text(cmp, ref))
 
 # %% [markdown]
-# The perturbed diagrams (chapter 5) are compared in the same way on the case of figure 48
-# (every section-3.4 perturbation, $\delta_F^*$ with standard deviation 0.12), on every
-# third frequency of the sensitivity grid. Both engines draw the same noise (child $j$ of
-# the seed drives frequency $j$); the lanes evaluate the sines and cosines with their own
-# vectorised routine (within 2 ulp of the C library's), so the two runs differ by rounding
-# from the first step. Where the noisy orbit is strongly attracting they stay together;
+# The perturbed diagrams ({doc}`05_perturbation`) are compared in the same way on the case
+# of {numref}`fig-paper-48` (every perturbation of the paper's section 3.4, $\delta_F^*$
+# with standard deviation 0.12), on every third frequency of the sensitivity grid. Both
+# engines draw the same noise at each frequency but evaluate the forcing's sines and
+# cosines by different routines, so the two runs differ by rounding from the first step. Where the noisy orbit is strongly attracting they stay together;
 # elsewhere the noise and the dynamics amplify that rounding until the sampled points are
 # different draws of the same noisy orbit, and what can be compared is the spread of the
-# section, the quantity chapter 5 reads.
+# section, the quantity {ref}`the perturbation chapter <ch-perturbation>` reads.
 
 # %%
 cmp_p = study.perturbed_engine_comparison(
@@ -160,11 +169,13 @@ cmp_p = study.perturbed_engine_comparison(
 print(ver.perturbed_engine_text(cmp_p))
 
 # %% [markdown]
+# (sec-verification-exponent)=
 # ## The exponent against the bifurcation diagram
 #
 # Where the diagram shows a finite set of points the exponent must be negative; where it
 # shows a cloud, positive (chaos) or about zero (quasi-periodicity). The table counts the
-# grid frequencies of figure 6 by regime and sign of the exponent.
+# grid frequencies of {numref}`fig-paper-6` (the paper's figure 6) by regime and sign of the
+# exponent.
 
 # %%
 d = study.diagram("baseline", study.settings(quick), omega_ref=ref)
@@ -173,3 +184,7 @@ counts = ver.exponent_against_diagram(d, study.CHAOS_THRESHOLD)
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(ver.exponent_text(counts, study.CHAOS_THRESHOLD))
+
+# %% tags=["remove-output"]
+glue.text("verification-opening", ver.opening(rows, dop853, lam_b, counts,
+                                              study.CHAOS_THRESHOLD))
