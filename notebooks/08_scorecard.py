@@ -11,7 +11,10 @@
 # ---
 
 # %% [markdown]
+# (ch-scorecard)=
 # # Scorecard: every claim of the paper against the model
+#
+# {glue:md}`scorecard-opening:myst`
 #
 # One row per claim of the paper (B1 … X1). The verdicts are computed, not typed: each row
 # runs (or reads from the cache) the sweeps of its chapter and applies the rule of its kind.
@@ -22,17 +25,18 @@
 quick = False
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
-
 from gearmodel.paper import chapters, claims, figures, readings
-from gearmodel.paper.claims import explain
+from gearmodel.paper.claims import explain, report
+from gearmodel.viz import glue
 
 run = chapters.check("08_scorecard", globals())
 
-# %%
+# %% tags=["remove-output"]
 verdicts = claims.evaluate(quick)
+glue.text("scorecard-opening", report.opening(verdicts))
 
 # %% [markdown]
+# (sec-scorecard-glance)=
 # ## At a glance
 #
 # One row per diagram the claims are judged on. In each row the bottom strip is the regime
@@ -41,44 +45,82 @@ verdicts = claims.evaluate(quick)
 # there), coloured by the verdict on that part of the claim: ✔ reproduced,
 # ≈ reproduced qualitatively, ✘ not reproduced. Claims about no interval of a diagram
 # (amplitudes, spectra, noise) are listed under the rows; every claim is in the table
-# below. The book's first page shows the same picture.
+# below ({numref}`tab-scorecard`). The book's first page shows the same picture.
 
-# %%
+# %% tags=["remove-output"]
 fig = figures.scorecard(verdicts)
 fig.savefig("scorecard.png")        # also on the book's first page
-plt.show()
-
-# %% tags=["hide-input"]
-claims.tally_table(verdicts)
+glue.figure("fig-scorecard", fig, report.scorecard_caption(verdicts))
+glue.table("tab-scorecard-tally", claims.tally_table(verdicts).data)
 
 # %% [markdown]
+# ```{glue:figure} fig-scorecard
+# :name: fig-scorecard
+# :alt: Rows of regime strips against the frequency, with the paper's claimed intervals as boxes coloured by verdict
+#
+# {glue:md}`fig-scorecard-caption:myst`
+# ```
+#
+# :::{table} The verdicts on the paper's claims, counted
+# :name: tab-scorecard-tally
+#
+# ```{glue:md} tab-scorecard-tally
+# :format: myst
+# ```
+# :::
+
+# %% [markdown]
+# (sec-scorecard-rules)=
 # ## The rules
 #
 # The rules were written before the full-resolution results, with one exception, said
 # here: the "structure" rule of R3 was first the noise standard deviation over the
-# structure size (>= 0.2 for "qualitatively"); after looking at figure 48 we restated it
-# as the width of the 95% noise band (4 sd), which measures what the eye sees. Under the
-# first form R3 would read "not reproduced" (ratio 0.17).
+# structure size (>= 0.2 for "qualitatively"); after looking at {numref}`fig-paper-48` we
+# restated it as the width of the 95% noise band (4 sd), which measures what the eye sees.
+# Under the first form R3 would read "not reproduced" (ratio 0.17). The rules by kind of
+# claim are in {numref}`tab-scorecard-rules`.
 
-# %% tags=["hide-input"]
-claims.rules_table()
+# %% tags=["hide-input", "remove-output"]
+glue.table("tab-scorecard-rules", claims.rules_table().data)
 
 # %% [markdown]
+# :::{table} The rule of each kind of claim
+# :name: tab-scorecard-rules
+#
+# ```{glue:md} tab-scorecard-rules
+# :format: myst
+# ```
+# :::
+
+# %% [markdown]
+# (sec-scorecard-claims)=
 # ## The claims
 #
-# The fifth and sixth columns read each claim against chapter 10's bifurcation scenario
-# (`gearmodel.paper.claims.explain`): what the model does where the claim is made — which
+# The fifth and sixth columns of {numref}`tab-scorecard` read each claim against the
+# bifurcation scenario of {ref}`the scenario chapter <ch-scenario>`: what the model does where the claim is made — which
 # branch of periodic orbits is stable there, which fold, period doubling,
 # Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
 # not reproduced, what the model would need for it to hold. Every number is computed
 # (the branches, rotation numbers and locked windows come from the results cache). The
-# last column is the settled verdict of chapter 11's search over the paper's readings:
-# whether any reading in the searched space makes the claim hold.
+# last column is the settled verdict of {ref}`the readings chapter <ch-readings>`'s search
+# over the paper's readings: whether any reading in the searched space makes the claim
+# hold. The verdicts are counted in {numref}`tab-scorecard-tally`.
+#
+# ::::{dropdown} The table of the claims, one row per claim
+# :::{table} Every claim of the paper: its verdict, what the model computes and does there, what the claim would need, and the verdict under other readings
+# :name: tab-scorecard
+#
+# ```{glue:md} tab-scorecard
+# :format: myst
+# ```
+# :::
+# ::::
 
-# %%
+# %% tags=["remove-output"]
 facts = explain.facts(quick, claims.Inputs(quick).ref)
 others = readings.scorecard_column(readings.load(readings.COMMITTED))
-claims.markdown(verdicts, explain.explain(verdicts, facts), others)
+glue.table("tab-scorecard",
+           claims.markdown(verdicts, explain.explain(verdicts, facts), others).data)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

@@ -96,3 +96,59 @@ def markdown(verdicts, explanations=None, others=None):
         for r, v in zip(rows, verdicts):
             r.append(others.get(v.id, "—"))
     return table(rows, head)
+
+
+def opening(verdicts):
+    """Returns the sentences chapter 8 opens with: the tally of the verdicts and the ids
+    of the claims not reproduced.
+
+    Parameters
+    ----------
+    verdicts : sequence of Verdict
+        At least one.
+
+    Returns
+    -------
+    str
+        Two sentences.
+    """
+    t = tally(verdicts)
+    first = (f"Of the paper's {len(verdicts)} claims the model reproduces {t[R]}, "
+             f"reproduces {t[Q]} qualitatively and does not reproduce {t[N]}; "
+             f"{t[U]} cannot be checked.")
+    missed = [v.id for v in verdicts if v.verdict == N]
+    second = ("Every claim holds at least qualitatively." if not missed else
+              "The claims not reproduced are " + _join(missed) + ".")
+    return first + " " + second
+
+
+def scorecard_caption(verdicts):
+    """Returns the caption of the scorecard figure, computed from ``verdicts``: how many
+    diagrams and intervals it shows, what the strips and boxes mean, and how many claims
+    concern no interval.
+
+    Parameters
+    ----------
+    verdicts : sequence of Verdict
+        Each with its ``spans`` (each span with ``diagram.case``).
+
+    Returns
+    -------
+    str
+    """
+    spans = [s for v in verdicts for s in v.spans]
+    cases = {s.diagram.case for s in spans}
+    off = [v.id for v in verdicts if not v.spans]
+    text = (f"The paper's claims judged on {len(cases)} bifurcation "
+            f"diagram{'s' if len(cases) != 1 else ''} of the model, one row each: the bottom strip is the regime the model finds at each grid "
+            f"frequency, the {len(spans)} boxes above it the intervals the paper makes a "
+            "claim about, coloured by the verdict on that part of the claim (✔ reproduced, "
+            "≈ reproduced qualitatively, ✘ not reproduced).")
+    if off:
+        text += (f" The {len(off)} claims about no interval of a diagram ({_join(off)}) "
+                 "are listed under the rows.")
+    return text
+
+
+def _join(ids):
+    return ids[0] if len(ids) == 1 else ", ".join(ids[:-1]) + " and " + ids[-1]
