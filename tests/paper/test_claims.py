@@ -399,3 +399,51 @@ def test_robustness_builds_rules_values():
     assert r.qualitative_interval == 0.25 * 0.5 / 0.4
     assert r.replace(reproduced=0.7, qualitative=0.4, qualitative_interval=0.25,
                      chaos=2e-3) == claims.BOOK
+
+
+# --- the sentences chapters 5 and 8 open with and the scorecard's caption ---
+
+def _verdict(cid, verdict, n_spans=0, case="baseline"):
+    span = SimpleNamespace(diagram=SimpleNamespace(case=case))
+    return SimpleNamespace(id=cid, verdict=verdict, spans=(span,) * n_spans)
+
+
+def test_scorecard_opening_counts_the_verdicts():
+    from gearmodel.paper.claims import report
+    vs = [_verdict("B1", R), _verdict("B2", Q), _verdict("R1", N), _verdict("R2", N)]
+    assert report.opening(vs) == (
+        "Of the paper's 4 claims the model reproduces 1, reproduces 1 qualitatively and "
+        "does not reproduce 2; 0 cannot be checked. The claims not reproduced are R1 and R2.")
+    assert report.opening([_verdict("B1", R), _verdict("X1", U)]) == (
+        "Of the paper's 2 claims the model reproduces 1, reproduces 0 qualitatively and "
+        "does not reproduce 0; 1 cannot be checked. Every claim holds at least qualitatively.")
+
+
+def test_scorecard_caption_from_the_spans():
+    from gearmodel.paper.claims import report
+    vs = [_verdict("B1", R, 2), _verdict("K1", Q, 1, "kw_0.248"), _verdict("R2", N)]
+    text = report.scorecard_caption(vs)
+    assert text.startswith("The paper's claims judged on 2 bifurcation diagrams of the model")
+    assert "the 3 boxes above it" in text
+    assert text.endswith("The 1 claim about no interval of a diagram (R2) is listed under "
+                         "the rows.")
+    one = report.scorecard_caption([_verdict("B1", R, 1)])
+    assert "judged on 1 bifurcation diagram of the model" in one and "listed" not in one
+
+
+def test_perturbation_opening_follows_the_facts():
+    from gearmodel.paper import perturbation as ps
+    rows = [dict(w_paper=110.0, shift=0.012), dict(w_paper=200.0, shift=0.034)]
+    sp = dict(same_peaks=True, fluct_clean=0.10, fluct_perturbed=0.50)
+    assert ps.opening(rows, sp, (0.01, 0.12), (0.02, 0.30)) == (
+        "With the paper's random perturbations the Poincaré points stay within "
+        "0.012–0.034 of the orbit size of the unperturbed section at 2 of the paper's 2 "
+        "frequencies. The spectrum of $x_{10}$ at ω = 175 keeps its three peaks; the noise "
+        "raises the bin-to-bin fluctuation of its logarithm from 0.10 to 0.50. A load "
+        "perturbation of standard deviation 0.01 spreads the section by 0.02 of the "
+        "diagram's structure, one of 0.12 by 0.30.")
+    rows[1] = dict(w_paper=200.0, shift=np.inf)
+    sp = dict(same_peaks=False, fluct_clean=0.40, fluct_perturbed=0.20)
+    text = ps.opening(rows, sp, (0.01, 0.2), (0.05, 0.5))
+    assert "at 1 of the paper's 2 frequencies (the run diverged at ω = 200)." in text
+    assert "moves its peaks; the noise lowers" in text and "one of 0.2 by 0.50." in text

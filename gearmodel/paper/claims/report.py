@@ -145,8 +145,9 @@ def scorecard_caption(verdicts):
             "claim about, coloured by the verdict on that part of the claim (✔ reproduced, "
             "≈ reproduced qualitatively, ✘ not reproduced).")
     if off:
-        text += (f" The {len(off)} claims about no interval of a diagram ({_join(off)}) "
-                 "are listed under the rows.")
+        many = len(off) != 1
+        text += (f" The {len(off)} claim{'s' if many else ''} about no interval of a diagram "
+                 f"({_join(off)}) {'are' if many else 'is'} listed under the rows.")
     return text
 
 
