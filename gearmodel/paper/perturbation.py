@@ -333,7 +333,7 @@ def glue_portraits(portraits, caption, **fields):
         values = dict(fields, number=pt.number, w=pt.w, w_h=pt.w_h,
                       regime=api.regime(pt.section))
         fig = plotting.phase_and_poincare(pt.trajectory, pt.section,
-                                          f"w = {pt.w:g} with random perturbation",
+                                          f"w = {pt.w} with random perturbation",
                                           reference=pt.reference)
         glue.figure(f"fig-paper-{pt.number}", fig, caption.format(**values))
 

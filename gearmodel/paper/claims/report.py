@@ -92,7 +92,7 @@ def markdown(verdicts, explanations=None, others=None):
         for r, v in zip(rows, verdicts):
             r += [ex[v.id].does, ex[v.id].needs or "—"]
     if others is not None:
-        head += ("under other readings (chapter 11)",)
+        head += ("under other readings ({ref}`the search <ch-readings>`)",)
         for r, v in zip(rows, verdicts):
             r.append(others.get(v.id, "—"))
     return table(rows, head)
