@@ -155,13 +155,13 @@ print(summaries.rows_text(rows))
 # a positive exponent is chaos.
 #
 # **The signs as printed diverge at every frequency** (the "literal_signs" row). With the
-# printed $+\eta_{11} f_h(x_9)$ in equation (11) ({glue:md}`reading-mesh_sign:myst`), the mesh force pushes the
-# pinion the way that deepens the mesh deflection: a negative stiffness. The frozen-time
-# linearisation with every clearance closed then has an eigenvalue with a positive real
-# part (below, the largest over a mesh period, from the model's Jacobian), so the contact
-# motion grows exponentially whatever the forcing does. This is why the book reads the
-# sign by Newton's third law, and it is not the paper's divergence, which sets in only
-# above a frequency.
+# printed $+\eta_{11} f_h(x_9)$ in equation (11) ({glue:md}`reading-mesh_sign:myst`), the
+# mesh force pushes the pinion the way that deepens the mesh deflection: a negative
+# stiffness. The frozen-time linearisation with every clearance closed then has an
+# eigenvalue with a positive real part (below, the largest over a mesh period, from the
+# model's Jacobian), so the contact motion grows exponentially whatever the forcing does.
+# This is why the book reads the sign by Newton's third law, and it is not the paper's
+# divergence, which sets in only above a frequency.
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

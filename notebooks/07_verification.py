@@ -94,9 +94,10 @@ print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
 # (sec-verification-textbook)=
 # ## Exponents of textbook systems
 #
-# Lorenz {cite}`lorenz1963` ($\sigma = 10$, $\rho = 28$, $\beta = 8/3$): $\lambda_1 \approx 0.9056$, the sum is
-# exactly $-(\sigma + 1 + \beta) = -13.667$ {cite}`sprott2003`. A linear system: the exponents
-# are the real parts of the eigenvalues. Lorenz at $\rho = 20$ has stable fixed points.
+# Lorenz {cite}`lorenz1963` ($\sigma = 10$, $\rho = 28$, $\beta = 8/3$):
+# $\lambda_1 \approx 0.9056$, the sum is exactly $-(\sigma + 1 + \beta) = -13.667$
+# {cite}`sprott2003`. A linear system: the exponents are the real parts of the eigenvalues.
+# Lorenz at $\rho = 20$ has stable fixed points.
 
 # %%
 lam_b = ver.lorenz_max_lyapunov()
@@ -113,8 +114,8 @@ print(ver.textbook_text(lam_b, spec, lin, stable))
 # ## The gear model's spectrum
 #
 # The gear model is piecewise linear, so the variational equations exist almost everywhere
-# and the QR method {cite}`shimada1979` applies. The sum of the exponents equals the time average of the
-# Jacobian's trace, $-2\sum\gamma = -0.14$ without friction.
+# and the QR method {cite}`shimada1979` applies. The sum of the exponents equals the time
+# average of the Jacobian's trace, $-2\sum\gamma = -0.14$ without friction.
 
 # %%
 gspec_p = gm.lyapunov_spectrum(p, w_periodic, 300, 600)
@@ -155,10 +156,11 @@ print(ver.engine_text(cmp, ref))
 # of {numref}`fig-paper-48` (every perturbation of the paper's section 3.4, $\delta_F^*$
 # with standard deviation 0.12), on every third frequency of the sensitivity grid. Both
 # engines draw the same noise at each frequency but evaluate the forcing's sines and
-# cosines by different routines, so the two runs differ by rounding from the first step. Where the noisy orbit is strongly attracting they stay together;
-# elsewhere the noise and the dynamics amplify that rounding until the sampled points are
-# different draws of the same noisy orbit, and what can be compared is the spread of the
-# section, the quantity {ref}`the perturbation chapter <ch-perturbation>` reads.
+# cosines by different routines, so the two runs differ by rounding from the first step.
+# Where the noisy orbit is strongly attracting they stay together; elsewhere the noise and
+# the dynamics amplify that rounding until the sampled points are different draws of the
+# same noisy orbit, and what can be compared is the spread of the section, the quantity
+# {ref}`the perturbation chapter <ch-perturbation>` reads.
 
 # %%
 cmp_p = study.perturbed_engine_comparison(

@@ -97,14 +97,14 @@ glue.table("tab-scorecard-rules", claims.rules_table().data)
 # ## The claims
 #
 # The fifth and sixth columns of {numref}`tab-scorecard` read each claim against the
-# bifurcation scenario of {ref}`the scenario chapter <ch-scenario>`: what the model does where the claim is made — which
-# branch of periodic orbits is stable there, which fold, period doubling,
-# Neimark–Sacker point or grazing bounds it, whether a torus locks — and, for each claim
-# not reproduced, what the model would need for it to hold. Every number is computed
-# (the branches, rotation numbers and locked windows come from the results cache). The
-# last column is the settled verdict of {ref}`the readings chapter <ch-readings>`'s search
-# over the paper's readings: whether any reading in the searched space makes the claim
-# hold. The verdicts are counted in {numref}`tab-scorecard-tally`.
+# bifurcation scenario of {ref}`the scenario chapter <ch-scenario>`: what the model does
+# where the claim is made — which branch of periodic orbits is stable there, which fold,
+# period doubling, Neimark–Sacker point or grazing bounds it, whether a torus locks — and,
+# for each claim not reproduced, what the model would need for it to hold. Every number is
+# computed (the branches, rotation numbers and locked windows come from the results cache).
+# The last column is the settled verdict of {ref}`the readings chapter <ch-readings>`'s
+# search over the paper's readings: whether any reading in the searched space makes the
+# claim hold. The verdicts are counted in {numref}`tab-scorecard-tally`.
 #
 # ::::{dropdown} The table of the claims, one row per claim
 # :::{table} Every claim of the paper: its verdict, what the model computes and does there, what the claim would need, and the verdict under other readings

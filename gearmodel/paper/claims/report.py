@@ -140,7 +140,8 @@ def scorecard_caption(verdicts):
     cases = {s.diagram.case for s in spans}
     off = [v.id for v in verdicts if not v.spans]
     text = (f"The paper's claims judged on {len(cases)} bifurcation "
-            f"diagram{'s' if len(cases) != 1 else ''} of the model, one row each: the bottom strip is the regime the model finds at each grid "
+            f"diagram{'s' if len(cases) != 1 else ''} of the model, one row each: the "
+            "bottom strip is the regime the model finds at each grid "
             f"frequency, the {len(spans)} boxes above it the intervals the paper makes a "
             "claim about, coloured by the verdict on that part of the claim (✔ reproduced, "
             "≈ reproduced qualitatively, ✘ not reproduced).")
