@@ -1,7 +1,8 @@
 """What chapters 0-6 print and tabulate from the study's results: the parameter table, the
 regime intervals, the chaotic bands and shares, the divergence table, the growth rate of
-the printed signs and the claims of one friction law. Each returns text or table rows;
-the chapter shows it. Chapters 5, 7 and 9 have theirs beside their computations
+the printed signs, the claims of one friction law, the figures' captions and the
+sentences that open chapters 0-4. Each returns text or table rows; the chapter shows or
+glues it. Chapters 5, 7 and 9 have theirs beside their computations
 (:mod:`gearmodel.paper.perturbation`, :mod:`gearmodel.paper.verification`,
 :mod:`gearmodel.paper.maps`).
 """
@@ -10,7 +11,7 @@ import numpy as np
 
 from .. import api
 from ..model.params import GearParams
-from . import analysis, study
+from . import analysis, model_readings, study
 
 
 def parameter_rows():
@@ -20,9 +21,11 @@ def parameter_rows():
     Returns
     -------
     list of tuple
-        ``("`name`", default, range, meaning, source)``, in field order.
+        ``("`name`", default, range, meaning, source)``, in field order; a source's
+        "note N" is a reference to the reading (:func:`gearmodel.paper.model_readings.
+        link_notes`).
     """
-    return [(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
+    return [(f"`{r.name}`", r.value, r.range, r.meaning, model_readings.link_notes(r.source))
             for r in GearParams.describe()]
 
 
@@ -285,3 +288,220 @@ def claims_of(verdicts, prefix):
         In their order.
     """
     return [v for v in verdicts if v.id.startswith(prefix)]
+
+
+# --------------------------------------------------------------------------------------
+# Captions of the figures and the sentences that open chapters 0-4
+
+def paper_caption(number, text):
+    """Returns the caption of the book's reproduction of the paper's figure ``number``:
+    "The paper's figure N: text" (the book numbers its own figures).
+
+    Parameters
+    ----------
+    number : int or str
+        The paper's figure number.
+    text : str
+        The caption proper.
+
+    Returns
+    -------
+    str
+    """
+    return f"The paper's figure {number}: {text}"
+
+
+def regime_words(regime, status):
+    """Returns how a caption states a run's regime: the regime, or "the run diverged"
+    when the trajectory's status is not "ok".
+
+    Parameters
+    ----------
+    regime : gearmodel.dynamics.Regime or str
+    status : str
+        The trajectory's status ("ok" or why it diverged).
+
+    Returns
+    -------
+    str
+    """
+    return str(regime) if status == "ok" else "the run diverged"
+
+
+def glue_portraits(portraits, title, caption, **fields):
+    """Returns the labels "fig-paper-N" of a series of phase portraits after drawing each
+    (:func:`gearmodel.viz.plotting.phase_and_poincare`) and gluing it with its caption
+    (:func:`gearmodel.viz.glue.figure`, the caption :func:`paper_caption`).
+
+    Parameters
+    ----------
+    portraits : iterable of gearmodel.paper.figures.Portrait
+    title, caption : str
+        Format strings of each figure's title and caption, filled with ``number``, ``w``,
+        ``w_h``, ``regime`` (:func:`regime_words` of the section's regime) and ``fields``.
+    **fields
+        Further values the format strings name (e.g. ``k_w=0.248``).
+
+    Returns
+    -------
+    list of str
+    """
+    from ..viz import glue, plotting
+    names = []
+    for pt in portraits:
+        values = dict(fields, number=pt.number, w=pt.w, w_h=pt.w_h,
+                      regime=regime_words(api.regime(pt.section), pt.trajectory.status))
+        fig = plotting.phase_and_poincare(pt.trajectory, pt.section, title.format(**values),
+                                          reference=pt.reference)
+        names.append(f"fig-paper-{pt.number}")
+        glue.figure(names[-1], fig, paper_caption(pt.number, caption.format(**values)))
+    return names
+
+
+def segments_summary(d, shown):
+    """Returns the sentence shown beside a diagram's table of regime intervals: how many
+    intervals the grid forms, how many the table lists, and the regimes' shares.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+    shown : int
+        The intervals the table lists (the first ones).
+
+    Returns
+    -------
+    str
+    """
+    segs = analysis.segments(d.paper_omega, d.regimes)
+    n = len(d.regimes)
+    counter, _ = analysis.composition(d.paper_omega, d.regimes, -np.inf, np.inf)
+    listed = min(shown, len(segs))
+    return (f"The {n} frequencies of the grid form {len(segs)} intervals of equal regime "
+            f"(the first {listed} are listed); over the grid: "
+            f"{analysis.describe_composition(counter, n)}.")
+
+
+def _listing(parts):
+    parts = list(parts)
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def _percent(d):
+    return f"{100 * study.chaotic_fraction(d):.0f}%"
+
+
+def _chaos_clause(d):
+    lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+    if np.isnan(lo):
+        return "finds no chaos on the grid"
+    return f"is chaotic between w = {analysis.w_text(lo)} and {analysis.w_text(hi)}"
+
+
+def _diverged(d):
+    return f"diverges at {int(d.bif.diverged.sum())} of {d.bif.omega.size} frequencies"
+
+
+def model_opening(rows, readings=model_readings.READINGS):
+    """Returns the sentences that open the model page: the number of parameters and of
+    readings, from the model notes and of this implementation, and how many have a switch.
+
+    Parameters
+    ----------
+    rows : sequence
+        The parameter table's rows (:func:`parameter_rows`).
+    readings : sequence of gearmodel.paper.model_readings.Reading
+        The registry of readings.
+
+    Returns
+    -------
+    str
+        MyST Markdown (two sentences with references to the two tables).
+    """
+    notes, choices = model_readings.counts(readings)
+    switched = sum(r.switch != "—" for r in readings)
+    return (f"The model has {len(rows)} parameters ({{numref}}`tab-model-parameters`). The "
+            f"paper's gaps and typos take {notes} readings from the model notes and "
+            f"{choices} choices of this implementation ({{numref}}`tab-model-readings`); "
+            f"{switched} of the {len(readings)} have a switch that runs the alternative.")
+
+
+def baseline_opening(d, omega_ref, w4, named):
+    """Returns the sentences that open the baseline chapter: the fitted axis, the chaotic
+    band, the onset of sustained chaos and the divergence of the diagram, and which of
+    the sensitivity panels diverge at every frequency.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+        The chapter's diagram.
+    omega_ref : float
+        The scale of the paper's axis.
+    w4 : float
+        The w_h* of the diagram's first period-4 orbit (NaN if none).
+    named : sequence of (str, gearmodel.paper.study.Diagram)
+        The sensitivity panels with what each changes.
+
+    Returns
+    -------
+    str
+        Three sentences.
+    """
+    onset = analysis.chaos_onset(d.paper_omega, d.regimes)
+    first = (f"On the paper's axis w = {omega_ref:.2f} w_h* the first period-4 orbit of "
+             f"this run is at w = {analysis.w_text(w4 * omega_ref)}.")
+    second = (f"Without perturbation the model {_chaos_clause(d)}, with sustained chaos "
+              f"from w = {analysis.w_text(onset)}, and {_diverged(d)}.")
+    every = [name for name, x in named if x.bif.diverged.all()]
+    third = ("Of the readings changed one at a time, " + _listing(every)
+             + (" diverges" if len(every) == 1 else " diverge") + " at every frequency."
+             if every else "No reading changed one at a time diverges at every frequency.")
+    return " ".join((first, second, third))
+
+
+def temperature_opening(mode, named, phase_named):
+    """Returns the sentences that open the temperature chapter: the chaotic fraction of
+    each diagram with k_w read as ``mode``, and of each read as a phase.
+
+    Parameters
+    ----------
+    mode : str
+        The run's ``kw_mode`` ("amplitude" or "phase").
+    named, phase_named : sequence of (str, gearmodel.paper.study.Diagram)
+        The diagrams with their names, under ``mode`` and as a phase.
+
+    Returns
+    -------
+    str
+        Two sentences (:func:`gearmodel.paper.study.chaotic_fraction`).
+    """
+    article = "an" if mode[0] in "aeiou" else "a"
+    return (f"With $k_w$ read as {article} {mode}, the maximal exponent is above the chaos "
+            "threshold over " + _listing(f"{_percent(x)} of the grid at {n}" for n, x in named)
+            + ". Read as a phase (the literal formula), "
+            + _listing(f"{n} gives {_percent(x)}" for n, x in phase_named) + ".")
+
+
+def friction_opening(law, d, named):
+    """Returns the sentences that open a friction chapter: where the diagram is chaotic,
+    its chaotic fraction and divergence, and the chaotic fraction under each other
+    reading.
+
+    Parameters
+    ----------
+    law : str
+        The friction law as run, e.g. "Coulomb friction (mu0 = 0.05, synchronous with
+        the mesh)".
+    d : gearmodel.paper.study.Diagram
+        The chapter's diagram.
+    named : sequence of (str, gearmodel.paper.study.Diagram)
+        The other readings' diagrams with what each changes.
+
+    Returns
+    -------
+    str
+        Two sentences.
+    """
+    return (f"With {law} the model {_chaos_clause(d)} (the exponent above the chaos "
+            f"threshold over {_percent(d)} of the grid) and {_diverged(d)}. Under other "
+            "readings that share is "
+            + _listing(f"{_percent(x)} with {n}" for n, x in named) + ".")

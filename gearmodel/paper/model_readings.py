@@ -1,0 +1,393 @@
+"""The readings of the paper's gaps and typos, one record each: the paper's text, the
+book's reading, the switch that selects the alternative and the reason.
+
+The model page tabulates them (:func:`table`, numbered by position, label
+``tab-model-readings``); any page refers to one by its key (:func:`ref`), so that a
+reading's number is never typed. The first readings are those of the model notes, the
+others choices this implementation had to make on top (:attr:`Reading.source`).
+"""
+
+import re
+from dataclasses import dataclass
+
+#: the label of the model page's table of readings
+LABEL = "tab-model-readings"
+#: :attr:`Reading.source` of a reading of the model notes
+NOTES = "model notes"
+#: :attr:`Reading.source` of a choice of this implementation
+CHOICE = "implementation"
+#: the table's columns
+HEADER = ("#", "the paper's text", "our reading (default)", "switch", "reason")
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading: its key, the paper's text, the book's reading (the default), the
+    switch (a ``GearParams`` field or function argument, "—" for none), the reason, and
+    whether it comes from the model notes (:data:`NOTES`) or is an implementation choice
+    (:data:`CHOICE`). Texts are MyST Markdown."""
+    key: str
+    source: str
+    paper: str
+    ours: str
+    switch: str
+    reason: str
+
+
+READINGS = (
+    Reading('ellipsis', NOTES,
+            '"…" in (11), (15), (19)',
+            'line continuations; nothing is missing',
+            '—',
+            'substituting (1) into (10)–(19) leaves no term out'),
+    Reading('mesh_sign', NOTES,
+            '(11): "$-2(\\gamma_{h1}+\\delta_{ch1})x_{10} - \\dots + \\eta_{11} f_h(x_9)$"',
+            '$-\\eta f(x_9)$ in (11), $+$ in (15)',
+            '`mesh_sign="literal"`',
+            "Newton's law on (1): the mesh force acts on the two gears with opposite "
+            'signs, and damping and stiffness of one force share a sign'),
+    Reading('eta_h', NOTES,
+            '"$\\eta_{11} = 1-(\\varepsilon+\\delta_\\varepsilon)\\cos[\\dots]$" and '
+            '"$\\eta_{11} = 1.1$"',
+            '$\\eta(t) = 1.1\\,[1-\\varepsilon\\cos\\theta]$',
+            '`eta_h=1.0`',
+            '1.1 read as the mean of the time-varying ratio'),
+    Reading('bearing', NOTES,
+            '$\\eta_{px}, \\eta_{py}, \\eta_{gx}, \\eta_{gy}$ never given',
+            '1.1 (assumption)',
+            '`bearing=`, `eta_px=` …',
+            'the most consequential gap; {ref}`the baseline chapter <ch-baseline>` shows '
+            '0.8 and 1.5'),
+    Reading('stiffness_ratio', NOTES,
+            '"$\\eta_{py} = k_{py}/m_p\\omega_n$"',
+            '$k/(m\\,\\omega_n^2)$',
+            '—',
+            'a stiffness ratio needs $\\omega_n^2$'),
+    Reading('eps', NOTES,
+            '$\\varepsilon$ (eq. 5e) has no value',
+            '$k_v/k_0 = 1.12\\times10^7/2.23\\times10^8 = 0.0502$',
+            '`eps=`',
+            'from the listed stiffnesses'),
+    Reading('kw_phase', NOTES,
+            '$k_w$ "amplitude of the stiffness fluctuation", but inside the cosine',
+            'amplitude: $\\varepsilon + k_w$',
+            '`kw_mode="phase"`',
+            'as a phase it cannot change the regime; {ref}`the k_w chapter '
+            '<ch-temperature>` shows both'),
+    Reading('eccentric', NOTES,
+            'eccentric term divided by $z_1$ in (11), by $z^2$ in (13), (15), (17)',
+            '$\\rho^*(\\omega_h^*/z)^2$ everywhere, argument $\\omega_h^* t/z$',
+            '`eccentric="literal"`',
+            'an acceleration $\\rho\\,\\Omega^2$ at the shaft speed $\\Omega = \\omega_h/z$'),
+    Reading('static_forces', NOTES,
+            '"$F^*_{gy} = 0.2$, $F^*_{gy} = -0.2$", $F^*_{gx}$ missing',
+            '$F^*_{gy} = 0.2$ with the sign of (15); $F^*_{gx} = 0.02$',
+            '`F_gy=`, `F_gx=`',
+            'a typo; symmetric with $F^*_{px}$'),
+    Reading('e_v', NOTES,
+            '$e_v^* = 0.05$ while $e_v/b_c = 0.034/0.068 = 0.5$',
+            '0.05 as listed',
+            '`e_v=0.5`',
+            'the listed value; 0.5 shown in {ref}`the baseline chapter <ch-baseline>`'),
+    Reading('dimensionless', NOTES,
+            'physical $m$, $J$, $R$, $k_0$',
+            'dimensionless form only',
+            '—',
+            '$R^2/J$ and $m_e$ disagree, so $\\omega_n$ is unreliable'),
+    Reading('delta_F', NOTES,
+            '$\\delta_F$ in both torque equations, kept in (19)',
+            'follow (19)',
+            '—',
+            'the dimensionless equation is the model'),
+    Reading('mu0', NOTES,
+            '"$S_{avg} = 0.991\\ \\mu m$"',
+            '$\\mu_0 = 0.05$',
+            '`mu0=0.991`',
+            'a roughness, not a coefficient; the literal value is shown in {ref}`the '
+            'Coulomb chapter <ch-coulomb>`'),
+    Reading('friction_closure', NOTES,
+            '$F_1^*, F_2^*, F_3^*$, $\\Lambda_i$, $n$, $R_i(t)$, $\\kappa$, $\\sigma$ '
+            'unspecified',
+            'one effective tooth pair, $F_1^*=F_2^*=F_3^*=\\mu(t)W$; $\\kappa = 50$, '
+            '$\\sigma = 1.6$',
+            '`kappa=`, `sigma_c=`',
+            'the simplest closure consistent with (13), (17), (19)'),
+    Reading('t_sync', NOTES,
+            '"$t = (\\alpha_D-\\alpha_A)/\\Omega_p$"',
+            'reversal synchronous with the mesh, $\\Omega_p = '
+            '(\\alpha_D-\\alpha_A)\\omega_h^*/2\\pi$',
+            '`t_pass=`',
+            'one base pitch per mesh period'),
+    Reading('t_interval', NOTES,
+            '"$0.05 < t < 0.0581$"',
+            'a labelled passage-time sensitivity, step $\\le t/10$',
+            '`t_pass=`',
+            'the step size of the paper is 0.05 itself'),
+    Reading('noise', NOTES,
+            'perturbation sigmas partly missing; per step or per run not said',
+            'drawn every RK4 step and held over it; sd 0.001 for the unlisted ones',
+            '`noise_mode="per_run"`, `sigma_*=`',
+            'stated; noise is then tied to the step size'),
+    Reading('step', NOTES,
+            '"step size $t = 0.05$"',
+            '$h = T/\\lceil T/0.05\\rceil$, samples exactly at $kT$',
+            '`sampling="nearest"`',
+            '0.05 does not divide $T$; see {ref}`the numerics chapter <ch-numerics>`'),
+    Reading('transient', NOTES,
+            'transient length not stated',
+            '2000 mesh periods',
+            '`n_transient=`',
+            'the slowest mode decays at $\\approx 0.003$ per unit time'),
+    Reading('section', NOTES,
+            'Poincaré section',
+            'sampled at the mesh period $T$',
+            '—',
+            'the eccentric period $zT$ leaves an imprint below $2\\times10^{-5}$'),
+    Reading('x10', NOTES,
+            '"x10" on the diagrams',
+            '$x_{10}$ at the section',
+            'any state',
+            'as stated'),
+    Reading('x0', NOTES,
+            'initial conditions $x_{odd} = 0$, $x_{even} = -0.1$',
+            "the paper's, for every $\\omega$ (no continuation)",
+            '`x0=`',
+            'coexisting attractors exist'),
+    Reading('omega_axis', NOTES,
+            'the $\\omega$ axis (≈100–280)',
+            '$\\omega = \\omega_{ref}\\,\\omega_h^*$, $\\omega_{ref}$ fitted to the first '
+            'period-4 orbit',
+            '`omega_ref=`',
+            "the text's conversions disagree with each other"),
+    Reading('divergence', NOTES,
+            '"divergent and uncontrollable"',
+            'divergence = non-finite state or $|x_i| > 10^6$, its own regime',
+            '`bound=`',
+            'a damped system with bounded forcing does not diverge'),
+    Reading('mesh_damping', CHOICE,
+            '"$\\gamma_{pg} = 0.01$", $\\gamma_{h1-3}$ not listed',
+            '$\\gamma_{h1}=\\gamma_{h2}=\\gamma_{h3}=0.01$',
+            '`gamma_h1=` …',
+            'the only mesh damping listed; equal masses make the three equal'),
+    Reading('coulomb_restart', CHOICE,
+            '— (numerical)',
+            'the Coulomb cycle restarts exactly on a stage time $t = kT$: the right limit '
+            'is used there',
+            '—',
+            'rounding otherwise picks either side of the jump at random, and a period-1 '
+            'orbit looks aperiodic (a test guards it)'),
+    Reading('phase_noise', CHOICE,
+            '"$(\\omega_h^*+\\delta_{\\omega_h^*})t$"',
+            'the frequency perturbation integrates into the phase',
+            '—',
+            'a per-step frequency jump multiplied by $t$ would be a phase jump growing '
+            'with $t$'),
+    Reading('friction_signs', CHOICE,
+            'signs of $F_1^*$, $F_2^*$, $F_3^*$',
+            'as printed: $+$ in (13), $-$ in (17), $+$ in (19); $W$ signed',
+            '—',
+            'as printed'),
+    Reading('lyapunov', CHOICE,
+            '"maximum Lyapunov exponent"',
+            "Benettin's two trajectories, $d_0 = 10^{-8}$, renormalised every mesh "
+            'period, 1000 periods after 1000 transient; chaos when $\\lambda > 2\\times '
+            '10^{-3}$',
+            '`lyap_*` settings',
+            'works for the non-smooth model; the threshold is above the scatter of a zero '
+            'exponent'),
+    Reading('periodic', CHOICE,
+            '"periodic points"',
+            'period-$n$ when $(x_9, x_{10})$ at the section repeat after $n \\le 32$ '
+            'samples within $10^{-4} + 10^{-3}\\times$size',
+            '`gearmodel.api.CLASSIFY`',
+            'in backlash units'),
+    Reading('fitted_axis', CHOICE,
+            '—',
+            'every regime boundary is read on the fitted axis; only $\\omega_{ref}$ is fitted',
+            '—',
+            'one number fitted, the rest predicted'),
+    Reading('forcing_period', CHOICE,
+            '— (the forcing period)',
+            'the model is periodic over $Z = 30$ mesh periods (the eccentric terms run at '
+            '$\\omega_h^*/z$, $z_1 = z_2 = 30$); an orbit "period-1" on the mesh-period '
+            'section is strictly a fixed point of the 30-fold map: `gm.periodic_orbit` '
+            'shoots that map (`forcing="exact"`) and reports '
+            '`multipliers_per_mesh_period` (the 30th roots); `gm.continuation` follows '
+            'the first mesh period\'s map (`forcing="mesh"`)',
+            '`forcing=`',
+            'single shooting over 30 periods fails past the fold at $\\omega_h^* \\approx '
+            "1.806$ (multipliers ~$10^3$); on the stable parts the two maps' events agree "
+            'to $10^{-4}$ (`gearmodel/orbits.py`)'),
+)
+
+#: the numbers by which the model notes and the parameter table's sources quote a reading
+#: ("note 7"), to its key
+NOTE_KEYS = {2: "mesh_sign", 3: "eta_h", 4: "bearing", 6: "eps", 7: "kw_phase",
+             8: "eccentric", 9: "static_forces", 10: "e_v", 13: "mu0",
+             14: "friction_closure", 15: "t_sync", 16: "t_interval", 17: "noise",
+             18: "step", 23: "omega_axis", 24: "divergence", 25: "mesh_damping"}
+
+
+def number(key, readings=READINGS):
+    """Returns the number of the reading ``key``: its position in ``readings``, from 1.
+
+    Parameters
+    ----------
+    key : str
+        A :attr:`Reading.key`; ValueError naming the known keys otherwise.
+    readings : sequence of Reading
+        The registry (default :data:`READINGS`).
+
+    Returns
+    -------
+    int
+    """
+    for n, r in enumerate(readings, 1):
+        if r.key == key:
+            return n
+    raise ValueError(f"unknown reading {key!r}; known: {', '.join(r.key for r in readings)}")
+
+
+def ref(key, readings=READINGS):
+    """Returns the MyST reference to the reading ``key``, e.g. "{ref}`reading 7
+    <tab-model-readings>`", for the prose of any page (glued with ``glue.text`` and shown
+    with ``{glue:md}`name:myst```).
+
+    Parameters
+    ----------
+    key : str
+        A :attr:`Reading.key`; ValueError naming the known keys otherwise.
+    readings : sequence of Reading
+        The registry (default :data:`READINGS`).
+
+    Returns
+    -------
+    str
+    """
+    return f"{{ref}}`reading {number(key, readings)} <{LABEL}>`"
+
+
+def refs(*keys, readings=READINGS):
+    """Returns the references to several readings, e.g. "{ref}`reading 2 <...>`, {ref}`
+    reading 8 <...>`" (:func:`ref` of each, joined by ", ").
+
+    Parameters
+    ----------
+    *keys : str
+        :attr:`Reading.key` values.
+    readings : sequence of Reading
+        The registry (default :data:`READINGS`).
+
+    Returns
+    -------
+    str
+    """
+    return ", ".join(ref(k, readings) for k in keys)
+
+
+def _cell(text):
+    # a "|" inside a cell would end it
+    return text.replace("|", "\\|")
+
+
+def table(readings=READINGS):
+    """Returns the model page's table of readings as Markdown: one row per reading, its
+    number (its position) first.
+
+    Parameters
+    ----------
+    readings : sequence of Reading
+        The registry (default :data:`READINGS`).
+
+    Returns
+    -------
+    str
+        A pipe table under :data:`HEADER`, "|" inside a cell escaped.
+    """
+    lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
+    lines += [f"| {n} | " + " | ".join(_cell(c) for c in (r.paper, r.ours, r.switch, r.reason))
+              + " |" for n, r in enumerate(readings, 1)]
+    return "\n".join(lines)
+
+
+def _ranges(numbers):
+    """"1–24", "1–3, 7" ... of increasing integers."""
+    out, start = [], None
+    for i, n in enumerate(numbers):
+        if start is None:
+            start = n
+        if i + 1 == len(numbers) or numbers[i + 1] != n + 1:
+            out.append(f"{start}" if start == n else f"{start}–{n}")
+            start = None
+    return ", ".join(out)
+
+
+def numbering_text(readings=READINGS):
+    """Returns the sentence on the table's numbering: which numbers are those of the model
+    notes and which are choices of this implementation, read from the registry.
+
+    Parameters
+    ----------
+    readings : sequence of Reading
+        The registry (default :data:`READINGS`).
+
+    Returns
+    -------
+    str
+        E.g. "Numbers 1–24 are those of the model notes; 25–32 are choices this
+        implementation had to make on top."
+    """
+    notes = [n for n, r in enumerate(readings, 1) if r.source == NOTES]
+    choices = [n for n, r in enumerate(readings, 1) if r.source == CHOICE]
+    parts = []
+    if notes:
+        parts.append(f"Numbers {_ranges(notes)} are those of the model notes")
+    if choices:
+        parts.append(f"{_ranges(choices)} are choices this implementation had to make on "
+                     "top" if notes else f"Numbers {_ranges(choices)} are choices this "
+                     "implementation had to make")
+    return "; ".join(parts) + "."
+
+
+def counts(readings=READINGS):
+    """Returns how many readings come from the model notes and how many are choices of
+    this implementation.
+
+    Parameters
+    ----------
+    readings : sequence of Reading
+        The registry (default :data:`READINGS`).
+
+    Returns
+    -------
+    (int, int)
+        (from the model notes, implementation choices).
+    """
+    return (sum(r.source == NOTES for r in readings),
+            sum(r.source == CHOICE for r in readings))
+
+
+_NOTE = re.compile(r"\bnotes? (\d+(?:, \d+)*)")
+
+
+def link_notes(text):
+    """Returns ``text`` with every "note N" (or "notes N, M") quoting a reading by the
+    model notes' number (:data:`NOTE_KEYS`) replaced by :func:`ref` of that reading.
+
+    Parameters
+    ----------
+    text : str
+        E.g. a source cell of the parameter table, "assumption (note 4)".
+
+    Returns
+    -------
+    str
+        E.g. "assumption ({ref}`reading 4 <tab-model-readings>`)"; a number not in
+        :data:`NOTE_KEYS` is left as it is.
+    """
+    def one(m):
+        nums = [int(s) for s in m.group(1).split(", ")]
+        if not all(n in NOTE_KEYS for n in nums):
+            return m.group(0)
+        return refs(*(NOTE_KEYS[n] for n in nums))
+    return _NOTE.sub(one, text)
