@@ -391,3 +391,22 @@ def link_notes(text):
             return m.group(0)
         return refs(*(NOTE_KEYS[n] for n in nums))
     return _NOTE.sub(one, text)
+
+
+def glue_refs(**names):
+    """Returns None; glues, for each ``name=key`` (or ``name=(key, ...)``), the reference
+    :func:`refs` under "reading-<name>", for the page's prose to show with
+    ``{glue:md}`reading-<name>:myst```.
+
+    Parameters
+    ----------
+    **names : str or tuple of str
+        Glue name suffixes and the keys of the readings they refer to.
+
+    Returns
+    -------
+    None
+    """
+    from ..viz import glue
+    for name, keys in names.items():
+        glue.text(f"reading-{name}", refs(*((keys,) if isinstance(keys, str) else keys)))

@@ -505,3 +505,31 @@ def friction_opening(law, d, named):
             f"threshold over {_percent(d)} of the grid) and {_diverged(d)}. Under other "
             "readings that share is "
             + _listing(f"{_percent(x)} with {n}" for n, x in named) + ".")
+
+
+def baseline_caption(k_w, note, p, s):
+    """Returns the caption of the baseline chapter's reproduction of the paper's figure 6.
+
+    Parameters
+    ----------
+    k_w : float
+        The run's temperature term.
+    note : str
+        What the run changed from the paper's values (``Run.paper_note``, "" for none).
+    p : GearParams
+        The parameters run.
+    s : gearmodel.paper.cases.Settings
+        The sweep settings.
+
+    Returns
+    -------
+    str
+        :func:`paper_caption` of the panels' description and
+        :func:`gearmodel.paper.study.readings`.
+    """
+    return paper_caption(6, "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
+                         "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's "
+                         "initial state; (b) maximal Lyapunov exponent (Benettin "
+                         "{cite}`benettin1980`); bottom: regime by frequency. No "
+                         f"perturbation, k_w = {k_w:g}{note}. Readings: "
+                         + study.readings(p, s))
