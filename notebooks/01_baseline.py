@@ -52,9 +52,9 @@ model_readings.glue_refs(axis="omega_axis", bearing="bearing", ev="e_v", eta="et
 #
 # The paper never says how its $\omega$ relates to the dimensionless mesh frequency
 # $\omega_h^*$ of equations (10)–(19) ({glue:md}`reading-axis:myst`). We compute in
-# $\omega_h^*$ and map the axis linearly: $\omega_{ref}$ is fitted so that the model's first period-4 orbit
-# (the paper's "four periodic points", claim B2) falls on the paper's 163.3. One number is
-# fitted; every other boundary is then a prediction.
+# $\omega_h^*$ and map the axis linearly: $\omega_{ref}$ is fitted so that the model's
+# first period-4 orbit (the paper's "four periodic points", claim B2) falls on the paper's
+# 163.3. One number is fitted; every other boundary is then a prediction.
 
 # %%
 ref = study.omega_ref(quick)
