@@ -481,19 +481,19 @@ def temperature_opening(mode, named, phase_named):
             + _listing(f"{n} gives {_percent(x)}" for n, x in phase_named) + ".")
 
 
-def friction_opening(law, d, named):
+def friction_opening(p, d, named):
     """Returns the sentences that open a friction chapter: where the diagram is chaotic,
     its chaotic fraction and divergence, and the chaotic fraction under each other
     reading.
 
     Parameters
     ----------
-    law : str
-        The friction law as run, e.g. "Coulomb friction (mu0 = 0.05, synchronous with
-        the mesh)".
+    p : GearParams
+        The parameters run: their friction law ("coulomb" or "smoothed"), ``mu0``,
+        ``kappa`` (smoothed) and ``t_pass`` (0: synchronous with the mesh).
     d : gearmodel.paper.study.Diagram
         The chapter's diagram.
-    named : sequence of (str, gearmodel.paper.study.Diagram)
+    named : iterable of (str, gearmodel.paper.study.Diagram)
         The other readings' diagrams with what each changes.
 
     Returns
@@ -501,9 +501,14 @@ def friction_opening(law, d, named):
     str
         Two sentences.
     """
-    return (f"With {law} the model {_chaos_clause(d)} (the exponent above the chaos "
-            f"threshold over {_percent(d)} of the grid) and {_diverged(d)}. Under other "
-            "readings that share is "
+    law = "Coulomb friction" if p.friction == "coulomb" else "smoothed Coulomb friction"
+    given = [f"mu0 = {p.mu0:g}"] + ([f"kappa = {p.kappa:g}"] if p.friction == "smoothed"
+                                   else [])
+    given.append(f"passage time t = {p.t_pass:g}" if p.t_pass > 0
+                 else "synchronous with the mesh")
+    return (f"With {law} ({', '.join(given)}) the model {_chaos_clause(d)} (the exponent "
+            f"above the chaos threshold over {_percent(d)} of the grid) and {_diverged(d)}. "
+            "Under other readings that share is "
             + _listing(f"{_percent(x)} with {n}" for n, x in named) + ".")
 
 
@@ -533,3 +538,110 @@ def baseline_caption(k_w, note, p, s):
                          "{cite}`benettin1980`); bottom: regime by frequency. No "
                          f"perturbation, k_w = {k_w:g}{note}. Readings: "
                          + study.readings(p, s))
+
+
+def diagram_caption(number, what, p, s, h_max=None):
+    """Returns the caption of the book's reproduction of the paper's bifurcation figure
+    ``number``: "Bifurcation diagram of x10 (a) and maximal exponent (b) with <what>",
+    then the readings of the run.
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    what : str
+        What the diagram is computed with, e.g. "Coulomb friction".
+    p : GearParams
+        The parameters run.
+    s : gearmodel.paper.cases.Settings
+        The sweep settings.
+    h_max : float, optional
+        The step bound to state (as for :func:`gearmodel.paper.study.readings`).
+
+    Returns
+    -------
+    str
+    """
+    return paper_caption(number, "Bifurcation diagram of $x_{10}$ (a) and maximal exponent "
+                         f"(b) with {what}. Readings: " + study.readings(p, s, h_max))
+
+
+def glue_diagram(name, d, omega_ref, title, caption, strip=True):
+    """Returns None; draws a diagram's two-panel figure
+    (:func:`gearmodel.viz.plotting.diagram_figure`, chaos above
+    :data:`gearmodel.paper.study.CHAOS_THRESHOLD`) and glues it under ``name`` with
+    ``caption`` (:func:`gearmodel.viz.glue.figure`).
+
+    Parameters
+    ----------
+    name : str
+        The figure's glue key and label, e.g. "fig-paper-22".
+    d : gearmodel.paper.study.Diagram
+    omega_ref : float
+        The scale of the paper's axis.
+    title : str
+        The figure's title.
+    caption : str
+        Its caption (MyST Markdown).
+    strip : bool
+        Draw the regime strip.
+
+    Returns
+    -------
+    None
+    """
+    from ..viz import glue, plotting
+    glue.figure(name, plotting.diagram_figure(d, omega_ref, title, study.CHAOS_THRESHOLD,
+                                              strip=strip), caption)
+
+
+def passage_caption(number, law, p, s, case):
+    """Returns the caption of the paper's figure ``number`` of a friction law with a
+    passage time: "<law> with passage time t = ...", then the readings of the run with the
+    case's step bound (:func:`gearmodel.paper.study.step`).
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    law : str
+        E.g. "Coulomb friction".
+    p : GearParams
+        The parameters run (their ``t_pass``).
+    s : gearmodel.paper.cases.Settings
+    case : str
+        The study case, for its step bound.
+
+    Returns
+    -------
+    str
+    """
+    return paper_caption(number, f"{law} with passage time t = {p.t_pass:g}. Readings: "
+                         + study.readings(p, s, study.step(case, s, p)))
+
+
+def friction_law_caption(number, p, note):
+    """Returns the caption of the paper's figure of the friction coefficient in time
+    (figure 21, Coulomb, or 31, smoothed) for the law of ``p``.
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    p : GearParams
+        The parameters run (``friction`` "coulomb" or "smoothed", ``mu0``).
+    note : str
+        What the run changed from the paper's values (``Run.paper_note``, "" for none).
+
+    Returns
+    -------
+    str
+    """
+    if p.friction == "coulomb":
+        text = (f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}{note}, at w = 200: "
+                "positive over the approach (22.6 % of the base pitch), negative after the "
+                "pitch point.")
+    else:
+        text = (f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, R_p = 0.06, "
+                f"sigma = 1.6, at w = 200{note}; larger kappa tends to the Coulomb law.")
+    return paper_caption(number, text)
