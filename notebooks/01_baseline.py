@@ -27,9 +27,9 @@
 # %% tags=["parameters", "hide-input"]
 quick = False          # True: a coarse grid and short runs, for a fast look
 k_w = 0.0              # temperature term of the mesh stiffness
-bearing = 1.1          # bearing stiffness ratio (not given in the paper: a reading)
+bearing = 1.1          # bearing stiffness ratio (not given in the paper; model page)
 e_v = 0.05             # transmission error amplitude e_v*
-sampling = "exact"     # "exact" (h = T/ceil(T/0.05)) or "nearest" (fixed h, as printed)
+sampling = "exact"     # "exact" (step T/ceil(T/0.05)) or "nearest" (fixed h, as printed)
 n_omega = None         # frequencies of the diagrams (None: 1051, or 106 with quick)
 n_transient = None     # transient mesh periods (None: 2000, or 600 with quick)
 n_points = None        # section points per frequency (None: 64, or 32 with quick)
