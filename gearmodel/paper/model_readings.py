@@ -341,11 +341,13 @@ def numbering_text(readings=READINGS):
     choices = [n for n, r in enumerate(readings, 1) if r.source == CHOICE]
     parts = []
     if notes:
-        parts.append(f"Numbers {_ranges(notes)} are those of the model notes")
+        parts.append(("Numbers " if len(notes) > 1 else "Number ") + _ranges(notes)
+                     + (" are those" if len(notes) > 1 else " is that") + " of the model notes")
     if choices:
-        parts.append(f"{_ranges(choices)} are choices this implementation had to make on "
-                     "top" if notes else f"Numbers {_ranges(choices)} are choices this "
-                     "implementation had to make")
+        verb = " are choices" if len(choices) > 1 else " is a choice"
+        head = "" if notes else ("Numbers " if len(choices) > 1 else "Number ")
+        parts.append(head + _ranges(choices) + verb + " this implementation had to make"
+                     + (" on top" if notes else ""))
     return "; ".join(parts) + "."
 
 

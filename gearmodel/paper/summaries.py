@@ -375,9 +375,9 @@ def segments_summary(d, shown):
     segs = analysis.segments(d.paper_omega, d.regimes)
     n = len(d.regimes)
     counter, _ = analysis.composition(d.paper_omega, d.regimes, -np.inf, np.inf)
-    listed = min(shown, len(segs))
-    return (f"The {n} frequencies of the grid form {len(segs)} intervals of equal regime "
-            f"(the first {listed} are listed); over the grid: "
+    listed = ("all listed" if shown >= len(segs) else f"the first {shown} listed")
+    return (f"The {n} frequencies of the grid form {len(segs)} interval"
+            f"{'s' if len(segs) > 1 else ''} of equal regime ({listed}); over the grid: "
             f"{analysis.describe_composition(counter, n)}.")
 
 
@@ -448,9 +448,14 @@ def baseline_opening(d, omega_ref, w4, named):
     """
     onset = analysis.chaos_onset(d.paper_omega, d.regimes)
     first = (f"On the paper's axis w = {omega_ref:.2f} w_h* the first period-4 orbit of "
-             f"this run is at w = {analysis.w_text(w4 * omega_ref)}.")
-    second = (f"Without perturbation the model {_chaos_clause(d)}, with sustained chaos "
-              f"from w = {analysis.w_text(onset)}, and {_diverged(d)}.")
+             f"this run is at w = {analysis.w_text(w4 * omega_ref)}." if np.isfinite(w4)
+             else f"On the paper's axis w = {omega_ref:.2f} w_h* this run has no period-4 "
+             "orbit on the grid.")
+    sustained = (f", with sustained chaos from w = {analysis.w_text(onset)}," if
+                 np.isfinite(onset) else ", without sustained chaos,")
+    second = (f"Without perturbation the model {_chaos_clause(d)}"
+              + (sustained if np.isfinite(analysis.chaotic_band(d.paper_omega, d.regimes)[0])
+                 else "") + f" and {_diverged(d)}.")
     every = [name for name, x in named if x.bif.diverged.all()]
     third = ("Of the readings changed one at a time, " + _listing(every)
              + (" diverges" if len(every) == 1 else " diverge") + " at every frequency."

@@ -224,3 +224,122 @@ def test_map_settings_text_and_onsets():
                   np.zeros_like(code), np.zeros(code.shape), {}, {})
     chaos, div = maps.onsets({"k_w": m}, np.linspace(1.0, 3.0, 21), 100.0)["k_w"]
     assert chaos[0] == 200.0 and np.isnan(chaos[1]) and np.isnan(div).all()
+
+
+# --------------------------------------------------------------------------------------
+# Captions and the sentences that open chapters 0-4: each fact's sentence changes with it
+
+GONE = _diagram([DV] * 6, [np.nan] * 6, case="gone")
+SETTINGS = SimpleNamespace(h_max=0.05, n_transient=10, n_points=4, n_omega=6)
+
+
+def test_model_opening_counts_parameters_and_readings():
+    from gearmodel.paper import model_readings as mr
+    assert summaries.model_opening([1, 2, 3], mr.READINGS[:2]) == (
+        "The model has 3 parameters ({numref}`tab-model-parameters`). The paper's gaps and "
+        "typos take 2 readings from the model notes and 0 choices of this implementation "
+        "({numref}`tab-model-readings`); 1 of the 2 have a switch that runs the alternative.")
+    assert summaries.model_opening(list(range(50))) == (
+        "The model has 50 parameters ({numref}`tab-model-parameters`). The paper's gaps and "
+        "typos take 24 readings from the model notes and 8 choices of this implementation "
+        "({numref}`tab-model-readings`); 23 of the 32 have a switch that runs the "
+        "alternative.")
+
+
+def test_baseline_opening_follows_axis_chaos_and_divergence():
+    assert summaries.baseline_opening(D, 98.0, 1.2, [("x", D), ("signs as printed", GONE)]) == (
+        "On the paper's axis w = 98.00 w_h* the first period-4 orbit of this run is at "
+        "w = 117.6. Without perturbation the model is chaotic between w = 120.0 and 140.0, "
+        "without sustained chaos, and diverges at 1 of 6 frequencies. Of the readings "
+        "changed one at a time, signs as printed diverges at every frequency.")
+    assert summaries.baseline_opening(QUIET, 97.0, np.nan, [("x", D)]) == (
+        "On the paper's axis w = 97.00 w_h* this run has no period-4 orbit on the grid. "
+        "Without perturbation the model finds no chaos on the grid and diverges at 0 of 6 "
+        "frequencies. No reading changed one at a time diverges at every frequency.")
+
+
+def test_temperature_opening_follows_the_chaotic_fractions():
+    assert summaries.temperature_opening("amplitude", [("k_w = 0", D), ("k_w = 0.3", QUIET)],
+                                         [("k_w = 0.3", D)]) == (
+        "With $k_w$ read as an amplitude, the maximal exponent is above the chaos threshold "
+        "over 40% of the grid at k_w = 0 and 0% of the grid at k_w = 0.3. Read as a phase "
+        "(the literal formula), k_w = 0.3 gives 40%.")
+    assert summaries.temperature_opening("phase", [("k_w = 0", QUIET)],
+                                         [("k_w = 0.3", QUIET), ("k_w = 0.4", D)]) == (
+        "With $k_w$ read as a phase, the maximal exponent is above the chaos threshold over "
+        "0% of the grid at k_w = 0. Read as a phase (the literal formula), k_w = 0.3 gives "
+        "0% and k_w = 0.4 gives 40%.")
+
+
+def test_friction_opening_follows_law_band_and_readings():
+    coulomb = GearParams.paper(friction="coulomb")
+    smoothed = GearParams.paper(friction="smoothed", kappa=60.0, t_pass=0.06)
+    assert summaries.friction_opening(coulomb, D, [("t = 0.054", QUIET)]) == (
+        "With Coulomb friction (mu0 = 0.05, synchronous with the mesh) the model is chaotic "
+        "between w = 120.0 and 140.0 (the exponent above the chaos threshold over 40% of "
+        "the grid) and diverges at 1 of 6 frequencies. Under other readings that share is "
+        "0% with t = 0.054.")
+    assert summaries.friction_opening(smoothed, QUIET, iter([("t = 0.054", D),
+                                                             ("mu0 = 0.991", QUIET)])) == (
+        "With smoothed Coulomb friction (mu0 = 0.05, kappa = 60, passage time t = 0.06) the "
+        "model finds no chaos on the grid (the exponent above the chaos threshold over 0% "
+        "of the grid) and diverges at 0 of 6 frequencies. Under other readings that share "
+        "is 40% with t = 0.054 and 0% with mu0 = 0.991.")
+
+
+def test_segments_summary():
+    assert summaries.segments_summary(D, 3) == (
+        "The 6 frequencies of the grid form 5 intervals of equal regime (the first 3 "
+        "listed); over the grid: period-1 33%, chaotic 33%, period-4 17%, diverged 17% "
+        "(of 6).")
+    assert summaries.segments_summary(QUIET, 60) == (
+        "The 6 frequencies of the grid form 1 interval of equal regime (all listed); over "
+        "the grid: period-1 100% (of 6).")
+
+
+def test_captions():
+    coulomb = GearParams.paper(friction="coulomb")
+    assert summaries.paper_caption(6, "text") == "The paper's figure 6: text"
+    assert summaries.regime_words(P4, "ok") == "period-4"
+    assert summaries.regime_words(DV, "diverged (bound)") == "the run diverged"
+    assert summaries.friction_law_caption(21, coulomb, "") == (
+        "The paper's figure 21: Coulomb friction coefficient (eq. 6), mu0 = 0.05, at w = "
+        "200: positive over the approach (22.6 % of the base pitch), negative after the "
+        "pitch point.")
+    assert summaries.friction_law_caption(
+        31, GearParams.paper(friction="smoothed"), " (the paper's figure: kappa = 50)") == (
+        "The paper's figure 31: Smoothed Coulomb friction coefficient (eq. 7), mu0 = 0.05, "
+        "R_p = 0.06, sigma = 1.6, at w = 200 (the paper's figure: kappa = 50); larger kappa "
+        "tends to the Coulomb law.")
+    readings = study.readings(coulomb, SETTINGS)
+    assert summaries.diagram_caption(22, "Coulomb friction", coulomb, SETTINGS) == (
+        "The paper's figure 22: Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) "
+        "with Coulomb friction. Readings: " + readings)
+    assert readings.endswith("h <= 0.05, 10 transient periods, 4 points, 6 frequencies")
+    assert summaries.baseline_caption(0.0, "", GearParams.paper(), SETTINGS).startswith(
+        "The paper's figure 6: (a) Stroboscopic samples of $x_{10}$ at $t = kT$")
+
+
+def test_parameter_sources_refer_to_readings():
+    rows = {r[0]: r for r in summaries.parameter_rows()}
+    assert rows["`gamma_h2`"][4] == ("sect. 3: gamma_pg = 0.01 ({ref}`reading 25 "
+                                    "<tab-model-readings>`)")
+
+
+def test_glue_portraits_glues_each_with_its_caption(monkeypatch):
+    from gearmodel.viz import glue, plotting
+    glued = {}
+    monkeypatch.setattr(glue, "_glue", lambda name, value: glued.setdefault(name, value))
+    monkeypatch.setattr(plotting, "phase_and_poincare",
+                        lambda traj, sec, title, reference=None: __import__(
+                            "matplotlib.pyplot").pyplot.figure())
+    pts = [SimpleNamespace(number=7, w=110, w_h=1.1, section=np.zeros((4, 10)),
+                           trajectory=SimpleNamespace(status="ok"), reference=None),
+           SimpleNamespace(number=8, w=170, w_h=1.7, section=np.full((4, 10), np.nan),
+                           trajectory=SimpleNamespace(status="diverged (bound)"),
+                           reference=None)]
+    assert summaries.glue_portraits(pts, "w = {w}", "w = {w}, k = {k}: {regime}.", k=2) == [
+        "fig-paper-7", "fig-paper-8"]
+    assert glued["fig-paper-7-caption"].data == "The paper's figure 7: w = 110, k = 2: period-1."
+    assert glued["fig-paper-8-caption"].data == \
+        "The paper's figure 8: w = 170, k = 2: the run diverged."
