@@ -420,9 +420,10 @@ def model_opening(rows, readings=model_readings.READINGS):
     notes, choices = model_readings.counts(readings)
     switched = sum(r.switch != "—" for r in readings)
     return (f"The model has {len(rows)} parameters ({{numref}}`tab-model-parameters`). The "
-            f"paper's gaps and typos take {notes} readings from the model notes and "
-            f"{choices} choices of this implementation ({{numref}}`tab-model-readings`); "
-            f"{switched} of the {len(readings)} have a switch that runs the alternative.")
+            f"paper's gaps and typos are read in {notes} readings of the model notes, and "
+            f"this implementation makes {choices} choices on top "
+            f"({{numref}}`tab-model-readings`); {switched} of these {len(readings)} have a "
+            "switch that runs the alternative.")
 
 
 def baseline_opening(d, omega_ref, w4, named):

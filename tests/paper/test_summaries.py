@@ -237,13 +237,14 @@ def test_model_opening_counts_parameters_and_readings():
     from gearmodel.paper import model_readings as mr
     assert summaries.model_opening([1, 2, 3], mr.READINGS[:2]) == (
         "The model has 3 parameters ({numref}`tab-model-parameters`). The paper's gaps and "
-        "typos take 2 readings from the model notes and 0 choices of this implementation "
-        "({numref}`tab-model-readings`); 1 of the 2 have a switch that runs the alternative.")
+        "typos are read in 2 readings of the model notes, and this implementation makes 0 "
+        "choices on top ({numref}`tab-model-readings`); 1 of these 2 have a switch that "
+        "runs the alternative.")
     assert summaries.model_opening(list(range(50))) == (
         "The model has 50 parameters ({numref}`tab-model-parameters`). The paper's gaps and "
-        "typos take 24 readings from the model notes and 8 choices of this implementation "
-        "({numref}`tab-model-readings`); 23 of the 32 have a switch that runs the "
-        "alternative.")
+        "typos are read in 24 readings of the model notes, and this implementation makes 8 "
+        "choices on top ({numref}`tab-model-readings`); 23 of these 32 have a switch that "
+        "runs the alternative.")
 
 
 def test_baseline_opening_follows_axis_chaos_and_divergence():
