@@ -205,7 +205,7 @@ MAPS = {
     "bearing": MapCase("bearing", tuple(np.round(np.linspace(0.5, 2.0, 16), 4)), _P,
                        "bearing stiffness ratio",
                        "the four bearing stiffness ratios together (not given in the "
-                       "paper; 1.1 assumed elsewhere, note 4)"),
+                       "paper; 1.1 assumed elsewhere, a reading of the model page)"),
 }
 #: the maps run on the ensemble engine (equal to the direct path to rounding, several
 #: times faster on grids this fine: bench/)
