@@ -149,8 +149,9 @@ glue.text("reading-forcing", model_readings.ref("forcing_period"))
 # ## Could another reading do better?
 #
 # {ref}`The readings chapter <ch-readings>` searches the readings above (and the unknowns
-# the paper leaves open) for those under which the paper's claims hold; what it finds about the claims that most
-# depend on a reading is stated here, from the committed search result.
+# the paper leaves open) for those under which the paper's claims hold; what it finds about
+# the claims that most depend on a reading is stated here, from the committed search
+# result.
 
 # %% tags=["hide-input"]
 from IPython.display import Markdown  # noqa: E402
