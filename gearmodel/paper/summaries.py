@@ -1,7 +1,8 @@
 """What chapters 0-6 print and tabulate from the study's results: the parameter table, the
 regime intervals, the chaotic bands and shares, the divergence table, the growth rate of
-the printed signs and the claims of one friction law. Each returns text or table rows;
-the chapter shows it. Chapters 5, 7 and 9 have theirs beside their computations
+the printed signs, the claims of one friction law, the figures' captions and the
+sentences that open chapters 0-4. Each returns text or table rows; the chapter shows or
+glues it. Chapters 5, 7 and 9 have theirs beside their computations
 (:mod:`gearmodel.paper.perturbation`, :mod:`gearmodel.paper.verification`,
 :mod:`gearmodel.paper.maps`).
 """
@@ -10,7 +11,7 @@ import numpy as np
 
 from .. import api
 from ..model.params import GearParams
-from . import analysis, study
+from . import analysis, model_readings, study
 
 
 def parameter_rows():
@@ -20,9 +21,11 @@ def parameter_rows():
     Returns
     -------
     list of tuple
-        ``("`name`", default, range, meaning, source)``, in field order.
+        ``("`name`", default, range, meaning, source)``, in field order; a source's
+        "note N" is a reference to the reading (:func:`gearmodel.paper.model_readings.
+        link_notes`).
     """
-    return [(f"`{r.name}`", r.value, r.range, r.meaning, r.source)
+    return [(f"`{r.name}`", r.value, r.range, r.meaning, model_readings.link_notes(r.source))
             for r in GearParams.describe()]
 
 
@@ -285,3 +288,366 @@ def claims_of(verdicts, prefix):
         In their order.
     """
     return [v for v in verdicts if v.id.startswith(prefix)]
+
+
+# --------------------------------------------------------------------------------------
+# Captions of the figures and the sentences that open chapters 0-4
+
+def paper_caption(number, text):
+    """Returns the caption of the book's reproduction of the paper's figure ``number``:
+    "The paper's figure N: text" (the book numbers its own figures).
+
+    Parameters
+    ----------
+    number : int or str
+        The paper's figure number.
+    text : str
+        The caption proper.
+
+    Returns
+    -------
+    str
+    """
+    return f"The paper's figure {number}: {text}"
+
+
+def regime_words(regime, status):
+    """Returns how a caption states a run's regime: the regime, or "the run diverged"
+    when the trajectory's status is not "ok".
+
+    Parameters
+    ----------
+    regime : gearmodel.dynamics.Regime or str
+    status : str
+        The trajectory's status ("ok" or why it diverged).
+
+    Returns
+    -------
+    str
+    """
+    return str(regime) if status == "ok" else "the run diverged"
+
+
+def glue_portraits(portraits, title, caption, **fields):
+    """Returns the labels "fig-paper-N" of a series of phase portraits after drawing each
+    (:func:`gearmodel.viz.plotting.phase_and_poincare`) and gluing it with its caption
+    (:func:`gearmodel.viz.glue.figure`, the caption :func:`paper_caption`).
+
+    Parameters
+    ----------
+    portraits : iterable of gearmodel.paper.figures.Portrait
+    title, caption : str
+        Format strings of each figure's title and caption, filled with ``number``, ``w``,
+        ``w_h``, ``regime`` (:func:`regime_words` of the section's regime) and ``fields``.
+    **fields
+        Further values the format strings name (e.g. ``k_w=0.248``).
+
+    Returns
+    -------
+    list of str
+    """
+    from ..viz import glue, plotting
+    names = []
+    for pt in portraits:
+        values = dict(fields, number=pt.number, w=pt.w, w_h=pt.w_h,
+                      regime=regime_words(api.regime(pt.section), pt.trajectory.status))
+        fig = plotting.phase_and_poincare(pt.trajectory, pt.section, title.format(**values),
+                                          reference=pt.reference)
+        names.append(f"fig-paper-{pt.number}")
+        glue.figure(names[-1], fig, paper_caption(pt.number, caption.format(**values)))
+    return names
+
+
+def segments_summary(d, shown):
+    """Returns the sentence shown beside a diagram's table of regime intervals: how many
+    intervals the grid forms, how many the table lists, and the regimes' shares.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+    shown : int
+        The intervals the table lists (the first ones).
+
+    Returns
+    -------
+    str
+    """
+    segs = analysis.segments(d.paper_omega, d.regimes)
+    n = len(d.regimes)
+    counter, _ = analysis.composition(d.paper_omega, d.regimes, -np.inf, np.inf)
+    listed = ("all listed" if shown >= len(segs) else f"the first {shown} listed")
+    return (f"The {n} frequencies of the grid form {len(segs)} interval"
+            f"{'s' if len(segs) > 1 else ''} of equal regime ({listed}); over the grid: "
+            f"{analysis.describe_composition(counter, n)}.")
+
+
+def _listing(parts):
+    parts = list(parts)
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def _percent(d):
+    return f"{100 * study.chaotic_fraction(d):.0f}%"
+
+
+def _chaos_clause(d):
+    lo, hi = analysis.chaotic_band(d.paper_omega, d.regimes)
+    if np.isnan(lo):
+        return "finds no chaos on the grid"
+    return f"is chaotic between w = {analysis.w_text(lo)} and {analysis.w_text(hi)}"
+
+
+def _diverged(d):
+    return f"diverges at {int(d.bif.diverged.sum())} of {d.bif.omega.size} frequencies"
+
+
+def model_opening(rows, readings=model_readings.READINGS):
+    """Returns the sentences that open the model page: the number of parameters and of
+    readings, from the model notes and of this implementation, and how many have a switch.
+
+    Parameters
+    ----------
+    rows : sequence
+        The parameter table's rows (:func:`parameter_rows`).
+    readings : sequence of gearmodel.paper.model_readings.Reading
+        The registry of readings.
+
+    Returns
+    -------
+    str
+        MyST Markdown (two sentences with references to the two tables).
+    """
+    notes, choices = model_readings.counts(readings)
+    switched = sum(r.switch != "—" for r in readings)
+    return (f"The model has {len(rows)} parameters ({{numref}}`tab-model-parameters`). The "
+            f"paper's gaps and typos are read in {notes} readings of the model notes, and "
+            f"this implementation makes {choices} choices on top "
+            f"({{numref}}`tab-model-readings`); {switched} of these {len(readings)} have a "
+            "switch that runs the alternative.")
+
+
+def baseline_opening(d, omega_ref, w4, named):
+    """Returns the sentences that open the baseline chapter: the fitted axis, the chaotic
+    band, the onset of sustained chaos and the divergence of the diagram, and which of
+    the sensitivity panels diverge at every frequency.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+        The chapter's diagram.
+    omega_ref : float
+        The scale of the paper's axis.
+    w4 : float
+        The w_h* of the diagram's first period-4 orbit (NaN if none).
+    named : sequence of (str, gearmodel.paper.study.Diagram)
+        The sensitivity panels with what each changes.
+
+    Returns
+    -------
+    str
+        Three sentences.
+    """
+    onset = analysis.chaos_onset(d.paper_omega, d.regimes)
+    first = (f"On the paper's axis w = {omega_ref:.2f} w_h* the first period-4 orbit of "
+             f"this run is at w = {analysis.w_text(w4 * omega_ref)}." if np.isfinite(w4)
+             else f"On the paper's axis w = {omega_ref:.2f} w_h* this run has no period-4 "
+             "orbit on the grid.")
+    sustained = (f", with sustained chaos from w = {analysis.w_text(onset)}," if
+                 np.isfinite(onset) else ", without sustained chaos,")
+    second = (f"Without perturbation the model {_chaos_clause(d)}"
+              + (sustained if np.isfinite(analysis.chaotic_band(d.paper_omega, d.regimes)[0])
+                 else "") + f" and {_diverged(d)}.")
+    every = [name for name, x in named if x.bif.diverged.all()]
+    third = ("Of the readings changed one at a time, " + _listing(every)
+             + (" diverges" if len(every) == 1 else " diverge") + " at every frequency."
+             if every else "No reading changed one at a time diverges at every frequency.")
+    return " ".join((first, second, third))
+
+
+def temperature_opening(mode, named, phase_named):
+    """Returns the sentences that open the temperature chapter: the chaotic fraction of
+    each diagram with k_w read as ``mode``, and of each read as a phase.
+
+    Parameters
+    ----------
+    mode : str
+        The run's ``kw_mode`` ("amplitude" or "phase").
+    named, phase_named : sequence of (str, gearmodel.paper.study.Diagram)
+        The diagrams with their names, under ``mode`` and as a phase.
+
+    Returns
+    -------
+    str
+        Two sentences (:func:`gearmodel.paper.study.chaotic_fraction`).
+    """
+    article = "an" if mode[0] in "aeiou" else "a"
+    return (f"With $k_w$ read as {article} {mode}, the maximal exponent is above the chaos "
+            "threshold over " + _listing(f"{_percent(x)} of the grid at {n}" for n, x in named)
+            + ". Read as a phase (the literal formula), "
+            + _listing(f"{n} gives {_percent(x)}" for n, x in phase_named) + ".")
+
+
+def friction_opening(p, d, named):
+    """Returns the sentences that open a friction chapter: where the diagram is chaotic,
+    its chaotic fraction and divergence, and the chaotic fraction under each other
+    reading.
+
+    Parameters
+    ----------
+    p : GearParams
+        The parameters run: their friction law ("coulomb" or "smoothed"), ``mu0``,
+        ``kappa`` (smoothed) and ``t_pass`` (0: synchronous with the mesh).
+    d : gearmodel.paper.study.Diagram
+        The chapter's diagram.
+    named : iterable of (str, gearmodel.paper.study.Diagram)
+        The other readings' diagrams with what each changes.
+
+    Returns
+    -------
+    str
+        Two sentences.
+    """
+    law = "Coulomb friction" if p.friction == "coulomb" else "smoothed Coulomb friction"
+    given = [f"mu0 = {p.mu0:g}"] + ([f"kappa = {p.kappa:g}"] if p.friction == "smoothed"
+                                   else [])
+    given.append(f"passage time t = {p.t_pass:g}" if p.t_pass > 0
+                 else "synchronous with the mesh")
+    return (f"With {law} ({', '.join(given)}) the model {_chaos_clause(d)} (the exponent "
+            f"above the chaos threshold over {_percent(d)} of the grid) and {_diverged(d)}. "
+            "Under other readings that share is "
+            + _listing(f"{_percent(x)} with {n}" for n, x in named) + ".")
+
+
+def baseline_caption(k_w, note, p, s):
+    """Returns the caption of the baseline chapter's reproduction of the paper's figure 6.
+
+    Parameters
+    ----------
+    k_w : float
+        The run's temperature term.
+    note : str
+        What the run changed from the paper's values (``Run.paper_note``, "" for none).
+    p : GearParams
+        The parameters run.
+    s : gearmodel.paper.cases.Settings
+        The sweep settings.
+
+    Returns
+    -------
+    str
+        :func:`paper_caption` of the panels' description and
+        :func:`gearmodel.paper.study.readings`.
+    """
+    return paper_caption(6, "(a) Stroboscopic samples of $x_{10}$ at $t = kT$ (mesh period "
+                         "$T = 2\\pi/\\omega_h^*$), every frequency started from the paper's "
+                         "initial state; (b) maximal Lyapunov exponent (Benettin "
+                         "{cite}`benettin1980`); bottom: regime by frequency. No "
+                         f"perturbation, k_w = {k_w:g}{note}. Readings: "
+                         + study.readings(p, s))
+
+
+def diagram_caption(number, what, p, s, h_max=None):
+    """Returns the caption of the book's reproduction of the paper's bifurcation figure
+    ``number``: "Bifurcation diagram of x10 (a) and maximal exponent (b) with <what>",
+    then the readings of the run.
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    what : str
+        What the diagram is computed with, e.g. "Coulomb friction".
+    p : GearParams
+        The parameters run.
+    s : gearmodel.paper.cases.Settings
+        The sweep settings.
+    h_max : float, optional
+        The step bound to state (as for :func:`gearmodel.paper.study.readings`).
+
+    Returns
+    -------
+    str
+    """
+    return paper_caption(number, "Bifurcation diagram of $x_{10}$ (a) and maximal exponent "
+                         f"(b) with {what}. Readings: " + study.readings(p, s, h_max))
+
+
+def glue_diagram(name, d, omega_ref, title, caption, strip=True):
+    """Returns None; draws a diagram's two-panel figure
+    (:func:`gearmodel.viz.plotting.diagram_figure`, chaos above
+    :data:`gearmodel.paper.study.CHAOS_THRESHOLD`) and glues it under ``name`` with
+    ``caption`` (:func:`gearmodel.viz.glue.figure`).
+
+    Parameters
+    ----------
+    name : str
+        The figure's glue key and label, e.g. "fig-paper-22".
+    d : gearmodel.paper.study.Diagram
+    omega_ref : float
+        The scale of the paper's axis.
+    title : str
+        The figure's title.
+    caption : str
+        Its caption (MyST Markdown).
+    strip : bool
+        Draw the regime strip.
+
+    Returns
+    -------
+    None
+    """
+    from ..viz import glue, plotting
+    glue.figure(name, plotting.diagram_figure(d, omega_ref, title, study.CHAOS_THRESHOLD,
+                                              strip=strip), caption)
+
+
+def passage_caption(number, law, p, s, case):
+    """Returns the caption of the paper's figure ``number`` of a friction law with a
+    passage time: "<law> with passage time t = ...", then the readings of the run with the
+    case's step bound (:func:`gearmodel.paper.study.step`).
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    law : str
+        E.g. "Coulomb friction".
+    p : GearParams
+        The parameters run (their ``t_pass``).
+    s : gearmodel.paper.cases.Settings
+    case : str
+        The study case, for its step bound.
+
+    Returns
+    -------
+    str
+    """
+    return paper_caption(number, f"{law} with passage time t = {p.t_pass:g}. Readings: "
+                         + study.readings(p, s, study.step(case, s, p)))
+
+
+def friction_law_caption(number, p, note):
+    """Returns the caption of the paper's figure of the friction coefficient in time
+    (figure 21, Coulomb, or 31, smoothed) for the law of ``p``.
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    p : GearParams
+        The parameters run (``friction`` "coulomb" or "smoothed", ``mu0``).
+    note : str
+        What the run changed from the paper's values (``Run.paper_note``, "" for none).
+
+    Returns
+    -------
+    str
+    """
+    if p.friction == "coulomb":
+        text = (f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}{note}, at w = 200: "
+                "positive over the approach (22.6 % of the base pitch), negative after the "
+                "pitch point.")
+    else:
+        text = (f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, R_p = 0.06, "
+                f"sigma = 1.6, at w = 200{note}; larger kappa tends to the Coulomb law.")
+    return paper_caption(number, text)
