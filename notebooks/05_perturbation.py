@@ -49,7 +49,7 @@ S = study.settings(quick, n_omega=n_omega, n_transient=n_transient, n_points=n_p
 ref = study.omega_ref(quick)
 sigmas = (sigma_F_small, sigma_F_large)
 glue.text("reading-noise", model_readings.ref("noise"))
-glue.text("reading-time_scale", model_readings.ref("time_scale"))
+glue.text("reading-dimensionless", model_readings.ref("dimensionless"))
 
 # %% [markdown]
 # (sec-perturbation-sections)=
@@ -112,7 +112,7 @@ print(ps.sections_text(sections))
 # ## The paper's figures 45 and 46: power spectra of $x_{10}$ at $\omega = 175$
 #
 # The paper's "sampling frequency 1000" has no unit we can map (its time scale
-# $\omega_n$ is not recoverable, {glue:md}`reading-time_scale:myst`); we sample every RK4
+# $\omega_n$ is not recoverable, {glue:md}`reading-dimensionless:myst`); we sample every RK4
 # step, i.e. at $1/h$ per unit dimensionless time, and give frequencies in cycles per unit
 # time.
 
