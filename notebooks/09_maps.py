@@ -11,7 +11,10 @@
 # ---
 
 # %% [markdown]
+# (ch-maps)=
 # # Beyond the paper: regime maps and the safe operating region
+#
+# {glue:md}`maps-lead:myst`
 #
 # The paper's conclusions (1)–(3) are design rules — keep $\omega < 213$, keep
 # $k_w < 0.32$, mind the friction — but its evidence is one-dimensional cuts: a
@@ -23,19 +26,14 @@
 # **Method.** Every point is the paper's own analysis at that pair of parameters, from
 # the paper's initial state (no continuation): the stroboscopic section after a
 # transient, classified as period-$n$ / quasi-periodic / chaotic with the maximal
-# Lyapunov exponent (Benettin), or *diverged* when the state leaves $|x_i| \le 10^6$
-# (black on every map, and counted). The sweep lengths are shorter than the 1-D chapters'
-# (stated under each figure), so a point near a boundary may be classified differently
-# from the same point in chapters 1–4. One row of a map is one task for
-# `dask.distributed` (a `LocalCluster` of worker processes on this machine by default;
-# set `GEARMODEL_SCHEDULER=tcp://host:8786` or the `scheduler` parameter to use a
-# cluster) and one cache entry, so an interrupted map resumes where it stopped and the
-# result is bitwise the same as a computation in one process (the test suite checks
-# both). The maps run on the ensemble engine (`engine="auto"`, `gearmodel.model.ensemble`), as
-# the unperturbed diagrams of chapters 1–4 do: lanes of frequencies advanced together on
-# tabulated forcing, equal to the direct evaluation to rounding (tests/test_ensemble.py,
-# chapter 7) and several times faster (bench/RESULTS.md). The same maps come from the command line:
-# `python -m gearmodel map --axis k_w --values 0:0.4:21 --engine auto -o kw.npz`.
+# Lyapunov exponent (Benettin {cite}`benettin1980`), or *diverged* when the state leaves
+# $|x_i| \le 10^6$ (black on every map, and counted). The sweep lengths are shorter than
+# those of the {ref}`baseline <ch-baseline>`, {ref}`temperature <ch-temperature>`,
+# {ref}`Coulomb <ch-coulomb>` and {ref}`smoothed-friction <ch-smoothed>` chapters (stated
+# under each figure), so a point near a boundary may be classified differently from the
+# same point there. Every point is computed on its own, with the integration of those
+# chapters' unperturbed diagrams, so a map is the same whether it is computed at once or
+# in parts; how the maps are computed is told in {doc}`12_computing`.
 
 # %% tags=["parameters", "hide-input"]
 quick = False             # True: the book's reduced resolution, for a fast look
@@ -47,10 +45,10 @@ n_points = None           # section points per point (None: 48, or 24 with quick
 # %% tags=["hide-input"]
 from IPython.display import Markdown
 
-from gearmodel.paper import chapters, study
-from gearmodel.viz import plotting
-from gearmodel.viz import figures as draw
+from gearmodel.paper import chapters, model_readings, study
 from gearmodel.paper import maps as map_study
+from gearmodel.viz import figures as draw
+from gearmodel.viz import glue, plotting
 
 run = chapters.check("09_maps", globals())
 plotting.use()
@@ -59,56 +57,89 @@ omegas, MS, _ = study.map_settings(quick, **resolution)
 maps = map_study.regime_maps(quick, scheduler, **resolution)
 ref = study.omega_ref(quick)
 onsets = map_study.onsets(maps, omegas, ref)
-settings_text = map_study.settings_text(omegas, MS)
+glue.text("maps-lead", map_study.lead(maps, onsets))
+glue.text("reading-kw_phase", model_readings.ref("kw_phase"))
+glue.text("reading-mu0", model_readings.ref("mu0"))
+glue.text("reading-bearing", model_readings.ref("bearing"))
 
 # %% [markdown]
 # ## Temperature term $k_w$
 #
 # Conclusion (2) of the paper: "with $k_w \ge 0.32$ the system always exhibits chaos;
-# $k_w$ must be kept below 0.32". The map shows the regime at every $k_w$ from 0 to 0.4
-# ($k_w$ read as an amplitude of the mesh stiffness, note 12 on the model page).
+# $k_w$ must be kept below 0.32". {numref}`fig-maps-kw` shows the regime at every $k_w$
+# from 0 to 0.4 ($k_w$ read as an amplitude of the mesh stiffness,
+# {glue:md}`reading-kw_phase:myst` on the model page).
 
-# %%
-draw.map_figure(maps["k_w"], study.MAPS["k_w"].label, ref, onsets["k_w"][0])
-draw.show_with_caption("M1", f"Regime (a) and maximal exponent (b) over the paper's axis and "
-                       f"k_w; white triangles: the onset of sustained chaos of each row. "
-                       f"{settings_text}. Black: diverged.")
+# %% tags=["remove-output"]
+fig = draw.map_figure(maps["k_w"], study.MAPS["k_w"].label, ref, onsets["k_w"][0])
+glue.figure("fig-maps-kw", fig, map_study.caption("k_w", omegas, MS))
 
 # %% [markdown]
+# ```{glue:figure} fig-maps-kw
+# :name: fig-maps-kw
+# :alt: Regime map and maximal Lyapunov exponent over the frequency and the temperature term k_w
+#
+# {glue:md}`fig-maps-kw-caption:myst`
+# ```
+#
 # ## Mean friction coefficient $\mu_0$ (Coulomb law)
 #
 # Conclusion (3) is about the passage time $t$ of the friction law; the amplitude of the
-# friction itself, $\mu_0$, is a reading of ours (0.05, note 16). The map shows how much
-# the diagrams depend on it, from no friction ($\mu_0 = 0$) to four times the default.
+# friction itself, $\mu_0$, is a reading of ours (0.05, {glue:md}`reading-mu0:myst`).
+# {numref}`fig-maps-mu0` shows how much the diagrams depend on it, from no friction
+# ($\mu_0 = 0$) to four times the default.
 
-# %%
-draw.map_figure(maps["mu0"], study.MAPS["mu0"].label, ref, onsets["mu0"][0])
-draw.show_with_caption("M2", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
-                       f"Coulomb mean friction coefficient mu0 (friction switching with the "
-                       f"mesh). {settings_text}.")
+# %% tags=["remove-output"]
+fig = draw.map_figure(maps["mu0"], study.MAPS["mu0"].label, ref, onsets["mu0"][0])
+glue.figure("fig-maps-mu0", fig, map_study.caption("mu0", omegas, MS))
 
 # %% [markdown]
+# ```{glue:figure} fig-maps-mu0
+# :name: fig-maps-mu0
+# :alt: Regime map and maximal Lyapunov exponent over the frequency and the Coulomb friction coefficient mu0
+#
+# {glue:md}`fig-maps-mu0-caption:myst`
+# ```
+#
 # ## Bearing stiffness ratio
 #
-# The paper gives no bearing stiffness (we assume the ratio 1.1 of the mesh, note 4).
-# This map shows what that unlisted number decides.
+# The paper gives no bearing stiffness (we assume the ratio 1.1 of the mesh,
+# {glue:md}`reading-bearing:myst`). {numref}`fig-maps-bearing` shows what that unlisted
+# number decides.
 
-# %%
-draw.map_figure(maps["bearing"], study.MAPS["bearing"].label, ref, onsets["bearing"][0])
-draw.show_with_caption("M3", f"Regime (a) and maximal exponent (b) over the paper's axis and the "
-                       f"bearing stiffness ratio (all four bearings). {settings_text}.")
+# %% tags=["remove-output"]
+fig = draw.map_figure(maps["bearing"], study.MAPS["bearing"].label, ref,
+                      onsets["bearing"][0])
+glue.figure("fig-maps-bearing", fig, map_study.caption("bearing", omegas, MS))
 
 # %% [markdown]
+# ```{glue:figure} fig-maps-bearing
+# :name: fig-maps-bearing
+# :alt: Regime map and maximal Lyapunov exponent over the frequency and the bearing stiffness ratio
+#
+# {glue:md}`fig-maps-bearing-caption:myst`
+# ```
+#
 # ## The safe operating limit, row by row
 #
-# For each row: the onset of sustained chaos (the first chaotic frequency from which at
-# least half of the next ten are chaotic, as for claim X1 in the scorecard) and the first
-# diverged frequency, on the paper's axis.
+# For each row of the three maps, {numref}`tab-maps-onsets` gives the onset of sustained
+# chaos (the first chaotic frequency from which at least half of the next ten are
+# chaotic, as for claim X1 in the {ref}`scorecard <ch-scorecard>`) and the first
+# diverged frequency, on the paper's axis; the counts under it summarise the maps.
 
-# %% tags=["hide-input"]
-plotting.table(map_study.table_rows(maps, onsets),
-               ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
-                "chaotic share of the row"))
+# %% tags=["remove-output"]
+glue.table("tab-maps-onsets", map_study.onsets_table(maps, onsets))
+
+# %% [markdown]
+# ::::{dropdown} The onset of sustained chaos and the first divergence of every map row
+# :::{table} The onset of sustained chaos, the first divergence and the chaotic share of every row of the three maps
+# :name: tab-maps-onsets
+#
+# ```{glue:md} tab-maps-onsets
+# :format: myst
+# ```
+# :::
+# ::::
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

@@ -1,9 +1,11 @@
 """Chapter 9's readings of the regime maps: the maps computed, their rows' onsets, the
-settings stated under the figures, the per-row table, the counts, the shares above the
-paper's k_w threshold and the verdicts on claim X1 and conclusion (2)."""
+settings stated under the figures, the figures' captions, the per-row table, the counts,
+the shares above the paper's k_w threshold, the verdicts on claim X1 and conclusion (2)
+and the chapter's opening sentences."""
 
 import numpy as np
 
+from ..viz import plotting
 from . import analysis, claims, study
 
 #: conclusion (2) of the paper: from this k_w on the system is "always" chaotic
@@ -75,6 +77,64 @@ def settings_text(omegas, s):
             f"{s.n_transient} transient periods, {s.n_points} section points; "
             f"exponent over {s.lyap_periods} periods after {s.lyap_transient}; "
             f"chaos when lambda > {s.chaos_threshold:g}")
+
+
+#: what each map's figure shows after "Regime (a) and maximal exponent (b) over the
+#: paper's axis and", and what its caption adds after the settings
+_CAPTIONS = {
+    "k_w": ("$k_w$; white triangles: the onset of sustained chaos of each row", " Black: "
+            "diverged."),
+    "mu0": ("the Coulomb mean friction coefficient $\\mu_0$ (friction switching with the "
+            "mesh)", ""),
+    "bearing": ("the bearing stiffness ratio (all four bearings)", ""),
+}
+
+
+def caption(name, omegas, s):
+    """Returns the caption of the figure of map ``name``, ending with the maps' settings
+    (:func:`settings_text`).
+
+    Parameters
+    ----------
+    name : str
+        "k_w", "mu0" or "bearing".
+    omegas : ndarray (n,)
+        The maps' frequencies w_h*.
+    s : gearmodel.services.maps.MapSettings
+        The maps' sweep settings.
+
+    Returns
+    -------
+    str
+        MyST Markdown.
+    """
+    what, tail = _CAPTIONS[name]
+    return (f"Regime (a) and maximal exponent (b) over the paper's axis and {what}. "
+            f"{settings_text(omegas, s)}.{tail}")
+
+
+#: the columns of the per-row table
+TABLE_HEADER = ("map", "value", "onset of sustained chaos (w)", "first divergence (w)",
+                "chaotic share of the row")
+
+
+def onsets_table(maps, onsets):
+    """Returns the per-row table (:func:`table_rows` under :data:`TABLE_HEADER`) as
+    Markdown.
+
+    Parameters
+    ----------
+    maps : dict of str to gearmodel.services.maps.RegimeMap
+        The chapter's maps by name, in the table's order.
+    onsets : dict of str to (ndarray (m,), ndarray (m,))
+        As for :func:`table_rows`.
+
+    Returns
+    -------
+    str
+        A Markdown (pipe) table.
+    """
+    return plotting.table(table_rows(maps, onsets), TABLE_HEADER).data
 
 
 def table_rows(maps, onsets):
@@ -179,8 +239,8 @@ def findings_markdown(maps, onsets, threshold=KW_THRESHOLD):
     verdict = "supports" if share_hi >= claims.REPRODUCED else "does not support"
     return f"""
 * **X1 ($\\omega < 213$ is safe).** In the $k_w = 0$ row the onset of sustained chaos is at
-  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the scorecard's finer 1-D sweep gives the
-  value of claim X1).
+  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the finer 1-D sweep of the {ref}`scorecard <ch-scorecard>`
+  gives the value of claim X1).
   Over the $k_w$ map the onset moves between {np.nanmin(chaos_kw):.1f} and
   {np.nanmax(chaos_kw):.1f}; over the bearing map between {np.nanmin(chaos_b):.1f} and
   {np.nanmax(chaos_b):.1f}; over the friction map between {np.nanmin(chaos_mu):.1f} and
@@ -195,3 +255,45 @@ def findings_markdown(maps, onsets, threshold=KW_THRESHOLD):
 * Divergence: {sum(m.counts()['diverged'] for m in maps.values())} of
   {sum(m.code.size for m in maps.values())} map points diverge.
 """
+
+
+def lead(maps, onsets, threshold=KW_THRESHOLD, limit=213.0):
+    """Returns the chapter's opening sentences: where sustained chaos sets in at the
+    paper's parameters against the paper's safe limit, how far the unlisted bearing
+    stiffness moves it, and whether the k_w map supports "always chaos" above
+    ``threshold``; every number computed.
+
+    Parameters
+    ----------
+    maps : dict of str to gearmodel.services.maps.RegimeMap
+        The maps "k_w" (its first row k_w = 0) and "bearing".
+    onsets : dict of str to (ndarray (m,), ndarray (m,))
+        As for :func:`table_rows`.
+    threshold : float, optional
+        As for :func:`kw_shares`.
+    limit : float, optional
+        The paper's safe operating limit on its axis (claim X1, default 213).
+
+    Returns
+    -------
+    str
+        Two or three sentences of MyST Markdown.
+    """
+    first = onsets["k_w"][0][0]
+    if np.isfinite(first):
+        side = "below" if first < limit else "at or above"
+        out = [f"At the paper's parameters sustained chaos sets in at $\\omega$ = "
+               f"{first:.1f}, {side} the paper's safe limit of {limit:g}."]
+    else:
+        out = [f"At the paper's parameters the map finds no onset of sustained chaos, "
+               f"below or above the paper's safe limit of {limit:g}."]
+    chaos_b = onsets["bearing"][0]
+    if np.isfinite(chaos_b).any():
+        out.append(f"The bearing stiffness, which the paper does not give, moves that onset "
+                   f"between {np.nanmin(chaos_b):.1f} and {np.nanmax(chaos_b):.1f}.")
+    share_hi, _, share_lo = kw_shares(maps["k_w"], threshold)
+    verdict = "support" if share_hi >= claims.REPRODUCED else "do not support"
+    out.append(f"Above $k_w = {threshold:g}$ {100 * share_hi:.0f}% of the frequencies are "
+               f"chaotic ({100 * share_lo:.0f}% below it): the maps {verdict} the paper's "
+               f"\"always chaos\" there.")
+    return " ".join(out)
