@@ -11,28 +11,35 @@
 # ---
 
 # %% [markdown]
+# (ch-scenario)=
 # # The bifurcation scenario
 #
-# The paper, and chapters 1–4 after it, read the dynamics off brute-force sweeps: every
-# frequency started from one initial state, the section points counted. That says *how
-# many* points a run ends on, not *which orbit* it is or *why* it changes. The field's
-# standard (Kahraman & Singh 1990, Theodossiades & Natsiavas 2000, Mason & Piiroinen 2009
-# for gear pairs with backlash) is to follow the periodic orbits themselves and to name
-# every transition by its Floquet multipliers: a **fold** (a multiplier +1: the branch
-# turns, the state jumps, with hysteresis between two folds), a **period doubling**
-# (−1), a **Neimark–Sacker** point (a complex pair leaves the unit circle: a torus is
-# born) and a **grazing** (the orbit touches a clearance boundary: the mesh loses or
-# regains contact).
+# {glue:md}`scenario-lead:myst`
+#
+# The paper, and the {ref}`baseline <ch-baseline>`, {ref}`temperature <ch-temperature>`,
+# {ref}`Coulomb <ch-coulomb>` and {ref}`smoothed-friction <ch-smoothed>` chapters after it,
+# read the dynamics off brute-force sweeps: every frequency started from one initial
+# state, the section points counted. That says *how many* points a run ends on, not
+# *which orbit* it is or *why* it changes. The field's standard (Kahraman & Singh 1990
+# {cite}`kahraman1990`, Theodossiades & Natsiavas 2000 {cite}`theodossiades2000`, Mason &
+# Piiroinen 2009 {cite}`mason2009` for gear pairs with backlash) is to follow the periodic
+# orbits themselves and to name every transition by its Floquet multipliers
+# {cite}`kuznetsov2004`: a **fold** (a multiplier +1: the branch turns, the state jumps,
+# with hysteresis between two folds), a **period doubling** (−1), a **Neimark–Sacker**
+# point (a complex pair leaves the unit circle: a torus is born) and a **grazing** (the
+# orbit touches a clearance boundary: the mesh loses or regains contact)
+# {cite}`dibernardo2008`.
 #
 # **Method.** The period-1 orbits are continued in $\omega_h^*$ by pseudo-arclength
-# (`gm.continuation`, shooting over the mesh-period map with the RK4 steps split at the
-# ten dead-zone boundaries, so the multipliers keep fourth order); the basins of
-# attraction at one frequency between the folds (`gm.basins`) find the attractors that
-# coexist there, and every one of period $q > 1$ is continued as a period-$q$ branch;
-# sweeps that carry the state from one frequency to the next (`gm.sweep_carried`) show
-# the hysteresis; the rotation number (`gm.rotation_numbers`: the runs of all the
-# frequencies together on the ensemble lanes) measures how the points turn on the torus. The paper's axis is $\omega = \omega_{ref}\,\omega_h^*$ with the
-# model's default $\omega_{ref}$ (`GearParams.omega_ref`).
+# {cite}`keller1977` (`gm.continuation`, shooting over the mesh-period map with the RK4
+# steps split at the ten dead-zone boundaries, so the multipliers keep fourth order); the
+# basins of attraction at one frequency between the folds (`gm.basins`) find the
+# attractors that coexist there, and every one of period $q > 1$ is continued as a
+# period-$q$ branch; sweeps that carry the state from one frequency to the next
+# (`gm.sweep_carried`) show the hysteresis; the rotation number (`gm.rotation_numbers`)
+# measures how the points turn on the torus. The paper's axis is
+# $\omega = \omega_{ref}\,\omega_h^*$ with the model's default $\omega_{ref}$
+# (`GearParams.omega_ref`).
 
 # %% tags=["parameters", "hide-input"]
 quick = False             # True: the book's reduced resolution, for a fast look
@@ -40,12 +47,11 @@ w_basins = 1.7            # w_h* of the basin picture (between the folds)
 n_grid = None             # basin grid per side (None: 80, or 24 with quick)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
 import gearmodel as gm
 from gearmodel.paper import chapters, scenario, study
-from gearmodel.viz import plotting
+from gearmodel.viz import glue, plotting
 
 run = chapters.check("10_scenario", globals())
 plotting.use()
@@ -55,32 +61,55 @@ S = scenario.settings(quick, grid=n_grid)
 sc = scenario.compute(p, S, omega_basins=w_basins)
 rows = scenario.transitions(sc, ref)
 d = study.diagram("baseline", study.settings(quick), lyapunov=False, params=p)
+glue.text("scenario-lead", scenario.lead(rows))
 
 # %% [markdown]
-# ## Figure 6a with the branches
+# ## The paper's figure 6a with the branches
 #
-# The grey points are the brute-force diagram of chapter 1 (figure 6a); over them the
-# continued branches, solid where the orbit is stable and dashed where it is not, and
-# every transition marked and labelled as in the table below. Panel (b) shows the
-# sweeps that carry the state: up (increasing frequency) and down.
+# In {numref}`fig-scenario-branch` the grey points are the brute-force diagram of the
+# {ref}`baseline chapter <ch-baseline>` ({numref}`fig-paper-6`); over them the continued
+# branches, solid where the orbit is stable and dashed where it is not, and every
+# transition marked and labelled as in {numref}`tab-scenario-transitions`. Panel (b)
+# shows the sweeps that carry the state: up (increasing frequency) and down.
 
-# %%
+# %% tags=["remove-output"]
 fig = scenario.scenario_figure(sc, d.bif, ref)
-plt.show()
-plotting.caption("S1", scenario.scenario_caption(sc, d.bif, S, w_basins))
+glue.figure("fig-scenario-branch", fig, scenario.scenario_caption(sc, d.bif, S, w_basins))
 
 # %% [markdown]
+# ```{glue:figure} fig-scenario-branch
+# :name: fig-scenario-branch
+# :alt: Brute-force bifurcation diagram of x10 with the continued periodic branches and their transitions, and the carried sweeps up and down
+#
+# {glue:md}`fig-scenario-branch-caption:myst`
+# ```
+#
 # ## Every transition on the range
+#
+# {numref}`tab-scenario-transitions` lists the transitions on the range, by frequency
+# (the labels of {numref}`fig-scenario-branch`); {numref}`tab-scenario-meanings` says
+# what each kind found means.
 
-# %% tags=["hide-input"]
-plotting.table(*scenario.transitions_table(rows))
+# %% tags=["remove-output"]
+glue.table("tab-scenario-transitions", plotting.table(*scenario.transitions_table(rows)).data)
+glue.table("tab-scenario-meanings", plotting.table(*scenario.meanings_table(rows)).data)
 
 # %% [markdown]
-# **Table S1.** The transitions on the range, by frequency (the labels of figure S1); the
-# kinds found, and what each means:
-
-# %% tags=["hide-input"]
-plotting.table(*scenario.meanings_table(rows))
+# :::{table} The transitions on the range, by frequency
+# :name: tab-scenario-transitions
+#
+# ```{glue:md} tab-scenario-transitions
+# :format: myst
+# ```
+# :::
+#
+# :::{table} What each kind of transition found means
+# :name: tab-scenario-meanings
+#
+# ```{glue:md} tab-scenario-meanings
+# :format: myst
+# ```
+# :::
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -89,26 +118,54 @@ print(scenario.transitions_text(rows))
 # %% [markdown]
 # ## The torus past the Neimark–Sacker point
 
-# %%
+# %% tags=["remove-output"]
 fig = scenario.rotation_figure(sc, ref, scenario.ns_turns(rows))
-plt.show()
-plotting.caption("S2", scenario.rotation_caption(sc, S))
+glue.figure("fig-scenario-rotation", fig, scenario.rotation_caption(sc, S))
+
+# %% [markdown]
+# ```{glue:figure} fig-scenario-rotation
+# :name: fig-scenario-rotation
+# :alt: Rotation numbers past the Neimark-Sacker point and the section points of the torus in the delta plane
+#
+# {glue:md}`fig-scenario-rotation-caption:myst`
+# ```
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(scenario.rotations_text(sc, ref))
 
 # %% [markdown]
+# (sec-scenario-locking)=
 # ## Locked windows on the torus
 #
 # On an invariant circle the rotation number is constant at a rational p/q over an
 # interval of frequencies where the circle carries a stable period-q orbit (a locked
-# window, an Arnold tongue crossed); a "4-point" or "9-point" band could come from a 1:4
-# or 2:9 window. The scan below looks for them on the torus side of both
-# Neimark–Sacker points.
+# window, an Arnold tongue crossed {cite}`kuznetsov2004`); a "4-point" or "9-point" band
+# could come from a 1:4 or 2:9 window. The scan below looks for them on the torus side of
+# both Neimark–Sacker points.
 
-# %% tags=["hide-input"]
-Markdown(scenario.locking_markdown(sc, rows, ref))
+# %% tags=["remove-output"]
+scan, bands = scenario.locking_markdown(sc, rows, ref)
+glue.text("scenario-locking-scan", scan)
+glue.table("tab-scenario-windows", plotting.table(*scenario.windows_table(sc, ref)).data)
+glue.text("scenario-locking-bands", bands)
+
+# %% [markdown]
+# ```{glue:md} scenario-locking-scan
+# :format: myst
+# ```
+#
+# :::{table} The locked windows of the scan
+# :name: tab-scenario-windows
+#
+# ```{glue:md} tab-scenario-windows
+# :format: myst
+# ```
+# :::
+#
+# ```{glue:md} scenario-locking-bands
+# :format: myst
+# ```
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -117,10 +174,17 @@ print(scenario.windows_text(sc, ref))
 # %% [markdown]
 # ## Coexisting attractors between the folds
 
-# %%
+# %% tags=["remove-output"]
 fig = scenario.basin_figure(sc, ref)
-plt.show()
-plotting.caption("S3", scenario.basin_caption(S, w_basins, ref))
+glue.figure("fig-scenario-basins", fig, scenario.basin_caption(S, w_basins, ref))
+
+# %% [markdown]
+# ```{glue:figure} fig-scenario-basins
+# :name: fig-scenario-basins
+# :alt: Basins of attraction of the coexisting attractors in the plane of the initial delta and its velocity
+#
+# {glue:md}`fig-scenario-basins-caption:myst`
+# ```
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -130,25 +194,38 @@ print(scenario.attractors_text(sc))
 Markdown(scenario.claims_markdown(sc, rows, d.bif, ref, w_basins))
 
 # %% [markdown]
-# ## Figures 13a, 22a and 32a with their branches
+# ## The paper's figures 13a, 22a and 32a with their branches
 #
-# The same continuation on the cases of chapters 2–4: the temperature term
-# $k_w = 0.248$ (figure 13a), Coulomb friction (22a) and smoothed Coulomb friction (32a),
-# friction switching with the mesh (passage time 0, as the claims are judged; the
-# continuation needs a forcing periodic with the mesh).
+# The same continuation on the cases of the {ref}`temperature <ch-temperature>`,
+# {ref}`Coulomb <ch-coulomb>` and {ref}`smoothed-friction <ch-smoothed>` chapters: the
+# temperature term $k_w = 0.248$ (the paper's figure 13a, {numref}`fig-paper-13`),
+# Coulomb friction (22a, {numref}`fig-paper-22`) and smoothed Coulomb friction (32a,
+# {numref}`fig-paper-32`), friction switching with the mesh (passage time 0, as the
+# claims are judged; the continuation needs a forcing periodic with the mesh).
+# {numref}`fig-scenario-cases` redraws them with their branches and
+# {numref}`tab-scenario-cases` lists the transitions of the period-1 branches.
 
-# %%
+# %% tags=["remove-output"]
 CASES = (("kw_0.248", "13a"), ("coulomb", "22a"), ("smoothed", "32a"))
 panels, case_rows = scenario.case_branches(CASES, quick, ref)
-fig = scenario.cases_figure(panels, ref)
-plt.show()
-plotting.caption("S4", scenario.CASES_CAPTION)
-
-# %% tags=["hide-input"]
-plotting.table(*scenario.cases_table(CASES, case_rows))
+glue.figure("fig-scenario-cases", scenario.cases_figure(panels, ref), scenario.CASES_CAPTION)
+glue.table("tab-scenario-cases", plotting.table(*scenario.cases_table(CASES, case_rows)).data)
 
 # %% [markdown]
-# **Table S2.** The transitions of the period-1 branches of figure S4.
+# ```{glue:figure} fig-scenario-cases
+# :name: fig-scenario-cases
+# :alt: The paper's figures 13a, 22a and 32a redrawn with their continued period-1 branches
+#
+# {glue:md}`fig-scenario-cases-caption:myst`
+# ```
+#
+# :::{table} The transitions of the period-1 branches of the redrawn figures
+# :name: tab-scenario-cases
+#
+# ```{glue:md} tab-scenario-cases
+# :format: myst
+# ```
+# :::
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

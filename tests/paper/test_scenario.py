@@ -135,7 +135,7 @@ def test_figure_captions_read_as_the_book_prints_them():
         "paper's initial state) with the period-1 branch (black) and the period-4 branches "
         "(green; continued 0.15 in $\\omega_h^*$ either side of $\\omega_h^*$ = 1.7, where "
         "the basins find them); solid: stable, dashed: unstable; red markers: the "
-        "transitions of table S1 (F fold, PD period doubling, NS Neimark–Sacker, G "
+        "transitions of {numref}`tab-scenario-transitions` (F fold, PD period doubling, NS Neimark–Sacker, G "
         "grazing). (b) Carried sweeps over 211 frequencies, 600 transient mesh periods and "
         "40 samples each, up (red) and down (blue).")
     none = scenario.scenario_caption(SimpleNamespace(extra=()), bif, scenario.FULL, 1.7)
@@ -155,9 +155,10 @@ def test_figure_captions_read_as_the_book_prints_them():
         "components those of the period-1 orbit continued from $\\omega_h^*$ = 1, after "
         "3000 mesh periods; stars: the attractors' section points; black: diverged.")
     assert scenario.CASES_CAPTION == (
-        "Figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, each frequency "
-        "from the paper's initial state) with the continued period-1 branch (solid: "
-        "stable, dashed: unstable) and its transitions (labels as in table S2).")
+        "The paper's figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, each "
+        "frequency from the paper's initial state) with the continued period-1 branch "
+        "(solid: stable, dashed: unstable) and its transitions (labels as in "
+        "{numref}`tab-scenario-cases`).")
 
 
 def test_settings_take_the_chapter_grid():
@@ -191,11 +192,32 @@ def test_tables_read_as_the_book_prints_them():
     cases = (("a", "13a"), ("b", "22a"))
     rows = {"a": _rows()[:1], "b": _rows()}
     assert plotting.table(*scenario.cases_table(cases, rows)).data == (
-        "|  |  | transition | w_h* | paper axis | detail |\n"
+        "| redrawn |  | transition | w_h* | paper axis | detail |\n"
         "|---|---|---|---|---|---|\n"
-        "| figure 13a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
-        "| figure 22a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
-        "| figure 22a | NS2 | neimark-sacker | 1.796645 | 175.05 | angle 0.2645 turns per "
+        "| the paper's figure 13a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
+        "| the paper's figure 22a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
+        "| the paper's figure 22a | NS2 | neimark-sacker | 1.796645 | 175.05 | angle 0.2645 turns per "
         "mesh period |")
     assert scenario.cases_text(cases, rows) == ("figure 13a: F1 145.4379\n"
                                                 "figure 22a: F1 145.4379, NS2 175.0471")
+
+
+def test_the_opening_sentences_follow_the_transitions():
+    def row(kind, k, paper):
+        return dict(kind=kind, k=k, paper=paper)
+    book = [row("fold", 1, 145.44), row("fold", 4, 162.79), row("period-doubling", 4, 169.4),
+            row("neimark-sacker", 1, 175.05), row("fold", 1, 175.92),
+            row("neimark-sacker", 1, 235.96)]
+    assert scenario.lead(book) == (
+        "The period-1 orbit folds at $\\omega$ = 145.4 and 175.9: between the folds two "
+        "period-1 orbits coexist, with hysteresis. It loses its stability at a "
+        "Neimark–Sacker point at $\\omega$ = 175.1, where a torus is born, and regains it "
+        "at a second one at 236.0. The basins find an attractor of period 4 of its own, "
+        "born at a fold at $\\omega$ = 162.8.")
+    assert scenario.lead([row("fold", 1, 150.0), row("neimark-sacker", 1, 200.0)]) == (
+        "The period-1 orbit has 1 fold on the range, so no two period-1 orbits coexist "
+        "between folds. It loses its stability at a Neimark–Sacker point at $\\omega$ = "
+        "200.0, where a torus is born.")
+    assert scenario.lead([]) == (
+        "The period-1 orbit has no folds on the range, so no two period-1 orbits coexist "
+        "between folds. It meets no Neimark–Sacker point: no torus is born on the range.")

@@ -19,8 +19,9 @@ By topic:
 - the figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.scenario`):
   :func:`scenario_figure`, :func:`rotation_figure`, :func:`basin_figure`,
   :func:`branch_figure`, :func:`cases_figure`, :data:`EVENT_STYLE`;
-- the chapter's prose (:mod:`.text`): captions, table cells, printed summaries and the
-  Markdown sections (:func:`claims_markdown`, :func:`locking_markdown`).
+- the chapter's prose (:mod:`.text`): its opening sentences (:func:`lead`), captions,
+  table cells, printed summaries and the Markdown sections (:func:`claims_markdown`,
+  :func:`locking_markdown` around :func:`windows_table`).
 """
 
 # compute and transitions name a module and the function it holds: the from-imports
@@ -32,9 +33,10 @@ from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
                       locked_windows, locking_facts, rationals_between, repeat_gap)
 from .rotations import OFFSET, rotation_scan, winds
 from .text import (B2_HI, B2_LO, CASES_CAPTION, EVENT_MEANING, attractors_text,
-                   basin_caption, cases_table, cases_text, claims_markdown,
+                   basin_caption, cases_table, cases_text, claims_markdown, lead,
                    locking_markdown, meanings_table, rotation_caption, rotations_text,
-                   scenario_caption, transitions_table, transitions_text, windows_text)
+                   scenario_caption, transitions_table, transitions_text, windows_table,
+                   windows_text)
 from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kind,
                           stable_intervals, transition_rows, transitions)
 
@@ -46,9 +48,9 @@ __all__ = [
     "locking_facts", "rationals_between", "repeat_gap",
     "OFFSET", "rotation_scan", "winds",
     "B2_HI", "B2_LO", "CASES_CAPTION", "EVENT_MEANING", "attractors_text", "basin_caption",
-    "cases_table", "cases_text", "claims_markdown", "locking_markdown", "meanings_table",
-    "rotation_caption", "rotations_text", "scenario_caption", "transitions_table",
-    "transitions_text", "windows_text",
+    "cases_table", "cases_text", "claims_markdown", "lead", "locking_markdown",
+    "meanings_table", "rotation_caption", "rotations_text", "scenario_caption",
+    "transitions_table", "transitions_text", "windows_table", "windows_text",
     "band_regimes", "branch_rows", "last_pass", "ns_turns", "of_kind", "stable_intervals",
     "transition_rows", "transitions",
 ]

@@ -138,9 +138,9 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
 
 
 def case_branches(cases, quick, omega_ref):
-    """Returns ``(panels, rows)`` for figure S4 and table S2: for each ``(case, figure)``
-    of ``cases``, the brute-force diagram of the study case with its continued period-1
-    branch over w_h* 1.0-3.1 (:func:`gearmodel.orbits.continuation`), and the branch's
+    """Returns ``(panels, rows)`` for the figure and table of the redrawn cases: for each
+    ``(case, figure)`` of ``cases``, the brute-force diagram of the study case with its
+    continued period-1 branch over w_h* 1.0-3.1 (:func:`gearmodel.orbits.continuation`), and the branch's
     transitions.
 
     Parameters

@@ -1,8 +1,8 @@
-"""The prose of chapter 10 (notebooks/10_scenario.py), in one place: the figures'
-captions, the rows of its tables, the printed summaries and the Markdown sections on
-the paper's claims and on locking. Every number in them is computed (passed in or read
-from the :class:`~.compute.Scenario`); every sentence is worded only as the numbers
-support it."""
+"""The prose of chapter 10 (notebooks/10_scenario.py), in one place: its opening
+sentences, the figures' captions, the rows of its tables, the printed summaries and the
+Markdown sections on the paper's claims and on locking. Every number in them is
+computed (passed in or read from the :class:`~.compute.Scenario`); every sentence is
+worded only as the numbers support it."""
 
 import numpy as np
 
@@ -24,11 +24,64 @@ EVENT_MEANING = {
 #: the paper's band of claim B2 ("four periodic points"), on its axis
 B2_LO, B2_HI = 163.3, 186.5
 
+#: the book's labels of the chapter's figures, tables and locking section, which its
+#: captions and Markdown refer to
+FIG_BRANCH, FIG_ROTATION = "fig-scenario-branch", "fig-scenario-rotation"
+TAB_TRANSITIONS, TAB_WINDOWS = "tab-scenario-transitions", "tab-scenario-windows"
+TAB_CASES = "tab-scenario-cases"
+SEC_LOCKING = "sec-scenario-locking"
+
+
+def _numref(label):
+    return f"{{numref}}`{label}`"
+
+
+def lead(rows):
+    """Returns the chapter's opening sentences, from the transitions of the period-1
+    branch and of the extra branches: the folds and their hysteresis, the
+    Neimark-Sacker points and the torus between them, and the period-q attractor the
+    basins find.
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`~.transitions.transitions` (``kind``, ``k``, ``paper``).
+
+    Returns
+    -------
+    str
+        Two or three sentences of MyST Markdown, the frequencies on the paper's axis.
+    """
+    one = [r for r in rows if r["k"] == 1]
+    folds = [r["paper"] for r in one if r["kind"] == "fold"]
+    ns = [r["paper"] for r in one if r["kind"] == "neimark-sacker"]
+    born = [r for r in rows if r["k"] > 1 and r["kind"] == "fold"]
+    if len(folds) >= 2:
+        out = [f"The period-1 orbit folds at $\\omega$ = {folds[0]:.1f} and {folds[-1]:.1f}: "
+               f"between the folds two period-1 orbits coexist, with hysteresis."]
+    else:
+        out = [f"The period-1 orbit has {len(folds) or 'no'} fold{'' if len(folds) == 1 else 's'} "
+               f"on the range, so no two period-1 orbits coexist between folds."]
+    if len(ns) >= 2:
+        out.append(f"It loses its stability at a Neimark–Sacker point at $\\omega$ = "
+                   f"{ns[0]:.1f}, where a torus is born, and regains it at a second one at "
+                   f"{ns[-1]:.1f}.")
+    elif ns:
+        out.append(f"It loses its stability at a Neimark–Sacker point at $\\omega$ = "
+                   f"{ns[0]:.1f}, where a torus is born.")
+    else:
+        out.append("It meets no Neimark–Sacker point: no torus is born on the range.")
+    if born:
+        out.append(f"The basins find an attractor of period {born[0]['k']} of its own, born "
+                   f"at a fold at $\\omega$ = {born[0]['paper']:.1f}.")
+    return " ".join(out)
+
 
 # --- the figures' captions and the tables' cells, in the chapter's order ---
 
 def scenario_caption(sc, bif, s, omega_basins):
-    """Returns the caption of figure S1 (:func:`~.figures.scenario_figure`).
+    """Returns the caption of the figure of the branches
+    (:func:`~.figures.scenario_figure`).
 
     Parameters
     ----------
@@ -52,7 +105,8 @@ def scenario_caption(sc, bif, s, omega_basins):
             f"{', '.join(map(str, extra_k)) or '(none)'} branches "
             f"(green; continued {s.span:g} in $\\omega_h^*$ either side of "
             f"$\\omega_h^*$ = {omega_basins:g}, where the basins find them); solid: "
-            f"stable, dashed: unstable; red markers: the transitions of table S1 "
+            f"stable, dashed: unstable; red markers: the transitions of "
+            f"{_numref(TAB_TRANSITIONS)} "
             f"(F fold, PD period doubling, NS Neimark–Sacker, G grazing). "
             f"(b) Carried sweeps over {s.n_omega} frequencies, {s.n_transient} "
             f"transient mesh periods and {s.n_points} samples each, up (red) and "
@@ -60,7 +114,8 @@ def scenario_caption(sc, bif, s, omega_basins):
 
 
 def transitions_table(rows):
-    """Returns the cells and the header of table S1: one row per transition.
+    """Returns the cells and the header of the table of transitions: one row per
+    transition.
 
     Parameters
     ----------
@@ -79,8 +134,8 @@ def transitions_table(rows):
 
 
 def meanings_table(rows):
-    """Returns the cells and the header of the table under table S1: what each kind of
-    transition found means (:data:`EVENT_MEANING`).
+    """Returns the cells and the header of the table under the table of transitions:
+    what each kind of transition found means (:data:`EVENT_MEANING`).
 
     Parameters
     ----------
@@ -98,7 +153,8 @@ def meanings_table(rows):
 
 
 def rotation_caption(sc, s):
-    """Returns the caption of figure S2 (:func:`~.figures.rotation_figure`).
+    """Returns the caption of the figure of the rotation numbers
+    (:func:`~.figures.rotation_figure`).
 
     Parameters
     ----------
@@ -126,7 +182,8 @@ def rotation_caption(sc, s):
 
 
 def basin_caption(s, omega_basins, omega_ref):
-    """Returns the caption of figure S3 (:func:`gearmodel.viz.scenario.basin_figure`).
+    """Returns the caption of the figure of the basins
+    (:func:`gearmodel.viz.scenario.basin_figure`).
 
     Parameters
     ----------
@@ -149,16 +206,16 @@ def basin_caption(s, omega_basins, omega_ref):
             f"the attractors' section points; black: diverged.")
 
 
-#: the caption of figure S4 (:func:`~.figures.cases_figure`)
-CASES_CAPTION = ("Figures 13a, 22a and 32a redrawn: the brute-force diagram (grey, "
-                 "each frequency from the paper's initial state) with the continued "
+#: the caption of the figure of the redrawn cases (:func:`~.figures.cases_figure`)
+CASES_CAPTION = ("The paper's figures 13a, 22a and 32a redrawn: the brute-force diagram "
+                 "(grey, each frequency from the paper's initial state) with the continued "
                  "period-1 branch (solid: stable, dashed: unstable) and its transitions "
-                 "(labels as in table S2).")
+                 f"(labels as in {_numref(TAB_CASES)}).")
 
 
 def cases_table(cases, case_rows):
-    """Returns the cells and the header of table S2: the transitions of each redrawn
-    figure's period-1 branch.
+    """Returns the cells and the header of the table of the redrawn cases: the
+    transitions of each redrawn figure's period-1 branch.
 
     Parameters
     ----------
@@ -174,10 +231,10 @@ def cases_table(cases, case_rows):
         Figure, label, kind, w_h*, paper axis, detail.
     header : tuple of str
     """
-    return ([(f"figure {fig_no}", r["label"], r["kind"], f"{r['omega']:.6f}",
+    return ([(f"the paper's figure {fig_no}", r["label"], r["kind"], f"{r['omega']:.6f}",
               f"{r['paper']:.2f}", r["detail"])
              for case, fig_no in cases for r in case_rows[case]],
-            ("", "", "transition", "w_h*", "paper axis", "detail"))
+            ("redrawn", "", "transition", "w_h*", "paper axis", "detail"))
 
 
 # --- the Markdown sections ---
@@ -194,7 +251,7 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
     rows : list of dict
         Its transitions (:func:`transitions`).
     bif : gearmodel.api.Bifurcation
-        The brute-force diagram of the same model (figure 6a).
+        The brute-force diagram of the same model (the paper's figure 6a).
     omega_ref : float
         The paper's axis scale, w = omega_ref * w_h*.
     omega_basins : float
@@ -235,7 +292,8 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
             f"and {w(folds1[-1]['omega'])}: between them a full-contact orbit and an orbit "
             f"that loses mesh contact coexist (the full-contact orbit grazes the mesh "
             f"clearance at {w(graze1[0]['omega']) if graze1 else '—'}); the up and down "
-            f"sweeps of figure S1b end more than 0.01 apart in $x_{{10}}$ at "
+            f"sweeps of panel (b) of {_numref(FIG_BRANCH)} end more than 0.01 apart in "
+            f"$x_{{10}}$ at "
             f"{np.sum(apart & between)} of their {np.sum(between)} frequencies there.")
     if ns1:
         lines.append(
@@ -263,11 +321,11 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
             + ". On the torus "
             f"past the Neimark–Sacker point, "
             + (f"the locking scan finds 1/4 locked at {len(quarter[0]['windows'])} "
-               f"window(s) (section “Locked windows on the torus”)."
+               f"window(s) ({{ref}}`{SEC_LOCKING}`)."
                if quarter and quarter[0]["windows"] else
                f"the locking scan finds no 1:4 window (closest |rho - 1/4| = "
-               f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; section "
-               f"“Locked windows on the torus”)."))
+               f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; "
+               f"{{ref}}`{SEC_LOCKING}`)."))
     else:
         lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
                      f"of period > 1, so no period-q branch is continued here.")
@@ -282,16 +340,46 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
     lines.append(
         f"* **B7 (divergence for $\\omega$ > 264.7).** The period-1 branch is stable from "
         f"{w(last[0])} to {w(last[1])}, and {div} of the "
-        f"{bif.omega.size + 2 * sc.up.omega.size} runs of figure S1 diverge"
+        f"{bif.omega.size + 2 * sc.up.omega.size} runs of {_numref(FIG_BRANCH)} diverge"
         + (": the model has a stable, bounded orbit where the paper reports divergence."
            if last[0] * ref < 264.7 < last[1] * ref else "."))
     return "## What this means for the paper's claims\n\n" + "\n".join(lines)
 
 
+#: the columns of the table of locked windows
+WINDOWS_HEADER = ("p/q", "from (w_h*)", "to (w_h*)", "paper axis", "width (w_h*)",
+                  "width (paper)")
+
+
+def windows_table(sc, omega_ref):
+    """Returns the cells and the header of the table of the locked windows of the
+    locking scan (:func:`~.locking.locked_windows`).
+
+    Parameters
+    ----------
+    sc : Scenario
+    omega_ref : float
+
+    Returns
+    -------
+    cells : list of tuple
+        p/q, from and to (w_h*), the paper-axis range, the width in w_h* and on the
+        paper's axis.
+    header : tuple of str
+        :data:`WINDOWS_HEADER`.
+    """
+    ref = omega_ref
+    return ([(f"{x['p']}/{x['q']}", f"{x['lo']:.4f}", f"{x['hi']:.4f}",
+              f"{x['lo'] * ref:.1f}–{x['hi'] * ref:.1f}", f"{x['width']:.4f}",
+              f"{x['width'] * ref:.2f}") for x in locked_windows(sc.lock_scan)],
+            WINDOWS_HEADER)
+
+
 def locking_markdown(sc, rows, omega_ref):
-    """Returns the Markdown of chapter 10's locking section: the scan, every locked
-    window p/q with its width, and whether a "4-point", "9-point" or "13-point" band can
-    come from locking on this torus, every number computed (:func:`locking_facts`).
+    """Returns the Markdown of chapter 10's locking section around its table of locked
+    windows (:func:`windows_table`): before it, the scan; after it, every locked window
+    p/q with its width and whether a "4-point", "9-point" or "13-point" band can come
+    from locking on this torus, every number computed (:func:`locking_facts`).
 
     Parameters
     ----------
@@ -302,36 +390,27 @@ def locking_markdown(sc, rows, omega_ref):
 
     Returns
     -------
-    str
+    (str, str)
+        The Markdown before the table and after it.
     """
     f = locking_facts(sc, rows)
     ref = omega_ref
     if not f["n"]:
-        return "No Neimark–Sacker point on the period-1 branch: no torus to scan."
+        return "No Neimark–Sacker point on the period-1 branch: no torus to scan.", ""
     rng = " and ".join(f"{a * ref:.1f}–{b * ref:.1f}" for a, b in f["ranges"])
-    out = [f"The rotation number was computed at {f['n']} frequencies, every "
-           f"{f['step']:.4g} in $\\omega_h^*$ ({f['step'] * ref:.2f} on the paper's axis) "
-           f"over {rng}, on the torus side of each Neimark–Sacker point. A window is "
-           f"locked at p/q when the attractor winds around the unstable orbit and its "
-           f"section points repeat after lcm(q, 30) mesh periods to "
-           f"{100 * LOCK_TOL:g}% of the circle's size (scenario.locked_ratio); its width "
-           f"is that of the run of consecutive locked frequencies (0: seen at one "
-           f"frequency only, narrower than the step). On the winding points |rho| runs "
-           f"from {f['rho_lo']:.4f} to {f['rho_hi']:.4f}; the Neimark–Sacker angles are "
-           + ", ".join(f"{a:.4f}" for a in f["angles"]) + " turns per mesh period.", ""]
-    if f["windows"]:
-        out.append("| p/q | from (w_h*) | to (w_h*) | paper axis | width (w_h*) | "
-                   "width (paper) |")
-        out.append("|---|---|---|---|---|---|")
-        for x in f["windows"]:
-            out.append(f"| {x['p']}/{x['q']} | {x['lo']:.4f} | {x['hi']:.4f} | "
-                       f"{x['lo'] * ref:.1f}–{x['hi'] * ref:.1f} | {x['width']:.4f} | "
-                       f"{x['width'] * ref:.2f} |")
-        out.append("")
-        out.append("**Table S3.** The locked windows of the scan.")
-        out.append("")
-    else:
-        out.append("No locked window was found.")
+    scan = (f"The rotation number was computed at {f['n']} frequencies, every "
+            f"{f['step']:.4g} in $\\omega_h^*$ ({f['step'] * ref:.2f} on the paper's axis) "
+            f"over {rng}, on the torus side of each Neimark–Sacker point. A window is "
+            f"locked at p/q when the attractor winds around the unstable orbit and its "
+            f"section points repeat after lcm(q, 30) mesh periods to "
+            f"{100 * LOCK_TOL:g}% of the circle's size (scenario.locked_ratio); its width "
+            f"is that of the run of consecutive locked frequencies (0: seen at one "
+            f"frequency only, narrower than the step). On the winding points |rho| runs "
+            f"from {f['rho_lo']:.4f} to {f['rho_hi']:.4f}; the Neimark–Sacker angles are "
+            + ", ".join(f"{a:.4f}" for a in f["angles"]) + " turns per mesh period. "
+            + (f"{_numref(TAB_WINDOWS)} lists the locked windows of the scan."
+               if f["windows"] else "No locked window was found."))
+    out = []
     for q in PAPER_COUNTS:
         cand = f["counts"][q]
         if not cand:
@@ -359,9 +438,10 @@ def locking_markdown(sc, rows, omega_ref):
     sus = [r for r in sc.rotations if winds(r) and abs(abs(r.rho) - 0.25) < 2e-3]
     for r in sus:
         out.append(f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = "
-                   f"{r.omega:g}** (figure S2) is not a 1:4 locking: its points do not "
-                   f"repeat after lcm(4, 30) mesh periods (gap {100 * repeat_gap(r, 4):.0f}% "
-                   f"of the circle's size), their distance from the orbit stays below "
+                   f"{r.omega:g}** ({_numref(FIG_ROTATION)}) is not a 1:4 locking: its "
+                   f"points do not repeat after lcm(4, 30) mesh periods (gap "
+                   f"{100 * repeat_gap(r, 4):.0f}% of the circle's size), their distance "
+                   f"from the orbit stays below "
                    f"{np.max(r.radius):.1e}, under the offset {OFFSET:g} the run started "
                    f"from (not a settled circle; the orbit is only weakly unstable, largest "
                    f"multiplier per mesh period "
@@ -369,7 +449,7 @@ def locking_markdown(sc, rows, omega_ref):
                    f"scan around it reads "
                    + ", ".join(f"{abs(x.rho):.4f}" for x in sc.lock_scan
                                if abs(x.omega - r.omega) <= 2.5 * f["step"]) + ".")
-    return "\n".join(out)
+    return scan, "\n".join(out)
 
 
 # --- the printed summaries (one line per item, as the book shows them) ---
