@@ -11,123 +11,157 @@
 # ---
 
 # %% [markdown]
+# (ch-readings)=
 # # Could another reading reproduce the paper?
 #
-# The scorecard (chapter 8) judges the paper's claims under *our* readings of an ambiguous
-# paper: 31 readings on the model page, a missing group of bearing parameters, an unstated
-# transient, an unstated frequency axis. A reader's first question about every
+# {glue:md}`readings-lead:myst`
+#
+# The {ref}`scorecard <ch-scorecard>` judges the paper's claims under *our* readings of an
+# ambiguous paper: {glue:md}`readings-model-count:myst` readings on the
+# {ref}`model page <tab-model-readings>`, a missing group of bearing parameters, an
+# unstated transient, an unstated frequency axis. A reader's first question about every
 # "not reproduced" is whether it is the paper's fault or ours. This chapter answers it for
 # a whole space of readings at once: it searches the readings for those under which the
 # claims hold, and gives every claim one of two settled verdicts, "holds under readings
 # …" (naming the best) or "holds under none of the N readings searched", a negative
 # result with its search space stated (the ReScience [¬Re] standard).
 #
-# **Method.** `gearmodel search` (`gearmodel.paper.readings`) draws the readings with a
-# scrambled Sobol sequence (`scipy.stats.qmc`, seeded), the discrete readings as
-# dimensions of the same sequence; each reading is judged by the scorecard's own judges
-# (`gearmodel.paper.claims`, the same functions, not a copy) on 300-frequency diagrams
-# with exponents, on the reading's own frequency axis (its first period-4 orbit fitted
-# onto 163.3, the scorecard's rule). The search ran on the ensemble engine through the
-# dask path; its result is committed as package data
-# (`gearmodel/paper/readings/data/search.npz`, readings and verdicts only, with its seed
-# and code version), `make search` recomputes it, and this chapter recomputes the best
-# readings as it is built.
+# **Method.** The readings are drawn with a scrambled Sobol sequence, the discrete
+# readings as dimensions of the same sequence; each reading is judged by the scorecard's
+# own judges on diagrams of {glue:md}`readings-n-omega:myst` frequencies with exponents,
+# on the reading's own frequency axis (its first period-4 orbit fitted onto 163.3, the
+# scorecard's rule). The search's result (the readings and their verdicts) is stored
+# with the book, and this chapter recomputes the best readings as it is built; how the
+# search was computed, with which version of the code and the rules, is told in
+# {doc}`12_computing`.
 
 # %% tags=["parameters", "hide-input"]
 quick = False             # True: the threshold study on the book's reduced resolution
 search_file = None        # the search result (None: the committed search.npz)
 
 # %% tags=["hide-input"]
-import matplotlib.pyplot as plt
+from IPython.display import Markdown
 
-from gearmodel.paper import chapters, claims, readings, study
+from gearmodel.paper import chapters, claims, model_readings, readings, study
 from gearmodel.paper.claims import robustness
-from gearmodel.viz import plotting
+from gearmodel.viz import glue, plotting
 
 run = chapters.check("11_readings", globals())
 plotting.use()
 res = readings.load(search_file or readings.COMMITTED)
-m = res.meta
-n_read = len(res.readings)
-n_full = int((res.held() >= 0).sum())
-print(f"{n_read} readings: the book's default and {m['n']} drawn (seed {m['seed']}); "
-      f"{n_full} of them judged on all {len(readings.SEARCHED)} searched claims, the others "
-      f"on section 3.1's {len(readings.SECTIONS['3.1'])}; code {m['code']}, rules {m['rules']}; "
-      f"the run that wrote the file took {m['seconds'] / 60:.0f} min on 2 cores: "
-      f"{m['readings_computed']} readings computed, {m['readings_cached']} read from the "
-      f"cache of an earlier run (bench/README.md gives the throughput)")
-print(f"the default reading's fitted omega_ref at the search's 300 frequencies: "
-      f"{res.omega_ref[0]:.2f}; at the book's {study.settings(quick).n_omega}: "
-      f"{study.omega_ref(quick):.2f} (the first period-4 orbit the grid meets)")
+glue.text("readings-lead", readings.prose.lead(res))
+glue.text("readings-model-count", len(model_readings.READINGS))
+glue.text("readings-n-omega", res.meta["grid"]["n_omega"])
+print(readings.prose.search_line(res))
+print(f"the default reading's fitted omega_ref at the search's "
+      f"{res.meta['grid']['n_omega']} frequencies: {res.omega_ref[0]:.2f}; at the book's "
+      f"{study.settings(quick).n_omega}: {study.omega_ref(quick):.2f} (the first period-4 "
+      f"orbit the grid meets)")
 
 # %% [markdown]
 # ## The search space
 #
 # Every unknown of the paper that the model page lists as a reading with consequences,
-# with the range drawn and the reason for it. Three things are fixed, and why:
+# with the range drawn and the reason for it ({numref}`tab-readings-space`). Three things
+# are fixed, and why:
 #
 # * **the clearances**: the model is written in units of the backlash (every dead zone
-#   has half-width 1, as eq. (2) uses one $b$ for the mesh and the bearings); a
-#   clearance of its own per bearing is not in the paper's equations;
+#   has half-width 1, as the paper's eq. (2) uses one $b$ for the mesh and the bearings);
+#   a clearance of its own per bearing is not in the paper's equations;
 # * **the friction passage time**: the passage-time claims (C1, C4, S3) are judged at the
 #   paper's own $t$ values, the others with friction synchronous with the mesh, as in
 #   the scorecard;
 # * **the noise**: section 3.4's claims (R1–R3, the effect of noise on a period-1 orbit)
-#   are not searched; they hold under the default reading already (chapter 8).
+#   are not searched; they hold under the default reading already (see the
+#   {ref}`scorecard <ch-scorecard>`).
 #
 # The frequency axis is not a dimension: each reading gets its own $\omega_{ref}$ by the
 # scorecard's rule, so each is judged on its best axis.
 
-# %% tags=["hide-input"]
-plotting.table(readings.space_rows(), ("unknown", "drawn", "default", "why this range"))
+# %% tags=["remove-output"]
+glue.table("tab-readings-space", plotting.table(
+    readings.space_rows(), ("unknown", "drawn", "default", "why this range")).data)
 
 # %% [markdown]
+# :::{table} The unknowns searched: the range drawn, the book's default and the reason
+# :name: tab-readings-space
+#
+# ```{glue:md} tab-readings-space
+# :format: myst
+# ```
+# :::
+#
 # ## How many claims hold under how many readings
 #
-# Left: section 3.1's nine claims (B1–B8, X1), judged on every reading. Right: all 19
-# searched claims, on the readings judged on every section. The red line is the book's
-# default reading at the search's resolution.
+# {numref}`fig-readings-histogram` counts the claims that hold under each reading.
 
-# %%
+# %% tags=["remove-output"]
 fig = readings.figures.histogram(res)
-plt.show()
+glue.figure("fig-readings-histogram", fig, readings.figures.histogram_caption(res))
 
 # %% [markdown]
+# ```{glue:figure} fig-readings-histogram
+# :name: fig-readings-histogram
+# :alt: Histograms of the number of claims that hold per reading, for section 3.1 and for all searched claims
+#
+# {glue:md}`fig-readings-histogram-caption:myst`
+# ```
+#
 # ## Which unknowns matter
 #
-# The number of section 3.1's claims that hold, against each unknown (a scatter for a
-# range, with the book's default as a red line; the mean and spread per level for a
-# choice). An unknown that matters shows a trend or a gap between levels.
+# {numref}`fig-readings-parameters` plots the number of section 3.1's claims that hold
+# against each unknown. An unknown that matters shows a trend or a gap between levels.
 
-# %%
+# %% tags=["remove-output"]
 fig = readings.figures.parameters(res)
-plt.show()
+glue.figure("fig-readings-parameters", fig, readings.figures.parameters_caption(res))
 
 # %% [markdown]
+# ```{glue:figure} fig-readings-parameters
+# :name: fig-readings-parameters
+# :alt: The number of section 3.1's claims that hold against each unknown searched
+#
+# {glue:md}`fig-readings-parameters-caption:myst`
+# ```
+#
 # ## Every claim, settled
 #
-# The share of the readings under which each claim holds, then the settled verdict of
-# each: the scorecard's verdict (at the book's full resolution), the default reading's at
-# the search's resolution (300 frequencies, shorter exponent runs, so a verdict near its
-# threshold can differ), and what the whole search says.
+# {numref}`fig-readings-shares` shows the share of the readings under which each claim
+# holds; {numref}`tab-readings-verdicts` gives the settled verdict of each: the
+# scorecard's verdict (at the book's full resolution), the default reading's at the
+# search's resolution ({glue:md}`readings-n-omega:myst` frequencies, shorter exponent
+# runs, so a verdict near its threshold can differ), and what the whole search says.
 
-# %%
+# %% tags=["remove-output"]
 fig = readings.figures.claim_shares(res)
-plt.show()
-
-# %% tags=["hide-input"]
-book = claims.evaluate(quick)
-plotting.table(readings.verdict_rows(res, book),
-               ("id", "the paper's claim", "scorecard", "default reading (search)",
-                "over the readings searched"))
+glue.figure("fig-readings-shares", fig, readings.figures.claim_shares_caption(res))
+glue.table("tab-readings-verdicts", plotting.table(
+    readings.verdict_rows(res, claims.evaluate(quick)),
+    ("id", "the paper's claim", "scorecard", "default reading (search)",
+     "over the readings searched")).data)
 
 # %% [markdown]
+# ```{glue:figure} fig-readings-shares
+# :name: fig-readings-shares
+# :alt: Bars of the share of the readings under which each searched claim is reproduced or reproduced qualitatively
+#
+# {glue:md}`fig-readings-shares-caption:myst`
+# ```
+#
+# :::{table} The settled verdict of every searched claim
+# :name: tab-readings-verdicts
+#
+# ```{glue:md} tab-readings-verdicts
+# :format: myst
+# ```
+# :::
+#
 # ## The best readings, recomputed
 #
 # The best reading over every searched claim, and the best on section 3.1 (the
-# bifurcation sequence of figure 6), recomputed now from their values in the file. Their
-# figure 6 is drawn next to the default's, and their verdicts side by side. (Their sweeps
-# are computed once per code version and then read from the results cache.)
+# bifurcation sequence of the paper's figure 6), recomputed now from their values in the
+# file. Their figure 6 is drawn next to the default's ({numref}`fig-readings-best`), and
+# their verdicts side by side ({numref}`tab-readings-compare`).
 
 # %%
 picks = readings.picks(res)
@@ -138,33 +172,53 @@ print(readings.picked(res, picks))
 # NBVAL_CHECK_OUTPUT
 print(readings.agreement(res, recomputed), end="")
 
-# %%
+# %% tags=["remove-output"]
 fig = readings.figures.best_readings(recomputed)
-plt.show()
-
-# %% tags=["hide-input"]
-plotting.table(readings.compare_rows(res, picks), readings.compare_columns(picks))
+glue.figure("fig-readings-best", fig, readings.figures.best_readings_caption(recomputed))
+glue.table("tab-readings-compare", plotting.table(
+    readings.compare_rows(res, picks), readings.compare_columns(picks)).data)
 
 # %% [markdown]
-# ## How the verdicts depend on the rules' own thresholds
+# ```{glue:figure} fig-readings-best
+# :name: fig-readings-best
+# :alt: The bifurcation diagram and maximal Lyapunov exponent of the default and the best readings, side by side
 #
-# The scorecard's rules have three numbers of their own: the share of an interval that
-# makes a claim "reproduced" (0.7), the share for "qualitatively" (0.4, and 0.25 for an
-# interval), and the exponent above which a non-periodic orbit is chaos (2e-3). Every
-# claim is judged again (on the book's diagrams) with each moved over three values, 27
-# combinations in all; a verdict that does not move is robust.
+# {glue:md}`fig-readings-best-caption:myst`
+# ```
+#
+# :::{table} The verdicts of the default and the best readings, side by side
+# :name: tab-readings-compare
+#
+# ```{glue:md} tab-readings-compare
+# :format: myst
+# ```
+# :::
+#
+# ## How the verdicts depend on the rules' own thresholds
 
-# %% tags=["hide-input"]
+# %% tags=["remove-output"]
 runs = robustness.verdicts(quick=quick)
 rob = robustness.table(runs)
-plotting.table(rob, ("id", "at the book's thresholds", "over the 27 combinations", ""))
+glue.text("readings-thresholds", readings.prose.thresholds_markdown())
+glue.table("tab-readings-robust", plotting.table(rob, readings.prose.robust_columns(runs)).data)
 
 # %% [markdown]
+# {glue:md}`readings-thresholds:myst` {numref}`tab-readings-robust` gives each verdict
+# over the combinations.
+#
+# ::::{dropdown} Every scorecard verdict over the combinations of the thresholds
+# :::{table} The scorecard's verdicts over the combinations of the rules' thresholds
+# :name: tab-readings-robust
+#
+# ```{glue:md} tab-readings-robust
+# :format: myst
+# ```
+# :::
+# ::::
+#
 # ## What the search says
 
 # %% tags=["hide-input"]
-from IPython.display import Markdown  # noqa: E402
-
 Markdown(readings.conclusions(res, rob))
 
 # %% tags=["nbval-check", "hide-input"]

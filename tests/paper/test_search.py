@@ -198,3 +198,73 @@ def test_committed_search_reproduces(tmp_path, monkeypatch):
         sc = readings.score(res.readings[i], secs, grid, tpass, inputs=inputs)
         assert np.array_equal(sc.codes, res.codes[i]), (i, res.readings[i])
         assert sc.omega_ref == pytest.approx(res.omega_ref[i], rel=1e-12)
+
+
+def _scored(best_on_all):
+    """A synthetic search of three readings: the default holds nothing, reading 1 (judged
+    on every section) holds ``best_on_all``, reading 2 (section 3.1 only) holds B2."""
+    ids = list(claims.CLAIMS)
+    c = np.full((3, len(ids)), readings.NOT_JUDGED)
+    for cid in readings.SEARCHED:
+        c[0, ids.index(cid)] = 0
+        c[1, ids.index(cid)] = 1 if cid in best_on_all else 0
+    for cid in readings.SECTIONS["3.1"]:
+        c[2, ids.index(cid)] = 2 if cid == "B2" else 0
+    return _synthetic(c)
+
+
+def test_the_opening_sentences_follow_the_search():
+    from gearmodel.paper.readings import prose
+    assert prose.lead(_scored(("B2", "K2"))) == (
+        "Over the 3 readings of the paper searched, the best makes 2 of the 19 searched "
+        "claims hold, against 0 under the book's default reading. On section 3.1's 9 "
+        "claims the best reading makes 1 hold. B1, B3, B4, B5, B6, B7, B8, X1, K1, K3, C1, "
+        "C2, C3, C4, S1, S2, S3 hold under none of them: there the negative verdict is not "
+        "an artefact of our readings.")
+    every = tuple(readings.SEARCHED)
+    assert prose.lead(_scored(every)) == (
+        "Over the 3 readings of the paper searched, the best makes 19 of the 19 searched "
+        "claims hold, against 0 under the book's default reading. On section 3.1's 9 "
+        "claims the best reading makes 9 hold. Every searched claim holds under at least "
+        "one reading.")
+    assert prose.lead(_scored(tuple(c for c in every if c != "K1"))).endswith(
+        "K1 holds under none of them: there the negative verdict is not an artefact of our "
+        "readings.")
+    assert prose.search_line(_scored(every)) == (
+        "3 readings: the book's default and 2 drawn (seed 0); 2 of them judged on all 19 "
+        "searched claims, the others on section 3.1's 9")
+
+
+def test_the_thresholds_paragraph_counts_the_combinations():
+    from gearmodel.paper.readings import prose
+    assert prose.thresholds_markdown() == (
+        "The {ref}`scorecard's <ch-scorecard>` rules have three numbers of their own: the "
+        "share of an interval that makes a claim \"reproduced\" (0.7), the share for "
+        "\"qualitatively\" (0.4, and 0.25 for an interval), and the exponent above which a "
+        "non-periodic orbit is chaos (0.002). Every claim is judged again (on the book's "
+        "diagrams) with each moved over 3 values, 27 combinations in all; a verdict that "
+        "does not move is robust.")
+    two = prose.thresholds_markdown(dict(reproduced=(0.6, 0.7), chaos=(2e-3, 5e-3)))
+    assert "each moved over 2 values, 4 combinations in all" in two
+    assert prose.robust_columns([None] * 4) == ("id", "at the book's thresholds",
+                                                "over the 4 combinations", "")
+
+
+def test_figure_captions_read_their_counts_from_the_search():
+    res = _scored(("B2", "K2"))
+    assert readings.figures.histogram_caption(res) == (
+        "The number of claims that hold per reading. Left: section 3.1's 9 claims (B1, B2, "
+        "B3, B4, B5, B6, B7, B8, X1), judged on every one of the 3 readings. Right: all 19 "
+        "searched claims, on the 2 readings judged on every section. Red line: the book's "
+        "default reading at the search's resolution (0 and 0 claims hold).")
+    assert readings.figures.parameters_caption(res).startswith(
+        f"The number of the 9 claims of section 3.1 that hold, over 3 readings, against "
+        f"each of the {len(readings.SPACE)} unknowns searched")
+    assert "(2 or 3 readings)" in readings.figures.claim_shares_caption(res)
+    from types import SimpleNamespace as NS
+    rec = [readings.Recomputed(0, NS(ref=97.43)), readings.Recomputed(150, NS(ref=101.2))]
+    assert readings.figures.best_readings_caption(rec) == (
+        "The paper's figure 6 recomputed under the default reading ($\\omega_{ref}$ = 97.4) "
+        "and reading 150 ($\\omega_{ref}$ = 101.2), side by side, each on its own fitted "
+        "frequency axis: the bifurcation diagram of $x_{10}$ (top) and the maximal Lyapunov "
+        "exponent (bottom) with the chaos threshold 0.002.")

@@ -1,5 +1,6 @@
 """The figures of a search, as chapter 11 draws them: what to count and to show, read from
-the result and handed to the drawing functions of :mod:`gearmodel.viz.readings`."""
+the result and handed to the drawing functions of :mod:`gearmodel.viz.readings`, and
+their captions, written from the same result."""
 
 from ...viz import readings as draw
 from .. import study
@@ -78,3 +79,83 @@ def best_readings(recomputed):
         panels.append((f"{what}: omega_ref = {r.inputs.ref:.1f}", d.bif, d.curve,
                        r.inputs.ref))
     return draw.diagrams(panels, study.CHAOS_THRESHOLD)
+
+
+def histogram_caption(res):
+    """Returns the caption of :func:`histogram`, its counts read from ``res``.
+
+    Parameters
+    ----------
+    res : gearmodel.paper.readings.result.SearchResult
+
+    Returns
+    -------
+    str
+    """
+    ids31, full = SECTIONS["3.1"], res.held()
+    return (f"The number of claims that hold per reading. Left: section 3.1's "
+            f"{len(ids31)} claims ({', '.join(ids31)}), judged on every one of the "
+            f"{len(res.readings)} readings. Right: all {len(SEARCHED)} searched claims, on "
+            f"the {int((full >= 0).sum())} readings judged on every section. Red line: the "
+            f"book's default reading at the search's resolution ({res.held(ids31)[0]} and "
+            f"{full[0]} claims hold).")
+
+
+def parameters_caption(res, ids=None):
+    """Returns the caption of :func:`parameters`.
+
+    Parameters
+    ----------
+    res : gearmodel.paper.readings.result.SearchResult
+    ids : sequence of str, optional
+        The claims counted, as for :func:`parameters`.
+
+    Returns
+    -------
+    str
+    """
+    ids = SECTIONS["3.1"] if ids is None else ids
+    n = int((res.held(ids) >= 0).sum())
+    return (f"The number of the {len(ids)} claims of section 3.1 that hold, over {n} "
+            f"readings, against each of the {len(SPACE)} unknowns searched: a scatter for a "
+            f"range (the book's default as a red line), the mean and the spread per level "
+            f"for a choice (n: the readings at that level).")
+
+
+def claim_shares_caption(res):
+    """Returns the caption of :func:`claim_shares`.
+
+    Parameters
+    ----------
+    res : gearmodel.paper.readings.result.SearchResult
+
+    Returns
+    -------
+    str
+    """
+    judged = sorted({s.judged for s in settle(res)})
+    return (f"For each of the {len(SEARCHED)} searched claims, the share of the readings "
+            f"that judged it ({' or '.join(map(str, judged))} readings) under which it is "
+            f"reproduced (green) and reproduced qualitatively (orange); at the right, the "
+            f"readings under which it holds of those that judged it.")
+
+
+def best_readings_caption(recomputed):
+    """Returns the caption of :func:`best_readings`.
+
+    Parameters
+    ----------
+    recomputed : sequence of gearmodel.paper.readings.best.Recomputed
+        As for :func:`best_readings`.
+
+    Returns
+    -------
+    str
+    """
+    names = [("the default reading" if r.index == 0 else f"reading {r.index}")
+             + f" ($\\omega_{{ref}}$ = {r.inputs.ref:.1f})" for r in recomputed]
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+    return (f"The paper's figure 6 recomputed under {listed}, side by side, each on its own "
+            f"fitted frequency axis: the bifurcation diagram of $x_{{10}}$ (top) and the "
+            f"maximal Lyapunov exponent (bottom) with the chaos threshold "
+            f"{study.CHAOS_THRESHOLD:g}.")

@@ -1,14 +1,111 @@
 """The book's words and tables on a search, every number read from a
-:class:`gearmodel.paper.readings.result.SearchResult` through :mod:`.report`: the tables
-and conclusions of chapter 11, the scorecard's column "under other readings" (chapter 8)
-and the model page's paragraph (chapter 0)."""
+:class:`gearmodel.paper.readings.result.SearchResult` through :mod:`.report`: the opening
+sentences, tables and conclusions of chapter 11, the scorecard's column "under other
+readings" (chapter 8) and the model page's paragraph (chapter 0)."""
+
+import math
 
 import numpy as np
 
 from .. import claims
+from ..claims import robustness
 from .report import apart, describe, rank, reproducing, settle
 from .result import SEARCHED, SECTIONS, VERDICTS
 from .space import SPACE, Range
+
+
+def lead(res):
+    """Returns chapter 11's opening sentences: how many claims the best reading and the
+    default reading make hold, the best on section 3.1, and the claims that hold under
+    no reading searched.
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    str
+        Three sentences of Markdown.
+    """
+    full, n = res.held(), len(SEARCHED)
+    best = int(rank(res)[0])
+    ids31 = SECTIONS["3.1"]
+    b31 = int(rank(res, ids31)[0])
+    none = [s.id for s in settle(res) if s.reproduced + s.qualitative == 0]
+    out = [f"Over the {len(res.readings)} readings of the paper searched, the best makes "
+           f"{full[best]} of the {n} searched claims hold, against {full[0]} under the "
+           f"book's default reading.",
+           f"On section 3.1's {len(ids31)} claims the best reading makes "
+           f"{res.held(ids31)[b31]} hold."]
+    if none:
+        out.append(f"{', '.join(none)} {'holds' if len(none) == 1 else 'hold'} under none "
+                   f"of them: there the negative verdict is not an artefact of our readings.")
+    else:
+        out.append("Every searched claim holds under at least one reading.")
+    return " ".join(out)
+
+
+def search_line(res):
+    """Returns the line on the search's size: the readings drawn and how many were judged
+    on every searched claim.
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    str
+    """
+    return (f"{len(res.readings)} readings: the book's default and {res.meta['n']} drawn "
+            f"(seed {res.meta['seed']}); {int((res.held() >= 0).sum())} of them judged on "
+            f"all {len(SEARCHED)} searched claims, the others on section 3.1's "
+            f"{len(SECTIONS['3.1'])}")
+
+
+def thresholds_markdown(grid=None):
+    """Returns the paragraph on the rules' own thresholds and the combinations they are
+    moved over (:data:`gearmodel.paper.claims.robustness.GRID`).
+
+    Parameters
+    ----------
+    grid : dict of str to tuple, optional
+        The values of each threshold (default the robustness study's grid).
+
+    Returns
+    -------
+    str
+        MyST Markdown.
+    """
+    g = robustness.GRID if grid is None else grid
+    sizes = sorted({len(v) for v in g.values()})
+    over = (f"over {sizes[0]} values" if len(sizes) == 1 else "over its values")
+    b = claims.BOOK
+    return (f"The {{ref}}`scorecard's <ch-scorecard>` rules have three numbers of their "
+            f"own: the share of an interval that makes a claim \"reproduced\" "
+            f"({b.reproduced:g}), the share for \"qualitatively\" ({b.qualitative:g}, and "
+            f"{b.qualitative_interval:g} for an interval), and the exponent above which a "
+            f"non-periodic orbit is chaos ({b.chaos:g}). Every claim is judged again (on "
+            f"the book's diagrams) with each moved {over}, "
+            f"{math.prod(len(v) for v in g.values())} combinations in all; a verdict that "
+            f"does not move is robust.")
+
+
+def robust_columns(runs):
+    """Returns the header of the robustness table
+    (:func:`gearmodel.paper.claims.robustness.table`).
+
+    Parameters
+    ----------
+    runs : list
+        As :func:`gearmodel.paper.claims.robustness.verdicts` returns them.
+
+    Returns
+    -------
+    tuple of str
+    """
+    return ("id", "at the book's thresholds", f"over the {len(runs)} combinations", "")
 
 
 def space_rows():
@@ -228,9 +325,10 @@ def conclusions(res, robust_rows=None):
         out.append("**Divergence** (B7) holds under no reading searched.")
     if robust_rows:
         dep = [r[0] for r in robust_rows if r[3] != "robust"]
+        combos = math.prod(len(v) for v in robustness.GRID.values())
         out.append(f"**Thresholds:** {len(robust_rows) - len(dep)} of {len(robust_rows)} "
-                   f"scorecard verdicts are the same at all 27 combinations of the rules' "
-                   f"thresholds" + (f"; {', '.join(dep)} depend on them." if dep else "."))
+                   f"scorecard verdicts are the same at all {combos} combinations of the "
+                   f"rules' thresholds" + (f"; {', '.join(dep)} depend on them." if dep else "."))
     return "\n\n".join(out)
 
 
