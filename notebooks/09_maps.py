@@ -77,7 +77,7 @@ glue.figure("fig-maps-kw", fig, map_study.caption("k_w", omegas, MS))
 # %% [markdown]
 # ```{glue:figure} fig-maps-kw
 # :name: fig-maps-kw
-# :alt: Regime map and maximal Lyapunov exponent over the frequency and the temperature term k_w
+# :alt: Regime map and maximal exponent over the frequency and the temperature term k_w
 #
 # {glue:md}`fig-maps-kw-caption:myst`
 # ```
@@ -96,7 +96,7 @@ glue.figure("fig-maps-mu0", fig, map_study.caption("mu0", omegas, MS))
 # %% [markdown]
 # ```{glue:figure} fig-maps-mu0
 # :name: fig-maps-mu0
-# :alt: Regime map and maximal Lyapunov exponent over the frequency and the Coulomb friction coefficient mu0
+# :alt: Regime map and maximal exponent over the frequency and the friction coefficient mu0
 #
 # {glue:md}`fig-maps-mu0-caption:myst`
 # ```
@@ -115,7 +115,7 @@ glue.figure("fig-maps-bearing", fig, map_study.caption("bearing", omegas, MS))
 # %% [markdown]
 # ```{glue:figure} fig-maps-bearing
 # :name: fig-maps-bearing
-# :alt: Regime map and maximal Lyapunov exponent over the frequency and the bearing stiffness ratio
+# :alt: Regime map and maximal exponent over the frequency and the bearing stiffness ratio
 #
 # {glue:md}`fig-maps-bearing-caption:myst`
 # ```
@@ -131,8 +131,8 @@ glue.figure("fig-maps-bearing", fig, map_study.caption("bearing", omegas, MS))
 glue.table("tab-maps-onsets", map_study.onsets_table(maps, onsets))
 
 # %% [markdown]
-# ::::{dropdown} The onset of sustained chaos and the first divergence of every map row
-# :::{table} The onset of sustained chaos, the first divergence and the chaotic share of every row of the three maps
+# ::::{dropdown} The onsets of every row of the three maps
+# :::{table} Onset of sustained chaos, first divergence and chaotic share of every map row
 # :name: tab-maps-onsets
 #
 # ```{glue:md} tab-maps-onsets

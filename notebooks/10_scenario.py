@@ -79,7 +79,7 @@ glue.figure("fig-scenario-branch", fig, scenario.scenario_caption(sc, d.bif, S, 
 # %% [markdown]
 # ```{glue:figure} fig-scenario-branch
 # :name: fig-scenario-branch
-# :alt: Brute-force bifurcation diagram of x10 with the continued periodic branches and their transitions, and the carried sweeps up and down
+# :alt: Bifurcation diagram of x10 with the continued branches and their transitions; carried sweeps
 #
 # {glue:md}`fig-scenario-branch-caption:myst`
 # ```
@@ -125,7 +125,7 @@ glue.figure("fig-scenario-rotation", fig, scenario.rotation_caption(sc, S))
 # %% [markdown]
 # ```{glue:figure} fig-scenario-rotation
 # :name: fig-scenario-rotation
-# :alt: Rotation numbers past the Neimark-Sacker point and the section points of the torus in the delta plane
+# :alt: Rotation numbers past the Neimark-Sacker point and the section points of the torus
 #
 # {glue:md}`fig-scenario-rotation-caption:myst`
 # ```
@@ -181,7 +181,7 @@ glue.figure("fig-scenario-basins", fig, scenario.basin_caption(S, w_basins, ref)
 # %% [markdown]
 # ```{glue:figure} fig-scenario-basins
 # :name: fig-scenario-basins
-# :alt: Basins of attraction of the coexisting attractors in the plane of the initial delta and its velocity
+# :alt: Basins of attraction of the coexisting attractors over the initial delta and its velocity
 #
 # {glue:md}`fig-scenario-basins-caption:myst`
 # ```

@@ -102,7 +102,7 @@ glue.figure("fig-readings-histogram", fig, readings.figures.histogram_caption(re
 # %% [markdown]
 # ```{glue:figure} fig-readings-histogram
 # :name: fig-readings-histogram
-# :alt: Histograms of the number of claims that hold per reading, for section 3.1 and for all searched claims
+# :alt: Histograms of the number of claims that hold per reading
 #
 # {glue:md}`fig-readings-histogram-caption:myst`
 # ```
@@ -143,7 +143,7 @@ glue.table("tab-readings-verdicts", plotting.table(
 # %% [markdown]
 # ```{glue:figure} fig-readings-shares
 # :name: fig-readings-shares
-# :alt: Bars of the share of the readings under which each searched claim is reproduced or reproduced qualitatively
+# :alt: Bars of the share of the readings under which each searched claim holds
 #
 # {glue:md}`fig-readings-shares-caption:myst`
 # ```
@@ -160,8 +160,9 @@ glue.table("tab-readings-verdicts", plotting.table(
 #
 # The best reading over every searched claim, and the best on section 3.1 (the
 # bifurcation sequence of the paper's figure 6), recomputed now from their values in the
-# file. Their figure 6 is drawn next to the default's ({numref}`fig-readings-best`), and
-# their verdicts side by side ({numref}`tab-readings-compare`).
+# file. Their version of the paper's figure 6 is drawn next to the default's
+# ({numref}`fig-readings-best`), and their verdicts side by side
+# ({numref}`tab-readings-compare`).
 
 # %%
 picks = readings.picks(res)
@@ -181,7 +182,7 @@ glue.table("tab-readings-compare", plotting.table(
 # %% [markdown]
 # ```{glue:figure} fig-readings-best
 # :name: fig-readings-best
-# :alt: The bifurcation diagram and maximal Lyapunov exponent of the default and the best readings, side by side
+# :alt: Bifurcation diagrams and maximal exponents of the default and the best readings
 #
 # {glue:md}`fig-readings-best-caption:myst`
 # ```

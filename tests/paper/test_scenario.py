@@ -135,7 +135,8 @@ def test_figure_captions_read_as_the_book_prints_them():
         "paper's initial state) with the period-1 branch (black) and the period-4 branches "
         "(green; continued 0.15 in $\\omega_h^*$ either side of $\\omega_h^*$ = 1.7, where "
         "the basins find them); solid: stable, dashed: unstable; red markers: the "
-        "transitions of {numref}`tab-scenario-transitions` (F fold, PD period doubling, NS Neimark–Sacker, G "
+        "transitions of {numref}`tab-scenario-transitions` (F fold, PD period doubling, NS "
+        "Neimark–Sacker, G "
         "grazing). (b) Carried sweeps over 211 frequencies, 600 transient mesh periods and "
         "40 samples each, up (red) and down (blue).")
     none = scenario.scenario_caption(SimpleNamespace(extra=()), bif, scenario.FULL, 1.7)
@@ -196,7 +197,8 @@ def test_tables_read_as_the_book_prints_them():
         "|---|---|---|---|---|---|\n"
         "| the paper's figure 13a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
         "| the paper's figure 22a | F1 | fold | 1.492742 | 145.44 | mu = 1.000000 |\n"
-        "| the paper's figure 22a | NS2 | neimark-sacker | 1.796645 | 175.05 | angle 0.2645 turns per "
+        "| the paper's figure 22a | NS2 | neimark-sacker | 1.796645 | 175.05 | angle 0.2645 "
+        "turns per "
         "mesh period |")
     assert scenario.cases_text(cases, rows) == ("figure 13a: F1 145.4379\n"
                                                 "figure 22a: F1 145.4379, NS2 175.0471")

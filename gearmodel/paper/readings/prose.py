@@ -375,7 +375,8 @@ def model_page_note(res):
     b2, b4 = reproducing(res, ("B2",)), reproducing(res, ("B4",))
     both = reproducing(res, ("B2", "B4"))
     div = reproducing(res, ("B7",))
-    parts = [f"**What the search over readings found** (chapter 11, {n} readings)."]
+    parts = [f"**What the search over readings found** ({{ref}}`the search chapter "
+             f"<ch-readings>`, {n} readings)."]
     if both:
         n_r = int(np.sum((res.column("B2")[both] == 2) & (res.column("B4")[both] == 2)))
         parts.append(f"The paper's four and nine periodic points (B2 and B4) hold together "
