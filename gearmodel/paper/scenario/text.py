@@ -321,11 +321,11 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
             + ". On the torus "
             f"past the Neimark–Sacker point, "
             + (f"the locking scan finds 1/4 locked at {len(quarter[0]['windows'])} "
-               f"window(s) ({{ref}}`{SEC_LOCKING}`)."
+               f"window(s) (section “{{ref}}`{SEC_LOCKING}`”)."
                if quarter and quarter[0]["windows"] else
                f"the locking scan finds no 1:4 window (closest |rho - 1/4| = "
                f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; "
-               f"{{ref}}`{SEC_LOCKING}`)."))
+               f"section “{{ref}}`{SEC_LOCKING}`”)."))
     else:
         lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
                      f"of period > 1, so no period-q branch is continued here.")
