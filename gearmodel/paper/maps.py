@@ -239,7 +239,7 @@ def findings_markdown(maps, onsets, threshold=KW_THRESHOLD):
     verdict = "supports" if share_hi >= claims.REPRODUCED else "does not support"
     return f"""
 * **X1 ($\\omega < 213$ is safe).** In the $k_w = 0$ row the onset of sustained chaos is at
-  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the finer 1-D sweep of the {ref}`scorecard <ch-scorecard>`
+  $\\omega$ = {analysis.w_text(chaos_kw[0])} (the finer 1-D sweep of the {{ref}}`scorecard <ch-scorecard>`
   gives the value of claim X1).
   Over the $k_w$ map the onset moves between {np.nanmin(chaos_kw):.1f} and
   {np.nanmax(chaos_kw):.1f}; over the bearing map between {np.nanmin(chaos_b):.1f} and

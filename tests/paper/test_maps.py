@@ -65,3 +65,13 @@ def test_captions_and_the_table_read_as_the_book_shows_them():
         "|---|---|---|---|---|\n"
         "| bearing | 0.5 | 158.8 | none | 25% |\n"
         "| bearing | 2 | none | 230.0 | 50% |")
+
+
+def test_the_findings_refer_to_the_scorecard_by_its_label():
+    m = dict(_maps([3, 3, 3, 3]), mu0=_map("mu0", [0.0, 0.2], [[0, 0, 0, 3], [0, 0, 0, 3]]))
+    onsets = {"k_w": (np.array([185.9, 101.8, 101.8]), np.full(3, NAN)),
+              "mu0": (np.array([185.9, 106.9]), np.full(2, NAN)),
+              "bearing": (np.array([158.8, 207.8]), np.full(2, NAN))}
+    text = map_study.findings_markdown(m, onsets)
+    assert "the finer 1-D sweep of the {ref}`scorecard <ch-scorecard>`" in text
+    assert "moves it by 49 units of the paper's axis" in text
