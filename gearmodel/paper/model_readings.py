@@ -225,7 +225,8 @@ READINGS = (
 NOTE_KEYS = {2: "mesh_sign", 3: "eta_h", 4: "bearing", 6: "eps", 7: "kw_phase",
              8: "eccentric", 9: "static_forces", 10: "e_v", 13: "mu0",
              14: "friction_closure", 15: "t_sync", 16: "t_interval", 17: "noise",
-             18: "step", 23: "omega_axis", 24: "divergence", 25: "mesh_damping"}
+             18: "step", 19: "transient", 22: "x0", 23: "omega_axis", 24: "divergence",
+             25: "mesh_damping"}
 
 
 def number(key, readings=READINGS):

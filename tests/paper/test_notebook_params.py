@@ -93,8 +93,12 @@ def _texts(nb):
                 yield out["text"]
             elif "data" in out:
                 d = out["data"]
-                text = d.get("text/markdown") or ("" if "image/png" in d
-                                                   else d.get("text/plain", ""))
+                # a glued value (a caption, a table, a chapter's opening) carries its
+                # Markdown under papermill's record prefix (myst_nb.glue)
+                glued = "application/papermill.record/text/markdown"
+                text = d.get("text/markdown") or d.get(glued) or (
+                    "" if "image/png" in d or any("image/png" in k for k in d)
+                    else d.get("text/plain", ""))
                 if "the paper's claim" in text:
                     text = "\n".join("|".join(c for i, c in enumerate(line.split("|"))
                                               if i != 2) for line in text.splitlines())

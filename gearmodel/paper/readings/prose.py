@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from .. import claims
+from .. import claims, model_readings
 from ..claims import robustness
 from .report import apart, describe, rank, reproducing, settle
 from .result import SEARCHED, SECTIONS, VERDICTS
@@ -125,7 +125,7 @@ def space_rows():
         else:
             drawn = ", ".join(f"{lev} ({100 * s:g} %)" for lev, s in zip(d.levels, d.shares))
             default = d.default
-        rows.append((f"`{d.name}`", drawn, default, d.why))
+        rows.append((f"`{d.name}`", drawn, default, model_readings.link_notes(d.why)))
     return rows
 
 
@@ -398,6 +398,7 @@ def model_page_note(res):
         parts.append("No reading reproduces the divergence above w = 264.7 (B7).")
     parts.append("The defaults stay as they are: a reading is changed here only when it is "
                  "the better reading of the paper's text, not the better fit. The printed "
-                 "sign of (11) breaks Newton's third law for the mesh force (reading 2), and "
+                 f"sign of (11) breaks Newton's third law for the mesh force "
+                 f"({model_readings.ref('mesh_sign')}), and "
                  "the other unknowns have no text that picks a value in their ranges.")
     return " ".join(parts)

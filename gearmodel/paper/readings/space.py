@@ -82,7 +82,7 @@ class Choice:
 SPACE = (
     Range("bearing", 0.5, 2.0, True, 1.1,
           "the four bearing stiffness ratios (one value): never given (note 4); the range "
-          "of chapter 9's map, the mesh's 1.1 in its middle"),
+          "of the regime maps over the bearing stiffness, the mesh's 1.1 in its middle"),
     Range("gamma_bearing", 0.005, 0.05, True, 0.01,
           "the four bearing damping ratios: 0.01 listed; gear damping ratios of 0.005-0.05 "
           "are usual, and the listed values may be 2 gamma or gamma"),
