@@ -28,7 +28,7 @@ def friction_figure(curves, omega_ref, title=None, ncol=1):
     title : str, optional
         Axes title.
     ncol : int
-        Columns of the legend (drawn only if some curve has a label).
+        Columns of the legend (drawn only if some curve has a label), below the axes.
 
     Returns
     -------
@@ -42,6 +42,7 @@ def friction_figure(curves, omega_ref, title=None, ncol=1):
     T = 2 * np.pi / w
     t = np.linspace(0, 3 * T, 3001)
     fig, ax = plt.subplots(figsize=(7.5, 2.8))
+    ax.ticklabel_format(useOffset=False)
     traces = []
     for p, label, style in curves:
         mu = api.friction_trace(p, w, t)
@@ -49,13 +50,14 @@ def friction_figure(curves, omega_ref, title=None, ncol=1):
         if label is None:
             ax.plot(t / T, mu, **style)
         else:
-            ax.plot(t / T, mu, label=label, **style)
-    ax.set_xlabel("time / mesh period")
-    ax.set_ylabel(r"$\mu(t)$")
+            ax.plot(t / T, mu, label=plotting.tex(label), **style)
+    ax.set_xlabel("time / mesh period (dimensionless)")
+    ax.set_ylabel(r"friction coefficient $\mu(t)$ (dimensionless)")
     if title:
-        ax.set_title(title)
+        ax.set_title(plotting.tex(title))
     if any(label is not None for _, label, _ in curves):
-        ax.legend(loc="lower right", ncol=ncol)
+        # below the axes: the curves fill the whole time range
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.28), ncol=ncol, frameon=False)
     return fig, t, traces
 
 
@@ -82,10 +84,12 @@ def map_figure(rmap, label, omega_ref, chaos):
         Two axes (a), (b) and the colour bar of (b).
     """
     fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4), sharex=True)
-    plotting.regime_map(a, rmap, omega_ref, label, title=f"(a) regime over w and {label}")
+    label = plotting.tex(label)
+    plotting.regime_map(a, rmap, omega_ref, label,
+                        title=f"(a) regime over $\\omega$ and {label}")
     a.plot(chaos, rmap.values, "w^", ms=4, mec="k", mew=0.5, label="onset of sustained chaos")
     mesh = plotting.exponent_map(b, rmap, omega_ref, label,
-                                 title="(b) maximal Lyapunov exponent")
+                                 title="(b) maximal Lyapunov exponent", top_axis=False)
     fig.colorbar(mesh, ax=b, label=r"$\lambda_{max}$")
     b.plot(chaos, rmap.values, "k^", ms=4, mfc="none", mew=0.7)
     a.set_xlabel("")
@@ -117,8 +121,9 @@ def stacked_bifurcations(diagrams, titles, omega_ref, height=4.6, size=0.2):
     fig, axes = plt.subplots(len(diagrams), 1, figsize=(7.5, height), sharex=True,
                              squeeze=False)
     axes = axes[:, 0]
-    for ax, d, title in zip(axes, diagrams, titles):
-        plotting.bifurcation(ax, d.bif, omega_ref, size=size, title=title)
+    for k, (ax, d, title) in enumerate(zip(axes, diagrams, titles)):
+        plotting.bifurcation(ax, d.bif, omega_ref, size=size, title=plotting.tex(title),
+                             top_axis=k == 0)
     for ax in axes[:-1]:
         ax.set_xlabel("")
     return fig
@@ -145,8 +150,9 @@ def sampling_figure(exact, near):
     b.plot(near[:, 8], near[:, 9], ".", ms=3, color="tab:red")
     b.set_title(f"nearest step of h = 0.05: {api.regime(near).n_distinct} distinct points")
     for ax in (a, b):
-        ax.set_xlabel(plotting.SYMBOLS[8])
-        ax.set_ylabel(plotting.SYMBOLS[9])
+        ax.set_xlabel(plotting.axis_label(8))
+        ax.set_ylabel(plotting.axis_label(9))
+        ax.ticklabel_format(useOffset=False)        # the points differ by ~1e-8
     return fig
 
 

@@ -4,17 +4,23 @@ Every frequency axis is the paper's (w = omega_ref * w_h*) with w_h* on a second
 diverged frequencies are marked, never silently dropped.
 """
 
+import re
+
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 
 from ..api import X10
 
+#: the book's and the CLI's style: the page is 7.5 in wide, so figures are drawn at that
+#: width with no font under 9 pt; tick labels are never shifted by an offset
 STYLE = {
     "figure.figsize": (7.5, 3.4), "figure.dpi": 110, "savefig.dpi": 110,
-    "font.size": 9.5, "axes.titlesize": 10, "axes.labelsize": 9.5, "legend.fontsize": 8.5,
-    "axes.grid": True, "grid.alpha": 0.25, "axes.spines.top": False,
-    "axes.spines.right": False, "lines.linewidth": 1.0, "figure.constrained_layout.use": True,
+    "font.size": 9.5, "axes.titlesize": 10, "axes.labelsize": 9.5, "legend.fontsize": 9,
+    "xtick.labelsize": 9, "ytick.labelsize": 9, "legend.title_fontsize": 9,
+    "axes.formatter.useoffset": False, "axes.grid": True, "grid.alpha": 0.25,
+    "axes.spines.top": False, "axes.spines.right": False, "lines.linewidth": 1.0,
+    "figure.constrained_layout.use": True,
 }
 COLORS = {"period-1": "#1f77b4", "period-n": "#2ca02c", "quasi-periodic": "#ff7f0e",
           "chaotic": "#d62728", "aperiodic": "#9467bd", "diverged": "#000000"}
@@ -22,7 +28,73 @@ SYMBOLS = {i: s for i, s in enumerate([r"$x_1=y_p$", r"$x_2=\dot y_p$", r"$x_3=x
                                        r"$x_4=\dot x_p$", r"$x_5=y_g$", r"$x_6=\dot y_g$",
                                        r"$x_7=x_g$", r"$x_8=\dot x_g$", r"$x_9=\delta$",
                                        r"$x_{10}=\dot\delta$"])}
-OMEGA_LABEL = r"paper axis $\omega = \omega_{ref}\,\omega_h^*$"
+OMEGA_LABEL = r"paper axis $\omega = \omega_{ref}\,\omega_h^*$ (paper's frequency units)"
+#: the state coordinates are dimensionless (the paper's scaling)
+UNIT = " (dimensionless)"
+
+#: ASCII notation of the case descriptions and their mathtext, in the order replaced
+_TEX = ((re.compile(r"delta_F\* ~ N\(0, ([0-9.]+)\^2\)"), r"$\\delta_F^* \\sim N(0, \1^2)$"),
+        (re.compile(r"\bmu0\b"), r"$\\mu_0$"), (re.compile(r"\bk_w\b"), r"$k_w$"),
+        (re.compile(r"\bkappa\b"), r"$\\kappa$"), (re.compile(r"\bS_avg\b"), r"$S_{avg}$"),
+        (re.compile(r"\be_v\*"), r"$e_v^*$"), (re.compile(r"(?<!\$)\be_v\b"), r"$e_v$"),
+        (re.compile(r"\bb_c\b"), r"$b_c$"), (re.compile(r"\bx10\b"), r"$x_{10}$"),
+        (re.compile(r"\bw = "), r"$\\omega$ = "))
+
+
+def tex(text):
+    """Returns ``text`` with the ASCII notation of the case descriptions written in
+    mathtext ("delta_F* ~ N(0, 0.01^2)", "mu0", "k_w", "kappa", "x10", "w = "); what is
+    already between ``$`` signs is left as it is.
+
+    Parameters
+    ----------
+    text : str
+        A title or legend label.
+
+    Returns
+    -------
+    str
+    """
+    parts = str(text).split("$")
+    for k in range(0, len(parts), 2):           # the even parts are outside mathtext
+        for pattern, repl in _TEX:
+            parts[k] = pattern.sub(repl, parts[k])
+    return "$".join(parts)
+
+
+def axis_label(i):
+    """Returns the axis label of state coordinate ``i``: its symbol and "(dimensionless)".
+
+    Parameters
+    ----------
+    i : int
+        0-9 (x1-x10).
+
+    Returns
+    -------
+    str
+    """
+    return SYMBOLS[i] + UNIT
+
+
+def legend_outside(ax, **kw):
+    """Draws ``ax``'s legend to the right of the axes, outside the data.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    **kw
+        Further arguments of ``Axes.legend`` (e.g. ``handles``, ``ncol``).
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+    """
+    kw.setdefault("loc", "upper left")
+    kw.setdefault("bbox_to_anchor", (1.01, 1.0))
+    kw.setdefault("borderaxespad", 0.0)
+    kw.setdefault("frameon", False)
+    return ax.legend(**kw)
 
 
 def use():
@@ -42,7 +114,8 @@ def _secondary(ax, omega_ref):
     return sec
 
 
-def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=None):
+def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=None,
+                top_axis=True):
     """Plots stroboscopic samples of ``component`` against the paper's axis; marks
     diverged frequencies with red ticks at the bottom. Returns the number diverged.
 
@@ -61,6 +134,8 @@ def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=N
         Marker size / 4.
     title : str, optional
         Axes title.
+    top_axis : bool
+        Draw the w_h* axis on top (small multiples draw it on their top panel only).
 
     Returns
     -------
@@ -76,17 +151,18 @@ def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=N
         lo = np.nanmin(y) if np.isfinite(y).any() else 0.0
         ax.plot(w[bad], np.full(bad.sum(), lo), "|", color="red", ms=8,
                 label=f"diverged ({bad.sum()})")
-        ax.legend(loc="upper left")
+        legend_outside(ax)
     ax.set_xlabel(OMEGA_LABEL)
-    ax.set_ylabel(SYMBOLS[component] + " at $t = kT$")
+    ax.set_ylabel(SYMBOLS[component] + " at $t = kT$" + UNIT)
     _xlim(ax, w)
-    _secondary(ax, omega_ref)
+    if top_axis:
+        _secondary(ax, omega_ref)
     if title:
         ax.set_title(title)
     return int(bad.sum())
 
 
-def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
+def lyapunov(ax, curve, omega_ref, title=None, threshold=None, top_axis=True):
     """Plots the maximal exponent against the paper's axis (NaN = diverged, marked).
 
     Parameters
@@ -100,6 +176,8 @@ def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
         Axes title.
     threshold : float, optional
         A chaos threshold drawn as a dashed line (with a legend).
+    top_axis : bool
+        Draw the w_h* axis on top (a figure draws it once, on its top panel).
 
     Returns
     -------
@@ -111,14 +189,16 @@ def lyapunov(ax, curve, omega_ref, title=None, threshold=None):
     if threshold is not None:
         ax.axhline(threshold, color="#d62728", lw=0.6, ls="--",
                    label=f"chaos threshold {threshold:g}")
-        ax.legend(loc="upper left")
     bad = ~np.isfinite(curve.lam)
     if bad.any():
         ax.plot(w[bad], np.zeros(bad.sum()), "x", color="red", label="diverged")
+    if ax.get_legend_handles_labels()[1]:
+        legend_outside(ax)
     ax.set_xlabel(OMEGA_LABEL)
-    ax.set_ylabel(r"$\lambda_{max}$ (per unit time)")
+    ax.set_ylabel(r"$\lambda_{max}$ (per unit dimensionless time)")
     _xlim(ax, w)
-    _secondary(ax, omega_ref)
+    if top_axis:
+        _secondary(ax, omega_ref)
     if title:
         ax.set_title(title)
 
@@ -152,6 +232,8 @@ def regime_strip(ax, omega, regimes, omega_ref):
     for j, r in enumerate(regimes):
         ax.axvspan(edges[j], edges[j + 1], color=COLORS[r.label], lw=0)
     ax.set_yticks([])
+    ax.set_ylabel("regime")
+    ax.set_xlabel(OMEGA_LABEL)
     _xlim(ax, w)
     handles = [mpl.patches.Patch(color=c, label=k) for k, c in COLORS.items()
                if any(r.label == k for r in regimes)]
@@ -228,13 +310,13 @@ def phase_and_poincare(traj, section, title, i=8, j=9, reference=None):
     fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.1))
     x = traj.x[np.all(np.isfinite(traj.x), axis=1)]
     a.plot(x[:, i], x[:, j], "-", lw=0.4, color="#1f77b4")
-    a.set_xlabel(SYMBOLS[i])
-    a.set_ylabel(SYMBOLS[j])
+    a.set_xlabel(axis_label(i))
+    a.set_ylabel(axis_label(j))
     a.set_title("(a) phase trajectory")
     s = section[np.all(np.isfinite(section), axis=1)]
     b.plot(s[:, i], s[:, j], ".", ms=3, color="#d62728")
-    b.set_xlabel(SYMBOLS[i])
-    b.set_ylabel(SYMBOLS[j])
+    b.set_xlabel(axis_label(i))
+    b.set_ylabel(axis_label(j))
     b.set_title(f"(b) Poincaré map ({len(s)} points)")
     if len(s) and len(x):
         rng = np.ptp(x[:, [i, j]], axis=0)
@@ -245,8 +327,6 @@ def phase_and_poincare(traj, section, title, i=8, j=9, reference=None):
             if narrow[k]:
                 mid, half = 0.5 * (lo[k] + hi[k]), 0.5 * MIN_SECTION_SPAN * rng[k]
                 set_lim(mid - half, mid + half)
-        if narrow.any():
-            b.ticklabel_format(useOffset=False)     # no "1e-5+1.164" axis offset
         if narrow.all():
             lag = recurrence(s)
             note = (f"all points within {spread[0]:.1e} \u00d7 {spread[1]:.1e}\n"
@@ -254,14 +334,16 @@ def phase_and_poincare(traj, section, title, i=8, j=9, reference=None):
             if lag:
                 note += (f";\na ring repeating every {lag} mesh periods\n"
                          f"(forcing at \u03c9/{lag}: eccentric terms, \u03c9/z), not a torus")
-            b.text(0.03, 0.03, note, transform=b.transAxes, fontsize=7, va="bottom",
+            b.text(0.03, 0.03, note, transform=b.transAxes, fontsize=9, va="bottom",
                    color="#444444")
     if len(s) < len(section):
         b.text(0.5, 0.5, "diverged", transform=b.transAxes, ha="center", color="red")
-    fig.suptitle(title)
+    for ax in (a, b):
+        ax.ticklabel_format(useOffset=False)        # no "1e-5+1.164" axis offset
+    fig.suptitle(tex(title))
     if reference is not None:
         b.plot(reference[:, i], reference[:, j], "k+", ms=6, label="without perturbation")
-        b.legend(loc="best")
+        b.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False)
     return fig
 
 
@@ -331,9 +413,10 @@ def diagram_figure(d, omega_ref, title, threshold=None, strip=True):
     ratios = [3, 2, 0.35][:rows]
     fig, axes = plt.subplots(rows, 1, figsize=(7.5, 7.2 if strip else 5.6),
                              height_ratios=ratios)
-    bifurcation(axes[0], d.bif, omega_ref, title=f"(a) {title}", size=0.15 if strip else 0.3)
+    bifurcation(axes[0], d.bif, omega_ref, title=tex(f"(a) {title}"),
+                size=0.15 if strip else 0.3)
     lyapunov(axes[1], d.curve, omega_ref, title="(b) maximal Lyapunov exponent",
-             threshold=threshold)
+             threshold=threshold, top_axis=False)
     if strip:
         regime_strip(axes[2], d.bif.omega, d.regimes, omega_ref)
     return fig
@@ -357,9 +440,9 @@ def small_multiples(diagrams, titles, omega_ref):
     """
     fig, axes = plt.subplots(len(diagrams), 1, figsize=(7.5, 2.1 * len(diagrams) + 0.4),
                              sharex=True, squeeze=False)
-    for ax, d, t in zip(axes[:, 0], diagrams, titles):
-        bifurcation(ax, d.bif, omega_ref, size=0.25)
-        ax.set_title(t, fontsize=9)
+    for k, (ax, d, t) in enumerate(zip(axes[:, 0], diagrams, titles)):
+        bifurcation(ax, d.bif, omega_ref, size=0.25, top_axis=k == 0)
+        ax.set_title(tex(t), fontsize=9.5)
         ax.set_xlabel("")
     axes[-1, 0].set_xlabel(OMEGA_LABEL)
     return fig
@@ -367,6 +450,8 @@ def small_multiples(diagrams, titles, omega_ref):
 
 #: the frequency axis of the power spectra (figures 45, 46)
 FREQUENCY_LABEL = "frequency (cycles per unit dimensionless time)"
+#: the power axis of the spectra: x10 is dimensionless, its density is per unit frequency
+PSD_LABEL = "PSD of $x_{10}$ (per cycle per unit time)"
 
 
 def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
@@ -390,11 +475,12 @@ def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
     matplotlib.figure.Figure
         One axes per name, in order.
     """
-    fig, axes = plt.subplots(len(names), 1, figsize=figsize, sharex=True, squeeze=False)
+    fig, axes = plt.subplots(len(names), 1, figsize=figsize, sharex=True, sharey=True,
+                             squeeze=False)
     for ax, name, title in zip(axes[:, 0], names, titles):
         ax.semilogy(spectra[f"f_{name}"], spectra[f"psd_{name}"], lw=0.6)
-        ax.set_ylabel("PSD of $x_{10}$")
-        ax.set_title(title)
+        ax.set_ylabel(PSD_LABEL)
+        ax.set_title(tex(title))
         ax.set_xlim(0, 3)
     axes[-1, 0].set_xlabel(FREQUENCY_LABEL)
     return fig
@@ -417,13 +503,13 @@ def convergence_figure(steps, curves):
     matplotlib.figure.Figure
     """
     hs = np.asarray(steps, dtype=np.float64)
-    fig, ax = plt.subplots(figsize=(5.5, 3.4))
+    fig, ax = plt.subplots(figsize=(7.5, 3.4))
     for name, errs, *_ in curves:
         ax.loglog(hs, errs, "o-", label=name)
     ax.loglog(hs, curves[0][1][0] * (hs / hs[0]) ** 4, "k:", label="slope 4")
-    ax.set_xlabel("$h_{max}$")
-    ax.set_ylabel("max error of the samples")
-    ax.legend()
+    ax.set_xlabel("$h_{max}$ (dimensionless time)")
+    ax.set_ylabel("max error of the samples" + UNIT)
+    legend_outside(ax)
     return fig
 
 
@@ -435,11 +521,12 @@ def _map_edges(x):
     return np.concatenate(([2 * x[0] - mid[0]], mid, [2 * x[-1] - mid[-1]]))
 
 
-def _map_axes(ax, omega_ref, ylabel, title):
+def _map_axes(ax, omega_ref, ylabel, title, top_axis=True):
     ax.set_xlabel(OMEGA_LABEL)
     ax.set_ylabel(ylabel)
     ax.grid(False)
-    _secondary(ax, omega_ref)
+    if top_axis:
+        _secondary(ax, omega_ref)
     if title:
         ax.set_title(title)
 
@@ -479,7 +566,32 @@ def regime_map(ax, rmap, omega_ref, ylabel, title=None):
     return counts["diverged"]
 
 
-def exponent_map(ax, rmap, omega_ref, ylabel, title=None, vmax=None):
+def exponent_norm(lam):
+    """Returns the colour scale of exponents ``lam``: a TwoSlopeNorm centred at 0 from
+    the smallest to the largest finite value (each side its own range, so that small
+    negative exponents still span the blue half); a side with no value gets a tenth of
+    the other side's range.
+
+    Parameters
+    ----------
+    lam : array_like
+        Exponents; NaN (diverged) ignored.
+
+    Returns
+    -------
+    matplotlib.colors.TwoSlopeNorm
+    """
+    lam = np.asarray(lam, dtype=np.float64)
+    finite = lam[np.isfinite(lam)]
+    lo = float(finite.min()) if finite.size else -1.0
+    hi = float(finite.max()) if finite.size else 1.0
+    span = max(abs(lo), abs(hi)) or 1.0
+    lo = lo if lo < 0 else -0.1 * span
+    hi = hi if hi > 0 else 0.1 * span
+    return mpl.colors.TwoSlopeNorm(0.0, lo, hi)
+
+
+def exponent_map(ax, rmap, omega_ref, ylabel, title=None, vmax=None, top_axis=True):
     """Draws the maximal exponent of a RegimeMap (diverging colours around 0; diverged
     points black) and returns the colour mesh (for a colour bar).
 
@@ -494,21 +606,22 @@ def exponent_map(ax, rmap, omega_ref, ylabel, title=None, vmax=None):
     title : str, optional
         Axes title.
     vmax : float, optional
-        The colour scale is [-vmax, vmax] (default: the largest finite |lambda|, or 1).
+        The colour scale is [-vmax, vmax] (default: the finite exponents' own range,
+        centred at 0, :func:`exponent_norm`).
+    top_axis : bool
+        Draw the w_h* axis on top (a figure draws it once, on its top panel).
 
     Returns
     -------
     matplotlib.collections.QuadMesh
     """
     lam = np.ma.masked_invalid(rmap.lam)
-    if vmax is None:
-        finite = np.isfinite(rmap.lam)
-        vmax = float(np.max(np.abs(rmap.lam[finite]))) if finite.any() else 1.0
+    norm = (exponent_norm(rmap.lam) if vmax is None
+            else mpl.colors.TwoSlopeNorm(0.0, -vmax, vmax))
     cmap = mpl.colormaps["RdBu_r"].with_extremes(bad="black")
     mesh = ax.pcolormesh(_map_edges(rmap.omega * omega_ref), _map_edges(rmap.values), lam,
-                         cmap=cmap, norm=mpl.colors.TwoSlopeNorm(0.0, -vmax, vmax),
-                         rasterized=True)
-    _map_axes(ax, omega_ref, ylabel, title)
+                         cmap=cmap, norm=norm, rasterized=True)
+    _map_axes(ax, omega_ref, ylabel, title, top_axis)
     return mesh
 
 

@@ -45,7 +45,7 @@ def test_friction_figures_trace_three_mesh_periods_at_w_200(number, law):
     fig, data = figures.make(number, quick=True)
     assert len(fig.axes) == 1
     ax = fig.axes[0]
-    assert ax.get_title() == f"Figure {number}: {law} friction coefficient at w = 200"
+    assert ax.get_title() == f"Figure {number}: {law} friction coefficient at $\\omega$ = 200"
     assert len(ax.lines) == 1 and ax.get_legend() is None
     t, mu = data["t"], data["mu"]
     assert t.shape == mu.shape == (3001,)
@@ -123,7 +123,7 @@ def test_map_figure_marks_the_onset_of_sustained_chaos_of_each_row():
     chaos, div = maps.onsets({"k_w": m}, omega, 100.0)["k_w"]
     fig = draw.map_figure(m, "k_w", 100.0, chaos)
     a, b = fig.axes[:2]
-    assert a.get_title() == "(a) regime over w and k_w"
+    assert a.get_title() == "(a) regime over $\\omega$ and $k_w$"
     assert b.get_title() == "(b) maximal Lyapunov exponent"
     assert chaos[0] == pytest.approx(100.0 * omega[10]) and np.isnan(chaos[1])
     assert np.isnan(div).all()
