@@ -141,10 +141,13 @@ def sampling_figure(exact, near):
     Returns
     -------
     matplotlib.figure.Figure
-        Two axes, titled by the regime of ``exact`` and the number of distinct points
-        of ``near``.
+        Two axes on one scale (shared x and y), titled by the regime of ``exact`` and
+        the number of distinct points of ``near`` (at the tolerance of
+        :data:`gearmodel.api.CLASSIFY`).
     """
-    fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.0))
+    # one scale for both: the exact samples' spread (~1e-8) is then seen beside the
+    # nearest-step cloud's instead of being zoomed into its own cloud
+    fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.2), sharex=True, sharey=True)
     a.plot(exact[:, 8], exact[:, 9], "o", ms=4)
     a.set_title(f"exact sampling: {api.regime(exact)}")
     b.plot(near[:, 8], near[:, 9], ".", ms=3, color="tab:red")

@@ -451,7 +451,7 @@ def small_multiples(diagrams, titles, omega_ref):
 #: the frequency axis of the power spectra (figures 45, 46)
 FREQUENCY_LABEL = "frequency (cycles per unit dimensionless time)"
 #: the power axis of the spectra: x10 is dimensionless, its density is per unit frequency
-PSD_LABEL = "PSD of $x_{10}$ (per cycle per unit time)"
+PSD_LABEL = "PSD of $x_{10}$\n(per cycle per unit time)"
 
 
 def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
@@ -703,8 +703,8 @@ def scorecard(verdicts, titles=None, width=7.5):
                          "gearmodel.paper.claims.evaluate)")
     w_lo = min(float(d.paper_omega[0]) for d, _ in rows.values())
     w_hi = max(float(d.paper_omega[-1]) for d, _ in rows.values())
-    # axis units taken by one character of the boxes' 6.5 pt labels
-    units_per_char = (w_hi - w_lo) / (0.85 * width) * 6.5 * 0.62 / 72
+    # axis units taken by one character of the boxes' 9 pt labels
+    units_per_char = (w_hi - w_lo) / (0.85 * width) * 9 * 0.62 / 72
 
     def extent(cid, s):
         # a box too narrow for its id takes the id's width in its lane, so the id fits
@@ -734,15 +734,15 @@ def scorecard(verdicts, titles=None, width=7.5):
             text = f"{short} {_claimed_text(s.claimed)}"
             fits = s.hi - s.lo >= units_per_char * (len(text) + 1)
             ax.text(0.5 * (s.lo + s.hi), y + 0.4, text if fits else short, ha="center",
-                    va="center", fontsize=6.5, clip_on=True,
+                    va="center", fontsize=9, clip_on=True,
                     color=_VERDICT_INK[s.verdict] if fits or s.hi - s.lo >= units_per_char
                     * (len(short) + 0.5) else "black")
         ax.set_ylim(0, 1.0 + n_lanes)
         ax.set_yticks([0.5] + [1.5 + k for k in range(n_lanes)],
-                      ["model"] + ["paper"] * n_lanes, fontsize=7)
+                      ["model"] + ["paper"] * n_lanes, fontsize=9)
         ax.tick_params(axis="y", length=0)
         ax.grid(False)
-        ax.set_title(titles.get(case, case), loc="left", fontsize=8.5)
+        ax.set_title(titles.get(case, case), loc="left", fontsize=9.5)
     axes[-1].set_xlim(w_lo, w_hi)
     axes[-1].set_xlabel(OMEGA_LABEL)
     # the tally in the legend's order (claims.tally's count; plotting does not import the
@@ -751,15 +751,15 @@ def scorecard(verdicts, titles=None, width=7.5):
     fig.legend(handles=[mpl.patches.Patch(facecolor=VERDICT_COLORS[k], edgecolor="#333333",
                                           label=f"{VERDICT_MARKS[k]} {k} ({n})")
                         for k, n in count.items()],
-               loc="outside upper center", ncol=4, frameon=False, fontsize=7.5,
+               loc="outside upper center", ncol=4, frameon=False, fontsize=9,
                title=f"{len(verdicts)} claims of the paper: boxes = the paper's intervals, "
-                     "coloured by the verdict of the model", title_fontsize=8.5)
+                     "coloured by the verdict of the model", title_fontsize=9.5)
     loose = [v for v in verdicts if not v.spans]
     regimes = [mpl.patches.Patch(color=COLORS[k], label=k) for k in COLORS if k in seen]
     fig.legend(handles=regimes, loc="outside lower center", ncol=len(regimes),
-               frameon=False, fontsize=7.5,
+               frameon=False, fontsize=9,
                title="model: the regime at each grid frequency" + (
                    "; not on a diagram: " + ", ".join(
                        f"{VERDICT_MARKS[v.verdict]}{v.id}" for v in loose) if loose else ""),
-               title_fontsize=7.5)
+               title_fontsize=9)
     return fig

@@ -24,7 +24,7 @@ def histogram(panels):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(1, len(panels), figsize=(10, 3.4), constrained_layout=True)
+    fig, axes = plt.subplots(1, len(panels), figsize=(7.5, 3.4), constrained_layout=True)
     for ax, (held, n, what) in zip(axes, panels):
         ok = held >= 0
         bins = np.arange(n + 2) - 0.5
@@ -34,7 +34,7 @@ def histogram(panels):
         ax.set_ylabel("readings")
         ax.set_title(f"{what}, {int(ok.sum())} readings", fontsize=10)
         ax.set_xlim(-0.5, n + 0.5)
-        ax.legend(fontsize=8)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), frameon=False)
     return fig
 
 
@@ -61,10 +61,10 @@ def parameters(held, n, space, values):
     """
     ok = held >= 0
     count = len(space)
-    cols = 5
+    cols = 3
     rows = -(-count // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(13, 2.6 * rows), constrained_layout=True,
-                             sharey=True)
+    fig, axes = plt.subplots(rows, cols, figsize=(7.5, 2.4 * rows), constrained_layout=True,
+                             sharey=True, squeeze=False)
     rng = np.random.default_rng(0)          # jitter of the integer scores, for the eye only
     for ax, d in zip(axes.flat, space):
         v = values(d.name)[ok]
@@ -83,10 +83,11 @@ def parameters(held, n, space, values):
                 if hk.size:
                     ax.errorbar(k, hk.mean(), yerr=hk.std(), fmt="o", color="#4c72b0",
                                 capsize=4)
-                    ax.text(k, hk.max() + 0.3, f"n={hk.size}", ha="center", fontsize=7)
+                    ax.text(k, hk.max() + 0.3, f"n={hk.size}", ha="center", fontsize=9)
             ax.set_xticks(range(len(d.levels)), d.levels)
             ax.set_xlim(-0.6, len(d.levels) - 0.4)
-        ax.set_title(d.name, fontsize=9)
+        ax.set_title(d.name, fontsize=9.5)
+        ax.set_xlabel(d.name)
     for ax in axes.flat[count:]:
         ax.axis("off")
     for ax in axes[:, 0]:
@@ -109,7 +110,7 @@ def claim_shares(settled):
     matplotlib.figure.Figure
     """
     st = settled
-    fig, ax = plt.subplots(figsize=(9, 4.2), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(7.5, 4.2), constrained_layout=True)
     y = np.arange(len(st))[::-1]
     r = np.array([s.reproduced / s.judged for s in st])
     q = np.array([s.qualitative / s.judged for s in st])
@@ -117,11 +118,12 @@ def claim_shares(settled):
     ax.barh(y, q, left=r, color="#dd8452", label="reproduced qualitatively")
     for yi, s in zip(y, st):
         ax.text(1.01, yi, f"{s.reproduced + s.qualitative}/{s.judged}", va="center",
-                fontsize=8)
+                fontsize=9)
     ax.set_yticks(y, [s.id for s in st])
+    ax.set_ylabel("claim")
     ax.set_xlim(0, 1.12)
-    ax.set_xlabel("share of the readings searched")
-    ax.legend(loc="lower right", fontsize=8)
+    ax.set_xlabel("share of the readings searched (fraction)")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, frameon=False)
     return fig
 
 
@@ -142,9 +144,10 @@ def diagrams(panels, threshold):
     matplotlib.figure.Figure
     """
     ncol = len(panels)
-    fig, axes = plt.subplots(2, ncol, figsize=(5 * ncol, 5.5), sharex="col",
+    fig, axes = plt.subplots(2, ncol, figsize=(7.5, 5.5), sharex="col", sharey="row",
                              constrained_layout=True, squeeze=False)
     for k, (title, bif, curve, ref) in enumerate(panels):
         plotting.bifurcation(axes[0, k], bif, ref, size=0.3, title=title)
-        plotting.lyapunov(axes[1, k], curve, ref, threshold=threshold)
+        plotting.lyapunov(axes[1, k], curve, ref, threshold=threshold, top_axis=False)
+        axes[0, k].set_xlabel("")
     return fig

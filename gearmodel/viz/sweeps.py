@@ -80,6 +80,7 @@ def map_figure(m, p, axis, title):
     fig, (a, b) = plt.subplots(2, 1, figsize=(7.5, 7.4))
     plotting.regime_map(a, m, p.omega_ref, axis, title=f"(a) regime; {title}")
     mesh = plotting.exponent_map(b, m, p.omega_ref, axis,
-                                 title="(b) maximal Lyapunov exponent (black: diverged)")
+                                 title="(b) maximal Lyapunov exponent (black: diverged)",
+                                 top_axis=False)
     fig.colorbar(mesh, ax=b, label=r"$\lambda_{max}$")
     return fig
