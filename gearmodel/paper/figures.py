@@ -221,7 +221,7 @@ def make(number, quick=False):
 
 
 def scorecard(verdicts):
-    """Returns the scorecard figure of ``verdicts`` (:func:`gearmodel.viz.plotting.scorecard`)
+    """Returns the scorecard figure of ``verdicts`` (:func:`gearmodel.viz.scorecard.scorecard`)
     with each row titled by its paper figure and case.
 
     Parameters
@@ -240,4 +240,5 @@ def scorecard(verdicts):
         n = number.get(case)
         titles[case] = text if n is None else f"Figure {n}: " + text.replace(
             f" (fig. {n})", "").replace(f", fig. {n})", ")")
-    return plotting.scorecard(verdicts, titles)
+    from ..viz import scorecard as drawing
+    return drawing.scorecard(verdicts, titles)

@@ -12,7 +12,7 @@ import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 from gearmodel.paper import claims  # noqa: E402
-from gearmodel.viz import plotting  # noqa: E402
+from gearmodel.viz import plotting, scorecard  # noqa: E402
 from gearmodel.dynamics import Regime  # noqa: E402
 
 P1, CH = Regime("period-1", 1, 1), Regime("chaotic", 0, 64)
@@ -38,7 +38,7 @@ def _verdicts():
 
 def test_scorecard_draws_one_row_per_diagram_and_one_box_per_interval():
     verdicts = _verdicts()
-    fig = plotting.scorecard(verdicts, {"a": "Figure 6: a"})
+    fig = scorecard.scorecard(verdicts, {"a": "Figure 6: a"})
     try:
         assert len(fig.axes) == 2                                  # diagrams a, b
         row_a, row_b = fig.axes
@@ -49,7 +49,7 @@ def test_scorecard_draws_one_row_per_diagram_and_one_box_per_interval():
             assert len(ax.patches) == len(verdict_of_box)
             for patch, v in zip(ax.patches, verdict_of_box):
                 assert mcolors.same_color(patch.get_facecolor(),
-                                          plotting.VERDICT_COLORS[v])
+                                          scorecard.VERDICT_COLORS[v])
         # the boxes sit on the paper's intervals
         assert [(p.get_x(), p.get_x() + p.get_width()) for p in row_a.patches] == \
             [(100, 200), (200, 250), (150, 300)]
@@ -68,7 +68,7 @@ def test_scorecard_draws_one_row_per_diagram_and_one_box_per_interval():
 
 def test_scorecard_rejects_verdicts_without_intervals():
     with pytest.raises(ValueError, match="verdicts"):
-        plotting.scorecard([claims.Verdict("R1", "3.4", "x", claims.U, "e")])
+        scorecard.scorecard([claims.Verdict("R1", "3.4", "x", claims.U, "e")])
 
 
 def test_interval_rule_reports_its_span_with_its_verdict():
