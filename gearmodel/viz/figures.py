@@ -52,7 +52,7 @@ def friction_figure(curves, omega_ref, title=None, ncol=1):
         else:
             ax.plot(t / T, mu, label=plotting.tex(label), **style)
     ax.set_xlabel("time / mesh period (dimensionless)")
-    ax.set_ylabel(r"friction coefficient $\mu(t)$ (dimensionless)")
+    ax.set_ylabel(r"$\mu(t)$ (dimensionless)")
     if title:
         ax.set_title(plotting.tex(title))
     if any(label is not None for _, label, _ in curves):

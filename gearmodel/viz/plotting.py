@@ -237,8 +237,10 @@ def regime_strip(ax, omega, regimes, omega_ref):
     _xlim(ax, w)
     handles = [mpl.patches.Patch(color=c, label=k) for k, c in COLORS.items()
                if any(r.label == k for r in regimes)]
+    # below the tick labels and the axis label (about 34 pt), whatever the strip's height
+    below = mpl.transforms.ScaledTranslation(0, -34 / 72, ax.figure.dpi_scale_trans)
     ax.legend(handles=handles, ncol=len(handles), loc="upper center",
-              bbox_to_anchor=(0.5, -0.35), frameon=False)
+              bbox_to_anchor=(0.5, 0.0), bbox_transform=ax.transAxes + below, frameon=False)
 
 
 #: a Poincare panel spans at least this fraction of the phase trajectory's range in each
