@@ -150,6 +150,9 @@ def sampling_figure(exact, near):
     fig, (a, b) = plt.subplots(1, 2, figsize=(7.5, 3.2), sharex=True, sharey=True)
     a.plot(exact[:, 8], exact[:, 9], "o", ms=4)
     a.set_title(f"exact sampling: {api.regime(exact)}")
+    spread = np.ptp(exact[:, 8:10], axis=0)
+    a.text(0.03, 0.03, f"all {len(exact)} points within\n{spread[0]:.1e} \u00d7 {spread[1]:.1e}",
+           transform=a.transAxes, fontsize=9, va="bottom", color="#444444")
     b.plot(near[:, 8], near[:, 9], ".", ms=3, color="tab:red")
     b.set_title(f"nearest step of h = 0.05: {api.regime(near).n_distinct} distinct points")
     for ax in (a, b):
