@@ -85,7 +85,7 @@ glue.figure("fig-numerics-nearest", draw.stacked_bifurcations(
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(f"w = {w_demo:g}: exact {gm.regime(exact)}; nearest-step "
-      f"{gm.regime(near).n_distinct} distinct points")
+      f"{gm.api.distinct_points(near)} distinct points")
 print(summaries.period1_text((("exact", de), ("nearest", dn))))
 
 # %% [markdown]
@@ -140,7 +140,7 @@ rows = summaries.divergence_rows(study.diagrams(
      "literal_signs"), (S,) * 5 + (SS,) * 3, omega_ref=ref))
 glue.table("tab-numerics-divergence", plotting.table(rows, numerics.DIVERGENCE_HEADER).data)
 glue.text("numerics-opening", numerics.opening(
-    gm.regime(exact), gm.regime(near).n_distinct, numerics.period1_shares((de, dn, dt)),
+    gm.regime(exact), gm.api.distinct_points(near), numerics.period1_shares((de, dn, dt)),
     short_transient, rows))
 
 # %% tags=["nbval-check", "hide-input"]

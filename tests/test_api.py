@@ -257,3 +257,17 @@ def test_every_sweep_defaults_to_the_fast_engine_and_its_blocks_change_nothing(m
     c2 = gm.lyapunov_curve(P, oms, 20, 40)
     assert np.array_equal(b.points, b2.points, equal_nan=True) and b.status == b2.status
     assert np.array_equal(c.lam, c2.lam, equal_nan=True) and c.status == c2.status
+
+
+def test_distinct_points_counts_a_cloud_the_classification_merges():
+    pts = np.zeros((100, 10))
+    pts[:, 8] = 1.0 + 2e-6 * np.arange(100)      # a line of 100 points 2e-6 apart in x9
+    pts[:, 9] = 4e-3
+    assert gm.api.distinct_points(pts) == 100
+    assert gm.regime(pts).n_distinct < 100      # CLASSIFY's tolerance merges them
+    assert gm.api.distinct_points(np.repeat(pts[:1], 5, axis=0)) == 1
+    assert gm.api.distinct_points(pts, tol=1.0) == 1
+    with pytest.raises(ValueError, match="tol must be >= 0"):
+        gm.api.distinct_points(pts, tol=-1.0)
+    with pytest.raises(ValueError, match=r"shape \(n, 10\)"):
+        gm.api.distinct_points(pts[:, :9])

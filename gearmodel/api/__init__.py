@@ -29,7 +29,8 @@ By topic (each name is importable from here):
 from .arguments import (ENGINES, engine_used, frequency_grid, gear_params, initial_state,
                         mesh_frequency, mesh_steps, step, steps, sweep_engine, sweep_lanes,
                         uses_tabulated_lanes)
-from .diagrams import CHAOS_THRESHOLD, CLASSIFY, X10, Bifurcation, bifurcation, regime
+from .diagrams import (CHAOS_THRESHOLD, CLASSIFY, DISTINCT_TOL, X10, Bifurcation, bifurcation,
+                       distinct_points, regime)
 from .lyapunov import (LyapunovCurve, bifurcation_and_lyapunov, contact_growth_rate,
                        lyapunov_curve, lyapunov_spectrum, max_lyapunov)
 from .sweeps import (BLOCK_STEPS, ENSEMBLE_BLOCK_FACTOR, STOP, bar_disabled, progress_bars,
@@ -45,9 +46,9 @@ _steps = steps
 _lanes = sweep_lanes
 _blocks = row_blocks
 
-__all__ = ["BLOCK_STEPS", "Bifurcation", "CHAOS_THRESHOLD", "CLASSIFY", "ENGINES", "ENSEMBLE_BLOCK_FACTOR",
+__all__ = ["BLOCK_STEPS", "Bifurcation", "CHAOS_THRESHOLD", "CLASSIFY", "DISTINCT_TOL", "ENGINES", "ENSEMBLE_BLOCK_FACTOR",
            "LyapunovCurve", "STOP", "X10", "bar_disabled", "bifurcation",
-           "bifurcation_and_lyapunov", "contact_growth_rate", "engine_used", "frequency_grid",
+           "bifurcation_and_lyapunov", "contact_growth_rate", "distinct_points", "engine_used", "frequency_grid",
            "friction_trace", "gear_params", "initial_state", "lyapunov_curve", "lyapunov_spectrum",
            "max_lyapunov", "mesh_frequency", "mesh_steps", "poincare", "portrait", "progress_bars",
            "regime", "row_blocks", "simulate", "step", "steps", "stiffness_trace", "sweep_engine",

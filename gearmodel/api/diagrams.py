@@ -28,6 +28,10 @@ CLASSIFY = dict(components=(8, 9), rtol=1e-3, atol=1e-4, max_period=32)
 #: estimates of a zero exponent over a thousand mesh periods scatter by a few 1e-4, well
 #: below it; the weakest chaos of the baseline lies above it.
 CHAOS_THRESHOLD = 2e-3
+#: section points closer than this (max-norm on (x9, x10), backlash units) are one point
+#: when a cloud's points are counted: far below the classification's tolerance
+#: (:data:`CLASSIFY`), which merges a cloud narrower than it into a few "points"
+DISTINCT_TOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -92,6 +96,31 @@ class Bifurcation:
         return [regime(self.points[j], self.status[j],
                        None if lyapunov is None else lyapunov[j], **kw)
                 for j in range(self.omega.size)]
+
+
+def distinct_points(points, tol=DISTINCT_TOL):
+    """Returns the number of distinct section points of ``points`` on (x9, x10), by the
+    greedy max-norm clustering of :func:`gearmodel.dynamics.count_distinct`.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 10)
+        Section points (e.g. :func:`poincare`).
+    tol : float, optional
+        Points closer than this are one (default :data:`DISTINCT_TOL`), >= 0.
+
+    Returns
+    -------
+    int
+        Between 0 and n.
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] != 10:
+        raise ValueError(f"points must have shape (n, 10), got {pts.shape}")
+    tol = v.finite_real("tol", tol)
+    if tol < 0:
+        raise ValueError(f"tol must be >= 0, got {tol!r}")
+    return dyn.count_distinct(pts[:, list(CLASSIFY["components"])], tol)
 
 
 def regime(points, status="ok", lyapunov=None, **kw):

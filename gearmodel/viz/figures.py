@@ -142,8 +142,8 @@ def sampling_figure(exact, near):
     -------
     matplotlib.figure.Figure
         Two axes on one scale (shared x and y), titled by the regime of ``exact`` and
-        the number of distinct points of ``near`` (at the tolerance of
-        :data:`gearmodel.api.CLASSIFY`).
+        the number of distinct points of ``near``
+        (:func:`gearmodel.api.distinct_points`).
     """
     # one scale for both: the exact samples' spread (~1e-8) is then seen beside the
     # nearest-step cloud's instead of being zoomed into its own cloud
@@ -154,7 +154,7 @@ def sampling_figure(exact, near):
     a.text(0.03, 0.03, f"all {len(exact)} points within\n{spread[0]:.1e} \u00d7 {spread[1]:.1e}",
            transform=a.transAxes, fontsize=9, va="bottom", color="#444444")
     b.plot(near[:, 8], near[:, 9], ".", ms=3, color="tab:red")
-    b.set_title(f"nearest step of h = 0.05: {api.regime(near).n_distinct} distinct points")
+    b.set_title(f"nearest step of $h$ = 0.05: {api.distinct_points(near)} distinct points")
     for ax in (a, b):
         ax.set_xlabel(plotting.axis_label(8))
         ax.set_ylabel(plotting.axis_label(9))
