@@ -12,7 +12,7 @@
 
 # %% [markdown]
 # (ch-baseline)=
-# # Baseline: the system without perturbation (section 3.1, the paper's figures 6–12)
+# # Baseline: the system without perturbation (the paper's section 3.1, figures 6–12)
 #
 # {glue:md}`baseline-opening:myst`
 #

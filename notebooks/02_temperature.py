@@ -12,7 +12,7 @@
 
 # %% [markdown]
 # (ch-temperature)=
-# # The temperature term $k_w$ (section 3.2, the paper's figures 13–20)
+# # The temperature term $k_w$ (the paper's section 3.2, figures 13–20)
 #
 # {glue:md}`temperature-opening:myst`
 #

@@ -12,7 +12,7 @@
 
 # %% [markdown]
 # (ch-coulomb)=
-# # Coulomb tooth friction (section 3.3, the paper's figures 21–30)
+# # Coulomb tooth friction (the paper's section 3.3, figures 21–30)
 #
 # {glue:md}`coulomb-opening:myst`
 #
@@ -208,7 +208,7 @@ glue.table("tab-coulomb-claims", claims.markdown(summaries.claims_of(
     claims.evaluate(quick, ("3.3",), run.values), "C")).data)
 
 # %% [markdown]
-# :::{table} The paper's claims on Coulomb friction (section 3.3) against the model
+# :::{table} The paper's claims on Coulomb friction (the paper's section 3.3) against the model
 # :name: tab-coulomb-claims
 #
 # ```{glue:md} tab-coulomb-claims

@@ -12,7 +12,7 @@
 
 # %% [markdown]
 # (ch-smoothed)=
-# # Smoothed Coulomb tooth friction (section 3.3, the paper's figures 31–39)
+# # Smoothed Coulomb tooth friction (the paper's section 3.3, figures 31–39)
 #
 # {glue:md}`smoothed-opening:myst`
 #
@@ -192,7 +192,7 @@ glue.table("tab-smoothed-claims", claims.markdown(summaries.claims_of(
     claims.evaluate(quick, ("3.3",), run.values), "S")).data)
 
 # %% [markdown]
-# :::{table} The paper's claims on smoothed Coulomb friction (section 3.3) against the model
+# :::{table} The paper's claims on smoothed Coulomb friction (the paper's section 3.3) against the model
 # :name: tab-smoothed-claims
 #
 # ```{glue:md} tab-smoothed-claims

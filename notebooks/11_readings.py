@@ -71,7 +71,7 @@ print(f"the default reading's fitted omega_ref at the search's "
 # * **the friction passage time**: the passage-time claims (C1, C4, S3) are judged at the
 #   paper's own $t$ values, the others with friction synchronous with the mesh, as in
 #   the scorecard;
-# * **the noise**: section 3.4's claims (R1–R3, the effect of noise on a period-1 orbit)
+# * **the noise**: the paper's section 3.4 claims (R1–R3, the effect of noise on a period-1 orbit)
 #   are not searched; they hold under the default reading already (see the
 #   {ref}`scorecard <ch-scorecard>`).
 #
@@ -109,7 +109,7 @@ glue.figure("fig-readings-histogram", fig, readings.figures.histogram_caption(re
 #
 # ## Which unknowns matter
 #
-# {numref}`fig-readings-parameters` plots the number of section 3.1's claims that hold
+# {numref}`fig-readings-parameters` plots the number of the paper's section 3.1 claims that hold
 # against each unknown. An unknown that matters shows a trend or a gap between levels.
 
 # %% tags=["remove-output"]
@@ -158,7 +158,7 @@ glue.table("tab-readings-verdicts", plotting.table(
 #
 # ## The best readings, recomputed
 #
-# The best reading over every searched claim, and the best on section 3.1 (the
+# The best reading over every searched claim, and the best on the paper's section 3.1 (the
 # bifurcation sequence of the paper's figure 6), recomputed now from their values in the
 # file. Their version of the paper's figure 6 is drawn next to the default's
 # ({numref}`fig-readings-best`), and their verdicts side by side

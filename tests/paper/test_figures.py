@@ -232,7 +232,7 @@ def test_sampling_figure_titles_say_the_regime_and_the_points():
     near = exact + np.arange(20.0)[:, None] * 0.1
     a, b = draw.sampling_figure(exact, near).axes[:2]
     assert a.get_title() == "exact sampling: period-1"
-    assert b.get_title() == "nearest step of h = 0.05: 20 distinct points"
+    assert b.get_title() == "nearest step of $h$ = 0.05: 20 distinct points"
 
 
 def test_convergence_figure_takes_rows_with_their_orders():
