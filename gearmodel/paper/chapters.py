@@ -22,6 +22,8 @@ import time
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
+import yaml
+
 #: the environment variable that names the repository when it is not passed
 ROOT_VARIABLE = "GEARMODEL_ROOT"
 
@@ -125,7 +127,6 @@ def toc_files(path):
     list of str
         The entries as written (file names without their suffix), depth first.
     """
-    import yaml
     out = []
 
     def walk(node):
@@ -155,7 +156,6 @@ def toc_root(path):
     str or None
         The entry as written (a file name without its suffix); None if there is none.
     """
-    import yaml
     root = (yaml.safe_load(Path(path).read_text()) or {}).get("root")
     return None if root is None else str(root)
 
@@ -686,6 +686,34 @@ def jupyter_book():
     return str(exe) if exe.exists() else (shutil.which("jupyter-book") or str(exe))
 
 
+#: warnings of a page built alone: its references to the book's other pages (chapters,
+#: figures, tables, the bibliography) have nothing to resolve to, and render as text
+PAGE_ALONE_WARNINGS = ("ref.ref", "ref.doc", "ref.numref", "ref.eq", "ref.any", "bibtex")
+
+
+def page_config(root):
+    """Returns the book's configuration (``_config.yml``) for one page built on its own:
+    the bibliography read from the repository, the warnings of references to the other
+    pages (:data:`PAGE_ALONE_WARNINGS`) suppressed.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The repository (:func:`repository`).
+
+    Returns
+    -------
+    dict
+    """
+    config = yaml.safe_load((root / "_config.yml").read_text())
+    if "bibtex_bibfiles" in config:
+        config["bibtex_bibfiles"] = [str(root / Path(f).name) for f in config["bibtex_bibfiles"]]
+    sphinx = config.setdefault("sphinx", {}).setdefault("config", {})
+    sphinx["suppress_warnings"] = list(sphinx.get("suppress_warnings", [])) + [
+        w for w in PAGE_ALONE_WARNINGS if w not in sphinx.get("suppress_warnings", [])]
+    return config
+
+
 def render_html(notebook, out_dir):
     """Returns the path of the HTML page of one executed chapter, built by jupyter-book
     with the book's ``_config.yml`` (its theme, its title, the bundled offline MathJax
@@ -712,7 +740,9 @@ def render_html(notebook, out_dir):
     shutil.copytree(root / "book" / "_assets", src / "_assets")
     toc = src / "_toc.yml"
     toc.write_text(f"format: jb-book\nroot: {notebook.stem}\n")
-    cmd = [jupyter_book(), "build", str(src), "--config", str(root / "_config.yml"),
+    config = src / "_config.yml"
+    config.write_text(yaml.safe_dump(page_config(root), sort_keys=False))
+    cmd = [jupyter_book(), "build", str(src), "--config", str(config),
            "--toc", str(toc), "--path-output", str(out_dir), "-W", "-n", "--keep-going"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0:

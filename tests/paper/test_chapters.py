@@ -329,3 +329,17 @@ def test_build_schedule_names_chapters_of_the_book():
         == ["11_readings", "00_model", "08_scorecard", "intro"]
     assert {"08_scorecard", "11_readings"} <= set(chapters.BUILD_AFTER["intro"])
     assert chapters.build_order(chapters.names())[-1] == chapters.root()
+
+
+def test_a_page_built_alone_reads_the_bibliography_and_quiets_references_elsewhere(tmp_path):
+    (tmp_path / "_config.yml").write_text(
+        'bibtex_bibfiles: ["../references.bib"]\n'
+        'sphinx:\n  config:\n    suppress_warnings: ["mystnb.unknown_mime_type"]\n')
+    c = chapters.page_config(tmp_path)
+    assert c["bibtex_bibfiles"] == [str(tmp_path / "references.bib")]
+    warnings = c["sphinx"]["config"]["suppress_warnings"]
+    assert warnings[0] == "mystnb.unknown_mime_type"
+    assert set(chapters.PAGE_ALONE_WARNINGS) <= set(warnings)
+    (tmp_path / "_config.yml").write_text("title: x\n")        # no bibliography, no sphinx
+    assert chapters.page_config(tmp_path)["sphinx"]["config"]["suppress_warnings"] == \
+        list(chapters.PAGE_ALONE_WARNINGS)
