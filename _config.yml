@@ -5,6 +5,11 @@ logo: ""
 only_build_toc_files: true
 exclude_patterns: [_build, .venv, notebooks, "**.ipynb_checkpoints", "*.src.ipynb", .cache]
 
+# the works cited with {cite}: the path is relative to the folder jupyter-book builds, book/
+# (tools/build_book.py: jupyter-book build book --config _config.yml), so it names the
+# repository's references.bib
+bibtex_bibfiles: ["../references.bib"]
+
 execute:
   execute_notebooks: "off"
 
@@ -25,7 +30,9 @@ sphinx:
     # been declared"; tests/browser allow no console error
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book,
                  sphinx_comments, sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design,
-                 sphinx_book_theme]
+                 sphinx_book_theme, sphinxcontrib.bibtex]
+    # citations read as "Kahraman and Singh [1990]"; the list on book/references.md
+    bibtex_reference_style: author_year
     # long code and output lines wrap instead of running off the page (book/_assets)
     html_css_files: ["wrap.css"]
     html_show_copyright: false

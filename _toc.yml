@@ -25,3 +25,8 @@ parts:
       - file: 09_maps
       - file: 10_scenario
       - file: 11_readings
+  - caption: Appendix
+    numbered: true
+    chapters:
+      - file: 12_computing
+      - file: references
