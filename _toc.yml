@@ -29,4 +29,6 @@ parts:
     numbered: true
     chapters:
       - file: 12_computing
-      - file: references
+      # the list of cited works (book/references.md), a page and not a chapter notebook:
+      # a glob entry, since the file entries are the chapters (gearmodel.paper.chapters)
+      - glob: references
