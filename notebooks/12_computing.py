@@ -94,13 +94,17 @@ search = readings.load(readings.COMMITTED)
 #   entry with a JSON header (`gearmodel.services.store`), keyed by a hash of its
 #   parameters, its settings and the code version (a hash of the computational sources:
 #   `gearmodel/api`, `model/`, `dynamics/`, `services/maps.py`), written atomically and
-#   checksummed; a bad or stale entry is recomputed with a warning. `GEARMODEL_CACHE` sets
-#   the folder. A change to the computational code gives a new code version, so its
-#   results are computed anew.
+#   checksummed (the module's docstring says why not NetCDF); a bad or stale entry is
+#   recomputed with a warning. `GEARMODEL_CACHE` sets the folder (default
+#   `~/.cache/gearmodel`; `.cache/gearmodel` under `make`). A change to the computational
+#   code gives a new code version, so its results are computed anew.
 # * **Compiled code.** The kernels are compiled once per right-hand side into numba's
-#   disk cache (`NUMBA_CACHE_DIR`), so a new process, notebook or dask worker loads them
-#   at once; `make unit` compiles them once before the test workers start
-#   (`tools/warm_kernels.py`).
+#   disk cache (`NUMBA_CACHE_DIR`; templates calling a global `rhs`, since numba cannot
+#   cache a kernel that takes the function as an argument), so a new process, notebook or
+#   dask worker loads them at once; a right-hand side defined in a notebook cell (no
+#   source file) still works, compiled in every process. `make unit` compiles the
+#   package's kernels once before the test workers start (`tools/warm_kernels.py`), so
+#   that the workers do not each compile them.
 # * **The book.** Each executed chapter in `book/` carries a key of its source, its
 #   parameters, the package's sources, the committed data and the pinned requirements
 #   (`gearmodel.paper.chapters.build_key`): `make book` executes only the chapters whose
