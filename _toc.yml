@@ -29,6 +29,9 @@ parts:
     numbered: true
     chapters:
       - file: 12_computing
-      # the list of cited works (book/references.md), a page and not a chapter notebook:
-      # a glob entry, since the file entries are the chapters (gearmodel.paper.chapters)
+  # the list of the cited works (book/references.md), unnumbered, after the appendix; a
+  # glob entry and not a file entry: the file entries are the chapters' notebooks
+  # (gearmodel.paper.chapters.names)
+  - numbered: false
+    chapters:
       - glob: references

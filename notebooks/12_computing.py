@@ -58,9 +58,10 @@ search = readings.load(readings.COMMITTED)
 # C, Python and numba agree at random points for every friction law and reading; the C
 # and numba loops reach the same final state after $10^5$ steps to rounding (about
 # $10^{-14}$ relative; the Python right-hand side to about $10^{-13}$, having no fused
-# multiply-add). The C builds of the tabulated ensemble equal the numba ensemble bitwise,
-# and the numba ensemble equals the direct path to about $10^{-12}$ (the tables' exact
-# phase $\pi q/N$). bench/README.md says what every row of the benchmark measures.
+# multiply-add). The C builds of the tabulated ensemble are checked against the numba
+# ensemble (bitwise equality expected), and the numba ensemble agrees with the direct path
+# to about $10^{-12}$ (the tables' exact phase $\pi q/N$, no fused multiply-add).
+# bench/README.md says what every row of the benchmark measures.
 
 # %% [markdown]
 # (sec-computing-determinism)=
