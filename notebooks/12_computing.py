@@ -44,13 +44,23 @@ search = readings.load(readings.COMMITTED)
 # tabulated once per number of steps per period $N$, its block kernels vectorised
 # (512-bit registers where the processor has them; `gearmodel.dynamics.simd` declares
 # their arrays free of aliasing and aligns their buffers). Models the tables cannot run
-# (perturbed models, nearest-step sampling, exponents renormalised over more than one
-# period) run on lanes too, with the forcing evaluated per lane and stage
-# (`gearmodel.model.perturbed_lanes`, a vectorised sine and cosine in
-# `gearmodel.dynamics.vmath`). Every sweep defaults to `engine="auto"`, the ensemble;
-# `engine="direct"` gives the reference.
+# (the perturbed ones, with the direct path's noise; the nearest-step sampling of
+# {doc}`06_numerics` and of some readings of {doc}`11_readings`; exponents renormalised
+# over more than one period) run on lanes too, with the forcing evaluated per lane and
+# stage (`gearmodel.model.perturbed_lanes`, a vectorised sine and cosine in
+# `gearmodel.dynamics.vmath`). Every diagram of the book is computed on the lanes: every
+# sweep defaults to `engine="auto"`, the ensemble; `engine="direct"`, which evaluates the
+# forcing at every RK4 stage one frequency at a time, gives the reference. The rotation
+# numbers of {doc}`10_scenario` (`gm.rotation_numbers`) run all the frequencies together
+# on the ensemble lanes. The monodromy matrices that the shooting and the continuation of
+# that chapter use come from the `switch=(C, d)` integrator, which splits each RK4 step
+# where the mesh or a bearing enters or leaves its dead zone (the ten switching functions
+# $x_i = \pm 1$, located inside the step by the Illinois method).
 #
-# The kernels are checked against independent transcriptions (`bench/`, `make bench`):
+# The model's right-hand side is checked, for every reading, against an independent
+# plain-numpy transcription of the model page's equations, written from the paper and the
+# model notes rather than from the package (`tests/model/reference_model.py`). The
+# kernels are checked against independent transcriptions too (`bench/`, `make bench`):
 # `bench/gear_rk4.c` transcribes the right-hand side and the RK4 loop in C,
 # `bench/gear_ensemble.c` the ensemble (same block plan, tables and expressions),
 # `bench/gear_py.py` the right-hand side in plain Python for scipy. The C program's
@@ -82,9 +92,12 @@ search = readings.load(readings.COMMITTED)
 # * **Lanes and direct path.** The ensemble and the perturbed lanes equal the direct path
 #   to rounding (`tests/model/test_ensemble.py`, `tests/model/test_perturbed_lanes.py`;
 #   the {ref}`verification chapter <ch-verification>` compares the two engines on a
-#   diagram); a diagram with its exponent curve (`gm.bifurcation_and_lyapunov`) returns
+#   diagram). Both engines draw the same noise; the lanes evaluate the sines and cosines
+#   with their own vectorised routine (within 2 ulp of the C library's), so the two runs
+#   differ by rounding from the first step. A diagram with its exponent curve (`gm.bifurcation_and_lyapunov`) returns
 #   bitwise what `gm.bifurcation` and `gm.lyapunov_curve` return, from one run of the
-#   lanes. Both engines run their frequencies block after block, so a progress bar moves
+#   lanes: the exponent's fiducial trajectory is the diagram's, so only Benettin's
+#   companion is extra (`tests/model/test_ensemble.py`). Both engines run their frequencies block after block, so a progress bar moves
 #   and Ctrl-C stops within about a second; the split changes no bit.
 
 # %% [markdown]
@@ -109,7 +122,9 @@ search = readings.load(readings.COMMITTED)
 # * **The book.** Each executed chapter in `book/` carries a key of its source, its
 #   parameters, the package's sources, the committed data and the pinned requirements
 #   (`gearmodel.paper.chapters.build_key`): `make book` executes only the chapters whose
-#   key changed, so a rebuild with nothing changed only renders the HTML.
+#   key changed, so a rebuild with nothing changed only renders the HTML. Within a
+#   chapter, every sweep is computed once per code version and then read from the results
+#   cache: the best readings that {doc}`11_readings` recomputes as it is built, for one.
 
 # %% [markdown]
 # (sec-computing-dask)=
@@ -122,23 +137,30 @@ search = readings.load(readings.COMMITTED)
 # stopped and the result is bitwise the same as a computation in one process (the test
 # suite checks both, `tests/services/test_maps.py` on a real `LocalCluster` whose worker
 # it kills). The maps run on the ensemble engine, as the unperturbed diagrams of the
-# results chapters do. The same maps come from the command line:
+# results chapters do, several times faster than on the direct path (bench/RESULTS.md). The same maps come from the command line:
 # `python -m gearmodel map --axis k_w --values 0:0.4:21 --engine auto -o kw.npz`.
 #
-# The search over the paper's readings ({doc}`11_readings`, `make search` or
-# `gearmodel search --n 1024 --n-full 256`) runs its readings on the same dask path,
-# each reading cached as it finishes, so that Ctrl-C and the same command resume it.
+# The search over the paper's readings ({doc}`11_readings`; `make search`, that is
+# `gearmodel search --n 1024 --n-full 256`) draws the readings with a scrambled Sobol
+# sequence (`scipy.stats.qmc`, seeded), the discrete readings as dimensions of the same
+# sequence, and judges each by the scorecard's own judges (`gearmodel.paper.claims`, the
+# same functions, not a copy) on 300-frequency diagrams with exponents, on the reading's
+# own frequency axis (its first period-4 orbit fitted onto 163.3, the scorecard's rule).
+# The readings run on the ensemble engine through the same dask path, each cached as it
+# finishes, so that Ctrl-C and the same command resume the search.
 
 # %% [markdown]
 # (sec-computing-provenance)=
 # ## The provenance of the committed search
 #
 # The search is committed as package data (`gearmodel/paper/readings/data/search.npz`:
-# readings and verdicts only); its metadata records what produced it. The table is read
-# from that file as the book is built.
+# readings and verdicts only, with its seed and code version); `make search` recomputes
+# it, and {doc}`11_readings` recomputes its best readings as the book is built. The
+# file's metadata records what produced it; the table is read from it as this page is
+# built (the run times are those of a 2-core machine).
 
 # %%
-glue.table("tab-computing-provenance", computing.provenance_markdown(search.meta))
+glue.table("tab-computing-provenance", computing.provenance_markdown(search.meta, readings.SECTIONS))
 
 # %% [markdown]
 # :::{table} Provenance of the committed search over the paper's readings, from its metadata
@@ -167,5 +189,6 @@ glue.table("tab-computing-provenance", computing.provenance_markdown(search.meta
 # comparing the outputs of the cells marked for checking; and the browser tests
 # (`tests/browser`, headless Chromium, offline: every chapter loads without JavaScript
 # errors, the paper's figures are captioned and visible, MathJax renders from the book's
-# own copy, links, images and anchors resolve). New functions get a known-answer test on
-# a small synthetic input.
+# own copy, links, images and anchors resolve). The unit tests assert the properties the
+# {ref}`verification chapter <ch-verification>` shows, and every new function gets a
+# known-answer test on a small synthetic input.

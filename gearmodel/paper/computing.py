@@ -9,7 +9,7 @@ file says rather than a typed copy of it.
 PROVENANCE_HEADER = ("what", "value")
 
 
-def provenance_rows(meta):
+def provenance_rows(meta, sections=None):
     """Returns the rows of the search's provenance table, from its metadata.
 
     Parameters
@@ -21,6 +21,10 @@ def provenance_rows(meta):
         ``grid`` (a dict with ``n_omega``, ``w_min`` and ``w_max``), ``seconds`` (wall
         time of the run that wrote the file), ``readings_computed`` and
         ``readings_cached``.
+    sections : dict, optional
+        ``{section: claim ids}`` of the searched sections, the one every reading is judged
+        on first (:data:`gearmodel.paper.readings.SECTIONS`); default None: the claims
+        are not counted.
 
     Returns
     -------
@@ -29,15 +33,21 @@ def provenance_rows(meta):
         minutes, rounded to the minute.
     """
     grid = meta["grid"]
+    full = f"the default and the first {meta['n_full']}"
+    if sections:
+        first, *_ = sections
+        n_all = sum(len(ids) for ids in sections.values())
+        full += (f": all {n_all} claims of sections {', '.join(sections)} (the others: "
+                 f"section {first}'s {len(sections[first])})")
     computed, cached = int(meta["readings_computed"]), int(meta["readings_cached"])
     return [
         ("code version (hash of the computational sources)", f"`{meta['code']}`"),
         ("rules version (hash of the judges and their thresholds)", f"`{meta['rules']}`"),
         ("seed of the Sobol design", str(meta["seed"])),
         ("readings", f"{int(meta['n']) + 1} (the book's default and {meta['n']} drawn)"),
-        ("judged on every searched section", f"the default and the first {meta['n_full']}"),
-        ("frequencies per diagram", f"{grid['n_omega']} in w_h* [{grid['w_min']:g}, "
-                                    f"{grid['w_max']:g}]"),
+        ("judged on every searched section", full),
+        ("frequencies per diagram", f"{grid['n_omega']}, $\\omega_h^*$ in "
+                                    f"[{grid['w_min']:g}, {grid['w_max']:g}]"),
         ("wall time of the run that wrote the file", f"{meta['seconds'] / 60:.0f} min"),
         ("readings computed by that run", str(computed)),
         ("readings read from the results cache", str(cached)),
@@ -45,12 +55,14 @@ def provenance_rows(meta):
     ]
 
 
-def provenance_markdown(meta):
+def provenance_markdown(meta, sections=None):
     """Returns the provenance table of :func:`provenance_rows` as a Markdown pipe table.
 
     Parameters
     ----------
     meta : dict
+        As for :func:`provenance_rows`.
+    sections : dict, optional
         As for :func:`provenance_rows`.
 
     Returns
@@ -60,5 +72,5 @@ def provenance_markdown(meta):
     """
     lines = ["| " + " | ".join(PROVENANCE_HEADER) + " |",
              "|" + "---|" * len(PROVENANCE_HEADER)]
-    lines += [f"| {what} | {value} |" for what, value in provenance_rows(meta)]
+    lines += [f"| {what} | {value} |" for what, value in provenance_rows(meta, sections)]
     return "\n".join(lines)
