@@ -25,3 +25,13 @@ parts:
       - file: 09_maps
       - file: 10_scenario
       - file: 11_readings
+  - caption: Appendix
+    numbered: true
+    chapters:
+      - file: 12_computing
+  # the list of the cited works (book/references.md), unnumbered, after the appendix; a
+  # glob entry and not a file entry: the file entries are the chapters' notebooks
+  # (gearmodel.paper.chapters.names)
+  - numbered: false
+    chapters:
+      - glob: references
