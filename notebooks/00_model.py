@@ -26,7 +26,7 @@
 quick = False   # (no heavy computation on this page)
 
 # %% tags=["hide-input"]
-from gearmodel.paper import chapters, model_readings, summaries
+from gearmodel.paper import captions, chapters, model_readings, summaries
 from gearmodel.viz import glue, plotting, schematics
 
 run = chapters.check("00_model", globals())
@@ -36,12 +36,12 @@ plotting.use()
 # ## The paper's figures 4 and 5, redrawn
 
 # %% tags=["remove-output"]
-glue.figure("fig-model-gear-pair", schematics.figure4(), summaries.paper_caption(
+glue.figure("fig-model-gear-pair", schematics.figure4(), captions.paper_caption(
     4, "Dynamic model of the gear pair (redrawn): two gears on bearings with stiffness, "
     "damping and backlash in x and y, joined by the time-varying mesh stiffness $k_h(t)$, "
     "the mesh damping $c_h$ and the backlash $b$; excited by the transmission error $e(t)$, "
     "eccentric forces, tooth friction and the torques."))
-glue.figure("fig-model-spread-angles", schematics.figure5(), summaries.paper_caption(
+glue.figure("fig-model-spread-angles", schematics.figure5(), captions.paper_caption(
     5, "Spread angles of the driving gear (redrawn, values of section 2.3.1); the friction "
     "coefficient changes sign at the pitch point C."))
 

@@ -36,7 +36,7 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import gearmodel as gm
-from gearmodel.paper import chapters, claims, figures, model_readings, study, summaries
+from gearmodel.paper import captions, chapters, claims, figures, model_readings, study, summaries
 from gearmodel.viz import glue, plotting
 
 run = chapters.check("01_baseline", globals())
@@ -71,7 +71,7 @@ print(summaries.axis_text(ref, w4, p.omega_ref))
 # %% tags=["remove-output"]
 glue.figure("fig-paper-6", plotting.diagram_figure(d, ref, "bifurcation diagram of $x_{10}$",
                                                    study.CHAOS_THRESHOLD),
-            summaries.baseline_caption(k_w, run.paper_note("k_w"), p, S))
+            captions.baseline_caption(k_w, run.paper_note("k_w"), p, S))
 glue.table("tab-baseline-regimes", plotting.table(summaries.segment_rows(d)[:60],
                                                   ("from w", "to w", "regime")).data)
 glue.text("baseline-segments", summaries.segments_summary(d, 60))
@@ -110,7 +110,7 @@ print(summaries.regimes_text(d, (110, 170, 200, 232, 243, 265)))
 # the transient and (b) 100 successive stroboscopic samples.
 
 # %% tags=["remove-output"]
-summaries.glue_portraits(figures.portraits(7, p, ref, S.n_transient),
+captions.glue_portraits(figures.portraits(7, p, ref, S.n_transient),
                          "w = {w} (w_h* = {w_h:.3f})", "w = {w} without random perturbation: "
                          "{regime}. Readings: {readings}", readings=study.readings(p))
 

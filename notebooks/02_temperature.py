@@ -35,7 +35,7 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import gearmodel as gm
-from gearmodel.paper import chapters, claims, figures, model_readings, study, summaries
+from gearmodel.paper import captions, chapters, claims, figures, model_readings, study, summaries
 from gearmodel.viz import glue, plotting
 
 run = chapters.check("02_temperature", globals())
@@ -61,7 +61,7 @@ d_large = study.diagram("kw_0.32", S, params=p_large, omega_ref=ref)
 # %% tags=["remove-output"]
 glue.figure("fig-paper-13", plotting.diagram_figure(
     d, ref, f"bifurcation diagram, k_w = {k_w:g}", study.CHAOS_THRESHOLD),
-    summaries.paper_caption(13, f"Bifurcation diagram of $x_{{10}}$ (a) and maximal exponent "
+    captions.paper_caption(13, f"Bifurcation diagram of $x_{{10}}$ (a) and maximal exponent "
                             f"(b) with k_w = {k_w:g}{run.paper_note('k_w')}. Readings: "
                             + study.readings(p, S)))
 
@@ -82,7 +82,7 @@ print(summaries.amplitude_text(named))
 # ## The paper's figures 14–19: phase trajectories and Poincaré maps
 
 # %% tags=["remove-output"]
-summaries.glue_portraits(figures.portraits(14, p, ref, S.n_transient), "w = {w}, k_w = {k_w:g}",
+captions.glue_portraits(figures.portraits(14, p, ref, S.n_transient), "w = {w}, k_w = {k_w:g}",
                          "w = {w} and k_w = {k_w:g}{note} without random perturbation: "
                          "{regime}.", k_w=k_w, note=run.paper_note("k_w"))
 
@@ -137,7 +137,7 @@ summaries.glue_portraits(figures.portraits(14, p, ref, S.n_transient), "w = {w},
 # %% tags=["remove-output"]
 glue.figure("fig-paper-20", plotting.diagram_figure(
     d_large, ref, f"bifurcation diagram, k_w = {k_w_large:g}", study.CHAOS_THRESHOLD),
-    summaries.paper_caption(20, f"As {{numref}}`fig-paper-13` with k_w = {k_w_large:g}"
+    captions.paper_caption(20, f"As {{numref}}`fig-paper-13` with k_w = {k_w_large:g}"
                             f"{run.paper_note('k_w_large')}. Readings: "
                             + study.readings(p_large, S)))
 

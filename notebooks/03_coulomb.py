@@ -39,7 +39,7 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import gearmodel as gm
-from gearmodel.paper import chapters, claims, figures, model_readings, study, summaries
+from gearmodel.paper import captions, chapters, claims, figures, model_readings, study, summaries
 from gearmodel.viz import glue, plotting
 from gearmodel.viz import figures as draw
 
@@ -59,7 +59,7 @@ model_readings.glue_refs(sync="t_sync", interval="t_interval", mu="mu0", closure
 glue.figure("fig-paper-21", draw.friction_figure(
     [(p, figures.passage(t_pass), {}), (p.replace(t_pass=0.054), "passage time t = 0.054",
                                         dict(lw=0.5, alpha=0.7))], ref)[0],
-    summaries.friction_law_caption(21, p, run.paper_note("mu0")))
+    captions.friction_law_caption(21, p, run.paper_note("mu0")))
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-21
@@ -74,8 +74,8 @@ glue.figure("fig-paper-21", draw.friction_figure(
 
 # %% tags=["remove-output"]
 d = study.diagram("coulomb", S, params=p, omega_ref=ref)
-summaries.glue_diagram("fig-paper-22", d, ref, "bifurcation diagram, Coulomb friction",
-                       summaries.diagram_caption(22, "Coulomb friction" + run.paper_note(
+captions.glue_diagram("fig-paper-22", d, ref, "bifurcation diagram, Coulomb friction",
+                       captions.diagram_caption(22, "Coulomb friction" + run.paper_note(
                            "mu0", "t_pass"), p, S))
 
 # %% [markdown]
@@ -95,7 +95,7 @@ print(summaries.regimes_text(d, (110, 174, 192, 206, 220, 237, 273)))
 # ## The paper's figures 23–29: phase trajectories and Poincaré maps
 
 # %% tags=["remove-output"]
-summaries.glue_portraits(figures.portraits(23, p, ref, S.n_transient),
+captions.glue_portraits(figures.portraits(23, p, ref, S.n_transient),
                          "w = {w}, Coulomb friction", "w = {w}, k_w = 0, Coulomb model (mu0 = "
                          "{mu0:g}, {passage}{note}): {regime}.", mu0=mu0,
                          passage=figures.passage(t_pass), note=run.paper_note("mu0", "t_pass"))
@@ -161,8 +161,8 @@ summaries.glue_portraits(figures.portraits(23, p, ref, S.n_transient),
 # %% tags=["remove-output"]
 p30 = p.replace(t_pass=0.0795)
 d30 = study.diagram("coulomb_t0.0795", ST, params=p30, omega_ref=ref)
-summaries.glue_diagram("fig-paper-30", d30, ref, "bifurcation diagram, t = 0.0795",
-                       summaries.passage_caption(30, "Coulomb friction", p30, ST,
+captions.glue_diagram("fig-paper-30", d30, ref, "bifurcation diagram, t = 0.0795",
+                       captions.passage_caption(30, "Coulomb friction", p30, ST,
                                                  "coulomb_t0.0795"), strip=False)
 
 # %% [markdown]

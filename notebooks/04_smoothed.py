@@ -36,7 +36,7 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 
 # %% tags=["hide-input"]
 import gearmodel as gm
-from gearmodel.paper import chapters, claims, figures, model_readings, study, summaries
+from gearmodel.paper import captions, chapters, claims, figures, model_readings, study, summaries
 from gearmodel.viz import glue, plotting
 from gearmodel.viz import figures as draw
 
@@ -54,7 +54,7 @@ model_readings.glue_refs(closure="friction_closure")
 # %% tags=["remove-output"]
 glue.figure("fig-paper-31", draw.friction_figure(figures.kappa_curves(p, (kappa, 500.0, 5e4)),
                                                  ref, ncol=4)[0],
-            summaries.friction_law_caption(31, p, run.paper_note("mu0", "kappa", "t_pass")))
+            captions.friction_law_caption(31, p, run.paper_note("mu0", "kappa", "t_pass")))
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-31
@@ -69,8 +69,8 @@ glue.figure("fig-paper-31", draw.friction_figure(figures.kappa_curves(p, (kappa,
 
 # %% tags=["remove-output"]
 d = study.diagram("smoothed", S, params=p, omega_ref=ref)
-summaries.glue_diagram("fig-paper-32", d, ref, "bifurcation diagram, smoothed Coulomb",
-                       summaries.diagram_caption(32, f"the smoothed Coulomb law (kappa = "
+captions.glue_diagram("fig-paper-32", d, ref, "bifurcation diagram, smoothed Coulomb",
+                       captions.diagram_caption(32, f"the smoothed Coulomb law (kappa = "
                                                  f"{kappa:g}){run.paper_note('mu0', 'kappa', 't_pass')}",
                                                  p, S))
 
@@ -91,7 +91,7 @@ print(summaries.regimes_text(d, (110, 174, 192, 210, 230, 273)))
 # ## The paper's figures 33–38: phase trajectories and Poincaré maps
 
 # %% tags=["remove-output"]
-summaries.glue_portraits(figures.portraits(33, p, ref, S.n_transient), "w = {w}, smoothed Coulomb",
+captions.glue_portraits(figures.portraits(33, p, ref, S.n_transient), "w = {w}, smoothed Coulomb",
                          "w = {w}, k_w = 0, smoothed Coulomb model (mu0 = {mu0:g}, kappa = "
                          "{kappa:g}{passage}{note}): {regime}.", mu0=mu0, kappa=kappa,
                          passage=figures.passage(t_pass, "", ", "),
@@ -149,8 +149,8 @@ summaries.glue_portraits(figures.portraits(33, p, ref, S.n_transient), "w = {w},
 # %% tags=["remove-output"]
 p39 = p.replace(t_pass=0.0759)
 d39 = study.diagram("smoothed_t0.0759", ST, params=p39, omega_ref=ref)
-summaries.glue_diagram("fig-paper-39", d39, ref, "bifurcation diagram, t = 0.0759",
-                       summaries.passage_caption(39, "Smoothed Coulomb friction", p39, ST,
+captions.glue_diagram("fig-paper-39", d39, ref, "bifurcation diagram, t = 0.0759",
+                       captions.passage_caption(39, "Smoothed Coulomb friction", p39, ST,
                                                  "smoothed_t0.0759"), strip=False)
 
 # %% [markdown]

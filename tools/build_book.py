@@ -118,6 +118,8 @@ def main():
         if src_dir.exists():
             shutil.rmtree(src_dir)
         shutil.copytree(ROOT / "book", src_dir)
+        # _config.yml names the bibliography relative to the folder built ("../")
+        shutil.copy(ROOT / "references.bib", src_dir.parent / "references.bib")
         out = ROOT / "_build" / "quick"
     timings = {}
     t0 = time.time()

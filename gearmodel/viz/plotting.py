@@ -2,6 +2,10 @@
 
 Every frequency axis is the paper's (w = omega_ref * w_h*) with w_h* on a secondary axis;
 diverged frequencies are marked, never silently dropped.
+
+The style and the drawing primitives that every figure module composes (diagrams,
+exponent curves, regime strips, spectra, tables) stay in one module, past the house's
+~500 lines, so that the one style and the axes it governs change in one place.
 """
 
 import re

@@ -144,10 +144,24 @@ def diagrams(panels, threshold):
     matplotlib.figure.Figure
     """
     ncol = len(panels)
-    fig, axes = plt.subplots(2, ncol, figsize=(7.5, 5.5), sharex="col", sharey="row",
+    fig, axes = plt.subplots(2, ncol, figsize=(7.5, 6.0), sharex="col", sharey="row",
                              constrained_layout=True, squeeze=False)
     for k, (title, bif, curve, ref) in enumerate(panels):
-        plotting.bifurcation(axes[0, k], bif, ref, size=0.3, title=title)
+        plotting.bifurcation(axes[0, k], bif, ref, size=0.3,
+                             title=plotting.tex(title).replace("omega_ref", r"$\omega_{ref}$"))
         plotting.lyapunov(axes[1, k], curve, ref, threshold=threshold, top_axis=False)
         axes[0, k].set_xlabel("")
+        axes[1, k].set_xlabel(r"paper axis $\omega$")
+        for ax in axes[:, k]:
+            # one legend for the figure, under it: a legend beside each narrow column
+            # leaves its axes no width
+            if ax.get_legend() is not None:
+                ax.get_legend().remove()
+            if k:
+                ax.set_ylabel("")
+                for child in ax.child_axes:
+                    child.set_xlabel(r"$\omega_h^*$")
+    handles, labels = axes[1, -1].get_legend_handles_labels()
+    if labels:
+        fig.legend(handles, labels, loc="outside lower center", ncol=len(labels))
     return fig

@@ -7,7 +7,7 @@ import numpy as np
 
 from gearmodel.dynamics import Regime
 from gearmodel.model.params import GearParams
-from gearmodel.paper import maps, study, summaries
+from gearmodel.paper import captions, maps, study, summaries
 from gearmodel.paper import perturbation as ps
 from gearmodel.paper import verification as ver
 
@@ -300,24 +300,24 @@ def test_segments_summary():
 
 def test_captions():
     coulomb = GearParams.paper(friction="coulomb")
-    assert summaries.paper_caption(6, "text") == "The paper's figure 6: text"
-    assert summaries.regime_words(P4, "ok") == "period-4"
-    assert summaries.regime_words(DV, "diverged (bound)") == "the run diverged"
-    assert summaries.friction_law_caption(21, coulomb, "") == (
+    assert captions.paper_caption(6, "text") == "The paper's figure 6: text"
+    assert captions.regime_words(P4, "ok") == "period-4"
+    assert captions.regime_words(DV, "diverged (bound)") == "the run diverged"
+    assert captions.friction_law_caption(21, coulomb, "") == (
         "The paper's figure 21: Coulomb friction coefficient (eq. 6), mu0 = 0.05, at w = "
         "200: positive over the approach (22.6 % of the base pitch), negative after the "
         "pitch point.")
-    assert summaries.friction_law_caption(
+    assert captions.friction_law_caption(
         31, GearParams.paper(friction="smoothed"), " (the paper's figure: kappa = 50)") == (
         "The paper's figure 31: Smoothed Coulomb friction coefficient (eq. 7), mu0 = 0.05, "
         "R_p = 0.06, sigma = 1.6, at w = 200 (the paper's figure: kappa = 50); larger kappa "
         "tends to the Coulomb law.")
     readings = study.readings(coulomb, SETTINGS)
-    assert summaries.diagram_caption(22, "Coulomb friction", coulomb, SETTINGS) == (
+    assert captions.diagram_caption(22, "Coulomb friction", coulomb, SETTINGS) == (
         "The paper's figure 22: Bifurcation diagram of $x_{10}$ (a) and maximal exponent (b) "
         "with Coulomb friction. Readings: " + readings)
     assert readings.endswith("h <= 0.05, 10 transient periods, 4 points, 6 frequencies")
-    assert summaries.baseline_caption(0.0, "", GearParams.paper(), SETTINGS).startswith(
+    assert captions.baseline_caption(0.0, "", GearParams.paper(), SETTINGS).startswith(
         "The paper's figure 6: (a) Stroboscopic samples of $x_{10}$ at $t = kT$")
 
 
@@ -339,7 +339,7 @@ def test_glue_portraits_glues_each_with_its_caption(monkeypatch):
            SimpleNamespace(number=8, w=170, w_h=1.7, section=np.full((4, 10), np.nan),
                            trajectory=SimpleNamespace(status="diverged (bound)"),
                            reference=None)]
-    assert summaries.glue_portraits(pts, "w = {w}", "w = {w}, k = {k}: {regime}.", k=2) == [
+    assert captions.glue_portraits(pts, "w = {w}", "w = {w}, k = {k}: {regime}.", k=2) == [
         "fig-paper-7", "fig-paper-8"]
     assert glued["fig-paper-7-caption"].data == "The paper's figure 7: w = 110, k = 2: period-1."
     assert glued["fig-paper-8-caption"].data == \

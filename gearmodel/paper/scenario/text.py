@@ -2,7 +2,8 @@
 sentences, the figures' captions, the rows of its tables, the printed summaries and the
 Markdown sections on the paper's claims and on locking. Every number in them is
 computed (passed in or read from the :class:`~.compute.Scenario`); every sentence is
-worded only as the numbers support it."""
+worded only as the numbers support it. The chapter's prose stays in this one module,
+past the house's ~500 lines, because that is where an author looks for it."""
 
 import numpy as np
 
