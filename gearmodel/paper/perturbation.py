@@ -352,8 +352,10 @@ def glue_spectra(sp):
     None
     """
     from ..viz import glue, plotting
+    # one PSD range for both: the paper compares the two spectra's fluctuation
+    ylim = plotting.common_psd_range(sp, ("perturbed", "clean"))
     for no, name, words in ((45, "perturbed", "with"), (46, "clean", "without")):
-        fig = plotting.spectrum_figure(sp, (name,), (f"{words} perturbation",))
+        fig = plotting.spectrum_figure(sp, (name,), (f"{words} perturbation",), ylim=ylim)
         glue.figure(f"fig-paper-{no}", fig, spectrum_caption(words))
 
 

@@ -460,7 +460,7 @@ FREQUENCY_LABEL = "frequency (cycles per unit dimensionless time)"
 PSD_LABEL = "PSD of $x_{10}$\n(per cycle per unit time)"
 
 
-def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
+def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0), ylim=None):
     """Returns a figure of power spectral densities of x10, one panel per name, stacked
     and sharing the frequency axis (0-3 cycles per unit time).
 
@@ -475,6 +475,8 @@ def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
         One panel title per name.
     figsize : tuple of float
         Figure size in inches.
+    ylim : (float, float), optional
+        The PSD range, for spectra compared across figures (default: matplotlib's).
 
     Returns
     -------
@@ -488,8 +490,33 @@ def spectrum_figure(spectra, names, titles, figsize=(7.5, 3.0)):
         ax.set_ylabel(PSD_LABEL)
         ax.set_title(tex(title))
         ax.set_xlim(0, 3)
+        if ylim is not None:
+            ax.set_ylim(*ylim)
     axes[-1, 0].set_xlabel(FREQUENCY_LABEL)
     return fig
+
+
+def common_psd_range(spectra, names, f_max=3.0):
+    """Returns the (low, high) range of the positive PSD values of ``names`` up to
+    ``f_max``, widened by a factor 2 each way: one y range for spectra compared side by
+    side.
+
+    Parameters
+    ----------
+    spectra : dict
+        Arrays ``f_<name>`` and ``psd_<name>`` for each name.
+    names : sequence of str
+        The spectra compared.
+    f_max : float
+        The highest frequency drawn (cycles per unit time).
+
+    Returns
+    -------
+    (float, float)
+    """
+    vals = np.concatenate([spectra[f"psd_{n}"][(spectra[f"f_{n}"] <= f_max) &
+                                               (spectra[f"psd_{n}"] > 0)] for n in names])
+    return float(vals.min()) / 2.0, float(vals.max()) * 2.0
 
 
 def convergence_figure(steps, curves):

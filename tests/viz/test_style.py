@@ -182,3 +182,14 @@ def test_the_basin_figure_names_its_orbits_apart_and_shows_the_paper_start():
     x0, y0 = gm.model.params.PAPER_X0[8:10]
     (lo, hi), (blo, bhi) = ax.get_xlim(), ax.get_ylim()
     assert lo < x0 < hi and blo < y0 < bhi
+
+
+def test_spectra_compared_across_figures_share_one_range():
+    from gearmodel.viz import plotting
+    f = np.linspace(0, 4, 9)
+    sp = {"f_a": f, "psd_a": np.array([0, 1e-3, 1e-2, 1, 10, 1, 1e-2, 1e-3, 1e6]),
+          "f_b": f, "psd_b": np.array([1e-9, 1e-6, 1, 1, 1, 1, 1, 1, 1])}
+    lo, hi = plotting.common_psd_range(sp, ("a", "b"))
+    assert (lo, hi) == (1e-9 / 2, 10 * 2)            # zero and f > 3 left out
+    figs = [plotting.spectrum_figure(sp, (n,), (n,), ylim=(lo, hi)) for n in ("a", "b")]
+    assert figs[0].axes[0].get_ylim() == figs[1].axes[0].get_ylim() == (lo, hi)
