@@ -28,7 +28,7 @@ from gearmodel.viz import glue
 
 run = chapters.check("intro", globals())
 
-# %% tags=["remove-output"]
+# %% tags=["remove-cell"]
 verdicts = claims.evaluate(quick)
 reasons = explain.explain(verdicts, explain.facts(quick, claims.Inputs(quick).ref))
 settled = readings.settle(readings.load(readings.COMMITTED))
