@@ -33,7 +33,10 @@ def test_plumbing_cells_hide_their_input(src):
         if plumbing:
             assert "hide-input" in tags or "remove-input" in tags, (
                 f"{src.name}: cell {c.source[:60]!r} shows its code in the book")
-    # the calls a reader learns from stay visible: most code cells are untagged
+    # the calls a reader learns from stay visible: most code cells are untagged (the root
+    # page, the findings, shows none: its reader learns the calls in the chapters)
+    if src.stem == chapters.root():
+        return
     shown = [c for c in cells if not {"hide-input", "remove-input", "remove-cell"}
              & set(c.metadata.get("tags", []))]
     assert shown, f"{src.name}: every code cell is hidden"
