@@ -58,17 +58,19 @@ glue.text("findings", findings.summary(verdicts, reasons, settled))
 #
 # ## The scorecard at a glance
 #
-# ```{image} scorecard.png
+# ```{figure} scorecard.png
+# :name: fig-intro-scorecard
 # :alt: The paper's claimed intervals against the model's regimes, one row per diagram, coloured by verdict
 # :width: 100%
+#
+# The scorecard at a glance, one row per diagram of the paper. The bottom strip of each
+# row is the regime the model finds at each grid frequency; the boxes above it are the
+# intervals the paper makes claims about, on the same axis, coloured by the verdict on
+# each: ✔ reproduced, ≈ reproduced qualitatively, ✘ not reproduced.
 # ```
 #
-# One row per diagram of the paper. The bottom strip of each row is the regime the model
-# finds at each grid frequency; the boxes above it are the intervals the paper makes
-# claims about, on the same axis, coloured by the verdict on each: ✔ reproduced,
-# ≈ reproduced qualitatively, ✘ not reproduced. The picture is drawn by the
-# {doc}`08_scorecard` chapter when the book is executed; that chapter gives the rules and
-# the evidence for every claim.
+# The picture is drawn by the {doc}`08_scorecard` chapter when the book is executed; that
+# chapter gives the rules and the evidence for every claim.
 #
 # ## Rerunning a chapter
 #

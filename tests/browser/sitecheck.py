@@ -36,6 +36,8 @@ def toc_pages(toc_file):
         for e in entries or []:
             if "file" in e:
                 names.append(e["file"])
+            elif "glob" in e and not any(c in e["glob"] for c in "*?["):
+                names.append(e["glob"])         # a glob naming one page (the references)
             for key in ("chapters", "sections"):
                 walk(e.get(key))
 

@@ -148,7 +148,7 @@ def test_known_harmless_patterns_are_narrow():
 
 def test_removed_figure_17_caption_is_detected(book_html, broken_site, open_page):
     glued = label_of(book_html / "02_temperature.html", 17).startswith("fig-")
-    pattern = (r'<figure [^>]*id="fig-paper-17".*?</figure>' if glued
+    pattern = (r'(?s)<figure [^>]*id="fig-paper-17".*?</figure>' if glued
                else r"<p><strong>Figure 17\.</strong>.*?</p>")
     base = broken_site(lambda d: edit(d / "02_temperature.html", pattern, "", regex=True))
     visits = visit_pages(open_page, base, ["01_baseline.html", "02_temperature.html"])
@@ -226,7 +226,7 @@ def test_raw_markdown_table_is_detected(broken_site, open_page):
     page, v = open_page(base, "02_temperature.html")
     assert v.status == 200
     assert sitecheck.raw_table_lines(page.evaluate(_ARTICLE_TEXT), "p") == [
-        "p: raw Markdown table in the text: |---|---|"]
+        "p: raw Markdown table in the text: | w | regime | |---|---| | 1.2 | periodic |"]
     assert "p: Markdown table row in a paragraph: | w | regime |" in \
         sitecheck.raw_table_problems(page.content(), "p")
 

@@ -66,7 +66,7 @@ def test_config_leaves_thebe_out_and_wraps_long_lines():
 
 def test_intro_shows_the_picture_the_scorecard_chapter_writes():
     intro = (ROOT / "notebooks" / "intro.py").read_text()
-    name = re.search(r"```\{image\} (\S+)", intro).group(1)
+    name = re.search(r"```\{(?:image|figure)\} (\S+)", intro).group(1)
     assert f'savefig("{name}")' in (ROOT / "notebooks" / "08_scorecard.py").read_text()
     # committed with the executed book, so that a build without execution finds it
     assert (ROOT / "book" / name).is_file()
