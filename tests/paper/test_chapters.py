@@ -277,6 +277,10 @@ def test_repository_is_explicit_or_named_or_found_above_the_working_directory(
     monkeypatch.chdir(here / "notebooks")                   # found above the folder
     assert chapters.repository() == here
     monkeypatch.chdir(tmp_path)
+    import sys
+    monkeypatch.setattr(sys, "prefix", str(here / ".venv"))  # make venv's layout: found
+    assert chapters.repository() == here
+    monkeypatch.setattr(sys, "prefix", str(tmp_path / "venv"))
     with pytest.raises(FileNotFoundError, match="no repository of the book at or above"):
         chapters.repository()
     with pytest.raises(FileNotFoundError, match="root is not a folder"):

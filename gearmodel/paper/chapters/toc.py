@@ -3,6 +3,7 @@
 name resolved to its source."""
 
 import os
+import sys
 from pathlib import Path
 
 import yaml
@@ -40,7 +41,8 @@ def repository(root=None):
     root : path-like, optional
         The repository (default None: the folder named by ``$GEARMODEL_ROOT``, else the
         nearest ancestor of the working directory, itself included, that holds
-        ``_toc.yml`` and ``notebooks/``).
+        ``_toc.yml`` and ``notebooks/``, else the folder holding the running Python's
+        environment, as ``make venv`` lays out ``.venv`` inside the clone).
 
     Returns
     -------
@@ -50,8 +52,9 @@ def repository(root=None):
     Raises
     ------
     FileNotFoundError
-        If ``root`` or ``$GEARMODEL_ROOT`` is not a folder, or neither is given and no
-        ancestor of the working directory is a repository.
+        If ``root`` or ``$GEARMODEL_ROOT`` is not a folder, or neither is given and
+        neither an ancestor of the working directory nor the environment's folder is a
+        repository.
     """
     given = root if root is not None else os.environ.get(ROOT_VARIABLE)
     if given:
@@ -61,7 +64,7 @@ def repository(root=None):
             raise FileNotFoundError(f"{where} is not a folder: {given}")
         return path
     cwd = Path.cwd().resolve()
-    for folder in (cwd, *cwd.parents):
+    for folder in (cwd, *cwd.parents, Path(sys.prefix).resolve().parent):
         if (folder / "_toc.yml").is_file() and (folder / "notebooks").is_dir():
             return folder
     raise FileNotFoundError(f"no repository of the book at or above {cwd} (a folder "
