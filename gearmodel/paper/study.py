@@ -160,7 +160,7 @@ def descriptions(cases):
     return [lookup(c).description for c in cases]
 
 
-def chaotic_fraction(d):
+def chaotic_fraction(d, threshold=CHAOS_THRESHOLD):
     """Returns the fraction of a diagram's frequencies whose maximal exponent is above
     :data:`CHAOS_THRESHOLD`, among those where the exponent is finite.
 
@@ -175,6 +175,9 @@ def chaotic_fraction(d):
     ----------
     d : Diagram
         With an exponent curve (``diagram(..., lyapunov=True)``).
+    threshold : float, optional
+        The chaos threshold (default :data:`CHAOS_THRESHOLD`; the claims' rules may move
+        it).
 
     Returns
     -------
@@ -185,7 +188,7 @@ def chaotic_fraction(d):
     finite = lam[np.isfinite(lam)]
     if finite.size == 0:
         return float("nan")
-    return float(np.mean(finite > CHAOS_THRESHOLD))
+    return float(np.mean(finite > threshold))
 
 
 def _band(d, end):

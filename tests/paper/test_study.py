@@ -99,6 +99,8 @@ def test_chaotic_fraction_leaves_diverged_frequencies_out():
     assert np.isnan(study.chaotic_fraction(_diagram([DV, DV], [1.0, 2.0], [np.nan] * 2)))
     # exactly at the threshold is not chaos
     assert study.chaotic_fraction(_diagram([QP], [1.0], [study.CHAOS_THRESHOLD])) == 0.0
+    # at another threshold (the claims' rules may move it)
+    assert study.chaotic_fraction(_diagram([QP], [1.0], [study.CHAOS_THRESHOLD]), 1e-3) == 1.0
 
 
 def test_summary_columns_on_a_synthetic_diagram():

@@ -35,7 +35,7 @@ import dataclasses
 
 from .rules import BOOK, N, Q, R, RULES, U, Rules
 from .findings import Finding, Span, Verdict
-from .kinds import (_nearby_band, chaos_everywhere_claim, chaotic_fraction, count_changes,
+from .kinds import (_nearby_band, chaos_everywhere_claim, count_changes,
                     divergence_claim, exponent_claim, interval_claim, sequence_claim)
 from .registry import (CLAIMS, PAPER_GIVEN, RESOLUTION, Claim, judge, judge_all,
                        judged_note, search_sections)

@@ -4,7 +4,7 @@ the whole range, a sequence of regimes; and the regime predicates the judges pas
 
 import numpy as np
 
-from .. import analysis
+from .. import analysis, study
 from .findings import Finding, Span, finding
 from .rules import BOOK, N, Q, R
 
@@ -168,33 +168,11 @@ def divergence_claim(d, lo, hi=None, rules=BOOK):
     return finding(d, lo, hi, "divergence", R if f >= rules.reproduced else N, ev)
 
 
-def chaotic_fraction(d, threshold):
-    """Returns :func:`gearmodel.paper.study.chaotic_fraction` at another chaos threshold:
-    the fraction of the frequencies with a finite exponent whose exponent is above
-    ``threshold``.
-
-    Parameters
-    ----------
-    d : gearmodel.paper.study.Diagram
-        With an exponent curve.
-    threshold : float
-        The chaos threshold (the rules' ``chaos``).
-
-    Returns
-    -------
-    float
-        In [0, 1]; NaN when no frequency has a finite exponent.
-    """
-    lam = np.asarray(d.curve.lam)
-    finite = lam[np.isfinite(lam)]
-    if finite.size == 0:
-        return float("nan")
-    return float(np.mean(finite > threshold))
 
 
 def chaos_everywhere_claim(d, label, rules=BOOK):
     """Returns (verdict, evidence) for "max LE > 0 (chaos) over the whole range": the
-    chaotic fraction f (:func:`chaotic_fraction`) at least the share ``reproduced``
+    chaotic fraction f (:func:`gearmodel.paper.study.chaotic_fraction`) at least the share ``reproduced``
     reproduced, at least ``qualitative`` reproduced qualitatively, otherwise not
     reproduced.
 
@@ -212,7 +190,7 @@ def chaos_everywhere_claim(d, label, rules=BOOK):
     Finding
         One :class:`Span` over the whole grid.
     """
-    f = chaotic_fraction(d, rules.chaos)
+    f = study.chaotic_fraction(d, rules.chaos)
     w = d.paper_omega
     return finding(d, w[0], w[-1], f"lambda > {rules.chaos:g} everywhere",
                    R if f >= rules.reproduced else (Q if f >= rules.qualitative else N),
