@@ -223,3 +223,17 @@ def test_the_opening_sentences_follow_the_transitions():
     assert scenario.lead([]) == (
         "The period-1 orbit has no folds on the range, so no two period-1 orbits coexist "
         "between folds. It meets no Neimark–Sacker point: no torus is born on the range.")
+
+
+def test_diverged_runs_count_both_kinds_of_divergence():
+    from types import SimpleNamespace as NS
+
+    from gearmodel.dynamics import STATUS_NAMES
+    from gearmodel.paper.scenario import text
+    a = NS(status=("ok", STATUS_NAMES[1], "ok"))
+    b = NS(status=tuple(STATUS_NAMES.values()))
+    # the statuses the sweeps report are "diverged (non-finite)" and "diverged (bound)"
+    assert sorted(s for s in STATUS_NAMES.values() if s != "ok") == \
+        ["diverged (bound)", "diverged (non-finite)"]
+    assert text.diverged_runs(a, b) == 3
+    assert text.diverged_runs(NS(status=("ok", "ok"))) == 0

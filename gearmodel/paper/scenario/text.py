@@ -276,7 +276,7 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
     quarter = [c for c in locking_facts(sc, rows)["counts"].get(4, []) if c["p"] == 1]
     b4 = {name: band_regimes(sw, 190.0, 213.0, ref)
           for name, sw in (("brute force", bif), ("up", sc.up), ("down", sc.down))}
-    div = sum(s == "diverged" for sw in (bif, sc.up, sc.down) for s in sw.status)
+    div = diverged_runs(bif, sc.up, sc.down)
     last = stable1[-1] if stable1 else (float("nan"), float("nan"))
     if len(folds1) >= 2:
         between = (sc.up.omega > folds1[0]["omega"]) & (sc.up.omega < folds1[-1]["omega"])
@@ -345,6 +345,23 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
         + (": the model has a stable, bounded orbit where the paper reports divergence."
            if last[0] * ref < 264.7 < last[1] * ref else "."))
     return "## What this means for the paper's claims\n\n" + "\n".join(lines)
+
+
+def diverged_runs(*sweeps):
+    """Returns how many runs of ``sweeps`` diverged: statuses "diverged (bound)" and
+    "diverged (non-finite)" (:data:`gearmodel.dynamics.STATUS_NAMES`).
+
+    Parameters
+    ----------
+    *sweeps : objects with a ``status`` sequence of str
+        E.g. a :class:`gearmodel.api.Bifurcation` and the carried sweeps of a
+        :class:`~.compute.Scenario`.
+
+    Returns
+    -------
+    int
+    """
+    return sum(str(s).startswith("diverged") for sw in sweeps for s in sw.status)
 
 
 #: the columns of the table of locked windows
