@@ -165,11 +165,11 @@ ps.glue_noisy(ps.noisy_diagrams(S, ref, sigmas), sigmas, ref,
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ps.structure_text(quick, sigmas, seed))
+ratios = ps.structures(quick, sigmas, seed)
+print(ps.structure_text(quick, sigmas, seed, ratios))
 
 # %% tags=["remove-output"]
-glue.text("perturbation-opening", ps.opening(sections, sp, sigmas,
-                                             ps.structures(quick, sigmas, seed)))
+glue.text("perturbation-opening", ps.opening(sections, sp, sigmas, ratios))
 
 # %% [markdown]
 # (sec-perturbation-claims)=

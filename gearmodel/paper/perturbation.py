@@ -253,7 +253,7 @@ def noisy_titles(sigmas):
             for no, pc in zip((47, 48), noisy_params(sigmas))]
 
 
-def structure_text(quick, sigmas, seed=None):
+def structure_text(quick, sigmas, seed=None, ratios=None):
     """Returns the lines chapter 5 prints of :func:`structure`: per case of figures 47
     and 48, the noise spread over the structure size.
 
@@ -265,15 +265,18 @@ def structure_text(quick, sigmas, seed=None):
         As for :func:`noisy_params`.
     seed : int, optional
         Seed of the random perturbations.
+    ratios : sequence of float, optional
+        :func:`structures` already computed (default: computed here).
 
     Returns
     -------
     str
         Newline-separated lines "sigmaF_0.01: noise spread / structure size = 0.123".
     """
-    return "\n".join(f"sigmaF_{sd:g}: noise spread / structure size = "
-                     f"{structure(quick, case, pc, seed):.3f}"
-                     for case, sd, pc in zip(NOISY_CASES, sigmas, noisy_params(sigmas)))
+    if ratios is None:
+        ratios = structures(quick, sigmas, seed)
+    return "\n".join(f"sigmaF_{sd:g}: noise spread / structure size = {r:.3f}"
+                     for sd, r in zip(sigmas, ratios))
 
 
 def structure(quick, case, params=None, seed=None):
