@@ -226,9 +226,10 @@ class GearParams:
                        "note 18", kind="choice", allowed=SAMPLING_MODES)
     bound: float = _f(1e6, "divergence bound on |x_i| (in backlash units)", "note 24",
                       lo=0, open_lo=True)
-    omega_ref: float = _f(97.43, "paper axis / w_h*: w_paper = omega_ref * w_h*",
-                          "note 23: fitted in the baseline chapter (first period-4 orbit "
-                          "onto the paper's 163.3); see gearmodel.model.axis", lo=0, open_lo=True)
+    omega_ref: float = _f(97.7341, "paper axis / w_h*: w_paper = omega_ref * w_h*",
+                          "note 23: the located fold where the baseline's period-4 orbit is "
+                          "born, mapped onto the paper's 163.3 (a test ties the two); see "
+                          "gearmodel.model.axis", lo=0, open_lo=True)
 
     # ------------------------------------------------------------------------------------
     def __post_init__(self):
