@@ -45,16 +45,57 @@ def paper(segments=(), default=P1, amp=1.0, w=W):
     return study.Diagram("synthetic", bif, SimpleNamespace(lam=lam), regs, 1.0)
 
 
+def fake_relabel(d, check):
+    """The relabelling of :mod:`gearmodel.paper.tori` as the helpers agreed it (IFACE):
+    a "quasi-periodic" regime not confirmed becomes "aperiodic (unresolved)"."""
+    regs = [Regime("aperiodic (unresolved)", 0, r.n_distinct)
+            if r.label == "quasi-periodic" and not c else r
+            for r, c in zip(d.regimes, check.confirmed)]
+    return dataclasses.replace(d, regimes=regs)
+
+
+@pytest.fixture(autouse=True)
+def tori_module(monkeypatch):
+    """The torus check's module: the real one where it exists, else a stand-in with the
+    agreed ``relabel`` (the rules' tests judge under rules with confirmed tori)."""
+    import importlib
+    import sys
+    import types
+
+    import gearmodel.paper
+    try:
+        return importlib.import_module("gearmodel.paper.tori")
+    except ImportError:
+        mod = types.ModuleType("gearmodel.paper.tori")
+        mod.relabel = fake_relabel
+        monkeypatch.setitem(sys.modules, "gearmodel.paper.tori", mod)
+        monkeypatch.setattr(gearmodel.paper, "tori", mod, raising=False)
+        return mod
+
+
 class FakeInputs:
     """The claims' inputs from a dict case -> diagram (``default`` for the others), and the
-    section-3.4 measurements as given; records which (case, kind) was asked for."""
+    section-3.4 measurements as given; records which (case, kind) was asked for. Its torus
+    check confirms every quasi-periodic frequency, except those of the cases in
+    ``unconfirmed`` (none confirmed there)."""
 
     def __init__(self, diagrams=None, default=None, ref=81.65, sections=None, spectra=None,
-                 structure=None):
+                 structure=None, unconfirmed=()):
         self.diagrams, self.default, self.ref = diagrams or {}, default, ref
         self._sections, self._spectra, self._structure = sections, spectra, structure or {}
+        self.unconfirmed = set(unconfirmed)
         self.quick = True
         self.asked = []
+        self.checked = []
+
+    def torus_check(self, case, kind="main"):
+        self.checked.append((case, kind))
+        qp = np.array([r.label == "quasi-periodic" for r in self.diagram(case, kind).regimes])
+        self.asked.pop()                   # the check's own look at the diagram
+        ok = qp & (case not in self.unconfirmed)
+        nan = np.full(qp.size, np.nan)
+        return SimpleNamespace(confirmed=ok, unresolved=qp & ~ok, rho_n=nan, rho_2n=nan,
+                               tol=1e-3)
 
     def diagram(self, case, kind="main"):
         self.asked.append((case, kind))
@@ -70,9 +111,9 @@ class FakeInputs:
         return self._structure[case]
 
 
-def verdict(cid, **inputs):
-    """The verdict of claim ``cid`` on FakeInputs(**inputs)."""
-    return claims.judge(claims.CLAIMS[cid], FakeInputs(**inputs))
+def verdict(cid, rules=claims.BOOK, **inputs):
+    """The verdict of claim ``cid`` on FakeInputs(**inputs) under ``rules``."""
+    return claims.judge(claims.CLAIMS[cid], FakeInputs(**inputs), rules)
 
 
 # the registry ----------------------------------------------------------------------------
@@ -135,7 +176,7 @@ def test_baseline_claims_on_the_papers_own_diagram_are_reproduced(cid):
     assert (v.id, v.section) == (cid, "3.1")
 
 
-@pytest.mark.parametrize("cid, regime", [("B1", QP), ("B2", QP), ("B3", QP), ("B4", QP),
+@pytest.mark.parametrize("cid, regime", [("B1", QP), ("B2", QP), ("B3", P1), ("B4", QP),
                                          ("B5", QP), ("B6", CH), ("B7", QP)])
 def test_baseline_claims_on_a_contrary_diagram_are_not_reproduced(cid, regime):
     assert verdict(cid, diagrams={"baseline": paper(default=regime)}).verdict == N
@@ -224,12 +265,16 @@ def test_r1_largest_spread(shift, expected):
     assert f"w = 200: period-9 -> spread {shift:.3f} of the attractor size" in v.evidence
 
 
-@pytest.mark.parametrize("same, more, expected", [(True, True, R), (True, False, Q),
-                                                  (False, True, Q), (False, False, N)])
-def test_r2_peaks_and_fluctuation(same, more, expected):
+@pytest.mark.parametrize("same, more, v1, v2", [(True, True, R, R), (True, False, Q, N),
+                                               (False, True, Q, N), (False, False, N, N)])
+def test_r2_peaks_and_fluctuation(same, more, v1, v2):
     sp = dict(same_peaks=same, fluct_clean=1.0, fluct_perturbed=2.0 if more else 0.5,
               peaks_clean=[0.3], peaks_perturbed=[0.3])
-    assert verdict("R2", spectra=sp).verdict == expected
+    assert verdict("R2", claims.V1, spectra=sp).verdict == v1
+    v = verdict("R2", spectra=sp)
+    assert v.verdict == v2
+    assert [(label, part) for label, part, _ in v.parts] == [
+        ("same trend", R if same else N), ("more fluctuation", R if more else N)]
 
 
 @pytest.mark.parametrize("sd, expected", [(0.25, R), (0.125, Q), (0.1, N)])
@@ -265,9 +310,15 @@ def test_interval_thresholds():
                                            "chaos")[0]
     assert rule(_interval(70)) == R and rule(_interval(69)) == Q
     assert rule(_interval(25)) == Q and rule(_interval(24)) == N
-    assert rule(_interval(0, 5, 110.5)) == Q          # 5 in a row within 25 units
-    assert rule(_interval(0, 4, 110.5)) == N          # 4 are not enough
-    assert rule(_interval(0, 5, 130.5)) == N          # too far from the interval
+    old = lambda d: claims.interval_claim(d, 0, 100, lambda r: r.label == "chaotic",  # noqa: E731
+                                          "chaos", claims.V1)[0]
+    assert old(_interval(0, 5, 110.5)) == Q           # 5 in a row within 25 units
+    assert old(_interval(0, 4, 110.5)) == N           # 4 are not enough
+    assert old(_interval(0, 5, 130.5)) == N           # too far from the interval
+    # the book's (V2): a band beside a box that never shows the regime earns nothing;
+    # one chaotic point inside the box and the band counts again
+    assert rule(_interval(0, 5, 110.5)) == N
+    assert rule(_interval(1, 5, 110.5)) == Q and rule(_interval(1, 4, 110.5)) == N
 
 
 def _exponent(f_below, f_above):
@@ -323,7 +374,7 @@ def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
 # the rules as one value ------------------------------------------------------------------
 def test_the_books_rules():
     b = claims.Rules()
-    assert b == claims.BOOK
+    assert b == claims.BOOK == claims.V2 and b.version == "V2"
     assert (b.reproduced, b.qualitative, b.qualitative_interval) == (0.7, 0.4, 0.25)
     assert (claims.REPRODUCED, claims.QUALITATIVE, claims.QUALITATIVE_INTERVAL) == \
         (0.7, 0.4, 0.25)

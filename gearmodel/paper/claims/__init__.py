@@ -9,12 +9,15 @@ boundary agrees by construction, which the evidence says).
 
 The modules, by topic:
 
-- :mod:`.rules`: :class:`Rules`, :data:`BOOK`, :data:`RULES`, the verdicts R, Q, N, U;
+- :mod:`.rules`: :class:`Rules`, the versions :data:`V1` (the committed search's) and
+  :data:`V2` (mended, the book's :data:`BOOK`), :data:`RULES`, :data:`MENDS`, the
+  verdicts R, Q, N, U;
 - :mod:`.findings`: :class:`Finding`, :class:`Span`, :class:`Verdict`;
 - :mod:`.kinds`: the rule of each kind of claim (:func:`interval_claim`,
   :func:`exponent_claim`, :func:`divergence_claim`, :func:`chaos_everywhere_claim`,
-  :func:`sequence_claim`);
+  :func:`sequence_claim`, :func:`count_claim`);
 - :mod:`.registry`: :class:`Claim`, :data:`CLAIMS`, :func:`judge`, :func:`judge_all`,
+  :func:`before` (the verdicts under V1 that changed, and why), :class:`ConfirmedTori`,
   :func:`judged_note`;
 - :mod:`.inputs`: :class:`Inputs`, the study's cached sweeps on the fitted axis;
 - :mod:`.judges_baseline` (3.1), :mod:`.judges_temperature` (3.2),
@@ -33,18 +36,18 @@ imported here in the paper's order, which is the order of :data:`CLAIMS`.
 
 import dataclasses
 
-from .rules import BOOK, N, Q, R, RULES, U, Rules
+from .rules import BOOK, CHOICES, MENDS, N, Q, R, RULES, U, V1, V2, Rules
 from .findings import Finding, Span, Verdict
-from .kinds import (_nearby_band, chaos_everywhere_claim, count_changes,
+from .kinds import (_nearby_band, chaos_everywhere_claim, count_changes, count_claim,
                     divergence_claim, exponent_claim, interval_claim, sequence_claim)
-from .registry import (CLAIMS, PAPER_GIVEN, RESOLUTION, Claim, judge, judge_all,
-                       judged_note, search_sections)
+from .registry import (CLAIMS, PAPER_GIVEN, RESOLUTION, Claim, ConfirmedTori, before, judge,
+                       judge_all, judged_note, judged_on, search_sections)
 from .inputs import Inputs
 from . import (judges_baseline, judges_temperature, judges_friction,  # noqa: F401
                judges_perturbation, judges_conclusion)
 from . import explain, robustness  # noqa: F401
 from .explain import CASE_OF, Explanation, Facts, facts  # noqa: F401
-from .report import markdown, rules_table, tally, tally_table, verdict_text
+from .report import markdown, rules_table, tally, tally_table, verdict_text, version_text
 
 #: claim id -> the values of the chapters' parameters it is judged at (the paper's value
 #: where the paper gives one, else the book's reading; :func:`judged_note`)

@@ -18,11 +18,14 @@ class Span:
 
 class Finding(tuple):
     """``(verdict, evidence)`` of a rule with the :class:`Span` s it judged as ``.spans``
-    (still a 2-tuple, so ``verdict, evidence = finding`` unpacks)."""
+    and the verdicts of its parts as ``.parts`` (tuple of (label, verdict, evidence): a
+    claim judged in halves, under two readings, or under a rule as first stated), still a
+    2-tuple, so ``verdict, evidence = finding`` unpacks."""
 
-    def __new__(cls, verdict, evidence, spans=()):
+    def __new__(cls, verdict, evidence, spans=(), parts=()):
         self = super().__new__(cls, (verdict, evidence))
         self.spans = tuple(spans)
+        self.parts = tuple((str(a), str(b), str(c)) for a, b, c in parts)
         return self
 
 
@@ -57,3 +60,5 @@ class Verdict:
     evidence: str
     #: the intervals judged (:class:`Span`), for the scorecard's picture
     spans: tuple = ()
+    #: the verdicts of its parts, (label, verdict, evidence) each
+    parts: tuple = ()

@@ -7,11 +7,10 @@ import numpy as np
 from .. import analysis, scenario
 from .explain import (COEXIST, count_text, exponent_story, max_mu_at, ns_rows, on_text,
                       paper_range, widest)
-from .findings import Finding, finding
-from .kinds import (count_changes, divergence_claim, exponent_claim, interval_claim, is_label,
+from .findings import Finding
+from .kinds import (count_claim, divergence_claim, exponent_claim, interval_claim, is_label,
                     is_period)
 from .registry import claim
-from .rules import N, R, U
 
 #: the baseline's values: no temperature term, the book's bearing stiffness ratio, the
 #: paper's e_v, exact sampling of the section
@@ -132,8 +131,8 @@ def _b3(f, v):
 @claim("B3", "3.1", "the number of periodic points changes for 186.5 < w < 190",
        judged_at=BASELINE_AT, explain=_b3, search="3.1")
 def claim_b3(inputs, rules):
-    """Returns the :class:`Finding` of claim B3: reproduced if more than one point count
-    occurs in [186.5, 190], not checkable without a grid frequency there.
+    """Returns the :class:`Finding` of claim B3 (the point-count rule on [186.5, 190],
+    :func:`gearmodel.paper.claims.kinds.count_claim`).
 
     Parameters
     ----------
@@ -144,11 +143,7 @@ def claim_b3(inputs, rules):
     -------
     Finding
     """
-    base = inputs.diagram("baseline")
-    k, nd = count_changes(base, 186.5, 190)
-    return finding(base, 186.5, 190, "point count changes", (R if k > 1 else N) if nd else U,
-                    f"{k} different point counts among {len(nd)} grid frequencies: "
-                    f"{sorted(set(nd))}")
+    return count_claim(inputs.diagram("baseline"), 186.5, 190, rules=rules)
 
 
 def _b4(f, v):
@@ -217,7 +212,11 @@ def _b6(f, v):
 @claim("B6", "3.1", "limit cycle (quasi-periodic) for 240 < w < 264.7",
        judged_at=BASELINE_AT, explain=_b6, search="3.1")
 def claim_b6(inputs, rules):
-    """Returns the :class:`Finding` of claim B6 (interval rule, quasi-periodic).
+    """Returns the :class:`Finding` of claim B6 (interval rule). Under
+    ``rules.limit_cycle == "both readings"`` the paper's "limit cycle (quasi-periodic)" is
+    judged both ways, (i) a period-1 orbit (a limit cycle of the flow) and (ii) a torus
+    (quasi-periodic), each a part; the headline is reading (ii), the paper's own gloss.
+    Under "torus" only reading (ii).
 
     Parameters
     ----------
@@ -228,8 +227,17 @@ def claim_b6(inputs, rules):
     -------
     Finding
     """
-    return interval_claim(inputs.diagram("baseline"), 240, 264.7,
-                          is_label("quasi-periodic"), "quasi-periodic", rules=rules)
+    base = inputs.diagram("baseline")
+    torus = interval_claim(base, 240, 264.7, is_label("quasi-periodic"), "quasi-periodic",
+                           rules=rules)
+    if rules.limit_cycle == "torus":
+        return torus
+    cycle = interval_claim(base, 240, 264.7, is_label("period-1"), "period-1", rules=rules)
+    return Finding(torus[0], f"reading (ii), a torus (the paper's gloss, the headline): "
+                             f"{torus[1]}; reading (i), a period-1 orbit: {cycle[1]} "
+                             f"({cycle[0]})", torus.spans,
+                   [("(ii) torus, quasi-periodic (headline)", torus[0], torus[1]),
+                    ("(i) period-1 orbit, a limit cycle of the flow", cycle[0], cycle[1])])
 
 
 def _b7(f, v):

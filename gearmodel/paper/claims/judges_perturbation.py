@@ -8,7 +8,7 @@ from .. import scenario
 from .explain import max_mu_at, ns_rows
 from .findings import Finding
 from .registry import claim
-from .rules import N, Q, R
+from .rules import FIRST_BAND_QUALITATIVE, FIRST_BAND_REPRODUCED, N, Q, R
 
 #: the perturbations' seed (the book's)
 SEED_AT = {"seed": 20240611}
@@ -73,8 +73,11 @@ def _r2(f, v):
        "more fluctuation with perturbation",
        judged_at=SEED_AT, explain=_r2, search=None)
 def claim_r2(inputs, rules):
-    """Returns the :class:`Finding` of claim R2: reproduced if the top peaks agree and the
-    perturbed log-PSD fluctuates more, qualitatively if one of the two holds.
+    """Returns the :class:`Finding` of claim R2, judged in its two halves, "same trend"
+    (the top peaks agree) and "more fluctuation" (the perturbed log-PSD fluctuates more),
+    each reproduced or not (the parts). Under ``rules.halves == "both halves"`` the claim
+    is their conjunction: reproduced if both are, otherwise not reproduced; under "either
+    half", reproduced if both, qualitatively if one.
 
     Parameters
     ----------
@@ -86,12 +89,20 @@ def claim_r2(inputs, rules):
     Finding
     """
     sp = inputs.spectra()
-    same = sp["same_peaks"]
-    more = sp["fluct_perturbed"] > sp["fluct_clean"]
-    return Finding(R if same and more else (Q if same or more else N),
-                   f"top peaks {sp['peaks_clean']} vs {sp['peaks_perturbed']} (1/time); "
-                   f"fluctuation of log-PSD {sp['fluct_clean']:.2f} vs "
-                   f"{sp['fluct_perturbed']:.2f}")
+    same = bool(sp["same_peaks"])
+    more = bool(sp["fluct_perturbed"] > sp["fluct_clean"])
+    trend = f"top peaks {sp['peaks_clean']} vs {sp['peaks_perturbed']} (1/time)"
+    fluct = f"fluctuation of log-PSD {sp['fluct_clean']:.2f} vs {sp['fluct_perturbed']:.2f}"
+    if rules.halves == "both halves":
+        v = R if same and more else N
+    else:
+        v = R if same and more else (Q if same or more else N)
+    return Finding(v, f"{trend}; {fluct}", (),
+                   [("same trend", R if same else N, trend + (" (the same)" if same else
+                                                              " (different)")),
+                    ("more fluctuation", R if more else N,
+                     fluct + (" (more with perturbation)" if more else
+                              " (not more with perturbation)"))])
 
 
 def _r3(f, v):
@@ -124,9 +135,17 @@ def claim_r3(inputs, rules):
     -------
     Finding
     """
-    lo = 4 * inputs.structure("sigmaF_0.01")
-    hi = 4 * inputs.structure("sigmaF_0.12")
+    sd_lo, sd_hi = inputs.structure("sigmaF_0.01"), inputs.structure("sigmaF_0.12")
+    lo, hi = 4 * sd_lo, 4 * sd_hi
     v = R if hi >= rules.band_reproduced else (Q if hi >= rules.band_qualitative else N)
-    return Finding(v, f"width of the 95% noise band (4 sd of x10 at the section, where "
-                      f"the clean diagram is period-1) / size of the clean diagram: {lo:.2f} "
-                      f"(sd 0.01), {hi:.2f} (sd 0.12)")
+    ev = (f"width of the 95% noise band (4 sd of x10 at the section, where "
+          f"the clean diagram is period-1) / size of the clean diagram: {lo:.2f} "
+          f"(sd 0.01), {hi:.2f} (sd 0.12)")
+    # the rule as first stated, before figure 48 was seen: both verdicts are shown
+    first = R if sd_hi >= FIRST_BAND_REPRODUCED else (
+        Q if sd_hi >= FIRST_BAND_QUALITATIVE else N)
+    ev_first = (f"noise sd / structure size {sd_hi:.2f} (sd 0.12): >= "
+                f"{FIRST_BAND_REPRODUCED:g} reproduced, >= {FIRST_BAND_QUALITATIVE:g} "
+                "qualitatively")
+    return Finding(v, ev, (), [("as restated after figure 48 was seen (headline)", v, ev),
+                               ("as first stated, before figure 48", first, ev_first)])

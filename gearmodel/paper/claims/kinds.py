@@ -6,7 +6,10 @@ import numpy as np
 
 from .. import analysis, study
 from .findings import Finding, Span, finding
-from .rules import BOOK, N, Q, R
+from .rules import BOOK, N, Q, R, U
+
+#: the longest period a settled periodic orbit may have to count its points (B3)
+MAX_SETTLED_PERIOD = 32
 
 
 def is_period(n):
@@ -91,9 +94,22 @@ def interval_claim(d, lo, hi, pred, what, rules=BOOK):
     comp, n = analysis.composition(w, d.regimes, lo, hi)
     ev = f"{what} at {100 * f:.0f}% of w in [{lo:.1f}, {hi:.1f}]; model: " + \
         analysis.describe_composition(comp, n)
-    v = R if f >= rules.reproduced else (
-        Q if f >= rules.qualitative_interval or _nearby_band(
-            w, d.regimes, lo, hi, pred, rules.nearby_margin, rules.nearby_run) else N)
+    if f >= rules.reproduced:
+        v = R
+    elif f >= rules.qualitative_interval:
+        v = Q
+    else:
+        band = _nearby_band(w, d.regimes, lo, hi, pred, rules.nearby_margin,
+                            rules.nearby_run)
+        # "in the box": a band beside a box whose own grid never shows the regime says
+        # nothing about the box
+        refused = band and rules.nearby == "in the box" and not f > 0
+        v = Q if band and not refused else N
+        if band:
+            ev += (f"; {what} fills >= {rules.nearby_run} consecutive grid points within "
+                   f"{rules.nearby_margin:g} of the interval"
+                   + (", but at no grid point of the interval itself: no nearby band"
+                      if refused else " (the nearby band)"))
     return finding(d, lo, hi, what, v, ev)
 
 
@@ -227,7 +243,7 @@ def sequence_claim(d, intervals, divergence_from, rules=BOOK):
                    [s for part in parts for s in part.spans])
 
 
-def count_changes(d, lo, hi):
+def count_changes(d, lo, hi, settled=False):
     """Returns how many different point counts the regimes of ``d`` have in [lo, hi].
 
     Parameters
@@ -235,13 +251,57 @@ def count_changes(d, lo, hi):
     d : gearmodel.paper.study.Diagram
     lo, hi : float
         On the paper's axis.
+    settled : bool, optional
+        Count only settled periodic orbits (0 < period <= :data:`MAX_SETTLED_PERIOD`):
+        an aperiodic cloud's number of distinct points is not a point count (default
+        False: every regime's).
 
     Returns
     -------
     (int, list of int)
-        The number of distinct counts and the count at each grid frequency there.
+        The number of distinct counts and the count at each grid frequency counted.
     """
     w = d.paper_omega
-    sel = [(wj, r) for wj, r in zip(w, d.regimes) if lo <= wj <= hi]
+    sel = [(wj, r) for wj, r in zip(w, d.regimes) if lo <= wj <= hi
+           and (not settled or 0 < r.period <= MAX_SETTLED_PERIOD)]
     nd = [r.n_distinct for _, r in sel]
     return len(set(nd)), nd
+
+
+def count_claim(d, lo, hi, rules=BOOK):
+    """Returns (verdict, evidence) for "the number of periodic points changes for
+    lo < w < hi" (the "point count" rule of :data:`gearmodel.paper.claims.RULES`).
+
+    Under ``rules.count == "settled periodic"`` only settled periodic orbits count:
+    reproduced with two or more different counts, not reproduced with one, not checkable
+    with fewer than two settled periodic orbits in the interval (one orbit cannot show a
+    change). Under "any regime" every grid frequency counts: reproduced with more than
+    one count, not checkable without a grid frequency.
+
+    Parameters
+    ----------
+    d : gearmodel.paper.study.Diagram
+    lo, hi : float
+        The paper's interval, on the paper's axis.
+    rules : Rules, optional
+        The rule choice ``count`` (default the book's).
+
+    Returns
+    -------
+    Finding
+        One :class:`Span` [lo, hi].
+    """
+    settled = rules.count == "settled periodic"
+    k, nd = count_changes(d, lo, hi, settled)
+    if settled:
+        n_all = len(count_changes(d, lo, hi)[1])
+        v = U if len(nd) < 2 else (R if k > 1 else N)
+        ev = (f"{k} different point counts among the {len(nd)} settled periodic orbits "
+              f"(period <= {MAX_SETTLED_PERIOD}) of the {n_all} grid frequencies: "
+              f"{sorted(set(nd))}")
+        if len(nd) < 2:
+            ev += "; fewer than two settled periodic orbits, so no change can be seen"
+    else:
+        v = (R if k > 1 else N) if nd else U
+        ev = f"{k} different point counts among {len(nd)} grid frequencies: {sorted(set(nd))}"
+    return finding(d, lo, hi, "point count changes", v, ev)

@@ -6,7 +6,7 @@ claim or all of them under a :class:`Rules`; the note on a chapter run elsewhere
 from dataclasses import dataclass, field
 
 from .findings import Verdict
-from .rules import BOOK
+from .rules import BOOK, MENDS, V1
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,65 @@ def search_sections():
     return {s: tuple(ids) for s, ids in out.items()}
 
 
+class ConfirmedTori:
+    """The inputs of a rule with ``tori == "confirmed"``: ``inputs`` whose diagrams have
+    every "quasi-periodic" regime not confirmed a torus relabelled "aperiodic
+    (unresolved)" (:func:`gearmodel.paper.tori.relabel` of ``inputs.torus_check(case,
+    kind)``); every other attribute is the wrapped inputs'.
+
+    Parameters
+    ----------
+    inputs : Inputs
+        Or any object with ``diagram(case, kind)`` and ``torus_check(case, kind)``.
+    """
+
+    def __init__(self, inputs):
+        self.inputs = inputs
+        self._diagrams = {}
+
+    def __getattr__(self, name):
+        return getattr(self.inputs, name)
+
+    def diagram(self, case, kind="main"):
+        """Returns the diagram of ``case`` with only confirmed tori quasi-periodic.
+
+        Parameters
+        ----------
+        case : str
+        kind : {"main", "tpass"}
+
+        Returns
+        -------
+        gearmodel.paper.study.Diagram
+        """
+        key = (case, kind)
+        if key not in self._diagrams:
+            from .. import tori      # the second check of a torus (a layer above none)
+            d = self.inputs.diagram(case, kind)
+            self._diagrams[key] = tori.relabel(d, self.inputs.torus_check(case, kind))
+        return self._diagrams[key]
+
+
+def judged_on(inputs, rules):
+    """Returns the inputs a claim is judged on under ``rules``: ``inputs`` itself, or
+    :class:`ConfirmedTori` of it when ``rules.tori == "confirmed"`` (not wrapped twice).
+
+    Parameters
+    ----------
+    inputs : Inputs
+        Or any object with the same methods.
+    rules : Rules
+
+    Returns
+    -------
+    object
+        With the methods of ``inputs``.
+    """
+    if rules.tori == "confirmed" and not isinstance(inputs, ConfirmedTori):
+        return ConfirmedTori(inputs)
+    return inputs
+
+
 def judge(claim, inputs, rules=BOOK):
     """Returns the :class:`Verdict` of one claim.
 
@@ -93,17 +152,18 @@ def judge(claim, inputs, rules=BOOK):
     claim : Claim
         An entry of :data:`CLAIMS`.
     inputs : Inputs
-        Or any object with the same methods (``diagram``, ``ref``, ...).
+        Or any object with the same methods (``diagram``, ``ref``, ...; and
+        ``torus_check`` under rules with ``tori == "confirmed"``).
     rules : Rules, optional
-        The thresholds (default the book's).
+        The thresholds and rule choices (default the book's).
 
     Returns
     -------
     Verdict
     """
-    res = claim.judge(inputs, rules)
+    res = claim.judge(judged_on(inputs, rules), rules)
     return Verdict(claim.id, claim.section, claim.claim, res[0], res[1],
-                   getattr(res, "spans", ()))
+                   getattr(res, "spans", ()), getattr(res, "parts", ()))
 
 
 def judge_all(inputs, rules=BOOK, ids=None):
@@ -126,7 +186,47 @@ def judge_all(inputs, rules=BOOK, ids=None):
     list of Verdict
         In the order of :data:`CLAIMS`.
     """
+    inputs = judged_on(inputs, rules)        # one wrapper: each diagram relabelled once
     return [judge(c, inputs, rules) for c in CLAIMS.values() if ids is None or c.id in ids]
+
+
+def before(inputs, after=None, old=V1, ids=None):
+    """Returns, for every claim whose verdict under ``old`` differs from its verdict in
+    ``after``, the old verdict and the reason: the mends (rule choices of ``old`` changed
+    to the new rules') each of which alone moves the old verdict, measured by judging
+    again under ``old`` with that one choice changed.
+
+    Parameters
+    ----------
+    inputs : Inputs
+        Or any object with the same methods.
+    after : sequence of Verdict, optional
+        The verdicts under the book's rules (default None: judged here under
+        :data:`BOOK`).
+    old : Rules, optional
+        The rules before (default :data:`V1`).
+    ids : collection of str, optional
+        The claims (default those of ``after``, or all 22).
+
+    Returns
+    -------
+    dict
+        Claim id -> (old verdict, reason) for the claims that changed only.
+    """
+    new = BOOK
+    after = judge_all(inputs, new, ids) if after is None else after
+    ids = [v.id for v in after] if ids is None else ids
+    now = {v.id: v.verdict for v in after if v.id in ids}
+    then = {v.id: v.verdict for v in judge_all(inputs, old, list(now))}
+    out = {}
+    for cid, v_old in then.items():
+        if v_old == now[cid]:
+            continue
+        moved = [m for m in old.mends(new) if judge(CLAIMS[cid], inputs, old.replace(
+            **{m: getattr(new, m)})).verdict != v_old]
+        out[cid] = (v_old, "; ".join(MENDS[m] for m in moved) if moved else
+                    "the mends together (no one of them alone moves it)")
+    return out
 
 
 def _fmt(v):

@@ -2,7 +2,7 @@
 Markdown table of verdicts (with the explanations and the search's settled verdicts)
 and the verdicts as the chapters print them."""
 
-from .rules import N, Q, R, RULES, U
+from .rules import BOOK, MENDS, N, Q, R, RULES, U, V1
 
 
 def tally(verdicts):
@@ -37,8 +37,13 @@ def tally_table(verdicts):
                  + [("**all claims**", len(verdicts))], ("verdict", "claims"))
 
 
-def rules_table():
-    """Returns the Markdown table of :data:`gearmodel.paper.claims.RULES`, by kind.
+def rules_table(rules=None):
+    """Returns the Markdown table of ``rules.describe()``, by kind, under its version.
+
+    Parameters
+    ----------
+    rules : Rules, optional
+        Default the book's (:data:`gearmodel.paper.claims.RULES`).
 
     Returns
     -------
@@ -46,7 +51,9 @@ def rules_table():
         As :func:`gearmodel.viz.plotting.table`.
     """
     from ...viz.plotting import table
-    return table(sorted(RULES.items()), ("kind of claim", "rule"))
+    words = RULES if rules is None else rules.describe()
+    version = (BOOK if rules is None else rules).version
+    return table(sorted(words.items()), ("kind of claim", f"rule ({version})"))
 
 
 def verdict_text(verdicts):
@@ -64,11 +71,31 @@ def verdict_text(verdicts):
     return "".join(f"{v.id}: {v.verdict}\n" for v in verdicts) + f"{tally(verdicts)}\n"
 
 
-def markdown(verdicts, explanations=None, others=None):
-    """Returns a Markdown table of verdicts (id, claim, verdict, evidence) and, with
-    ``explanations``, the columns "what the model does there" and "what the claim would
-    need" (:func:`gearmodel.paper.claims.explain.explain`); with ``others``, the column
-    "under other readings" (:func:`gearmodel.paper.readings.scorecard_column`).
+def _parts(v):
+    return "; ".join(f"{label}: {verdict}" for label, verdict, _ in v.parts) or "—"
+
+
+def _stability(s):
+    return f"{s.agree}/{s.total} settings, {'settled' if s.settled else 'unsettled'}"
+
+
+def _band(a):
+    if a.never:
+        return f"not reproduced under any of the {a.n_axes} axes of the band"
+    return (f"{a.fitted} at the fitted axis; at best {a.best} (omega_ref = "
+            f"{a.best_at:.2f}), over {a.n_axes} axes")
+
+
+def markdown(verdicts, explanations=None, others=None, *, before=None, stability=None,
+             axis=None, rules=BOOK):
+    """Returns a Markdown table of verdicts (id, claim, verdict under ``rules``, its parts,
+    evidence) and, with ``before``, the column of the verdict under the rules before
+    (:data:`V1`) where it differs, with the reason; with ``explanations``, the columns
+    "what the model does there" and "what the claim would need"
+    (:func:`gearmodel.paper.claims.explain.explain`); with ``others``, the column "under
+    other readings" (:func:`gearmodel.paper.readings.scorecard_column`); with
+    ``stability``, the columns "stability" and "flips it"; with ``axis``, the column
+    "axis band".
 
     Parameters
     ----------
@@ -77,15 +104,42 @@ def markdown(verdicts, explanations=None, others=None):
         One per verdict, in their order (default None: no extra columns).
     others : None or dict
         Claim id -> the search's settled verdict (default None: no such column).
+    before : None or dict
+        Claim id -> (verdict, reason) under the rules before, for the claims whose verdict
+        changed (:func:`gearmodel.paper.claims.registry.before`; default None: no column).
+    stability : None or dict
+        Claim id -> an object with ``agree``, ``total`` (int), ``flips`` (tuple of
+        setting names) and ``settled`` (bool) (default None: no columns).
+    axis : None or dict
+        Claim id -> an object with ``fitted``, ``best`` (verdicts), ``best_at`` (float),
+        ``never`` (bool) and ``n_axes`` (int) (default None: no column).
+    rules : Rules, optional
+        The rules the verdicts are under: their version heads the verdict column
+        (default :data:`BOOK`).
 
     Returns
     -------
     IPython.display.Markdown
-        As :func:`gearmodel.viz.plotting.table`.
+        As :func:`gearmodel.viz.plotting.table`; a claim missing from a dict gets "—".
     """
     from ...viz.plotting import table
-    head = ("id", "the paper's claim", "verdict", "what the model computes")
-    rows = [[v.id, v.claim, f"**{v.verdict}**", v.evidence] for v in verdicts]
+    head = ("id", "the paper's claim", f"verdict (rules {rules.version})", "its parts",
+            "what the model computes")
+    rows = [[v.id, v.claim, f"**{v.verdict}**", _parts(v), v.evidence] for v in verdicts]
+    if before is not None:
+        head += ("before (rules V1) and why it changed",)
+        for r, v in zip(rows, verdicts):
+            r.append(f"{before[v.id][0]}: {before[v.id][1]}" if v.id in before else "—")
+    if stability is not None:
+        head += ("stability", "flips it")
+        for r, v in zip(rows, verdicts):
+            s = stability.get(v.id)
+            r += ([_stability(s), ", ".join(s.flips) or "—"] if s is not None
+                  else ["—", "—"])
+    if axis is not None:
+        head += ("axis band",)
+        for r, v in zip(rows, verdicts):
+            r.append(_band(axis[v.id]) if v.id in axis else "—")
     if explanations is not None:
         ex = {e.id: e for e in explanations}
         head += ("what the model does there", "what the claim would need")
@@ -96,6 +150,35 @@ def markdown(verdicts, explanations=None, others=None):
         for r, v in zip(rows, verdicts):
             r.append(others.get(v.id, "—"))
     return table(rows, head)
+
+
+def version_text(rules=BOOK, old=V1, before=None):
+    """Returns the sentences naming the rules' version, the mends since ``old`` and how
+    many verdicts they change.
+
+    Parameters
+    ----------
+    rules, old : Rules, optional
+        The rules of the verdicts and the rules before (default :data:`BOOK`,
+        :data:`V1`).
+    before : None or dict
+        As :func:`markdown`'s (default None: the count of changed verdicts is left out).
+
+    Returns
+    -------
+    str
+    """
+    mends = rules.mends(old) if old is not None else ()
+    text = f"The verdicts are judged under rules {rules.version}."
+    if mends:
+        text += (f" Against rules {old.version} they mend: "
+                 + "; ".join(MENDS[m] for m in mends) + ".")
+    if before is not None:
+        n = len(before)
+        text += (" No verdict changes with them." if not n else
+                 f" {n} verdict{'s' if n != 1 else ''} change{'' if n != 1 else 's'} "
+                 f"({_join(sorted(before))}): the table shows the one before and why.")
+    return text
 
 
 def opening(verdicts):
