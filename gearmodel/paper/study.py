@@ -312,9 +312,40 @@ def perturbed_engine_comparison(case, s, tol=1e-8):
                 same=int(np.sum(diff <= tol)), spread=spread)
 
 
+#: the axis a diagram without a period-4 grid point fell back to when the committed search
+#: was judged (``GearParams.omega_ref`` of that code; the search's file records it)
+GRID_CELL_FALLBACK = 97.43
+
+#: the source of a grid-cell axis: fitted to a period-4 grid point, or the fallback
+GRID_CELL, FALLBACK = "grid cell", "fallback"
+
+
+def grid_cell_omega_ref(d, fallback=None):
+    """Returns (omega_ref, w_h*, source): the scale mapping the diagram's first period-4
+    grid point onto the paper's 163.3 (claims B1/B2), the "grid cell" axis rule.
+
+    Parameters
+    ----------
+    d : Diagram
+    fallback : float, optional
+        The axis without a period-4 grid point (a coarse grid can miss the narrow window);
+        default None: ``GearParams.omega_ref``.
+
+    Returns
+    -------
+    (float, float, str)
+        The scale, the w_h* of the first period-4 grid point (NaN without one) and the
+        source, :data:`GRID_CELL` (fitted) or :data:`FALLBACK` (``fallback`` returned).
+    """
+    w4 = analysis.first_period(d.bif.omega, d.regimes, 4)
+    if not np.isfinite(w4):
+        return (GearParams().omega_ref if fallback is None else float(fallback)), w4, FALLBACK
+    return axis.fit_omega_ref(w4), w4, GRID_CELL
+
+
 def fit_omega_ref(d):
-    """Returns (omega_ref, w_h*): the scale mapping the diagram's first period-4 orbit
-    onto the paper's 163.3 (claims B1/B2).
+    """Returns (omega_ref, w_h*) of :func:`grid_cell_omega_ref` without its source (for
+    the callers outside the search: the claims' inputs and chapter 1).
 
     Parameters
     ----------
@@ -323,14 +354,10 @@ def fit_omega_ref(d):
     Returns
     -------
     (float, float)
-        The scale and the w_h* of the first period-4 orbit. Without a period-4 orbit on
-        the grid (a coarse grid can miss the narrow window) the default
-        ``GearParams.omega_ref`` and NaN.
+        The scale and the w_h* of the first period-4 grid point (the default
+        ``GearParams.omega_ref`` and NaN without one).
     """
-    w4 = analysis.first_period(d.bif.omega, d.regimes, 4)
-    if not np.isfinite(w4):
-        return GearParams().omega_ref, w4
-    return axis.fit_omega_ref(w4), w4
+    return grid_cell_omega_ref(d)[:2]
 
 
 def omega_ref(quick=False):

@@ -11,6 +11,7 @@ import pytest
 from gearmodel.paper import claims, readings
 from gearmodel.paper.claims import robustness
 from gearmodel.model.params import GearParams
+from tests.paper.test_claims import tori_module  # noqa: F401  (the torus check's module)
 
 
 def test_design_is_seeded_balanced_and_in_range():
@@ -147,7 +148,7 @@ def test_save_and_load_round_trip(tmp_path):
         assert json.loads(str(z["meta"]))["seed"] == 1
 
 
-def test_robustness_moves_a_verdict_across_its_threshold():
+def test_robustness_moves_a_verdict_across_its_threshold(tori_module):
     # B2 on a diagram with period-4 at 65 % of its interval: not reproduced at the share
     # 0.7, reproduced at 0.6; chaos claims follow the exponent threshold
     from tests.paper.test_claims import CH, P4, QP, FakeInputs, paper
@@ -176,20 +177,47 @@ def test_robustness_moves_a_verdict_across_its_threshold():
     assert {r.label for r, b in zip(lo, band) if b} == {"chaotic"}
 
 
+def test_the_search_is_judged_under_the_rules_its_file_records():
+    # the committed file was judged under V1 on the grid-cell axis with the fallback 97.43;
+    # the runner recomputes under the same, and a file under other rules fails here
+    res = readings.load(readings.COMMITTED)
+    assert res.rules_version == readings.RULES.version == claims.V1.version
+    assert res.meta["axis_rule"] == readings.AXIS_RULE == "grid cell"
+    assert res.meta["axis_fallback"] == readings.AXIS_FALLBACK == 97.43
+    assert np.array_equal(res.fallback, res.omega_ref == 97.43)
+
+
+def test_a_reading_without_a_period_4_grid_point_gets_the_named_fallback():
+    from tests.paper.test_claims import P4, paper
+    from gearmodel.paper import study
+    none = paper()
+    none.bif.omega = none.paper_omega / 97.0
+    assert study.grid_cell_omega_ref(none, 97.43)[::2] == (97.43, "fallback")
+    one = paper([(163.3, 170, P4)])
+    one.bif.omega = one.paper_omega / 97.0
+    ref, w4, source = study.grid_cell_omega_ref(one, 97.43)
+    assert source == "grid cell" and ref == pytest.approx(163.3 / w4)
+
+
 @pytest.mark.slow
 def test_committed_search_reproduces(tmp_path, monkeypatch):
-    """Three readings of the committed file, drawn at random (seeded), recomputed: the same
-    verdict codes and fitted axis (the last through the cached inputs the book uses, twice:
-    computed, then read back)."""
+    """Reading 0, a second reading on a fitted axis and a reading on the fallback axis of
+    the committed file, recomputed under the rules and the axis rule the file records: the
+    same verdict codes, axis and fallback flag (the last through the cached inputs the
+    book uses, twice: computed, then read back)."""
     monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
     assert readings.COMMITTED.exists(), "the committed search is missing: run make search"
     res = readings.load(readings.COMMITTED)
     assert res.meta["n"] >= 1000 and len(res.readings) == res.meta["n"] + 1
     assert res.meta["claims"] == list(claims.CLAIMS)
+    assert res.rules_version == readings.RULES.version, "file judged under other rules"
+    assert res.meta["axis_fallback"] == readings.AXIS_FALLBACK
     rng = np.random.default_rng(np.random.SeedSequence(15))
-    full = np.flatnonzero(res.held() >= 0)
-    picks = [int(rng.choice(full[1:]))] + \
-        [int(i) for i in rng.choice(np.flatnonzero(res.held() < 0), 2, replace=False)]
+    fitted = np.flatnonzero(~res.fallback)
+    assert not res.fallback[0]
+    picks = [0, int(rng.choice(fitted[fitted > 0])),
+             int(rng.choice(np.flatnonzero(res.fallback)))]
+    assert sum(not res.fallback[i] for i in picks) >= 2 and res.fallback[picks[-1]]
     grid = dataclasses.replace(readings.GRID, **res.meta["grid"])
     tpass = dataclasses.replace(readings.TPASS, **res.meta["tpass"])
     for k, i in enumerate(picks + picks[-1:]):
@@ -198,6 +226,7 @@ def test_committed_search_reproduces(tmp_path, monkeypatch):
         sc = readings.score(res.readings[i], secs, grid, tpass, inputs=inputs)
         assert np.array_equal(sc.codes, res.codes[i]), (i, res.readings[i])
         assert sc.omega_ref == pytest.approx(res.omega_ref[i], rel=1e-12)
+        assert sc.fallback == res.fallback[i]
 
 
 def _scored(best_on_all):

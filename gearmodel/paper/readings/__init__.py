@@ -6,7 +6,8 @@ The space searched (:mod:`.space`)
     :func:`design` (a scrambled Sobol design), :func:`params` (a reading's GearParams).
 One reading judged (:mod:`.reading`)
     :class:`ReadingInputs`, :class:`CachedReadingInputs`, :class:`Score`, :func:`score`,
-    the sweeps :data:`GRID` and :data:`TPASS`.
+    the sweeps :data:`GRID` and :data:`TPASS`, the rules :data:`RULES` and the axis rule
+    :data:`AXIS_RULE` with its fallback :data:`AXIS_FALLBACK` the search is judged under.
 The whole design (:mod:`.runner`)
     :func:`run` (distributed, resumable), :func:`cached_score`, :func:`rules_version`,
     :func:`warm`, :class:`SearchInterrupted`, :data:`SEED`.
@@ -32,7 +33,8 @@ from . import figures
 from .best import Recomputed, picks, recompute
 from .prose import (agreement, compare_columns, compare_rows, conclusions, model_page_note,
                     picked, robust_count, scorecard_column, space_rows, verdict_rows)
-from .reading import GRID, TPASS, CachedReadingInputs, ReadingInputs, Score, score
+from .reading import (AXIS_FALLBACK, AXIS_RULE, GRID, RULES, TPASS, CachedReadingInputs,
+                      ReadingInputs, Score, score)
 from .report import Settled, apart, describe, rank, reproducing, settle, summary
 from .result import (CODES, COMMITTED, NOT_JUDGED, SEARCHED, SECTIONS, VERDICTS,
                      SearchResult, load)
@@ -41,7 +43,8 @@ from .space import NAMES, SPACE, Choice, Range, defaults, design, params
 
 __all__ = [
     "Range", "Choice", "SPACE", "NAMES", "defaults", "design", "params",
-    "ReadingInputs", "CachedReadingInputs", "Score", "score", "GRID", "TPASS",
+    "ReadingInputs", "CachedReadingInputs", "Score", "score", "GRID", "TPASS", "RULES",
+    "AXIS_RULE", "AXIS_FALLBACK",
     "run", "cached_score", "rules_version", "warm", "SearchInterrupted", "SEED",
     "SearchResult", "load", "COMMITTED", "SECTIONS", "SEARCHED", "CODES", "VERDICTS",
     "NOT_JUDGED",

@@ -1,12 +1,15 @@
 """One reading judged: the diagrams the claims read, computed with the reading's
 parameters on its own frequency axis (:class:`ReadingInputs`), and its :class:`Score`.
 
-:func:`score` judges a reading with the scorecard's own rules: it builds the diagrams the
-claims read (the baseline, k_w, Coulomb and smoothed-Coulomb cases of
-:mod:`gearmodel.paper.cases`, each with the reading's parameters), fits the reading's own
-frequency axis by the scorecard's rule (its first period-4 orbit onto 163.3, claim B1/B2)
-and calls every claim's judge of :data:`gearmodel.paper.claims.CLAIMS`, the same functions
-the scorecard calls.
+:func:`score` judges a reading with the scorecard's own judges under the rules the search
+is judged under (:data:`RULES`, the version :data:`gearmodel.paper.claims.V1` the
+committed file was judged under): it builds the diagrams the claims read (the baseline,
+k_w, Coulomb and smoothed-Coulomb cases of :mod:`gearmodel.paper.cases`, each with the
+reading's parameters), fits the reading's own frequency axis by the grid-cell rule (its
+first period-4 grid point onto 163.3, :func:`gearmodel.paper.study.grid_cell_omega_ref`;
+without one the named fallback :data:`AXIS_FALLBACK`, counted per reading) and calls every
+claim's judge of :data:`gearmodel.paper.claims.CLAIMS`, the same functions the scorecard
+calls.
 
 The claims of section 3.1 (B1-B8, X1) need one diagram; those of 3.2 and 3.3 (K1-K3,
 C1-C4, S1-S3) need seven more, three of them with a passage-time friction that needs a ten
@@ -36,6 +39,14 @@ TPASS = cases.Settings(n_omega=61, n_transient=600, n_points=32, lyap_transient=
                        lyap_periods=200)
 
 
+#: the rules the search is judged under (the committed file records their version)
+RULES = claims.V1
+#: the axis rule of the search and its fallback without a period-4 grid point (the value
+#: GearParams.omega_ref had when the committed file was judged)
+AXIS_RULE = study.GRID_CELL
+AXIS_FALLBACK = study.GRID_CELL_FALLBACK
+
+
 def _case_changes(case):
     """Returns the fields in which ``case`` differs from the paper's parameters (k_w,
     friction, t_pass), to apply on top of a reading."""
@@ -57,9 +68,12 @@ class ReadingInputs:
         The sweeps of the mesh-synchronous and the passage-time cases (default
         :data:`GRID`, :data:`TPASS`); the transient is the reading's ``n_transient``
         (at most ``tpass.n_transient`` for the passage-time cases).
+    fallback : float, optional
+        The axis without a period-4 grid point (default :data:`AXIS_FALLBACK`);
+        ``axis_source`` says which the reading got.
     """
 
-    def __init__(self, reading, grid=None, tpass=None):
+    def __init__(self, reading, grid=None, tpass=None, fallback=AXIS_FALLBACK):
         self.reading = _complete(reading)
         self.quick = False
         self.p = params(self.reading)
@@ -72,7 +86,7 @@ class ReadingInputs:
         self._diagrams = {}
         self.ref = 1.0
         base = self._compute("baseline", "main")
-        self.ref, self.w4 = study.fit_omega_ref(base)
+        self.ref, self.w4, self.axis_source = study.grid_cell_omega_ref(base, fallback)
         self._diagrams[("baseline", "main")] = dataclasses.replace(base, omega_ref=self.ref)
 
     def case_params(self, case):
@@ -144,10 +158,12 @@ class CachedReadingInputs(ReadingInputs):
 @dataclass(frozen=True)
 class Score:
     """One reading's verdicts: ``codes`` over :data:`gearmodel.paper.claims.CLAIMS`
-    (:data:`CODES`, -1 not judged), the fitted ``omega_ref`` and the reading."""
+    (:data:`CODES`, -1 not judged), the fitted ``omega_ref``, the reading and whether the
+    axis is the fallback (no period-4 grid point)."""
     reading: dict
     codes: np.ndarray
     omega_ref: float
+    fallback: bool = False
 
     @property
     def held(self):
@@ -160,9 +176,10 @@ class Score:
         return int(np.sum((self.codes == 1) | (self.codes == 2)))
 
 
-def score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None, inputs=None):
+def score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None, inputs=None,
+          rules=RULES):
     """Returns the :class:`Score` of one reading: every claim of ``sections`` judged by
-    its scorecard judge on the reading's diagrams.
+    its scorecard judge on the reading's diagrams, under ``rules``.
 
     Parameters
     ----------
@@ -174,6 +191,8 @@ def score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None, inputs
         The sweeps (default :data:`GRID`, :data:`TPASS`).
     inputs : ReadingInputs, optional
         Diagrams already computed for this reading (the book reuses them for figures).
+    rules : Rules, optional
+        Default :data:`RULES` (the search's, whose version the file records).
 
     Returns
     -------
@@ -196,5 +215,6 @@ def score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None, inputs
         warnings.simplefilter("ignore", RuntimeWarning)
         for j, (cid, claim) in enumerate(claims.CLAIMS.items()):
             if cid in ids:
-                codes[j] = CODES[claims.judge(claim, inputs).verdict]
-    return Score(inputs.reading, codes, float(inputs.ref))
+                codes[j] = CODES[claims.judge(claim, inputs, rules).verdict]
+    return Score(inputs.reading, codes, float(inputs.ref),
+                 getattr(inputs, "axis_source", study.GRID_CELL) == study.FALLBACK)

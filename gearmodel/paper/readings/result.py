@@ -5,7 +5,7 @@ version and seed that produced them), and the committed result (:data:`COMMITTED
 """
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -32,11 +32,34 @@ class SearchResult:
     """A scored design: ``readings`` (list of dict, row 0 the default reading),
     ``codes`` (n, 22) over :data:`gearmodel.paper.claims.CLAIMS` (:data:`CODES`, -1 not
     judged), ``omega_ref`` (n,), and what produced it (``meta``: seed, n, n_full, code
-    and rules versions, the sweeps, the elapsed time)."""
+    and rules versions, the rules' version ``rules_version``, the axis rule and its
+    fallback, the sweeps, the elapsed time); ``fallback`` (n,) bool, the readings judged
+    on the fallback axis (no period-4 grid point; default None: the readings whose
+    ``omega_ref`` is the recorded ``axis_fallback``, which no fit to a grid point of the
+    search's grid equals)."""
     readings: list
     codes: np.ndarray
     omega_ref: np.ndarray
     meta: dict
+    fallback: np.ndarray = field(default=None)
+
+    def __post_init__(self):
+        if self.fallback is None:
+            fb = self.meta.get("axis_fallback")
+            self.fallback = (np.zeros(len(self.omega_ref), dtype=bool) if fb is None else
+                             np.asarray(self.omega_ref) == float(fb))
+        self.fallback = np.asarray(self.fallback, dtype=bool)
+
+    @property
+    def rules_version(self):
+        """Returns the version of the rules the readings were judged under (None when the
+        file does not record it).
+
+        Returns
+        -------
+        str or None
+        """
+        return self.meta.get("rules_version")
 
     @property
     def claim_ids(self):
@@ -101,8 +124,8 @@ class SearchResult:
         return np.array([r[name] for r in self.readings])
 
     def save(self, path):
-        """Writes the result as a ``.npz`` (readings, codes, axes and the metadata as
-        JSON; no pickled objects).
+        """Writes the result as a ``.npz`` (readings, codes, axes, the fallback flags and the
+        metadata as JSON; no pickled objects).
 
         Parameters
         ----------
@@ -119,7 +142,7 @@ class SearchResult:
             v = self.values(d.name)
             cols["r_" + d.name] = v.astype(float) if isinstance(d, Range) else v.astype("U16")
         np.savez_compressed(path, codes=self.codes, omega_ref=self.omega_ref,
-                            meta=np.array(json.dumps(self.meta, sort_keys=True)), **cols)
+                            fallback=self.fallback, meta=np.array(json.dumps(self.meta, sort_keys=True)), **cols)
         return path
 
 
@@ -145,5 +168,6 @@ def load(path):
                 x = z["r_" + d.name][i]
                 r[d.name] = float(x) if isinstance(d, Range) else str(x)
             readings.append(r)
+        fallback = z["fallback"].astype(bool) if "fallback" in z.files else None
         return SearchResult(readings, z["codes"].astype(np.int8),
-                            z["omega_ref"].astype(float), meta)
+                            z["omega_ref"].astype(float), meta, fallback)

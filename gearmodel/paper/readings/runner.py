@@ -19,7 +19,8 @@ from ...dynamics import checks
 from ...model.params import GearParams
 from ...services import distributed, store
 from .. import cases, claims, study
-from .reading import GRID, TPASS, ReadingInputs, Score, _case_changes, score
+from .reading import (AXIS_FALLBACK, AXIS_RULE, GRID, RULES, TPASS, ReadingInputs, Score,
+                      _case_changes, score)
 from .result import NOT_JUDGED, SearchResult
 from .space import SPACE, _complete, design, params
 
@@ -54,10 +55,11 @@ def rules_version():
     parts += [inspect.getsource(f) for f in (
         claims.interval_claim, claims.exponent_claim, claims.divergence_claim,
         claims.chaos_everywhere_claim, claims.sequence_claim, claims._nearby_band,
-        claims._count_changes, claims.judge, study.fit_omega_ref, study.step,
+        claims._count_changes, claims.count_claim, claims.judge, claims.judged_on,
+        study.grid_cell_omega_ref, study.step,
         study.chaotic_fraction, ReadingInputs, score, params, _case_changes)]
     parts.append(repr((claims.REPRODUCED, claims.QUALITATIVE, claims.QUALITATIVE_INTERVAL,
-                       study.CHAOS_THRESHOLD, GRID, TPASS)))
+                       study.CHAOS_THRESHOLD, GRID, TPASS, RULES, AXIS_RULE, AXIS_FALLBACK)))
     for part in parts:
         h.update(part.encode())
     _RULES_VERSION = h.hexdigest()[:16]
@@ -96,10 +98,12 @@ def cached_score(reading, sections=("3.1", "3.2", "3.3"), grid=None, tpass=None)
     om = (grid or GRID).omegas
     hit = store.lookup("search_reading", p, om, st)
     if hit is not None:
-        return Score(_complete(reading), hit["codes"].astype(np.int8), float(hit["omega_ref"]))
+        return Score(_complete(reading), hit["codes"].astype(np.int8), float(hit["omega_ref"]),
+                     bool(hit["fallback"]))
     sc = score(reading, sections, grid, tpass)
     store.store("search_reading", p, om, st, dict(codes=sc.codes,
-                                                  omega_ref=np.array(sc.omega_ref)))
+                                                  omega_ref=np.array(sc.omega_ref),
+                                                  fallback=np.array(sc.fallback)))
     return sc
 
 
@@ -115,7 +119,7 @@ class SearchInterrupted(KeyboardInterrupt):
 def _task(reading, sections, grid, tpass):
     """One reading on a worker: its codes and axis (cached there too)."""
     sc = cached_score(reading, sections, grid, tpass)
-    return dict(codes=sc.codes, omega_ref=np.array(sc.omega_ref))
+    return dict(codes=sc.codes, omega_ref=np.array(sc.omega_ref), fallback=np.array(sc.fallback))
 
 
 def warm():
@@ -186,6 +190,7 @@ def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=
     secs = [full if i <= n_full else ("3.1",) for i in range(len(rows))]
     codes = np.full((len(rows), len(claims.CLAIMS)), NOT_JUDGED, dtype=np.int8)
     refs = np.full(len(rows), np.nan)
+    fallback = np.zeros(len(rows), dtype=bool)
     todo = []
     t0 = time.perf_counter()
     for i, r in enumerate(rows):
@@ -196,6 +201,7 @@ def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=
             todo.append(i)
         else:
             codes[i], refs[i] = hit["codes"], float(hit["omega_ref"])
+            fallback[i] = bool(hit["fallback"])
     n_cached = len(rows) - len(todo)
     bar = tqdm(total=len(rows), initial=n_cached, desc="search", unit="reading",
                disable=api.bar_disabled(progress))
@@ -204,6 +210,7 @@ def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=
 
     def on_result(i, out):
         codes[i], refs[i] = out["codes"], float(out["omega_ref"])
+        fallback[i] = bool(out["fallback"])
         finished[0] += 1
         if scheduler != "serial":
             # a remote worker's cache is not ours: store each reading as it arrives
@@ -221,12 +228,13 @@ def run(n=1024, n_full=256, seed=None, scheduler=None, n_workers=None, progress=
     finally:
         bar.close()
     meta = dict(seed=int(seed), n=n, n_full=n_full, code=store.code_version(),
-                rules=rules_version(), claims=list(claims.CLAIMS),
+                rules=rules_version(), rules_version=RULES.version, axis_rule=AXIS_RULE,
+                axis_fallback=AXIS_FALLBACK, claims=list(claims.CLAIMS),
                 grid=dataclasses.asdict(grid or GRID), tpass=dataclasses.asdict(tpass or TPASS),
                 chaos_threshold=study.CHAOS_THRESHOLD, readings_cached=n_cached,
                 readings_computed=len(todo), seconds=round(time.perf_counter() - t0, 1),
                 space=[dataclasses.asdict(d) for d in SPACE])
-    return SearchResult(rows, codes, refs, meta)
+    return SearchResult(rows, codes, refs, meta, fallback)
 
 
 rules_version()      # at import: the hash of the loaded functions' sources
