@@ -297,3 +297,80 @@ def test_figure_captions_read_their_counts_from_the_search():
         "and reading 150 ($\\omega_{ref}$ = 101.2), side by side, each on its own fitted "
         "frequency axis: the bifurcation diagram of $x_{10}$ (top) and the maximal Lyapunov "
         "exponent (bottom) with the chaos threshold 0.002.")
+
+
+def _design_result(n=64, seed=3):
+    rows = readings.design(n, seed)
+    c = np.zeros((len(rows), len(claims.CLAIMS)), dtype=np.int8)
+    return readings.SearchResult(rows, c, np.full(len(rows), 97.0),
+                                 dict(claims=list(claims.CLAIMS), n=n, seed=seed, n_full=n))
+
+
+def test_holm_adjusts_step_down():
+    from gearmodel.paper.readings import distinguish
+    adj = distinguish.holm([0.01, 0.04, 0.03, 0.5])
+    # sorted 0.01, 0.03, 0.04, 0.5 times 4, 3, 2, 1 -> 0.04, 0.09, 0.08 -> 0.09 (monotone),
+    # 0.5
+    assert np.allclose(adj, [0.04, 0.09, 0.09, 0.5])
+    assert np.allclose(distinguish.holm([0.3, 0.2]), [0.4, 0.4])
+
+
+def test_an_unknown_distinguishes_only_a_real_gap():
+    from gearmodel.paper.readings import distinguish
+    res = _design_result()
+    sign = res.values("mesh_sign")
+    lit = [i for i in range(1, len(res.readings)) if sign[i] == "literal"]
+    t = {x.name: x for x in distinguish.tests(res, lit, n_perm=999)}
+    assert len(t) == len(readings.SPACE)
+    assert t["mesh_sign"].distinguishes and t["mesh_sign"].p == pytest.approx(1 / 1000)
+    assert "literal in 100 % (others 0 %)" in t["mesh_sign"].effect
+    assert not any(x.distinguishes for n, x in t.items() if n != "mesh_sign")
+    # a group of 5 readings drawn at random: nothing distinguishes it
+    rng = np.random.default_rng(np.random.SeedSequence(4))
+    noise = rng.choice(np.arange(1, len(res.readings)), 5, replace=False)
+    tested = distinguish.tests(res, noise, n_perm=999)
+    assert not any(x.distinguishes for x in tested)
+    words = distinguish.text(tested, 999)
+    assert words.startswith(f"of the {len(readings.SPACE)} unknowns tested (a permutation "
+                            "test, 999 permutations, seeded; Holm's correction at 0.05), "
+                            "none distinguishes them")
+    assert tested == distinguish.tests(res, noise, n_perm=999)          # seeded
+    assert "mesh_sign distinguishes them" in distinguish.text(
+        distinguish.tests(res, lit, n_perm=999), 999)
+    assert distinguish.tests(res, []) == []
+
+
+def test_the_axis_and_rules_lines_follow_the_file():
+    from gearmodel.paper.readings import prose
+    res = _design_result(4)
+    res.omega_ref[:] = [83.8, 97.43, 97.43, 101.0, 97.43]
+    res.meta.update(axis_rule="grid cell", axis_fallback=97.43, rules_version="V1")
+    res.fallback = None
+    res.__post_init__()
+    line = prose.axis_line(res)
+    assert "2 of the 5 readings are judged on such an axis, 3 have no period-4 grid" in line
+    res.omega_ref[:] = 90.0
+    res.fallback = None
+    res.__post_init__()
+    assert prose.axis_line(res).endswith("5 of the 5 readings are judged on such an axis, "
+                                         "none on a fallback.")
+    text = prose.rules_line(res)
+    assert text.startswith("The search's file was judged under rules V1. The scorecard "
+                           "judges under rules V2")
+    assert claims.MENDS["count"] in text
+    assert prose.rules_line(res, claims.V1) == "The search's file was judged under rules V1."
+
+
+def test_the_divergence_note_counts_b1_from_the_file():
+    from gearmodel.paper.readings import prose
+    res = _design_result(8)
+    ids = list(claims.CLAIMS)
+    res.readings = [dict(r, mesh_sign="literal") for r in res.readings]
+    res.codes[1:5, ids.index("B7")] = 2
+    div = readings.reproducing(res, ("B7",))
+    assert prose._divergence_note(res, div).endswith(
+        "0 of the 4 keep B1's period-1 regime below 163.3, so none of them gives the "
+        "paper's sequence ending in divergence, only the divergence.")
+    res.codes[2, ids.index("B1")] = 2
+    assert prose._divergence_note(res, div).endswith(
+        "1 of the 4 keep B1's period-1 regime below 163.3.")

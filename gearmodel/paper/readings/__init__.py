@@ -21,7 +21,12 @@ What a result says (:mod:`.report`)
 The book's tables and prose (:mod:`.prose`)
     :func:`space_rows`, :func:`verdict_rows`, :func:`compare_rows`,
     :func:`compare_columns`, :func:`picked`, :func:`agreement`, :func:`robust_count`,
-    :func:`conclusions`, :func:`scorecard_column`, :func:`model_page_note`.
+    :func:`conclusions`, :func:`scorecard_column`, :func:`model_page_note`,
+    :func:`axis_line` (the readings on the fallback axis, counted), :func:`rules_line`
+    (the file's rules version against the scorecard's).
+Whether an unknown sets readings apart (:mod:`.distinguish`)
+    ``distinguish.tests`` (a seeded permutation test per unknown, Holm-corrected),
+    ``distinguish.text``.
 The best readings recomputed (:mod:`.best`)
     :func:`picks`, :class:`Recomputed`, :func:`recompute`.
 The figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.readings`)
@@ -29,10 +34,11 @@ The figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.readings`)
     ``figures.best_readings``.
 """
 
-from . import figures
+from . import distinguish, figures
 from .best import Recomputed, picks, recompute
-from .prose import (agreement, compare_columns, compare_rows, conclusions, model_page_note,
-                    picked, robust_count, scorecard_column, space_rows, verdict_rows)
+from .prose import (agreement, axis_line, compare_columns, compare_rows, conclusions,
+                    model_page_note, picked, robust_count, rules_line, scorecard_column,
+                    space_rows, verdict_rows)
 from .reading import (AXIS_FALLBACK, AXIS_RULE, GRID, RULES, TPASS, CachedReadingInputs,
                       ReadingInputs, Score, score)
 from .report import Settled, apart, describe, rank, reproducing, settle, summary
@@ -50,6 +56,7 @@ __all__ = [
     "NOT_JUDGED",
     "rank", "Settled", "settle", "describe", "summary", "reproducing", "apart",
     "space_rows", "verdict_rows", "compare_rows", "compare_columns", "picked", "agreement",
-    "robust_count", "conclusions", "scorecard_column", "model_page_note",
+    "robust_count", "conclusions", "scorecard_column", "model_page_note", "axis_line",
+    "rules_line", "distinguish",
     "picks", "Recomputed", "recompute", "figures",
 ]

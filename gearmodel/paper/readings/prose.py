@@ -9,7 +9,8 @@ import numpy as np
 
 from .. import claims, model_readings
 from ..claims import robustness
-from .report import apart, describe, rank, reproducing, settle
+from . import distinguish
+from .report import describe, rank, reproducing, settle
 from .result import SEARCHED, SECTIONS, VERDICTS
 from .space import SPACE, Range
 
@@ -248,19 +249,78 @@ def robust_count(robust_rows):
 
 
 def _divergence_note(res, div):
-    """A sentence on the mesh sign of the diverging readings, when it sets them apart."""
+    """A sentence on the mesh sign of the diverging readings, when it sets them apart, and
+    the count of them that keep B1's period-1 regime below 163.3."""
     lit = float(np.mean(res.values("mesh_sign")[div] == "literal"))
+    n_b1 = len(reproducing(res, ("B7", "B1")))
+    keep = (f" {n_b1} of the {len(div)} keep B1's period-1 regime below 163.3" +
+            (", so none of them gives the paper's sequence ending in divergence, only the "
+             "divergence." if n_b1 == 0 else "."))
     if lit < 0.9:
-        return ""
-    alone = not reproducing(res, ("B7", "B1"))
+        return keep
     return (f" {100 * lit:.0f} % of them take the sign of (11) as printed: the mesh force "
             f"then acts on the pinion and the gear in the same direction, not as an "
             f"action-reaction pair, and such a coupling can feed energy into a damped "
             f"model with bounded forcing until it leaves any bound. The model page keeps "
-            f"the corrected sign (Newton's law)."
-            + (" With the printed sign the model diverges below 163.3 as well, so it "
-               "gives divergence, not the paper's sequence that ends in it." if alone
-               else ""))
+            f"the corrected sign (Newton's law)." + keep)
+
+
+def _apart(res, idx):
+    """The words on the unknowns that set the readings ``idx`` apart, tested."""
+    return distinguish.text(distinguish.tests(res, idx))
+
+
+def axis_line(res):
+    """Returns the sentence on the search's axis rule: how many readings were judged on a
+    fitted axis and how many on the fallback axis (no period-4 grid point), read from the
+    file.
+
+    Parameters
+    ----------
+    res : SearchResult
+
+    Returns
+    -------
+    str
+    """
+    n, k = len(res.readings), int(res.fallback.sum())
+    rule = res.meta.get("axis_rule", "grid cell")
+    fb = res.meta.get("axis_fallback")
+    text = (f"Each reading's axis is fitted by the {rule} rule (its first period-4 grid "
+            f"point onto 163.3): {n - k} of the {n} readings are judged on such an axis")
+    if k:
+        text += (f", {k} have no period-4 grid point and are judged on the fallback "
+                 f"omega_ref = {fb:g}, not an axis of their own, so their verdicts on "
+                 f"boundaries of the paper's axis rest on it.")
+    else:
+        text += ", none on a fallback."
+    return text
+
+
+def rules_line(res, book=None):
+    """Returns the sentences naming the rules the search's file was judged under and, when
+    they are not the scorecard's, saying so.
+
+    Parameters
+    ----------
+    res : SearchResult
+    book : Rules, optional
+        The scorecard's rules (default :data:`gearmodel.paper.claims.BOOK`).
+
+    Returns
+    -------
+    str
+    """
+    book = claims.BOOK if book is None else book
+    v = res.rules_version or "unrecorded"
+    text = f"The search's file was judged under rules {v}."
+    if v != book.version:
+        text += (f" The scorecard judges under rules {book.version}, so a verdict here can "
+                 f"differ from the scorecard's by the rules as well as by the reading")
+        old = claims.V1 if v == claims.V1.version else None
+        text += (": " + "; ".join(claims.MENDS[m] for m in old.mends(book)) + "."
+                 if old is not None and old.mends(book) else ".")
+    return text
 
 
 def conclusions(res, robust_rows=None):
@@ -300,8 +360,8 @@ def conclusions(res, robust_rows=None):
     if bands:
         out.append(f"**The periodic-point bands** (B2's four points and B4's nine points "
                    f"together) hold under {len(bands)} readings; the best is reading "
-                   f"{bands[0]} ({describe(res.readings[bands[0]])}); these readings "
-                   f"differ from the design by {apart(res, bands, top=5)}.")
+                   f"{bands[0]} ({describe(res.readings[bands[0]])}); "
+                   f"{_apart(res, bands)}.")
     else:
         n4, n9 = len(reproducing(res, ("B2",))), len(reproducing(res, ("B4",)))
         out.append(f"**The periodic-point bands:** no reading gives both B2's four points "
@@ -318,7 +378,7 @@ def conclusions(res, robust_rows=None):
         out.append(f"**Divergence** (B7, w > 264.7) holds under {len(div)} readings "
                    f"({len(with_b1)} of which also keep B1's period-1 below 163.3 and "
                    f"{len(with_b5)} B5's chaos in 213-240), "
-                   f"which differ from the design by {apart(res, div)}; the best is "
+                   f"{_apart(res, div)}; the best is "
                    f"reading {div[0]} ({describe(res.readings[div[0]])})."
                    + _divergence_note(res, div))
     else:
