@@ -32,8 +32,11 @@ from gearmodel.viz import glue
 run = chapters.check("08_scorecard", globals())
 
 # %% tags=["remove-output"]
-verdicts = claims.evaluate(quick)
+inputs = claims.Inputs(quick)
+verdicts = claims.evaluate(quick, inputs=inputs)
+changed = claims.before(inputs, verdicts)          # the verdicts under V1 that differ
 glue.text("scorecard-opening", report.opening(verdicts))
+glue.text("scorecard-version", report.version_text(claims.BOOK, claims.V1, changed))
 
 # %% [markdown]
 # (sec-scorecard-glance)=
@@ -77,8 +80,9 @@ glue.table("tab-scorecard-tally", claims.tally_table(verdicts).data)
 # here: the "structure" rule of R3 was first the noise standard deviation over the
 # structure size (>= 0.2 for "qualitatively"); after looking at {numref}`fig-paper-48` we
 # restated it as the width of the 95% noise band (4 sd), which measures what the eye sees.
-# Under the first form R3 would read "not reproduced" (ratio 0.17). The rules by kind of
-# claim are in {numref}`tab-scorecard-rules`.
+# R3's row in {numref}`tab-scorecard` gives its verdict under both forms. The rules are
+# versioned: {glue:md}`scorecard-version:myst` The rules by kind of claim are in
+# {numref}`tab-scorecard-rules`.
 
 # %% tags=["hide-input", "remove-output"]
 glue.table("tab-scorecard-rules", claims.rules_table().data)
@@ -117,10 +121,12 @@ glue.table("tab-scorecard-rules", claims.rules_table().data)
 # ::::
 
 # %% tags=["remove-output"]
-facts = explain.facts(quick, claims.Inputs(quick).ref)
+facts = explain.facts(quick, inputs.ref)
 others = readings.scorecard_column(readings.load(readings.COMMITTED))
-glue.table("tab-scorecard",
-           claims.markdown(verdicts, explain.explain(verdicts, facts), others).data)
+stability = axis_band = None     # the stability study's and the axis band's, where run
+glue.table("tab-scorecard", claims.markdown(
+    verdicts, explain.explain(verdicts, facts), others, before=changed,
+    stability=stability, axis=axis_band).data)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

@@ -29,11 +29,10 @@
 # **Method.** The readings are drawn with a scrambled Sobol sequence, the discrete
 # readings as dimensions of the same sequence; each reading is judged by the scorecard's
 # own judges on diagrams of {glue:md}`readings-n-omega:myst` frequencies with exponents,
-# on the reading's own frequency axis (its first period-4 orbit fitted onto 163.3, the
-# scorecard's rule). The search's result (the readings and their verdicts) is stored
-# with the book, and this chapter recomputes the best readings as it is built; how the
-# search was computed, with which version of the code and the rules, is told in
-# {doc}`12_computing`.
+# on the reading's own frequency axis. {glue:md}`readings-rules:myst` The search's result
+# (the readings and their verdicts) is stored with the book, and this chapter recomputes
+# the best readings as it is built; how the search was computed, with which version of
+# the code and the rules, is told in {doc}`12_computing`.
 
 # %% tags=["parameters", "hide-input"]
 quick = False             # True: the threshold study on the book's reduced resolution
@@ -52,6 +51,8 @@ res = readings.load(search_file or readings.COMMITTED)
 glue.text("readings-lead", readings.prose.lead(res))
 glue.text("readings-model-count", len(model_readings.READINGS))
 glue.text("readings-n-omega", res.meta["grid"]["n_omega"])
+glue.text("readings-axis", readings.axis_line(res))
+glue.text("readings-rules", readings.rules_line(res))
 print(readings.prose.search_line(res))
 print(f"the default reading's fitted omega_ref at the search's "
       f"{res.meta['grid']['n_omega']} frequencies: {res.omega_ref[0]:.2f}; at the book's "
@@ -75,8 +76,8 @@ print(f"the default reading's fitted omega_ref at the search's "
 #   are not searched; they hold under the default reading already (see the
 #   {ref}`scorecard <ch-scorecard>`).
 #
-# The frequency axis is not a dimension: each reading gets its own $\omega_{ref}$ by the
-# scorecard's rule, so each is judged on its best axis.
+# The frequency axis is not a dimension: each reading gets its own $\omega_{ref}$.
+# {glue:md}`readings-axis:myst`
 
 # %% tags=["remove-output"]
 glue.table("tab-readings-space", plotting.table(

@@ -218,6 +218,37 @@ READINGS = (
             'single shooting over 30 periods fails past the fold at $\\omega_h^* \\approx '
             "1.806$ (multipliers ~$10^3$); on the stable parts the two maps' events agree "
             'to $10^{-4}$ (`gearmodel/orbits.py`)'),
+    Reading('limit_cycle_torus', CHOICE,
+            'B6: "limit cycle (quasi-periodic)" for $240 < \\omega < 264.7$',
+            'reading (ii), the headline verdict: a torus, quasi-periodic on the section '
+            '(an invariant closed curve of the mesh-period map)',
+            '`Rules(limit_cycle="both readings")`',
+            "the paper's own gloss in parentheses says quasi-periodic"),
+    Reading('limit_cycle_orbit', CHOICE,
+            'B6: "limit cycle (quasi-periodic)" for $240 < \\omega < 264.7$',
+            'reading (i), judged and shown beside the headline: a period-1 orbit, a '
+            'limit cycle of the flow (one point on the section)',
+            '`Rules(limit_cycle="both readings")`; `"torus"` judges (ii) alone (rules V1)',
+            '"limit cycle" alone names a periodic orbit of the flow; both readings are '
+            'judged so that neither is chosen after its verdict is seen'),
+    Reading('quasi_periodic', CHOICE,
+            '"quasi-periodic"',
+            'an aperiodic section with $\\lambda \\le 2\\times 10^{-3}$ whose torus a '
+            'second check confirms (the rotation number converging as the run doubles); '
+            'otherwise "aperiodic (unresolved)", counted as such',
+            '`Rules(tori="confirmed")`; `"labelled"`: every aperiodic section with '
+            '$\\lambda \\le 2\\times 10^{-3}$ (rules V1)',
+            'a small exponent alone also fits a slowly converging stable orbit, whose '
+            'exponent is negative'),
+    Reading('r3_rule', CHOICE,
+            'R3: "the bifurcation structure disappears" (figure 48)',
+            'the width of the 95 % noise band (4 sd of $x_{10}$ at the section) over the '
+            "5–95 % range of the clean diagram: $\\ge 1$ reproduced, $\\ge 0.5$ "
+            'qualitatively; the rule first stated (1 sd, $\\ge 0.5$ and $\\ge 0.2$) is '
+            'judged and shown beside it',
+            '—',
+            'restated after figure 48 was seen, to measure what the eye sees; as the '
+            'change came after the result, both verdicts are shown'),
 )
 
 #: the numbers by which the model notes and the parameter table's sources quote a reading

@@ -64,7 +64,7 @@ REPRODUCED, QUALITATIVE, QUALITATIVE_INTERVAL = (BOOK.reproduced, BOOK.qualitati
 _count_changes = count_changes
 
 
-def evaluate(quick=False, sections=None, ran=None):
+def evaluate(quick=False, sections=None, ran=None, inputs=None):
     """Returns the list of :class:`Verdict` of the paper's ``sections`` under the book's
     rules, computing or loading every sweep.
 
@@ -78,6 +78,9 @@ def evaluate(quick=False, sections=None, ran=None):
         The parameter values a chapter was run with. Claims are judged at the values of
         :data:`JUDGED_AT`; where ``ran`` differs, the evidence of the verdict starts with
         :func:`judged_note` ("Judged at the paper's k_w = 0.248; you ran k_w = 0.3.").
+    inputs : Inputs, optional
+        What the claims are judged on (default ``Inputs(quick)``; a chapter passes its own
+        to judge them again under other rules, :func:`before`).
 
     Returns
     -------
@@ -85,14 +88,14 @@ def evaluate(quick=False, sections=None, ran=None):
         In the order of :data:`CLAIMS`.
     """
     out = []
-    for v in _evaluate(quick, sections):
+    for v in _evaluate(quick, sections, inputs):
         note = judged_note(v.id, ran)
         out.append(dataclasses.replace(v, evidence=f"**{note}** {v.evidence}") if note else v)
     return out
 
 
-def _evaluate(quick, sections):
+def _evaluate(quick, sections, inputs=None):
     # the verdicts without the notes on what was run; defined here, with Inputs looked up
     # here, so that a test replacing claims._evaluate or claims.Inputs reaches evaluate
     ids = [c.id for c in CLAIMS.values() if sections is None or c.section in sections]
-    return judge_all(Inputs(quick), BOOK, ids)
+    return judge_all(Inputs(quick) if inputs is None else inputs, BOOK, ids)
