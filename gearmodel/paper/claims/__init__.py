@@ -88,7 +88,9 @@ def evaluate(quick=False, sections=None, ran=None, inputs=None):
         In the order of :data:`CLAIMS`.
     """
     out = []
-    for v in _evaluate(quick, sections, inputs):
+    # two arguments when no inputs are given: a test may replace _evaluate by a fake of them
+    for v in (_evaluate(quick, sections) if inputs is None else
+              _evaluate(quick, sections, inputs)):
         note = judged_note(v.id, ran)
         out.append(dataclasses.replace(v, evidence=f"**{note}** {v.evidence}") if note else v)
     return out
