@@ -267,6 +267,12 @@ def test_the_words_follow_the_choices():
     assert claims.RULES == w2
 
 
+def test_a_version_by_its_name():
+    assert claims.rules_of("V1") is V1 and claims.rules_of("V2") is V2
+    with pytest.raises(ValueError, match="version must be one of V1, V2"):
+        claims.rules_of("V0")
+
+
 @pytest.mark.parametrize("field, value", [("count", "settled"), ("nearby", "near"),
                                           ("tori", True), ("version", "")])
 def test_a_rule_choice_outside_its_values_is_refused(field, value):

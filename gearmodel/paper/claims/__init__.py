@@ -36,7 +36,7 @@ imported here in the paper's order, which is the order of :data:`CLAIMS`.
 
 import dataclasses
 
-from .rules import BOOK, CHOICES, MENDS, N, Q, R, RULES, U, V1, V2, Rules
+from .rules import BOOK, CHOICES, MENDS, N, Q, R, RULES, U, V1, V2, VERSIONS, Rules, rules_of
 from .findings import Finding, Span, Verdict
 from .kinds import (_nearby_band, chaos_everywhere_claim, count_changes, count_claim,
                     divergence_claim, exponent_claim, interval_claim, sequence_claim)

@@ -17,7 +17,10 @@ GRID = dict(reproduced=(0.6, 0.7, 0.8), qualitative=(0.3, 0.4, 0.5),
 
 class _Rethresholded:
     """An Inputs whose diagrams' regimes are relabelled with another chaos threshold
-    (periodic orbits keep their labels; chaos and quasi-periodicity swap at it)."""
+    (periodic orbits keep their labels; chaos and quasi-periodicity swap at it). Its
+    torus check is the wrapped inputs': under rules with confirmed tori a frequency that
+    turns quasi-periodic only at the new threshold was never checked, so it counts as
+    "aperiodic (unresolved)"."""
 
     def __init__(self, inputs, chaos):
         self._inputs, self._chaos = inputs, chaos

@@ -280,6 +280,30 @@ V1 = Rules(version="V1", **{n: allowed[0] for n, allowed in CHOICES.items()})
 V2 = Rules()
 #: the book's rules
 BOOK = V2
+#: every version, by name
+VERSIONS = {V1.version: V1, V2.version: V2}
+
+
+def rules_of(version):
+    """Returns the rules of a version name (what a search file records).
+
+    Parameters
+    ----------
+    version : str
+        A key of :data:`VERSIONS`.
+
+    Returns
+    -------
+    Rules
+
+    Raises
+    ------
+    ValueError
+        If the version is unknown.
+    """
+    if version not in VERSIONS:
+        raise ValueError(f"version must be one of {', '.join(VERSIONS)}, got {version!r}")
+    return VERSIONS[version]
 
 #: the book's rules in words, by kind of claim
 RULES = BOOK.describe()

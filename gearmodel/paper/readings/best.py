@@ -4,7 +4,8 @@ and verdicts computed again from their values in the file, through the results c
 
 from dataclasses import dataclass
 
-from .reading import CachedReadingInputs, ReadingInputs, Score, score
+from .. import claims
+from .reading import AXIS_FALLBACK, RULES, CachedReadingInputs, ReadingInputs, Score, score
 from .report import rank
 from .result import SECTIONS
 
@@ -40,9 +41,10 @@ class Recomputed:
 
 def recompute(res, indices):
     """Returns the picked readings recomputed from their values in ``res``: every one
-    but the default scored on the sections it was judged on, then the default's
-    diagrams (their sweeps read from the results cache when this code computed them
-    before).
+    but the default scored on the sections it was judged on, under the rules and the
+    axis fallback the file records (files that record none: the search's own,
+    :data:`RULES` and :data:`AXIS_FALLBACK`), then the default's diagrams (their sweeps
+    read from the results cache when this code computed them before).
 
     Parameters
     ----------
@@ -55,10 +57,12 @@ def recompute(res, indices):
     tuple of Recomputed
         In the order of ``indices``.
     """
+    rules = claims.rules_of(res.rules_version or RULES.version)
+    fb = res.meta.get("axis_fallback", AXIS_FALLBACK)
     done = {}
     for i in indices[1:]:
         secs = ("3.1", "3.2", "3.3") if res.held()[i] >= 0 else ("3.1",)
-        inp = CachedReadingInputs(res.readings[i])
-        done[i] = Recomputed(i, inp, score(res.readings[i], secs, inputs=inp))
-    done[0] = Recomputed(0, CachedReadingInputs(res.readings[0]))
+        inp = CachedReadingInputs(res.readings[i], fallback=fb)
+        done[i] = Recomputed(i, inp, score(res.readings[i], secs, inputs=inp, rules=rules))
+    done[0] = Recomputed(0, CachedReadingInputs(res.readings[0], fallback=fb))
     return tuple(done[i] for i in indices)
