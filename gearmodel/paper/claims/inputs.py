@@ -2,7 +2,7 @@
 the fitted frequency axis and the section-3.4 measurements, each computed (or loaded)
 once."""
 
-from .. import study
+from .. import axis, study
 
 
 class Inputs:
@@ -18,7 +18,11 @@ class Inputs:
     def __init__(self, quick):
         self.quick = quick
         self._settings = {"main": study.settings(quick), "tpass": study.settings(quick, "tpass")}
-        self.ref, _ = study.fit_omega_ref(study.diagram("baseline", self._settings["main"]))
+        # the axis from the located fold where the period-4 orbit is born (NaN, and said
+        # by claim B1, when none is found: no default scale)
+        self.axis_fit = axis.located(study.case_params("baseline"), quick, lambda: study.diagram(
+            "baseline", self._settings["main"]))
+        self.ref = self.axis_fit.value
         self._diagrams = {}
         # the section-3.4 results, computed once: the robustness table judges every
         # claim again at every combination of thresholds, and recomputing claim R1's
@@ -84,3 +88,27 @@ class Inputs:
         """
         from .. import perturbation as ps
         return self._once(("structure", case), lambda: ps.structure(self.quick, case))
+
+    def torus_check(self, case, kind="main"):
+        """Returns the :class:`gearmodel.paper.tori.TorusCheck` of the diagram of ``case``
+        (the second check of its "quasi-periodic" frequencies, computed once).
+
+        Parameters
+        ----------
+        case : str
+            A key of :data:`gearmodel.paper.study.CASES`.
+        kind : {"main", "tpass"}
+            The sweep settings, as for :meth:`diagram`.
+
+        Returns
+        -------
+        gearmodel.paper.tori.TorusCheck
+        """
+        from .. import tori
+
+        def compute():
+            d, s = self.diagram(case, kind), self._settings[kind]
+            p = study.case_params(case)
+            return tori.check(d, p, s, study.step(case, s, p),
+                              seed=s.seed if p.perturbed else None)
+        return self._once(("torus_check", case, kind), compute)

@@ -48,12 +48,17 @@ def _b1(f, v):
 @claim("B1", "3.1", "one periodic point (period-1) for w < 163.3",
        judged_at=BASELINE_AT, explain=_b1, search="3.1")
 def claim_b1(inputs, rules):
-    """Returns the :class:`Finding` of claim B1 (interval rule; the evidence says where the
-    first period-4 orbit is, since omega_ref is fitted to it).
+    """Returns the :class:`Finding` of claim B1 (interval rule; the evidence says what the
+    axis is fitted to, that 163.3 then agrees by construction, and where the first
+    period-4 grid cell lies on that axis). Without a located period-4 fold the axis has
+    no scale and the claim is not checkable.
 
     Parameters
     ----------
     inputs : Inputs
+        Its ``axis_fit`` (:class:`gearmodel.paper.axis.AxisFit`) says what the axis is
+        fitted to; inputs without one (the search's readings) fit it to the first
+        period-4 grid cell.
     rules : Rules
 
     Returns
@@ -61,15 +66,27 @@ def claim_b1(inputs, rules):
     Finding
     """
     base, ref = inputs.diagram("baseline"), inputs.ref
+    fit = getattr(inputs, "axis_fit", None)
+    if fit is not None and not fit.found:
+        return Finding(U, f"{fit.text()}; the boundary 163.3 cannot be placed on the "
+                          f"model's frequencies", ())
     w4 = analysis.first_period(base.paper_omega, base.regimes, 4)
     b1 = interval_claim(base, base.paper_omega[0], 163.3, is_label("period-1"), "period-1",
                         rules=rules)
-    fit = (f"; the first period-4 orbit is at w = {analysis.w_text(w4)}, used to fit "
-           f"omega_ref = {ref:.2f} (agreement of this boundary is by construction)"
-           if np.isfinite(w4) else
-           f"; no period-4 orbit on this grid ({analysis.NONE_FOUND}): omega_ref keeps "
-           f"its default {ref:.2f}")
-    return Finding(b1[0], b1[1] + fit, b1.spans)
+    cell = (f"the first period-4 grid cell lies at w = {analysis.w_text(w4)} on that axis"
+            if np.isfinite(w4) else
+            f"no grid cell is period-4 ({analysis.NONE_FOUND})")
+    if fit is not None:
+        text = (f"; the axis is fitted to the located {fit.event} at w_h* = "
+                f"{fit.w_event:.7f} (omega_ref = {ref:.4f}), so the agreement of 163.3 is by "
+                f"construction; {cell}")
+    elif np.isfinite(w4):
+        text = (f"; the first period-4 orbit is at w = {analysis.w_text(w4)}, used to fit "
+                f"omega_ref = {ref:.2f} (agreement of this boundary is by construction)")
+    else:
+        text = (f"; no period-4 orbit on this grid ({analysis.NONE_FOUND}): omega_ref keeps "
+                f"its default {ref:.2f}")
+    return Finding(b1[0], b1[1] + text, b1.spans)
 
 
 def _b2(f, v):
