@@ -26,7 +26,7 @@ quick = False
 
 # %% tags=["hide-input"]
 from gearmodel.paper import chapters, claims, figures, readings
-from gearmodel.paper.claims import explain, report
+from gearmodel.paper.claims import axis_band, explain, report
 from gearmodel.viz import glue
 
 run = chapters.check("08_scorecard", globals())
@@ -68,6 +68,32 @@ glue.table("tab-scorecard-tally", claims.tally_table(verdicts).data)
 # :format: myst
 # ```
 # :::
+
+# %% [markdown]
+# (sec-scorecard-axis)=
+# ## The verdicts against the axis
+#
+# The paper never says how its $\omega$ relates to the model's $\omega_h^*$, so the scale
+# $\omega_{ref}$ of the axis is itself uncertain. It is fitted to one located event, the
+# fold where the model's period-4 orbit is born, mapped onto the paper's 163.3; other
+# pairings of the paper's named boundaries with located events of the same nature give
+# other scales. {numref}`fig-scorecard-axis` judges every claim again at every scale of
+# that band (the diagrams are in $\omega_h^*$: only their paper axis moves).
+# {glue:md}`scorecard-axis-text:myst`
+
+# %% tags=["remove-output"]
+axis_verdicts, band = axis_band.evaluate(quick)
+glue.figure("fig-scorecard-axis", axis_band.figure(axis_verdicts, band),
+            axis_band.caption(axis_verdicts, band))
+glue.text("scorecard-axis-text", axis_band.summary(axis_verdicts, band))
+
+# %% [markdown]
+# ```{glue:figure} fig-scorecard-axis
+# :name: fig-scorecard-axis
+# :alt: One row per claim, the axis scale omega_ref along x, each cell coloured by the claim's verdict at that scale
+#
+# {glue:md}`fig-scorecard-axis-caption:myst`
+# ```
 
 # %% [markdown]
 # (sec-scorecard-rules)=

@@ -68,15 +68,15 @@ class AxisFit:
         Returns
         -------
         str
-            E.g. "omega_ref = 97.7341, mapping the fold at w_h* = 1.6708603 where the
-            period-4 orbit is born onto the paper's 163.3", or the sentence saying that no
-            period-4 fold was found.
+            E.g. "the axis scale omega_ref = 97.7341 maps the fold where the period-4 orbit
+            is born, at w_h* = 1.6708603, onto the paper's 163.3", or the sentence saying
+            that no period-4 fold was found.
         """
         if not self.found:
             return ("no period-4 fold is located for this model: the paper's axis has no "
                     "fitted scale (omega_ref undefined)")
-        return (f"omega_ref = {self.value:.4f}, mapping the {self.event} at w_h* = "
-                f"{self.w_event:.7f} onto the paper's {PAPER_VALUE:g}")
+        return (f"the axis scale omega_ref = {self.value:.4f} maps the {self.event}, at "
+                f"w_h* = {self.w_event:.7f}, onto the paper's {PAPER_VALUE:g}")
 
 
 NONE = AxisFit(float("nan"), "none", float("nan"), "", float("nan"))

@@ -154,11 +154,16 @@ READINGS = (
             '`x0=`',
             'coexisting attractors exist'),
     Reading('omega_axis', NOTES,
-            'the $\\omega$ axis (≈100–280)',
-            '$\\omega = \\omega_{ref}\\,\\omega_h^*$, $\\omega_{ref}$ fitted to the first '
-            'period-4 orbit',
+            'the $\\omega$ axis (≈100–280); "one periodic point when $\\omega < 163.3$", '
+            '"four periodic points when $163.3 < \\omega < 186.5$"',
+            '$\\omega = \\omega_{ref}\\,\\omega_h^*$, $\\omega_{ref}$ maps the located '
+            'fold where the period-4 orbit is born (continued from the basins of the '
+            'scenario chapter) onto 163.3; `GearParams().omega_ref` is that value (a test '
+            'ties them); no period-4 fold: no scale, said, never a default',
             '`omega_ref=`',
-            "the text's conversions disagree with each other"),
+            "the text's conversions disagree with each other; a continued fold is located "
+            'to the continuation\'s tolerance, a grid cell only to the grid spacing and to '
+            'the basin the sweep lands in'),
     Reading('divergence', NOTES,
             '"divergent and uncontrollable"',
             'divergence = non-finite state or $|x_i| > 10^6$, its own regime',
@@ -218,6 +223,16 @@ READINGS = (
             'single shooting over 30 periods fails past the fold at $\\omega_h^* \\approx '
             "1.806$ (multipliers ~$10^3$); on the stable parts the two maps' events agree "
             'to $10^{-4}$ (`gearmodel/orbits.py`)'),
+    Reading('axis_band', CHOICE,
+            'the boundaries 163.3, 186.5, 190, 213, 240, 264.7 of section 3.1',
+            'every claim also judged across the band of scales mapping a boundary onto a '
+            'located event of the same nature: 163.3 onto the birth (fold) of the period-4 '
+            'orbit, 186.5 onto its period doubling, 213 and 240 onto the first and second '
+            'Neimark–Sacker points of the period-1 orbit; 190 and 264.7 have no such event; '
+            'R1 and R2 (simulated at paper frequencies) at the pair scales only',
+            '`claims.axis_band.PAIRS`',
+            'the scale is a reading of a gap: a verdict that changes inside the band depends '
+            'on it, one "not reproduced" at every scale of the band does not'),
 )
 
 #: the numbers by which the model notes and the parameter table's sources quote a reading

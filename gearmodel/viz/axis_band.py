@@ -60,13 +60,17 @@ def axis_band(ids, scales, rows, fitted, pairs, width=7.5):
         for j, v in enumerate(r):
             ax.add_patch(plt.Rectangle((e[j], i - 0.45), e[j + 1] - e[j], 0.9,
                                        color=VERDICT_COLORS.get(v, NOT_JUDGED), lw=0))
+    for s, _ in pairs:
+        ax.axvline(s, color="black", lw=0.8, ls="--")
     if np.isfinite(fitted):
         ax.axvline(fitted, color="black", lw=1.6)
-    for s, label in pairs:
-        ax.axvline(s, color="black", lw=0.8, ls="--")
-        ax.text(s, -0.75, label, rotation=90, ha="center", va="bottom", fontsize=7)
     ax.set_xlim(e[0], e[-1])
-    ax.set_ylim(len(ids) - 0.5, -0.8 - 0.02 * max((len(t) for _, t in pairs), default=0))
+    ax.set_ylim(len(ids) - 0.5, -0.5)
+    top = ax.twiny()
+    top.set_xlim(ax.get_xlim())
+    top.set_xticks([s for s, _ in pairs])
+    top.set_xticklabels([t for _, t in pairs], rotation=35, ha="left", fontsize=7)
+    top.tick_params(length=0, pad=1)
     ax.set_yticks(range(len(ids)))
     ax.set_yticklabels(ids)
     ax.set_xlabel("axis scale $\\omega_{ref}$ (paper's $\\omega$ per unit $\\omega_h^*$)")
@@ -74,8 +78,7 @@ def axis_band(ids, scales, rows, fitted, pairs, width=7.5):
                for v, c in VERDICT_COLORS.items()]
     handles.append(plt.Rectangle((0, 0), 1, 1, facecolor=NOT_JUDGED, edgecolor="grey",
                                  label="not judged at this scale"))
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.45 / len(ids)
-                                                                   * 8), ncol=3,
-              fontsize=7, frameon=False)
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.07 - 2.0 / len(ids)),
+              ncol=3, fontsize=7, frameon=False)
     fig.tight_layout()
     return fig

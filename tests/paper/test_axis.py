@@ -3,6 +3,7 @@ it, and the claims against the axis band (:mod:`gearmodel.paper.claims.axis_band
 synthetic branches and diagrams with known answers; one slow test ties
 ``GearParams().omega_ref`` to the located fold of the paper's model."""
 
+import dataclasses
 from types import SimpleNamespace
 
 import numpy as np
@@ -145,8 +146,19 @@ def test_the_summary_names_the_claims_not_reproduced_under_any_axis_only_when_so
     av = {"B1": _av([R, R], R), "B5": _av([N, R], N), "B7": _av([N, N], N)}
     text = axis_band.summary(av, b)
     assert "Not reproduced under any axis in the band: B7." in text
+    assert not text.startswith("The axis scale")
+    fit = axis.from_branches([_branch(4, _event("fold", 1.65))])
+    fitted = axis_band.summary(av, dataclasses.replace(b, fit=fit))
+    assert fitted.startswith("The axis scale omega_ref = 98.9697 maps the fold")
     assert "at every scale: B1" in text and "only at another scale of the band: B5" in text
     av["B7"] = _av([N, Q], N)               # the opposite fact: B7 holds somewhere
     text = axis_band.summary(av, b)
     assert "Not reproduced under any axis" not in text
-    assert "No claim is not reproduced under every axis" in text
+    assert "Every claim holds, or is not checkable, at some scale of the band." in text
+
+
+def test_the_model_pages_reading_of_the_band_names_every_pairing_and_unpaired_boundary():
+    from gearmodel.paper import model_readings as mr
+    text = next(r for r in mr.READINGS if r.key == "axis_band").ours
+    assert all(f"{p.paper:g}" in text for p in axis_band.PAIRS)
+    assert all(f"{w:g}" in text for w in axis_band.UNPAIRED)

@@ -31,7 +31,7 @@ def test_table_of_two_readings():
 
 def test_every_row_has_five_cells_and_keys_are_unique():
     lines = mr.table().splitlines()
-    assert len(lines) == 2 + len(mr.READINGS) == 34
+    assert len(lines) == 2 + len(mr.READINGS) == 35
     assert all(len(_cells(line)) == 5 for line in lines[2:])
     assert len({r.key for r in mr.READINGS}) == len(mr.READINGS)
     assert {r.source for r in mr.READINGS} == {mr.NOTES, mr.CHOICE}
@@ -50,7 +50,7 @@ def test_cells_read_as_the_model_notes_wrote_them():
 
 
 def test_numbering_sentence_is_read_from_the_data():
-    assert mr.numbering_text() == ("Numbers 1–24 are those of the model notes; 25–32 are "
+    assert mr.numbering_text() == ("Numbers 1–24 are those of the model notes; 25–33 are "
                                    "choices this implementation had to make on top.")
     assert mr.numbering_text(TWO) == ("Number 1 is that of the model notes; 2 is a choice "
                                       "this implementation had to make on top.")
@@ -59,7 +59,7 @@ def test_numbering_sentence_is_read_from_the_data():
     assert mr.numbering_text(TWO + TWO[:1] + TWO[:1]) == (
         "Numbers 1, 3–4 are those of the model notes; 2 is a choice this implementation "
         "had to make on top.")
-    assert mr.counts() == (24, 8) and mr.counts(TWO) == (1, 1)
+    assert mr.counts() == (24, 9) and mr.counts(TWO) == (1, 1)
 
 
 def test_ref_and_number_by_key():

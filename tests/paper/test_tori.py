@@ -103,3 +103,18 @@ def test_relabel_marks_only_the_unconfirmed_quasi_periodic_frequencies():
     assert out.regimes[2].n_distinct == 64
     with pytest.raises(ValueError, match="tc"):
         tori.relabel(dataclasses.replace(d, regimes=regs[:3]), tc)
+
+
+@pytest.mark.slow
+def test_the_check_of_a_diagram_splits_exactly_its_quasi_periodic_frequencies():
+    from gearmodel.paper import claims
+    inp = claims.Inputs(True)
+    d, tc = inp.diagram("baseline"), inp.torus_check("baseline")
+    q = np.array([r.label == "quasi-periodic" for r in d.regimes])
+    assert tc.confirmed.size == q.size and not np.any(tc.confirmed & tc.unresolved)
+    assert np.array_equal(tc.confirmed | tc.unresolved, q)
+    assert np.all(np.isfinite(tc.rho_n[q])) and np.all(np.isnan(tc.rho_n[~q]))
+    assert tc.n >= tori.N_MIN and inp.torus_check("baseline") is tc
+    labels = [r.label for r in tori.relabel(d, tc).regimes]
+    assert labels.count("quasi-periodic") == int(tc.confirmed.sum())
+    assert labels.count(tori.UNRESOLVED) == int(tc.unresolved.sum())

@@ -70,11 +70,13 @@ UNPAIRED = {
 class Band:
     """:func:`band`'s result: ``pairs`` (tuple of (Pair, event row, scale); the row as
     :func:`gearmodel.paper.scenario.transition_rows` gives it), the hull ``lo``, ``hi``
-    of the pair scales and the ``fitted`` scale."""
+    of the pair scales, the ``fitted`` scale and what it is fitted to, ``fit`` (a
+    :class:`gearmodel.paper.axis.AxisFit`, or None)."""
     pairs: tuple
     lo: float
     hi: float
     fitted: float
+    fit: object = None
 
     @property
     def scales(self):
@@ -336,6 +338,7 @@ def summary(av, b):
     av : dict
         From :func:`verdicts`.
     b : Band
+        Its ``fit``, when given, is said first (:meth:`gearmodel.paper.axis.AxisFit.text`).
 
     Returns
     -------
@@ -349,15 +352,17 @@ def summary(av, b):
     away = [c for c, a in av.items() if a.holds[1] and not a.holds[0]]
     nev = never(av)
     n_pairs = [c for c, a in av.items() if c in AT_PAIRS]
-    parts = [f"Across the band of axis scales {b.lo:.2f}–{b.hi:.2f} (the fitted "
+    fit = b.fit.text() if b.fit is not None else ""
+    parts = [fit[0].upper() + fit[1:] + "."] if fit else []
+    parts += [f"Across the band of axis scales {b.lo:.2f}–{b.hi:.2f} (the fitted "
              f"{b.fitted:.2f} and {len(b.pairs)} pair scales marked), the claims that hold "
              f"at every scale: {names(every)}; that hold at the fitted scale but not at "
              f"every scale: {names(fitted_only)}; that hold only at another scale of the "
-             f"band: {names(away)} (each at its scale in the table)."]
+             f"band: {names(away)} (each at the scales the figure shows)."]
     if nev:
         parts.append(f"Not reproduced under any axis in the band: {names(nev)}.")
     else:
-        parts.append("No claim is not reproduced under every axis in the band.")
+        parts.append("Every claim holds, or is not checkable, at some scale of the band.")
     if n_pairs:
         parts.append(f"{names(n_pairs)} simulate at the paper's frequencies and are judged "
                      f"at the {len(set(b.scales) | {b.fitted})} pair scales only.")
@@ -380,5 +385,75 @@ def figure_data(av, b):
     """
     ids = list(av)
     scales = next(iter(av.values())).scales if av else ()
-    pairs = [(s, f"{pr.paper:g} ↔ {r['kind']} (period-{r['k']})") for pr, r, s in b.pairs]
+    pairs = [(s, f"{pr.paper:g} ↔ {r['kind']}, period-{r['k']}"
+              + (" (fitted)" if abs(s - b.fitted) <= 1e-9 * s else "")) for pr, r, s in b.pairs]
     return ids, list(scales), [list(av[c].row) for c in ids], b.fitted, pairs
+
+
+def evaluate(quick=False, n=N_SCALES):
+    """Returns ``(verdicts, band)`` of the book's claims against the axis: the band of
+    the book's inputs' fitted scale and :func:`verdicts` across it.
+
+    Parameters
+    ----------
+    quick : bool
+        The book's reduced resolution.
+    n : int
+        Evenly spaced scales across the band.
+
+    Returns
+    -------
+    (dict, Band)
+    """
+    inputs = Inputs(quick)
+    b = dataclasses.replace(band(inputs.ref, quick=quick), fit=inputs.axis_fit)
+    return verdicts(inputs, quick, n=n, b=b), b
+
+
+def figure(av, b):
+    """Returns the figure of the verdicts against the axis
+    (:func:`gearmodel.viz.axis_band.axis_band` of :func:`figure_data`).
+
+    Parameters
+    ----------
+    av : dict
+        From :func:`verdicts`.
+    b : Band
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from ...viz.axis_band import axis_band
+    return axis_band(*figure_data(av, b))
+
+
+def caption(av, b):
+    """Returns the caption of :func:`figure`, from the band and the verdicts.
+
+    Parameters
+    ----------
+    av : dict
+        From :func:`verdicts`.
+    b : Band
+
+    Returns
+    -------
+    str
+    """
+    n = len(next(iter(av.values())).scales) if av else 0
+    pairs = "; ".join(f"{pr.paper:g} onto the {r['kind']} of the period-{r['k']} branch at "
+                      f"$\\omega_h^*$ = {r['omega']:.4f} ({s:.2f})" for pr, r, s in b.pairs)
+    unpaired = "; ".join(f"{w:g}: {why}" for w, why in UNPAIRED.items())
+    at_pairs = [c for c in av if c in AT_PAIRS]
+    text = (f"Every claim (one row each) judged at {n} scales $\\omega_{{ref}}$ of the "
+            f"paper's axis $\\omega = \\omega_{{ref}}\\,\\omega_h^*$ across the band "
+            f"{b.lo:.2f}–{b.hi:.2f}, the hull of the scales that map one of the paper's "
+            f"section-3.1 boundaries onto a located event of the same nature (dashed: "
+            f"{pairs}); the solid line is the fitted scale {b.fitted:.2f}. Each cell is "
+            f"coloured by the claim's verdict at that scale (✔ reproduced, ≈ reproduced "
+            f"qualitatively, ✘ not reproduced). Unpaired boundaries: {unpaired}.")
+    if at_pairs:
+        text += (f" {', '.join(at_pairs)} simulate at the paper's frequencies and are "
+                 f"judged at the pair scales only (white elsewhere).")
+    return text
