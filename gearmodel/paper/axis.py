@@ -9,7 +9,9 @@ point below it, four above). The fold is the continued object of the baseline sc
 (:func:`gearmodel.paper.scenario.compute`: the period-4 attractor of the basin picture
 continued down to its fold, located by the continuation's test function); where the
 scenario's basins find no period-4 attractor (another model), the period-4 orbit of the
-first period-4 grid cell of the model's diagram is continued down to its fold instead.
+first genuine period-4 grid cell of the model's diagram is continued down to its fold
+instead (a grid cell can look period-4 on a slowly spiralling period-1 orbit: that is
+checked and skipped).
 Where neither gives a fold the fit is ``source="none"`` with a NaN value: nothing falls
 back to a default, and callers say so.
 """
@@ -29,6 +31,10 @@ PAPER_VALUE = model_axis.PAPER_FIRST_TRANSITION
 PERIOD = 4
 #: how far below the first period-4 grid cell (w_h*) the diagram path continues the orbit
 SPAN = 0.15
+#: how near (backlash units) a period-1 or period-2 orbit lies to a continued period-4
+#: point for the point to be that orbit, and the most period-4 cells a diagram tries
+LOWER_TOL = 1e-2
+MAX_CELLS = 8
 #: the sources of a fit
 SOURCES = ("located fold", "profiled", "none")
 
@@ -39,7 +45,8 @@ class AxisFit:
     ``source`` is "none"), ``source`` (one of :data:`SOURCES`), ``w_event`` (the event's
     w_h*, NaN without one), ``event`` (what the event is, in words), ``residual`` (the
     located test function's distance from its critical value) and ``branch`` (where the
-    continued orbit came from: "scenario basins", "first period-4 grid cell" or "")."""
+    continued orbit came from: "scenario basins", "period-4 grid cell at w_h* = ..." or
+    "")."""
     value: float
     source: str
     w_event: float
@@ -115,10 +122,29 @@ def from_branches(branches, branch="scenario basins"):
     return NONE if e is None else _fit(e, branch)
 
 
-def from_diagram(params, d, span=SPAN, h_max=0.05):
+def _lower_period(params, w, x, h_max):
+    # a fixed point of the 4-fold map may be a period-1 or period-2 orbit: a slowly
+    # spiralling focus whose multipliers turn a quarter per mesh period looks period-4
+    # on a grid cell's section points
+    for k in (1, 2):
+        o = cache.periodic_orbit(params, w, k=k, x_guess=x, h_max=h_max, forcing="mesh")
+        if o.status == "converged" and np.max(np.abs(o.x - x)) <= LOWER_TOL:
+            return k
+    return 0
+
+
+def from_diagram(params, d, span=SPAN, h_max=0.05, max_cells=MAX_CELLS):
     """Returns the :class:`AxisFit` found by continuing the period-4 orbit of the first
-    period-4 grid cell of diagram ``d`` down to its fold (cached continuation), or the
-    "none" fit when the diagram has no period-4 cell or the branch has no fold.
+    period-4 grid cell of diagram ``d`` down to its fold (cached continuations), or the
+    "none" fit when no such cell gives a fold.
+
+    Method: the period-4 cells are taken in order of frequency (at most ``max_cells``);
+    the orbit through a cell's first section point is continued as a fixed point of the
+    4-fold mesh map ``span`` down; a continued orbit that is a period-1 or period-2 orbit
+    (shooting that period from it converges within :data:`LOWER_TOL`) is not the
+    period-4 orbit and the next cell is tried; the first fold of a genuine period-4
+    branch fixes the scale. The mesh map freezes the eccentric terms over the four
+    periods, so this fold agrees with the scenario's to about 1e-3 in w_h*.
 
     Parameters
     ----------
@@ -129,6 +155,8 @@ def from_diagram(params, d, span=SPAN, h_max=0.05):
         How far below the grid cell (w_h*) the orbit is continued, > 0.
     h_max : float
         The continuation's largest step.
+    max_cells : int
+        The most period-4 cells tried, >= 1.
 
     Returns
     -------
@@ -136,15 +164,19 @@ def from_diagram(params, d, span=SPAN, h_max=0.05):
     """
     if not (isinstance(span, (int, float)) and math.isfinite(span) and span > 0):
         raise ValueError(f"span must be a finite number > 0, got {span!r}")
-    cells = [j for j, r in enumerate(d.regimes) if r.period == PERIOD]
-    if not cells:
-        return NONE
-    j = cells[0]
-    w = float(d.bif.omega[j])
-    br = cache.continuation(params, w, max(w - span, 1e-3), k=PERIOD,
-                            x_guess=np.asarray(d.bif.points[j][0]), h_max=h_max)
-    e = _birth_fold([br])
-    return NONE if e is None else _fit(e, "first period-4 grid cell")
+    if isinstance(max_cells, bool) or not isinstance(max_cells, int) or max_cells < 1:
+        raise ValueError(f"max_cells must be an integer >= 1, got {max_cells!r}")
+    cells = [j for j, r in enumerate(d.regimes) if r.period == PERIOD][:max_cells]
+    for j in cells:
+        w = float(d.bif.omega[j])
+        br = cache.continuation(params, w, max(w - span, 1e-3), k=PERIOD,
+                                x_guess=np.asarray(d.bif.points[j][0]), h_max=h_max)
+        if len(br.values) == 0 or _lower_period(params, w, np.asarray(br.x[0]), h_max):
+            continue
+        e = _birth_fold([br])
+        if e is not None:
+            return _fit(e, f"period-4 grid cell at w_h* = {w:.4f}")
+    return NONE
 
 
 def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):

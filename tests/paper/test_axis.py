@@ -91,6 +91,43 @@ def test_claim_b1_says_what_the_axis_is_fitted_to_and_is_not_checkable_without_i
     assert v.verdict == U and "no period-4 fold" in v.evidence
 
 
+def test_the_diagram_path_skips_a_cell_whose_orbit_is_period_1_and_folds_the_next(
+        monkeypatch):
+    # cells at w_h* 1.60 (a slowly spiralling period-1 focus) and 1.70 (period-4, born at
+    # a fold at 1.66): the fit must come from the second
+    d = _diagram([(1.599, 1.601, P4), (1.699, 1.701, P4)])
+    calls = []
+
+    def continuation(p, w0, w1, k, x_guess, h_max):
+        calls.append(round(w0, 3))
+        events = (_event("fold", 1.66),) if w0 > 1.65 else ()
+        return SimpleNamespace(values=np.array([w0, w1]), x=np.zeros((2, 10)), k=k,
+                               events=events)
+
+    def periodic_orbit(p, w, k, x_guess, h_max, forcing):
+        near = w < 1.65 and k == 1
+        return SimpleNamespace(status="converged", x=x_guess + (1e-4 if near else 0.5))
+
+    monkeypatch.setattr(axis.cache, "continuation", continuation)
+    monkeypatch.setattr(axis.cache, "periodic_orbit", periodic_orbit)
+    fit = axis.from_diagram(GearParams.paper(), d)
+    assert calls == [1.6, 1.7]
+    assert fit.w_event == 1.66 and fit.value == pytest.approx(163.3 / 1.66)
+    assert fit.branch.startswith("period-4 grid cell at w_h* = 1.70")
+    calls.clear()
+    assert not axis.from_diagram(GearParams.paper(), d, max_cells=1).found
+    with pytest.raises(ValueError, match="max_cells"):
+        axis.from_diagram(GearParams.paper(), d, max_cells=0)
+
+
+@pytest.mark.slow
+def test_the_diagram_path_finds_the_scenarios_fold_on_the_baseline_diagram():
+    p = study.case_params("baseline")
+    fit = axis.from_diagram(p, study.diagram("baseline", study.settings(False)))
+    # the first period-4 cells are a slowly spiralling period-1 orbit: skipped
+    assert fit.found and abs(fit.w_event - axis.located(p).w_event) < 1e-3
+
+
 @pytest.mark.slow
 def test_the_default_omega_ref_is_the_located_fold_of_the_papers_model():
     fit = axis.located(GearParams.paper())
