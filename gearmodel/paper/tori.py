@@ -23,6 +23,12 @@ numbers). The frequency is a confirmed torus when
   tol = :data:`TOL_FACTOR` / N. For a circle homeomorphism of rotation number rho the
   sum of n increments lies within one turn of n rho, so |rho_N - rho| < 1/N and
   |rho_2N - rho| < 1/(2N): a torus always passes at 1.5/N; and
+- the points stay on their curve: the mean distance from the centroid over the second
+  N points is that over the first N within :data:`DRIFT_TOL` (relative). A stable
+  focus whose multipliers turn by an angle per section also winds monotonically with a
+  converged rotation number (the angle of the multipliers) while it spirals in: there
+  the distance shrinks by |mu|^N (a quarter over 256 sections at |mu| = 0.995); on an
+  invariant circle the two means differ by the ergodic average's error, O(1/N);
 - the points are not locked: no period q <= :data:`Q_LOCK` returns every point within
   :data:`LOCK_TOL` of the orbit's size (max |x_(i+q) - x_i| over the two plane
   coordinates). Such a set is a periodic orbit on the torus (a locked one, period q
@@ -50,6 +56,9 @@ N_MIN = 256
 TOL_FACTOR = 1.5
 #: the least |angle increment| (turns) of a winding point: below it the point does not move
 MIN_STEP = 1e-6
+#: the largest relative change of the mean distance from the centroid between the first
+#: and the second N points of a torus
+DRIFT_TOL = 2e-2
 #: the longest period tested for locking, and the return distance (relative to the
 #: orbit's size) under which the points are a locked periodic orbit
 Q_LOCK = 64
@@ -74,6 +83,7 @@ class TorusCheck:
     n: int
     tol: float
     locked: np.ndarray = field(default=None, repr=False)
+    drift: np.ndarray = field(default=None, repr=False)
 
     @property
     def counts(self):
@@ -131,6 +141,37 @@ def locked_period(points, q_max=Q_LOCK, rel_tol=LOCK_TOL):
     return 0
 
 
+def drift(points, n):
+    """Returns the relative change of the mean distance of the points from their centroid
+    (in their principal plane) from the first ``n`` points to the next ``n``.
+
+    Parameters
+    ----------
+    points : (m, dim) array_like
+        Consecutive section points, m >= 2 n, dim >= 2.
+    n : int
+        The first run's length, >= 2.
+
+    Returns
+    -------
+    float
+        ``mean r[n:2n] / mean r[:n] - 1``: about 0 on an invariant circle, negative on a
+        spiral into a focus; NaN when a point is not finite or every r is 0.
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
+        raise ValueError(f"n must be an integer >= 2, got {n!r}")
+    if pts.ndim != 2 or pts.shape[1] < 2 or pts.shape[0] < 2 * n:
+        raise ValueError(f"points must be an (m, dim) array with m >= 2 n = {2 * n} and "
+                         f"dim >= 2, got shape {pts.shape}")
+    pts = pts[:2 * n]
+    if not np.all(np.isfinite(pts)):
+        return float("nan")
+    r = np.hypot(*_plane(pts).T)
+    first = float(np.mean(r[:n]))
+    return float(np.mean(r[n:]) / first - 1.0) if first > 0 else float("nan")
+
+
 def winding(points, n, min_step=MIN_STEP):
     """Returns ``(rho_n, rho_2n, monotone)`` of a sequence of section points: the
     rotation numbers about the centroid over the first ``n`` and over all points, and
@@ -172,9 +213,10 @@ def winding(points, n, min_step=MIN_STEP):
     return abs(rho_n), abs(rho_2n), monotone
 
 
-def is_torus(rho_n, rho_2n, monotone, n, locked=0):
+def is_torus(rho_n, rho_2n, monotone, n, locked=0, drift=0.0):
     """Returns whether one frequency is a confirmed torus: it winds monotonically,
-    |rho_2n - rho_n| < :data:`TOL_FACTOR` / n and it is not locked.
+    |rho_2n - rho_n| < :data:`TOL_FACTOR` / n, it is not locked and its distance from
+    the centroid does not drift (|drift| <= :data:`DRIFT_TOL`).
 
     Parameters
     ----------
@@ -183,13 +225,15 @@ def is_torus(rho_n, rho_2n, monotone, n, locked=0):
     n : int
     locked : int
         :func:`locked_period` of its points (0: not locked).
+    drift : float
+        :func:`drift` of its points.
 
     Returns
     -------
     bool
     """
     return bool(monotone and not locked and np.isfinite(rho_n) and np.isfinite(rho_2n)
-                and abs(rho_2n - rho_n) < TOL_FACTOR / n)
+                and abs(rho_2n - rho_n) < TOL_FACTOR / n and abs(drift) <= DRIFT_TOL)
 
 
 def _quasi(d):
@@ -225,6 +269,7 @@ def check(d, params, s, h_max, x0=None, seed=None):
     rho_n, rho_2n = np.full(nw, np.nan), np.full(nw, np.nan)
     mono = np.zeros(nw, dtype=bool)
     lock = np.zeros(nw, dtype=int)
+    dr = np.full(nw, np.nan)
     idx = np.flatnonzero(q)
     if idx.size:
         omegas = np.asarray(d.bif.omega, dtype=np.float64)
@@ -236,9 +281,10 @@ def check(d, params, s, h_max, x0=None, seed=None):
             pts = bif.points[pos[int(j)]]
             rho_n[j], rho_2n[j], mono[j] = winding(pts, n)
             lock[j] = locked_period(pts)
-    conf = np.array([q[j] and is_torus(rho_n[j], rho_2n[j], mono[j], n, lock[j])
+            dr[j] = drift(pts, n)
+    conf = np.array([q[j] and is_torus(rho_n[j], rho_2n[j], mono[j], n, lock[j], dr[j])
                      for j in range(nw)], dtype=bool)
-    return TorusCheck(conf, q & ~conf, rho_n, rho_2n, mono, n, TOL_FACTOR / n, lock)
+    return TorusCheck(conf, q & ~conf, rho_n, rho_2n, mono, n, TOL_FACTOR / n, lock, dr)
 
 
 def relabel(d, tc):

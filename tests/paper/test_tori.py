@@ -52,6 +52,20 @@ def test_an_irrational_rotation_on_a_circle_is_a_confirmed_torus(dim):
     assert abs(r2n - rho) < 1.0 / N
 
 
+def test_a_focus_spiralling_in_winds_with_a_converged_rotation_number_but_is_no_torus():
+    # a stable focus: a quarter turn and a contraction by 0.995 per section
+    i = np.arange(2 * N)
+    z = 0.995 ** i * np.exp(2j * np.pi * 0.27 * i)
+    pts = np.column_stack([1.0 + z.real, -0.5 + z.imag])
+    rn, r2n, mono = tori.winding(pts, N)
+    assert mono and abs(r2n - rn) < tori.TOL_FACTOR / N and tori.locked_period(pts) == 0
+    assert tori.drift(pts, N) < -0.5
+    assert not tori.is_torus(rn, r2n, mono, N, 0, tori.drift(pts, N))
+    # the circle of the same rotation does not drift
+    circle = _circle(2 * N, 0.27 + 1e-3 * GOLDEN)
+    assert abs(tori.drift(circle, N)) < 0.5 * tori.DRIFT_TOL
+
+
 def test_a_locked_rotation_winds_but_is_a_periodic_orbit_not_a_torus():
     # rotation by 4/17 on the circle: every point returns after 17 sections
     pts = _circle(2 * N, 4 / 17, dim=10)
