@@ -54,7 +54,7 @@ def axis_band(ids, scales, rows, fitted, pairs, width=7.5):
         raise ValueError(f"rows hold unknown verdicts {sorted(unknown)}; known: "
                          f"{', '.join(VERDICT_COLORS)}")
     plotting.use()
-    fig, ax = plt.subplots(figsize=(width, 0.6 + 0.26 * len(ids)))
+    fig, ax = plt.subplots(figsize=(width, 1.6 + 0.26 * len(ids)), layout="constrained")
     e = _edges(x)
     for i, r in enumerate(rows):
         for j, v in enumerate(r):
@@ -78,7 +78,5 @@ def axis_band(ids, scales, rows, fitted, pairs, width=7.5):
                for v, c in VERDICT_COLORS.items()]
     handles.append(plt.Rectangle((0, 0), 1, 1, facecolor=NOT_JUDGED, edgecolor="grey",
                                  label="not judged at this scale"))
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.07 - 2.0 / len(ids)),
-              ncol=3, fontsize=7, frameon=False)
-    fig.tight_layout()
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     return fig

@@ -199,3 +199,15 @@ def test_the_model_pages_reading_of_the_band_names_every_pairing_and_unpaired_bo
     text = next(r for r in mr.READINGS if r.key == "axis_band").ours
     assert all(f"{p.paper:g}" in text for p in axis_band.PAIRS)
     assert all(f"{w:g}" in text for w in axis_band.UNPAIRED)
+
+
+def test_the_band_figure_refuses_rows_that_do_not_fit_and_unknown_verdicts():
+    from gearmodel.viz import axis_band as draw
+    fig = draw.axis_band(["B1", "R1"], [1.0, 2.0], [[R, N], [Q, ""]], 1.0, [(2.0, "x")])
+    assert len(fig.axes[0].patches) == 4
+    with pytest.raises(ValueError, match="rows"):
+        draw.axis_band(["B1"], [1.0, 2.0], [[R]], 1.0, [])
+    with pytest.raises(ValueError, match="unknown verdicts"):
+        draw.axis_band(["B1"], [1.0, 2.0], [[R, "maybe"]], 1.0, [])
+    with pytest.raises(ValueError, match="scales"):
+        draw.axis_band(["B1"], [2.0, 1.0], [[R, N]], 1.0, [])

@@ -147,7 +147,8 @@ def band(fitted, branches=None, quick=False):
     pairs = []
     for pr in PAIRS:
         ev = scenario.of_kind(rows, pr.kind, pr.k)
-        if ev and (pr.nth == -1 or pr.nth < len(ev)) and (pr.nth != -1 or len(ev) > 1):
+        # "the last" (nth = -1) is a second event: with one event it is the first one's
+        if (pr.nth >= 0 and pr.nth < len(ev)) or (pr.nth == -1 and len(ev) > 1):
             r = ev[pr.nth]
             pairs.append((pr, r, pr.paper / r["omega"]))
     sc = [s for _, _, s in pairs] + ([fitted] if np.isfinite(fitted) else [])
@@ -178,7 +179,8 @@ def grid(b, n=N_SCALES):
     s = np.concatenate([np.linspace(b.lo, b.hi, n), extra])
     s = np.sort(s)
     # scales equal to rounding are one scale (a pair scale is the fitted one)
-    keep = np.concatenate(([True], np.diff(s) > 1e-9 * s[1:]))
+    keep = np.concatenate(([True], ~np.array([_same(a, b) for a, b in zip(s[1:], s[:-1])],
+                                             dtype=bool)))
     return s[keep]
 
 
@@ -223,7 +225,7 @@ class Rescaled:
         return self._diagrams[key]
 
     def _at(self, name, compute):
-        if self.ref == getattr(self._inputs, "ref", None):
+        if _same(self.ref, getattr(self._inputs, "ref", float("nan"))):
             return getattr(self._inputs, name)()
         key = (name, self.quick, self.ref)
         if key not in Rescaled._measured:
@@ -252,6 +254,11 @@ class Rescaled:
 
     def __getattr__(self, name):            # structure, axis_fit, torus_check, ...
         return getattr(self._inputs, name)
+
+
+def _same(a, b):
+    # one scale to rounding (a pair scale and the fitted one are computed apart)
+    return bool(abs(a - b) <= 1e-9 * abs(a))
 
 
 def _best(row, scales, fitted):
@@ -294,10 +301,10 @@ def verdicts(inputs=None, quick=False, rules=BOOK, n=N_SCALES, b=None, ids=None)
     pair_scales = set(b.scales) | {b.fitted}
     rows = {c: [] for c in ids}
     for s in scales:
-        at_pair = any(abs(s - t) <= 1e-9 * s for t in pair_scales)
+        at_pair = any(_same(s, t) for t in pair_scales)
         judged = [c for c in ids if at_pair or c not in AT_PAIRS]
         res = {v.id: v.verdict for v in judge_all(
-            inputs if s == inputs.ref else Rescaled(inputs, s), rules, judged)}
+            inputs if _same(s, inputs.ref) else Rescaled(inputs, s), rules, judged)}
         for c in ids:
             rows[c].append(res.get(c, ""))
     out = {}
@@ -385,8 +392,9 @@ def figure_data(av, b):
     """
     ids = list(av)
     scales = next(iter(av.values())).scales if av else ()
-    pairs = [(s, f"{pr.paper:g} ↔ {r['kind']}, period-{r['k']}"
-              + (" (fitted)" if abs(s - b.fitted) <= 1e-9 * s else "")) for pr, r, s in b.pairs]
+    # the events by their labels in the scenario chapter's table of transitions
+    pairs = [(s, f"{pr.paper:g} ↔ {r['label']}" + (" (fitted)" if _same(s, b.fitted) else ""))
+             for pr, r, s in b.pairs]
     return ids, list(scales), [list(av[c].row) for c in ids], b.fitted, pairs
 
 
@@ -428,6 +436,10 @@ def figure(av, b):
     return axis_band(*figure_data(av, b))
 
 
+#: the event kinds in the caption's words
+_WORDS = {"period-doubling": "period doubling", "neimark-sacker": "Neimark–Sacker point"}
+
+
 def caption(av, b):
     """Returns the caption of :func:`figure`, from the band and the verdicts.
 
@@ -442,7 +454,8 @@ def caption(av, b):
     str
     """
     n = len(next(iter(av.values())).scales) if av else 0
-    pairs = "; ".join(f"{pr.paper:g} onto the {r['kind']} of the period-{r['k']} branch at "
+    pairs = "; ".join(f"{pr.paper:g} onto {r['label']}, the "
+                      f"{_WORDS.get(r['kind'], r['kind'])} of the period-{r['k']} branch at "
                       f"$\\omega_h^*$ = {r['omega']:.4f} ({s:.2f})" for pr, r, s in b.pairs)
     unpaired = "; ".join(f"{w:g}: {why}" for w, why in UNPAIRED.items())
     at_pairs = [c for c in av if c in AT_PAIRS]
