@@ -54,10 +54,9 @@ glue.text("readings-n-omega", res.meta["grid"]["n_omega"])
 glue.text("readings-axis", readings.axis_line(res))
 glue.text("readings-rules", readings.rules_line(res))
 print(readings.prose.search_line(res))
-print(f"the default reading's fitted omega_ref at the search's "
-      f"{res.meta['grid']['n_omega']} frequencies: {res.omega_ref[0]:.2f}; at the book's "
-      f"{study.settings(quick).n_omega}: {study.omega_ref(quick):.2f} (the first period-4 "
-      f"orbit the grid meets)")
+print(f"the default reading's omega_ref in the search (its first period-4 grid cell at "
+      f"{res.meta['grid']['n_omega']} frequencies): {res.omega_ref[0]:.2f}; the book's, "
+      f"from the located fold of the period-4 orbit: {study.omega_ref(quick):.4f}")
 
 # %% [markdown]
 # ## The search space

@@ -361,19 +361,23 @@ def fit_omega_ref(d):
 
 
 def omega_ref(quick=False):
-    """Returns the omega_ref fitted on the paper-setting baseline diagram (cached).
+    """Returns the omega_ref of the book: the scale mapping the located fold where the
+    baseline's period-4 orbit is born onto the paper's 163.3
+    (:func:`gearmodel.paper.axis.located`, cached).
 
     Parameters
     ----------
     quick : bool
-        Fit on the reduced-resolution baseline (:data:`QUICK`).
+        Locate it on the reduced-resolution scenario.
 
     Returns
     -------
     float
-        :func:`fit_omega_ref` of ``diagram("baseline", settings(quick))``.
+        ``located(case_params("baseline"), quick).value``; NaN when no fold is located
+        (the caller says so: :attr:`gearmodel.paper.axis.AxisFit.source` is "none").
     """
-    return fit_omega_ref(diagram("baseline", settings(quick), lyapunov=True))[0]
+    from .axis import located      # axis imports this module
+    return located(case_params("baseline"), quick).value
 
 
 def readings(p, s=None, h_max=None):
