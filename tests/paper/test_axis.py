@@ -52,6 +52,11 @@ class Fake:
         import dataclasses
         return dataclasses.replace(self._d, omega_ref=self.ref)
 
+    def torus_check(self, case, kind="main"):
+        """No frequency is labelled quasi-periodic here, so nothing is confirmed."""
+        n = self._d.bif.omega.size
+        return SimpleNamespace(confirmed=np.zeros(n, bool), unresolved=np.zeros(n, bool))
+
 
 # the fit -----------------------------------------------------------------------------
 def test_the_fit_maps_the_lowest_period_4_fold_onto_163_3_and_ignores_other_folds():

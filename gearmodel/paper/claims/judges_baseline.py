@@ -11,6 +11,7 @@ from .findings import Finding
 from .kinds import (count_claim, divergence_claim, exponent_claim, interval_claim, is_label,
                     is_period)
 from .registry import claim
+from .rules import U
 
 #: the baseline's values: no temperature term, the book's bearing stiffness ratio, the
 #: paper's e_v, exact sampling of the section
