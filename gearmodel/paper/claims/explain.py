@@ -11,15 +11,19 @@ follows a rerun with other parameters. :func:`gearmodel.paper.claims.markdown` p
 explanations in the scorecard's table.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ...model.params import GearParams
 from ...services import cache
 from .. import scenario, study
+from . import sentences
 from .registry import CLAIMS
 from .rules import N
+
+#: the diagrams whose runs the explanations count (divergence, boundedness)
+RUNS_OF = ("baseline", "kw_0.248", "coulomb", "smoothed")
 
 #: the cases whose period-1 branch the claims of sections 3.2 and 3.3 are read from
 #: (friction switching with the mesh stands in for the passage-time cases: a passage
@@ -44,12 +48,14 @@ class Facts:
     per unit w_h*), the baseline :class:`gearmodel.paper.scenario.Scenario` ``sc`` and
     its transition ``rows``, the ``locking`` facts
     (:func:`gearmodel.paper.scenario.locking_facts`) and ``cases``: case name ->
-    (OrbitBranch, rows) of its period-1 branch over w_h* 1.0-3.1."""
+    (OrbitBranch, rows) of its period-1 branch over w_h* 1.0-3.1; ``runs``: case ->
+    (paper_omega, diverged) of its diagram (:data:`RUNS_OF`; empty: no run counted)."""
     ref: float
     sc: object
     rows: list
     locking: dict
     cases: dict
+    runs: dict = field(default_factory=dict)
 
 
 def facts(quick=False, omega_ref=None, params=None):
@@ -77,7 +83,12 @@ def facts(quick=False, omega_ref=None, params=None):
     for case in sorted(set(CASE_OF.values())):
         br = cache.continuation(study.case_params(case), 1.0, 3.1)
         cases[case] = (br, scenario.branch_rows(br, ref))
-    return Facts(ref, sc, rows, scenario.locking_facts(sc, rows), cases)
+    s = study.settings(quick)
+    runs = {}
+    for case in RUNS_OF:
+        d = study.diagram(case, s, omega_ref=ref)
+        runs[case] = (np.asarray(d.paper_omega), np.asarray(d.bif.diverged, dtype=bool))
+    return Facts(ref, sc, rows, scenario.locking_facts(sc, rows), cases, runs)
 
 
 def fact_lines(f):
@@ -161,7 +172,9 @@ def intervals_text(ivs):
 
 def on_text(f, br, lo, hi):
     """Returns "on all of lo–hi", "on no part of lo–hi" or "on a–b, c–d of lo–hi": where
-    ``br`` is stable.
+    ``br`` is stable; "on all of" only when the branch is computed over all of lo–hi,
+    else with the aside of :func:`gearmodel.paper.claims.sentences.coverage_text` (a
+    truncated continuation says so).
 
     Parameters
     ----------
@@ -176,9 +189,10 @@ def on_text(f, br, lo, hi):
     """
     ivs = intervals(f, br, lo, hi)
     whole = f"{lo:.1f}–{hi:.1f}"
-    if len(ivs) == 1 and f"{ivs[0][0]:.1f}–{ivs[0][1]:.1f}" == whole:
+    cover = sentences.coverage_text(sentences.span(br, f.ref, lo, hi))
+    if len(ivs) == 1 and f"{ivs[0][0]:.1f}–{ivs[0][1]:.1f}" == whole and not cover:
         return f"on all of {whole}"
-    return f"on {intervals_text(ivs)} of {whole}"
+    return f"on {intervals_text(ivs)} of {whole}{cover}"
 
 
 def _events_in(rows, lo, hi, kinds=("fold", "period-doubling", "neimark-sacker")):
@@ -383,7 +397,7 @@ def exponent_story(f, br, rows, boundary, what=""):
     needs = (f"the period-1 orbit stable up to {boundary:g} (its first loss of "
              f"stability moved from {first['paper']:.1f} to {boundary:g})"
              if first is not None else f"a loss of stability at {boundary:g}")
-    if len(ns) >= 2 and ns[-1]["paper"] > boundary:
+    if len(ns) >= 2 and ns[-1]["paper"] > boundary and sentences.regains(ns[-1]):
         needs += (f", and no restabilisation above it (the branch is stable again "
                   f"from the Neimark–Sacker point at {ns[-1]['paper']:.1f})")
     return does, needs

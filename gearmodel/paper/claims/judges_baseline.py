@@ -5,7 +5,8 @@ at, :data:`BASELINE_AT`, are also those of the conclusion's X1."""
 import numpy as np
 
 from .. import analysis, scenario
-from .explain import (COEXIST, count_text, exponent_story, max_mu_at, ns_rows, on_text,
+from . import sentences as S
+from .explain import (COEXIST, count_text, exponent_story, intervals, ns_rows, on_text,
                       paper_range, widest)
 from .findings import Finding, finding
 from .kinds import (count_changes, divergence_claim, exponent_claim, interval_claim, is_label,
@@ -18,16 +19,6 @@ from .rules import N, R, U
 BASELINE_AT = {"k_w": 0.0, "bearing": 1.1, "e_v": 0.05, "sampling": "exact"}
 
 
-def _unstable_between_ns(f, rows):
-    ns = ns_rows(rows)
-    if len(ns) >= 2:
-        return f"between its Neimark–Sacker points at {ns[0]['paper']:.1f} and " \
-               f"{ns[-1]['paper']:.1f}"
-    if ns:
-        return f"past its Neimark–Sacker point at {ns[0]['paper']:.1f}"
-    return ""
-
-
 def _b1(f, v):
     rows, br = f.rows, f.sc.branch
     lo = paper_range(f, br)[0]
@@ -36,12 +27,11 @@ def _b1(f, v):
     does = (f"a stable period-1 orbit (a fixed point of the mesh-period map) "
             f"{on_text(f, br, lo, 163.3)}")
     if folds:
-        does += (f"; the branch folds at {folds[0]['paper']:.1f}, so from there a second "
-                 f"stable period-1 orbit (mesh contact lost) coexists with it (hysteresis)")
+        hi = folds[1]["paper"] if len(folds) > 1 else folds[0]["paper"] + 1.0
+        n = S.stable_passes(br, (folds[0]["paper"] + hi) / 2 / f.ref)
+        does += "; " + S.fold_text(folds[0]["paper"], n)
     if p4:
-        does += (f"; a period-{p4[0]['k']} orbit is born at a fold at "
-                 f"{p4[0]['paper']:.1f}, {163.3 - p4[0]['paper']:.1f} below the paper's "
-                 f"163.3")
+        does += "; " + S.born_text(p4[0]["k"], p4[0]["paper"], 163.3)
     return does, "a unique period-1 attractor below 163.3: no fold below it"
 
 
@@ -78,19 +68,20 @@ def _b2(f, v):
     p4d = [r for r in rows if r["k"] > 1 and r["kind"] == "period-doubling"]
     ns = ns_rows(rows)
     if not p4f:
-        return ("no attractor of period > 1 is found by the basins", "a period-4 orbit")
+        return ("no branch of period > 1 is born at a fold of the continuation",
+                "a period-4 orbit")
     k = p4f[0]["k"]
     end = p4d[0]["paper"] if p4d else float("nan")
     does = (f"a stable period-{k} branch born at the fold at {p4f[0]['paper']:.1f}"
             + (f", losing stability by a period doubling at {end:.1f}" if p4d else "")
-            + f"; it coexists with the stable period-1 orbits"
-            + (f" (the torus appears only at the Neimark–Sacker point at "
-               f"{ns[0]['paper']:.1f})" if ns else "")
-            + f"; not a locking window: {count_text(f, 4)}")
-    needs = (f"the period-{k} orbit stable over all of 163.3–186.5: its period doubling "
-             f"moved from {end:.1f} to beyond 186.5 ({186.5 - end:.1f} later), or a 1:4 "
-             f"locking window {186.5 - 163.3:.1f} wide on the torus (none is found; "
-             f"{widest(f)})")
+            + f"; it coexists with the stable period-1 orbits; "
+            + S.birth_text(p4f[0]["paper"], ns[0]["paper"] if ns else None)
+            + f"; on the locking scan {count_text(f, 4)}")
+    move = (f"its period doubling moved from {end:.1f} to beyond 186.5 "
+            f"({186.5 - end:.1f} later)" if p4d else "no loss of stability before 186.5")
+    needs = (f"the period-{k} orbit stable over all of 163.3–186.5: {move}, or a 1:4 "
+             f"locking window {186.5 - 163.3:.1f} wide on the torus "
+             f"({S.q4_text(f.locking, f.ref)}; {widest(f)})")
     return does, needs
 
 
@@ -115,17 +106,15 @@ def claim_b2(inputs, rules):
 def _inside_torus(f, lo, hi, q=None):
     rows, br = f.rows, f.sc.branch
     does = (f"the period-1 branch is stable {on_text(f, br, lo, hi)}: it is unstable "
-            f"{_unstable_between_ns(f, rows)}, where the "
-            f"attractor is the torus born there or what it breaks into")
+            + S.torus_text(ns_rows(rows)))
     if q is not None:
         does += f"; for {q} points: {count_text(f, q)}"
     return does
 
 
 def _b3(f, v):
-    return (_inside_torus(f, 186.5, 190.0) + "; the point count changes as the torus's "
-            f"rotation number does ({f.locking['rho_lo']:.4f}–{f.locking['rho_hi']:.4f} "
-            f"turns per mesh period on the scan)",
+    return (_inside_torus(f, 186.5, 190.0) + "; "
+            + S.rotation_text(f.locking["rho_lo"], f.locking["rho_hi"]),
             "a change of the attractor in 186.5–190")
 
 
@@ -153,10 +142,16 @@ def claim_b3(inputs, rules):
 
 def _b4(f, v):
     cand = f.locking["counts"].get(9, [])
+    where = ""
+    if cand:
+        c = cand[0]
+        where = (f"; the model's {c['p']}/9 = {c['value']:.4f} "
+                 + S.window_place_text([(w["lo"] * f.ref, w["hi"] * f.ref)
+                                        for w in c["windows"]], 190.0, 213.0)
+                 + f", and {widest(f)}")
     return (_inside_torus(f, 190.0, 213.0, 9),
             f"a p/9 locking window covering 190–213 ({213 - 190} wide) on a torus that "
-            "survives there" + (f"; the model's {cand[0]['p']}/9 = {cand[0]['value']:.4f} window "
-                       f"lies elsewhere and {widest(f)}" if cand else ""))
+            "survives there" + where)
 
 
 @claim("B4", "3.1", "nine periodic points for 190 < w < 213",
@@ -178,8 +173,9 @@ def claim_b4(inputs, rules):
 
 
 def _b5(f, v):
-    return (_inside_torus(f, 213.0, 240.0) + f"; {widest(f)}, so the torus breaks up "
-            f"rather than locking", "no stable orbit over 213–240")
+    return (_inside_torus(f, 213.0, 240.0) + f"; {widest(f)}; "
+            + S.lock_text(S.lock(f.locking, f.sc.lock_scan, f.ref, 213.0, 240.0)),
+            "no stable orbit over 213–240")
 
 
 @claim("B5", "3.1", "chaos for 213 < w < 240",
@@ -203,12 +199,14 @@ def claim_b5(inputs, rules):
 def _b6(f, v):
     br, rows = f.sc.branch, f.rows
     ns = ns_rows(rows)
-    does = (f"the period-1 branch is stable {on_text(f, br, 240.0, 264.7)}: the attractor "
-            f"is a stable period-1 orbit, a limit cycle of the flow (one point on the "
-            f"section), not a closed curve on the section; " + COEXIST)
+    ivs = intervals(f, br, 240.0, 264.7)
+    does = (f"the period-1 branch is stable {on_text(f, br, 240.0, 264.7)}: "
+            + S.stable_text(ivs, 240.0, 264.7)
+            + (", a limit cycle of the flow (one point on the section), not a closed curve "
+               "on the section; " + COEXIST if ivs else ""))
     if ns:
-        does += (f"; the torus ends at the Neimark–Sacker point at {ns[-1]['paper']:.1f}, "
-                 f"where the branch regains stability")
+        after = [a for a, _ in intervals(f, br, *paper_range(f, br)) if a >= ns[-1]["paper"]]
+        does += "; " + S.end_text(ns[-1], after[0] if after else float("nan"))
     return does, (f"the torus (an invariant circle of the section) to persist to 264.7: "
                   f"the last Neimark–Sacker point at 264.7 or beyond instead of "
                   f"{ns[-1]['paper']:.1f}" if ns else "a Neimark–Sacker point")
@@ -234,16 +232,16 @@ def claim_b6(inputs, rules):
 
 def _b7(f, v):
     br = f.sc.branch
-    a, b = paper_range(f, br)
-    mu, _ = max_mu_at(br, b / f.ref)
-    return (f"the period-1 branch is stable {on_text(f, br, 264.7, b)}, bounded (largest "
-            f"multiplier per mesh period {mu:.4f} at {b:.1f}); " + COEXIST,
+    sp = S.span(br, f.ref, 264.7)
+    runs = S.runs_text(S.runs(*f.runs["baseline"], 264.7)) if "baseline" in f.runs \
+        else ""
+    return (f"the period-1 branch is stable {on_text(f, br, 264.7, sp.hi)}; " + COEXIST
+            + (f"; {runs}" if runs else ""),
             "an unbounded solution: in this damped model, with bounded forcing and "
             "restoring forces that grow with the deformation outside the clearances, "
             "that needs a multiplier leaving the unit circle with no bounded attractor to "
-            "take over (a parametric instability of the full-contact system); no "
-            f"multiplier of the branch leaves the unit circle there (largest {mu:.4f}), "
-            "so the model has no route to divergence there")
+            "take over (a parametric instability of the full-contact system); "
+            + S.boundedness_text(sp))
 
 
 @claim("B7", "3.1", "divergence for w > 264.7",

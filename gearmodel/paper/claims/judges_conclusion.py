@@ -25,8 +25,9 @@ def _x1(f, v):
                      f"Neimark–Sacker point at {ns[0]['paper']:.1f}")
     does += "; ".join(parts) or "none found"
     if len(ns) >= 2:
-        does += (f"; the paper's 213 lies in the torus and chaos interval "
-                 f"{ns[0]['paper']:.1f}–{ns[-1]['paper']:.1f}")
+        inside = ns[0]["paper"] <= 213.0 <= ns[-1]["paper"]
+        does += (f"; the paper's 213 lies {'in' if inside else 'outside'} the torus and "
+                 f"chaos interval {ns[0]['paper']:.1f}–{ns[-1]['paper']:.1f}")
     return does, "a first loss of stability at 213"
 
 

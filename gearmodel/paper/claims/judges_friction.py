@@ -6,7 +6,8 @@ same functions of the case (:func:`_friction`)."""
 import numpy as np
 
 from .. import scenario
-from .explain import (case_does, exponent_story, intervals, intervals_text, max_mu_at, ns_rows,
+from . import sentences as S
+from .explain import (case_does, exponent_story, intervals, intervals_text, ns_rows,
                       paper_range, stable_share)
 from .kinds import (chaos_everywhere_claim, exponent_claim, interval_claim, is_label, is_period,
                     periodic, sequence_claim)
@@ -27,7 +28,8 @@ def _friction(case, label):
         does = f"{label} switching with the mesh: " + case_does(f, case, a, hi)
         needs = (f"a stable orbit on all of {a:.1f}–{hi:.0f}: the Neimark–Sacker point at "
                  f"{ns[0]['paper']:.1f} moved beyond {hi:.0f}, or locked windows covering "
-                 f"the torus's interval" if ns else f"a stable orbit up to {hi:.0f}")
+                 f"the torus's interval" if ns and ns[0]["paper"] < hi
+                 else f"a stable orbit up to {hi:.0f}")
         return does, needs
 
     def c2(f, v):
@@ -42,13 +44,12 @@ def _friction(case, label):
         need13 = (", ".join(f"{pp}/{q}" for q in (9, 13) for pp, _ in
                             scenario.rationals_between(min(ang), max(ang), q))
                   if ang else "")
-        mu, _ = max_mu_at(br, b / f.ref)
         needs = ("a stable period-4 orbit over the paper's 4-point band, wide p/9 and p/13 "
                  "locking windows on a torus over the 9- and 13-point bands"
                  + (f" (between this branch's Neimark–Sacker angles: {need13})"
                     if need13 else "")
-                 + f", and a divergence at 272, for which (as for B7) no multiplier leaves "
-                 f"the unit circle (largest per mesh period at {b:.1f}: {mu:.4f})")
+                 + ", and a divergence at 272, which (as for B7) needs a multiplier leaving "
+                 "the unit circle: " + S.boundedness_text(S.span(br, f.ref, 272.0)))
         return does, needs
 
     def c3(f, v):

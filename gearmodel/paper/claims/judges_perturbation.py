@@ -104,8 +104,9 @@ def _r3(f, v):
     return ("the structure that the noise hides is the period-1 branch with its folds ("
             + ", ".join(f"{r['paper']:.1f}" for r in folds) + ") and its torus; the "
             f"largest multiplier per mesh period is within 1% of the unit circle at "
-            f"{100 * near.mean():.0f}% of the branch's points ({span}), where a "
-            f"perturbation decays slowly and can cross to the coexisting orbit",
+            f"{100 * near.mean():.0f}% of the branch's points ({span})"
+            + (", where a perturbation decays slowly and can cross to the coexisting orbit"
+               if near.any() else ""),
             "a noise band as wide as the structure")
 
 

@@ -5,7 +5,11 @@ import numpy as np
 
 from ...api import X10
 from .. import analysis
+from . import sentences as S
 from .explain import NAMES, case_does, first_instability, max_mu_at, ns_rows, paper_range
+
+#: the frequencies around K2's divergence at 240 whose runs are counted
+K2_AROUND = (235.0, 245.0)
 from .findings import Finding
 from .kinds import chaos_everywhere_claim, divergence_claim, interval_claim, is_label
 from .registry import claim
@@ -22,7 +26,7 @@ def _k1(f, v):
     first = first_instability(rows)
     does = "with k_w = 0.248: " + case_does(f, "kw_0.248", *paper_range(f, br))
     if first is not None:
-        does += (f"; the early chaos follows the first loss of stability, a "
+        does += (f"; the orbit first loses stability at a "
                  f"{NAMES[first['kind']]} at {first['paper']:.1f}")
     return does, f"the first loss of stability near 200 instead of " + \
         (f"{first['paper']:.1f}" if first is not None else "none")
@@ -63,14 +67,16 @@ def _k2(f, v):
     ns = ns_rows(rows)
     does = "with k_w = 0.248: " + case_does(f, "kw_0.248", 200.0, 240.0)
     mu, _ = max_mu_at(br, 240.0 / f.ref)
+    around = (f"; {S.runs_text(S.runs(*f.runs['kw_0.248'], *K2_AROUND))}"
+              if "kw_0.248" in f.runs else "")
     return does, ("a torus stable over 215–240 (a supercritical Neimark–Sacker point near "
                   "215 and no breakdown below 240"
                   + (f"; the model's Neimark–Sacker points are at "
                      + ", ".join(f"{r['paper']:.1f}" for r in ns) if ns else "")
                   + f") and, at 240, a divergence, which as for B7 needs a multiplier "
                   f"leaving the unit circle with no bounded attractor to take over "
-                  f"(largest multiplier per mesh period on the branch at 240: {mu:.4f}, "
-                  f"with the torus and chaos around it bounded)")
+                  f"(largest multiplier per mesh period on the branch at 240: {mu:.4f}"
+                  f"{around})")
 
 
 @claim("K2", "3.2", "k_w = 0.248: chaos 200-215, limit cycle 215-240, divergence at 240",
