@@ -17,8 +17,8 @@ from .. import scenario
 #: the sentences, one per fact and outcome; fields are filled from the fact record
 TEMPLATES = {
     # Span: the branch over an interval
-    "span.truncated": " (the continuation stopped at {end:.1f} with status '{status}', so "
-                      "{lo:.1f}–{hi:.1f} is computed only up to {end:.1f})",
+    "span.truncated": " (the continuation stopped at {end:.1f} with status '{status}': the "
+                      "branch is not computed beyond it)",
     "span.short": " (the branch is continued only up to {end:.1f})",
     "span.inside": "no multiplier of the branch leaves the unit circle on {lo:.1f}–{top:.1f} "
                    "(largest |mu| per mesh period {mu:.4f}, at {at:.1f}, over its {n} "
@@ -157,7 +157,8 @@ def span(br, ref, lo, hi=None):
 
 
 def coverage_text(s):
-    """Returns the aside on a branch that does not reach ``s.hi`` ("" when it does).
+    """Returns the aside on a branch that does not reach ``s.hi`` or whose continuation
+    stopped short before it ("" when neither).
 
     Parameters
     ----------
@@ -167,11 +168,9 @@ def coverage_text(s):
     -------
     str
     """
-    if s.covers:
-        return ""
-    if not s.complete:
-        return _t("span.truncated", end=s.end, status=s.status, lo=s.lo, hi=s.hi)
-    return _t("span.short", end=s.end)
+    if not s.complete and s.end <= s.hi:
+        return _t("span.truncated", end=s.end, status=s.status)
+    return "" if s.covers else _t("span.short", end=s.end)
 
 
 def boundedness_text(s):
