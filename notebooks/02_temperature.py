@@ -19,10 +19,14 @@
 # The nomenclature calls $k_w$ "the amplitude of the time-varying stiffness fluctuation
 # caused by temperature variation", but the formulas put it inside the cosine, as a phase:
 # $\eta = 1 - (\varepsilon+\delta_\varepsilon)\cos[(\omega_h^*+\delta_\omega)t + k_w]$
-# ({glue:md}`reading-kw:myst`). A phase shift of a periodic excitation cannot change the
-# dynamics' regime (it only moves the time origin), so the claims of this section only make
-# sense for the amplitude reading, $\eta = \eta_h[1 - (\varepsilon + k_w)\cos\omega_h^* t]$,
-# which is our default. The phase reading is shown beside it.
+# ({glue:md}`reading-kw:myst`). In the model only the stiffness's cosine would get the
+# phase: the transmission error and the eccentric forcing keep theirs, so the phase reading
+# moves the parametric excitation against the external one, which is not a shift of the
+# time origin; the opening above states, from the two diagrams read as a phase, what that
+# relative phase does to the regimes. The claims of this section are about a larger
+# fluctuation amplitude, as the nomenclature says, so the book's default is the amplitude
+# reading, $\eta = \eta_h[1 - (\varepsilon + k_w)\cos\omega_h^* t]$. The phase reading is
+# shown beside it.
 
 # %% tags=["parameters", "hide-input"]
 quick = False          # True: the book's reduced resolution, for a fast look
@@ -152,9 +156,10 @@ glue.figure("fig-paper-20", plotting.diagram_figure(
 # %% [markdown]
 # ## $k_w$ as a phase (the literal formula)
 #
-# With $k_w$ inside the cosine the diagram is that of $k_w = 0$ up to the transient: the
-# excitation is the same function of time shifted by $k_w/\omega_h^*$, and only the fixed
-# initial state sees the shift (coexisting attractors can then be picked differently).
+# With $k_w$ inside the cosine only the stiffness's phase moves; the transmission error and
+# the eccentric forcing keep theirs. The two diagrams below are compared with the
+# baseline's on the same grid in the chapter's opening (the share of frequencies with the
+# baseline's regime, the chaotic fractions).
 
 # %% tags=["remove-output"]
 diagrams = study.diagrams(("kw_0.248_phase", "kw_0.32_phase"), SS, omega_ref=ref,
@@ -167,7 +172,7 @@ glue.figure("fig-temperature-phase", plotting.small_multiples(diagrams, titles, 
 rows = study.summary(diagrams, ("first chaos", "last chaos", "chaotic fraction"),
                      names=(f"kw_{k_w:g}_phase", f"kw_{k_w_large:g}_phase"))
 glue.text("temperature-opening", summaries.temperature_opening(
-    kw_mode, named, zip((f"k_w = {k_w:g}", f"k_w = {k_w_large:g}"), diagrams)))
+    kw_mode, named, zip((f"k_w = {k_w:g}", f"k_w = {k_w_large:g}"), diagrams), SS))
 
 # %% [markdown]
 # ```{glue:figure} fig-temperature-phase

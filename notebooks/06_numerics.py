@@ -28,7 +28,7 @@ w_demo = 110.0            # paper axis value for the sampling demonstration
 
 # %% tags=["hide-input"]
 import gearmodel as gm
-from gearmodel.paper import chapters, model_readings, numerics, study, summaries
+from gearmodel.paper import boundedness, chapters, model_readings, numerics, study, summaries
 from gearmodel.viz import glue, plotting
 from gearmodel.viz import figures as draw
 
@@ -142,17 +142,14 @@ glue.table("tab-numerics-divergence", plotting.table(rows, numerics.DIVERGENCE_H
 glue.text("numerics-opening", numerics.opening(
     gm.regime(exact), gm.api.distinct_points(near), numerics.period1_shares((de, dn, dt)),
     short_transient, rows))
+glue.text("numerics-bounded", boundedness.bounded_text(boundedness.divergences(rows)))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(summaries.rows_text(rows))
 
 # %% [markdown]
-# A damped system with bounded forcing and piecewise-linear restoring forces stays bounded
-# (its energy is dissipated faster than the forcing can feed it once the amplitude exceeds
-# the dead zones), and no diagram with the paper's friction coefficient and our reading of
-# the signs leaves the bound: what the paper calls "divergent and uncontrollable" alongside
-# a positive exponent is chaos.
+# {glue:md}`numerics-bounded:myst`
 #
 # **The signs as printed diverge at every frequency** (the "literal_signs" row). With the
 # printed $+\eta_{11} f_h(x_9)$ in equation (11) ({glue:md}`reading-mesh_sign:myst`), the

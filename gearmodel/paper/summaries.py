@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import api
 from ..model.params import GearParams
-from . import analysis, model_readings, study
+from . import analysis, model_readings, phase_reading, study
 
 
 def parameter_rows():
@@ -396,9 +396,11 @@ def baseline_opening(d, omega_ref, w4, named):
     return " ".join((first, second, third))
 
 
-def temperature_opening(mode, named, phase_named):
+def temperature_opening(mode, named, phase_named, settings=None):
     """Returns the sentences that open the temperature chapter: the chaotic fraction of
-    each diagram with k_w read as ``mode``, and of each read as a phase.
+    each diagram with k_w read as ``mode``, and of each read as a phase; with
+    ``settings``, what the phase reading does against the baseline
+    (:func:`gearmodel.paper.phase_reading.phase_text`).
 
     Parameters
     ----------
@@ -406,17 +408,23 @@ def temperature_opening(mode, named, phase_named):
         The run's ``kw_mode`` ("amplitude" or "phase").
     named, phase_named : sequence of (str, gearmodel.paper.study.Diagram)
         The diagrams with their names, under ``mode`` and as a phase.
+    settings : None or gearmodel.paper.study.Settings
+        The phase-read diagrams' sweep settings (the baseline is read under the same).
 
     Returns
     -------
     str
-        Two sentences (:func:`gearmodel.paper.study.chaotic_fraction`).
+        Two sentences (:func:`gearmodel.paper.study.chaotic_fraction`), then those of the
+        phase reading.
     """
+    phase_named = list(phase_named)
     article = "an" if mode[0] in "aeiou" else "a"
+    phase = ("" if settings is None else " " + phase_reading.phase_text(
+        phase_reading.compare([x for _, x in phase_named], settings)))
     return (f"With $k_w$ read as {article} {mode}, the maximal exponent is above the chaos "
             "threshold over " + _listing(f"{_percent(x)} of the grid at {n}" for n, x in named)
             + ". Read as a phase (the literal formula), "
-            + _listing(f"{n} gives {_percent(x)}" for n, x in phase_named) + ".")
+            + _listing(f"{n} gives {_percent(x)}" for n, x in phase_named) + "." + phase)
 
 
 def friction_opening(p, d, named):
