@@ -84,8 +84,8 @@ glue.text("baseline-segments", summaries.segments_summary(d, 60))
 # {glue:md}`fig-paper-6-caption:myst`
 # ```
 #
-# The regimes the model finds, interval by interval on the paper's axis (the first 60 runs
-# of equal labels along the grid, {numref}`tab-baseline-regimes`).
+# The regimes the model finds, interval by interval on the paper's axis (runs of equal
+# labels along the grid, {numref}`tab-baseline-regimes`).
 # {glue:md}`baseline-segments:myst`
 #
 # ::::{dropdown} The regime intervals, in grid order

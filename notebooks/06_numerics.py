@@ -151,7 +151,7 @@ print(summaries.rows_text(rows))
 # %% [markdown]
 # {glue:md}`numerics-bounded:myst`
 #
-# **The signs as printed diverge at every frequency** (the "literal_signs" row). With the
+# **The signs as printed** (the "literal_signs" row, counted above). With the
 # printed $+\eta_{11} f_h(x_9)$ in equation (11) ({glue:md}`reading-mesh_sign:myst`), the
 # mesh force pushes the pinion the way that deepens the mesh deflection: a negative
 # stiffness. The frozen-time linearisation with every clearance closed then has an

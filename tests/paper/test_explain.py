@@ -74,7 +74,7 @@ def _ns(paper, other=0.97):
                 event=SimpleNamespace(multipliers_per_mesh_period=m))
 
 
-def _fake_facts(br=None, runs_diverged=0, other=0.97):
+def _fake_facts(br=None, runs_diverged=0, other=0.97, labels=None):
     br = _fake_branch() if br is None else br
     rows = [_ns(176.0), _ns(237.0, other)]
     locking = dict(windows=[], step=0.001, counts={4: [], 9: [], 13: []}, rho_lo=0.22,
@@ -83,7 +83,7 @@ def _fake_facts(br=None, runs_diverged=0, other=0.97):
     div = np.zeros(w.size, bool)
     div[np.argmin(np.abs(w - 280))] = runs_diverged > 0
     return explain.Facts(100.0, SimpleNamespace(branch=br, lock_scan=[]), rows, locking,
-                         {}, {"baseline": (w, div)})
+                         {}, {"baseline": (w, div, labels or ("period-1",) * w.size)})
 
 
 def _explain(cid, f):
@@ -132,7 +132,8 @@ def test_facts_is_assembled_from_the_cached_computations(monkeypatch):
     br = _fake_branch()
     sc = SimpleNamespace(branch=br, lock_scan=[])
     d = SimpleNamespace(paper_omega=np.array([100.0, 200.0]),
-                        bif=SimpleNamespace(diverged=np.array([False, True])))
+                        bif=SimpleNamespace(diverged=np.array([False, True])),
+                        regimes=[SimpleNamespace(label="period-1")] * 2)
     monkeypatch.setattr(scenario, "compute", lambda p, s: sc)
     monkeypatch.setattr(scenario, "transitions", lambda s, ref: [_ns(176.0)])
     monkeypatch.setattr(scenario, "branch_rows", lambda b, ref: [])
@@ -148,13 +149,13 @@ def test_facts_is_assembled_from_the_cached_computations(monkeypatch):
 
 def test_k2_and_c2_count_runs_and_read_multipliers_over_the_interval():
     f = _fake_facts()
-    w, _ = f.runs["baseline"]
+    w, _, lab = f.runs["baseline"]
     div = (w > 238) & (w < 242)
     cases = {"kw_0.248": (f.sc.branch, []), "coulomb": (_fake_branch(mu_at_280=1.2), [])}
     g = explain.Facts(f.ref, f.sc, f.rows, f.locking, cases,
-                      {"kw_0.248": (w, np.zeros(w.size, bool))})
+                      {"kw_0.248": (w, np.zeros(w.size, bool), lab)})
     assert "none of the diagram's 11 runs at 235.0–245.0 diverges" in _explain("K2", g).needs
-    g = explain.Facts(f.ref, f.sc, f.rows, f.locking, cases, {"kw_0.248": (w, div)})
+    g = explain.Facts(f.ref, f.sc, f.rows, f.locking, cases, {"kw_0.248": (w, div, lab)})
     assert "3 of the diagram's 11 runs" in _explain("K2", g).needs
     c2 = _explain("C2", g).needs
     assert "no route" not in c2 and "1.2000 at 280.0" in c2
@@ -165,3 +166,14 @@ def test_x1_places_213_against_the_torus_interval():
     f = _fake_facts()
     g = explain.Facts(f.ref, f.sc, [_ns(220.0), _ns(237.0)], f.locking, f.cases, f.runs)
     assert "213 lies outside the torus" in _explain("X1", g).does
+
+
+def test_other_regimes_are_called_coexisting_only_when_the_sweeps_find_some():
+    e = _explain("B7", _fake_facts())
+    assert "the sweeps find period-1 at every one of their" in e.does
+    assert "coexisting" not in e.does
+    labels = tuple("chaotic" if 270 <= x <= 275 else "period-1"
+                   for x in np.linspace(100, 300, 201))
+    e = _explain("B7", _fake_facts(labels=labels))
+    assert "6 of the sweeps' 36 runs there find another regime" in e.does
+    assert "coexisting with it, or long transients" in e.does

@@ -98,3 +98,29 @@ def test_a_section_without_failures_has_no_why_and_unchecked_claims_are_named():
     assert findings.section_text("3.1", vs, {}) == ""
     assert "0 reproduced qualitatively, 0 not reproduced and 1 not checkable." \
         in findings.opening(vs)
+
+
+def _branch(top, status):
+    """A stable fake period-1 branch over w_h* 1.0-``top`` (paper axis x100)."""
+    import numpy as np
+    from types import SimpleNamespace
+    w = np.round(np.arange(1.0, top + 1e-9, 0.05), 4)
+    m = np.zeros((w.size, 10), complex)
+    m[:, 0] = 0.9
+    return SimpleNamespace(values=w, multipliers_per_mesh_period=m,
+                           stable=np.ones(w.size, bool), status=status)
+
+
+def test_the_summary_quotes_on_all_of_only_from_a_complete_branch():
+    from types import SimpleNamespace
+    from gearmodel.paper.claims import explain
+    locking = dict(windows=[], step=0.001, counts={4: [], 9: [], 13: []}, rho_lo=0.2,
+                   rho_hi=0.3, ranges=[], angles=[], n=0)
+    vs = [Verdict("B6", "3.1", "limit cycle 240-264", N, "ev")]
+
+    def summary(br):
+        f = explain.Facts(100.0, SimpleNamespace(branch=br, lock_scan=[]), [], locking, {})
+        return findings.summary(vs, explain.explain(vs, f), [])
+    assert "stable on all of 240.0–264.7" in summary(_branch(3.0, "completed"))
+    cut = summary(_branch(2.5, "max points"))
+    assert "on all of" not in cut and "stable on 240.0–250.0 of 240.0–264.7" in cut

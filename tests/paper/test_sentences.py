@@ -152,3 +152,11 @@ def test_rotation_torus_and_window_sentences_follow_their_facts():
 def test_span_rejects_a_non_positive_axis():
     with pytest.raises(ValueError, match="ref"):
         S.span(_branch([1.0], [0.5]), 0.0, 1.0)
+
+
+def test_the_early_chaos_follows_the_first_loss_of_stability_only_inside_the_gap():
+    ivs = [(97.4, 103.0), (109.0, 168.2)]
+    assert S.follows_text(103.3, 104.4, ivs).startswith("the early chaos follows it")
+    assert "103.0–109.0" in S.follows_text(103.3, 104.4, ivs)
+    assert "is not in the branch's first unstable" in S.follows_text(103.3, 200.0, ivs)
+    assert S.follows_text(103.3, None, ivs) == "the diagram has no chaotic run"

@@ -49,7 +49,8 @@ class Facts:
     its transition ``rows``, the ``locking`` facts
     (:func:`gearmodel.paper.scenario.locking_facts`) and ``cases``: case name ->
     (OrbitBranch, rows) of its period-1 branch over w_h* 1.0-3.1; ``runs``: case ->
-    (paper_omega, diverged) of its diagram (:data:`RUNS_OF`; empty: no run counted)."""
+    (paper_omega, diverged, regime labels) of its diagram (:data:`RUNS_OF`; empty: no
+    run counted)."""
     ref: float
     sc: object
     rows: list
@@ -87,7 +88,8 @@ def facts(quick=False, omega_ref=None, params=None):
     runs = {}
     for case in RUNS_OF:
         d = study.diagram(case, s, omega_ref=ref)
-        runs[case] = (np.asarray(d.paper_omega), np.asarray(d.bif.diverged, dtype=bool))
+        runs[case] = (np.asarray(d.paper_omega), np.asarray(d.bif.diverged, dtype=bool),
+                      tuple(r.label for r in d.regimes))
     return Facts(ref, sc, rows, scenario.locking_facts(sc, rows), cases, runs)
 
 
@@ -115,9 +117,28 @@ def fact_lines(f):
 #: the events' names in the text
 NAMES = {"fold": "fold", "period-doubling": "period doubling",
          "neimark-sacker": "Neimark–Sacker", "grazing": "grazing"}
-#: where a stable branch and other regimes of the sweeps meet
-COEXIST = ("the other regimes the sweeps find there (the evidence) belong to attractors "
-           "coexisting with it, or to long transients")
+
+
+def coexist(f, lo, hi, case="baseline"):
+    """Returns what the sweeps of ``case`` find on [lo, hi] beside a stable period-1
+    branch (:func:`gearmodel.paper.claims.sentences.others_text`; "" without its runs).
+
+    Parameters
+    ----------
+    f : Facts
+    lo, hi : float
+        On the paper's axis.
+    case : str
+        A key of ``f.runs``.
+
+    Returns
+    -------
+    str
+    """
+    if case not in f.runs:
+        return ""
+    w, _, labels = f.runs[case]
+    return sentences.others_text(sentences.others(w, labels, lo, hi))
 
 
 def _w(f, x):

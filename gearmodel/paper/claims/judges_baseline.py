@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import analysis, scenario
 from . import sentences as S
-from .explain import (COEXIST, count_text, exponent_story, intervals, ns_rows, on_text,
+from .explain import (coexist, count_text, exponent_story, intervals, ns_rows, on_text,
                       paper_range, widest)
 from .findings import Finding, finding
 from .kinds import (count_changes, divergence_claim, exponent_claim, interval_claim, is_label,
@@ -203,7 +203,9 @@ def _b6(f, v):
     does = (f"the period-1 branch is stable {on_text(f, br, 240.0, 264.7)}: "
             + S.stable_text(ivs, 240.0, 264.7)
             + (", a limit cycle of the flow (one point on the section), not a closed curve "
-               "on the section; " + COEXIST if ivs else ""))
+               "on the section" if ivs else ""))
+    near = coexist(f, 240.0, 264.7) if ivs else ""
+    does += f"; {near}" if near else ""
     if ns:
         after = [a for a, _ in intervals(f, br, *paper_range(f, br)) if a >= ns[-1]["paper"]]
         does += "; " + S.end_text(ns[-1], after[0] if after else float("nan"))
@@ -233,10 +235,11 @@ def claim_b6(inputs, rules):
 def _b7(f, v):
     br = f.sc.branch
     sp = S.span(br, f.ref, 264.7)
-    runs = S.runs_text(S.runs(*f.runs["baseline"], 264.7)) if "baseline" in f.runs \
+    runs = S.runs_text(S.runs(*f.runs["baseline"][:2], 264.7)) if "baseline" in f.runs \
         else ""
-    return (f"the period-1 branch is stable {on_text(f, br, 264.7, sp.hi)}; " + COEXIST
-            + (f"; {runs}" if runs else ""),
+    near = coexist(f, 264.7, sp.hi)
+    return (f"the period-1 branch is stable {on_text(f, br, 264.7, sp.hi)}"
+            + (f"; {near}" if near else "") + (f"; {runs}" if runs else ""),
             "an unbounded solution: in this damped model, with bounded forcing and "
             "restoring forces that grow with the deformation outside the clearances, "
             "that needs a multiplier leaving the unit circle with no bounded attractor to "

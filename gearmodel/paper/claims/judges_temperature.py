@@ -6,7 +6,8 @@ import numpy as np
 from ...api import X10
 from .. import analysis
 from . import sentences as S
-from .explain import NAMES, case_does, first_instability, max_mu_at, ns_rows, paper_range
+from .explain import (NAMES, case_does, first_instability, intervals, max_mu_at, ns_rows,
+                      paper_range)
 
 #: the frequencies around K2's divergence at 240 whose runs are counted
 K2_AROUND = (235.0, 245.0)
@@ -28,6 +29,11 @@ def _k1(f, v):
     if first is not None:
         does += (f"; the orbit first loses stability at a "
                  f"{NAMES[first['kind']]} at {first['paper']:.1f}")
+        if "kw_0.248" in f.runs:
+            w, _, labels = f.runs["kw_0.248"]
+            chaos = [x for x, lab in zip(w, labels) if lab == "chaotic"]
+            does += "; " + S.follows_text(first["paper"], min(chaos) if chaos else None,
+                                          intervals(f, br, *paper_range(f, br)))
     return does, f"the first loss of stability near 200 instead of " + \
         (f"{first['paper']:.1f}" if first is not None else "none")
 
@@ -67,7 +73,7 @@ def _k2(f, v):
     ns = ns_rows(rows)
     does = "with k_w = 0.248: " + case_does(f, "kw_0.248", 200.0, 240.0)
     mu, _ = max_mu_at(br, 240.0 / f.ref)
-    around = (f"; {S.runs_text(S.runs(*f.runs['kw_0.248'], *K2_AROUND))}"
+    around = (f"; {S.runs_text(S.runs(*f.runs['kw_0.248'][:2], *K2_AROUND))}"
               if "kw_0.248" in f.runs else "")
     return does, ("a torus stable over 215–240 (a supercritical Neimark–Sacker point near "
                   "215 and no breakdown below 240"

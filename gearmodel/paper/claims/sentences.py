@@ -72,6 +72,17 @@ TEMPLATES = {
     "torus.none": "where no Neimark–Sacker point bounds it",
     "torus.attractor": ", where the attractor is the torus born there or what it breaks into",
     "torus.other": ", where the attractor is not born at a Neimark–Sacker point",
+    # Others: the runs of a diagram finding a regime other than the stable orbit's
+    "others.none": "the sweeps find {label} at every one of their {n} runs there",
+    "others.some": "{k} of the sweeps' {n} runs there find another regime (the evidence): "
+                   "attractors coexisting with it, or long transients",
+    "others.empty": "",
+    # Follows: does the diagram's first chaos follow the first loss of stability
+    "follows.yes": "the early chaos follows it: the diagram's first chaotic run, at "
+                   "{chaos:.1f}, lies where the branch is unstable ({a:.1f}–{b:.1f})",
+    "follows.no": "the diagram's first chaotic run, at {chaos:.1f}, is not in the branch's "
+                  "first unstable interval ({a:.1f}–{b:.1f})",
+    "follows.none": "the diagram has no chaotic run",
     # Fold: how many stable period-1 orbits coexist past the first fold
     "fold.hysteresis": "the branch folds at {fold:.1f}, so from there {n} stable period-1 "
                        "orbits coexist (hysteresis)",
@@ -445,6 +456,80 @@ def born_text(k, at, paper):
         return _t("born.at", k=k, at=at, paper=paper)
     return _t("born.off", k=k, at=at, gap=abs(gap), side="below" if gap > 0 else "above",
               paper=paper)
+
+
+@dataclass(frozen=True)
+class Others:
+    """The runs of a diagram at ``lo``-``hi`` (paper axis): ``n`` of them, ``k`` with a
+    regime other than ``label``."""
+    lo: float
+    hi: float
+    n: int
+    k: int
+    label: str
+
+
+def others(paper_omega, labels, lo, hi, label="period-1"):
+    """Returns the :class:`Others` of a diagram over [lo, hi].
+
+    Parameters
+    ----------
+    paper_omega : array
+    labels : sequence of str
+        The regime label per frequency.
+    lo, hi : float
+    label : str
+        The stable orbit's regime (default "period-1").
+
+    Returns
+    -------
+    Others
+    """
+    w = np.asarray(paper_omega, dtype=float)
+    m = (w >= lo) & (w <= hi)
+    lab = np.asarray(labels, dtype=object)[m]
+    return Others(float(lo), float(hi), int(m.sum()), int(np.sum(lab != label)), label)
+
+
+def others_text(o):
+    """Returns what the runs of ``o`` find beside the stable orbit ("" without runs).
+
+    Parameters
+    ----------
+    o : Others
+
+    Returns
+    -------
+    str
+    """
+    key = "others.empty" if o.n == 0 else ("others.none" if o.k == 0 else "others.some")
+    return _t(key, n=o.n, k=o.k, label=o.label)
+
+
+def follows_text(first, chaos, ivs):
+    """Returns whether the diagram's first chaotic run lies in the unstable interval the
+    branch enters at its first loss of stability ``first``.
+
+    Parameters
+    ----------
+    first : float
+        The first loss of stability, paper axis.
+    chaos : None or float
+        The diagram's first chaotic frequency (None without one).
+    ivs : list of (float, float)
+        The branch's stable intervals, paper axis, sorted.
+
+    Returns
+    -------
+    str
+    """
+    if chaos is None:
+        return _t("follows.none")
+    a = max([x for _, x in ivs if x <= first + 1.0] or [first])
+    later = [x for x, _ in ivs if x > a]
+    b = min(later) if later else float("inf")
+    key = "follows.yes" if a <= chaos <= b else "follows.no"
+    return _t(key, chaos=chaos, a=a, b=b)
 
 
 def stable_passes(br, omega):
