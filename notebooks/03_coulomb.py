@@ -59,7 +59,7 @@ model_readings.glue_refs(sync="t_sync", interval="t_interval", mu="mu0", closure
 glue.figure("fig-paper-21", draw.friction_figure(
     [(p, figures.passage(t_pass), {}), (p.replace(t_pass=0.054), "passage time t = 0.054",
                                         dict(lw=0.5, alpha=0.7))], ref)[0],
-    captions.friction_law_caption(21, p, run.paper_note("mu0")))
+    captions.friction_law_caption(21, p, run.paper_note("mu0"), ref))
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-21

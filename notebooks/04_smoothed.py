@@ -21,9 +21,7 @@
 # \alpha_D-\alpha_A)\big)$. The paper gives $\kappa$ only as "between 20 and 100" and
 # $\sigma$ as "the overlap ratio": the book's readings are $\kappa = 50$ (the parameter
 # `kappa`), $\sigma = 1.6$ ({glue:md}`reading-closure:myst`). With $R_p = 0.06$ as
-# printed and the book's $\kappa$, $\kappa x$ stays below 1 in magnitude, so the law is far
-# smoother than a square wave: the friction is a sawtooth-like wave of amplitude about
-# $0.6\,\mu_0$.
+# printed and the book's $\kappa$, {glue:md}`smoothed-shape:myst`
 
 # %% tags=["parameters", "hide-input"]
 quick = False          # True: the book's reduced resolution, for a fast look
@@ -54,7 +52,8 @@ model_readings.glue_refs(closure="friction_closure")
 # %% tags=["remove-output"]
 glue.figure("fig-paper-31", draw.friction_figure(figures.kappa_curves(p, (kappa, 500.0, 5e4)),
                                                  ref, ncol=4)[0],
-            captions.friction_law_caption(31, p, run.paper_note("mu0", "kappa", "t_pass")))
+            captions.friction_law_caption(31, p, run.paper_note("mu0", "kappa", "t_pass"), ref))
+glue.text("smoothed-shape", captions.friction_shape_text(captions.friction_shape(p, ref)))
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-31

@@ -1,6 +1,10 @@
 """The captions of chapters 0-4's figures, computed from each run's parameters and
 results, and the figures glued with them for the book's numbered figures."""
 
+from dataclasses import dataclass
+
+import numpy as np
+
 from .. import api
 from . import study
 
@@ -178,7 +182,46 @@ def passage_caption(number, law, p, s, case):
                          + study.readings(p, s, study.step(case, s, p)))
 
 
-def friction_law_caption(number, p, note):
+#: the paper's frequency of figures 21 and 31
+FRICTION_W = 200.0
+
+
+@dataclass(frozen=True)
+class FrictionShape:
+    """The friction coefficient over one mesh period at the paper's w = 200: ``share``
+    of the period with mu > 0, ``lo`` and ``hi`` its extremes in units of mu0."""
+    share: float
+    lo: float
+    hi: float
+
+
+def friction_shape(p, omega_ref, n=50000):
+    """Returns the :class:`FrictionShape` of the friction law of ``p``.
+
+    Parameters
+    ----------
+    p : GearParams
+        With friction "coulomb" or "smoothed" and ``mu0 > 0``.
+    omega_ref : float
+        The paper's axis per unit w_h* (> 0).
+    n : int
+        Samples over the mesh period.
+
+    Returns
+    -------
+    FrictionShape
+    """
+    if not p.mu0 > 0:
+        raise ValueError(f"p.mu0 must be > 0; got {p.mu0}")
+    if not omega_ref > 0:
+        raise ValueError(f"omega_ref must be > 0; got {omega_ref}")
+    w = FRICTION_W / omega_ref
+    mu = api.friction_trace(p, w, np.linspace(0.0, 2 * np.pi / w, n, endpoint=False))
+    return FrictionShape(float(np.mean(mu > 0)), float(mu.min() / p.mu0),
+                         float(mu.max() / p.mu0))
+
+
+def friction_law_caption(number, p, note, omega_ref=None):
     """Returns the caption of the paper's figure of the friction coefficient in time
     (figure 21, Coulomb, or 31, smoothed) for the law of ``p``.
 
@@ -190,16 +233,44 @@ def friction_law_caption(number, p, note):
         The parameters run (``friction`` "coulomb" or "smoothed", ``mu0``).
     note : str
         What the run changed from the paper's values (``Run.paper_note``, "" for none).
+    omega_ref : None or float
+        The paper's axis: with it the caption gives the law's share of the base pitch with
+        mu > 0 and its extremes (:func:`friction_shape`).
 
     Returns
     -------
     str
     """
+    sh = friction_shape(p, omega_ref) if omega_ref is not None else None
     if p.friction == "coulomb":
-        text = (f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}{note}, at w = 200: "
-                "positive over the approach (22.6 % of the base pitch), negative after the "
-                "pitch point.")
+        text = (f"Coulomb friction coefficient (eq. 6), mu0 = {p.mu0:g}{note}, at "
+                f"w = {FRICTION_W:g}: positive over the approach"
+                + (f" ({100 * sh.share:.1f} % of the base pitch)" if sh else "")
+                + ", negative after the pitch point.")
     else:
-        text = (f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, R_p = 0.06, "
-                f"sigma = 1.6, at w = 200{note}; larger kappa tends to the Coulomb law.")
+        text = (f"Smoothed Coulomb friction coefficient (eq. 7), mu0 = {p.mu0:g}, "
+                f"R_p = {p.R_p:g}, sigma = {p.sigma_c:g}, at w = {FRICTION_W:g}{note}"
+                + (f", between {sh.lo:.2f} mu0 and {sh.hi:.2f} mu0" if sh else "")
+                + "; larger kappa tends to the Coulomb law.")
     return paper_caption(number, text)
+
+
+def friction_shape_text(sh, square=0.9):
+    """Returns the sentence on how far the smoothed law is from the Coulomb square wave.
+
+    Parameters
+    ----------
+    sh : FrictionShape
+    square : float
+        The least max |mu| / mu0 that reads as close to the square wave.
+
+    Returns
+    -------
+    str
+    """
+    far = max(abs(sh.lo), abs(sh.hi)) < square
+    return ((f"the law is far smoother than a square wave: " if far else
+             f"the law is close to the Coulomb square wave: ")
+            + f"over a base pitch the friction runs between {sh.lo:.2f} $\\mu_0$ and "
+            f"{sh.hi:.2f} $\\mu_0$ (the Coulomb law: $\\pm\\mu_0$), positive over "
+            f"{100 * sh.share:.1f}% of it.")

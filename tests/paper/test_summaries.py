@@ -305,8 +305,11 @@ def test_captions():
     assert captions.regime_words(DV, "diverged (bound)") == "the run diverged"
     assert captions.friction_law_caption(21, coulomb, "") == (
         "The paper's figure 21: Coulomb friction coefficient (eq. 6), mu0 = 0.05, at w = "
-        "200: positive over the approach (22.6 % of the base pitch), negative after the "
-        "pitch point.")
+        "200: positive over the approach, negative after the pitch point.")
+    # the approach is (alpha_C - alpha_A) / (alpha_D - alpha_A) of the base pitch
+    share = (coulomb.alpha_C - coulomb.alpha_A) / (coulomb.alpha_D - coulomb.alpha_A)
+    assert f"({100 * share:.1f} % of the base pitch)" in captions.friction_law_caption(
+        21, coulomb, "", 97.4)
     assert captions.friction_law_caption(
         31, GearParams.paper(friction="smoothed"), " (the paper's figure: kappa = 50)") == (
         "The paper's figure 31: Smoothed Coulomb friction coefficient (eq. 7), mu0 = 0.05, "
