@@ -20,7 +20,7 @@
 # $k_w < 0.32$, mind the friction — but its evidence is one-dimensional cuts: a
 # bifurcation diagram over $\omega$ at a few values of the other parameter. A designer of
 # the braiding machine wants the region of the plane where the gear pair runs on a
-# periodic orbit. This chapter computes it over three planes: $\omega$ × $k_w$,
+# periodic orbit. This chapter computes it over the planes $\omega$ × $k_w$,
 # $\omega$ × $\mu_0$ (Coulomb friction) and $\omega$ × the bearing stiffness ratio.
 #
 # **Method.** Every point is the paper's own analysis at that pair of parameters, from
@@ -122,7 +122,7 @@ glue.figure("fig-maps-bearing", fig, map_study.caption("bearing", omegas, MS))
 #
 # ## The safe operating limit, row by row
 #
-# For each row of the three maps, {numref}`tab-maps-onsets` gives the onset of sustained
+# For each row of the maps, {numref}`tab-maps-onsets` gives the onset of sustained
 # chaos (the first chaotic frequency from which at least half of the next ten are
 # chaotic, as for claim X1 in the {ref}`scorecard <ch-scorecard>`) and the first
 # diverged frequency, on the paper's axis; the counts under it summarise the maps.
@@ -131,7 +131,7 @@ glue.figure("fig-maps-bearing", fig, map_study.caption("bearing", omegas, MS))
 glue.table("tab-maps-onsets", map_study.onsets_table(maps, onsets))
 
 # %% [markdown]
-# ::::{dropdown} The onsets of every row of the three maps
+# ::::{dropdown} The onsets of every row of the maps
 # :::{table} Onset of sustained chaos, first divergence and chaotic share of every map row
 # :name: tab-maps-onsets
 #

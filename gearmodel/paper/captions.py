@@ -269,8 +269,8 @@ def friction_shape_text(sh, square=0.9):
     str
     """
     far = max(abs(sh.lo), abs(sh.hi)) < square
-    return ((f"the law is far smoother than a square wave: " if far else
-             f"the law is close to the Coulomb square wave: ")
+    return (("the law is far smoother than a square wave: " if far else
+             "the law is close to the Coulomb square wave: ")
             + f"over a base pitch the friction runs between {sh.lo:.2f} $\\mu_0$ and "
             f"{sh.hi:.2f} $\\mu_0$ (the Coulomb law: $\\pm\\mu_0$), positive over "
             f"{100 * sh.share:.1f}% of it.")
