@@ -136,7 +136,8 @@ glue.text("model-opening", summaries.model_opening(rows))
 # comparable with the mesh map's); `gm.continuation` follows the first mesh period's map
 # by default (`forcing="mesh"`), because Newton's method over 30 periods converges only
 # linearly on the strongly unstable orbits past the fold at $\omega_h^* \approx 1.806$
-# (multipliers of order $10^3$ over 30 periods), while on the stable parts the two maps'
+# (over 30 periods their multipliers are those per mesh period to the 30th power,
+# {doc}`10_scenario` gives them along the branch), while on the stable parts the two maps'
 # events agree to $10^{-4}$ in $\omega_h^*$; the carried sweeps and basins restart at
 # multiples of $30\,T$, where every forcing term has phase 0.
 
