@@ -1,5 +1,6 @@
 """The locking-window readers of gearmodel.paper.scenario and the claims' explanations of
-gearmodel.paper.claims.explain (the text itself is checked under nbval in chapter 8)."""
+gearmodel.paper.claims.explain: explain.explain on fake facts, each conclusion against a
+fact for which it holds and one for which it changes, and explain.facts on cheap fakes."""
 
 from types import SimpleNamespace
 
