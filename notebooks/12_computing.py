@@ -26,11 +26,13 @@
 quick = False             # nothing here depends on the resolution; kept for the book's runner
 
 # %% tags=["hide-input"]
+from gearmodel.model import ensemble
 from gearmodel.paper import chapters, computing, readings
 from gearmodel.viz import glue
 
 run = chapters.check("12_computing", globals())
 search = readings.load(readings.COMMITTED)
+glue.text("computing-lanes", str(ensemble.LANES))
 
 # %% [markdown]
 # (sec-computing-engine)=
@@ -40,7 +42,8 @@ search = readings.load(readings.COMMITTED)
 # (`gearmodel.dynamics`, the loop specialised once per right-hand side in
 # `gearmodel.dynamics._specialise`). Two engines run the sweeps. The **direct** path
 # integrates one trajectory at a time and is the reference. The **ensemble** engine
-# (`gearmodel.model.ensemble`) advances blocks of 8 frequencies together on forcing
+# (`gearmodel.model.ensemble`) advances blocks of {glue:md}`computing-lanes:myst`
+# frequencies together on forcing
 # tabulated once per number of steps per period $N$, its block kernels vectorised
 # (512-bit registers where the processor has them; `gearmodel.dynamics.simd` declares
 # their arrays free of aliasing and aligns their buffers). Models the tables cannot run
