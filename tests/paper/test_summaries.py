@@ -240,11 +240,13 @@ def test_model_opening_counts_parameters_and_readings():
         "typos are read in 2 readings of the model notes, and this implementation makes 0 "
         "choices on top ({numref}`tab-model-readings`); 1 of these 2 have a switch that "
         "runs the alternative.")
+    n = len(mr.READINGS)
+    switch = sum(r.switch != "—" for r in mr.READINGS)
     assert summaries.model_opening(list(range(50))) == (
         "The model has 50 parameters ({numref}`tab-model-parameters`). The paper's gaps and "
-        "typos are read in 24 readings of the model notes, and this implementation makes 8 "
-        "choices on top ({numref}`tab-model-readings`); 23 of these 32 have a switch that "
-        "runs the alternative.")
+        f"typos are read in 24 readings of the model notes, and this implementation makes "
+        f"{n - 24} choices on top ({{numref}}`tab-model-readings`); {switch} of these {n} "
+        "have a switch that runs the alternative.")
 
 
 def test_baseline_opening_follows_axis_chaos_and_divergence():
