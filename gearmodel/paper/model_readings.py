@@ -72,8 +72,9 @@ READINGS = (
             '$k_w$ "amplitude of the stiffness fluctuation", but inside the cosine',
             'amplitude: $\\varepsilon + k_w$',
             '`kw_mode="phase"`',
-            'as a phase it cannot change the regime; {ref}`the k_w chapter '
-            '<ch-temperature>` shows both'),
+            'as a phase it shifts the stiffness alone, so it moves the relative phase of '
+            'the parametric and the external excitation; {ref}`the k_w chapter '
+            '<ch-temperature>` computes both readings'),
     Reading('eccentric', NOTES,
             'eccentric term divided by $z_1$ in (11), by $z^2$ in (13), (15), (17)',
             '$\\rho^*(\\omega_h^*/z)^2$ everywhere, argument $\\omega_h^* t/z$',
@@ -168,7 +169,9 @@ READINGS = (
             '"divergent and uncontrollable"',
             'divergence = non-finite state or $|x_i| > 10^6$, its own regime',
             '`bound=`',
-            'a damped system with bounded forcing does not diverge'),
+            'whether the model diverges is computed, not assumed: the time-varying '
+            'stiffness admits parametric instability, and {ref}`the numerics chapter '
+            '<ch-numerics>` counts the runs that leave the bound'),
     Reading('mesh_damping', CHOICE,
             '"$\\gamma_{pg} = 0.01$", $\\gamma_{h1-3}$ not listed',
             '$\\gamma_{h1}=\\gamma_{h2}=\\gamma_{h3}=0.01$',

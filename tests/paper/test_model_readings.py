@@ -43,10 +43,14 @@ def test_cells_read_as_the_model_notes_wrote_them():
             for line in mr.table().splitlines()[2:]}
     assert rows[7] == ['$k_w$ "amplitude of the stiffness fluctuation", but inside the cosine',
                        "amplitude: $\\varepsilon + k_w$", '`kw_mode="phase"`',
-                       "as a phase it cannot change the regime; the k_w chapter shows both"]
+                       "as a phase it shifts the stiffness alone, so it moves the relative phase of the "
+                       "parametric and the external excitation; the k_w chapter computes "
+                       "both readings"]
     assert rows[24] == ['"divergent and uncontrollable"',
                         "divergence = non-finite state or $|x_i| > 10^6$, its own regime",
-                        "`bound=`", "a damped system with bounded forcing does not diverge"]
+                        "`bound=`", "whether the model diverges is computed, not assumed: the "
+                        "time-varying stiffness admits parametric instability, and the "
+                        "numerics chapter counts the runs that leave the bound"]
     assert rows[32][2] == "`forcing=`"
 
 

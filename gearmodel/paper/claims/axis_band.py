@@ -61,8 +61,8 @@ PAIRS = (
 #: the paper's boundaries left unpaired, and why
 UNPAIRED = {
     190.0: "no located event: the scenario continues no period-9 orbit",
-    264.7: "no located event: the model does not diverge (a damped system under bounded "
-           "forcing), so no event marks divergence",
+    264.7: "no located event: divergence is not an event of a continued branch (no "
+           "multiplier crossing marks it)",
 }
 
 
