@@ -216,3 +216,79 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     return OrbitBranch(parameter, values, br.x, br.multipliers, per, br.stable, events,
                        ext, br.status, np.nan if parameter == "omega" else w0, k, m, n,
                        forcing, p.to_dict())
+
+
+def doubled(p, br, event, omega_end, settings=BRANCH_SETTINGS):
+    """Returns the :class:`OrbitBranch` of 2k-periodic orbits born at the period-doubling
+    ``event`` of the omega-branch ``br`` of k-periodic orbits, switched onto along the
+    eigenvector of the multiplier -1 and continued from the event toward ``omega_end``
+    (:func:`gearmodel.dynamics.period_doubled_branch`; the same map, steps per mesh
+    period and switching surfaces as ``br``).
+
+    Parameters
+    ----------
+    p : GearParams
+        The model ``br`` was continued on.
+    br : OrbitBranch
+        A branch continued in omega on the mesh map (``forcing="mesh"``), whose
+        ``events`` hold ``event``.
+    event : BranchEvent
+        Of kind "period-doubling".
+    omega_end : float > 0
+        The end of the interval the new branch is followed in (!= ``event.value``).
+    settings : ContinuationSettings
+        Step control (default :data:`BRANCH_SETTINGS`); ``settings.ds`` is also the
+        distance of the first point from the event.
+
+    Returns
+    -------
+    OrbitBranch
+        Of period ``2 br.k``; empty, with status "no doubled branch", "outside interval"
+        or "step too small", when none is found.
+
+    Raises
+    ------
+    ValueError
+        If ``br`` is not an omega-branch of the mesh map, ``event`` is not a period
+        doubling, or ``omega_end`` is not > 0 or equals the event's value.
+    """
+    p = _model(p)
+    settings = check_settings(settings)
+    if br.parameter != "omega" or br.forcing != "mesh":
+        raise ValueError("br must be continued in 'omega' on the 'mesh' map, got "
+                         f"{br.parameter!r} on {br.forcing!r}")
+    if event.kind != "period-doubling":
+        raise ValueError(f"event must be a period doubling, got {event.kind!r}")
+    end = v.positive("omega_end", omega_end)
+    if end == event.value:
+        raise ValueError(f"omega_end must differ from the event's value {event.value!r}")
+    pk = p.pack(event.value)
+    w_lo = min(event.value, end)
+
+    def p_of(u):
+        q = pk.copy()
+        q[L.OMEGA] = u
+        return q
+
+    def period(u):
+        # an iterate of the corrector may stray to omega <= 0: keep the period finite
+        return 2.0 * math.pi / max(abs(u), 1e-3 * w_lo)
+
+    C, d = switching_surfaces()
+    ev = dyn.Event(event.kind, event.value, np.asarray(event.x, float),
+                   np.asarray(event.multipliers), 0, event.residual)
+    out = dyn.period_doubled_branch(gear_rhs, gear_jac, ev, pk, p_of, event.value, end,
+                                    period, br.n_steps, k=br.periods, settings=settings,
+                                    bound=p.bound, switch=(C, d))
+    m = 2 * br.periods
+    per = np.array([per_mesh_period(mu, m) for mu in out.multipliers]) if out.values.size \
+        else np.empty((0, 10), complex)
+    events = tuple(BranchEvent(e.kind, float(e.value), e.x, e.multipliers,
+                               per_mesh_period(e.multipliers, m), float(e.residual),
+                               e.surface, SURFACES[e.surface] if e.surface >= 0 else "",
+                               CLEARANCES[e.surface] if e.surface >= 0 else "", e.extreme)
+                   for e in out.events)
+    ext = out.extremes if out.extremes is not None else np.empty((0, 10, 2))
+    return OrbitBranch("omega", out.values, out.x, out.multipliers, per, out.stable, events,
+                       ext, out.status, np.nan, 2 * br.k, m, br.n_steps, "mesh",
+                       p.to_dict())

@@ -19,6 +19,9 @@ By topic:
 - the figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.scenario`):
   :func:`scenario_figure`, :func:`rotation_figure`, :func:`basin_figure`,
   :func:`branch_figure`, :func:`cases_figure`, :data:`EVENT_STYLE`;
+- the facts its sentences are drawn from (:mod:`.chapter_facts`): :class:`ChapterFacts`,
+  :func:`chapter_facts`; the branch refined past its last Neimark–Sacker point
+  (:mod:`.refine`);
 - the chapter's prose (:mod:`.text`): its opening sentences (:func:`lead`), captions,
   table cells, printed summaries and the Markdown sections (:func:`claims_markdown`,
   :func:`locking_markdown` around :func:`windows_table`).
@@ -27,13 +30,17 @@ By topic:
 # compute and transitions name a module and the function it holds: the from-imports
 # below bind the functions, so scenario.compute(...) and scenario.transitions(...) work
 from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
+from .chapter_facts import (B4_HI, B4_LO, B7_FROM, ChapterFacts, Continued, Regain,
+                            chapter_facts, diverged_runs, regain)
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
 from .figures import cases_figure, rotation_figure, scenario_figure
 from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
                       locked_windows, locking_facts, rationals_between, repeat_gap)
+from .refine import REFINE_DS, refine_window, refined
 from .rotations import OFFSET, rotation_scan, winds
-from .text import (B2_HI, B2_LO, CASES_CAPTION, EVENT_MEANING, attractors_text,
-                   basin_caption, cases_table, cases_text, claims_markdown, lead,
+from .text import (B2_HI, B2_LO, CASES_CAPTION, EVENT_MEANING, attractors_text, b2_text,
+                   basin_caption, cases_table, cases_text, claims_markdown, claims_text,
+                   lead, resonance_text, truncated_text,
                    locking_markdown, meanings_table, rotation_caption, rotations_text,
                    scenario_caption, transitions_table, transitions_text, windows_table,
                    windows_text)
@@ -41,6 +48,9 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
+    "B4_HI", "B4_LO", "B7_FROM", "ChapterFacts", "Continued", "Regain", "chapter_facts",
+    "diverged_runs", "regain", "REFINE_DS", "refine_window", "refined",
+    "b2_text", "claims_text", "resonance_text", "truncated_text",
     "EVENT_STYLE", "basin_figure", "branch_figure",
     "FULL", "QUICK", "Scenario", "Settings", "case_branches", "compute", "settings",
     "cases_figure", "rotation_figure", "scenario_figure",

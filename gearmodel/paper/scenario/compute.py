@@ -12,6 +12,7 @@ import numpy as np
 from ...services import cache
 from .. import study
 from .locking import lock_scan_omegas
+from .refine import refine_window, refined
 from .rotations import rotation_scan
 from .transitions import branch_rows
 
@@ -80,6 +81,7 @@ class Scenario:
     rotations: tuple
     params: object
     lock_scan: tuple = ()
+    regain: object = None
 
 
 def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
@@ -96,7 +98,9 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     is shot from the branch's last pass through each frequency (:func:`last_pass`) and
     the run starts :data:`OFFSET` off it in delta (on the torus born at the
     Neimark-Sacker point, not on whatever the paper's initial state reaches); the same
-    at the frequencies of the locking scan (:func:`lock_scan_omegas`). Every
+    at the frequencies of the locking scan (:func:`lock_scan_omegas`); the branch is
+    continued again with small steps over its step that holds the last
+    Neimark–Sacker point (:func:`~.refine.refined`). Every
     one of these is served from the results cache when stored
     (:mod:`gearmodel.services.cache`: keyed by the parameters, the settings and the
     code version), so a warm rebuild recomputes none of them.
@@ -134,7 +138,11 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
                                 n_points=s.n_points)
     rot = rotation_scan(p, branch, s.rotation_omegas, s)
     scan = rotation_scan(p, branch, lock_scan_omegas(branch, s), s)
-    return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p, scan)
+    ns = [e.value for e in branch.events if e.kind == "neimark-sacker"]
+    window = refine_window(branch, max(ns)) if ns else None
+    fine = refined(p, branch, window[0], window[1] + 0.01) if window else None
+    return Scenario(branch, tuple(extra), up, down, b, float(omega_basins), rot, p, scan,
+                    fine)
 
 
 def case_branches(cases, quick, omega_ref):

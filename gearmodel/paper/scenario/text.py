@@ -7,9 +7,9 @@ past the house's ~500 lines, because that is where an author looks for it."""
 
 import numpy as np
 
+from .chapter_facts import B2_HI, B2_LO, B4_HI, B4_LO, B7_FROM, chapter_facts, diverged_runs
 from .locking import LOCK_TOL, PAPER_COUNTS, locked_windows, locking_facts, repeat_gap
 from .rotations import OFFSET, winds
-from .transitions import band_regimes, ns_turns, of_kind, stable_intervals
 
 
 #: what each kind of transition means, for the table
@@ -22,8 +22,6 @@ EVENT_MEANING = {
 }
 
 
-#: the paper's band of claim B2 ("four periodic points"), on its axis
-B2_LO, B2_HI = 163.3, 186.5
 
 #: the book's labels of the chapter's figures, tables and locking section, which its
 #: captions and Markdown refer to
@@ -37,26 +35,68 @@ def _numref(label):
     return f"{{numref}}`{label}`"
 
 
-def lead(rows):
-    """Returns the chapter's opening sentences, from the transitions of the period-1
-    branch and of the extra branches: the folds and their hysteresis, the
-    Neimark-Sacker points and the torus between them, and the period-q attractor the
-    basins find.
+def _regain_text(f):
+    """The clause on the second Neimark–Sacker point: how the branch regains stability
+    there (:class:`~.chapter_facts.Regain`), or that it does not."""
+    g = f.regain
+    if g is None:
+        return (f"meets a second one at {f.ns[-1]:.1f}, but is not stable again on the "
+                f"computed range")
+    if g.smooth:
+        out = f"regains it at a second one at {g.ns:.1f}"
+        if g.grazing is not None and g.refined and not g.grazing_changes:
+            out += (f" (the branch continued again there in small steps is stable from "
+                    f"{g.at:.1f} on; the grazing at {g.grazing:.1f}, which the coarse "
+                    f"step to its first stable point {g.coarse_at:.1f} also holds, changes "
+                    f"no stability)")
+        elif g.grazing is not None:
+            out += (f" (the step to the branch's first stable point, {g.coarse_at:.1f}, "
+                    f"also holds a grazing at {g.grazing:.1f})")
+        return out
+    out = f"meets a second one at {g.ns:.1f}, but is stable again only from {g.at:.1f}"
+    if g.grazing is not None and g.grazing_changes:
+        out += (f", at the grazing at {g.grazing:.1f}: a grazing makes the map "
+                f"non-smooth, so a multiplier can jump inside the unit circle there "
+                f"without a smooth bifurcation")
+    return out
+
+
+def truncated_text(c, what="The continuation of the period-1 branch"):
+    """Returns the sentence saying a continuation stopped short
+    (:class:`~.chapter_facts.Continued`), or "" when it reached its end.
 
     Parameters
     ----------
-    rows : list of dict
-        From :func:`~.transitions.transitions` (``kind``, ``k``, ``paper``).
+    c : Continued
+    what : str
+        The subject of the sentence.
 
     Returns
     -------
     str
-        Two or three sentences of MyST Markdown, the frequencies on the paper's axis.
     """
-    one = [r for r in rows if r["k"] == 1]
-    folds = [r["paper"] for r in one if r["kind"] == "fold"]
-    ns = [r["paper"] for r in one if r["kind"] == "neimark-sacker"]
-    born = [r for r in rows if r["k"] > 1 and r["kind"] == "fold"]
+    if c.complete:
+        return ""
+    return (f"{what} stopped at $\\omega$ = {c.hi:.1f} (status “{c.status}”): the "
+            f"branch, and every interval quoted from it, ends there.")
+
+
+def lead(f):
+    """Returns the chapter's opening sentences, from the chapter's facts: the folds and
+    their hysteresis, the Neimark-Sacker points and the torus between them, the
+    period-q attractor the basins find, and a truncated continuation.
+
+    Parameters
+    ----------
+    f : ChapterFacts
+        From :func:`~.chapter_facts.chapter_facts`.
+
+    Returns
+    -------
+    str
+        Two to four sentences of MyST Markdown, the frequencies on the paper's axis.
+    """
+    folds, ns = f.folds, f.ns
     if len(folds) >= 2:
         out = [f"The period-1 orbit folds at $\\omega$ = {folds[0]:.1f} and {folds[-1]:.1f}: "
                f"between the folds two period-1 orbits coexist, with hysteresis."]
@@ -65,17 +105,17 @@ def lead(rows):
                f"on the range, so no two period-1 orbits coexist between folds."]
     if len(ns) >= 2:
         out.append(f"It loses its stability at a Neimark–Sacker point at $\\omega$ = "
-                   f"{ns[0]:.1f}, where a torus is born, and regains it at a second one at "
-                   f"{ns[-1]:.1f}.")
+                   f"{ns[0]:.1f}, where a torus is born, and {_regain_text(f)}.")
     elif ns:
         out.append(f"It loses its stability at a Neimark–Sacker point at $\\omega$ = "
                    f"{ns[0]:.1f}, where a torus is born.")
     else:
         out.append("It meets no Neimark–Sacker point: no torus is born on the range.")
-    if born:
-        out.append(f"The basins find an attractor of period {born[0]['k']} of its own, born "
-                   f"at a fold at $\\omega$ = {born[0]['paper']:.1f}.")
-    return " ".join(out)
+    if f.four_fold is not None:
+        out.append(f"The basins find an attractor of period {f.four_k} of its own, born "
+                   f"at a fold at $\\omega$ = {f.four_fold:.1f}.")
+    trunc = truncated_text(f.branch)
+    return " ".join(out + ([trunc] if trunc else []))
 
 
 # --- the figures' captions and the tables' cells, in the chapter's order ---
@@ -240,10 +280,144 @@ def cases_table(cases, case_rows):
 
 # --- the Markdown sections ---
 
+def resonance_text(turns):
+    """Returns the clause on the first Neimark–Sacker angle's distance from the strong
+    1:4 resonance (angle 1/4), "" without an angle.
+
+    Parameters
+    ----------
+    turns : None or float
+        The angle in turns per mesh period.
+
+    Returns
+    -------
+    str
+    """
+    if turns is None:
+        return ""
+    d = turns - 0.25
+    side = "above" if d > 0 else "below" if d < 0 else "at"
+    return (f"its angle, {turns:.4f} turns per mesh period, lies {abs(d):.4f} {side} the "
+            f"strong 1:4 resonance (1/4 turn)")
+
+
+def b2_text(f):
+    """Returns the B2 bullet of :func:`claims_markdown` from the facts: the period-4
+    orbit's birth and doubling, where the paper's band starts, whether a torus exists
+    there, and only once the locking scan is read, whether the band can be a 1:4
+    locking on the torus.
+
+    Parameters
+    ----------
+    f : ChapterFacts
+
+    Returns
+    -------
+    str
+    """
+    head = f"* **B2 (“four periodic points” for {B2_LO} < $\\omega$ < {B2_HI}).** "
+    if f.four_fold is None:
+        return head + "The basins find no attractor of period > 1, so no period-q branch is continued here."
+    hi = f.four_pd if f.four_pd is not None else np.inf
+    out = [f"The model's period-{f.four_k} orbit is an attractor of its own: it is born at "
+           f"a fold at $\\omega$ = {f.four_fold:.1f}"
+           + (f" and loses its stability by a period doubling at $\\omega$ = {f.four_pd:.1f}"
+              if f.four_pd is not None else "") + "."]
+    # the axis may be fitted to this fold: equal to the printed digit is "at" the fold
+    where = ("is that fold (to the printed digit)" if abs(f.four_fold - B2_LO) < 0.05 else
+             "lies " + ("inside" if f.four_fold <= B2_LO <= hi else "outside") +
+             " that interval")
+    out.append(f"The paper's {B2_LO} {where}"
+               + (f", and the band runs on to {B2_HI}, {B2_HI - f.four_pd:.1f} past the "
+                  f"period doubling" if f.four_pd is not None and f.four_pd < B2_HI else "")
+               + ".")
+    if f.ns:
+        out.append(f"The torus is born at the Neimark–Sacker point at {f.ns[0]:.1f}"
+                   + (f", above {B2_LO}: the two period-1 orbits the period-{f.four_k} "
+                      f"orbit coexists with there are still stable" if f.torus_after_b2 else
+                      f", below {B2_LO}") + "; " + resonance_text(f.turns) + ".")
+    else:
+        out.append("No Neimark–Sacker point: there is no torus to lock on.")
+    if not f.ns:
+        pass
+    elif not f.lock_read:
+        out.append("The locking scan was not run, so whether the torus locks at 1:4 is "
+                   "not settled.")
+    elif f.quarter_windows is None:
+        out.append("No 1/4 lies between the Neimark–Sacker angles, so the torus cannot "
+                   f"lock at 1:4 (section “{{ref}}`{SEC_LOCKING}`”).")
+    elif f.quarter_windows:
+        out.append(f"The locking scan finds 1/4 locked at {f.quarter_windows} window(s) on "
+                   f"the torus (section “{{ref}}`{SEC_LOCKING}`”): part of a 4-point band "
+                   f"past {f.ns[0]:.1f} can be a 1:4 locking.")
+    else:
+        out.append(f"The locking scan on the torus finds no 1:4 window (closest "
+                   f"|rho - 1/4| = {f.quarter_closest:.1e}; section "
+                   f"“{{ref}}`{SEC_LOCKING}`”).")
+    if f.ns and f.torus_after_b2 and f.lock_read and not f.quarter_windows:
+        out.append(f"So the period-4 band is not a 1:4 locking on a torus: it is the "
+                   f"period-{f.four_k} orbit.")
+    return head + " ".join(out)
+
+
+def claims_text(f, omega_basins):
+    """Returns the Markdown section "What this means for the paper's claims" from the
+    chapter's facts: hysteresis, the torus, and claims B2, B4 and B7, each sentence only
+    when its fact holds.
+
+    Parameters
+    ----------
+    f : ChapterFacts
+        From :func:`~.chapter_facts.chapter_facts`.
+    omega_basins : float
+        The w_h* of the basin picture.
+
+    Returns
+    -------
+    str
+    """
+    last = f.stable[-1] if f.stable else (np.nan, np.nan)
+    trunc = truncated_text(f.branch)
+    lines = []
+    if len(f.folds) >= 2:
+        lines.append(
+            f"* **Hysteresis.** The period-1 branch folds at $\\omega$ = {f.folds[0]:.1f} "
+            f"and {f.folds[-1]:.1f}: between them a full-contact orbit and an orbit "
+            f"that loses mesh contact coexist"
+            + (f" (the full-contact orbit grazes the mesh clearance at {f.graze:.1f})"
+               if f.graze is not None else "")
+            + f"; the up and down sweeps of panel (b) of {_numref(FIG_BRANCH)} end more "
+            f"than 0.01 apart in $x_{{10}}$ at {f.apart} of their {f.between} frequencies "
+            f"there.")
+    if f.ns:
+        lines.append(
+            f"* **Torus.** The contact-loss orbit loses stability at a Neimark–Sacker point "
+            f"at $\\omega$ = {f.ns[0]:.1f} (angle {f.turns:.4f} turns per mesh period)"
+            + (f" and {_regain_text(f)}" if len(f.ns) >= 2 else "")
+            + f"; the last interval on which the branch is stable is "
+            f"{last[0]:.1f}–{last[1]:.1f}." + (f" {trunc}" if trunc else ""))
+    lines.append(b2_text(f))
+    lines.append(
+        f"* **B4 (“nine periodic points” for {B4_LO:g} < $\\omega$ < {B4_HI:g}).** In that "
+        "band the regimes read from the section points are: " + "; ".join(
+            f"{name} " + (", ".join(f"{k} {v}" for k, v in sorted(c.items())) or "no frequency")
+            for name, c in f.b4.items())
+        + (f". No stable period-1 orbit exists between the Neimark–Sacker points "
+           f"({f.ns[0]:.1f}–{f.ns[-1]:.1f}), which contain the band."
+           if f.b4_inside_torus else "."))
+    lines.append(
+        f"* **B7 (divergence for $\\omega$ > {B7_FROM}).** The period-1 branch is stable "
+        f"from {last[0]:.1f} to {last[1]:.1f}, and {f.div} of the {f.n_runs} runs of "
+        f"{_numref(FIG_BRANCH)} diverge"
+        + (": the model has a stable, bounded orbit where the paper reports divergence."
+           if f.b7_stable else ".")
+        + (f" {trunc}" if trunc and abs(last[1] - f.branch.hi) < 1e-9 else ""))
+    return "## What this means for the paper's claims\n\n" + "\n".join(lines)
+
+
 def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
-    """Returns the Markdown section "What this means for the paper's claims": hysteresis,
-    the torus, and claims B2, B4 and B7 read from the scenario, every number computed and
-    every sentence worded only as the numbers support it.
+    """Returns :func:`claims_text` of the scenario's facts
+    (:func:`~.chapter_facts.chapter_facts`).
 
     Parameters
     ----------
@@ -262,106 +436,7 @@ def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
     -------
     str
     """
-    ref, w_basins = omega_ref, omega_basins
-    folds1 = of_kind(rows, "fold")
-    ns1 = of_kind(rows, "neimark-sacker")
-    graze1 = of_kind(rows, "grazing")
-    turns = ns_turns(rows)
-    four = [r for r in rows if r["k"] > 1]
-    four_fold = [r for r in four if r["kind"] == "fold"]
-    four_pd = [r for r in four if r["kind"] == "period-doubling"]
-    stable1 = stable_intervals(sc.branch)
-    winding = [r for r in sc.rotations if winds(r)]
-    near_quarter = min((abs(abs(r.rho) - 0.25) for r in winding), default=float("nan"))
-    quarter = [c for c in locking_facts(sc, rows)["counts"].get(4, []) if c["p"] == 1]
-    b4 = {name: band_regimes(sw, 190.0, 213.0, ref)
-          for name, sw in (("brute force", bif), ("up", sc.up), ("down", sc.down))}
-    div = diverged_runs(bif, sc.up, sc.down)
-    last = stable1[-1] if stable1 else (float("nan"), float("nan"))
-    if len(folds1) >= 2:
-        between = (sc.up.omega > folds1[0]["omega"]) & (sc.up.omega < folds1[-1]["omega"])
-        apart = np.abs(sc.up.points[:, -1, 9] - sc.down.points[:, -1, 9]) > 1e-2
-
-    def w(x):
-        """A frequency on the paper's axis, one decimal."""
-        return f"{x * ref:.1f}"
-
-    lines = []
-    if len(folds1) >= 2:
-        lines.append(
-            f"* **Hysteresis.** The period-1 branch folds at $\\omega$ = {w(folds1[0]['omega'])} "
-            f"and {w(folds1[-1]['omega'])}: between them a full-contact orbit and an orbit "
-            f"that loses mesh contact coexist (the full-contact orbit grazes the mesh "
-            f"clearance at {w(graze1[0]['omega']) if graze1 else '—'}); the up and down "
-            f"sweeps of panel (b) of {_numref(FIG_BRANCH)} end more than 0.01 apart in "
-            f"$x_{{10}}$ at "
-            f"{np.sum(apart & between)} of their {np.sum(between)} frequencies there.")
-    if ns1:
-        lines.append(
-            f"* **Torus.** The contact-loss orbit loses stability at a Neimark–Sacker point "
-            f"at $\\omega$ = {w(ns1[0]['omega'])} (angle {turns:.4f} turns per mesh "
-            f"period) and regains it at a second one at "
-            f"{w(ns1[-1]['omega'])}; the last interval on which the computed branch is "
-            f"stable is {w(last[0])}–{w(last[1])}.")
-    if four_fold:
-        pd_text = (f" and loses its stability by a period doubling at $\\omega$ = "
-                   f"{w(four_pd[0]['omega'])}" if four_pd else "")
-        inside = four_fold[0]["paper"] <= B2_LO <= (four_pd[0]["paper"] if four_pd else np.inf)
-        torus_text = (f"the two period-1 orbits it coexists with are still stable there (the torus "
-                      f"appears only at {w(ns1[0]['omega'])})" if ns1 and
-                      ns1[0]["paper"] > B2_LO else "")
-        lines.append(
-            f"* **B2 (“four periodic points” for {B2_LO} < $\\omega$ < {B2_HI}).** The "
-            f"model's period-4 orbit is an attractor of its own: it is born at a fold at "
-            f"$\\omega$ = {four_fold[0]['paper']:.1f}{pd_text}. The paper's "
-            f"{B2_LO} lies {'inside' if inside else 'outside'} that interval, and "
-            f"{torus_text}: the period-4 band is not a 1:4 locking on a torus"
-            + (f"; and the paper's band runs on to {B2_HI}, "
-               f"{B2_HI - four_pd[0]['paper']:.1f} past the period doubling"
-               if four_pd and four_pd[0]["paper"] < B2_HI else "")
-            + ". On the torus "
-            f"past the Neimark–Sacker point, "
-            + (f"the locking scan finds 1/4 locked at {len(quarter[0]['windows'])} "
-               f"window(s) (section “{{ref}}`{SEC_LOCKING}`”)."
-               if quarter and quarter[0]["windows"] else
-               f"the locking scan finds no 1:4 window (closest |rho - 1/4| = "
-               f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; "
-               f"section “{{ref}}`{SEC_LOCKING}`”)."))
-    else:
-        lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
-                     f"of period > 1, so no period-q branch is continued here.")
-    lines.append(
-        "* **B4 (“nine periodic points” for 190 < $\\omega$ < 213).** In that band the regimes "
-        "read from the section points are: " + "; ".join(
-            f"{name} " + (", ".join(f"{k} {v}" for k, v in sorted(c.items())) or "no frequency")
-            for name, c in b4.items())
-        + (f". No stable period-1 orbit exists between the Neimark–Sacker points "
-           f"({w(ns1[0]['omega'])}–{w(ns1[-1]['omega'])}), which contain the band."
-           if len(ns1) >= 2 and ns1[0]["paper"] < 190.0 and ns1[-1]["paper"] > 213.0 else "."))
-    lines.append(
-        f"* **B7 (divergence for $\\omega$ > 264.7).** The period-1 branch is stable from "
-        f"{w(last[0])} to {w(last[1])}, and {div} of the "
-        f"{bif.omega.size + 2 * sc.up.omega.size} runs of {_numref(FIG_BRANCH)} diverge"
-        + (": the model has a stable, bounded orbit where the paper reports divergence."
-           if last[0] * ref < 264.7 < last[1] * ref else "."))
-    return "## What this means for the paper's claims\n\n" + "\n".join(lines)
-
-
-def diverged_runs(*sweeps):
-    """Returns how many runs of ``sweeps`` diverged: statuses "diverged (bound)" and
-    "diverged (non-finite)" (:data:`gearmodel.dynamics.STATUS_NAMES`).
-
-    Parameters
-    ----------
-    *sweeps : objects with a ``status`` sequence of str
-        E.g. a :class:`gearmodel.api.Bifurcation` and the carried sweeps of a
-        :class:`~.compute.Scenario`.
-
-    Returns
-    -------
-    int
-    """
-    return sum(str(s).startswith("diverged") for sw in sweeps for s in sw.status)
+    return claims_text(chapter_facts(sc, rows, bif, omega_ref), omega_basins)
 
 
 #: the columns of the table of locked windows

@@ -6,6 +6,7 @@ sweep in a band."""
 
 import numpy as np
 
+from ...orbits.crossings import critical_multiplier
 from ...viz.scenario import EVENT_STYLE
 
 
@@ -77,18 +78,19 @@ def transition_rows(branches, omega_ref):
             if any(r["kind"] == e.kind and r["k"] == br.k and abs(r["omega"] - e.value) < 1e-6
                    and r["event"].surface == e.surface for r in rows):
                 continue
+            mu, _, mod, turns = critical_multiplier(e)
             if e.kind == "neimark-sacker":
-                turns = abs(np.angle(e.multipliers_per_mesh_period[0])) / (2 * np.pi)
-                detail = f"angle {turns:.4f} turns per mesh period"
+                detail = f"|mu| = {mod:.6f}, angle {turns:.4f} turns per mesh period"
             elif e.kind == "grazing":
-                detail = f"{e.clearance} clearance ({e.surface_name}, {e.extreme})"
-            elif e.kind == "fold":
-                detail = f"mu = {e.multipliers[0].real:.6f}"
+                detail = (f"{e.clearance} clearance ({e.surface_name}, {e.extreme}); "
+                          f"largest |mu| = {mod:.4f}")
+            elif e.kind in ("fold", "period-doubling", "branch-point"):
+                detail = f"mu = {mu.real:.6f}" + (f" (period-{br.k} map)" if br.k > 1 else "")
             else:
                 detail = ""
             rows.append(dict(kind=e.kind, k=br.k, branch=f"period-{br.k}",
                              omega=float(e.value), paper=float(e.value * omega_ref),
-                             detail=detail, event=e))
+                             detail=detail, event=e, mu=mu, modulus=mod, turns=turns))
     rows.sort(key=lambda r: r["omega"])
     for i, r in enumerate(rows, 1):
         r["label"] = f"{EVENT_STYLE[r['kind']][1]}{i}"
