@@ -61,7 +61,8 @@ S = scenario.settings(quick, grid=n_grid)
 sc = scenario.compute(p, S, omega_basins=w_basins)
 rows = scenario.transitions(sc, ref)
 d = study.diagram("baseline", study.settings(quick), lyapunov=False, params=p)
-glue.text("scenario-lead", scenario.lead(rows))
+facts = scenario.chapter_facts(sc, rows, d.bif, ref)
+glue.text("scenario-lead", scenario.lead(facts))
 
 # %% [markdown]
 # ## The paper's figure 6a with the branches
@@ -114,6 +115,27 @@ glue.table("tab-scenario-meanings", plotting.table(*scenario.meanings_table(rows
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(scenario.transitions_text(rows))
+
+# %% [markdown]
+# ## The multipliers along the branches
+#
+# A branch is stable where every Floquet multiplier lies inside the unit circle.
+# {numref}`fig-scenario-multipliers` draws the largest modulus $|\mu|$ along the period-1
+# and the period-4 branches (of each branch's own map: over four mesh periods for the
+# period-4 branch) with the unit circle $|\mu| = 1$, and marks every transition of
+# {numref}`tab-scenario-transitions` at its critical multiplier.
+
+# %% tags=["remove-output"]
+fig = scenario.multiplier_figure(sc, rows, ref)
+glue.figure("fig-scenario-multipliers", fig, scenario.MULTIPLIERS_CAPTION)
+
+# %% [markdown]
+# ```{glue:figure} fig-scenario-multipliers
+# :name: fig-scenario-multipliers
+# :alt: Largest Floquet multiplier modulus along the period-1 and period-4 branches against frequency
+#
+# {glue:md}`fig-scenario-multipliers-caption:myst`
+# ```
 
 # %% [markdown]
 # ## The torus past the Neimark–Sacker point
@@ -190,8 +212,9 @@ glue.figure("fig-scenario-basins", fig, scenario.basin_caption(S, w_basins, ref)
 # NBVAL_CHECK_OUTPUT
 print(scenario.attractors_text(sc))
 
-# %% tags=["hide-input"]
-Markdown(scenario.claims_markdown(sc, rows, d.bif, ref, w_basins))
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.claims_text(facts, w_basins))
 
 # %% [markdown]
 # ## The paper's figures 13a, 22a and 32a with their branches

@@ -112,10 +112,22 @@ class StabilityChange:
 
     @property
     def lo(self):
+        """Returns the step's lower parameter value.
+
+        Returns
+        -------
+        float
+        """
         return min(self.before, self.after)
 
     @property
     def hi(self):
+        """Returns the step's upper parameter value.
+
+        Returns
+        -------
+        float
+        """
         return max(self.before, self.after)
 
 

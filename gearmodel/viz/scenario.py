@@ -388,3 +388,49 @@ def cases_figure(panels, rows, omega_ref):
         ax.set_xlabel("")
     axes[-1, 0].set_xlabel(plotting.OMEGA_LABEL)
     return fig
+
+
+def multiplier_figure(panels, omega_ref):
+    """Returns the figure of the largest multiplier modulus |mu| along continued branches
+    against the paper's axis, one panel per ``panels`` item, the unit circle |mu| = 1
+    drawn (a branch is stable below it) and every transition of the panel's rows marked
+    at its critical multiplier's modulus and labelled.
+
+    Parameters
+    ----------
+    panels : sequence of (str, sequence of OrbitBranch, list of dict)
+        The panel's title, its branches (|mu| of each branch's own map: over k mesh
+        periods for a period-k branch) and its transitions (rows of
+        :func:`gearmodel.paper.scenario.transitions`, with ``paper``, ``modulus``,
+        ``kind`` and ``label``).
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from ..orbits.crossings import largest_modulus
+    if not panels:
+        raise ValueError("panels must hold at least one panel")
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 3.2 * len(panels)), squeeze=False)
+    for ax, (title, branches, rows) in zip(axes[:, 0], panels):
+        for j, br in enumerate(branches):
+            m = largest_modulus(br)
+            w = np.asarray(br.values) * omega_ref
+            ax.plot(w, m, "-", color="k" if br.k == 1 else "C2", lw=1.2,
+                    label=f"period-{br.k} branch" if j == 0 or br.k != branches[0].k
+                    else None)
+            ax.plot(w, m, ".", color="k" if br.k == 1 else "C2", ms=3)
+        ax.axhline(1.0, color="C0", lw=1, ls="--", label="|mu| = 1 (unit circle)")
+        for r in rows:
+            mk, _ = EVENT_STYLE[r["kind"]]
+            ax.plot(r["paper"], r["modulus"], mk, color="C3", ms=6, mfc="none", mew=1.4,
+                    zorder=5)
+        label_events(ax, [r["paper"] for r in rows], [r["modulus"] for r in rows],
+                     [r["label"] for r in rows])
+        ax.set_title(title)
+        ax.set_ylabel("largest |mu|")
+        plotting.legend_outside(ax)
+    axes[-1, 0].set_xlabel(plotting.OMEGA_LABEL)
+    return fig

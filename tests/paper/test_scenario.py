@@ -151,7 +151,8 @@ def test_figure_captions_read_as_the_book_prints_them():
         "every mesh period (the eccentric terms' phase differs from one to the next, so "
         "the circle is drawn once per phase: a band).")
     assert scenario.basin_caption(scenario.FULL, 1.7, P.omega_ref) == (
-        "Basins of attraction at $\\omega_h^*$ = 1.7 (paper axis 165.6): the attractor "
+        f"Basins of attraction at $\\omega_h^*$ = 1.7 (paper axis {1.7 * P.omega_ref:.1f}): "
+        "the attractor "
         "reached from each initial $(\\delta, \\dot\\delta)$ of a 80 × 80 grid, the other "
         "components those of the period-1 orbit continued from $\\omega_h^*$ = 1, after "
         "3000 mesh periods; stars: the attractors' section points; black: diverged.")
@@ -204,23 +205,21 @@ def test_tables_read_as_the_book_prints_them():
                                                 "figure 22a: F1 145.4379, NS2 175.0471")
 
 
-def test_the_opening_sentences_follow_the_transitions():
-    def row(kind, k, paper):
-        return dict(kind=kind, k=k, paper=paper)
-    book = [row("fold", 1, 145.44), row("fold", 4, 162.79), row("period-doubling", 4, 169.4),
-            row("neimark-sacker", 1, 175.05), row("fold", 1, 175.92),
-            row("neimark-sacker", 1, 235.96)]
+def test_the_opening_sentences_follow_the_facts():
+    F = scenario.ChapterFacts
+    book = F(folds=(145.44, 175.92), ns=(175.05, 235.96), four_k=4, four_fold=162.79,
+             regain=scenario.Regain(235.96, 236.0, True, None, False, True, 238.8, 0.99))
     assert scenario.lead(book) == (
         "The period-1 orbit folds at $\\omega$ = 145.4 and 175.9: between the folds two "
         "period-1 orbits coexist, with hysteresis. It loses its stability at a "
         "Neimark–Sacker point at $\\omega$ = 175.1, where a torus is born, and regains it "
         "at a second one at 236.0. The basins find an attractor of period 4 of its own, "
         "born at a fold at $\\omega$ = 162.8.")
-    assert scenario.lead([row("fold", 1, 150.0), row("neimark-sacker", 1, 200.0)]) == (
+    assert scenario.lead(F(folds=(150.0,), ns=(200.0,))) == (
         "The period-1 orbit has 1 fold on the range, so no two period-1 orbits coexist "
         "between folds. It loses its stability at a Neimark–Sacker point at $\\omega$ = "
         "200.0, where a torus is born.")
-    assert scenario.lead([]) == (
+    assert scenario.lead(F()) == (
         "The period-1 orbit has no folds on the range, so no two period-1 orbits coexist "
         "between folds. It meets no Neimark–Sacker point: no torus is born on the range.")
 
@@ -237,3 +236,18 @@ def test_diverged_runs_count_both_kinds_of_divergence():
         ["diverged (bound)", "diverged (non-finite)"]
     assert text.diverged_runs(a, b) == 3
     assert text.diverged_runs(NS(status=("ok", "ok"))) == 0
+
+
+def test_the_multiplier_figure_marks_the_unit_circle_and_every_event(branch):
+    import matplotlib.pyplot as plt
+    sc = _scenario(branch)
+    rows = scenario.transitions(sc, P.omega_ref)
+    fig = scenario.multiplier_figure(sc, rows, P.omega_ref)
+    (ax,) = fig.axes
+    assert "|mu| = 1 (unit circle)" in ax.get_legend_handles_labels()[1]
+    assert sorted(t.get_text() for t in ax.texts) == sorted(r["label"] for r in rows)
+    # the Neimark-Sacker point's critical multiplier sits on the unit circle
+    ns = [r for r in rows if r["kind"] == "neimark-sacker"]
+    assert ns and abs(ns[0]["modulus"] - 1) < 1e-6
+    assert "|mu| = 1.000000, angle" in ns[0]["detail"]
+    plt.close(fig)

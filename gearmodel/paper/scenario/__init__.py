@@ -33,12 +33,12 @@ from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
 from .chapter_facts import (B4_HI, B4_LO, B7_FROM, ChapterFacts, Continued, Regain,
                             chapter_facts, diverged_runs, regain)
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
-from .figures import cases_figure, rotation_figure, scenario_figure
+from .figures import cases_figure, multiplier_figure, rotation_figure, scenario_figure
 from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
                       locked_windows, locking_facts, rationals_between, repeat_gap)
 from .refine import REFINE_DS, refine_window, refined
 from .rotations import OFFSET, rotation_scan, winds
-from .text import (B2_HI, B2_LO, CASES_CAPTION, EVENT_MEANING, attractors_text, b2_text,
+from .text import (B2_HI, B2_LO, CASES_CAPTION, MULTIPLIERS_CAPTION, EVENT_MEANING, attractors_text, b2_text,
                    basin_caption, cases_table, cases_text, claims_markdown, claims_text,
                    lead, resonance_text, truncated_text,
                    locking_markdown, meanings_table, rotation_caption, rotations_text,
@@ -50,10 +50,10 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
 __all__ = [
     "B4_HI", "B4_LO", "B7_FROM", "ChapterFacts", "Continued", "Regain", "chapter_facts",
     "diverged_runs", "regain", "REFINE_DS", "refine_window", "refined",
-    "b2_text", "claims_text", "resonance_text", "truncated_text",
+    "MULTIPLIERS_CAPTION", "b2_text", "claims_text", "resonance_text", "truncated_text",
     "EVENT_STYLE", "basin_figure", "branch_figure",
     "FULL", "QUICK", "Scenario", "Settings", "case_branches", "compute", "settings",
-    "cases_figure", "rotation_figure", "scenario_figure",
+    "cases_figure", "multiplier_figure", "rotation_figure", "scenario_figure",
     "LOCK_TOL", "PAPER_COUNTS", "lock_scan_omegas", "locked_ratio", "locked_windows",
     "locking_facts", "rationals_between", "repeat_gap",
     "OFFSET", "rotation_scan", "winds",

@@ -27,7 +27,12 @@ class Continued:
 
     @property
     def complete(self):
-        """True when the branch reached the end of its interval."""
+        """Returns True when the branch reached the end of its interval.
+
+        Returns
+        -------
+        bool
+        """
         return self.status == "completed"
 
 
@@ -82,18 +87,33 @@ class ChapterFacts:
 
     @property
     def torus_after_b2(self):
-        """True when the first Neimark–Sacker point lies above the B2 band's start: the
-        orbits the period-4 orbit coexists with at B2_LO are still stable, no torus."""
+        """Returns True when the first Neimark–Sacker point lies above the B2 band's start: the
+        orbits the period-4 orbit coexists with at B2_LO are still stable, no torus.
+
+        Returns
+        -------
+        bool
+        """
         return bool(self.ns) and self.ns[0] > B2_LO
 
     @property
     def b4_inside_torus(self):
-        """True when the B4 band lies between the two Neimark–Sacker points."""
+        """Returns True when the B4 band lies between the two Neimark–Sacker points.
+
+        Returns
+        -------
+        bool
+        """
         return len(self.ns) >= 2 and self.ns[0] < B4_LO and self.ns[-1] > B4_HI
 
     @property
     def b7_stable(self):
-        """True when the last stable interval contains the B7 threshold."""
+        """Returns True when the last stable interval contains the B7 threshold.
+
+        Returns
+        -------
+        bool
+        """
         return bool(self.stable) and self.stable[-1][0] < B7_FROM < self.stable[-1][1]
 
 

@@ -63,3 +63,28 @@ def cases_figure(panels, omega_ref):
     """
     return drawing.cases_figure(panels, [branch_rows(br, omega_ref) for _, _, br, _ in panels],
                                 omega_ref)
+
+
+def multiplier_figure(sc, rows, omega_ref):
+    """Returns the figure of the largest |mu| along the period-1 branch (a) and the
+    extra branches (b) with their transitions
+    (:func:`gearmodel.viz.scenario.multiplier_figure`).
+
+    Parameters
+    ----------
+    sc : Scenario
+    rows : list of dict
+        From :func:`~.transitions.transitions`.
+    omega_ref : float
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    one = [r for r in rows if r["k"] == 1]
+    panels = [("(a) the period-1 branch", (sc.branch,), one)]
+    if sc.extra:
+        ks = sorted({br.k for br in sc.extra})
+        panels.append((f"(b) the period-{', '.join(map(str, ks))} branches", sc.extra,
+                       [r for r in rows if r["k"] > 1]))
+    return drawing.multiplier_figure(panels, omega_ref)

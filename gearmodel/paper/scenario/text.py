@@ -254,6 +254,15 @@ CASES_CAPTION = ("The paper's figures 13a, 22a and 32a redrawn: the brute-force 
                  f"(labels as in {_numref(TAB_CASES)}).")
 
 
+#: the caption of the figure of the multipliers (:func:`~.figures.multiplier_figure`)
+MULTIPLIERS_CAPTION = ("The largest Floquet multiplier modulus $|\\mu|$ along (a) the "
+                       "period-1 branch and (b) the period-4 branches (of the map over "
+                       "four mesh periods), dots at the computed points; dashed: the unit "
+                       "circle $|\\mu| = 1$, below which the orbit is stable; red "
+                       "markers: the transitions at their critical multiplier's modulus "
+                       f"(labels as in {_numref(TAB_TRANSITIONS)}).")
+
+
 def cases_table(cases, case_rows):
     """Returns the cells and the header of the table of the redrawn cases: the
     transitions of each redrawn figure's period-1 branch.
