@@ -223,7 +223,9 @@ def doubled(p, br, event, omega_end, settings=BRANCH_SETTINGS):
     ``event`` of the omega-branch ``br`` of k-periodic orbits, switched onto along the
     eigenvector of the multiplier -1 and continued from the event toward ``omega_end``
     (:func:`gearmodel.dynamics.period_doubled_branch`; the same map, steps per mesh
-    period and switching surfaces as ``br``).
+    period and switching surfaces as ``br``). The interval followed reaches 5% of its
+    length past the event on the other side, where the first point off the event may
+    lie.
 
     Parameters
     ----------
@@ -277,7 +279,10 @@ def doubled(p, br, event, omega_end, settings=BRANCH_SETTINGS):
     C, d = switching_surfaces()
     ev = dyn.Event(event.kind, event.value, np.asarray(event.x, float),
                    np.asarray(event.multipliers), 0, event.residual)
-    out = dyn.period_doubled_branch(gear_rhs, gear_jac, ev, pk, p_of, event.value, end,
+    # the first point off the event (on the hyperplane along the eigenvector) may lie a
+    # little on the other side of the event's value: the interval reaches past it
+    back = event.value - 0.05 * (end - event.value)
+    out = dyn.period_doubled_branch(gear_rhs, gear_jac, ev, pk, p_of, back, end,
                                     period, br.n_steps, k=br.periods, settings=settings,
                                     bound=p.bound, switch=(C, d))
     m = 2 * br.periods

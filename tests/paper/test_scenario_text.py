@@ -109,3 +109,24 @@ def test_facts_properties():
     assert not _f(stable=()).b7_stable
     assert Continued("completed", 0, 1).complete and not Continued("max points", 0, 1).complete
     assert np.isnan(ChapterFacts().quarter_closest)
+
+
+def _rotation(points, radius, periods=2):
+    from types import SimpleNamespace as NS
+    orbit = NS(periods=periods, multipliers_per_mesh_period=np.array([1.001, 0.5]))
+    return NS(rho=0.2501, omega=1.8, points=points, radius=np.asarray(radius), orbit=orbit)
+
+
+def test_a_rotation_near_a_quarter_is_a_locking_only_when_its_points_repeat():
+    n = 400
+    # period 4 in delta: repeats after lcm(4, 2) = 4 mesh periods
+    pts = np.zeros((n, 10))
+    pts[:, 8] = np.cos(np.pi / 2 * np.arange(n)) * 0.01
+    locked = scenario.near_quarter_text(_rotation(pts, [0.01, 0.01]), [0.25])
+    assert "is a 1:4 locking" in locked and "is not" not in locked
+    assert "reaches 1.0e-02, above the offset" in locked
+    # a slow drift: the points do not repeat
+    pts[:, 9] = np.linspace(0, 0.01, n)
+    drift = scenario.near_quarter_text(_rotation(pts, [5e-4, 8e-4]), [0.2499, 0.2502])
+    assert "is not a 1:4 locking" in drift and "not a settled circle" in drift
+    assert drift.endswith("reads 0.2499, 0.2502.")

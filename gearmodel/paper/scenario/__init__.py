@@ -40,7 +40,7 @@ from .refine import REFINE_DS, refine_window, refined
 from .rotations import OFFSET, rotation_scan, winds
 from .text import (B2_HI, B2_LO, CASES_CAPTION, MULTIPLIERS_CAPTION, EVENT_MEANING, attractors_text, b2_text,
                    basin_caption, cases_table, cases_text, claims_markdown, claims_text,
-                   lead, resonance_text, truncated_text,
+                   lead, near_quarter_text, resonance_text, truncated_text,
                    locking_markdown, meanings_table, rotation_caption, rotations_text,
                    scenario_caption, transitions_table, transitions_text, windows_table,
                    windows_text)
@@ -50,7 +50,7 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
 __all__ = [
     "B4_HI", "B4_LO", "B7_FROM", "ChapterFacts", "Continued", "Regain", "chapter_facts",
     "diverged_runs", "regain", "REFINE_DS", "refine_window", "refined",
-    "MULTIPLIERS_CAPTION", "b2_text", "claims_text", "resonance_text", "truncated_text",
+    "MULTIPLIERS_CAPTION", "b2_text", "claims_text", "near_quarter_text", "resonance_text", "truncated_text",
     "EVENT_STYLE", "basin_figure", "branch_figure",
     "FULL", "QUICK", "Scenario", "Settings", "case_branches", "compute", "settings",
     "cases_figure", "multiplier_figure", "rotation_figure", "scenario_figure",

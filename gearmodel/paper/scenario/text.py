@@ -538,20 +538,47 @@ def locking_markdown(sc, rows, omega_ref):
                              f"{c['closest']:.1e})")
         out.append(f"* **{q} points.** " + "; ".join(parts) + ".")
     sus = [r for r in sc.rotations if winds(r) and abs(abs(r.rho) - 0.25) < 2e-3]
-    for r in sus:
-        out.append(f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = "
-                   f"{r.omega:g}** ({_numref(FIG_ROTATION)}) is not a 1:4 locking: its "
-                   f"points do not repeat after lcm(4, 30) mesh periods (gap "
-                   f"{100 * repeat_gap(r, 4):.0f}% of the circle's size), their distance "
-                   f"from the orbit stays below "
-                   f"{np.max(r.radius):.1e}, under the offset {OFFSET:g} the run started "
-                   f"from (not a settled circle; the orbit is only weakly unstable, largest "
-                   f"multiplier per mesh period "
-                   f"{np.max(np.abs(r.orbit.multipliers_per_mesh_period)):.4f}), and the "
-                   f"scan around it reads "
-                   + ", ".join(f"{abs(x.rho):.4f}" for x in sc.lock_scan
-                               if abs(x.omega - r.omega) <= 2.5 * f["step"]) + ".")
+    out += [near_quarter_text(r, [abs(x.rho) for x in sc.lock_scan
+                                  if abs(x.omega - r.omega) <= 2.5 * f["step"]])
+            for r in sus]
     return scan, "\n".join(out)
+
+
+def near_quarter_text(r, around):
+    """Returns the bullet on a winding rotation number within 2e-3 of 1/4: a 1:4 locking
+    only when its points repeat after lcm(4, 30) mesh periods to :data:`LOCK_TOL` of
+    the circle's size (:func:`~.locking.repeat_gap`), and whether the points settled on
+    a circle (their distance from the orbit above the start's offset).
+
+    Parameters
+    ----------
+    r : gearmodel.orbits.Rotation
+        With ``rho``, ``omega``, ``radius`` and ``orbit``.
+    around : sequence of float
+        The scan's |rho| at the frequencies around ``r.omega``.
+
+    Returns
+    -------
+    str
+    """
+    gap = repeat_gap(r, 4)
+    locked = bool(np.isfinite(gap) and gap <= LOCK_TOL)
+    settled = bool(np.max(r.radius) > OFFSET)
+    lead = (f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = {r.omega:g}** "
+            f"({_numref(FIG_ROTATION)}) ")
+    head = ("is a 1:4 locking: its points repeat after lcm(4, 30) mesh periods" if locked
+            else "is not a 1:4 locking: its points do not repeat after lcm(4, 30) mesh "
+            "periods")
+    mult = np.max(np.abs(r.orbit.multipliers_per_mesh_period))
+    circle = (f"their distance from the orbit reaches {np.max(r.radius):.1e}, above the "
+              f"offset {OFFSET:g} the run started from" if settled else
+              f"their distance from the orbit stays below {np.max(r.radius):.1e}, under "
+              f"the offset {OFFSET:g} the run started from (not a settled circle; the "
+              f"orbit is only weakly unstable, largest multiplier per mesh period "
+              f"{mult:.4f})")
+    return (lead + head + f" (gap {100 * gap:.0f}% of the circle's size), " + circle
+            + ", and the scan around it reads " + ", ".join(f"{x:.4f}" for x in around)
+            + ".")
 
 
 # --- the printed summaries (one line per item, as the book shows them) ---
