@@ -194,6 +194,35 @@ glue.text("scenario-locking-bands", bands)
 print(scenario.windows_text(sc, ref))
 
 # %% [markdown]
+# (sec-scenario-cascade)=
+# ## The period-doubling cascade
+#
+# At a period doubling a multiplier passes through −1 and a branch of twice the period
+# is born; switching onto it along the eigenvector of that multiplier
+# {cite}`kuznetsov2004` and continuing it finds its own doubling, and so on. For a smooth
+# map the ratios of successive intervals between doublings tend to Feigenbaum's
+# constant 4.669. {numref}`tab-scenario-cascade` lists each branch, where it is born and
+# doubles and where it is stable, against the windows of the same period in the
+# {ref}`baseline chapter's <ch-baseline>` table.
+
+# %% tags=["remove-output"]
+cascade = scenario.cascade_facts(scenario.scenario_cascade(sc), d, ref)
+glue.table("tab-scenario-cascade", plotting.table(*scenario.cascade_table(cascade)).data)
+
+# %% [markdown]
+# :::{table} The period-doubling cascade: each branch's birth, doubling and stable intervals
+# :name: tab-scenario-cascade
+#
+# ```{glue:md} tab-scenario-cascade
+# :format: myst
+# ```
+# :::
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.cascade_text(cascade))
+
+# %% [markdown]
 # ## Coexisting attractors between the folds
 
 # %% tags=["remove-output"]

@@ -398,9 +398,10 @@ def multiplier_figure(panels, omega_ref):
 
     Parameters
     ----------
-    panels : sequence of (str, sequence of OrbitBranch, list of dict)
-        The panel's title, its branches (|mu| of each branch's own map: over k mesh
-        periods for a period-k branch) and its transitions (rows of
+    panels : sequence of (str, sequence of (int, array, array), list of dict)
+        The panel's title, its branches as (period k, w_h* values, largest |mu| of the
+        branch's own map at each: over k mesh periods for a period-k branch) and its
+        transitions (rows of
         :func:`gearmodel.paper.scenario.transitions`, with ``paper``, ``modulus``,
         ``kind`` and ``label``).
     omega_ref : float
@@ -410,18 +411,15 @@ def multiplier_figure(panels, omega_ref):
     -------
     matplotlib.figure.Figure
     """
-    from ..orbits.crossings import largest_modulus
     if not panels:
         raise ValueError("panels must hold at least one panel")
     fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 3.2 * len(panels)), squeeze=False)
     for ax, (title, branches, rows) in zip(axes[:, 0], panels):
-        for j, br in enumerate(branches):
-            m = largest_modulus(br)
-            w = np.asarray(br.values) * omega_ref
-            ax.plot(w, m, "-", color="k" if br.k == 1 else "C2", lw=1.2,
-                    label=f"period-{br.k} branch" if j == 0 or br.k != branches[0].k
-                    else None)
-            ax.plot(w, m, ".", color="k" if br.k == 1 else "C2", ms=3)
+        for j, (k, values, m) in enumerate(branches):
+            w = np.asarray(values) * omega_ref
+            ax.plot(w, m, "-", color="k" if k == 1 else "C2", lw=1.2,
+                    label=f"period-{k} branch" if j == 0 or k != branches[0][0] else None)
+            ax.plot(w, m, ".", color="k" if k == 1 else "C2", ms=3)
         ax.axhline(1.0, color="C0", lw=1, ls="--", label="|mu| = 1 (unit circle)")
         for r in rows:
             mk, _ = EVENT_STYLE[r["kind"]]

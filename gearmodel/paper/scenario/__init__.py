@@ -19,6 +19,10 @@ By topic:
 - the figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.scenario`):
   :func:`scenario_figure`, :func:`rotation_figure`, :func:`basin_figure`,
   :func:`branch_figure`, :func:`cases_figure`, :data:`EVENT_STYLE`;
+- where a branch changes stability and by which multiplier (:mod:`.crossings`), the
+  branch switching at a period doubling (:mod:`.switching`);
+- the period-doubling cascade (:mod:`.cascade`, its prose :mod:`.cascade_text`):
+  :func:`cascade`, :func:`scenario_cascade`, :func:`ratios`, :func:`cascade_text`;
 - the facts its sentences are drawn from (:mod:`.chapter_facts`): :class:`ChapterFacts`,
   :func:`chapter_facts`; the branch refined past its last Neimark–Sacker point
   (:mod:`.refine`);
@@ -30,6 +34,9 @@ By topic:
 # compute and transitions name a module and the function it holds: the from-imports
 # below bind the functions, so scenario.compute(...) and scenario.transitions(...) work
 from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
+from .cascade import (FEIGENBAUM, Cascade, CascadeSettings, cascade, ratios,
+                      scenario_cascade, windows)
+from .cascade_text import CascadeFacts, cascade_facts, cascade_table, cascade_text
 from .chapter_facts import (B4_HI, B4_LO, B7_FROM, ChapterFacts, Continued, Regain,
                             chapter_facts, diverged_runs, regain)
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
@@ -48,6 +55,8 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
+    "FEIGENBAUM", "Cascade", "CascadeSettings", "cascade", "ratios", "scenario_cascade",
+    "windows", "CascadeFacts", "cascade_facts", "cascade_table", "cascade_text",
     "B4_HI", "B4_LO", "B7_FROM", "ChapterFacts", "Continued", "Regain", "chapter_facts",
     "diverged_runs", "regain", "REFINE_DS", "refine_window", "refined",
     "MULTIPLIERS_CAPTION", "b2_text", "claims_text", "near_quarter_text", "resonance_text", "truncated_text",

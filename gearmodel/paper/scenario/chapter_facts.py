@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ...orbits.crossings import located_intervals, stability_changes
+from .crossings import located_intervals, stability_changes
 from .locking import locking_facts
 from .transitions import band_regimes, ns_turns, of_kind
 

@@ -3,6 +3,7 @@
 and draws it there."""
 
 from ...viz import scenario as drawing
+from .crossings import largest_modulus
 from .rotations import winds
 from .transitions import branch_rows, transitions
 
@@ -81,10 +82,13 @@ def multiplier_figure(sc, rows, omega_ref):
     -------
     matplotlib.figure.Figure
     """
+    def curves(branches):
+        return [(b.k, b.values, largest_modulus(b)) for b in branches]
+
     one = [r for r in rows if r["k"] == 1]
-    panels = [("(a) the period-1 branch", (sc.branch,), one)]
+    panels = [("(a) the period-1 branch", curves((sc.branch,)), one)]
     if sc.extra:
         ks = sorted({br.k for br in sc.extra})
-        panels.append((f"(b) the period-{', '.join(map(str, ks))} branches", sc.extra,
-                       [r for r in rows if r["k"] > 1]))
+        panels.append((f"(b) the period-{', '.join(map(str, ks))} branches",
+                       curves(sc.extra), [r for r in rows if r["k"] > 1]))
     return drawing.multiplier_figure(panels, omega_ref)

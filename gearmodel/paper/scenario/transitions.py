@@ -6,7 +6,7 @@ sweep in a band."""
 
 import numpy as np
 
-from ...orbits.crossings import critical_multiplier
+from .crossings import critical_multiplier
 from ...viz.scenario import EVENT_STYLE
 
 

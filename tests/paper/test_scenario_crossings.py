@@ -1,11 +1,11 @@
-"""gearmodel/orbits/crossings.py on synthetic branches with known stability changes."""
+"""gearmodel/paper/scenario/crossings.py on synthetic branches with known stability changes."""
 
 from types import SimpleNamespace as NS
 
 import numpy as np
 import pytest
 
-from gearmodel.orbits import crossings as C
+from gearmodel.paper.scenario import crossings as C
 
 
 def _branch(values, mods, events=(), angle=0.0):
