@@ -241,6 +241,45 @@ glue.figure("fig-scenario-basins", fig, scenario.basin_caption(S, w_basins, ref)
 # NBVAL_CHECK_OUTPUT
 print(scenario.attractors_text(sc))
 
+# %% [markdown]
+# (sec-scenario-census)=
+# ## The attractor census
+#
+# One basin picture shows the attractors at one frequency. The census repeats it at
+# every frequency of a coarse grid over the coexistence region (from below the first
+# fold to the torus side of the Neimark–Sacker point): the initial states are a seeded
+# scrambled Halton set of $\delta$ and $\dot\delta$ values in the basin box
+# ($\delta \in [0.5, 1.6]$, $\dot\delta \in [-0.6, 0.6]$; the other components those
+# of the period-1 orbit), every attractor reached is named by its period and position,
+# an aperiodic one by the sign of its largest Lyapunov exponent, and its basin share is
+# the fraction of the states that reach it ({numref}`tab-scenario-census`,
+# {numref}`fig-scenario-census`).
+
+# %% tags=["remove-output"]
+census = scenario.census_rows(*scenario.census_with_exponents(p, sc.branch), ref)
+glue.table("tab-scenario-census", plotting.table(*scenario.census_table(census)).data)
+glue.figure("fig-scenario-census", scenario.census_figure(census), scenario.CENSUS_CAPTION)
+
+# %% [markdown]
+# :::{table} The attractor census: every attractor at each frequency, with its basin share
+# :name: tab-scenario-census
+#
+# ```{glue:md} tab-scenario-census
+# :format: myst
+# ```
+# :::
+#
+# ```{glue:figure} fig-scenario-census
+# :name: fig-scenario-census
+# :alt: Basin shares of the attractor types at each census frequency
+#
+# {glue:md}`fig-scenario-census-caption:myst`
+# ```
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.census_text(census))
+
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 Markdown(scenario.claims_text(facts, w_basins))

@@ -432,3 +432,42 @@ def multiplier_figure(panels, omega_ref):
         plotting.legend_outside(ax)
     axes[-1, 0].set_xlabel(plotting.OMEGA_LABEL)
     return fig
+
+
+def census_figure(omegas, kinds, shares, width=None):
+    """Returns the figure of the attractor census: at each frequency a bar stacked by
+    attractor type, each part its basin share.
+
+    Parameters
+    ----------
+    omegas : sequence of float
+        The census frequencies (paper axis), increasing.
+    kinds : sequence of str
+        The attractor types (the stack's parts, bottom first).
+    shares : array_like, shape (len(kinds), len(omegas))
+        The basin share of each type at each frequency (the fractions of the states).
+    width : None or float
+        The bars' width (default 0.6 of the smallest gap between frequencies).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    shares = np.asarray(shares, float)
+    w = np.asarray(omegas, float)
+    if shares.shape != (len(kinds), w.size):
+        raise ValueError(f"shares must have shape ({len(kinds)}, {w.size}), got "
+                         f"{shares.shape}")
+    if width is None:
+        width = 0.6 * (float(np.min(np.diff(w))) if w.size > 1 else 1.0)
+    fig, ax = plt.subplots(figsize=(7.5, 3.4))
+    bottom = np.zeros(w.size)
+    for j, (k, s) in enumerate(zip(kinds, shares)):
+        ax.bar(w, 100 * s, width, bottom=100 * bottom, label=k,
+               color="k" if k == "diverged" else f"C{j % 10}")
+        bottom += s
+    ax.set_ylim(0, 100)
+    ax.set_ylabel("basin share (%)")
+    ax.set_xlabel(plotting.OMEGA_LABEL)
+    plotting.legend_outside(ax)
+    return fig

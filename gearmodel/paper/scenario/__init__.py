@@ -21,6 +21,8 @@ By topic:
   :func:`branch_figure`, :func:`cases_figure`, :data:`EVENT_STYLE`;
 - where a branch changes stability and by which multiplier (:mod:`.crossings`), the
   branch switching at a period doubling (:mod:`.switching`);
+- the attractor census (:mod:`.census`): :func:`census`, :func:`census_rows`,
+  :func:`census_text`;
 - the period-doubling cascade (:mod:`.cascade`, its prose :mod:`.cascade_text`):
   :func:`cascade`, :func:`scenario_cascade`, :func:`ratios`, :func:`cascade_text`;
 - the facts its sentences are drawn from (:mod:`.chapter_facts`): :class:`ChapterFacts`,
@@ -34,13 +36,15 @@ By topic:
 # compute and transitions name a module and the function it holds: the from-imports
 # below bind the functions, so scenario.compute(...) and scenario.transitions(...) work
 from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
+from .census import (CENSUS_CAPTION, CensusSettings, census, census_with_exponents, census_rows, census_shares, census_table,
+                     census_text, exponents)
 from .cascade import (FEIGENBAUM, Cascade, CascadeSettings, cascade, ratios,
                       scenario_cascade, windows)
 from .cascade_text import CascadeFacts, cascade_facts, cascade_table, cascade_text
 from .chapter_facts import (B4_HI, B4_LO, B7_FROM, ChapterFacts, Continued, Regain,
                             chapter_facts, diverged_runs, regain)
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
-from .figures import cases_figure, multiplier_figure, rotation_figure, scenario_figure
+from .figures import cases_figure, census_figure, multiplier_figure, rotation_figure, scenario_figure
 from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
                       locked_windows, locking_facts, rationals_between, repeat_gap)
 from .refine import REFINE_DS, refine_window, refined
@@ -55,6 +59,8 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
+    "CENSUS_CAPTION", "CensusSettings", "census", "census_with_exponents", "census_rows", "census_shares", "census_table",
+    "census_text", "exponents", "census_figure",
     "FEIGENBAUM", "Cascade", "CascadeSettings", "cascade", "ratios", "scenario_cascade",
     "windows", "CascadeFacts", "cascade_facts", "cascade_table", "cascade_text",
     "B4_HI", "B4_LO", "B7_FROM", "ChapterFacts", "Continued", "Regain", "chapter_facts",

@@ -3,6 +3,7 @@
 and draws it there."""
 
 from ...viz import scenario as drawing
+from .census import census_shares
 from .crossings import largest_modulus
 from .rotations import winds
 from .transitions import branch_rows, transitions
@@ -92,3 +93,18 @@ def multiplier_figure(sc, rows, omega_ref):
         panels.append((f"(b) the period-{', '.join(map(str, ks))} branches",
                        curves(sc.extra), [r for r in rows if r["k"] > 1]))
     return drawing.multiplier_figure(panels, omega_ref)
+
+
+def census_figure(rows):
+    """Returns the census figure (:func:`gearmodel.viz.scenario.census_figure`) of the
+    rows of :func:`~.census.census_rows`.
+
+    Parameters
+    ----------
+    rows : list of dict
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    return drawing.census_figure(*census_shares(rows))
