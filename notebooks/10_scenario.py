@@ -157,6 +157,22 @@ glue.figure("fig-scenario-rotation", fig, scenario.rotation_caption(sc, S))
 print(scenario.rotations_text(sc, ref))
 
 # %% [markdown]
+# ## Super- or subcritical: the Neimark–Sacker points
+#
+# At a supercritical Neimark–Sacker point the torus is born with zero amplitude that
+# grows like $\sqrt{|\omega - \omega_{NS}|}$ on the unstable side, and no torus exists on
+# the stable side; at a subcritical one an unstable torus collides with the orbit, the
+# attractor jumps to something of finite size and a torus can persist on the stable
+# side (hysteresis). Below, for each point: the slope of the amplitude (the mean
+# distance of the settled runs' section points from the orbit) against the distance
+# from the point, and runs started on the torus nearest the point, moved to the stable
+# side.
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.criticality_markdown(scenario.ns_criticality(sc, rows), ref))
+
+# %% [markdown]
 # (sec-scenario-locking)=
 # ## Locked windows on the torus
 #

@@ -21,6 +21,8 @@ By topic:
   :func:`branch_figure`, :func:`cases_figure`, :data:`EVENT_STYLE`;
 - where a branch changes stability and by which multiplier (:mod:`.crossings`), the
   branch switching at a period doubling (:mod:`.switching`);
+- the criticality of the Neimark–Sacker points (:mod:`.criticality`):
+  :func:`ns_criticality`, :func:`criticality_markdown`;
 - the attractor census (:mod:`.census`): :func:`census`, :func:`census_rows`,
   :func:`census_text`;
 - the period-doubling cascade (:mod:`.cascade`, its prose :mod:`.cascade_text`):
@@ -36,6 +38,8 @@ By topic:
 # compute and transitions name a module and the function it holds: the from-imports
 # below bind the functions, so scenario.compute(...) and scenario.transitions(...) work
 from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
+from .criticality import (Criticality, CriticalitySettings, criticality,
+                          criticality_markdown, criticality_text, ns_criticality)
 from .census import (CENSUS_CAPTION, CensusSettings, census, census_with_exponents, census_rows, census_shares, census_table,
                      census_text, exponents)
 from .cascade import (FEIGENBAUM, Cascade, CascadeSettings, cascade, ratios,
@@ -59,6 +63,8 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
+    "Criticality", "CriticalitySettings", "criticality", "criticality_markdown",
+    "criticality_text", "ns_criticality",
     "CENSUS_CAPTION", "CensusSettings", "census", "census_with_exponents", "census_rows", "census_shares", "census_table",
     "census_text", "exponents", "census_figure",
     "FEIGENBAUM", "Cascade", "CascadeSettings", "cascade", "ratios", "scenario_cascade",
