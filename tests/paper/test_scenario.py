@@ -228,14 +228,13 @@ def test_diverged_runs_count_both_kinds_of_divergence():
     from types import SimpleNamespace as NS
 
     from gearmodel.dynamics import STATUS_NAMES
-    from gearmodel.paper.scenario import text
     a = NS(status=("ok", STATUS_NAMES[1], "ok"))
     b = NS(status=tuple(STATUS_NAMES.values()))
     # the statuses the sweeps report are "diverged (non-finite)" and "diverged (bound)"
     assert sorted(s for s in STATUS_NAMES.values() if s != "ok") == \
         ["diverged (bound)", "diverged (non-finite)"]
-    assert text.diverged_runs(a, b) == 3
-    assert text.diverged_runs(NS(status=("ok", "ok"))) == 0
+    assert scenario.diverged_runs(a, b) == 3
+    assert scenario.diverged_runs(NS(status=("ok", "ok"))) == 0
 
 
 def test_the_multiplier_figure_marks_the_unit_circle_and_every_event(branch):

@@ -2,7 +2,6 @@
 cascade_text.py): ratios, windows and sentences from facts with known answers."""
 
 import dataclasses
-from types import SimpleNamespace as NS
 
 import numpy as np
 import pytest

@@ -38,40 +38,42 @@ By topic:
 # compute and transitions name a module and the function it holds: the from-imports
 # below bind the functions, so scenario.compute(...) and scenario.transitions(...) work
 from ...viz.scenario import EVENT_STYLE, basin_figure, branch_figure
-from .criticality import (Criticality, CriticalitySettings, criticality,
-                          criticality_markdown, criticality_text, ns_criticality)
-from .census import (CENSUS_CAPTION, CensusSettings, census, census_with_exponents, census_rows, census_shares, census_table,
-                     census_text, exponents)
 from .cascade import (FEIGENBAUM, Cascade, CascadeSettings, cascade, ratios,
                       scenario_cascade, windows)
 from .cascade_text import CascadeFacts, cascade_facts, cascade_table, cascade_text
-from .chapter_facts import (B4_HI, B4_LO, B7_FROM, ChapterFacts, Continued, Regain,
-                            chapter_facts, diverged_runs, regain)
+from .census import (CENSUS_CAPTION, CensusSettings, census, census_rows, census_shares,
+                     census_table, census_text, census_with_exponents, exponents)
+from .chapter_facts import (B2_HI, B2_LO, B4_HI, B4_LO, B7_FROM, ChapterFacts, Continued,
+                            Regain, chapter_facts, diverged_runs, regain)
+from .claims_text import (b2_text, claims_markdown, claims_text, lead, resonance_text,
+                          truncated_text)
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
-from .figures import cases_figure, census_figure, multiplier_figure, rotation_figure, scenario_figure
+from .criticality import (Criticality, CriticalitySettings, criticality,
+                          criticality_markdown, criticality_text, ns_criticality)
+from .figures import (cases_figure, census_figure, multiplier_figure, rotation_figure,
+                      scenario_figure)
 from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
                       locked_windows, locking_facts, rationals_between, repeat_gap)
 from .refine import REFINE_DS, refine_window, refined
 from .rotations import OFFSET, rotation_scan, winds
-from .text import (B2_HI, B2_LO, CASES_CAPTION, MULTIPLIERS_CAPTION, EVENT_MEANING, attractors_text, b2_text,
-                   basin_caption, cases_table, cases_text, claims_markdown, claims_text,
-                   lead, near_quarter_text, resonance_text, truncated_text,
-                   locking_markdown, meanings_table, rotation_caption, rotations_text,
-                   scenario_caption, transitions_table, transitions_text, windows_table,
-                   windows_text)
+from .text import (CASES_CAPTION, EVENT_MEANING, MULTIPLIERS_CAPTION, attractors_text,
+                   basin_caption, cases_table, cases_text, locking_markdown, meanings_table,
+                   near_quarter_text, rotation_caption, rotations_text, scenario_caption,
+                   transitions_table, transitions_text, windows_table, windows_text)
 from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kind,
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
     "Criticality", "CriticalitySettings", "criticality", "criticality_markdown",
     "criticality_text", "ns_criticality",
-    "CENSUS_CAPTION", "CensusSettings", "census", "census_with_exponents", "census_rows", "census_shares", "census_table",
-    "census_text", "exponents", "census_figure",
+    "CENSUS_CAPTION", "CensusSettings", "census", "census_with_exponents", "census_rows",
+    "census_shares", "census_table", "census_text", "exponents", "census_figure",
     "FEIGENBAUM", "Cascade", "CascadeSettings", "cascade", "ratios", "scenario_cascade",
     "windows", "CascadeFacts", "cascade_facts", "cascade_table", "cascade_text",
     "B4_HI", "B4_LO", "B7_FROM", "ChapterFacts", "Continued", "Regain", "chapter_facts",
     "diverged_runs", "regain", "REFINE_DS", "refine_window", "refined",
-    "MULTIPLIERS_CAPTION", "b2_text", "claims_text", "near_quarter_text", "resonance_text", "truncated_text",
+    "MULTIPLIERS_CAPTION", "b2_text", "claims_text", "near_quarter_text", "resonance_text",
+    "truncated_text",
     "EVENT_STYLE", "basin_figure", "branch_figure",
     "FULL", "QUICK", "Scenario", "Settings", "case_branches", "compute", "settings",
     "cases_figure", "multiplier_figure", "rotation_figure", "scenario_figure",

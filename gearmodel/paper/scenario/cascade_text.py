@@ -100,7 +100,7 @@ def cascade_text(f):
     out.append(f"The cascade ends: {f.stop}.")
     n = len(f.doublings)
     if f.ratios:
-        out.append(f"The ratio of successive doubling intervals is "
+        out.append("The ratio of successive doubling intervals is "
                    + ", ".join(f"{r:.2f}" for r in f.ratios)
                    + f", against Feigenbaum's {FEIGENBAUM:.3f}, the limit of these ratios "
                    f"over an infinite cascade of a smooth map ({n} doublings give "

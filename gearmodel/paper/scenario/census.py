@@ -3,7 +3,8 @@ grid over the coexistence region, every attractor reached from a seeded set of i
 states in the basin box, with its basin share (:func:`census_rows`); periodic
 attractors are named by period and position, aperiodic ones by the sign of their
 largest Lyapunov exponent (:func:`exponents`). Every run is served from the results
-cache (:func:`gearmodel.services.cache.basins`, :func:`~gearmodel.services.cache.lyapunov_curve`)."""
+cache (:func:`gearmodel.services.cache.basins`,
+:func:`~gearmodel.services.cache.lyapunov_curve`)."""
 
 from dataclasses import dataclass
 

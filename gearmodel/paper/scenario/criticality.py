@@ -56,7 +56,8 @@ class Criticality:
     ``slope`` (NaN with fewer than two points), the probes ``probes`` ((omega, start
     amplitude, end amplitude, linear decay over the run) on the stable side),
     ``conclusive`` (how many probes decay enough to tell), ``persists`` (a conclusive
-    probe's torus did not decay) and ``verdict`` ("supercritical", "subcritical" or "undetermined")."""
+    probe's torus did not decay) and ``verdict`` ("supercritical", "subcritical" or
+    "undetermined")."""
     omega_ns: float
     side: int
     d: tuple
