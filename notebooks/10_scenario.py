@@ -55,14 +55,12 @@ from gearmodel.viz import glue, plotting
 
 run = chapters.check("10_scenario", globals())
 plotting.use()
-p = gm.GearParams.paper()
-ref = p.omega_ref
+p, ref = gm.GearParams.paper(), gm.GearParams.paper().omega_ref
 S = scenario.settings(quick, grid=n_grid)
 sc = scenario.compute(p, S, omega_basins=w_basins)
 rows = scenario.transitions(sc, ref)
 d = study.diagram("baseline", study.settings(quick), lyapunov=False, params=p)
-facts = scenario.chapter_facts(sc, rows, d.bif, ref)
-glue.text("scenario-lead", scenario.lead(facts))
+glue.text("scenario-lead", scenario.lead(scenario.chapter_facts(sc, rows, d.bif, ref)))
 
 # %% [markdown]
 # ## The paper's figure 6a with the branches
@@ -115,6 +113,31 @@ glue.table("tab-scenario-meanings", plotting.table(*scenario.meanings_table(rows
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(scenario.transitions_text(rows))
+
+# %% [markdown]
+# ## The exact map against the one-mesh-period surrogate
+#
+# The branches are continued on the map over the first mesh period; the eccentric terms
+# make the forcing repeat only after 30 mesh periods. Around every transition the exact
+# map (over lcm(k, 30) mesh periods) is continued again by single shooting over a short
+# window and the same transition located on it ({numref}`tab-scenario-exact`).
+
+# %% tags=["remove-output"]
+exact = scenario.exact_events(p, rows, (sc.branch,) + sc.extra)
+glue.table("tab-scenario-exact", plotting.table(*scenario.exact_table(exact, ref)).data)
+
+# %% [markdown]
+# :::{table} The transitions on the exact map and on the surrogate
+# :name: tab-scenario-exact
+#
+# ```{glue:md} tab-scenario-exact
+# :format: myst
+# ```
+# :::
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+print(scenario.exact_text(exact, ref))
 
 # %% [markdown]
 # ## The multipliers along the branches
@@ -298,7 +321,7 @@ Markdown(scenario.census_text(census))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-Markdown(scenario.claims_text(facts, w_basins))
+Markdown(scenario.claims_text(scenario.chapter_facts(sc, rows, d.bif, ref), w_basins))
 
 # %% [markdown]
 # ## The paper's figures 13a, 22a and 32a with their branches

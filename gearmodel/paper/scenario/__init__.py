@@ -23,6 +23,8 @@ By topic:
   branch switching at a period doubling (:mod:`.switching`);
 - the criticality of the Neimark–Sacker points (:mod:`.criticality`):
   :func:`ns_criticality`, :func:`criticality_markdown`;
+- the exact map's events against the surrogate's (:mod:`.exact_map`):
+  :func:`exact_events`, :func:`exact_table`;
 - the attractor census (:mod:`.census`): :func:`census`, :func:`census_rows`,
   :func:`census_text`;
 - the period-doubling cascade (:mod:`.cascade`, its prose :mod:`.cascade_text`):
@@ -50,6 +52,7 @@ from .claims_text import (b2_text, claims_markdown, claims_text, lead, resonance
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
 from .criticality import (Criticality, CriticalitySettings, criticality,
                           criticality_markdown, criticality_text, ns_criticality)
+from .exact_map import exact_events, exact_table, exact_text
 from .figures import (cases_figure, census_figure, multiplier_figure, rotation_figure,
                       scenario_figure)
 from .locking import (LOCK_TOL, PAPER_COUNTS, lock_scan_omegas, locked_ratio,
@@ -64,6 +67,7 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
+    "exact_events", "exact_table", "exact_text",
     "Criticality", "CriticalitySettings", "criticality", "criticality_markdown",
     "criticality_text", "ns_criticality",
     "CENSUS_CAPTION", "CensusSettings", "census", "census_with_exponents", "census_rows",
