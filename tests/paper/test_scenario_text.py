@@ -4,6 +4,7 @@ chapter_facts.py): every conclusion changes or vanishes when its fact is reverse
 import dataclasses
 
 import numpy as np
+import pytest
 
 from gearmodel.paper import scenario
 from gearmodel.paper.scenario import ChapterFacts, Continued, Regain
@@ -130,3 +131,22 @@ def test_a_rotation_near_a_quarter_is_a_locking_only_when_its_points_repeat():
     drift = scenario.near_quarter_text(_rotation(pts, [5e-4, 8e-4]), [0.2499, 0.2502])
     assert "is not a 1:4 locking" in drift and "not a settled circle" in drift
     assert drift.endswith("reads 0.2499, 0.2502.")
+
+
+@pytest.mark.slow
+def test_the_branch_regains_stability_at_the_second_ns_point_not_the_grazing():
+    import gearmodel as gm
+    from gearmodel.paper import study
+    p = gm.GearParams.paper()
+    sc = scenario.compute(p, scenario.FULL)          # from the results cache when warm
+    rows = scenario.transitions(sc, p.omega_ref)
+    d = study.diagram("baseline", study.settings(False), lyapunov=False, params=p)
+    f = scenario.chapter_facts(sc, rows, d.bif, p.omega_ref)
+    g = f.regain
+    # the refined branch changes stability once, in the step of the Neimark-Sacker point;
+    # the grazing just above it (in the coarse branch's same step) changes none
+    assert g.refined and g.smooth and not g.grazing_changes
+    assert g.ns < g.at < g.grazing < g.coarse_at
+    assert g.at - g.ns < 0.2                          # the refined step, on the paper's axis
+    # the stable intervals start and end at located events
+    assert f.stable[-1][0] == pytest.approx(f.ns[-1])
