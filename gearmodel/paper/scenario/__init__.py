@@ -52,6 +52,8 @@ from .claims_text import (b2_text, claims_markdown, claims_text, lead, resonance
 from .compute import FULL, QUICK, Scenario, Settings, case_branches, compute, settings
 from .criticality import (Criticality, CriticalitySettings, criticality,
                           criticality_markdown, criticality_text, ns_criticality)
+from .crossings import (StabilityChange, critical_multiplier, event_steps,
+                        largest_modulus, located_intervals, stability_changes)
 from .exact_map import exact_events, exact_table, exact_text
 from .figures import (cases_figure, census_figure, multiplier_figure, rotation_figure,
                       scenario_figure)
@@ -67,6 +69,8 @@ from .transitions import (band_regimes, branch_rows, last_pass, ns_turns, of_kin
                           stable_intervals, transition_rows, transitions)
 
 __all__ = [
+    "StabilityChange", "critical_multiplier", "event_steps", "largest_modulus",
+    "located_intervals", "stability_changes",
     "exact_events", "exact_table", "exact_text",
     "Criticality", "CriticalitySettings", "criticality", "criticality_markdown",
     "criticality_text", "ns_criticality",
