@@ -55,13 +55,12 @@ from gearmodel.viz import glue, plotting
 
 run = chapters.check("10_scenario", globals())
 plotting.use()
-p = gm.GearParams.paper()
-ref = p.omega_ref
+p, ref = gm.GearParams.paper(), gm.GearParams.paper().omega_ref
 S = scenario.settings(quick, grid=n_grid)
 sc = scenario.compute(p, S, omega_basins=w_basins)
 rows = scenario.transitions(sc, ref)
 d = study.diagram("baseline", study.settings(quick), lyapunov=False, params=p)
-glue.text("scenario-lead", scenario.lead(rows))
+glue.text("scenario-lead", scenario.lead(scenario.chapter_facts(sc, rows, d.bif, ref)))
 
 # %% [markdown]
 # ## The paper's figure 6a with the branches
@@ -116,6 +115,52 @@ glue.table("tab-scenario-meanings", plotting.table(*scenario.meanings_table(rows
 print(scenario.transitions_text(rows))
 
 # %% [markdown]
+# ## The exact map against the one-mesh-period surrogate
+#
+# The branches are continued on the map over the first mesh period; the eccentric terms
+# make the forcing repeat only after 30 mesh periods. Around every transition the exact
+# map (over lcm(k, 30) mesh periods) is continued again by single shooting over a short
+# window and the same transition located on it ({numref}`tab-scenario-exact`).
+
+# %% tags=["remove-output"]
+exact = scenario.exact_events(p, rows, (sc.branch,) + sc.extra)
+glue.table("tab-scenario-exact", plotting.table(*scenario.exact_table(exact, ref)).data)
+
+# %% [markdown]
+# :::{table} The transitions on the exact map and on the surrogate
+# :name: tab-scenario-exact
+#
+# ```{glue:md} tab-scenario-exact
+# :format: myst
+# ```
+# :::
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+print(scenario.exact_text(exact, ref))
+
+# %% [markdown]
+# ## The multipliers along the branches
+#
+# A branch is stable where every Floquet multiplier lies inside the unit circle.
+# {numref}`fig-scenario-multipliers` draws the largest modulus $|\mu|$ along the period-1
+# and the period-4 branches (of each branch's own map: over four mesh periods for the
+# period-4 branch) with the unit circle $|\mu| = 1$, and marks every transition of
+# {numref}`tab-scenario-transitions` at its critical multiplier.
+
+# %% tags=["remove-output"]
+fig = scenario.multiplier_figure(sc, rows, ref)
+glue.figure("fig-scenario-multipliers", fig, scenario.MULTIPLIERS_CAPTION)
+
+# %% [markdown]
+# ```{glue:figure} fig-scenario-multipliers
+# :name: fig-scenario-multipliers
+# :alt: Largest Floquet multiplier modulus along the period-1 and period-4 branches against frequency
+#
+# {glue:md}`fig-scenario-multipliers-caption:myst`
+# ```
+
+# %% [markdown]
 # ## The torus past the Neimark–Sacker point
 
 # %% tags=["remove-output"]
@@ -133,6 +178,22 @@ glue.figure("fig-scenario-rotation", fig, scenario.rotation_caption(sc, S))
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 print(scenario.rotations_text(sc, ref))
+
+# %% [markdown]
+# ## Super- or subcritical: the Neimark–Sacker points
+#
+# At a supercritical Neimark–Sacker point the torus is born with zero amplitude that
+# grows like $\sqrt{|\omega - \omega_{NS}|}$ on the unstable side, and no torus exists on
+# the stable side; at a subcritical one an unstable torus collides with the orbit, the
+# attractor jumps to something of finite size and a torus can persist on the stable
+# side (hysteresis). Below, for each point: the slope of the amplitude (the mean
+# distance of the settled runs' section points from the orbit) against the distance
+# from the point, and runs started on the torus nearest the point, moved to the stable
+# side.
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.criticality_markdown(scenario.ns_criticality(sc, rows), ref))
 
 # %% [markdown]
 # (sec-scenario-locking)=
@@ -172,6 +233,35 @@ glue.text("scenario-locking-bands", bands)
 print(scenario.windows_text(sc, ref))
 
 # %% [markdown]
+# (sec-scenario-cascade)=
+# ## The period-doubling cascade
+#
+# At a period doubling a multiplier passes through −1 and a branch of twice the period
+# is born; switching onto it along the eigenvector of that multiplier
+# {cite}`kuznetsov2004` and continuing it finds its own doubling, and so on. For a smooth
+# map the ratios of successive intervals between doublings tend to Feigenbaum's
+# constant 4.669. {numref}`tab-scenario-cascade` lists each branch, where it is born and
+# doubles and where it is stable, against the windows of the same period in the
+# {ref}`baseline chapter's <ch-baseline>` table.
+
+# %% tags=["remove-output"]
+cascade = scenario.cascade_facts(scenario.scenario_cascade(sc), d, ref)
+glue.table("tab-scenario-cascade", plotting.table(*scenario.cascade_table(cascade)).data)
+
+# %% [markdown]
+# :::{table} The period-doubling cascade: each branch's birth, doubling and stable intervals
+# :name: tab-scenario-cascade
+#
+# ```{glue:md} tab-scenario-cascade
+# :format: myst
+# ```
+# :::
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.cascade_text(cascade))
+
+# %% [markdown]
 # ## Coexisting attractors between the folds
 
 # %% tags=["remove-output"]
@@ -190,8 +280,48 @@ glue.figure("fig-scenario-basins", fig, scenario.basin_caption(S, w_basins, ref)
 # NBVAL_CHECK_OUTPUT
 print(scenario.attractors_text(sc))
 
-# %% tags=["hide-input"]
-Markdown(scenario.claims_markdown(sc, rows, d.bif, ref, w_basins))
+# %% [markdown]
+# (sec-scenario-census)=
+# ## The attractor census
+#
+# One basin picture shows the attractors at one frequency. The census repeats it at
+# every frequency of a coarse grid over the coexistence region (from below the first
+# fold to the torus side of the Neimark–Sacker point): the initial states are a seeded
+# scrambled Halton set of $\delta$ and $\dot\delta$ values in the basin box
+# ($\delta \in [0.5, 1.6]$, $\dot\delta \in [-0.6, 0.6]$; the other components those
+# of the period-1 orbit), every attractor reached is named by its period and position,
+# an aperiodic one by the sign of its largest Lyapunov exponent, and its basin share is
+# the fraction of the states that reach it ({numref}`tab-scenario-census`,
+# {numref}`fig-scenario-census`).
+
+# %% tags=["remove-output"]
+census = scenario.census_rows(*scenario.census_with_exponents(p, sc.branch), ref)
+glue.table("tab-scenario-census", plotting.table(*scenario.census_table(census)).data)
+glue.figure("fig-scenario-census", scenario.census_figure(census), scenario.CENSUS_CAPTION)
+
+# %% [markdown]
+# :::{table} The attractor census: every attractor at each frequency, with its basin share
+# :name: tab-scenario-census
+#
+# ```{glue:md} tab-scenario-census
+# :format: myst
+# ```
+# :::
+#
+# ```{glue:figure} fig-scenario-census
+# :name: fig-scenario-census
+# :alt: Basin shares of the attractor types at each census frequency
+#
+# {glue:md}`fig-scenario-census-caption:myst`
+# ```
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.census_text(census))
+
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
+Markdown(scenario.claims_text(scenario.chapter_facts(sc, rows, d.bif, ref), w_basins))
 
 # %% [markdown]
 # ## The paper's figures 13a, 22a and 32a with their branches

@@ -388,3 +388,86 @@ def cases_figure(panels, rows, omega_ref):
         ax.set_xlabel("")
     axes[-1, 0].set_xlabel(plotting.OMEGA_LABEL)
     return fig
+
+
+def multiplier_figure(panels, omega_ref):
+    """Returns the figure of the largest multiplier modulus |mu| along continued branches
+    against the paper's axis, one panel per ``panels`` item, the unit circle |mu| = 1
+    drawn (a branch is stable below it) and every transition of the panel's rows marked
+    at its critical multiplier's modulus and labelled.
+
+    Parameters
+    ----------
+    panels : sequence of (str, sequence of (int, array, array), list of dict)
+        The panel's title, its branches as (period k, w_h* values, largest |mu| of the
+        branch's own map at each: over k mesh periods for a period-k branch) and its
+        transitions (rows of
+        :func:`gearmodel.paper.scenario.transitions`, with ``paper``, ``modulus``,
+        ``kind`` and ``label``).
+    omega_ref : float
+        The paper's axis per unit w_h*.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if not panels:
+        raise ValueError("panels must hold at least one panel")
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 3.2 * len(panels)), squeeze=False)
+    for ax, (title, branches, rows) in zip(axes[:, 0], panels):
+        for j, (k, values, m) in enumerate(branches):
+            w = np.asarray(values) * omega_ref
+            ax.plot(w, m, "-", color="k" if k == 1 else "C2", lw=1.2,
+                    label=f"period-{k} branch" if j == 0 or k != branches[0][0] else None)
+            ax.plot(w, m, ".", color="k" if k == 1 else "C2", ms=3)
+        ax.axhline(1.0, color="C0", lw=1, ls="--", label="|mu| = 1 (unit circle)")
+        for r in rows:
+            mk, _ = EVENT_STYLE[r["kind"]]
+            ax.plot(r["paper"], r["modulus"], mk, color="C3", ms=6, mfc="none", mew=1.4,
+                    zorder=5)
+        label_events(ax, [r["paper"] for r in rows], [r["modulus"] for r in rows],
+                     [r["label"] for r in rows])
+        ax.set_title(title)
+        ax.set_ylabel("largest |mu|")
+        plotting.legend_outside(ax)
+    axes[-1, 0].set_xlabel(plotting.OMEGA_LABEL)
+    return fig
+
+
+def census_figure(omegas, kinds, shares, width=None):
+    """Returns the figure of the attractor census: at each frequency a bar stacked by
+    attractor type, each part its basin share.
+
+    Parameters
+    ----------
+    omegas : sequence of float
+        The census frequencies (paper axis), increasing.
+    kinds : sequence of str
+        The attractor types (the stack's parts, bottom first).
+    shares : array_like, shape (len(kinds), len(omegas))
+        The basin share of each type at each frequency (the fractions of the states).
+    width : None or float
+        The bars' width (default 0.6 of the smallest gap between frequencies).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    shares = np.asarray(shares, float)
+    w = np.asarray(omegas, float)
+    if shares.shape != (len(kinds), w.size):
+        raise ValueError(f"shares must have shape ({len(kinds)}, {w.size}), got "
+                         f"{shares.shape}")
+    if width is None:
+        width = 0.6 * (float(np.min(np.diff(w))) if w.size > 1 else 1.0)
+    fig, ax = plt.subplots(figsize=(7.5, 3.4))
+    bottom = np.zeros(w.size)
+    for j, (k, s) in enumerate(zip(kinds, shares)):
+        ax.bar(w, 100 * s, width, bottom=100 * bottom, label=k,
+               color="k" if k == "diverged" else f"C{j % 10}")
+        bottom += s
+    ax.set_ylim(0, 100)
+    ax.set_ylabel("basin share (%)")
+    ax.set_xlabel(plotting.OMEGA_LABEL)
+    plotting.legend_outside(ax)
+    return fig

@@ -3,6 +3,8 @@
 and draws it there."""
 
 from ...viz import scenario as drawing
+from .census import census_shares
+from .crossings import largest_modulus
 from .rotations import winds
 from .transitions import branch_rows, transitions
 
@@ -63,3 +65,46 @@ def cases_figure(panels, omega_ref):
     """
     return drawing.cases_figure(panels, [branch_rows(br, omega_ref) for _, _, br, _ in panels],
                                 omega_ref)
+
+
+def multiplier_figure(sc, rows, omega_ref):
+    """Returns the figure of the largest |mu| along the period-1 branch (a) and the
+    extra branches (b) with their transitions
+    (:func:`gearmodel.viz.scenario.multiplier_figure`).
+
+    Parameters
+    ----------
+    sc : Scenario
+    rows : list of dict
+        From :func:`~.transitions.transitions`.
+    omega_ref : float
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    def curves(branches):
+        return [(b.k, b.values, largest_modulus(b)) for b in branches]
+
+    one = [r for r in rows if r["k"] == 1]
+    panels = [("(a) the period-1 branch", curves((sc.branch,)), one)]
+    if sc.extra:
+        ks = sorted({br.k for br in sc.extra})
+        panels.append((f"(b) the period-{', '.join(map(str, ks))} branches",
+                       curves(sc.extra), [r for r in rows if r["k"] > 1]))
+    return drawing.multiplier_figure(panels, omega_ref)
+
+
+def census_figure(rows):
+    """Returns the census figure (:func:`gearmodel.viz.scenario.census_figure`) of the
+    rows of :func:`~.census.census_rows`.
+
+    Parameters
+    ----------
+    rows : list of dict
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    return drawing.census_figure(*census_shares(rows))

@@ -3,13 +3,14 @@ sentences, the figures' captions, the rows of its tables, the printed summaries 
 Markdown sections on the paper's claims and on locking. Every number in them is
 computed (passed in or read from the :class:`~.compute.Scenario`); every sentence is
 worded only as the numbers support it. The chapter's prose stays in this one module,
-past the house's ~500 lines, because that is where an author looks for it."""
+past the house's ~500 lines, because that is where an author looks for it; the
+conclusions drawn from the chapter's facts (the opening and the claims section) are in
+:mod:`.claims_text`."""
 
 import numpy as np
 
 from .locking import LOCK_TOL, PAPER_COUNTS, locked_windows, locking_facts, repeat_gap
 from .rotations import OFFSET, winds
-from .transitions import band_regimes, ns_turns, of_kind, stable_intervals
 
 
 #: what each kind of transition means, for the table
@@ -22,8 +23,6 @@ EVENT_MEANING = {
 }
 
 
-#: the paper's band of claim B2 ("four periodic points"), on its axis
-B2_LO, B2_HI = 163.3, 186.5
 
 #: the book's labels of the chapter's figures, tables and locking section, which its
 #: captions and Markdown refer to
@@ -35,47 +34,6 @@ SEC_LOCKING = "sec-scenario-locking"
 
 def _numref(label):
     return f"{{numref}}`{label}`"
-
-
-def lead(rows):
-    """Returns the chapter's opening sentences, from the transitions of the period-1
-    branch and of the extra branches: the folds and their hysteresis, the
-    Neimark-Sacker points and the torus between them, and the period-q attractor the
-    basins find.
-
-    Parameters
-    ----------
-    rows : list of dict
-        From :func:`~.transitions.transitions` (``kind``, ``k``, ``paper``).
-
-    Returns
-    -------
-    str
-        Two or three sentences of MyST Markdown, the frequencies on the paper's axis.
-    """
-    one = [r for r in rows if r["k"] == 1]
-    folds = [r["paper"] for r in one if r["kind"] == "fold"]
-    ns = [r["paper"] for r in one if r["kind"] == "neimark-sacker"]
-    born = [r for r in rows if r["k"] > 1 and r["kind"] == "fold"]
-    if len(folds) >= 2:
-        out = [f"The period-1 orbit folds at $\\omega$ = {folds[0]:.1f} and {folds[-1]:.1f}: "
-               f"between the folds two period-1 orbits coexist, with hysteresis."]
-    else:
-        out = [f"The period-1 orbit has {len(folds) or 'no'} fold{'' if len(folds) == 1 else 's'} "
-               f"on the range, so no two period-1 orbits coexist between folds."]
-    if len(ns) >= 2:
-        out.append(f"It loses its stability at a Neimark–Sacker point at $\\omega$ = "
-                   f"{ns[0]:.1f}, where a torus is born, and regains it at a second one at "
-                   f"{ns[-1]:.1f}.")
-    elif ns:
-        out.append(f"It loses its stability at a Neimark–Sacker point at $\\omega$ = "
-                   f"{ns[0]:.1f}, where a torus is born.")
-    else:
-        out.append("It meets no Neimark–Sacker point: no torus is born on the range.")
-    if born:
-        out.append(f"The basins find an attractor of period {born[0]['k']} of its own, born "
-                   f"at a fold at $\\omega$ = {born[0]['paper']:.1f}.")
-    return " ".join(out)
 
 
 # --- the figures' captions and the tables' cells, in the chapter's order ---
@@ -214,6 +172,15 @@ CASES_CAPTION = ("The paper's figures 13a, 22a and 32a redrawn: the brute-force 
                  f"(labels as in {_numref(TAB_CASES)}).")
 
 
+#: the caption of the figure of the multipliers (:func:`~.figures.multiplier_figure`)
+MULTIPLIERS_CAPTION = ("The largest Floquet multiplier modulus $|\\mu|$ along (a) the "
+                       "period-1 branch and (b) the period-4 branches (of the map over "
+                       "four mesh periods), dots at the computed points; dashed: the unit "
+                       "circle $|\\mu| = 1$, below which the orbit is stable; red "
+                       "markers: the transitions at their critical multiplier's modulus "
+                       f"(labels as in {_numref(TAB_TRANSITIONS)}).")
+
+
 def cases_table(cases, case_rows):
     """Returns the cells and the header of the table of the redrawn cases: the
     transitions of each redrawn figure's period-1 branch.
@@ -238,131 +205,7 @@ def cases_table(cases, case_rows):
             ("redrawn", "", "transition", "w_h*", "paper axis", "detail"))
 
 
-# --- the Markdown sections ---
-
-def claims_markdown(sc, rows, bif, omega_ref, omega_basins):
-    """Returns the Markdown section "What this means for the paper's claims": hysteresis,
-    the torus, and claims B2, B4 and B7 read from the scenario, every number computed and
-    every sentence worded only as the numbers support it.
-
-    Parameters
-    ----------
-    sc : Scenario
-        From :func:`compute`.
-    rows : list of dict
-        Its transitions (:func:`transitions`).
-    bif : gearmodel.api.Bifurcation
-        The brute-force diagram of the same model (the paper's figure 6a).
-    omega_ref : float
-        The paper's axis scale, w = omega_ref * w_h*.
-    omega_basins : float
-        The w_h* of the basin picture.
-
-    Returns
-    -------
-    str
-    """
-    ref, w_basins = omega_ref, omega_basins
-    folds1 = of_kind(rows, "fold")
-    ns1 = of_kind(rows, "neimark-sacker")
-    graze1 = of_kind(rows, "grazing")
-    turns = ns_turns(rows)
-    four = [r for r in rows if r["k"] > 1]
-    four_fold = [r for r in four if r["kind"] == "fold"]
-    four_pd = [r for r in four if r["kind"] == "period-doubling"]
-    stable1 = stable_intervals(sc.branch)
-    winding = [r for r in sc.rotations if winds(r)]
-    near_quarter = min((abs(abs(r.rho) - 0.25) for r in winding), default=float("nan"))
-    quarter = [c for c in locking_facts(sc, rows)["counts"].get(4, []) if c["p"] == 1]
-    b4 = {name: band_regimes(sw, 190.0, 213.0, ref)
-          for name, sw in (("brute force", bif), ("up", sc.up), ("down", sc.down))}
-    div = diverged_runs(bif, sc.up, sc.down)
-    last = stable1[-1] if stable1 else (float("nan"), float("nan"))
-    if len(folds1) >= 2:
-        between = (sc.up.omega > folds1[0]["omega"]) & (sc.up.omega < folds1[-1]["omega"])
-        apart = np.abs(sc.up.points[:, -1, 9] - sc.down.points[:, -1, 9]) > 1e-2
-
-    def w(x):
-        """A frequency on the paper's axis, one decimal."""
-        return f"{x * ref:.1f}"
-
-    lines = []
-    if len(folds1) >= 2:
-        lines.append(
-            f"* **Hysteresis.** The period-1 branch folds at $\\omega$ = {w(folds1[0]['omega'])} "
-            f"and {w(folds1[-1]['omega'])}: between them a full-contact orbit and an orbit "
-            f"that loses mesh contact coexist (the full-contact orbit grazes the mesh "
-            f"clearance at {w(graze1[0]['omega']) if graze1 else '—'}); the up and down "
-            f"sweeps of panel (b) of {_numref(FIG_BRANCH)} end more than 0.01 apart in "
-            f"$x_{{10}}$ at "
-            f"{np.sum(apart & between)} of their {np.sum(between)} frequencies there.")
-    if ns1:
-        lines.append(
-            f"* **Torus.** The contact-loss orbit loses stability at a Neimark–Sacker point "
-            f"at $\\omega$ = {w(ns1[0]['omega'])} (angle {turns:.4f} turns per mesh "
-            f"period) and regains it at a second one at "
-            f"{w(ns1[-1]['omega'])}; the last interval on which the computed branch is "
-            f"stable is {w(last[0])}–{w(last[1])}.")
-    if four_fold:
-        pd_text = (f" and loses its stability by a period doubling at $\\omega$ = "
-                   f"{w(four_pd[0]['omega'])}" if four_pd else "")
-        inside = four_fold[0]["paper"] <= B2_LO <= (four_pd[0]["paper"] if four_pd else np.inf)
-        torus_text = (f"the two period-1 orbits it coexists with are still stable there (the torus "
-                      f"appears only at {w(ns1[0]['omega'])})" if ns1 and
-                      ns1[0]["paper"] > B2_LO else "")
-        lines.append(
-            f"* **B2 (“four periodic points” for {B2_LO} < $\\omega$ < {B2_HI}).** The "
-            f"model's period-4 orbit is an attractor of its own: it is born at a fold at "
-            f"$\\omega$ = {four_fold[0]['paper']:.1f}{pd_text}. The paper's "
-            f"{B2_LO} lies {'inside' if inside else 'outside'} that interval, and "
-            f"{torus_text}: the period-4 band is not a 1:4 locking on a torus"
-            + (f"; and the paper's band runs on to {B2_HI}, "
-               f"{B2_HI - four_pd[0]['paper']:.1f} past the period doubling"
-               if four_pd and four_pd[0]["paper"] < B2_HI else "")
-            + ". On the torus "
-            f"past the Neimark–Sacker point, "
-            + (f"the locking scan finds 1/4 locked at {len(quarter[0]['windows'])} "
-               f"window(s) (section “{{ref}}`{SEC_LOCKING}`”)."
-               if quarter and quarter[0]["windows"] else
-               f"the locking scan finds no 1:4 window (closest |rho - 1/4| = "
-               f"{quarter[0]['closest'] if quarter else near_quarter:.1e}; "
-               f"section “{{ref}}`{SEC_LOCKING}`”)."))
-    else:
-        lines.append(f"* **B2.** The basins at $\\omega_h^*$ = {w_basins:g} find no attractor "
-                     f"of period > 1, so no period-q branch is continued here.")
-    lines.append(
-        "* **B4 (“nine periodic points” for 190 < $\\omega$ < 213).** In that band the regimes "
-        "read from the section points are: " + "; ".join(
-            f"{name} " + (", ".join(f"{k} {v}" for k, v in sorted(c.items())) or "no frequency")
-            for name, c in b4.items())
-        + (f". No stable period-1 orbit exists between the Neimark–Sacker points "
-           f"({w(ns1[0]['omega'])}–{w(ns1[-1]['omega'])}), which contain the band."
-           if len(ns1) >= 2 and ns1[0]["paper"] < 190.0 and ns1[-1]["paper"] > 213.0 else "."))
-    lines.append(
-        f"* **B7 (divergence for $\\omega$ > 264.7).** The period-1 branch is stable from "
-        f"{w(last[0])} to {w(last[1])}, and {div} of the "
-        f"{bif.omega.size + 2 * sc.up.omega.size} runs of {_numref(FIG_BRANCH)} diverge"
-        + (": the model has a stable, bounded orbit where the paper reports divergence."
-           if last[0] * ref < 264.7 < last[1] * ref else "."))
-    return "## What this means for the paper's claims\n\n" + "\n".join(lines)
-
-
-def diverged_runs(*sweeps):
-    """Returns how many runs of ``sweeps`` diverged: statuses "diverged (bound)" and
-    "diverged (non-finite)" (:data:`gearmodel.dynamics.STATUS_NAMES`).
-
-    Parameters
-    ----------
-    *sweeps : objects with a ``status`` sequence of str
-        E.g. a :class:`gearmodel.api.Bifurcation` and the carried sweeps of a
-        :class:`~.compute.Scenario`.
-
-    Returns
-    -------
-    int
-    """
-    return sum(str(s).startswith("diverged") for sw in sweeps for s in sw.status)
-
+# --- the Markdown sections (the claims section is in :mod:`.claims_text`) ---
 
 #: the columns of the table of locked windows
 WINDOWS_HEADER = ("p/q", "from (w_h*)", "to (w_h*)", "paper axis", "width (w_h*)",
@@ -454,20 +297,47 @@ def locking_markdown(sc, rows, omega_ref):
                              f"{c['closest']:.1e})")
         out.append(f"* **{q} points.** " + "; ".join(parts) + ".")
     sus = [r for r in sc.rotations if winds(r) and abs(abs(r.rho) - 0.25) < 2e-3]
-    for r in sus:
-        out.append(f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = "
-                   f"{r.omega:g}** ({_numref(FIG_ROTATION)}) is not a 1:4 locking: its "
-                   f"points do not repeat after lcm(4, 30) mesh periods (gap "
-                   f"{100 * repeat_gap(r, 4):.0f}% of the circle's size), their distance "
-                   f"from the orbit stays below "
-                   f"{np.max(r.radius):.1e}, under the offset {OFFSET:g} the run started "
-                   f"from (not a settled circle; the orbit is only weakly unstable, largest "
-                   f"multiplier per mesh period "
-                   f"{np.max(np.abs(r.orbit.multipliers_per_mesh_period)):.4f}), and the "
-                   f"scan around it reads "
-                   + ", ".join(f"{abs(x.rho):.4f}" for x in sc.lock_scan
-                               if abs(x.omega - r.omega) <= 2.5 * f["step"]) + ".")
+    out += [near_quarter_text(r, [abs(x.rho) for x in sc.lock_scan
+                                  if abs(x.omega - r.omega) <= 2.5 * f["step"]])
+            for r in sus]
     return scan, "\n".join(out)
+
+
+def near_quarter_text(r, around):
+    """Returns the bullet on a winding rotation number within 2e-3 of 1/4: a 1:4 locking
+    only when its points repeat after lcm(4, 30) mesh periods to :data:`LOCK_TOL` of
+    the circle's size (:func:`~.locking.repeat_gap`), and whether the points settled on
+    a circle (their distance from the orbit above the start's offset).
+
+    Parameters
+    ----------
+    r : gearmodel.orbits.Rotation
+        With ``rho``, ``omega``, ``radius`` and ``orbit``.
+    around : sequence of float
+        The scan's |rho| at the frequencies around ``r.omega``.
+
+    Returns
+    -------
+    str
+    """
+    gap = repeat_gap(r, 4)
+    locked = bool(np.isfinite(gap) and gap <= LOCK_TOL)
+    settled = bool(np.max(r.radius) > OFFSET)
+    lead = (f"* **The rotation number {abs(r.rho):.4f} at $\\omega_h^*$ = {r.omega:g}** "
+            f"({_numref(FIG_ROTATION)}) ")
+    head = ("is a 1:4 locking: its points repeat after lcm(4, 30) mesh periods" if locked
+            else "is not a 1:4 locking: its points do not repeat after lcm(4, 30) mesh "
+            "periods")
+    mult = np.max(np.abs(r.orbit.multipliers_per_mesh_period))
+    circle = (f"their distance from the orbit reaches {np.max(r.radius):.1e}, above the "
+              f"offset {OFFSET:g} the run started from" if settled else
+              f"their distance from the orbit stays below {np.max(r.radius):.1e}, under "
+              f"the offset {OFFSET:g} the run started from (not a settled circle; the "
+              f"orbit is only weakly unstable, largest multiplier per mesh period "
+              f"{mult:.4f})")
+    return (lead + head + f" (gap {100 * gap:.0f}% of the circle's size), " + circle
+            + ", and the scan around it reads " + ", ".join(f"{x:.4f}" for x in around)
+            + ".")
 
 
 # --- the printed summaries (one line per item, as the book shows them) ---
