@@ -64,8 +64,9 @@ def _fake_branch(mu_at_280=0.99, status="completed"):
     mu[np.isclose(w, 2.8)] = mu_at_280
     m = np.zeros((w.size, 10), complex)
     m[:, 0] = mu
-    return SimpleNamespace(values=w, multipliers_per_mesh_period=m, stable=mu < 1,
-                           status=status)
+    return SimpleNamespace(values=w, multipliers_per_mesh_period=m, multipliers=m,
+                           stable=mu < 1, status=status, events=(),
+                           x=np.zeros((w.size, 10)))
 
 
 def _ns(paper, other=0.97):
@@ -104,6 +105,8 @@ def test_b7_on_a_truncated_branch_says_it_was_truncated():
     keep = br.values <= 2.7
     short = SimpleNamespace(values=br.values[keep], stable=br.stable[keep],
                             multipliers_per_mesh_period=br.multipliers_per_mesh_period[keep],
+                            multipliers=br.multipliers[keep], events=(),
+                            x=br.x[keep],
                             status="step too small")
     e = _explain("B7", _fake_facts(short))
     assert "'step too small'" in e.needs and "on all of" not in e.does

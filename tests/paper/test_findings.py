@@ -107,8 +107,9 @@ def _branch(top, status):
     w = np.round(np.arange(1.0, top + 1e-9, 0.05), 4)
     m = np.zeros((w.size, 10), complex)
     m[:, 0] = 0.9
-    return SimpleNamespace(values=w, multipliers_per_mesh_period=m,
-                           stable=np.ones(w.size, bool), status=status)
+    return SimpleNamespace(values=w, multipliers_per_mesh_period=m, multipliers=m,
+                           stable=np.ones(w.size, bool), status=status, events=(),
+                           x=np.zeros((w.size, 10)))
 
 
 def test_the_summary_quotes_on_all_of_only_from_a_complete_branch():

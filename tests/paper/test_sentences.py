@@ -17,8 +17,8 @@ def _branch(w, mu, stable=None, status="completed"):
     m = np.zeros((w.size, 10), complex)
     m[:, 0] = mu
     st = np.asarray(mu) < 1 if stable is None else np.asarray(stable)
-    return SimpleNamespace(values=w, multipliers_per_mesh_period=m, stable=st,
-                           status=status)
+    return SimpleNamespace(values=w, multipliers_per_mesh_period=m, multipliers=m,
+                           stable=st, status=status, events=(), x=np.zeros((w.size, 10)))
 
 
 def _row(paper, kind="neimark-sacker", mods=(1.0, 1.0, 0.97), k=1):

@@ -162,7 +162,7 @@ def intervals(f, br, lo=None, hi=None):
         Merged where the branch folds back and passes a frequency twice.
     """
     out = []
-    for a, b in scenario.stable_intervals(br):
+    for a, b in scenario.located_intervals(br):
         a, b = a * f.ref, b * f.ref
         if lo is not None:
             a, b = max(a, lo), min(b, hi)
