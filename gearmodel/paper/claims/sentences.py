@@ -89,12 +89,24 @@ class Span:
 
     @property
     def complete(self):
-        """True when the continuation completed."""
+        """Returns whether the continuation completed.
+
+        Returns
+        -------
+        bool
+            ``status == "completed"`` (not stopped at "max points" or "step too small").
+        """
         return self.status == "completed"
 
     @property
     def covers(self):
-        """True when the branch is computed up to ``hi``."""
+        """Returns whether the branch is computed up to ``hi``.
+
+        Returns
+        -------
+        bool
+            ``end >= hi``.
+        """
         return self.end >= self.hi
 
 
