@@ -10,6 +10,7 @@
 #   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
 #   make search      the search over the paper's readings -> its package data (about 1 h)
+#   make stability   every claim under the numerical settings -> its package data
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
@@ -28,7 +29,7 @@ JOBS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -ge 2 ] && echo 2 || ec
 # (book/intro.ipynb, whose findings read the other chapters' results) last
 NB_ORDER = $(shell $(PY) tools/build_book.py --print-order)
 
-.PHONY: venv lint test unit nbval browser book bench search clean clean-cache
+.PHONY: venv lint test unit nbval browser book bench search stability clean clean-cache
 
 venv: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml
@@ -80,6 +81,11 @@ bench: venv
 # search.png beside it)
 search: venv
 	$(VENV)/bin/gearmodel search --n 1024 --n-full 256 -o gearmodel/paper/readings/data/search.npz
+
+# each verdict's stability over the numerical settings (chapter 7, the scorecard):
+# resumable from the results cache; rewrites gearmodel/paper/stability/data/stability.npz
+stability: venv
+	$(VENV)/bin/gearmodel stability -o gearmodel/paper/stability/data/stability.npz
 
 clean:
 	rm -rf _build

@@ -187,6 +187,32 @@ counts = ver.exponent_against_diagram(d, study.CHAOS_THRESHOLD)
 # NBVAL_CHECK_OUTPUT
 print(ver.exponent_text(counts, study.CHAOS_THRESHOLD))
 
+# %% [markdown]
+# (sec-verification-judged)=
+# ## The judged quantities under the numerical settings
+#
+# The checks above verify the scheme at single points; the scorecard judges regime
+# boundaries and shares. {numref}`tab-verification-judged` gives them again under half
+# the step, the split step of the section above and twice the transients, from the
+# committed stability study (`make stability`), which judges every claim under each
+# setting of its design (the scorecard shows each verdict's agreement).
+# {glue:md}`tab-verification-judged-moves:myst`
+
+# %% tags=["remove-output"]
+from gearmodel.paper.stability import report as stability_report
+stability_report.glue_quantities()
+
+# %% [markdown]
+# :::{table} The judged quantities of the baseline and each claim's share under the numerical settings
+# :name: tab-verification-judged
+#
+# ```{glue:md} tab-verification-judged
+# :format: myst
+# ```
+# :::
+#
+# {glue:md}`tab-verification-judged-caption:myst`
+
 # %% tags=["remove-output"]
 glue.text("verification-opening", ver.opening(rows, dop853, lam_b, counts,
                                               study.CHAOS_THRESHOLD))

@@ -330,6 +330,38 @@ def run_cache(args):
     return 0
 
 
+def run_stability(args):
+    """Runs ``gearmodel stability``: every claim judged under every numerical setting of
+    the stability design (resumable from the cache), written as .npz; prints each
+    claim's agreement.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+    """
+    from ..paper import stability
+    from ..paper.stability import compute
+    out = output(args.output, csv=False)
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    res = compute.run(scheduler=args.scheduler, n_workers=args.workers)
+    compute.write(res, out)
+    m = res["meta"]
+    print(f"wrote {out}: {len(res['names'])} settings x {len(res['claims'])} claims "
+          f"({m['computed']} settings judged, the others from the cache) in "
+          f"{m['seconds']:g} s; rules {m['rules']}")
+    for cid, st in stability.table(out).items():
+        print(f"{cid:4s} {st.book:26s} {st.text()}" + (
+            f"; flipped by {', '.join(st.flips)}" if st.flips else ""))
+    return 0
+
+
 COMMANDS = {"bifurcation": run_bifurcation, "lyapunov": run_lyapunov, "map": run_map,
-            "continue": run_continue, "search": run_search, "figure": run_figure,
+            "continue": run_continue, "search": run_search, "stability": run_stability, "figure": run_figure,
             "chapter": run_chapter, "cache": run_cache}

@@ -26,6 +26,8 @@ commands (``gearmodel COMMAND --help`` lists each one's options):
                  gearmodel continue --from 1.0 --to 3.1 -o branch.npz
   search       score readings of the paper against its claims (resumable)
                  gearmodel search --n 1024 --n-full 256 -o search.npz
+  stability    every claim under each numerical setting of the design (resumable)
+                 gearmodel stability -o stability.npz
   figure       one of the paper's figures 4-48, as the book computes it
                  gearmodel figure 13 --quick -o fig13.npz
   chapter      rerun one chapter of the book with other parameters
@@ -273,6 +275,17 @@ def build_parser():
     se.add_argument("-o", "--output", required=True,
                     help="output .npz (readings, verdict codes, axes, seed and code "
                          "version); a .png beside it")
+    st = sub.add_parser("stability", help="every claim judged under each numerical setting "
+                                          "(grid, transient, points, step, initial state); "
+                                          "resumable")
+    st.add_argument("--scheduler", default=None,
+                    help="serial, local (a LocalCluster, the default) or a dask scheduler "
+                         "address tcp://host:port; default $GEARMODEL_SCHEDULER or local")
+    st.add_argument("--workers", type=int, default=None,
+                    help="worker processes of a local cluster (default: one per core)")
+    st.add_argument("-o", "--output", required=True,
+                    help="output .npz (verdicts per setting and claim, rules and code "
+                         "versions)")
     c = sub.add_parser("cache", help="the results cache")
     c.add_argument("action", choices=("path", "clear"))
     return _aliases(ap)

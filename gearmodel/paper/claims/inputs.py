@@ -13,10 +13,16 @@ class Inputs:
     ----------
     quick : bool
         The book's reduced resolution.
+    variant : gearmodel.paper.stability.design.Variant, optional
+        Numerical settings changing every diagram served (grid, transients, section
+        points, step or scheme, initial state); default None, the book's. Under a variant
+        that is not the book's, the section-3.4 measurements raise
+        :class:`gearmodel.paper.stability.design.NotRun` (they take no sweep settings).
     """
 
-    def __init__(self, quick):
+    def __init__(self, quick, variant=None):
         self.quick = quick
+        self.variant = None if variant is None or variant.is_book else variant
         self._settings = {"main": study.settings(quick), "tpass": study.settings(quick, "tpass")}
         self.ref, _ = study.fit_omega_ref(study.diagram("baseline", self._settings["main"]))
         self._diagrams = {}
@@ -46,9 +52,20 @@ class Inputs:
         """
         key = (case, kind)
         if key not in self._diagrams:
-            self._diagrams[key] = study.diagram(case, self._settings[kind],
-                                                omega_ref=self.ref)
+            if self.variant is None:
+                self._diagrams[key] = study.diagram(case, self._settings[kind],
+                                                    omega_ref=self.ref)
+            else:
+                from ..stability import design
+                self._diagrams[key] = design.diagram(case, self._settings[kind],
+                                                     self.variant, self.ref)
         return self._diagrams[key]
+
+    def _book_only(self, what):
+        if self.variant is not None:
+            from ..stability.design import NotRun
+            raise NotRun(f"{what} takes no sweep settings: not run under "
+                         f"{self.variant.name!r}")
 
     def compare_sections(self):
         """Returns :func:`gearmodel.paper.perturbation.compare_sections` (claim R1).
@@ -57,6 +74,7 @@ class Inputs:
         -------
         list of dict
         """
+        self._book_only("compare_sections")
         from .. import perturbation as ps
         return self._once("compare_sections", lambda: ps.compare_sections(self.quick, self.ref))
 
@@ -67,6 +85,7 @@ class Inputs:
         -------
         dict
         """
+        self._book_only("spectra")
         from .. import perturbation as ps
         return self._once("spectra", lambda: ps.spectra(self.quick, self.ref))
 
@@ -82,5 +101,6 @@ class Inputs:
         -------
         float
         """
+        self._book_only("structure")
         from .. import perturbation as ps
         return self._once(("structure", case), lambda: ps.structure(self.quick, case))
