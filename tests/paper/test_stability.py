@@ -83,28 +83,28 @@ def test_share_reads_the_first_percentage():
 
 
 def _study(quantities, meta=None):
-    names = ("book", "h/2", "split grid, rk4", "split step", "transient 2x")
+    names = ("book", "h/2", "split step", "transient 2x", "grid 2x")
     v = dict(grid=1, every=1)
     m = dict(rules="r", code="c", quantities=list(compute.QUANTITIES), grid_step=0.002,
-             split_every=10, design=list(names[:2]) + list(names[3:]),
-             variants=[v, v, dict(v, every=10), dict(v, every=10), v])
+             design=list(names), variants=[v, v, v, v, dict(v, grid=2)])
     m.update(meta or {})
     return result.Study(names, ("B1",), np.array([["reproduced"]] * 5), np.full((5, 1), 0.5),
                         np.array(quantities, dtype=float), np.full(5, 100.0), m)
 
 
 def test_moves_name_the_quantities_beyond_one_grid_step():
-    # one grid step is 0.2 on the paper's axis (2 for the thinned grid of the split step)
+    # one grid step is 0.2 on the paper's axis (0.1 on the grid 2x)
     q = [[180.0, 290.0, 150.0]] * 5
     same = _study(q)
     assert report.moves(same) == []
     assert "none of the judged frequencies moves" in report.moves_text(report.moves(same))
-    moved = _study([q[0], [180.5, 290.0, 150.0], q[0], [180.0, 290.0, 151.0],
-                    [180.0, 290.0, np.nan]])
+    moved = _study([q[0], [180.5, 290.0, 150.0], [180.0, 290.15, 150.0],
+                    [180.0, 290.0, np.nan], [180.0, 290.15, 150.0]])
     m = report.moves(moved)
     assert ("h/2", "first chaos", 180.5, 180.0) in m
-    assert not [x for x in m if x[0] == "split step"]      # 1.0 < one thinned grid step
+    assert not [x for x in m if x[0] == "split step"]      # 0.15 < one grid step
     assert ("transient 2x", "end of period-1") == m[-1][:2]
+    assert report.moves(moved, (("grid 2x", "book"),)) == []   # the coarser grid's step
     text = report.moves_text(m)
     assert "first chaos under h/2" in text and "under split step none does" in text
     assert "B1 share" in report.table_markdown(moved)

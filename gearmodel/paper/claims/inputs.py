@@ -15,9 +15,10 @@ class Inputs:
         The book's reduced resolution.
     variant : gearmodel.paper.stability.design.Variant, optional
         Numerical settings changing every diagram served (grid, transients, section
-        points, step or scheme, initial state); default None, the book's. Under a variant
-        that is not the book's, the section-3.4 measurements raise
-        :class:`gearmodel.paper.stability.design.NotRun` (they take no sweep settings).
+        points, step or scheme, initial state; its ``diagram`` method computes them);
+        default None, the book's. Under a variant that is not the book's, the
+        section-3.4 measurements raise :class:`gearmodel.paper.stability.design.NotRun`
+        (they take no sweep settings; the variant's ``not_run`` raises it).
     """
 
     def __init__(self, quick, variant=None):
@@ -56,16 +57,35 @@ class Inputs:
                 self._diagrams[key] = study.diagram(case, self._settings[kind],
                                                     omega_ref=self.ref)
             else:
-                from ..stability import design
-                self._diagrams[key] = design.diagram(case, self._settings[kind],
-                                                     self.variant, self.ref)
+                self._diagrams[key] = self.variant.diagram(case, self._settings[kind],
+                                                           self.ref)
         return self._diagrams[key]
+
+    def sweep(self, case, kind="main"):
+        """Returns ``(settings, h_max)``: the sweep settings and the step bound that
+        :meth:`diagram` runs ``case`` with (the variant's, if any), for a second check on
+        the same diagram (e.g. a torus check).
+
+        Parameters
+        ----------
+        case : str
+            A key of :data:`gearmodel.paper.study.CASES`.
+        kind : {"main", "tpass"}
+            The sweep settings (:func:`gearmodel.paper.study.settings`).
+
+        Returns
+        -------
+        (gearmodel.paper.cases.Settings, float)
+        """
+        s = self._settings[kind]
+        if self.variant is None:
+            return s, study.step(case, s)
+        sv = self.variant.settings(s)
+        return sv, study.step(case, sv) / self.variant.step
 
     def _book_only(self, what):
         if self.variant is not None:
-            from ..stability.design import NotRun
-            raise NotRun(f"{what} takes no sweep settings: not run under "
-                         f"{self.variant.name!r}")
+            self.variant.not_run(f"{what} takes no sweep settings")
 
     def compare_sections(self):
         """Returns :func:`gearmodel.paper.perturbation.compare_sections` (claim R1).

@@ -9,8 +9,8 @@ committed ``data/stability.npz``; :func:`table` reads it, refusing a file comput
 other rules or code.
 """
 
-from .design import CONTROL, DESIGN, NotRun, Variant, variant
+from .design import DESIGN, NotRun, Variant, variant
 from .result import COMMITTED, ClaimStability, Study, load, table
 
-__all__ = ["COMMITTED", "CONTROL", "ClaimStability", "DESIGN", "NotRun", "Study",
+__all__ = ["COMMITTED", "ClaimStability", "DESIGN", "NotRun", "Study",
            "Variant", "load", "table", "variant"]

@@ -1,9 +1,11 @@
-"""The stability study computed: every variant of the design (:data:`.design.DESIGN`, and
-the split step's control) judged on all claims (:func:`judge_variant`), on the dask path
-of :mod:`gearmodel.services.distributed` like the search (:func:`run`): each variant's
-verdicts cached under the code, the rules and the judges' sources, so that an
-interrupted run resumes and a rerun under other rules only judges again (the diagrams
-stay in the results cache). :func:`write` commits the result to an ``.npz`` file.
+"""The stability study computed: every variant of the design (:data:`.design.DESIGN`)
+judged on all claims (:func:`judge_variant`), on the dask path of
+:mod:`gearmodel.services.distributed` like the search (:func:`run`): first the split
+step's blocks of frequencies (its dearest diagram, spread over the workers), then one
+task per variant; each block and each variant's verdicts cached (the verdicts under the
+code, the rules and the judges' sources), so that an interrupted run resumes and a rerun
+under other rules only judges again (the diagrams stay in the results cache).
+:func:`write` commits the result to an ``.npz`` file.
 """
 
 import dataclasses
@@ -20,7 +22,8 @@ from ...model.params import GearParams
 from ...services import distributed, store
 from .. import analysis, claims, study
 from . import design
-from .design import CONTROL, DESIGN, NotRun
+from . import split
+from .design import DESIGN, NotRun
 
 #: the verdict of a (claim, variant) the variant cannot apply to
 NOT_RUN = "not run"
@@ -179,6 +182,15 @@ def cached_variant(v, rules=None, quick=False):
     return out
 
 
+def _split_blocks(v, quick):
+    """The split step's blocks of the baseline under ``v``: (p, omegas, settings, h, x0)."""
+    s = v.settings(study.settings(quick))
+    p = study.case_params("baseline")
+    h = study.step("baseline", s, p) / v.step
+    om = s.omegas
+    return [(p, om[i:i + split.BLOCK], s, h, v.x0) for i in range(0, om.size, split.BLOCK)]
+
+
 def warm():
     """Compiles the kernels a variant runs (the sweeps' lanes, the split step's flow) on
     a worker before its first task.
@@ -187,11 +199,12 @@ def warm():
     -------
     None
     """
+    from ... import api, orbits
     from ...dynamics.floquet import flow, switching_surfaces
-    from ... import orbits
     from ...model.gear import gear_jac, gear_rhs
-    from ..readings.runner import warm as warm_lanes
-    warm_lanes()
+    om = np.array([1.5, 2.0])
+    for p in (GearParams.paper(), GearParams.paper(friction="coulomb")):
+        api.bifurcation_and_lyapunov(p, om, 2, 2, 1, 2)
     p = GearParams.paper()
     flow(gear_rhs, gear_jac, np.zeros(10), p.pack(1.5), 0.0, 0.05, 2, p.bound,
          switching_surfaces(orbits.switching_surfaces(), 10))
@@ -204,7 +217,7 @@ def run(variants=None, rules=None, quick=False, scheduler=None, n_workers=None):
     Parameters
     ----------
     variants : sequence of Variant, optional
-        Default :data:`DESIGN` + (:data:`CONTROL`,).
+        Default :data:`DESIGN`.
     rules : gearmodel.paper.claims.Rules, optional
         Default :data:`gearmodel.paper.claims.BOOK`.
     quick : bool
@@ -221,7 +234,7 @@ def run(variants=None, rules=None, quick=False, scheduler=None, n_workers=None):
         ``quantities`` (variants x :data:`QUANTITIES`), ``omega_ref`` and ``meta``.
     """
     rules = claims.BOOK if rules is None else rules
-    variants = tuple(DESIGN + (CONTROL,) if variants is None else variants)
+    variants = tuple(DESIGN if variants is None else variants)
     if n_workers is not None:
         checks.integer("n_workers", n_workers, 1)
     scheduler = distributed.resolve(scheduler)
@@ -242,8 +255,13 @@ def run(variants=None, rules=None, quick=False, scheduler=None, n_workers=None):
             store.store("stability_variant", GearParams.paper(), _grid(variants[i], quick),
                         _key(variants[i], rules, quick), out)
 
-    # the split step is by far the longest task: it starts first
-    todo.sort(key=lambda i: variants[i].scheme != "split")
+    # the split step's diagram block by block over the workers first (its variant's task
+    # then reads the blocks from the cache)
+    blocks = [b for i in todo if variants[i].scheme == "split"
+              for b in _split_blocks(variants[i], quick)]
+    blocks = [b for b in blocks if not split.stored(*b)]
+    distributed.run(list(enumerate(blocks)), split.block, scheduler, lambda i, out: None,
+                    warm=warm, n_workers=n_workers)
     distributed.run([(i, (variants[i], rules, quick)) for i in todo], cached_variant,
                     scheduler, on_result, warm=warm, n_workers=n_workers)
     ids = [str(c) for c in outs[0]["claims"]]
@@ -254,8 +272,8 @@ def run(variants=None, rules=None, quick=False, scheduler=None, n_workers=None):
                 judged=judged_version(rules), quick=bool(quick),
                 variants=[dataclasses.asdict(v) for v in variants],
                 described=[v.describe() for v in variants],
-                design=[v.name for v in DESIGN], control=CONTROL.name,
-                split_every=design.SPLIT_EVERY, quantities=list(QUANTITIES),
+                design=[v.name for v in DESIGN], split_blocks=len(blocks),
+                quantities=list(QUANTITIES),
                 grid_step=float(np.diff(study.settings(quick).omegas[:2])[0]),
                 computed=len(todo), seconds=round(time.perf_counter() - t0, 1))
     return dict(names=np.array([v.name for v in variants]), claims=np.array(ids),

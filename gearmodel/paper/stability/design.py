@@ -10,7 +10,8 @@ paper's, rest, or a state of the basin box of the scenario chapter). What a vari
 cannot apply to raises :class:`NotRun`, so that its verdict is counted as not run and
 never silently the book's: the section-3.4 measurements (R1-R3) take no sweep settings
 (:mod:`gearmodel.paper.perturbation`), and the split scheme runs on the baseline diagram
-alone, on every :data:`SPLIT_EVERY`-th frequency of the book's grid.
+alone (on the book's whole grid; its variational equations make it the study's dearest
+diagram, so the other cases keep the sweeps' lanes).
 """
 
 import dataclasses
@@ -29,8 +30,6 @@ BOX = ((0.5, 1.6), (-0.6, 0.6))
 N_BOX = 8
 #: the root seed of the scrambled Sobol draw of the initial states
 SEED = 20261223
-#: the split scheme runs on every SPLIT_EVERY-th frequency of the book's grid
-SPLIT_EVERY = 10
 #: the scheme names
 SCHEMES = ("rk4", "split")
 
@@ -104,6 +103,39 @@ class Variant:
                                    lyap_transient=s.lyap_transient * self.transient,
                                    n_points=s.n_points * self.points)
 
+    def diagram(self, case, s, omega_ref):
+        """Returns :func:`diagram` of ``case`` under this variant (the method
+        :class:`gearmodel.paper.claims.Inputs` calls).
+
+        Parameters
+        ----------
+        case : str
+            A key of :data:`gearmodel.paper.study.CASES`.
+        s : gearmodel.paper.cases.Settings
+            The book's settings of the sweep kind.
+        omega_ref : float
+            The scale of the paper's axis.
+
+        Returns
+        -------
+        gearmodel.paper.study.Diagram
+        """
+        return diagram(case, s, self, omega_ref)
+
+    def not_run(self, what):
+        """Raises :class:`NotRun`: ``what`` cannot run under this variant.
+
+        Parameters
+        ----------
+        what : str
+            What cannot run, and why.
+
+        Returns
+        -------
+        None
+        """
+        raise NotRun(f"{what}: not run under {self.name!r}")
+
     def describe(self):
         """Returns what this variant changes, in words.
 
@@ -160,7 +192,7 @@ def box_states(n=N_BOX, seed=SEED):
 def _design():
     base = [Variant("book"), Variant("grid 2x", grid=2), Variant("transient 2x", transient=2),
             Variant("points 2x", points=2), Variant("h/2", step=2),
-            Variant("split step", scheme="split", every=SPLIT_EVERY),
+            Variant("split step", scheme="split"),
             Variant("rest", x0=(0.0,) * 10)]
     return tuple(base + [Variant(f"box {i + 1}", x0=tuple(x))
                          for i, x in enumerate(box_states())])
@@ -168,15 +200,12 @@ def _design():
 
 #: the design: the book's settings first, then one change each
 DESIGN = _design()
-#: the control of the split step: the book's scheme on the split step's grid (the same
-#: frequencies), so that a flip under the split step can be told from one of the grid
-CONTROL = Variant("split grid, rk4", every=SPLIT_EVERY)
-#: name -> Variant, of the design and the control
-BY_NAME = {v.name: v for v in DESIGN + (CONTROL,)}
+#: name -> Variant, of the design
+BY_NAME = {v.name: v for v in DESIGN}
 
 
 def variant(name):
-    """Returns the :class:`Variant` of a name of the design or the control.
+    """Returns the :class:`Variant` of a name of the design.
 
     Parameters
     ----------

@@ -2,19 +2,18 @@
 committed stability study: the first and last chaotic frequency and the end of the
 period-1 range of the baseline (on the paper's axis), and each claim's share (the first
 fraction its evidence states: the one its rule judges), under the book's settings, h/2,
-the split step (with its control, the book's scheme on the same frequencies) and 2x
-transient; and the sentence saying which quantities move by more than one grid step.
+the split step and 2x transient; and the sentence saying which quantities move by more
+than one grid step.
 """
 
 import numpy as np
 
 from . import result
 
-#: the settings of the table, each with the one it is compared against (the split step
-#: runs on a thinned grid: it is compared with the book's scheme on the same frequencies)
-COMPARED = (("h/2", "book"), ("split step", "split grid, rk4"), ("transient 2x", "book"))
+#: the settings of the table, each with the one it is compared against
+COMPARED = (("h/2", "book"), ("split step", "book"), ("transient 2x", "book"))
 #: the columns of the table, in order
-COLUMNS = ("book", "h/2", "split grid, rk4", "split step", "transient 2x")
+COLUMNS = ("book", "h/2", "split step", "transient 2x")
 
 
 def _fmt(x, share=False):
@@ -137,12 +136,12 @@ def caption(study):
     -------
     str
     """
-    every = study.meta["split_every"]
     return ("The judged quantities of the baseline diagram on the paper's axis and each "
             "claim's share (the fraction its rule judges, as its evidence states it) under "
             "the book's settings, half the step, the split step (every step split at the "
-            f"dead-zone crossings; the baseline alone, on every {every}th frequency, beside "
-            "the book's scheme on the same frequencies) and twice the transients. "
+            "dead-zone crossings; run on the baseline alone, so the claims on other cases "
+            "are not run under it) and twice the transients; the last column names the "
+            "settings under which the claim's verdict differs from the book's. "
             f"Rules {study.meta['rules']}.")
 
 

@@ -9,9 +9,9 @@ is that of the tangent map (the product of the periods' monodromies applied to a
 vector, renormalised each period) over the exponent's periods of the same trajectory,
 where the sweeps use Benettin's companion: on the split integration the monodromy is the
 exact derivative of the map, so the two estimate the same exponent. The variational
-equations make a period about ten times dearer than the sweeps' lanes, so the study runs
-it on a thinned grid (:data:`gearmodel.paper.stability.design.SPLIT_EVERY`); each block
-of frequencies is cached as it finishes.
+equations make a period several times dearer than the sweeps' lanes, so the diagram is
+computed in blocks of :data:`BLOCK` frequencies (:func:`block`), which the study spreads
+over its workers, each cached as it finishes.
 """
 
 import numpy as np
@@ -89,11 +89,52 @@ def split_point(p, omega, s, h, x0=None):
 _SOURCE = hashlib.sha256(inspect.getsource(split_point).encode()).hexdigest()[:16]
 
 
-def _block(p, omegas, s, h, x0):
-    key = dict(n_transient=s.n_transient, n_points=s.n_points,
-               lyap_transient=s.lyap_transient, lyap_periods=s.lyap_periods, h_max=float(h),
-               x0=None if x0 is None else [float(a) for a in x0], scheme="split",
-               source=_SOURCE)
+def _key(s, h, x0):
+    return dict(n_transient=s.n_transient, n_points=s.n_points,
+                lyap_transient=s.lyap_transient, lyap_periods=s.lyap_periods, h_max=float(h),
+                x0=None if x0 is None else [float(a) for a in x0], scheme="split",
+                source=_SOURCE)
+
+
+def stored(p, omegas, s, h, x0=None):
+    """Returns whether the block :func:`block` of these arguments is in the cache.
+
+    Parameters
+    ----------
+    p, omegas, s, h, x0
+        As for :func:`block`.
+
+    Returns
+    -------
+    bool
+    """
+    return store.lookup("stability_split", p, omegas, _key(s, h, x0)) is not None
+
+
+def block(p, omegas, s, h, x0=None):
+    """Returns ``(points, lam, status)`` of :func:`split_point` at every frequency of
+    ``omegas``, from the cache when stored (else computed and stored).
+
+    Parameters
+    ----------
+    p : GearParams
+        An unperturbed model.
+    omegas : array_like
+        Frequencies w_h*, > 0.
+    s : gearmodel.paper.cases.Settings
+        The transients, section points and exponent periods.
+    h : float
+        Largest step, > 0.
+    x0 : sequence of 10 floats, optional
+        Initial state (default the paper's).
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n, s.n_points, 10)
+    lam : numpy.ndarray, shape (n,)
+    status : list of str
+    """
+    key = _key(s, h, x0)
     hit = store.lookup("stability_split", p, omegas, key)
     if hit is not None:
         return hit["points"], hit["lam"], [str(a) for a in hit["status"]]
@@ -127,7 +168,7 @@ def split_diagram(p, s, h, x0=None):
     gearmodel.api.LyapunovCurve
     """
     om = s.omegas
-    parts = [_block(p, om[i:i + BLOCK], s, h, x0) for i in range(0, om.size, BLOCK)]
+    parts = [block(p, om[i:i + BLOCK], s, h, x0) for i in range(0, om.size, BLOCK)]
     pts = np.concatenate([a[0] for a in parts])
     lam = np.concatenate([a[1] for a in parts])
     status = [st for a in parts for st in a[2]]
