@@ -169,3 +169,23 @@ def test_two_variants_recomputed_bitwise():
         np.testing.assert_array_equal(out["shares"], s.shares[i])
         np.testing.assert_array_equal(out["quantities"], s.quantities[i])
         assert float(out["omega_ref"]) == s.omega_ref[i]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("args,message", [
+    (("stability", "-o", "x.txt"), "--output must end in .npz"),
+    (("stability", "--workers", "0", "-o", "x.npz"), "--workers must be >= 1"),
+])
+def test_cli_bad_input_exits_2_with_one_line(tmp_path, args, message):
+    import os
+    import subprocess
+    import sys
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    env = dict(os.environ, GEARMODEL_CACHE=str(tmp_path / "cache"), PYTHONPATH=root)
+    r = subprocess.run([sys.executable, "-m", "gearmodel", *args], capture_output=True,
+                       text=True, env=env, cwd=tmp_path)
+    assert r.returncode == 2 and message in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    h = subprocess.run([sys.executable, "-m", "gearmodel", "--help"], capture_output=True,
+                       text=True, env=env, cwd=tmp_path)
+    assert "gearmodel stability " in h.stdout
