@@ -160,9 +160,11 @@ def test_split_step_exponent_and_section_on_a_period_1_orbit():
 
 
 @pytest.mark.slow
-def test_two_variants_recomputed_bitwise():
+def test_two_variants_recomputed_bitwise(tmp_path, monkeypatch):
+    # on an empty results cache: every diagram of the two variants is computed again
     s = result.load()
-    for name in ("rest", "points 2x"):
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
+    for name in ("rest", "box 3"):
         out = compute.judge_variant(design.variant(name))
         i = s.row(name)
         np.testing.assert_array_equal(out["verdicts"], s.verdicts[i])

@@ -150,8 +150,10 @@ def judge_variant(v, rules=None, quick=False):
 
 
 def _key(v, rules, quick):
-    return dict(variant=dataclasses.asdict(v), quick=bool(quick), rules=rules_version(rules),
-                judged=judged_version(rules))
+    # through JSON, as the store keeps it (a tuple would never equal its stored list)
+    return json.loads(json.dumps(dict(variant=dataclasses.asdict(v), quick=bool(quick),
+                                      rules=rules_version(rules),
+                                      judged=judged_version(rules))))
 
 
 def _grid(v, quick):

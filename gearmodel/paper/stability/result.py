@@ -7,6 +7,7 @@ design (:class:`ClaimStability`).
 import json
 from dataclasses import dataclass, field
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
@@ -85,7 +86,7 @@ def load(path=None):
     -------
     Study
     """
-    with resources.as_file(COMMITTED if path is None else path) as f, \
+    with resources.as_file(COMMITTED if path is None else Path(path)) as f, \
             np.load(f, allow_pickle=False) as z:
         return Study(tuple(str(a) for a in z["names"]), tuple(str(a) for a in z["claims"]),
                      z["verdicts"].astype(str), z["shares"], z["quantities"],
