@@ -13,10 +13,17 @@ class Inputs:
     ----------
     quick : bool
         The book's reduced resolution.
+    variant : gearmodel.paper.stability.design.Variant, optional
+        Numerical settings changing every diagram served (grid, transients, section
+        points, step or scheme, initial state; its ``diagram`` method computes them);
+        default None, the book's. Under a variant that is not the book's, the
+        section-3.4 measurements raise :class:`gearmodel.paper.stability.design.NotRun`
+        (they take no sweep settings; the variant's ``not_run`` raises it).
     """
 
-    def __init__(self, quick):
+    def __init__(self, quick, variant=None):
         self.quick = quick
+        self.variant = None if variant is None or variant.is_book else variant
         self._settings = {"main": study.settings(quick), "tpass": study.settings(quick, "tpass")}
         # the axis from the located fold where the period-4 orbit is born (NaN, and said
         # by claim B1, when none is found: no default scale)
@@ -50,9 +57,39 @@ class Inputs:
         """
         key = (case, kind)
         if key not in self._diagrams:
-            self._diagrams[key] = study.diagram(case, self._settings[kind],
-                                                omega_ref=self.ref)
+            if self.variant is None:
+                self._diagrams[key] = study.diagram(case, self._settings[kind],
+                                                    omega_ref=self.ref)
+            else:
+                self._diagrams[key] = self.variant.diagram(case, self._settings[kind],
+                                                           self.ref)
         return self._diagrams[key]
+
+    def sweep(self, case, kind="main"):
+        """Returns ``(settings, h_max)``: the sweep settings and the step bound that
+        :meth:`diagram` runs ``case`` with (the variant's, if any), for a second check on
+        the same diagram (e.g. a torus check).
+
+        Parameters
+        ----------
+        case : str
+            A key of :data:`gearmodel.paper.study.CASES`.
+        kind : {"main", "tpass"}
+            The sweep settings (:func:`gearmodel.paper.study.settings`).
+
+        Returns
+        -------
+        (gearmodel.paper.cases.Settings, float)
+        """
+        s = self._settings[kind]
+        if self.variant is None:
+            return s, study.step(case, s)
+        sv = self.variant.settings(s)
+        return sv, study.step(case, sv) / self.variant.step
+
+    def _book_only(self, what):
+        if self.variant is not None:
+            self.variant.not_run(f"{what} takes no sweep settings")
 
     def compare_sections(self):
         """Returns :func:`gearmodel.paper.perturbation.compare_sections` (claim R1).
@@ -61,6 +98,7 @@ class Inputs:
         -------
         list of dict
         """
+        self._book_only("compare_sections")
         from .. import perturbation as ps
         return self._once("compare_sections", lambda: ps.compare_sections(self.quick, self.ref))
 
@@ -71,6 +109,7 @@ class Inputs:
         -------
         dict
         """
+        self._book_only("spectra")
         from .. import perturbation as ps
         return self._once("spectra", lambda: ps.spectra(self.quick, self.ref))
 
@@ -86,6 +125,7 @@ class Inputs:
         -------
         float
         """
+        self._book_only("structure")
         from .. import perturbation as ps
         return self._once(("structure", case), lambda: ps.structure(self.quick, case))
 
