@@ -75,11 +75,11 @@ book: venv
 bench: venv
 	$(PY) bench/run.py
 
-# the search over the paper's readings (chapter 11): 1024 readings, resumable from the
-# results cache; rewrites the package data gearmodel/paper/readings/data/search.npz (and
-# search.png beside it)
+# the search over the paper's readings (chapter 11): 1024 readings under the book's rules
+# V2 (each axis a located fold or profiled), resumable from the results cache; rewrites
+# the package data gearmodel/paper/readings/data/search.npz (and search.png beside it)
 search: venv
-	$(VENV)/bin/gearmodel search --n 1024 --n-full 256 -o gearmodel/paper/readings/data/search.npz
+	$(VENV)/bin/gearmodel search --n 1024 --n-full 256 --rules V2 -o gearmodel/paper/readings/data/search.npz
 
 clean:
 	rm -rf _build

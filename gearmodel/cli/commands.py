@@ -239,13 +239,14 @@ def run_search(args):
     if args.n_full > args.n:
         raise ValueError(f"--n-full must be <= --n = {args.n}, got {args.n_full}")
     res = readings.run(args.n, args.n_full, args.seed, scheduler=args.scheduler,
-                       n_workers=args.workers)
+                       n_workers=args.workers, rules=getattr(args, "rules", None) or "V2")
     res.save(out)
     fig = readings.figures.histogram(res)
     fig.savefig(out.with_suffix(".png"))
     m = res.meta
     print(f"wrote {out} and {out.with_suffix('.png')}: {len(res.readings)} readings "
           f"({m['readings_cached']} from the cache) in {m['seconds']:g} s")
+    print(readings.axis_line(res))
     print(readings.summary(res))
     return 0
 

@@ -270,6 +270,11 @@ def build_parser():
                          "address tcp://host:port; default $GEARMODEL_SCHEDULER or local")
     se.add_argument("--workers", type=int, default=None,
                     help="worker processes of a local cluster (default: one per core)")
+    se.add_argument("--rules", choices=("V1", "V2"), default="V2",
+                    help="the rules version the readings are judged under, with its axis "
+                         "rule: V1 the grid cell with a fallback, V2 (the book's) the "
+                         "located fold, else the reading's most favourable scale of the "
+                         "band (default V2)")
     se.add_argument("-o", "--output", required=True,
                     help="output .npz (readings, verdict codes, axes, seed and code "
                          "version); a .png beside it")

@@ -179,12 +179,24 @@ def test_robustness_moves_a_verdict_across_its_threshold(tori_module):
 
 def test_the_search_is_judged_under_the_rules_its_file_records():
     # the committed file was judged under V1 on the grid-cell axis with the fallback 97.43;
-    # the runner recomputes under the same, and a file under other rules fails here
+    # a file is judged again under what it records, a new search under V2's located fold
     res = readings.load(readings.COMMITTED)
-    assert res.rules_version == readings.RULES.version == claims.V1.version
-    assert res.meta["axis_rule"] == readings.AXIS_RULE == "grid cell"
+    assert res.rules_version == claims.V1.version
+    assert res.meta["axis_rule"] == readings.axes.RULE_OF["V1"] == "grid cell"
     assert res.meta["axis_fallback"] == readings.AXIS_FALLBACK == 97.43
     assert np.array_equal(res.fallback, res.omega_ref == 97.43)
+    assert set(res.axis_source) == {"grid cell", "fallback"}
+    rules, rule, prof, grid, tpass = readings.judged_as(res)
+    assert (rules, rule, prof) == (claims.V1, "grid cell", None)
+    assert readings.RULES == claims.V2 and readings.AXIS_RULE == "located fold"
+    v2 = _design_result(2)
+    v2.meta.update(rules_version="V2", axis_rule="located fold", axis_scales=[90.0, 100.0],
+                   axis_fitted=95.0)
+    assert readings.judged_as(v2)[1:3] == ("located fold",
+                                          readings.axes.Profile((90.0, 100.0), 95.0))
+    v2.meta["axis_rule"] = "grid cell"
+    with pytest.raises(ValueError, match="is not that of its rules V2"):
+        readings.judged_as(v2)
 
 
 def test_a_reading_without_a_period_4_grid_point_gets_the_named_fallback():
@@ -199,34 +211,184 @@ def test_a_reading_without_a_period_4_grid_point_gets_the_named_fallback():
     assert source == "grid cell" and ref == pytest.approx(163.3 / w4)
 
 
+def _on_wh(segments):
+    """A synthetic baseline diagram in w_h* (the paper's axis / 100: w_h* = 1.0025 ...
+    2.9975 in steps of 0.005) with ``segments`` given in w_h*."""
+    from tests.paper.test_claims import W, paper
+    d = paper([(100 * lo, 100 * hi, r) for lo, hi, r in segments])
+    d.bif.omega = W / 100
+    return d
+
+
+def test_the_profiled_axis_is_the_most_favourable_scale():
+    from tests.paper.test_claims import P4, FakeInputs
+    prof = readings.axes.Profile((110.0, 80.0, 100.0), 80.0)
+    assert prof.scales == (80.0, 100.0, 110.0)                 # sorted
+    # period-4 over w_h* 1.633-1.865: at scale 100 exactly the paper's 163.3-186.5 (B2
+    # reproduced); at 110 it covers 179.6-205.2, 30 % of the interval (qualitatively); at
+    # 80 130.6-149.2, none of it (not reproduced: the nearby band needs the box to show
+    # period-4 once under V2)
+    d = _on_wh([(1.633, 1.865, P4)])
+    inp = FakeInputs({"baseline": d}, default=d, ref=float("nan"))
+    rows = {s: claims.judge(claims.CLAIMS["B2"], readings.axes.axis_band.Rescaled(inp, s),
+                            claims.V2).verdict for s in prof.scales}
+    assert rows == {80.0: claims.N, 100.0: claims.R, 110.0: claims.Q}
+    assert readings.axes.profile(inp, ("B2",), claims.V2, prof) == 100.0
+    # without the scale 100, "qualitatively" at 110 beats "not reproduced" at 80 (though
+    # 80 is the fitted one)
+    assert readings.axes.profile(inp, ("B2",), claims.V2,
+                                 readings.axes.Profile((80.0, 110.0), 80.0)) == 110.0
+    # nothing holds anywhere: the scale nearest the fitted one
+    flat = _on_wh([])
+    inp = FakeInputs({"baseline": flat}, default=flat, ref=float("nan"))
+    assert readings.axes.profile(inp, ("B2",), claims.V2,
+                                 readings.axes.Profile((90.0, 100.0, 110.0), 104.0)) == 100.0
+    assert readings.axes.profile(inp, ("B2",), claims.V2,
+                                 readings.axes.Profile((90.0, 100.0, 110.0), 108.0)) == 110.0
+    assert readings.axes.profile(inp, ("B2",), claims.V2,                 # equidistant
+                                 readings.axes.Profile((90.0, 100.0, 110.0), 105.0)) == 100.0
+    assert readings.axes.favour([claims.R, claims.Q, claims.Q, claims.N]) == (1, 2)
+    fit = readings.axes.profiled_fit(100.0)
+    assert (fit.value, fit.source, fit.found) == (100.0, "profiled", True)
+    with pytest.raises(ValueError, match="scales must be"):
+        readings.axes.Profile((), 90.0)
+    with pytest.raises(ValueError, match="fitted must be"):
+        readings.axes.Profile((90.0,), float("nan"))
+
+
+def test_score_profiles_a_reading_without_a_fold():
+    # score() on inputs whose located-fold rule found no fold: the axis is profiled over
+    # the given scales and the source says so; with a fold it is kept
+    from tests.paper.test_claims import P4, FakeInputs
+    from gearmodel.paper import axis
+
+    class Inputs(FakeInputs):
+        def __init__(self, d, fit):
+            super().__init__({"baseline": d}, default=d, ref=fit.value)
+            self.reading, self.axis_source, self.axis_fit = {}, fit.source, fit
+
+        def set_axis(self, fit):
+            self.axis_fit, self.ref, self.axis_source = fit, fit.value, fit.source
+            self.diagrams = {k: dataclasses.replace(v, omega_ref=fit.value)
+                             for k, v in self.diagrams.items()}
+            self.default = self.diagrams["baseline"]
+
+    d = _on_wh([(1.633, 1.865, P4)])
+    prof = readings.axes.Profile((90.0, 100.0, 110.0), 90.0)
+    sc = readings.score({}, ("3.1",), inputs=Inputs(d, axis.NONE), rules=claims.V2,
+                        profile=prof)
+    assert (sc.omega_ref, sc.axis_source, sc.fallback) == (100.0, "profiled", False)
+    b2 = list(claims.CLAIMS).index("B2")
+    assert sc.codes[b2] == readings.CODES[claims.R]
+    located = axis.AxisFit(80.0, "located fold", 1.8, "fold", 0.0)
+    sc = readings.score({}, ("3.1",), inputs=Inputs(dataclasses.replace(d, omega_ref=80.0),
+                                                    located), rules=claims.V2, profile=prof)
+    assert (sc.omega_ref, sc.axis_source) == (80.0, "located fold")
+    assert sc.codes[b2] == readings.CODES[claims.N]
+
+
+def test_each_readings_axis_source_is_stored_and_read_back(tmp_path, monkeypatch):
+    from gearmodel.paper.readings import runner
+    rows = readings.design(3, 1)
+    c = np.zeros((4, len(claims.CLAIMS)), dtype=np.int8)
+    src = np.array(["located fold", "profiled", "located fold", "profiled"])
+    res = readings.SearchResult(rows, c, np.array([97.7, 110.0, 99.1, 97.7]),
+                                dict(claims=list(claims.CLAIMS), seed=1, n=3, n_full=0,
+                                     axis_rule="located fold"), axis_source=src)
+    back = readings.load(res.save(tmp_path / "s.npz"))
+    assert list(back.axis_source) == list(src) and not back.fallback.any()
+    assert back.sources() == [("located fold", 2), ("profiled", 2)]
+    # a score's source goes through the results cache: computed once, then read back
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path / "cache"))
+    calls = []
+
+    def fake(reading, sections, grid, tpass, rules, profile):
+        calls.append(profile)
+        return readings.Score(reading, c[0], 110.0, "profiled")
+    monkeypatch.setattr(runner, "score", fake)
+    prof = readings.axes.Profile((90.0, 110.0), 97.7)
+    first = readings.cached_score(rows[1], ("3.1",), rules="V2", profile=prof)
+    again = readings.cached_score(rows[1], ("3.1",), rules="V2", profile=prof)
+    assert calls == [prof]                                      # the second from the cache
+    assert (again.axis_source, again.omega_ref) == ("profiled", 110.0) == (
+        first.axis_source, first.omega_ref)
+    other = readings.axes.Profile((90.0, 111.0), 97.7)          # other scales: another key
+    readings.cached_score(rows[1], ("3.1",), rules="V2", profile=other)
+    assert calls == [prof, other]
+
+
+def test_the_axis_line_counts_the_located_and_the_profiled():
+    from gearmodel.paper.readings import prose
+    res = _design_result(4)
+    res.meta.update(axis_rule="located fold", rules_version="V2",
+                    axis_scales=[97.73, 105.0, 118.55], axis_fitted=97.73)
+    res.axis_source = np.array(["located fold", "profiled", "profiled", "located fold",
+                                "profiled"])
+    line = prose.axis_line(res)
+    assert line.startswith("Each reading's axis is fitted by the located fold rule (the "
+                           "located fold where its own period-4 orbit is born onto "
+                           "163.3): 2 of the 5 readings are judged on such an axis, 3 "
+                           "have no located period-4 fold and are profiled: judged at their "
+                           "most favourable of the 3 scales of the band 97.73–118.55")
+    assert line.endswith("none on a default axis.")
+    res.axis_source[:] = "located fold"
+    assert prose.axis_line(res).endswith("5 of the 5 readings are judged on such an axis, "
+                                         "none profiled, none on a default axis.")
+
+
 @pytest.mark.slow
 def test_committed_search_reproduces(tmp_path, monkeypatch):
     """Reading 0, a second reading on a fitted axis and a reading on the fallback axis of
-    the committed file, recomputed under the rules and the axis rule the file records: the
-    same verdict codes, axis and fallback flag (the last through the cached inputs the
-    book uses, twice: computed, then read back)."""
+    the committed file, recomputed under the rules and the axis rule the file records
+    (:func:`readings.rescore`): the same verdict codes, axis and axis source (the last
+    through the cached inputs the book uses, twice: computed, then read back)."""
     monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
     assert readings.COMMITTED.exists(), "the committed search is missing: run make search"
     res = readings.load(readings.COMMITTED)
     assert res.meta["n"] >= 1000 and len(res.readings) == res.meta["n"] + 1
     assert res.meta["claims"] == list(claims.CLAIMS)
-    assert res.rules_version == readings.RULES.version, "file judged under other rules"
-    assert res.meta["axis_fallback"] == readings.AXIS_FALLBACK
+    assert readings.judged_as(res)[:2] == (claims.rules_of(res.rules_version),
+                                           res.meta["axis_rule"])
     rng = np.random.default_rng(np.random.SeedSequence(15))
     fitted = np.flatnonzero(~res.fallback)
     assert not res.fallback[0]
     picks = [0, int(rng.choice(fitted[fitted > 0])),
              int(rng.choice(np.flatnonzero(res.fallback)))]
     assert sum(not res.fallback[i] for i in picks) >= 2 and res.fallback[picks[-1]]
-    grid = dataclasses.replace(readings.GRID, **res.meta["grid"])
-    tpass = dataclasses.replace(readings.TPASS, **res.meta["tpass"])
     for k, i in enumerate(picks + picks[-1:]):
-        secs = ("3.1", "3.2", "3.3") if res.held()[i] >= 0 else ("3.1",)
-        inputs = readings.CachedReadingInputs(res.readings[i], grid, tpass) if k >= 2 else None
-        sc = readings.score(res.readings[i], secs, grid, tpass, inputs=inputs)
+        sc, _ = readings.rescore(res, i, cached=k >= 2)
         assert np.array_equal(sc.codes, res.codes[i]), (i, res.readings[i])
         assert sc.omega_ref == pytest.approx(res.omega_ref[i], rel=1e-12)
-        assert sc.fallback == res.fallback[i]
+        assert sc.fallback == res.fallback[i] and sc.axis_source == res.axis_source[i]
+
+
+#: readings of the committed design for the V2 test: the default, two readings with a
+#: period-4 grid cell (candidates for a located fold) and one without (profiled)
+V2_READINGS = (0, 257, 4, 258)
+
+
+@pytest.mark.slow
+def test_a_v2_search_file_reproduces(tmp_path, monkeypatch):
+    """A file of 4 readings written by the runner under V2 (reading 0, two readings whose
+    own period-4 fold is located, one without, profiled), each recomputed from the file
+    (:func:`readings.rescore`; the profiled one through the book's cached inputs): the
+    same codes, axis and source, bitwise."""
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
+    old = readings.load(readings.COMMITTED)
+    rows = [old.readings[i] for i in V2_READINGS]
+    res = readings.run(rows=rows, n_full=0, scheduler="serial", progress=False, rules="V2")
+    path = res.save(tmp_path / "v2.npz")
+    res = readings.load(path)
+    assert res.rules_version == "V2" and res.meta["axis_rule"] == "located fold"
+    assert res.meta["axis_scales"] == list(readings.axes.book_profile().scales)
+    src = list(res.axis_source)
+    assert src[0] == "located fold" and src.count("located fold") >= 3, src
+    assert src.count("profiled") >= 1, src
+    assert res.held()[0] >= 0 and all(h == -1 for h in res.held()[1:])
+    for i in range(len(rows)):
+        sc, _ = readings.rescore(res, i, cached=src[i] == "profiled")
+        assert np.array_equal(sc.codes, res.codes[i]), (i, rows[i])
+        assert sc.omega_ref == res.omega_ref[i] and sc.axis_source == src[i]
 
 
 def _scored(best_on_all):
@@ -345,12 +507,12 @@ def test_the_axis_and_rules_lines_follow_the_file():
     res = _design_result(4)
     res.omega_ref[:] = [83.8, 97.43, 97.43, 101.0, 97.43]
     res.meta.update(axis_rule="grid cell", axis_fallback=97.43, rules_version="V1")
-    res.fallback = None
+    res.fallback = res.axis_source = None
     res.__post_init__()
     line = prose.axis_line(res)
     assert "2 of the 5 readings are judged on such an axis, 3 have no period-4 grid" in line
     res.omega_ref[:] = 90.0
-    res.fallback = None
+    res.fallback = res.axis_source = None
     res.__post_init__()
     assert prose.axis_line(res).endswith("5 of the 5 readings are judged on such an axis, "
                                          "none on a fallback.")

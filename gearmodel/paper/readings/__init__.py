@@ -6,11 +6,17 @@ The space searched (:mod:`.space`)
     :func:`design` (a scrambled Sobol design), :func:`params` (a reading's GearParams).
 One reading judged (:mod:`.reading`)
     :class:`ReadingInputs`, :class:`CachedReadingInputs`, :class:`Score`, :func:`score`,
-    the sweeps :data:`GRID` and :data:`TPASS`, the rules :data:`RULES` and the axis rule
-    :data:`AXIS_RULE` with its fallback :data:`AXIS_FALLBACK` the search is judged under.
+    the sweeps :data:`GRID` and :data:`TPASS`, the rules :data:`RULES` a new search is
+    judged under and their axis rule :data:`AXIS_RULE`; the grid-cell rule's fallback
+    :data:`AXIS_FALLBACK` (V1 files).
+The axis rules and sources (:mod:`.axes`)
+    ``axes.RULE_OF`` (the axis rule of each rules version), ``axes.SOURCES``,
+    ``axes.Profile``, ``axes.book_profile``, ``axes.profile`` (a reading's most
+    favourable scale of the band), ``axes.profiled_fit``.
 The whole design (:mod:`.runner`)
     :func:`run` (distributed, resumable), :func:`cached_score`, :func:`rules_version`,
-    :func:`warm`, :class:`SearchInterrupted`, :data:`SEED`.
+    :func:`judged_as` and :func:`rescore` (a file's reading judged again under what the
+    file records), :func:`warm`, :class:`SearchInterrupted`, :data:`SEED`.
 A result and its file (:mod:`.result`)
     :class:`SearchResult`, :func:`load`, :data:`COMMITTED` (the committed search, package
     data), :data:`SECTIONS` and :data:`SEARCHED` (the claims searched), :data:`CODES`,
@@ -22,7 +28,7 @@ The book's tables and prose (:mod:`.prose`)
     :func:`space_rows`, :func:`verdict_rows`, :func:`compare_rows`,
     :func:`compare_columns`, :func:`picked`, :func:`agreement`, :func:`robust_count`,
     :func:`conclusions`, :func:`scorecard_column`, :func:`model_page_note`,
-    :func:`axis_line` (the readings on the fallback axis, counted), :func:`rules_line`
+    :func:`axis_line` (the readings of each axis source, counted), :func:`rules_line`
     (the file's rules version against the scorecard's).
 Whether an unknown sets readings apart (:mod:`.distinguish`)
     ``distinguish.tests`` (a seeded permutation test per unknown, Holm-corrected),
@@ -34,7 +40,7 @@ The figures (:mod:`.figures`, drawn by :mod:`gearmodel.viz.readings`)
     ``figures.best_readings``.
 """
 
-from . import distinguish, figures
+from . import axes, distinguish, figures
 from .best import Recomputed, picks, recompute
 from .prose import (agreement, axis_line, compare_columns, compare_rows, conclusions,
                     model_page_note, picked, robust_count, rules_line, scorecard_column,
@@ -44,14 +50,16 @@ from .reading import (AXIS_FALLBACK, AXIS_RULE, GRID, RULES, TPASS, CachedReadin
 from .report import Settled, apart, describe, rank, reproducing, settle, summary
 from .result import (CODES, COMMITTED, NOT_JUDGED, SEARCHED, SECTIONS, VERDICTS,
                      SearchResult, load)
-from .runner import SEED, SearchInterrupted, cached_score, rules_version, run, warm
+from .runner import (SEED, SearchInterrupted, cached_score, judged_as, rescore,
+                     rules_version, run, warm)
 from .space import NAMES, SPACE, Choice, Range, defaults, design, params
 
 __all__ = [
     "Range", "Choice", "SPACE", "NAMES", "defaults", "design", "params",
     "ReadingInputs", "CachedReadingInputs", "Score", "score", "GRID", "TPASS", "RULES",
     "AXIS_RULE", "AXIS_FALLBACK",
-    "run", "cached_score", "rules_version", "warm", "SearchInterrupted", "SEED",
+    "axes", "run", "cached_score", "rules_version", "judged_as", "rescore", "warm",
+    "SearchInterrupted", "SEED",
     "SearchResult", "load", "COMMITTED", "SECTIONS", "SEARCHED", "CODES", "VERDICTS",
     "NOT_JUDGED",
     "rank", "Settled", "settle", "describe", "summary", "reproducing", "apart",

@@ -4,8 +4,8 @@ and verdicts computed again from their values in the file, through the results c
 
 from dataclasses import dataclass
 
-from .. import claims
-from .reading import AXIS_FALLBACK, RULES, CachedReadingInputs, ReadingInputs, Score, score
+from . import axes
+from .reading import AXIS_FALLBACK, CachedReadingInputs, ReadingInputs, Score
 from .report import rank
 from .result import SECTIONS
 
@@ -41,10 +41,11 @@ class Recomputed:
 
 def recompute(res, indices):
     """Returns the picked readings recomputed from their values in ``res``: every one
-    but the default scored on the sections it was judged on, under the rules and the
-    axis fallback the file records (files that record none: the search's own,
-    :data:`RULES` and :data:`AXIS_FALLBACK`), then the default's diagrams (their sweeps
-    read from the results cache when this code computed them before).
+    but the default scored on the sections it was judged on, under the rules, the axis
+    rule and the profiled scales or fallback the file records
+    (:func:`gearmodel.paper.readings.runner.rescore`), then the default's diagrams on its
+    axis by the file's rule (their sweeps read from the results cache when this code
+    computed them before).
 
     Parameters
     ----------
@@ -57,12 +58,17 @@ def recompute(res, indices):
     tuple of Recomputed
         In the order of ``indices``.
     """
-    rules = claims.rules_of(res.rules_version or RULES.version)
-    fb = res.meta.get("axis_fallback", AXIS_FALLBACK)
+    from .runner import judged_as, rescore
     done = {}
     for i in indices[1:]:
-        secs = ("3.1", "3.2", "3.3") if res.held()[i] >= 0 else ("3.1",)
-        inp = CachedReadingInputs(res.readings[i], fallback=fb)
-        done[i] = Recomputed(i, inp, score(res.readings[i], secs, inputs=inp, rules=rules))
-    done[0] = Recomputed(0, CachedReadingInputs(res.readings[0], fallback=fb))
+        sc, inp = rescore(res, i, cached=True)
+        done[i] = Recomputed(i, inp, sc)
+    _, rule, _, grid, tpass = judged_as(res)
+    inp = CachedReadingInputs(res.readings[0], grid, tpass,
+                              fallback=res.meta.get("axis_fallback", AXIS_FALLBACK),
+                              axis_rule=rule)
+    if inp.axis_source == "none":
+        # the default's diagrams are drawn, not judged again: on the file's profiled axis
+        inp.set_axis(axes.profiled_fit(float(res.omega_ref[0])))
+    done[0] = Recomputed(0, inp)
     return tuple(done[i] for i in indices)

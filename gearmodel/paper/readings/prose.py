@@ -271,9 +271,10 @@ def _apart(res, idx):
 
 
 def axis_line(res):
-    """Returns the sentence on the search's axis rule: how many readings were judged on a
-    fitted axis and how many on the fallback axis (no period-4 grid point), read from the
-    file.
+    """Returns the sentences on the search's axis rule, with the number of readings of
+    each axis source read from the file: under the grid-cell rule those fitted and those
+    on its fallback; under the located-fold rule those with a located fold and those
+    profiled (judged at their most favourable scale of the band).
 
     Parameters
     ----------
@@ -283,17 +284,36 @@ def axis_line(res):
     -------
     str
     """
-    n, k = len(res.readings), int(res.fallback.sum())
-    rule = res.meta.get("axis_rule", "grid cell")
-    fb = res.meta.get("axis_fallback")
-    text = (f"Each reading's axis is fitted by the {rule} rule (its first period-4 grid "
-            f"point onto 163.3): {n - k} of the {n} readings are judged on such an axis")
-    if k:
-        text += (f", {k} have no period-4 grid point and are judged on the fallback "
-                 f"omega_ref = {fb:g}, not an axis of their own, so their verdicts on "
-                 f"boundaries of the paper's axis rest on it.")
+    from . import axes
+    n = len(res.readings)
+    counts = dict(res.sources())
+    rule = res.meta.get("axis_rule", axes.GRID_CELL)
+    fitted, other = axes.SOURCES.get(rule, (rule, ""))
+    k_fit, k_other = counts.pop(fitted, 0), counts.pop(other, 0)
+    text = (f"Each reading's axis is fitted by the {rule} rule "
+            f"({axes.WORDS.get(rule, 'as its file records')}): {k_fit} of the {n} readings "
+            f"are judged on such an axis")
+    if rule == axes.GRID_CELL:
+        fb = res.meta.get("axis_fallback")
+        if k_other:
+            text += (f", {k_other} have no period-4 grid point and are judged on the "
+                     f"fallback omega_ref = {fb:g}, not an axis of their own, so their "
+                     f"verdicts on boundaries of the paper's axis rest on it.")
+        else:
+            text += ", none on a fallback."
     else:
-        text += ", none on a fallback."
+        sc = res.meta.get("axis_scales") or [float("nan")]
+        if k_other:
+            text += (f", {k_other} have no located period-4 fold and are profiled: judged "
+                     f"at their most favourable of the {len(sc)} scales of the band "
+                     f"{min(sc):.2f}–{max(sc):.2f} (the most claims reproduced, then "
+                     f"qualitatively), which can only favour them; none on a default "
+                     f"axis.")
+        else:
+            text += ", none profiled, none on a default axis."
+    if counts:
+        text += " Other sources: " + ", ".join(f"{a or 'unrecorded'} {b}"
+                                               for a, b in counts.items()) + "."
     return text
 
 

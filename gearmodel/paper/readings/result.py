@@ -33,22 +33,43 @@ class SearchResult:
     ``codes`` (n, 22) over :data:`gearmodel.paper.claims.CLAIMS` (:data:`CODES`, -1 not
     judged), ``omega_ref`` (n,), and what produced it (``meta``: seed, n, n_full, code
     and rules versions, the rules' version ``rules_version``, the axis rule and its
-    fallback, the sweeps, the elapsed time); ``fallback`` (n,) bool, the readings judged
-    on the fallback axis (no period-4 grid point; default None: the readings whose
-    ``omega_ref`` is the recorded ``axis_fallback``, which no fit to a grid point of the
-    search's grid equals)."""
+    fallback or profiled scales, the sweeps, the elapsed time); ``fallback`` (n,) bool, the
+    readings judged on the grid-cell rule's fallback axis (default None: those whose
+    ``axis_source`` is "fallback"; without sources, those whose ``omega_ref`` is the
+    recorded ``axis_fallback``, which no fit to a grid point of the search's grid equals);
+    ``axis_source`` (n,) str, where each reading's axis came from
+    (:data:`gearmodel.paper.readings.axes.SOURCES`; default None: "fallback" where
+    ``fallback``, else the file's axis rule)."""
     readings: list
     codes: np.ndarray
     omega_ref: np.ndarray
     meta: dict
     fallback: np.ndarray = field(default=None)
+    axis_source: np.ndarray = field(default=None)
 
     def __post_init__(self):
+        if self.fallback is None and self.axis_source is not None:
+            self.fallback = np.asarray(self.axis_source) == "fallback"
         if self.fallback is None:
             fb = self.meta.get("axis_fallback")
             self.fallback = (np.zeros(len(self.omega_ref), dtype=bool) if fb is None else
                              np.asarray(self.omega_ref) == float(fb))
         self.fallback = np.asarray(self.fallback, dtype=bool)
+        if self.axis_source is None:
+            self.axis_source = np.where(self.fallback, "fallback",
+                                        self.meta.get("axis_rule", "grid cell"))
+        self.axis_source = np.asarray(self.axis_source, dtype="U16")
+
+    def sources(self):
+        """Returns how many readings got each axis source, most frequent first (ties in
+        alphabetical order).
+
+        Returns
+        -------
+        list of (str, int)
+        """
+        u, k = np.unique(self.axis_source, return_counts=True)
+        return sorted(((str(a), int(b)) for a, b in zip(u, k)), key=lambda t: (-t[1], t[0]))
 
     @property
     def rules_version(self):
@@ -124,8 +145,8 @@ class SearchResult:
         return np.array([r[name] for r in self.readings])
 
     def save(self, path):
-        """Writes the result as a ``.npz`` (readings, codes, axes, the fallback flags and the
-        metadata as JSON; no pickled objects).
+        """Writes the result as a ``.npz`` (readings, codes, axes, the fallback flags, the axis
+        sources and the metadata as JSON; no pickled objects).
 
         Parameters
         ----------
@@ -142,7 +163,8 @@ class SearchResult:
             v = self.values(d.name)
             cols["r_" + d.name] = v.astype(float) if isinstance(d, Range) else v.astype("U16")
         np.savez_compressed(path, codes=self.codes, omega_ref=self.omega_ref,
-                            fallback=self.fallback, meta=np.array(json.dumps(self.meta, sort_keys=True)), **cols)
+                            fallback=self.fallback, axis_source=self.axis_source,
+                            meta=np.array(json.dumps(self.meta, sort_keys=True)), **cols)
         return path
 
 
@@ -169,5 +191,6 @@ def load(path):
                 r[d.name] = float(x) if isinstance(d, Range) else str(x)
             readings.append(r)
         fallback = z["fallback"].astype(bool) if "fallback" in z.files else None
+        source = z["axis_source"].astype(str) if "axis_source" in z.files else None
         return SearchResult(readings, z["codes"].astype(np.int8),
-                            z["omega_ref"].astype(float), meta, fallback)
+                            z["omega_ref"].astype(float), meta, fallback, source)
