@@ -177,18 +177,31 @@ def test_robustness_moves_a_verdict_across_its_threshold(tori_module):
     assert {r.label for r, b in zip(lo, band) if b} == {"chaotic"}
 
 
-def test_the_search_is_judged_under_the_rules_its_file_records():
-    # the committed file was judged under V1 on the grid-cell axis with the fallback 97.43;
-    # a file is judged again under what it records, a new search under V2's located fold
-    res = readings.load(readings.COMMITTED)
-    assert res.rules_version == claims.V1.version
-    assert res.meta["axis_rule"] == readings.axes.RULE_OF["V1"] == "grid cell"
-    assert res.meta["axis_fallback"] == readings.AXIS_FALLBACK == 97.43
-    assert np.array_equal(res.fallback, res.omega_ref == 97.43)
-    assert set(res.axis_source) == {"grid cell", "fallback"}
+def _check_recorded(res):
+    """A file records its rules version and that version's axis rule, whose sources (and
+    only those) its readings carry: the fallback 97.43 under the grid-cell rule, the
+    profiled scales (every profiled axis one of them) under the located-fold rule."""
     rules, rule, prof, grid, tpass = readings.judged_as(res)
-    assert (rules, rule, prof) == (claims.V1, "grid cell", None)
+    assert res.rules_version == rules.version and rule == readings.axes.RULE_OF[rules.version]
+    assert set(res.axis_source) <= set(readings.axes.SOURCES[rule])
+    if rule == "grid cell":
+        assert prof is None and res.meta["axis_fallback"] == readings.AXIS_FALLBACK == 97.43
+        assert np.array_equal(res.fallback, res.omega_ref == 97.43)
+    else:
+        assert not res.fallback.any() and "axis_fallback" not in res.meta
+        assert prof.scales == tuple(res.meta["axis_scales"])
+        profiled = res.axis_source == "profiled"
+        assert np.all(np.isin(np.round(res.omega_ref[profiled], 9),
+                              np.round(prof.scales, 9)))
+
+
+def test_the_search_is_judged_under_the_rules_its_file_records():
+    # a file is judged again under what it records; a new search is V2's
+    _check_recorded(readings.load(readings.COMMITTED))
     assert readings.RULES == claims.V2 and readings.AXIS_RULE == "located fold"
+    v1 = _design_result(2)
+    v1.meta.update(rules_version="V1", axis_rule="grid cell", axis_fallback=97.43)
+    assert readings.judged_as(v1)[:3] == (claims.V1, "grid cell", None)
     v2 = _design_result(2)
     v2.meta.update(rules_version="V2", axis_rule="located fold", axis_scales=[90.0, 100.0],
                    axis_fitted=95.0)
@@ -334,27 +347,44 @@ def test_the_axis_line_counts_the_located_and_the_profiled():
     res.axis_source[:] = "located fold"
     assert prose.axis_line(res).endswith("5 of the 5 readings are judged on such an axis, "
                                          "none profiled, none on a default axis.")
+    res.meta["grid"] = {"n_omega": 300}
+    res.omega_ref[0] = 97.7
+    assert prose.default_axis_line(res, 97.7341) == (
+        "the default reading's omega_ref in the search (the located fold of its own "
+        "period-4 orbit, continued from a period-4 cell of its diagram at 300 "
+        "frequencies): 97.70; the book's, from the located fold of the period-4 orbit: "
+        "97.7341")
+    res.axis_source[0] = "profiled"
+    assert "(profiled: its most favourable scale of the band" in prose.default_axis_line(
+        res, 97.7341)
+    old = readings.load(readings.COMMITTED)
+    assert prose.default_axis_line(old, 97.7341).startswith(
+        "the default reading's omega_ref in the search (its first period-4 grid cell at "
+        "300 frequencies)")
 
 
 @pytest.mark.slow
 def test_committed_search_reproduces(tmp_path, monkeypatch):
-    """Reading 0, a second reading on a fitted axis and a reading on the fallback axis of
-    the committed file, recomputed under the rules and the axis rule the file records
+    """Reading 0, a second reading on a fitted axis (grid cell or located fold) and a
+    reading on the rule's other source (fallback or profiled) of the committed file,
+    recomputed under the rules, the axis rule and the profiled scales the file records
     (:func:`readings.rescore`): the same verdict codes, axis and axis source (the last
-    through the cached inputs the book uses, twice: computed, then read back)."""
+    through the cached inputs the book uses, twice: computed, then read back). A file
+    profiled over another band than the book's today fails."""
     monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path))
     assert readings.COMMITTED.exists(), "the committed search is missing: run make search"
     res = readings.load(readings.COMMITTED)
     assert res.meta["n"] >= 1000 and len(res.readings) == res.meta["n"] + 1
     assert res.meta["claims"] == list(claims.CLAIMS)
-    assert readings.judged_as(res)[:2] == (claims.rules_of(res.rules_version),
-                                           res.meta["axis_rule"])
+    rules, rule, prof, _, _ = readings.judged_as(res)
+    if prof is not None:
+        assert prof == readings.axes.book_profile(), "profiled over another band"
+    fit_src, other_src = readings.axes.SOURCES[rule]
     rng = np.random.default_rng(np.random.SeedSequence(15))
-    fitted = np.flatnonzero(~res.fallback)
-    assert not res.fallback[0]
+    fitted = np.flatnonzero(res.axis_source == fit_src)
+    assert res.axis_source[0] == fit_src
     picks = [0, int(rng.choice(fitted[fitted > 0])),
-             int(rng.choice(np.flatnonzero(res.fallback)))]
-    assert sum(not res.fallback[i] for i in picks) >= 2 and res.fallback[picks[-1]]
+             int(rng.choice(np.flatnonzero(res.axis_source == other_src)))]
     for k, i in enumerate(picks + picks[-1:]):
         sc, _ = readings.rescore(res, i, cached=k >= 2)
         assert np.array_equal(sc.codes, res.codes[i]), (i, res.readings[i])
@@ -381,6 +411,7 @@ def test_a_v2_search_file_reproduces(tmp_path, monkeypatch):
     res = readings.load(path)
     assert res.rules_version == "V2" and res.meta["axis_rule"] == "located fold"
     assert res.meta["axis_scales"] == list(readings.axes.book_profile().scales)
+    _check_recorded(res)
     src = list(res.axis_source)
     assert src[0] == "located fold" and src.count("located fold") >= 3, src
     assert src.count("profiled") >= 1, src

@@ -28,7 +28,8 @@ The book's tables and prose (:mod:`.prose`)
     :func:`space_rows`, :func:`verdict_rows`, :func:`compare_rows`,
     :func:`compare_columns`, :func:`picked`, :func:`agreement`, :func:`robust_count`,
     :func:`conclusions`, :func:`scorecard_column`, :func:`model_page_note`,
-    :func:`axis_line` (the readings of each axis source, counted), :func:`rules_line`
+    :func:`axis_line` (the readings of each axis source, counted),
+    ``prose.default_axis_line`` (the default reading's axis and its source), :func:`rules_line`
     (the file's rules version against the scorecard's).
 Whether an unknown sets readings apart (:mod:`.distinguish`)
     ``distinguish.tests`` (a seeded permutation test per unknown, Holm-corrected),

@@ -149,3 +149,35 @@ def profile(inputs, ids, rules, prof):
         if best is None or key > best[0]:
             best = (key, s)
     return float(best[1])
+
+
+#: where a reading's axis came from, in words ({n}: the search's number of frequencies)
+_SOURCE_WORDS = {
+    "grid cell": "its first period-4 grid cell at {n} frequencies",
+    "fallback": "the grid-cell rule's fallback: no period-4 grid cell at {n} frequencies",
+    "located fold": "the located fold of its own period-4 orbit, continued from a period-4 "
+                    "cell of its diagram at {n} frequencies",
+    "profiled": "profiled: its most favourable scale of the band, no period-4 fold located "
+                "from its diagram at {n} frequencies",
+}
+
+
+def default_axis_line(res, book_ref):
+    """Returns the line comparing the default reading's axis in the search (with where it
+    came from, read from the file) with the book's.
+
+    Parameters
+    ----------
+    res : SearchResult
+    book_ref : float
+        The book's fitted scale (:func:`gearmodel.paper.study.omega_ref`).
+
+    Returns
+    -------
+    str
+    """
+    src = str(res.axis_source[0])
+    how = _SOURCE_WORDS.get(src, src or "unrecorded").format(n=res.meta["grid"]["n_omega"])
+    return (f"the default reading's omega_ref in the search ({how}): "
+            f"{res.omega_ref[0]:.2f}; the book's, from the located fold of the period-4 "
+            f"orbit: {book_ref:.4f}")

@@ -10,6 +10,7 @@ import numpy as np
 from .. import claims, model_readings
 from ..claims import robustness
 from . import distinguish
+from .axes import default_axis_line  # noqa: F401  (the chapter reads it here)
 from .report import describe, rank, reproducing, settle
 from .result import SEARCHED, SECTIONS, VERDICTS
 from .space import SPACE, Range
