@@ -490,6 +490,11 @@ def test_figure_captions_read_their_counts_from_the_search():
         "and reading 150 ($\\omega_{ref}$ = 101.2), side by side, each on its own fitted "
         "frequency axis: the bifurcation diagram of $x_{10}$ (top) and the maximal Lyapunov "
         "exponent (bottom) with the chaos threshold 0.002.")
+    rec[1] = readings.Recomputed(150, NS(ref=101.2, axis_source="profiled"))
+    assert readings.figures.best_readings_caption(rec).startswith(
+        "The paper's figure 6 recomputed under the default reading ($\\omega_{ref}$ = 97.4) "
+        "and reading 150 ($\\omega_{ref}$ = 101.2, profiled), side by side, each on its own "
+        "frequency axis (fitted, or where profiled its most favourable scale of the band)")
 
 
 def _design_result(n=64, seed=3):

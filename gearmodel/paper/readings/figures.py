@@ -152,10 +152,17 @@ def best_readings_caption(recomputed):
     -------
     str
     """
+    def source(r):
+        # a profiled axis is the reading's most favourable scale, not a fit: said so
+        return (", profiled" if getattr(r.inputs, "axis_source", "") == "profiled" else "")
+
     names = [("the default reading" if r.index == 0 else f"reading {r.index}")
-             + f" ($\\omega_{{ref}}$ = {r.inputs.ref:.1f})" for r in recomputed]
+             + f" ($\\omega_{{ref}}$ = {r.inputs.ref:.1f}{source(r)})" for r in recomputed]
     listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
-    return (f"The paper's figure 6 recomputed under {listed}, side by side, each on its own "
-            f"fitted frequency axis: the bifurcation diagram of $x_{{10}}$ (top) and the "
+    axis = ("its own frequency axis (fitted, or where profiled its most favourable scale "
+            "of the band)" if any(source(r) for r in recomputed) else
+            "its own fitted frequency axis")
+    return (f"The paper's figure 6 recomputed under {listed}, side by side, each on "
+            f"{axis}: the bifurcation diagram of $x_{{10}}$ (top) and the "
             f"maximal Lyapunov exponent (bottom) with the chaos threshold "
             f"{study.CHAOS_THRESHOLD:g}.")
