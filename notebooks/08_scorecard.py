@@ -25,7 +25,7 @@
 quick = False
 
 # %% tags=["hide-input"]
-from gearmodel.paper import chapters, claims, figures, readings
+from gearmodel.paper import chapters, claims, figures, readings, stability
 from gearmodel.paper.claims import axis_band, explain, report
 from gearmodel.viz import glue
 
@@ -149,10 +149,9 @@ glue.table("tab-scorecard-rules", claims.rules_table().data)
 # %% tags=["remove-output"]
 facts = explain.facts(quick, inputs.ref)
 others = readings.scorecard_column(readings.load(readings.COMMITTED))
-stability = axis_band = None     # the stability study's and the axis band's, where run
 glue.table("tab-scorecard", claims.markdown(
     verdicts, explain.explain(verdicts, facts), others, before=changed,
-    stability=stability, axis=axis_band).data)
+    stability=stability.table(), axis=axis_verdicts).data)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

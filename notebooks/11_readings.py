@@ -54,9 +54,7 @@ glue.text("readings-n-omega", res.meta["grid"]["n_omega"])
 glue.text("readings-axis", readings.axis_line(res))
 glue.text("readings-rules", readings.rules_line(res))
 print(readings.prose.search_line(res))
-print(f"the default reading's omega_ref in the search (its first period-4 grid cell at "
-      f"{res.meta['grid']['n_omega']} frequencies): {res.omega_ref[0]:.2f}; the book's, "
-      f"from the located fold of the period-4 orbit: {study.omega_ref(quick):.4f}")
+print(readings.prose.default_axis_line(res, study.omega_ref(quick)))
 
 # %% [markdown]
 # ## The search space

@@ -144,11 +144,13 @@ glue.text("computing-lanes", str(ensemble.LANES))
 # `python -m gearmodel map --axis k_w --values 0:0.4:21 --engine auto -o kw.npz`.
 #
 # The search over the paper's readings ({doc}`11_readings`; `make search`, that is
-# `gearmodel search --n 1024 --n-full 256`) draws the readings with a scrambled Sobol
+# `gearmodel search --n 1024 --n-full 256 --rules V2`) draws the readings with a scrambled Sobol
 # sequence (`scipy.stats.qmc`, seeded), the discrete readings as dimensions of the same
 # sequence, and judges each by the scorecard's own judges (`gearmodel.paper.claims`, the
 # same functions, not a copy) on 300-frequency diagrams with exponents, on the reading's
-# own frequency axis (its first period-4 orbit fitted onto 163.3, the scorecard's rule).
+# own frequency axis: under the rules V2 the located fold where the reading's period-4
+# orbit is born mapped onto 163.3 (the scorecard's rule), else its most favourable scale
+# of the axis band ("profiled"), the source stored per reading; never a default.
 # The readings run on the ensemble engine through the same dask path, each cached as it
 # finishes, so that Ctrl-C and the same command resume the search.
 

@@ -189,7 +189,7 @@ def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
     ----------
     p : GearParams
         The unperturbed model.
-    s : gearmodel.paper.scenario.Settings
+    s : gearmodel.paper.cases.ScenarioSettings
         The scenario's resolution (its basin grid, transient and span).
     w_min, omega_basins, w_max : float
         As for :func:`gearmodel.paper.scenario.compute` (its defaults).
@@ -235,7 +235,7 @@ def located(params=None, quick=False, diagram=None):
     -------
     AxisFit
     """
-    from .scenario import settings
+    from .cases import scenario_settings as settings
     p = GearParams.paper() if params is None else params
     if p.perturbed:
         raise ValueError("params must be an unperturbed model (the fold is a continued "

@@ -211,3 +211,50 @@ MAPS = {
 #: times faster on grids this fine: bench/)
 MAP_FULL = dict(omegas=(1.0, 3.1, 281), values_every=1)
 MAP_QUICK = dict(omegas=(1.0, 3.1, 36), values_every=4)
+
+
+@dataclass(frozen=True)
+class ScenarioSettings:
+    """The resolution of the scenario chapter: ``n_omega`` frequencies of the carried
+    sweeps with ``n_transient`` mesh periods and ``n_points`` samples each; the basin
+    grid ``grid`` x ``grid`` with ``basin_transient`` periods; ``rotation_omegas`` and
+    their ``rotation_transient``/``rotation_points``; ``span`` the half-width of the
+    interval over which the extra attractors' branches are continued; the locking scan
+    runs ``lock_span`` into the torus side of each Neimark–Sacker point every
+    ``lock_step`` (:func:`gearmodel.paper.scenario.lock_scan_omegas`)."""
+    n_omega: int
+    n_transient: int
+    n_points: int
+    grid: int
+    basin_transient: int
+    rotation_omegas: tuple
+    rotation_transient: int
+    rotation_points: int
+    span: float = 0.15
+    lock_step: float = 0.001
+    lock_span: float = 0.1
+
+
+#: the scenario's full and quick resolutions
+SCENARIO_FULL = ScenarioSettings(211, 600, 40, 80, 3000, tuple(np.round(np.linspace(1.798, 1.84, 8), 4)),
+                3000, 3000)
+SCENARIO_QUICK = ScenarioSettings(71, 300, 30, 24, 3000, tuple(np.round(np.linspace(1.798, 1.84, 5), 4)),
+                 1500, 1500, lock_step=0.005)
+
+
+def scenario_settings(quick=False, grid=None):
+    """Returns the :class:`ScenarioSettings` of the scenario chapter.
+
+    Parameters
+    ----------
+    quick : bool
+        The reduced resolution (:data:`SCENARIO_QUICK`) instead of :data:`SCENARIO_FULL`.
+    grid : None or int
+        The basin grid per side instead of the resolution's (None: the resolution's).
+
+    Returns
+    -------
+    ScenarioSettings
+    """
+    s = SCENARIO_QUICK if quick else SCENARIO_FULL
+    return s if grid is None else dataclasses.replace(s, grid=grid)

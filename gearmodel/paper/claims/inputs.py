@@ -131,7 +131,10 @@ class Inputs:
 
     def torus_check(self, case, kind="main"):
         """Returns the :class:`gearmodel.paper.tori.TorusCheck` of the diagram of ``case``
-        (the second check of its "quasi-periodic" frequencies, computed once).
+        (the second check of its "quasi-periodic" frequencies, computed once), rerun with
+        the sweep settings, step and initial state the diagram was run with (under a
+        split-step variant the rerun is plain RK4 at the variant's step: the check has
+        no split-step scheme).
 
         Parameters
         ----------
@@ -147,8 +150,8 @@ class Inputs:
         from .. import tori
 
         def compute():
-            d, s = self.diagram(case, kind), self._settings[kind]
+            d, (s, h) = self.diagram(case, kind), self.sweep(case, kind)
             p = study.case_params(case)
-            return tori.check(d, p, s, study.step(case, s, p),
-                              seed=s.seed if p.perturbed else None)
+            x0 = None if self.variant is None else self.variant.x0
+            return tori.check(d, p, s, h, x0=x0, seed=s.seed if p.perturbed else None)
         return self._once(("torus_check", case, kind), compute)

@@ -4,64 +4,22 @@ continued period-1 branches of the other chapters' cases (:func:`case_branches`)
 Everything is computed with :mod:`gearmodel.orbits` and served from the results cache
 (:mod:`gearmodel.services.cache`)."""
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from ...services import cache
 from .. import study
+from ..cases import SCENARIO_FULL as FULL  # noqa: F401  (re-exported)
+from ..cases import SCENARIO_QUICK as QUICK  # noqa: F401
+from ..cases import ScenarioSettings as Settings  # noqa: F401
+from ..cases import scenario_settings as settings  # noqa: F401
 from .locking import lock_scan_omegas
 from .refine import refine_window, refined
 from .rotations import rotation_scan
 from .transitions import branch_rows
 
 
-@dataclass(frozen=True)
-class Settings:
-    """The resolution of the scenario chapter: ``n_omega`` frequencies of the carried
-    sweeps with ``n_transient`` mesh periods and ``n_points`` samples each; the basin
-    grid ``grid`` x ``grid`` with ``basin_transient`` periods; ``rotation_omegas`` and
-    their ``rotation_transient``/``rotation_points``; ``span`` the half-width of the
-    interval over which the extra attractors' branches are continued; the locking scan
-    runs ``lock_span`` into the torus side of each Neimark–Sacker point every
-    ``lock_step`` (:func:`~.locking.lock_scan_omegas`)."""
-    n_omega: int
-    n_transient: int
-    n_points: int
-    grid: int
-    basin_transient: int
-    rotation_omegas: tuple
-    rotation_transient: int
-    rotation_points: int
-    span: float = 0.15
-    lock_step: float = 0.001
-    lock_span: float = 0.1
-
-
-#: the full and the quick resolutions
-FULL = Settings(211, 600, 40, 80, 3000, tuple(np.round(np.linspace(1.798, 1.84, 8), 4)),
-                3000, 3000)
-QUICK = Settings(71, 300, 30, 24, 3000, tuple(np.round(np.linspace(1.798, 1.84, 5), 4)),
-                 1500, 1500, lock_step=0.005)
-
-
-def settings(quick=False, grid=None):
-    """Returns the :class:`Settings` of the chapter.
-
-    Parameters
-    ----------
-    quick : bool
-        The reduced resolution (:data:`QUICK`) instead of :data:`FULL`.
-    grid : None or int
-        The basin grid per side instead of the resolution's (None: the resolution's).
-
-    Returns
-    -------
-    Settings
-    """
-    s = QUICK if quick else FULL
-    return s if grid is None else dataclasses.replace(s, grid=grid)
 
 
 @dataclass(frozen=True)
