@@ -35,6 +35,7 @@ import gearmodel as gm
 from gearmodel.paper import chapters, study
 from gearmodel.viz import glue, plotting
 from gearmodel.paper import verification as ver
+from gearmodel.paper.stability import report as stability_report
 
 run = chapters.check("07_verification", globals())
 plotting.use()
@@ -199,7 +200,6 @@ print(ver.exponent_text(counts, study.CHAOS_THRESHOLD))
 # {glue:md}`tab-verification-judged-moves:myst`
 
 # %% tags=["remove-output"]
-from gearmodel.paper.stability import report as stability_report
 stability_report.glue_quantities()
 
 # %% [markdown]

@@ -146,7 +146,8 @@ glue.table("tab-scorecard-rules", claims.rules_table().data)
 # :::
 # ::::
 
-# %% tags=["remove-output"]
+# %% tags=["nbval-check", "hide-input", "remove-output"]
+# NBVAL_CHECK_OUTPUT
 facts = explain.facts(quick, inputs.ref)
 others = readings.scorecard_column(readings.load(readings.COMMITTED))
 glue.table("tab-scorecard", claims.markdown(

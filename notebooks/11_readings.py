@@ -217,7 +217,8 @@ glue.table("tab-readings-robust", plotting.table(rob, readings.prose.robust_colu
 #
 # ## What the search says
 
-# %% tags=["hide-input"]
+# %% tags=["nbval-check", "hide-input"]
+# NBVAL_CHECK_OUTPUT
 Markdown(readings.conclusions(res, rob))
 
 # %% tags=["nbval-check", "hide-input"]
