@@ -27,7 +27,9 @@ STYLE = {
     "figure.constrained_layout.use": True,
 }
 COLORS = {"period-1": "#1f77b4", "period-n": "#2ca02c", "quasi-periodic": "#ff7f0e",
-          "chaotic": "#d62728", "aperiodic": "#9467bd", "diverged": "#000000"}
+          "chaotic": "#d62728", "aperiodic": "#9467bd",
+          # labelled quasi-periodic, the torus not confirmed (gearmodel.paper.tori)
+          "aperiodic (unresolved)": "#c5b0d5", "diverged": "#000000"}
 SYMBOLS = {i: s for i, s in enumerate([r"$x_1=y_p$", r"$x_2=\dot y_p$", r"$x_3=x_p$",
                                        r"$x_4=\dot x_p$", r"$x_5=y_g$", r"$x_6=\dot y_g$",
                                        r"$x_7=x_g$", r"$x_8=\dot x_g$", r"$x_9=\delta$",
