@@ -52,14 +52,17 @@ model_readings.glue_refs(axis="omega_axis", bearing="bearing", ev="e_v", eta="et
 #
 # The paper never says how its $\omega$ relates to the dimensionless mesh frequency
 # $\omega_h^*$ of equations (10)–(19) ({glue:md}`reading-axis:myst`). We compute in
-# $\omega_h^*$ and map the axis linearly: $\omega_{ref}$ is fitted so that the model's
-# first period-4 orbit (the paper's "four periodic points", claim B2) falls on the paper's
-# 163.3. One number is fitted; every other boundary is then a prediction.
+# $\omega_h^*$ and map the axis linearly: $\omega_{ref}$ maps the fold where the model's
+# period-4 orbit is born (the paper's "four periodic points", claim B2), located by
+# continuation in {ref}`the scenario chapter <ch-scenario>`, onto the paper's 163.3. A grid
+# cell would place that birth only to the grid's spacing and to the basin the sweep lands
+# in. One number is fitted; every other boundary is then a prediction, and
+# {ref}`the scorecard <sec-scorecard-axis>` judges every claim across a band of scales.
 
 # %%
 ref = study.omega_ref(quick)
 d = study.diagram("baseline", S, params=p, omega_ref=ref)
-fit_here, w4 = study.fit_omega_ref(d)
+_, w4, _ = study.grid_cell_omega_ref(d)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT

@@ -19,7 +19,11 @@
 # One row per claim of the paper (B1 … X1). The verdicts are computed, not typed: each row
 # runs (or reads from the cache) the sweeps of its chapter and applies the rule of its kind.
 # Intervals are on the paper's axis $\omega = \omega_{ref}\,\omega_h^*$ with $\omega_{ref}$
-# fitted to claim B1/B2's boundary only.
+# fitted to claim B1/B2's boundary only: the located fold where the period-4 orbit is
+# born. Each row also says how stable its verdict is over a design of numerical settings
+# (the stability study, `make stability`: grid, transient, section points, step, split
+# step, initial states) and across a band of axis scales ({ref}`sec-scorecard-axis`); a
+# verdict is "settled" where at least 90% of the settings that ran agree.
 
 # %% tags=["parameters", "hide-input"]
 quick = False

@@ -343,23 +343,6 @@ def grid_cell_omega_ref(d, fallback=None):
     return axis.fit_omega_ref(w4), w4, GRID_CELL
 
 
-def fit_omega_ref(d):
-    """Returns (omega_ref, w_h*) of :func:`grid_cell_omega_ref` without its source (for
-    the callers outside the search: the claims' inputs and chapter 1).
-
-    Parameters
-    ----------
-    d : Diagram
-
-    Returns
-    -------
-    (float, float)
-        The scale and the w_h* of the first period-4 grid point (the default
-        ``GearParams.omega_ref`` and NaN without one).
-    """
-    return grid_cell_omega_ref(d)[:2]
-
-
 def omega_ref(quick=False):
     """Returns the omega_ref of the book: the scale mapping the located fold where the
     baseline's period-4 orbit is born onto the paper's 163.3

@@ -47,15 +47,17 @@ def rows_text(rows):
 
 
 def axis_text(omega_ref, w4, default):
-    """Returns chapter 1's lines on the fitted frequency axis: the scale, the first
-    period-4 orbit it was fitted on and the scale :class:`GearParams` holds by default.
+    """Returns chapter 1's lines on the frequency axis: the scale (the located fold where
+    the baseline's period-4 orbit is born, mapped onto the paper's 163.3), where the
+    chapter's diagram first meets a period-4 grid cell on it, and the scale
+    :class:`GearParams` holds by default.
 
     Parameters
     ----------
     omega_ref : float
-        The fitted scale of the paper's axis (:func:`gearmodel.paper.study.omega_ref`).
+        The book's scale (:func:`gearmodel.paper.study.omega_ref`).
     w4 : float
-        The w_h* of the first period-4 orbit of the chapter's diagram (NaN if none).
+        The w_h* of the first period-4 grid cell of the chapter's diagram (NaN if none).
     default : float
         ``GearParams.omega_ref``.
 
@@ -64,11 +66,11 @@ def axis_text(omega_ref, w4, default):
     str
         Three lines.
     """
-    return (f"omega_ref = {omega_ref:.2f}: the paper's 163.3 <-> w_h* = "
-            f"{163.3 / omega_ref:.3f}\n"
-            f"first period-4 orbit with these parameters at w_h* = "
+    return (f"omega_ref = {omega_ref:.4f}: the located fold where the period-4 orbit is "
+            f"born, w_h* = {163.3 / omega_ref:.6f}, mapped onto the paper's 163.3\n"
+            f"first period-4 grid cell of this diagram at w_h* = "
             f"{analysis.w_text(w4, '.3f')} (paper axis {analysis.w_text(w4 * omega_ref)})\n"
-            f"default GearParams.omega_ref = {default:.2f}")
+            f"default GearParams.omega_ref = {default:.4f}")
 
 
 def segment_rows(d):

@@ -147,15 +147,15 @@ def test_readings_state_every_consequential_reading():
 
 
 # the fitted axis -------------------------------------------------------------------------
-def test_fit_omega_ref_maps_the_first_period_4_orbit_onto_163_3():
+def test_the_grid_cell_rule_maps_the_first_period_4_cell_and_names_its_fallback():
     w = np.linspace(1.0, 3.0, 21)
     regs = [P1] * 9 + [P4] * 3 + [CH] * 9        # the period-4 window opens at w_h* = 1.9
-    ref, w4 = study.fit_omega_ref(_diagram(regs, w, np.zeros(21)))
-    assert w4 == pytest.approx(1.9)
+    ref, w4, source = study.grid_cell_omega_ref(_diagram(regs, w, np.zeros(21)))
+    assert w4 == pytest.approx(1.9) and source == study.GRID_CELL
     assert ref * w4 == pytest.approx(163.3)
-    # no period-4 orbit on the grid: the default scale and NaN
-    ref, w4 = study.fit_omega_ref(_diagram([P1] * 21, w, np.zeros(21)))
-    assert ref == GearParams().omega_ref and np.isnan(w4)
+    # no period-4 cell on the grid: the fallback, and the source says so
+    ref, w4, source = study.grid_cell_omega_ref(_diagram([P1] * 21, w, np.zeros(21)), 97.43)
+    assert ref == 97.43 and np.isnan(w4) and source == study.FALLBACK
 
 
 def test_diagram_paper_axis():

@@ -46,9 +46,10 @@ def test_rows_text_writes_cells_as_print_does():
 
 def test_axis_text():
     assert summaries.axis_text(98.7654, 1.6543, 97.5) == (
-        "omega_ref = 98.77: the paper's 163.3 <-> w_h* = 1.653\n"
-        "first period-4 orbit with these parameters at w_h* = 1.654 (paper axis 163.4)\n"
-        "default GearParams.omega_ref = 97.50")
+        "omega_ref = 98.7654: the located fold where the period-4 orbit is born, "
+        "w_h* = 1.653413, mapped onto the paper's 163.3\n"
+        "first period-4 grid cell of this diagram at w_h* = 1.654 (paper axis 163.4)\n"
+        "default GearParams.omega_ref = 97.5000")
     assert "w_h* = none in the range (paper axis none in the range)" in \
         summaries.axis_text(98.0, float("nan"), 97.5)
 
