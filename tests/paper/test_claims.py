@@ -364,7 +364,7 @@ def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
     monkeypatch.setattr(ps, "spectra", lambda q, r: calls.append("s") or {"a": 1})
     monkeypatch.setattr(ps, "structure", lambda q, case: calls.append(case) or 0.5)
     inp = claims.Inputs.__new__(claims.Inputs)         # no diagrams needed
-    inp.quick, inp.ref, inp._memo = True, 97.43, {}
+    inp.quick, inp.ref, inp._memo, inp.variant = True, 97.43, {}, None
     for _ in range(3):
         assert inp.compare_sections() == [1] and inp.spectra() == {"a": 1}
         assert inp.structure("sigmaF_0.01") == inp.structure("sigmaF_0.12") == 0.5

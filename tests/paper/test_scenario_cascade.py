@@ -77,3 +77,14 @@ def test_the_cascade_switches_at_each_doubling():
     for old, new, (_, w) in zip(c.branches, c.branches[1:], c.doublings):
         assert new.k == 2 * old.k and abs(new.values[0] - w) < 1e-3
         assert np.min(np.abs(new.multipliers[0] - 1.0)) < 0.15
+
+
+def test_without_a_doubling_branch_the_facts_say_there_is_no_cascade():
+    # the scenario of another model (a rerun with other parameters) can have no extra
+    # branch with a period doubling: scenario_cascade gives None
+    import importlib
+    ct = importlib.import_module("gearmodel.paper.scenario.cascade_text")
+    f = scenario.cascade_facts(None, None, 97.7)
+    assert f.periods == () and f.stop == ct.NO_START
+    assert scenario.cascade_text(f) == f"No cascade: {ct.NO_START}."
+    assert scenario.cascade_table(f)[0] == []

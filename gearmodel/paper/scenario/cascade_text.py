@@ -26,8 +26,9 @@ def cascade_facts(c, d, omega_ref):
 
     Parameters
     ----------
-    c : Cascade
-        From :func:`~.cascade.cascade`.
+    c : Cascade or None
+        From :func:`~.cascade.cascade`; None (no extra branch of the scenario has a period
+        doubling, :func:`~.cascade.scenario_cascade`) gives the facts of no cascade.
     d : gearmodel.paper.study.Diagram
         Chapter 01's diagram (``paper_omega``, ``regimes``), on the same axis.
     omega_ref : float
@@ -37,12 +38,19 @@ def cascade_facts(c, d, omega_ref):
     CascadeFacts
     """
     ref = omega_ref
+    if c is None:
+        return CascadeFacts((), (), (), (), (), NO_START)
     return CascadeFacts(
         tuple(b.k for b in c.branches),
         tuple((k, w * ref) for k, w in c.doublings),
         tuple(tuple((a * ref, b * ref) for a, b in iv) for iv in c.stable),
         tuple(tuple(windows(d.paper_omega, d.regimes, b.k)) for b in c.branches),
         tuple(ratios([(k, w * ref) for k, w in c.doublings])), c.stop)
+
+
+#: why there is no cascade when the scenario's extra branches have no period doubling
+NO_START = ("no extra branch of the scenario (the attractors of its basin picture, "
+            "continued) has a period doubling")
 
 
 def _iv(intervals):
@@ -87,6 +95,8 @@ def cascade_text(f):
     -------
     str
     """
+    if not f.periods:
+        return f"No cascade: {f.stop}."
     if not f.doublings:
         return (f"The period-{f.periods[0]} branch has no period doubling to switch at "
                 f"({f.stop}): no cascade.")
