@@ -89,7 +89,7 @@ glue.table("tab-scorecard-tally", claims.tally_table(verdicts).data)
 # {glue:md}`scorecard-axis-text:myst`
 
 # %% tags=["remove-output"]
-axis_verdicts, band = axis_band.evaluate(quick)
+axis_verdicts, band = axis_band.evaluate(quick, inputs=inputs)
 glue.figure("fig-scorecard-axis", axis_band.figure(axis_verdicts, band),
             axis_band.caption(axis_verdicts, band))
 glue.text("scorecard-axis-text", axis_band.summary(axis_verdicts, band))

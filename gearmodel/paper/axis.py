@@ -179,11 +179,11 @@ def from_diagram(params, d, span=SPAN, h_max=0.05, max_cells=MAX_CELLS):
     return NONE
 
 
-def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
-    """Returns the extra branches of the bifurcation scenario of ``p``: each attractor of
-    period > 1 of the basin picture at ``omega_basins`` continued ``s.span`` down and up,
-    exactly as :func:`gearmodel.paper.scenario.compute` computes them (the same cached
-    entries), without the scenario's sweeps and rotation scans.
+def basin_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
+    """Returns ``(basins, branches)`` of the bifurcation scenario of ``p``: the basin
+    picture at ``omega_basins`` and each of its attractors of period > 1 continued
+    ``s.span`` down and up (cached entries; :func:`gearmodel.paper.scenario.compute`
+    takes its basins and extra branches from here).
 
     Parameters
     ----------
@@ -196,7 +196,8 @@ def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
 
     Returns
     -------
-    tuple of gearmodel.orbits.OrbitBranch
+    basins : gearmodel.orbits.Basins
+    branches : tuple of gearmodel.orbits.OrbitBranch
     """
     start = cache.periodic_orbit(p, w_min)
     lower = cache.periodic_orbit(p, omega_basins, x_guess=start.x)
@@ -208,7 +209,27 @@ def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
             for end in (max(w_min, omega_basins - s.span), min(w_max, omega_basins + s.span)):
                 out.append(cache.continuation(p, omega_basins, end, k=a["period"],
                                               x_guess=a["point"]))
-    return tuple(out)
+    return b, tuple(out)
+
+
+def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
+    """Returns the extra branches of the bifurcation scenario of ``p``
+    (:func:`basin_branches` without the basins).
+
+    Parameters
+    ----------
+    p : GearParams
+        The unperturbed model.
+    s : gearmodel.paper.cases.ScenarioSettings
+        The scenario's resolution.
+    w_min, omega_basins, w_max : float
+        As for :func:`basin_branches`.
+
+    Returns
+    -------
+    tuple of gearmodel.orbits.OrbitBranch
+    """
+    return basin_branches(p, s, w_min, omega_basins, w_max)[1]
 
 
 def located(params=None, quick=False, diagram=None):

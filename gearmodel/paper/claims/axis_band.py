@@ -398,7 +398,7 @@ def figure_data(av, b):
     return ids, list(scales), [list(av[c].row) for c in ids], b.fitted, pairs
 
 
-def evaluate(quick=False, n=N_SCALES):
+def evaluate(quick=False, n=N_SCALES, inputs=None):
     """Returns ``(verdicts, band)`` of the book's claims against the axis: the band of
     the book's inputs' fitted scale and :func:`verdicts` across it.
 
@@ -408,12 +408,15 @@ def evaluate(quick=False, n=N_SCALES):
         The book's reduced resolution.
     n : int
         Evenly spaced scales across the band.
+    inputs : Inputs, optional
+        The inputs the scorecard judged (their diagrams and section-3.4 results are
+        reused); default ``Inputs(quick)``.
 
     Returns
     -------
     (dict, Band)
     """
-    inputs = Inputs(quick)
+    inputs = Inputs(quick) if inputs is None else inputs
     b = dataclasses.replace(band(inputs.ref, quick=quick), fit=inputs.axis_fit)
     return verdicts(inputs, quick, n=n, b=b), b
 

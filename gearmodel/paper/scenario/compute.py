@@ -10,6 +10,7 @@ import numpy as np
 
 from ...services import cache
 from .. import study
+from ..axis import basin_branches
 from ..cases import SCENARIO_FULL as FULL  # noqa: F401  (re-exported)
 from ..cases import SCENARIO_QUICK as QUICK  # noqa: F401
 from ..cases import ScenarioSettings as Settings  # noqa: F401
@@ -79,16 +80,7 @@ def compute(p, s, w_min=1.0, w_max=3.1, omega_basins=1.7):
     Scenario
     """
     branch = cache.continuation(p, w_min, w_max)
-    start = cache.periodic_orbit(p, w_min)
-    lower = cache.periodic_orbit(p, omega_basins, x_guess=start.x)
-    grid = (np.linspace(0.5, 1.6, s.grid), np.linspace(-0.6, 0.6, s.grid))
-    b = cache.basins(p, omega_basins, grid, x0=lower.x, n_transient=s.basin_transient)
-    extra = []
-    for a in b.attractors:
-        if a["period"] > 1:
-            for end in (max(w_min, omega_basins - s.span), min(w_max, omega_basins + s.span)):
-                extra.append(cache.continuation(p, omega_basins, end, k=a["period"],
-                                                 x_guess=a["point"]))
+    b, extra = basin_branches(p, s, w_min, omega_basins, w_max)
     omegas = np.linspace(w_min, w_max, s.n_omega)
     up = cache.sweep_carried(p, omegas, "up", n_transient=s.n_transient,
                               n_points=s.n_points)
