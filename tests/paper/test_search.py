@@ -212,6 +212,18 @@ def test_the_search_is_judged_under_the_rules_its_file_records():
         readings.judged_as(v2)
 
 
+def test_the_committed_search_was_judged_by_todays_sources():
+    # the file records the hash of what its scores depend on (the computational core, the
+    # judges, the rules, the axis, the tori): any change to them makes this fail until the
+    # search is run again (`make search`)
+    from gearmodel.paper.readings import runner
+    from gearmodel.services import store
+    res = readings.load(readings.COMMITTED)
+    assert res.meta["rules"] == runner.rules_version(), (
+        "the judged sources changed since the committed search: run `make search`")
+    assert res.meta["code"] == store.code_version()
+
+
 def test_a_reading_without_a_period_4_grid_point_gets_the_named_fallback():
     from tests.paper.test_claims import P4, paper
     from gearmodel.paper import study
@@ -353,14 +365,26 @@ def test_the_axis_line_counts_the_located_and_the_profiled():
         "the default reading's omega_ref in the search (the located fold of its own "
         "period-4 orbit, continued from a period-4 cell of its diagram at 300 "
         "frequencies): 97.70; the book's, from the located fold of the period-4 orbit: "
-        "97.7341")
+        "97.7341. The two folds differ (w_h* = 1.6714 in the search, 1.6709 in the book): "
+        "continued from a period-4 cell of its 300-frequency diagram, the search reaches "
+        "another fold than the one where the book's period-4 orbit is born, so it judges "
+        "the default reading on another axis than the scorecard")
+    res.omega_ref[0] = 97.7341
+    assert prose.default_axis_line(res, 97.7341).endswith("97.7341 (the same fold)")
     res.axis_source[0] = "profiled"
     assert "(profiled: its most favourable scale of the band" in prose.default_axis_line(
         res, 97.7341)
-    old = readings.load(readings.COMMITTED)
-    assert prose.default_axis_line(old, 97.7341).startswith(
+    res.axis_source[0] = "grid cell"       # a file written under the rules V1
+    assert prose.default_axis_line(res, 97.7341).startswith(
         "the default reading's omega_ref in the search (its first period-4 grid cell at "
         "300 frequencies)")
+    committed = readings.load(readings.COMMITTED)
+    assert prose.default_axis_line(committed, 97.7341).startswith(
+        f"the default reading's omega_ref in the search (the located fold of its own "
+        f"period-4 orbit, continued from a period-4 cell of its diagram at 300 "
+        f"frequencies): {committed.omega_ref[0]:.2f}")
+    res.axis_source[0] = "profiled"
+    assert "folds" not in prose.default_axis_line(res, 97.7341)
 
 
 @pytest.mark.slow

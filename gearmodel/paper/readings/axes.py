@@ -164,7 +164,8 @@ _SOURCE_WORDS = {
 
 def default_axis_line(res, book_ref):
     """Returns the line comparing the default reading's axis in the search (with where it
-    came from, read from the file) with the book's.
+    came from, read from the file) with the book's and, for a located fold, whether the
+    two folds are one.
 
     Parameters
     ----------
@@ -177,7 +178,17 @@ def default_axis_line(res, book_ref):
     str
     """
     src = str(res.axis_source[0])
-    how = _SOURCE_WORDS.get(src, src or "unrecorded").format(n=res.meta["grid"]["n_omega"])
-    return (f"the default reading's omega_ref in the search ({how}): "
+    n = res.meta["grid"]["n_omega"]
+    how = _SOURCE_WORDS.get(src, src or "unrecorded").format(n=n)
+    line = (f"the default reading's omega_ref in the search ({how}): "
             f"{res.omega_ref[0]:.2f}; the book's, from the located fold of the period-4 "
             f"orbit: {book_ref:.4f}")
+    if src != "located fold":
+        return line
+    search, book = axis.PAPER_VALUE / res.omega_ref[0], axis.PAPER_VALUE / book_ref
+    if abs(search - book) <= 1e-4 * book:       # the folds are located to 1e-6
+        return line + " (the same fold)"
+    return (line + f". The two folds differ (w_h* = {search:.4f} in the search, {book:.4f} "
+            f"in the book): continued from a period-4 cell of its {n}-frequency diagram, the "
+            f"search reaches another fold than the one where the book's period-4 orbit is "
+            f"born, so it judges the default reading on another axis than the scorecard")
