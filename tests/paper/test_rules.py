@@ -308,6 +308,16 @@ def test_the_scorecard_columns_from_fakes():
         "| id | the paper's claim | verdict (rules V1)")
 
 
+def test_the_stability_cell_follows_the_study_and_the_run():
+    vs = [_v("B1", R)]
+    same = {"B1": NS(agree=5, total=6, flips=("h/2",), settled=False, not_run=2, book=R)}
+    cell = report.markdown(vs, stability=same).data.splitlines()[2]
+    assert "| 5/6 settings, unsettled (2 not run) | h/2 |" in cell
+    other = {"B1": NS(agree=6, total=6, flips=(), settled=True, not_run=0, book=N)}
+    cell = report.markdown(vs, stability=other).data.splitlines()[2]
+    assert f"of the book's verdict {N}, not this run's: 6/6 settings, settled |" in cell
+
+
 def test_the_version_sentence_follows_the_changes():
     t = report.version_text(V2, V1, {"R2": (Q, "x"), "B3": (R, "y")})
     assert t.startswith("The verdicts are judged under rules V2. Against rules V1 they mend:")

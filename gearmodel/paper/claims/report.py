@@ -75,8 +75,16 @@ def _parts(v):
     return "; ".join(f"{label}: {verdict}" for label, verdict, _ in v.parts) or "—"
 
 
-def _stability(s):
-    return f"{s.agree}/{s.total} settings, {'settled' if s.settled else 'unsettled'}"
+def _stability(s, verdict):
+    # the study is of the book's run: a rerun (another resolution or parameter) whose
+    # verdict differs from the study's is told so, not given the study's share as its own
+    text = f"{s.agree}/{s.total} settings, {'settled' if s.settled else 'unsettled'}"
+    if getattr(s, "not_run", 0):
+        text += f" ({s.not_run} not run)"
+    book = getattr(s, "book", verdict)
+    if book != verdict:
+        return f"of the book's verdict {book}, not this run's: {text}"
+    return text
 
 
 def _band(a):
@@ -109,7 +117,9 @@ def markdown(verdicts, explanations=None, others=None, *, before=None, stability
         changed (:func:`gearmodel.paper.claims.registry.before`; default None: no column).
     stability : None or dict
         Claim id -> an object with ``agree``, ``total`` (int), ``flips`` (tuple of
-        setting names) and ``settled`` (bool) (default None: no columns).
+        setting names) and ``settled`` (bool), optionally ``not_run`` (int, said in the
+        cell) and ``book`` (the study's verdict: a verdict that differs from it, e.g. at
+        another resolution, is said to be outside the study) (default None: no columns).
     axis : None or dict
         Claim id -> an object with ``fitted``, ``best`` (verdicts), ``best_at`` (float),
         ``never`` (bool) and ``n_axes`` (int) (default None: no column).
@@ -134,7 +144,7 @@ def markdown(verdicts, explanations=None, others=None, *, before=None, stability
         head += ("stability", "flips it")
         for r, v in zip(rows, verdicts):
             s = stability.get(v.id)
-            r += ([_stability(s), ", ".join(s.flips) or "—"] if s is not None
+            r += ([_stability(s, v.verdict), ", ".join(s.flips) or "—"] if s is not None
                   else ["—", "—"])
     if axis is not None:
         head += ("axis band",)
