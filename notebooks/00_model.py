@@ -26,7 +26,10 @@
 quick = False   # (no heavy computation on this page)
 
 # %% tags=["hide-input"]
-from gearmodel.paper import captions, chapters, model_readings, summaries
+import numpy as np
+
+import gearmodel as gm
+from gearmodel.paper import captions, chapters, model_readings, numerics, summaries
 from gearmodel.viz import glue, plotting, schematics
 
 run = chapters.check("00_model", globals())
@@ -128,23 +131,26 @@ glue.text("model-opening", summaries.model_opening(rows))
 # mesh period $T$, but the eccentric terms run at $\omega_h^*/z_1$ and $\omega_h^*/z_2$
 # with $z_1 = z_2 = 30$, so the model is periodic only over $30\,T$. An orbit with one
 # point on the mesh-period section (the book's "period-1") is strictly a fixed point of
-# the 30-fold map, and a period-$k$ one of the lcm$(k, 30)$-fold map; the eccentric
-# imprint on $(\delta, \dot\delta)$ at the section is below $2\times10^{-5}$, which is why
-# the sweeps see period-1 (some cells of the maps see "period-30"). gearmodel handles it
+# the 30-fold map, and a period-$k$ one of the lcm$(k, 30)$-fold map. Measured here:
+# {glue:md}`model-imprint:myst`. gearmodel handles it
 # explicitly: `gm.periodic_orbit` shoots the 30-period map (`forcing="exact"`) and reports
 # both its multipliers and `multipliers_per_mesh_period` (their 30th roots, the numbers
 # comparable with the mesh map's); `gm.continuation` follows the first mesh period's map
 # by default (`forcing="mesh"`), because Newton's method over 30 periods converges only
-# linearly on the strongly unstable orbits past the fold at $\omega_h^* \approx 1.806$
-# (over 30 periods their multipliers are those per mesh period to the 30th power,
-# {doc}`10_scenario` gives them along the branch), while on the stable parts the two maps'
-# events agree to $10^{-4}$ in $\omega_h^*$; the carried sweeps and basins restart at
-# multiples of $30\,T$, where every forcing term has phase 0.
+# linearly on the strongly unstable orbits past the branch's folds (over 30 periods their
+# multipliers are those per mesh period to the 30th power, {doc}`10_scenario` gives them
+# along the branch); {numref}`tab-scenario-exact` sets the events of the two maps side by
+# side. The carried sweeps and basins restart at multiples of $30\,T$, where every
+# forcing term has phase 0.
 
-# %% tags=["remove-output"]
+# %% tags=["remove-output", "nbval-check-output"]
 glue.table("tab-model-readings", model_readings.table())
 glue.text("readings-numbering", model_readings.numbering_text())
 glue.text("reading-forcing", model_readings.ref("forcing_period"))
+p = gm.GearParams.paper()
+imprint = numerics.eccentric_imprint(p, np.linspace(1.0, 3.1, 15), 2000)
+glue.text("model-imprint", numerics.imprint_text(*imprint, gm.api.CLASSIFY["atol"],
+                                                 p.omega_ref))
 
 # %% [markdown]
 # ## Could another reading do better?

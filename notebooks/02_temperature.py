@@ -161,7 +161,7 @@ glue.figure("fig-paper-20", plotting.diagram_figure(
 # baseline's on the same grid in the chapter's opening (the share of frequencies with the
 # baseline's regime, the chaotic fractions).
 
-# %% tags=["remove-output"]
+# %% tags=["remove-output", "nbval-check-output"]
 diagrams = study.diagrams(("kw_0.248_phase", "kw_0.32_phase"), SS, omega_ref=ref,
                           params=(p.replace(kw_mode="phase"), p_large.replace(kw_mode="phase")))
 titles = (f"k_w = {k_w:g} as a phase (literal formula)",

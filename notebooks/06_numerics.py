@@ -92,14 +92,11 @@ print(summaries.period1_text((("exact", de), ("nearest", dn))))
 # (sec-numerics-transient)=
 # ## A short transient
 #
-# The slowest mode of the model decays at about 0.003 per unit time (the largest exponent
-# of the period-1 orbits), i.e. by a factor $e$ in roughly 50 mesh periods at
-# $\omega_h^* \approx 1$. A transient of a few tens of periods leaves bands of points that
-# look like "many periodic points" or a "limit cycle".
+# {glue:md}`numerics-decay:myst` A transient of a few tens of periods therefore leaves
+# bands of points that look like "many periodic points" or a "limit cycle".
 
 # %% tags=["remove-output"]
-dt = study.diagram("baseline", SS, lyapunov=False, n_transient=short_transient,
-                   omega_ref=ref)
+dt = study.diagram("baseline", SS, lyapunov=False, n_transient=short_transient, omega_ref=ref)
 glue.figure("fig-numerics-transient", draw.stacked_bifurcations(
     [de, dt], [f"{SS.n_transient} transient periods", f"{short_transient} transient periods"],
     ref), "The paper's figure 6(a) ({numref}`fig-paper-6`) with a long and with a short "
@@ -134,7 +131,7 @@ print(f"{short_transient} transient periods: period-1 at "
 # ```
 # :::
 
-# %% tags=["hide-input", "remove-output"]
+# %% tags=["hide-input", "remove-output", "nbval-check-output"]
 rows = summaries.divergence_rows(study.diagrams(
     ("baseline", "kw_0.248", "kw_0.32", "coulomb", "smoothed", "coulomb_mu0.991", "nearest",
      "literal_signs"), (S,) * 5 + (SS,) * 3, omega_ref=ref))
@@ -143,6 +140,9 @@ glue.text("numerics-opening", numerics.opening(
     gm.regime(exact), gm.api.distinct_points(near), numerics.period1_shares((de, dn, dt)),
     short_transient, rows))
 glue.text("numerics-bounded", boundedness.bounded_text(boundedness.divergences(rows)))
+glue.text("numerics-decay", numerics.decay_text(de))
+glue.text("numerics-friction-share", numerics.friction_share_text(study.case_params(
+    "coulomb_mu0.991")))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
@@ -168,6 +168,7 @@ print(summaries.growth_text(1.5))
 # The other exception is the literal $\mu_0 = 0.991$ (the table's "diverged" column): the
 # friction force $\mu(t) W$, $W$ the normal mesh force, is then almost as large as $W$
 # itself. It drives the bearing equations in $x$ with that force, and in the $x_{10}$
-# equation, where the mesh force appears three times, it takes away about a third of the
-# mesh stiffness and part of the mesh damping over the approach ($\mu = +\mu_0$) and adds
-# as much over the recess. At some frequencies the motion then grows past the bound.
+# equation, where the mesh force appears three times, it takes away
+# {glue:md}`numerics-friction-share:myst` over the approach ($\mu = +\mu_0$, read off the
+# model's Jacobian) and adds as much over the recess. At some frequencies the motion then
+# grows past the bound.

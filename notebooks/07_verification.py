@@ -116,7 +116,8 @@ print(ver.textbook_text(lam_b, spec, lin, stable))
 #
 # The gear model is piecewise linear, so the variational equations exist almost everywhere
 # and the QR method {cite}`shimada1979` applies. The sum of the exponents equals the time
-# average of the Jacobian's trace, $-2\sum\gamma = -0.14$ without friction.
+# average of the Jacobian's trace, $-2\sum\gamma$ = {glue:md}`verification-trace:myst`
+# without friction.
 
 # %%
 gspec_p = gm.lyapunov_spectrum(p, w_periodic, 300, 600)
@@ -128,6 +129,7 @@ lam_c = gm.max_lyapunov(p, w_chaotic, 1000, 3000)
 print(f"w_h* = {w_periodic}: largest {gspec_p[0]:+.4f}, sum {gspec_p.sum():.4f}")
 print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Benettin), "
       f"sum {gspec_c.sum():.4f}")
+glue.text("verification-trace", f"{ver.damping_trace(p):.4f}")
 
 # %% [markdown]
 # (sec-verification-engines)=
@@ -175,8 +177,9 @@ print(ver.perturbed_engine_text(cmp_p))
 # (sec-verification-exponent)=
 # ## The exponent against the bifurcation diagram
 #
-# Where the diagram shows a finite set of points the exponent must be negative; where it
-# shows a cloud, positive (chaos) or about zero (quasi-periodicity). The table counts the
+# Where the diagram shows a finite set of points, an attracting periodic orbit, its
+# exponent should be negative (zero only at a bifurcation); where it shows a cloud,
+# positive (chaos) or about zero (quasi-periodicity). The table counts the
 # grid frequencies of {numref}`fig-paper-6` (the paper's figure 6) by regime and sign of the
 # exponent.
 

@@ -123,12 +123,13 @@ glue.figure("fig-maps-bearing", fig, map_study.caption("bearing", omegas, MS))
 # ## The safe operating limit, row by row
 #
 # For each row of the maps, {numref}`tab-maps-onsets` gives the onset of sustained
-# chaos (the first chaotic frequency from which at least half of the next ten are
-# chaotic, as for claim X1 in the {ref}`scorecard <ch-scorecard>`) and the first
+# chaos ({glue:md}`maps-onset-rule:myst`, as for claim X1 in the
+# {ref}`scorecard <ch-scorecard>`) and the first
 # diverged frequency, on the paper's axis; the counts under it summarise the maps.
 
-# %% tags=["remove-output"]
+# %% tags=["remove-output", "nbval-check-output"]
 glue.table("tab-maps-onsets", map_study.onsets_table(maps, onsets))
+glue.text("maps-onset-rule", map_study.onset_rule_text())
 
 # %% [markdown]
 # ::::{dropdown} The onsets of every row of the maps

@@ -185,15 +185,19 @@ glue.table("tab-computing-provenance", computing.provenance_markdown(search.meta
 # (sec-computing-tests)=
 # ## The test suite
 #
-# `make test` runs, in order: the architecture contracts (`lint-imports`: the package's
-# layers, cli > paper > viz > services > orbits > api > model > dynamics, its private
-# modules, no import cycles); the unit tests (`make unit`: the package's kernels compiled
-# once, then `pytest` on two workers; `-m "not slow"` skips the long ones), among them a
-# drift check of the chapters' sources against the executed notebooks
-# (`tests/paper/test_book_sync.py`); nbval, re-executing every chapter of the book and
-# comparing the outputs of the cells marked for checking; and the browser tests
+# `make test`, CI's command, runs, in order: the architecture contracts (`lint-imports`:
+# the package's layers, cli > paper > viz > services > orbits > api > model > dynamics,
+# its private modules, no import cycles); the package's kernels compiled once; nbval,
+# re-executing every chapter of the book and comparing the outputs of the cells marked for
+# checking; the unit tests not marked slow (`make unit`, `pytest` on two workers, reading
+# the book's results from the cache nbval filled), among them a drift check of the
+# chapters' sources against the executed notebooks (`tests/paper/test_book_sync.py`); and
+# the browser tests
 # (`tests/browser`, headless Chromium, offline: every chapter loads without JavaScript
 # errors, the paper's figures are captioned and visible, MathJax renders from the book's
-# own copy, links, images and anchors resolve). The unit tests assert the properties the
+# own copy, links, images and anchors resolve). `make slow` runs the tests marked slow,
+# which CI leaves out to stay within ten minutes: the bitwise recomputes of the search and
+# of the stability study, the chapters rerun with changed parameters, the convergence
+# orders and the exponents on long runs. The unit tests assert the properties the
 # {ref}`verification chapter <ch-verification>` shows, and every new function gets a
 # known-answer test on a small synthetic input.

@@ -118,6 +118,21 @@ TABLE_HEADER = ("map", "value", "onset of sustained chaos (w)", "first divergenc
                 "chaotic share of the row")
 
 
+def onset_rule_text():
+    """Returns the rule of the onset of sustained chaos in words, from the defaults of
+    :func:`gearmodel.paper.analysis.chaos_onset` (the rule claim X1 and the maps use).
+
+    Returns
+    -------
+    str
+    """
+    import inspect
+    params = inspect.signature(analysis.chaos_onset).parameters
+    window, share = params["window"].default, params["share"].default
+    return (f"the first chaotic frequency from which at least {share:.0%} of the next "
+            f"{window} grid frequencies, itself included, are chaotic")
+
+
 def onsets_table(maps, onsets):
     """Returns the per-row table (:func:`table_rows` under :data:`TABLE_HEADER`) as
     Markdown.

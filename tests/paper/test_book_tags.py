@@ -79,3 +79,39 @@ def test_intro_glues_and_shows_its_findings():
     assert 'glue.text("findings", findings.summary(' in code
     assert "```{glue:md} findings\n:format: myst\n```" in text
     assert "{doc}`09_maps`" in text and "{doc}`11_readings`" in text
+
+
+#: the cells whose output is the book's result in words or tables: nbval runs --nbval-lax,
+#: so each must carry NBVAL_CHECK_OUTPUT (a comment or the nbval-check-output tag)
+CHECKED = (("00_model", 'glue.text("model-imprint"'),
+           ("02_temperature", 'glue.text("temperature-opening"'),
+           ("06_numerics", 'glue.text("numerics-bounded"'),
+           ("06_numerics", 'glue.text("numerics-friction-share"'),
+           ("08_scorecard", 'glue.table("tab-scorecard"'),
+           ("09_maps", 'glue.text("maps-onset-rule"'),
+           ("10_scenario", "scenario.claims_text("),
+           ("10_scenario", "scenario.cascade_text("),
+           ("10_scenario", "scenario.criticality_markdown("),
+           ("10_scenario", "scenario.census_text("),
+           ("11_readings", "readings.conclusions("))
+
+
+def _output_checked(cell):
+    return ("NBVAL_CHECK_OUTPUT" in cell.source
+            or "nbval-check-output" in cell.metadata.get("tags", []))
+
+
+@pytest.mark.parametrize("chapter, needle", CHECKED, ids=[f"{c}:{n[:24]}" for c, n in CHECKED])
+def test_result_cells_are_checked_by_nbval(chapter, needle):
+    cells = [c for c in _code_cells(Path("notebooks") / f"{chapter}.py") if needle in c.source]
+    assert len(cells) == 1, f"{chapter}: {len(cells)} cells contain {needle!r}"
+    assert _output_checked(cells[0]), f"{chapter}: the cell of {needle!r} is not checked"
+
+
+def test_the_check_is_seen_in_either_form():
+    class Cell:
+        def __init__(self, source, tags):
+            self.source, self.metadata = source, {"tags": tags}
+    assert _output_checked(Cell("# NBVAL_CHECK_OUTPUT\nprint(1)", []))
+    assert _output_checked(Cell("print(1)", ["nbval-check-output"]))
+    assert not _output_checked(Cell("print(1)", ["nbval-check", "hide-input"]))

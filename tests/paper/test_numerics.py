@@ -36,3 +36,67 @@ def test_period1_shares():
 
 def test_divergence_header_escapes_the_pipes():
     assert numerics.DIVERGENCE_HEADER[-1] == "largest \\|x_i\\| at the section"
+
+
+def test_friction_share_is_mu0_over_the_three_mesh_terms():
+    import gearmodel as gm
+    # in the x10 equation the mesh force enters three times (x2' - x6' and its own term),
+    # the friction force mu W once: the share is mu0 / 3, for stiffness and damping alike
+    for mu0 in (0.05, 0.991):
+        p = gm.GearParams.paper().replace(friction="coulomb", mu0=mu0)
+        stiffness, damping = numerics.friction_share(p)
+        assert abs(stiffness - mu0 / 3) < 1e-12 and abs(damping - mu0 / 3) < 1e-12
+
+
+def test_friction_share_needs_a_friction_law():
+    import gearmodel as gm
+    import pytest
+    with pytest.raises(ValueError, match="p.friction"):
+        numerics.friction_share(gm.GearParams.paper())
+
+
+def test_friction_share_text_follows_the_numbers():
+    import gearmodel as gm
+    p = gm.GearParams.paper().replace(friction="coulomb")
+    assert numerics.friction_share_text(p.replace(mu0=0.6)) == (
+        "20% of the mesh stiffness and 20% of the mesh damping")
+    assert numerics.friction_share_text(p.replace(mu0=0.0)).startswith("nothing")
+
+
+def _decaying(lams, labels):
+    return SimpleNamespace(curve=SimpleNamespace(lam=lams),
+                           regimes=[SimpleNamespace(label=x) for x in labels])
+
+
+def test_decay_text_reads_the_period1_exponents():
+    import math
+    d = _decaying([-0.002, -0.004, 0.05, -0.003], ["period-1", "period-1", "chaotic",
+                                                  "period-1"])
+    assert numerics.slowest_decay(d) == (0.003, 0.002, 0.004, 3)
+    text = numerics.decay_text(d)
+    assert "decays at 0.0030 per unit time" in text and "over the 3 period-1" in text
+    assert f"in about {1 / (0.003 * 2 * math.pi):.0f} mesh periods" in text
+    assert "in about 16 mesh periods" in numerics.decay_text(
+        _decaying([-0.01], ["period-1"]))
+    assert "no period-1 frequency" in numerics.decay_text(_decaying([0.05], ["chaotic"]))
+
+
+def test_imprint_text_below_and_above_the_tolerance():
+    below = numerics.imprint_text([1.0, 1.5], [1e-7, 2e-6], 1e-4, 100.0)
+    assert "at most 2.0e-06" in below and "so the sweeps see such orbits as period-1" in below
+    assert "at the 2 frequencies checked" in below and "(w = 100 to 150)" in below
+    above = numerics.imprint_text([1.0, 1.5], [1e-7, 2e-3], 1e-4, 100.0)
+    assert "up to 2.0e-03" in above and "above the classifier's absolute tolerance" in above
+    assert "at 1 of them" in above and "period-1" not in above.split("tolerance")[-1]
+    assert "not measured" in numerics.imprint_text([], [], 1e-4, 100.0)
+
+
+def test_eccentric_imprint_vanishes_without_eccentricity():
+    import numpy as np
+
+    import gearmodel as gm
+    p = gm.GearParams.paper()
+    w, imp = numerics.eccentric_imprint(p, [1.2], 2000)
+    assert w.tolist() == [1.2] and 0 < imp[0] < 1e-4
+    w0, imp0 = numerics.eccentric_imprint(p.replace(rho_p=0.0, rho_g=0.0), [1.2], 2000)
+    assert np.all(imp0 <= 1e-9)

@@ -75,3 +75,14 @@ def test_the_findings_refer_to_the_scorecard_by_its_label():
     text = map_study.findings_markdown(m, onsets)
     assert "the finer 1-D sweep of the {ref}`scorecard <ch-scorecard>`" in text
     assert "moves it by 49 units of the paper's axis" in text
+
+
+def test_onset_rule_text_reads_the_rule_of_the_onset(monkeypatch):
+    from gearmodel.paper import analysis
+    from gearmodel.paper import maps as map_study
+    assert "at least 50% of the next 10 grid frequencies" in map_study.onset_rule_text()
+
+    def other(omega, regimes, window=20, share=0.75):
+        return float("nan")
+    monkeypatch.setattr(analysis, "chaos_onset", other)
+    assert "at least 75% of the next 20 grid frequencies" in map_study.onset_rule_text()
