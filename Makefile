@@ -4,8 +4,10 @@
 #   make book FORCE=1   execute every chapter even when its executed notebook is up to date
 #   make book JOBS=1    one chapter at a time (default: two at once on two cores or more)
 #   make test        venv + architecture contracts (lint-imports) + the kernels compiled
-#                    once (tools/warm_kernels.py) + unit tests (JOBS workers) + nbval on
-#                    book/*.ipynb + sources/outputs drift check + the browser tests
+#                    once (tools/warm_kernels.py) + nbval on book/*.ipynb + the unit tests
+#                    not marked slow (JOBS workers) + the browser tests: CI's command
+#   make slow        the tests marked slow (bitwise recomputes of the search and the
+#                    stability study, chapter reruns, convergence orders), not in CI
 #   make lint        the architecture contracts only (pyproject.toml [tool.importlinter])
 #   make browser     build the HTML (no execution), then tests/browser in headless Chromium
 #   make bench       the speed benchmark (bench/run.py)
@@ -29,7 +31,7 @@ JOBS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -ge 2 ] && echo 2 || ec
 # (book/intro.ipynb, whose findings read the other chapters' results) last
 NB_ORDER = $(shell $(PY) tools/build_book.py --print-order)
 
-.PHONY: venv lint test unit nbval browser book bench search stability clean clean-cache
+.PHONY: venv lint warm test unit slow nbval browser book bench search stability clean clean-cache
 
 venv: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml
@@ -47,14 +49,23 @@ lint: venv
 # results cache and numba's disk cache, shared by the workers, take concurrent writers;
 # the package's kernels are compiled first, once, JOBS processes at once
 # (tools/warm_kernels.py: otherwise each worker compiled them all)
-unit: venv
+warm: venv
 	$(PY) tools/warm_kernels.py --jobs $(JOBS)
-	$(PY) -m pytest -q tests --ignore=tests/browser $(if $(filter-out 1,$(JOBS)),-n $(JOBS),)
+
+# CI's unit tests leave out those marked slow (make slow runs them): CI stays within its
+# ten minutes; the ten slowest tests of the run are listed at its end
+unit: warm
+	$(PY) -m pytest -q tests --ignore=tests/browser -m "not slow" --durations=10 \
+	    $(if $(filter-out 1,$(JOBS)),-n $(JOBS),)
+
+slow: warm
+	$(PY) -m pytest -q tests --ignore=tests/browser -m slow --durations=10 \
+	    $(if $(filter-out 1,$(JOBS)),-n $(JOBS),)
 
 # one notebook per worker (--dist loadscope keeps a notebook's cells in order, in one
 # kernel), handed out in NB_ORDER: without --no-loadscope-reorder pytest-xdist (>= 3.5)
 # hands out the notebooks with the most cells first, and the two costliest came last
-nbval: venv
+nbval: warm
 	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
 	    --nbval-cell-timeout=3000 \
 	    $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadscope --no-loadscope-reorder,) \
@@ -68,7 +79,8 @@ browser: venv
 	    || (apt-get update && apt-get install -y chromium)
 	$(PY) -m pytest -q tests/browser
 
-test: lint unit nbval browser
+# nbval first: the unit tests then read the book's results from the results cache
+test: lint nbval unit browser
 
 book: venv
 	$(PY) tools/build_book.py $(if $(QUICK),--quick,) $(if $(FORCE),--force,) --jobs $(JOBS)
