@@ -18,6 +18,41 @@ def run(*args, tmp_path):
                           text=True, env=env, cwd=tmp_path)
 
 
+@pytest.fixture
+def here(tmp_path, monkeypatch, capsys):
+    """Runs the command line in this process (``gearmodel.cli.main``, what the console
+    script and ``python -m gearmodel`` call): for the bad-input paths, which end before
+    any computation, without a new interpreter each. Returns (returncode, stdout,
+    stderr) as ``subprocess.run`` would."""
+    import signal
+    from types import SimpleNamespace
+
+    from gearmodel.cli import main
+    monkeypatch.setenv("GEARMODEL_CACHE", str(tmp_path / "cache"))
+    monkeypatch.chdir(tmp_path)
+    handler = signal.getsignal(signal.SIGINT)
+
+    def call(*args):
+        capsys.readouterr()
+        try:
+            code = main(list(args))
+        except SystemExit as exc:        # argparse: usage errors and --help
+            code = exc.code
+        finally:
+            signal.signal(signal.SIGINT, handler)
+        out = capsys.readouterr()
+        return SimpleNamespace(returncode=code, stdout=out.out, stderr=out.err)
+    return call
+
+
+def test_the_in_process_runner_sees_what_a_subprocess_sees(tmp_path, here):
+    args = ("bifurcation", "--n", "0", "-o", "x.npz")
+    sub, inner = run(*args, tmp_path=tmp_path), here(*args)
+    assert (sub.returncode, sub.stdout, sub.stderr) == (
+        inner.returncode, inner.stdout, inner.stderr)
+    assert inner.returncode == 2 and inner.stderr.count("\n") == 1
+
+
 def test_bifurcation_writes_data_and_png(tmp_path):
     r = run("bifurcation", "--n", "3", "--n-transient", "20", "--n-points", "4",
             "--k_w", "0.1", "-o", "b.npz", tmp_path=tmp_path)
@@ -48,23 +83,23 @@ def test_one_frequency_writes_its_png_without_a_warning(tmp_path, command):
     (("lyapunov", "--h-max", "0", "--n", "2", "-o", "x.npz"), "h_max must be > 0"),
     (("lyapunov", "--gamma_px", "-1", "-o", "x.npz"), "gamma_px must be >= 0"),
 ])
-def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
-    r = run(*args, tmp_path=tmp_path)
+def test_bad_input_exits_2_with_one_line(here, args, message):
+    r = here(*args)
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
     assert message in r.stderr.strip().splitlines()[-1]   # one readable line, last
 
 
-def test_help_lists_every_parameter_with_hyphens_and_its_range(tmp_path):
-    r = run("bifurcation", "--help", tmp_path=tmp_path)
+def test_help_lists_every_parameter_with_hyphens_and_its_range(here):
+    r = here("bifurcation", "--help")
     from gearmodel import GearParams
     for row in GearParams.describe():
         assert "--" + row.name.replace("_", "-") in r.stdout
     assert "[0, 1)" in " ".join(r.stdout.split())          # eps's range
 
 
-def test_top_level_help_gives_each_command_its_purpose_and_an_example(tmp_path):
-    r = run("--help", tmp_path=tmp_path)
+def test_top_level_help_gives_each_command_its_purpose_and_an_example(here):
+    r = here("--help")
     assert r.returncode == 0
     for command in ("bifurcation", "lyapunov", "map", "continue", "figure", "chapter",
                     "cache"):
@@ -93,8 +128,8 @@ def test_top_level_help_gives_each_command_its_purpose_and_an_example(tmp_path):
      "GB available"),
     (("bifurcation", "-o", "x.txt"), "--output must end in .npz or .csv"),
 ])
-def test_a_user_mistake_is_one_line_with_a_hint_and_status_2(tmp_path, args, message):
-    r = run(*args, tmp_path=tmp_path)
+def test_a_user_mistake_is_one_line_with_a_hint_and_status_2(here, args, message):
+    r = here(*args)
     assert r.returncode == 2, r.stderr
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1, r.stderr                        # no usage block, no traceback
@@ -287,8 +322,8 @@ def test_map_writes_data_and_png_and_matches_the_api(tmp_path):
     (("map", "--axis", "k_w", "--values", "0:1:3", "--scheduler", "tcp://127.0.0.1:9",
       "--n", "2", "-o", "x.npz"), "gearmodel: error"),
 ])
-def test_map_bad_input_exits_2_with_one_line(tmp_path, args, message):
-    r = run(*args, tmp_path=tmp_path)
+def test_map_bad_input_exits_2_with_one_line(here, args, message):
+    r = here(*args)
     assert r.returncode == 2, r.stderr
     assert "Traceback" not in r.stderr
     assert message in r.stderr.strip().splitlines()[-1]
@@ -346,8 +381,8 @@ def test_continue_writes_the_branch_its_events_and_a_png(tmp_path):
     (("continue", "-o", "x.csv"), "--output must end in .npz"),
     (("continue", "--forcing", "both", "-o", "x.npz"), "invalid choice"),
 ])
-def test_continue_bad_input_exits_2_with_one_line(tmp_path, args, message):
-    r = run(*args, tmp_path=tmp_path)
+def test_continue_bad_input_exits_2_with_one_line(here, args, message):
+    r = here(*args)
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
     assert message in r.stderr.strip().splitlines()[-1]
@@ -381,8 +416,8 @@ def test_search_writes_scores_and_a_png_and_resumes_from_the_cache(tmp_path):
     (("search", "-o", "x.csv"), "--output must end in .npz"),
     (("search", "--scheduler", "mars", "-o", "x.npz"), "scheduler must be"),
 ])
-def test_search_bad_input_exits_2_with_one_line(tmp_path, args, message):
-    r = run(*args, tmp_path=tmp_path)
+def test_search_bad_input_exits_2_with_one_line(here, args, message):
+    r = here(*args)
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
     assert message in r.stderr.strip().splitlines()[-1]
