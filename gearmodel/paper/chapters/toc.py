@@ -16,15 +16,17 @@ ROOT_VARIABLE = "GEARMODEL_ROOT"
 #: the chapters a build of the book (``tools/build_book.py``, and ``make nbval`` through
 #: its ``--print-order``) starts first, the costliest from an empty results cache first,
 #: so that two at a time finish together; the others follow in name order
-BUILD_FIRST = ("05_perturbation", "09_maps", "11_readings", "10_scenario", "07_verification",
+BUILD_FIRST = ("05_perturbation", "09_maps", "10_scenario", "11_readings", "07_verification",
                "01_baseline", "04_smoothed")
 
 
 #: chapter -> the chapters whose cached results it reads: a build runs it after those,
 #: so that they do not compute the same results at the same time (chapter 8's columns
-#: read chapter 10's branches and locking scan; the root page's findings read chapter 8's
+#: read chapter 10's branches and locking scan; chapter 11's scorecard and threshold study
+#: read chapter 5's perturbed diagrams; the root page's findings read chapter 8's
 #: verdicts and explanations and chapter 11's search)
-BUILD_AFTER = {"08_scorecard": ("10_scenario",), "intro": ("08_scorecard", "11_readings")}
+BUILD_AFTER = {"08_scorecard": ("10_scenario",), "11_readings": ("05_perturbation",),
+               "intro": ("08_scorecard", "11_readings")}
 
 
 #: the chapters a build executes last, in this order (the root page reads the others)
