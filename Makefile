@@ -31,7 +31,7 @@ JOBS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -ge 2 ] && echo 2 || ec
 # (book/intro.ipynb, whose findings read the other chapters' results) last
 NB_ORDER = $(shell $(PY) tools/build_book.py --print-order)
 
-.PHONY: venv lint warm warm-results test unit slow nbval browser book bench search stability clean clean-cache
+.PHONY: venv lint warm test unit slow nbval browser book bench search stability clean clean-cache
 
 venv: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml
@@ -52,11 +52,6 @@ lint: venv
 warm: venv
 	$(PY) tools/warm_kernels.py --jobs $(JOBS)
 
-# the book's axis, which every chapter reads first, located once before the chapters run
-# two at a time (tools/warm_results.py)
-warm-results: warm
-	$(PY) tools/warm_results.py
-
 # CI's unit tests leave out those marked slow (make slow runs them): CI stays within its
 # ten minutes; the ten slowest tests of the run are listed at its end
 unit: warm
@@ -70,7 +65,7 @@ slow: warm
 # one notebook per worker (--dist loadscope keeps a notebook's cells in order, in one
 # kernel), handed out in NB_ORDER: without --no-loadscope-reorder pytest-xdist (>= 3.5)
 # hands out the notebooks with the most cells first, and the two costliest came last
-nbval: warm-results
+nbval: warm
 	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
 	    --nbval-cell-timeout=3000 \
 	    $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadscope --no-loadscope-reorder,) \
