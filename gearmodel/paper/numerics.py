@@ -1,7 +1,8 @@
 """Chapter 6's texts: the sentences it opens with, computed from its diagrams, the header of
-its divergence table, and two quantities the model page and chapter 6 quote (the share of
-the mesh terms that a friction coefficient takes away, the eccentric forcing's imprint at
-the mesh-period section), computed from the model."""
+its divergence table, and three quantities the model page and chapter 6 quote, each
+computed from the model with the sentence that states it: the decay rate of the slowest
+mode, the share of the mesh terms that a friction coefficient takes away, and the
+eccentric forcing's imprint at the mesh-period section."""
 
 import numpy as np
 
@@ -89,7 +90,7 @@ def decay_text(d, omega=1.0):
     Parameters
     ----------
     d : gearmodel.paper.study.Diagram
-        As for :func:`slowest_decay`.
+        As for :func:`slowest_decay`; its ``case`` names it in the sentence.
     omega : float
         The frequency w_h* at which the decay is given in mesh periods (default 1).
 
@@ -102,7 +103,7 @@ def decay_text(d, omega=1.0):
         return "The diagram has no period-1 frequency to measure the decay of a transient on."
     periods = 1.0 / (rate * 2.0 * np.pi / omega) if rate > 0 else float("inf")
     return (f"The slowest mode of the model decays at {rate:.4f} per unit time (the median, "
-            f"over the {n} period-1 frequencies of the baseline diagram, of minus the "
+            f"over the {n} period-1 frequencies of the {d.case} diagram, of minus the "
             f"maximal exponent; from {lo:.4f} to {hi:.4f}), i.e. by a factor $e$ in about "
             f"{periods:.0f} mesh periods at $\\omega_h^* = {omega:g}$.")
 

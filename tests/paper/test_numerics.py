@@ -64,7 +64,7 @@ def test_friction_share_text_follows_the_numbers():
 
 
 def _decaying(lams, labels):
-    return SimpleNamespace(curve=SimpleNamespace(lam=lams),
+    return SimpleNamespace(case="baseline", curve=SimpleNamespace(lam=lams),
                            regimes=[SimpleNamespace(label=x) for x in labels])
 
 
@@ -74,7 +74,8 @@ def test_decay_text_reads_the_period1_exponents():
                                                   "period-1"])
     assert numerics.slowest_decay(d) == (0.003, 0.002, 0.004, 3)
     text = numerics.decay_text(d)
-    assert "decays at 0.0030 per unit time" in text and "over the 3 period-1" in text
+    assert "decays at 0.0030 per unit time" in text
+    assert "over the 3 period-1 frequencies of the baseline diagram" in text
     assert f"in about {1 / (0.003 * 2 * math.pi):.0f} mesh periods" in text
     assert "in about 16 mesh periods" in numerics.decay_text(
         _decaying([-0.01], ["period-1"]))
