@@ -60,8 +60,8 @@ def _noise_only(om, ntr, npts, seg=2048):
     H, N = step_sizes(2.0 * np.pi / om, 0.05)
     kids = np.random.SeedSequence(SEED).spawn(om.size)
     buf = np.empty((seg, 11))
-    for h, n, s in zip(H, N, kids):
-        src = Perturbation(PARAMS, h, s)
+    for h, n, s, w in zip(H, N, kids, om):
+        src = Perturbation(PARAMS, h, s, omega=w)
         need = int((ntr + npts - 1) * n)
         for a in range(0, need, seg):
             b = min(a + seg, need)

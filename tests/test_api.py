@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import gearmodel as gm
-from gearmodel.model.perturbation import Perturbation, root_sequence
+from gearmodel.model.perturbation import Perturbation, hold_window, root_sequence
 
 P = gm.GearParams.paper()
 
@@ -109,10 +109,13 @@ def test_a_seed_sequence_is_not_consumed():
     assert b1.settings["seed_entropy"] == "99"
 
 
-def test_noise_stream_does_not_depend_on_the_block_size():
-    pp = gm.GearParams.paper_perturbed()
-    whole = Perturbation(pp, 0.05, root_sequence(3)).block(0, 1000)
-    src = Perturbation(pp, 0.05, root_sequence(3))
+@pytest.mark.parametrize("mode,div", [("per_step", 1), ("held", 1), ("held", 3)])
+def test_noise_stream_does_not_depend_on_the_block_size(mode, div):
+    # with h = tau / 3 the block edges 7 and 500 fall inside a hold window
+    pp = gm.GearParams.paper_perturbed(noise_mode=mode)
+    h = hold_window(pp, 1.7) / div
+    whole = Perturbation(pp, h, root_sequence(3), omega=1.7).block(0, 1000)
+    src = Perturbation(pp, h, root_sequence(3), omega=1.7)
     parts = np.concatenate([src.block(a, b) for a, b in [(0, 7), (7, 500), (500, 1000)]])
     assert np.array_equal(whole, parts)
     assert np.all(whole[:, :10].std(axis=0) > 0)
@@ -120,12 +123,45 @@ def test_noise_stream_does_not_depend_on_the_block_size():
         src.block(0, 10)
 
 
+@pytest.mark.parametrize("omega", [0.7, 1.7, 2.9])
+def test_held_noise_is_the_per_step_noise_at_the_book_step(omega):
+    # the window is the book's exact-sampling step, so nothing the book drew changes
+    pp = gm.GearParams.paper_perturbed()
+    h, _ = gm.api.arguments.step(pp, omega, pp.noise_hold)
+    assert h == hold_window(pp, omega)
+    held = Perturbation(pp, h, root_sequence(5), t0=2 * h, omega=omega).block(0, 800)
+    step = Perturbation(pp.replace(noise_mode="per_step"), h, root_sequence(5),
+                        t0=2 * h).block(0, 800)
+    assert np.array_equal(held, step)
+
+
+@pytest.mark.parametrize("div", [2, 3])
+def test_held_noise_does_not_depend_on_the_step(div):
+    # h = tau / div: every draw is read by div consecutive steps, the draws those of h = tau
+    pp = gm.GearParams.paper_perturbed()
+    tau = hold_window(pp, 1.3)
+    coarse = Perturbation(pp, tau, root_sequence(6), omega=1.3).block(0, 300)
+    fine = Perturbation(pp, tau / div, root_sequence(6), omega=1.3).block(0, 300 * div)
+    assert np.array_equal(fine[:, :10], np.repeat(coarse[:, :10], div, axis=0))
+    # the phase sums the same frequency deltas over the same time (to rounding)
+    tk = np.arange(300) * tau
+    assert np.allclose(fine[::div, 10] + fine[::div, 9] * tk,
+                       coarse[:, 10] + coarse[:, 9] * tk, rtol=0, atol=1e-15)
+
+
+def test_held_noise_needs_the_mesh_frequency():
+    with pytest.raises(ValueError, match="omega must be > 0"):
+        Perturbation(gm.GearParams.paper_perturbed(), 0.05, root_sequence(1))
+    with pytest.raises(ValueError, match="noise_hold must be > 0"):
+        gm.GearParams.paper_perturbed(noise_hold=0.0)
+
+
 @pytest.mark.parametrize("sig", [{}, dict(sigma_px=0.0, sigma_F=0.0), dict(sigma_omega=0.0)],
                          ids=["all", "some", "no_frequency"])
 def test_noise_rows_are_the_scaled_draws_and_the_summed_phase(sig):
     # the reference: section 3.4's deltas, z sigma, and the phase offset
     # phi[k] = h sum_{j<k} d_w[j] - d_w[k] t_k, computed with numpy from the same stream
-    pp = gm.GearParams.paper_perturbed(**sig)
+    pp = gm.GearParams.paper_perturbed(noise_mode="per_step", **sig)
     h, t0 = 0.05, 2.0
     src = Perturbation(pp, h, root_sequence(4), t0=t0)
     got = np.concatenate([src.block(0, 300), src.block(300, 1000)])
@@ -151,7 +187,7 @@ def test_per_run_noise_is_constant_over_the_run():
 
 def test_noise_variances_match_the_sigmas():
     pp = gm.GearParams.paper_perturbed(sigma_F=0.12)
-    blk = Perturbation(pp, 0.05, root_sequence(8)).block(0, 200000)
+    blk = Perturbation(pp, 0.05, root_sequence(8), omega=1.0).block(0, 200000)
     assert blk[:, 8].std() == pytest.approx(0.12, rel=0.01)
     assert blk[:, 9].std() == pytest.approx(5e-5, rel=0.01)
 

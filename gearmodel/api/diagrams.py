@@ -264,7 +264,7 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
         pts = np.empty((omegas.size, n_points, x.size))
         codes, H = np.empty(omegas.size, np.int64), np.empty(omegas.size)
         # frequency j's noise from child j, as on the direct path (the same draws)
-        root, noises = frequency_noises(p, seed, hs)
+        root, noises = frequency_noises(p, seed, hs, omegas)
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
@@ -280,7 +280,7 @@ def bifurcation(p, omegas, n_transient, n_points, *, h_max=0.05, seed=None, x0=N
                                                              drawn, "ensemble"))
     periods = 2.0 * np.pi / omegas
     P = np.stack([p.pack(w) for w in omegas])
-    root, noises = frequency_noises(p, seed, hs)
+    root, noises = frequency_noises(p, seed, hs, omegas)
     n = omegas.size
     pts = np.empty((n, v.integer("n_points", n_points, 1), x.size))
     status, H = [None] * n, np.empty(n)

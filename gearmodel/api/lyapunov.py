@@ -178,7 +178,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     lanes = sweep_lanes(p, engine, renorm_periods)
     if lanes is not None:
         lam, codes = np.empty(omegas.size), np.empty(omegas.size, np.int64)
-        root, noises = frequency_noises(p, seed, H)
+        root, noises = frequency_noises(p, seed, H, omegas)
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
@@ -197,7 +197,7 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     NS = np.maximum(1, np.rint(n_periods * nper)).astype(np.int64)
     R = np.maximum(1, np.rint(renorm_periods * nper)).astype(np.int64)
     P = np.stack([p.pack(w) for w in omegas])
-    root, noises = frequency_noises(p, seed, H)
+    root, noises = frequency_noises(p, seed, H, omegas)
     n = omegas.size
     lam, status = np.empty(n), [None] * n
 

@@ -180,10 +180,10 @@ def _seeds(seed, n):
     return root, root.spawn(n)
 
 
-def frequency_noises(p, seed, hs):
+def frequency_noises(p, seed, hs, omegas):
     """Returns the root of a sweep's seeds and, when ``p`` is perturbed, the noise source of
     each frequency: frequency j's Perturbation from child j of ``seed`` with its step
-    ``hs[j]`` (every engine draws the same).
+    ``hs[j]`` and its mesh frequency ``omegas[j]`` (every engine draws the same).
 
     Parameters
     ----------
@@ -193,6 +193,8 @@ def frequency_noises(p, seed, hs):
         Root of the perturbations (checked by the caller).
     hs : numpy.ndarray, shape (n,)
         The RK4 step of each frequency.
+    omegas : numpy.ndarray, shape (n,)
+        The mesh frequencies (they fix the hold window of "held" noise).
 
     Returns
     -------
@@ -205,7 +207,7 @@ def frequency_noises(p, seed, hs):
         # no children: spawning them is serial work, for nothing
         return root_sequence(seed), None
     root, kids = _seeds(seed, len(hs))
-    return root, [Perturbation(p, h, s) for h, s in zip(hs, kids)]
+    return root, [Perturbation(p, h, s, omega=w) for h, s, w in zip(hs, kids, omegas)]
 
 
 def seed_entropy(root):

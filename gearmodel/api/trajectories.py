@@ -65,7 +65,8 @@ def simulate(p, omega, n_periods, *, h_max=0.05, seed=None, x0=None, every=1, t0
     x = initial_state(x0)
     h, nper = step(p, omega, h_max)
     n_steps = int(round(n_periods * nper))
-    noise = None if not p.perturbed else Perturbation(p, h, root_sequence(seed), t0=t0)
+    noise = None if not p.perturbed else Perturbation(p, h, root_sequence(seed), t0=t0,
+                                                      omega=omega)
     return dyn.integrate(gear_rhs, x, p.pack(omega), h, n_steps, t0=t0, every=every,
                          bound=p.bound, noise=noise, noise_offset=L.NOISE0)
 
@@ -177,7 +178,7 @@ def poincare(p, omega, n_transient, n_points, *, h_max=0.05, seed=None, x0=None)
     x = initial_state(x0)
     T = 2.0 * np.pi / omega
     h, _ = step(p, omega, h_max)
-    noise = Perturbation(p, h, root_sequence(seed)) if p.perturbed else None
+    noise = Perturbation(p, h, root_sequence(seed), omega=omega) if p.perturbed else None
     tr = dyn.stroboscopic(gear_rhs, x, p.pack(omega), T, n_transient, n_points, h_max,
                           mode=p.sampling, bound=p.bound, noise=noise,
                           noise_offset=L.NOISE0)

@@ -19,7 +19,7 @@ FRICTION_LAWS = ("none", "coulomb", "smoothed")
 KW_MODES = ("amplitude", "phase")
 SIGN_READINGS = ("corrected", "literal")
 ECCENTRIC_READINGS = ("z2", "literal")
-NOISE_MODES = ("per_step", "per_run")
+NOISE_MODES = ("held", "per_step", "per_run")
 SAMPLING_MODES = ("exact", "nearest")
 
 #: the paper's initial conditions: x_odd = 0, x_even = -0.1 (section 3)
@@ -217,9 +217,15 @@ class GearParams:
                         "sect. 3.4: N(0, 0.001^2); figs 47/48: 0.01, 0.12", lo=0)
     sigma_omega: float = _f(0.0, "sd of delta_omega_h* (added to w_h*)",
                             "sect. 3.4: N(0, 0.00005^2)", lo=0)
-    noise_mode: str = _f("per_step", "'per_step': drawn every RK4 step, held over it; "
-                         "'per_run': one draw per trajectory", "note 17", kind="choice",
-                         allowed=NOISE_MODES)
+    noise_mode: str = _f("held", "'held': one draw per window of length tau = T / "
+                         "ceil(T / noise_hold), held over it (a correlation time that does "
+                         "not depend on the RK4 step); 'per_step': drawn every RK4 step, "
+                         "held over it; 'per_run': one draw per trajectory", "note 17",
+                         kind="choice", allowed=NOISE_MODES)
+    noise_hold: float = _f(0.05, "longest hold of a 'held' draw (dimensionless time); the "
+                           "window T / ceil(T / noise_hold) is the book's RK4 step, so at "
+                           "h_max = noise_hold 'held' and 'per_step' draw the same numbers",
+                           "note 17", lo=0, open_lo=True)
     # --- numerics and presentation -------------------------------------------------------
     sampling: str = _f("exact", "Poincare sampling: 'exact' (h = T/ceil(T/h_max)) or "
                        "'nearest' (fixed h, nearest step to kT, the paper's literal scheme)",

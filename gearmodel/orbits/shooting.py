@@ -26,7 +26,9 @@ class Orbit:
     ("converged", "not converged", "diverged"); ``iterations``; ``n_steps`` RK4 steps per
     mesh period; ``forcing``; ``extremes`` (10, 2): min and max of g_j = x_i -+ 1 along
     the orbit (surface j of :data:`gearmodel.orbits.SURFACES` is crossed iff
-    min < 0 < max).
+    min < 0 < max); ``guess`` where Newton started: "given" (``x_guess``), "transient"
+    (the section point after the transient) or "paper's state" (the transient diverged,
+    so Newton started from the paper's initial state instead: said, not silent).
     """
     omega: float
     k: int
@@ -42,6 +44,7 @@ class Orbit:
     forcing: str
     extremes: np.ndarray = None
     params: dict = field(default_factory=dict)
+    guess: str = "given"
 
     @property
     def converged(self):
@@ -119,10 +122,11 @@ def periodic_orbit(p, omega, k=1, x_guess=None, h_max=0.05, forcing="exact",
     if x_guess is None:
         n_tr = -(-n_transient // m) * m
         x = api.poincare(p, omega, n_tr, 1, h_max=h_max)[0]
+        guess = "transient"
         if not np.all(np.isfinite(x)):
-            x = PAPER_X0.copy()
+            x, guess = PAPER_X0.copy(), "paper's state"
     else:
-        x = v.state("x_guess", x_guess, 10)
+        x, guess = v.state("x_guess", x_guess, 10), "given"
     pk = p.pack(omega)
     switch = switching_surfaces() if split else None
     o = dyn.shoot(gear_rhs, gear_jac, x, pk, T, n, k=m, tol=tol, max_iter=max_iter,
@@ -138,4 +142,4 @@ def periodic_orbit(p, omega, k=1, x_guess=None, h_max=0.05, forcing="exact",
         ext = np.column_stack([lo, hi])
     return Orbit(omega, k, m, o.x, mu, per_mesh_period(mu, m, M1),
                  bool(np.all(np.abs(mu) < 1.0)), float(o.residual), o.status,
-                 int(o.iterations), n, forcing, ext, p.to_dict())
+                 int(o.iterations), n, forcing, ext, p.to_dict(), guess)

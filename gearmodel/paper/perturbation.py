@@ -2,9 +2,12 @@
 the bifurcation structure survives a load perturbation; and the lines chapter 5 prints
 of each."""
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .. import api
+from ..dynamics import checks
 from . import study
 from ..dynamics.spectrum import peak_frequencies, power_spectrum
 
@@ -15,16 +18,53 @@ SPECTRUM_OMEGA = 175.0
 NOISY_CASES = ("sigmaF_0.01", "sigmaF_0.12")
 
 
-def _lengths(quick):
+@dataclass(frozen=True)
+class Numerics:
+    """The numerical settings of the section-3.4 runs, as changes of the book's: factors
+    on the transient, on the section points and on the number of steps per mesh period
+    (the step divided by ``step``), and the initial state (None: the paper's).
+
+    The noise is the "held" process of :mod:`gearmodel.model.perturbation`, so a smaller
+    step samples the same perturbation, not a stronger one.
+    """
+    transient: int = 1
+    points: int = 1
+    step: int = 1
+    x0: tuple = None
+
+    def __post_init__(self):
+        for f in ("transient", "points", "step"):
+            try:
+                checks.integer(f, getattr(self, f), 1)
+            except TypeError as exc:
+                raise ValueError(str(exc)) from None
+        if self.x0 is not None:
+            x = np.asarray(self.x0, dtype=float)
+            if x.shape != (10,) or not np.all(np.isfinite(x)):
+                raise ValueError(f"x0 must be None or 10 finite numbers, got {self.x0!r}")
+            object.__setattr__(self, "x0", tuple(float(v) for v in x))
+
+
+#: the book's settings
+BOOK = Numerics()
+
+
+def _lengths(quick, nm=BOOK):
+    """Returns (transient, section points, step bound) of the section-3.4 runs."""
     s = study.settings(quick)
-    return s.n_transient, min(s.n_points * 2, 128)
+    return (s.n_transient * nm.transient, min(s.n_points * 2, 128) * nm.points,
+            s.h_max / nm.step)
+
+
+def _x0(nm):
+    return None if nm.x0 is None else np.array(nm.x0)
 
 
 def _seed(quick, seed):
     return study.settings(quick).seed if seed is None else seed
 
 
-def section_pair(w_paper, omega_ref, quick=False, seed=None):
+def section_pair(w_paper, omega_ref, quick=False, seed=None, numerics=BOOK):
     """Returns (clean, perturbed): the two Poincare sections (n, 10) at the paper's
     ``w_paper`` (the perturbed one seeded with ``seed``, default the settings' seed).
 
@@ -38,21 +78,25 @@ def section_pair(w_paper, omega_ref, quick=False, seed=None):
         The book's reduced resolution (transient and number of points).
     seed : int, optional
         Seed of the random perturbations (default: the settings' seed).
+    numerics : Numerics, optional
+        Changes of the book's transient, section points, step and initial state (default
+        :data:`BOOK`).
 
     Returns
     -------
     clean, perturbed : ndarray (n, 10)
         The baseline and the section-3.4 perturbed case.
     """
-    ntr, npts = _lengths(quick)
+    ntr, npts, h = _lengths(quick, numerics)
     w = w_paper / omega_ref
-    clean = api.poincare(study.case_params("baseline"), w, ntr, npts)
-    pert = api.poincare(study.case_params("perturbed"), w, ntr, npts,
+    x0 = _x0(numerics)
+    clean = api.poincare(study.case_params("baseline"), w, ntr, npts, h_max=h, x0=x0)
+    pert = api.poincare(study.case_params("perturbed"), w, ntr, npts, h_max=h, x0=x0,
                         seed=_seed(quick, seed))
     return clean, pert
 
 
-def compare_sections(quick, omega_ref, seed=None):
+def compare_sections(quick, omega_ref, seed=None, numerics=BOOK):
     """Returns one dict per paper frequency of figs 40-44: the clean regime and the
     median distance of perturbed section points (x9, x10) from the clean section,
     relative to the size of the clean orbit in the (x9, x10) plane (perturbations seeded
@@ -66,6 +110,8 @@ def compare_sections(quick, omega_ref, seed=None):
         The paper's axis per unit w_h*.
     seed : int, optional
         Seed of the random perturbations.
+    numerics : Numerics, optional
+        As for :func:`section_pair`.
 
     Returns
     -------
@@ -75,9 +121,10 @@ def compare_sections(quick, omega_ref, seed=None):
     """
     out = []
     for wp in SECTION_OMEGAS:
-        clean, pert = section_pair(wp, omega_ref, quick, seed)
+        clean, pert = section_pair(wp, omega_ref, quick, seed, numerics)
         w = wp / omega_ref
         tr = api.simulate(study.case_params("baseline"), w, 5,
+                          h_max=_lengths(quick, numerics)[2],
                           x0=clean[-1] if np.isfinite(clean[-1]).all() else None)
         c, p = clean[:, 8:10], pert[:, 8:10]
         size = float(np.max(np.ptp(tr.x[:, 8:10], axis=0)))
@@ -110,8 +157,10 @@ def sections_text(rows):
                      for row in rows)
 
 
-def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
-    """Returns (x10 samples at every RK4 step after the transient, sampling rate 1/h).
+def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None,
+               numerics=BOOK):
+    """Returns (x10 samples after the transient, at every ``numerics.step``-th RK4 step,
+    and their sampling rate): the sample times are the book step's whatever the step.
 
     Parameters
     ----------
@@ -127,23 +176,26 @@ def x10_signal(case, w_paper, omega_ref, quick=False, n_periods=256, seed=None):
         Mesh periods recorded after the transient.
     seed : int, optional
         Seed of the random perturbations (default: the settings' seed).
+    numerics : Numerics, optional
+        As for :func:`section_pair`.
 
     Returns
     -------
     x10 : ndarray (m,)
-        m = round(n_periods * T / h) samples.
+        m = round(n_periods * T / h) / ``numerics.step`` samples.
     fs : float
         Sampling rate, samples per unit dimensionless time.
     """
-    ntr, _ = _lengths(quick)
+    ntr, _, h = _lengths(quick, numerics)
     p = study.case_params(case)
     w = w_paper / omega_ref
-    tr = api.simulate(p, w, ntr + n_periods, seed=_seed(quick, seed))
+    tr = api.simulate(p, w, ntr + n_periods, h_max=h, x0=_x0(numerics),
+                      seed=_seed(quick, seed))
     nrec = int(round(n_periods * (2 * np.pi / w) / tr.h))
-    return tr.x[-nrec:, 9], 1.0 / tr.h
+    return tr.x[-nrec:, 9][::numerics.step], 1.0 / (tr.h * numerics.step)
 
 
-def spectra(quick, omega_ref, seed=None):
+def spectra(quick, omega_ref, seed=None, numerics=BOOK):
     """Returns the power spectra of x10 at the paper's w = 175, clean and perturbed, and
     their comparison: top-3 peak frequencies and the fluctuation (standard deviation of the
     bin-to-bin change of log10 PSD) of each.
@@ -156,6 +208,8 @@ def spectra(quick, omega_ref, seed=None):
         The paper's axis per unit w_h*.
     seed : int, optional
         Seed of the random perturbations (default: the settings' seed).
+    numerics : Numerics, optional
+        As for :func:`section_pair` (the signal keeps the book step's sample times).
 
     Returns
     -------
@@ -166,7 +220,8 @@ def spectra(quick, omega_ref, seed=None):
     """
     res = {}
     for name, case in (("clean", "baseline"), ("perturbed", "perturbed")):
-        x, fs = x10_signal(case, SPECTRUM_OMEGA, omega_ref, quick, seed=seed)
+        x, fs = x10_signal(case, SPECTRUM_OMEGA, omega_ref, quick, seed=seed,
+                           numerics=numerics)
         f, psd = power_spectrum(x, fs)
         keep = psd > 0
         res[f"f_{name}"], res[f"psd_{name}"] = f, psd
@@ -279,7 +334,7 @@ def structure_text(quick, sigmas, seed=None, ratios=None):
                      for sd, r in zip(sigmas, ratios))
 
 
-def structure(quick, case, params=None, seed=None):
+def structure(quick, case, params=None, seed=None, diagrams=None):
     """Returns the noise spread over the structure size: the median, over the frequencies
     where the clean diagram is period-1, of the standard deviation of x10 at the section
     under ``case`` (or its ``params``, perturbations seeded with ``seed``; defaults: the
@@ -296,15 +351,20 @@ def structure(quick, case, params=None, seed=None):
         Parameters replacing the case's.
     seed : int, optional
         Seed of the random perturbations.
+    diagrams : (Diagram, Diagram), optional
+        The clean and the noisy diagram, computed under other settings (the stability
+        study's); default the book's, computed here.
 
     Returns
     -------
     float
     """
-    S = study.settings(quick)
-    clean = study.diagram("baseline", S)
-    noisy = study.diagram(case, study.settings(quick, seed=seed), lyapunov=False,
-                          params=params)
+    if diagrams is not None:
+        clean, noisy = diagrams
+    else:
+        clean = study.diagram("baseline", study.settings(quick))
+        noisy = study.diagram(case, study.settings(quick, seed=seed), lyapunov=False,
+                              params=params)
     y = clean.bif.points[:, :, 9]
     size = float(np.nanpercentile(y, 95) - np.nanpercentile(y, 5))
     p1 = np.array([r.label == "period-1" for r in clean.regimes])

@@ -391,7 +391,8 @@ def readings(p, s=None, h_max=None):
             f"signs {p.mesh_sign}, eccentric {p.eccentric}",
             f"{p.sampling} sampling"]
     if p.perturbed:
-        bits.append(f"perturbed ({p.noise_mode}; sd of delta_F* {p.sigma_F:g})")
+        hold = f" over windows <= {p.noise_hold:g}" if p.noise_mode == "held" else ""
+        bits.append(f"perturbed ({p.noise_mode}{hold}; sd of delta_F* {p.sigma_F:g})")
     if s is not None:
         bits.append(f"h <= {h_max or s.h_max:g}, {s.n_transient} transient periods, "
                     f"{s.n_points} points, {s.n_omega} frequencies")

@@ -86,7 +86,7 @@ def test_long_runs_agree_on_attracting_orbits():
 def _noises(p, omegas, seed, h_max=0.05):
     hs = api._steps(p, omegas, h_max)[0]
     kids = np.random.SeedSequence(seed).spawn(omegas.size)
-    return [Perturbation(p, h, s) for h, s in zip(hs, kids)]
+    return [Perturbation(p, h, s, omega=w) for h, s, w in zip(hs, kids, omegas)]
 
 
 def _section(p, omegas, seed, **kw):

@@ -14,6 +14,7 @@ import pytest
 from gearmodel.dynamics import Regime
 from gearmodel.paper import claims, study
 from gearmodel.paper.claims import report
+from gearmodel.paper.stability.result import ClaimStability
 from tests.paper.test_claims import (CH, DV, P1, P4, P9, QP, FakeInputs, fake_relabel,  # noqa: F401
                                      paper, tori_module)
 
@@ -292,7 +293,7 @@ def test_the_scorecard_columns_from_fakes():
     assert "same trend: reproduced; more fluctuation: not reproduced" in plain
     for col in ("stability", "flips it", "axis band", "before"):
         assert col not in plain.splitlines()[0]
-    st = {"B1": NS(agree=17, total=18, flips=("h/2",), settled=False)}
+    st = {"B1": ClaimStability(R, 17, 18, ("h/2",), False)}
     ax = {"R2": NS(fitted=N, best=N, best_at=97.7, never=True, n_axes=12),
           "B1": NS(fitted=Q, best=R, best_at=101.25, never=False, n_axes=12)}
     table = report.markdown(vs, stability=st, axis=ax,
@@ -310,10 +311,10 @@ def test_the_scorecard_columns_from_fakes():
 
 def test_the_stability_cell_follows_the_study_and_the_run():
     vs = [_v("B1", R)]
-    same = {"B1": NS(agree=5, total=6, flips=("h/2",), settled=False, not_run=2, book=R)}
+    same = {"B1": ClaimStability(R, 5, 6, ("h/2",), False, not_run=2)}
     cell = report.markdown(vs, stability=same).data.splitlines()[2]
     assert "| 5/6 settings, unsettled (2 not run) | h/2 |" in cell
-    other = {"B1": NS(agree=6, total=6, flips=(), settled=True, not_run=0, book=N)}
+    other = {"B1": ClaimStability(N, 6, 6, (), True)}
     cell = report.markdown(vs, stability=other).data.splitlines()[2]
     assert f"of the book's verdict {N}, not this run's: 6/6 settings, settled |" in cell
 

@@ -132,13 +132,29 @@ def test_committed_file_is_current_and_covers_every_claim():
         assert t[cid].agree + len(t[cid].flips) == t[cid].total
 
 
-def test_inputs_under_a_variant_refuse_the_section_34_measurements():
+@pytest.mark.parametrize("v", [Variant("grid 2x", grid=2), Variant("split", scheme="split"),
+                               Variant("thin", every=2)], ids=lambda v: v.name)
+def test_inputs_refuse_the_section_34_measurements_off_their_frequencies(v):
     from gearmodel.paper.claims import Inputs
-    inp = Inputs(True, variant=Variant("h/2", step=2))
+    inp = Inputs(True, variant=v)
     for call in (inp.compare_sections, inp.spectra, lambda: inp.structure("sigmaF_0.12")):
         with pytest.raises(design.NotRun):
             call()
     assert Inputs(True, variant=Variant("book")).variant is None
+
+
+def test_inputs_run_the_section_34_measurements_under_the_numerical_variants():
+    from gearmodel.paper import perturbation as ps
+    from gearmodel.paper.claims import Inputs
+    inp = Inputs(True, variant=Variant("h/2", step=2))
+    assert inp._numerics("x") == ps.Numerics(step=2)
+    inp = Inputs(True, variant=Variant("t", transient=2, points=2))
+    assert inp._numerics("x") == ps.Numerics(transient=2, points=2)
+    rest = Inputs(True, variant=Variant("rest", x0=(0.0,) * 10))
+    assert rest._numerics("x") == ps.Numerics(x0=(0.0,) * 10)
+    with pytest.raises(design.NotRun, match="paper's state only"):
+        rest.structure("sigmaF_0.12")
+    assert Inputs(True)._numerics("x") is ps.BOOK
 
 
 def test_split_step_exponent_and_section_on_a_period_1_orbit():

@@ -143,7 +143,7 @@ def test_readings_state_every_consequential_reading():
     assert "friction smoothed (mu0 = 0.05, synchronous with the mesh)" in sync
     assert "h <= 0.05, 2000 transient periods, 64 points, 1051 frequencies" in sync
     pert = study.readings(study.case_params("sigmaF_0.12"))
-    assert "perturbed (per_step; sd of delta_F* 0.12)" in pert
+    assert "perturbed (held over windows <= 0.05; sd of delta_F* 0.12)" in pert
 
 
 # the fitted axis -------------------------------------------------------------------------

@@ -16,9 +16,12 @@ class Inputs:
     variant : gearmodel.paper.stability.design.Variant, optional
         Numerical settings changing every diagram served (grid, transients, section
         points, step or scheme, initial state; its ``diagram`` method computes them);
-        default None, the book's. Under a variant that is not the book's, the
-        section-3.4 measurements raise :class:`gearmodel.paper.stability.design.NotRun`
-        (they take no sweep settings; the variant's ``not_run`` raises it).
+        default None, the book's. The section-3.4 measurements run under the variants
+        of the transient, the section points and the step, and the sections and spectra
+        (R1, R2) also under those of the initial state; under the others (the grid, the
+        split scheme, which takes no perturbed model, and R3's noisy diagrams from other
+        initial states, left out for their cost) they raise
+        :class:`gearmodel.paper.stability.design.NotRun` (the variant's ``not_run``).
     """
 
     def __init__(self, quick, variant=None):
@@ -87,9 +90,20 @@ class Inputs:
         sv = self.variant.settings(s)
         return sv, study.step(case, sv) / self.variant.step
 
-    def _book_only(self, what):
-        if self.variant is not None:
-            self.variant.not_run(f"{what} takes no sweep settings")
+    def _numerics(self, what, x0=True):
+        """Returns the :class:`gearmodel.paper.perturbation.Numerics` of the variant, or
+        raises NotRun where ``what`` does not run under it."""
+        from .. import perturbation as ps
+        v = self.variant
+        if v is None:
+            return ps.BOOK
+        if v.scheme != "rk4":
+            v.not_run(f"{what} needs a perturbed model, which the split scheme does not take")
+        if v.grid != 1 or v.every != 1:
+            v.not_run(f"{what} runs at fixed frequencies, not on a grid")
+        if v.x0 is not None and not x0:
+            v.not_run(f"{what} runs its noisy diagrams from the paper's state only (cost)")
+        return ps.Numerics(transient=v.transient, points=v.points, step=v.step, x0=v.x0)
 
     def compare_sections(self):
         """Returns :func:`gearmodel.paper.perturbation.compare_sections` (claim R1).
@@ -98,9 +112,10 @@ class Inputs:
         -------
         list of dict
         """
-        self._book_only("compare_sections")
+        nm = self._numerics("compare_sections")
         from .. import perturbation as ps
-        return self._once("compare_sections", lambda: ps.compare_sections(self.quick, self.ref))
+        return self._once("compare_sections", lambda: ps.compare_sections(
+            self.quick, self.ref, numerics=nm))
 
     def spectra(self):
         """Returns :func:`gearmodel.paper.perturbation.spectra` (claim R2).
@@ -109,9 +124,9 @@ class Inputs:
         -------
         dict
         """
-        self._book_only("spectra")
+        nm = self._numerics("spectra")
         from .. import perturbation as ps
-        return self._once("spectra", lambda: ps.spectra(self.quick, self.ref))
+        return self._once("spectra", lambda: ps.spectra(self.quick, self.ref, numerics=nm))
 
     def structure(self, case):
         """Returns :func:`gearmodel.paper.perturbation.structure` of ``case`` (R3).
@@ -125,9 +140,13 @@ class Inputs:
         -------
         float
         """
-        self._book_only("structure")
+        self._numerics("structure", x0=False)
         from .. import perturbation as ps
-        return self._once(("structure", case), lambda: ps.structure(self.quick, case))
+        if self.variant is None:
+            return self._once(("structure", case), lambda: ps.structure(self.quick, case))
+        return self._once(("structure", case), lambda: ps.structure(
+            self.quick, case, diagrams=(self.diagram("baseline"), self.variant.diagram(
+                case, self._settings["main"], self.ref, lyapunov=False))))
 
     def torus_check(self, case, kind="main"):
         """Returns the :class:`gearmodel.paper.tori.TorusCheck` of the diagram of ``case``

@@ -78,13 +78,9 @@ def _parts(v):
 def _stability(s, verdict):
     # the study is of the book's run: a rerun (another resolution or parameter) whose
     # verdict differs from the study's is told so, not given the study's share as its own
-    text = f"{s.agree}/{s.total} settings, {'settled' if s.settled else 'unsettled'}"
-    if getattr(s, "not_run", 0):
-        text += f" ({s.not_run} not run)"
-    book = getattr(s, "book", verdict)
-    if book != verdict:
-        return f"of the book's verdict {book}, not this run's: {text}"
-    return text
+    if s.book != verdict:
+        return f"of the book's verdict {s.book}, not this run's: {s.text()}"
+    return s.text()
 
 
 def _band(a):

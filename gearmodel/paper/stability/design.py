@@ -8,8 +8,10 @@ the exponent's, both doubled), the section points, the RK4 step (halved) or the 
 (every step split at the dead-zone crossings, :mod:`.split`), and the initial state (the
 paper's, rest, or a state of the basin box of the scenario chapter). What a variant
 cannot apply to raises :class:`NotRun`, so that its verdict is counted as not run and
-never silently the book's: the section-3.4 measurements (R1-R3) take no sweep settings
-(:mod:`gearmodel.paper.perturbation`), and the split scheme runs on the baseline diagram
+never silently the book's: the section-3.4 measurements (R1-R3,
+:mod:`gearmodel.paper.perturbation`) run at fixed frequencies under the transient, point,
+step and initial-state variants (R3's noisy diagrams not from other initial states), and
+the split scheme, which takes no perturbed model, runs on the baseline diagram
 alone (on the book's whole grid; its variational equations make it the study's dearest
 diagram, so the other cases keep the sweeps' lanes).
 """
@@ -103,7 +105,7 @@ class Variant:
                                    lyap_transient=s.lyap_transient * self.transient,
                                    n_points=s.n_points * self.points)
 
-    def diagram(self, case, s, omega_ref):
+    def diagram(self, case, s, omega_ref, lyapunov=True):
         """Returns :func:`diagram` of ``case`` under this variant (the method
         :class:`gearmodel.paper.claims.Inputs` calls).
 
@@ -115,12 +117,14 @@ class Variant:
             The book's settings of the sweep kind.
         omega_ref : float
             The scale of the paper's axis.
+        lyapunov : bool, optional
+            Also compute the exponent curve (default True).
 
         Returns
         -------
         gearmodel.paper.study.Diagram
         """
-        return diagram(case, s, self, omega_ref)
+        return diagram(case, s, self, omega_ref, lyapunov)
 
     def not_run(self, what):
         """Raises :class:`NotRun`: ``what`` cannot run under this variant.
@@ -221,7 +225,7 @@ def variant(name):
     return BY_NAME[name]
 
 
-def diagram(case, s, v, omega_ref):
+def diagram(case, s, v, omega_ref, lyapunov=True):
     """Returns the :class:`gearmodel.paper.study.Diagram` of ``case`` under the book's
     settings ``s`` changed by the variant ``v`` (cached).
 
@@ -234,6 +238,9 @@ def diagram(case, s, v, omega_ref):
     v : Variant
     omega_ref : float
         The scale of the paper's axis.
+    lyapunov : bool, optional
+        Also compute the exponent curve (default True; False for the noisy diagrams of
+        claim R3, whose regimes are judged from the section points alone).
 
     Returns
     -------
@@ -246,7 +253,7 @@ def diagram(case, s, v, omega_ref):
     """
     sv = v.settings(s)
     if v.is_book:
-        return study.diagram(case, s, omega_ref=omega_ref)
+        return study.diagram(case, s, lyapunov=lyapunov, omega_ref=omega_ref)
     p = study.case_params(case)
     h = study.step(case, sv, p) / v.step
     if v.scheme == "split":
@@ -254,9 +261,14 @@ def diagram(case, s, v, omega_ref):
             raise NotRun(f"the split step runs on the baseline only, not {case!r}")
         from .split import split_diagram
         bif, curve = split_diagram(p, sv, h, v.x0)
+    elif not lyapunov:
+        bif, curve = cache.bifurcation(p, sv.omegas, sv.n_transient, sv.n_points, h_max=h,
+                                       seed=sv.seed if p.perturbed else None, x0=v.x0,
+                                       engine=study.ENGINE), None
     else:
         bif, curve = cache.bifurcation_and_lyapunov(
             p, sv.omegas, sv.n_transient, sv.n_points, sv.lyap_transient, sv.lyap_periods,
             h_max=h, seed=sv.seed if p.perturbed else None, x0=v.x0, engine=study.ENGINE)
-    regimes = bif.regimes(curve.lam, chaos_threshold=study.CHAOS_THRESHOLD)
+    regimes = bif.regimes(None if curve is None else curve.lam,
+                          chaos_threshold=study.CHAOS_THRESHOLD)
     return study.Diagram(case, bif, curve, regimes, omega_ref or p.omega_ref)
