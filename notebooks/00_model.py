@@ -148,9 +148,10 @@ glue.table("tab-model-readings", model_readings.table())
 glue.text("readings-numbering", model_readings.numbering_text())
 glue.text("reading-forcing", model_readings.ref("forcing_period"))
 p = gm.GearParams.paper()
-imprint = numerics.eccentric_imprint(p, np.linspace(1.0, 3.1, 15), 2000)
+looked = np.linspace(1.0, 3.1, 15)
+imprint = numerics.eccentric_imprint(p, looked, 2000)
 glue.text("model-imprint", numerics.imprint_text(*imprint, gm.api.CLASSIFY["atol"],
-                                                 p.omega_ref))
+                                                 p.omega_ref, looked=looked.size))
 
 # %% [markdown]
 # ## Could another reading do better?

@@ -20,10 +20,15 @@
 # $\delta_{ch1-3}$ (mesh damping), $\delta_\varepsilon$ (stiffness ratio),
 # $\delta_F^* \sim N(0, 0.001^2)$ (load) and $\delta_{\omega h}^* \sim N(0, 0.00005^2)$
 # (frequency), but gives the standard deviation of the first eight only implicitly: we use
-# 0.001 for each ({glue:md}`reading-noise:myst`). A fresh value is drawn for every RK4 step
-# and held over it, from a fixed seed (how the draws are made: {doc}`12_computing`); the
-# frequency perturbation integrates into the mesh phase. The noise is therefore tied to
-# the step size: halving $h$ doubles the number of independent draws per unit time.
+# 0.001 for each ({glue:md}`reading-noise:myst`). The time axis is cut into windows of
+# length $\tau = T/\lceil T/0.05 \rceil$, the book's step; one value is drawn per window,
+# from a fixed seed, and held over it, and every RK4 step reads the window its start lies
+# in (how the draws are made: {doc}`12_computing`). The frequency perturbation integrates
+# into the mesh phase. The noise is thus a process with correlation time $\tau$ that does
+# not depend on the step: halving $h$ makes two steps read each draw, and at the book's
+# step it is a fresh draw per step, as the paper's "per step" suggests. The scorecard's
+# stability column judges R1–R3 again under $h/2$, a doubled transient, doubled section
+# points and other initial states ({numref}`tab-stability-r` below).
 
 # %% tags=["parameters", "hide-input"]
 quick = False          # True: the book's reduced resolution, for a fast look
@@ -37,6 +42,7 @@ n_points = None        # section points per frequency (None: 64, or 32 with quic
 # %% tags=["hide-input"]
 import gearmodel as gm
 from gearmodel.paper import chapters, claims, figures, model_readings, study
+from gearmodel.paper.stability import report as stability_report
 from gearmodel.viz import glue, plotting
 from gearmodel.paper import perturbation as ps
 
@@ -186,3 +192,26 @@ glue.text("perturbation-opening", ps.opening(sections, sp, sigmas, ratios))
 # %% tags=["remove-output"]
 glue.table("tab-perturbation-claims",
            claims.markdown(claims.evaluate(quick, sections=("3.4",), ran=run.values)).data)
+
+# %% [markdown]
+# (sec-perturbation-stability)=
+# ## The verdicts under the numerical settings
+#
+# The committed stability study (`make stability`, at the book's full resolution) judges
+# R1–R3 again under each setting of its design ({numref}`tab-stability-r`): the
+# perturbed sections and spectra at their fixed frequencies under half the step, twice the
+# transient, twice the section points and other initial states, and the noisy diagrams
+# of figures 47 and 48 under the first three (from other initial states they are not
+# run, for their cost; the grid and the split step do not apply to them).
+# {glue:md}`tab-stability-r-text:myst`
+#
+# :::{table} The verdicts of R1–R3 under each setting of the stability study ("not run": the setting does not apply to the claim's measurement, or is left out for its cost)
+# :name: tab-stability-r
+#
+# ```{glue:md} tab-stability-r
+# :format: myst
+# ```
+# :::
+
+# %% tags=["remove-output"]
+stability_report.glue_claims(("R1", "R2", "R3"), "tab-stability-r")

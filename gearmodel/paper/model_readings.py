@@ -126,9 +126,13 @@ READINGS = (
             'the step size of the paper is 0.05 itself'),
     Reading('noise', NOTES,
             'perturbation sigmas partly missing; per step or per run not said',
-            'drawn every RK4 step and held over it; sd 0.001 for the unlisted ones',
-            '`noise_mode="per_run"`, `sigma_*=`',
-            'stated; noise is then tied to the step size'),
+            'one draw per window $\\tau = T/\\lceil T/0.05\\rceil$ (the book\'s step), '
+            'held over it and read by every RK4 step that starts in it; sd 0.001 for the '
+            'unlisted ones',
+            '`noise_mode="per_step"` or `"per_run"`, `noise_hold=`, `sigma_*=`',
+            'the paper draws "per step" of its 0.05; a window fixed in time is a process '
+            'with correlation time $\\tau$ whose statistics do not change with the step, '
+            'so that a halved step (the stability study\'s) samples the same noise'),
     Reading('step', NOTES,
             '"step size $t = 0.05$"',
             '$h = T/\\lceil T/0.05\\rceil$, samples exactly at $kT$',

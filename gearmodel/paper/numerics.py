@@ -198,10 +198,12 @@ def eccentric_imprint(p, omegas, n_transient, n_points=60, quiet=1e-9):
     return np.array(kept), np.array(imprint)
 
 
-def imprint_text(omegas, imprint, atol, omega_ref):
+def imprint_text(omegas, imprint, atol, omega_ref, looked=None):
     """Returns the model page's clause on the eccentric imprint at the section: its
     largest value over the frequencies checked, set against the classifier's absolute
-    tolerance (below it, the sweeps see such an orbit as period-1).
+    tolerance (below it, the sweeps see such an orbit as period-1), and how many of the
+    frequencies looked at it leaves out (those where the model without the eccentric
+    terms is not period-1).
 
     Parameters
     ----------
@@ -211,17 +213,27 @@ def imprint_text(omegas, imprint, atol, omega_ref):
         The classifier's absolute tolerance (``gearmodel.api.CLASSIFY["atol"]``).
     omega_ref : float
         The book's axis scale (the frequencies are quoted on the paper's axis).
+    looked : int, optional
+        How many frequencies :func:`eccentric_imprint` was given (default: those
+        checked, so that none is said to be left out).
 
     Returns
     -------
     str
     """
     omegas, imprint = np.asarray(omegas), np.asarray(imprint)
+    looked = omegas.size if looked is None else int(looked)
+    if looked < omegas.size:
+        raise ValueError(f"looked must be >= the {omegas.size} frequencies checked, "
+                         f"got {looked}")
     if omegas.size == 0:
-        return ("no frequency checked has a period-1 orbit without the eccentric terms, so "
-                "their imprint at the section is not measured")
+        return (f"none of the {looked} frequencies looked at has a period-1 orbit without "
+                "the eccentric terms, so their imprint at the section is not measured")
+    left = looked - omegas.size
     span = (f"at the {omegas.size} frequencies checked where the model without them is "
-            f"period-1 (w = {omegas.min() * omega_ref:.0f} to {omegas.max() * omega_ref:.0f})")
+            f"period-1 (w = {omegas.min() * omega_ref:.0f} to {omegas.max() * omega_ref:.0f}"
+            + (f"; {left} of the {looked} looked at are left out, as not period-1 without "
+               "them" if left else "") + ")")
     worst = np.nanmax(imprint) if np.isfinite(imprint).any() else float("nan")
     if worst <= atol:
         return (f"the eccentric period $zT$ leaves an imprint of at most {worst:.1e} on "

@@ -2,6 +2,8 @@
 
 from types import SimpleNamespace
 
+import pytest
+
 from gearmodel.paper import numerics
 
 
@@ -90,6 +92,13 @@ def test_imprint_text_below_and_above_the_tolerance():
     assert "up to 2.0e-03" in above and "above the classifier's absolute tolerance" in above
     assert "at 1 of them" in above and "period-1" not in above.split("tolerance")[-1]
     assert "not measured" in numerics.imprint_text([], [], 1e-4, 100.0)
+    assert "left out" not in below
+    some = numerics.imprint_text([1.0, 1.5], [1e-7, 2e-6], 1e-4, 100.0, looked=15)
+    assert "(w = 100 to 150; 13 of the 15 looked at are left out, as not period-1" in some
+    assert "none of the 15 frequencies" in numerics.imprint_text([], [], 1e-4, 100.0,
+                                                                 looked=15)
+    with pytest.raises(ValueError, match="looked"):
+        numerics.imprint_text([1.0, 1.5], [1e-7, 2e-6], 1e-4, 100.0, looked=1)
 
 
 def test_eccentric_imprint_vanishes_without_eccentricity():

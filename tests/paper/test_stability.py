@@ -11,6 +11,7 @@ from gearmodel.model.params import PAPER_X0
 from gearmodel.paper import study
 from gearmodel.paper.stability import compute, design, report, result
 from gearmodel.paper.stability.design import DESIGN, Variant
+from gearmodel.paper.claims.rules import N, R
 
 
 def test_variant_refuses_bad_settings():
@@ -108,6 +109,24 @@ def test_moves_name_the_quantities_beyond_one_grid_step():
     text = report.moves_text(m)
     assert "first chaos under h/2" in text and "under split step none does" in text
     assert "B1 share" in report.table_markdown(moved)
+
+
+def test_the_claims_table_and_sentence_follow_the_verdicts():
+    names = ("book", "h/2", "split step", "transient 2x", "grid 2x")
+    v = np.array([[R, R], [R, N], [result.NOT_RUN, result.NOT_RUN], [R, R],
+                  [result.NOT_RUN, R]], dtype=object)
+    s = result.Study(names, ("R1", "R3"), v, np.full((5, 2), 0.5), np.zeros((5, 3)),
+                     np.full(5, 100.0), dict(design=list(names)))
+    table = report.claims_markdown(s, ("R1", "R3"))
+    assert table.splitlines()[0] == "| setting | R1 | R3 |"
+    assert f"| h/2 | {R} | {N} |" in table and "| split step | not run | not run |" in table
+    st = result.stabilities({c: v[:, j] for j, c in enumerate(s.claims)}, names, names)
+    text = report.claims_text(st, ("R1", "R3"))
+    assert "R1 3/3 settings, settled (2 not run)" in text
+    assert f"R3's verdict ({R}) changes under h/2." in text
+    same = result.stabilities({"R1": v[:, 0]}, names, names)
+    assert report.claims_text(same, ("R1",)).endswith("no setting changes any of their "
+                                                     "verdicts.")
 
 
 def test_check_current_refuses_a_stale_file():

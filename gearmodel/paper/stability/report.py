@@ -169,3 +169,83 @@ def glue_quantities(path=None, name="tab-verification-judged"):
     glue.text(name + "-caption", caption(s))
     glue.text(name + "-moves", text)
     return text
+
+
+def claims_markdown(study, ids):
+    """Returns the Markdown table of the verdicts of the claims ``ids`` under every
+    variant of the study's design, one row per variant ("not run" where the variant does
+    not apply to the claim's measurement).
+
+    Parameters
+    ----------
+    study : gearmodel.paper.stability.result.Study
+    ids : sequence of str
+        Claim ids of the study.
+
+    Returns
+    -------
+    str
+    """
+    cols = [study.claims.index(c) for c in ids]
+    lines = ["| setting | " + " | ".join(ids) + " |", "|" + "---|" * (len(ids) + 1)]
+    for name in study.meta["design"]:
+        r = study.row(name)
+        lines.append(f"| {name} | " + " | ".join(str(study.verdicts[r, j]) for j in cols)
+                     + " |")
+    return "\n".join(lines)
+
+
+def claims_text(stab, ids):
+    """Returns the sentence on the claims ``ids`` over the design: each claim's
+    agreement (:meth:`gearmodel.paper.stability.result.ClaimStability.text`), then, per
+    claim whose verdict some setting changes, the settings that change it, or that none
+    does.
+
+    Parameters
+    ----------
+    stab : dict
+        Claim id -> ClaimStability (:func:`gearmodel.paper.stability.result.table`).
+    ids : sequence of str
+        The claims told.
+
+    Returns
+    -------
+    str
+    """
+    parts = "; ".join(f"{c} {stab[c].text()}" for c in ids)
+    flipped = [c for c in ids if stab[c].flips]
+    if not flipped:
+        return (f"Over the settings run, {parts}: no setting changes any of their "
+                "verdicts.")
+    return (f"Over the settings run, {parts}. " + " ".join(
+        f"{c}'s verdict ({stab[c].book}) changes under {', '.join(stab[c].flips)}."
+        for c in flipped))
+
+
+def glue_claims(ids, name, path=None):
+    """Returns the sentence of :func:`claims_text`; glues the table
+    (:func:`claims_markdown`) under ``name`` and the sentence under ``name + "-text"``,
+    from the committed study (or ``path``).
+
+    Parameters
+    ----------
+    ids : sequence of str
+        Claim ids of the study.
+    name : str
+        The table's glue key and label.
+    path : str or pathlib.Path, optional
+        A study file (default the committed one).
+
+    Returns
+    -------
+    str
+    """
+    from ...viz import glue
+    s = result.load(path)
+    result.check_current(s)
+    stab = result.stabilities({c: s.verdicts[:, s.claims.index(c)] for c in ids},
+                              s.names, s.meta["design"])
+    text = claims_text(stab, ids)
+    glue.table(name, claims_markdown(s, ids))
+    glue.text(name + "-text", text)
+    return text
