@@ -83,11 +83,13 @@ glue.text("computing-lanes", str(ensemble.LANES))
 # Every number of the book is reproducible bit for bit on the same machine:
 #
 # * **Noise.** The random perturbations of the paper's section 3.4 are drawn from a
-#   seeded `numpy` generator outside the numba kernels: a fresh value for every RK4
-#   step, held over it, the frequency perturbation integrated into the mesh phase;
-#   child $j$ of the seed's `SeedSequence` drives frequency $j$ of a sweep, drawn in
-#   blocks in order, so the stream, and every result, is the same whatever the split of
-#   the frequencies into blocks or calls.
+#   seeded `numpy` generator outside the numba kernels: one value per window of length
+#   $\tau = T/\lceil T/0.05 \rceil$ (`noise_mode="held"`, `noise_hold=0.05`), read by
+#   every RK4 step that starts in it (at the book's step one window is one step), the
+#   frequency perturbation integrated into the mesh phase; child $j$ of the seed's
+#   `SeedSequence` drives frequency $j$ of a sweep, drawn in blocks in order (a window
+#   that a block boundary cuts keeps its draw), so the stream, and every result, is the
+#   same whatever the split of the frequencies into blocks or calls.
 # * **Threads.** The sweep kernels run one call per thread over strided slices of the
 #   frequencies, each integrating a thread-private copy of its state: the results are
 #   bitwise the same on 1 and 2 threads (checked by the benchmarks and the tests), and
