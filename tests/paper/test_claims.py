@@ -360,8 +360,14 @@ def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
     # serve the same results again instead of recomputing them
     from gearmodel.paper import perturbation as ps
     calls = []
-    monkeypatch.setattr(ps, "compare_sections", lambda q, r: calls.append("c") or [1])
-    monkeypatch.setattr(ps, "spectra", lambda q, r: calls.append("s") or {"a": 1})
+    # the book's settings reach the measurements (ps.BOOK, no variant)
+    seen = []
+    monkeypatch.setattr(ps, "compare_sections",
+                        lambda q, r, numerics: seen.append(numerics) or calls.append("c")
+                        or [1])
+    monkeypatch.setattr(ps, "spectra",
+                        lambda q, r, numerics: seen.append(numerics) or calls.append("s")
+                        or {"a": 1})
     monkeypatch.setattr(ps, "structure", lambda q, case: calls.append(case) or 0.5)
     inp = claims.Inputs.__new__(claims.Inputs)         # no diagrams needed
     inp.quick, inp.ref, inp._memo, inp.variant = True, 97.43, {}, None
@@ -369,6 +375,7 @@ def test_the_inputs_compute_each_section_3_4_result_once(monkeypatch):
         assert inp.compare_sections() == [1] and inp.spectra() == {"a": 1}
         assert inp.structure("sigmaF_0.01") == inp.structure("sigmaF_0.12") == 0.5
     assert sorted(calls) == ["c", "s", "sigmaF_0.01", "sigmaF_0.12"]
+    assert seen == [ps.BOOK, ps.BOOK]
 
 
 # the rules as one value ------------------------------------------------------------------
