@@ -197,12 +197,13 @@ glue.table("tab-perturbation-claims",
 # (sec-perturbation-stability)=
 # ## The verdicts under the numerical settings
 #
-# The committed stability study (`make stability`, at the book's full resolution) judges
-# R1–R3 again under each setting of its design ({numref}`tab-stability-r`): the
-# perturbed sections and spectra at their fixed frequencies under half the step, twice the
-# transient, twice the section points and other initial states, and the noisy diagrams
-# of the paper's figures 47 and 48 under the first three (from other initial states they
-# are not run, for their cost; the grid and the split step do not apply to them).
+# The committed stability study (`make stability`, at the book's full resolution and
+# seed, whatever the parameters of this run) judges R1–R3 again under each setting of
+# its design ({numref}`tab-stability-r`): the perturbed sections and spectra at their
+# fixed frequencies under half the step, twice the transient, twice the section points
+# and other initial states, and the noisy diagrams of the paper's figures 47 and 48
+# under the first three (from other initial states they are not run, for their cost;
+# the grid and the split step do not apply to them).
 # {glue:md}`tab-stability-r-text:myst`
 #
 # :::{table} The verdicts of R1–R3 under each setting of the stability study ("not run": the setting does not apply to the claim's measurement, or is left out for its cost)
