@@ -136,11 +136,12 @@ glue.text("model-opening", summaries.model_opening(rows))
 # explicitly: `gm.periodic_orbit` shoots the 30-period map (`forcing="exact"`) and reports
 # both its multipliers and `multipliers_per_mesh_period` (their 30th roots, the numbers
 # comparable with the mesh map's); `gm.continuation` follows the first mesh period's map
-# by default (`forcing="mesh"`), because Newton's method over 30 periods converges only
+# by default (`forcing="mesh"`), because single shooting over 30 periods converges only
 # linearly on the strongly unstable orbits past the branch's folds (over 30 periods their
 # multipliers are those per mesh period to the 30th power, {doc}`10_scenario` gives them
-# along the branch); {numref}`tab-scenario-exact` sets the events of the two maps side by
-# side. The carried sweeps and basins restart at multiples of $30\,T$, where every
+# along the branch). With `forcing="exact", segments=30` it follows the exact map by
+# multiple shooting, one segment per mesh period, past the folds;
+# {numref}`tab-scenario-exact` sets the events of the two maps side by side. The carried sweeps and basins restart at multiples of $30\,T$, where every
 # forcing term has phase 0.
 
 # %% tags=["remove-output", "nbval-check-output"]

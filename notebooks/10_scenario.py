@@ -118,9 +118,13 @@ print(scenario.transitions_text(rows))
 # ## The exact map against the one-mesh-period surrogate
 #
 # The branches are continued on the map over the first mesh period; the eccentric terms
-# make the forcing repeat only after 30 mesh periods. Around every transition the exact
-# map (over lcm(k, 30) mesh periods) is continued again by single shooting over a short
-# window and the same transition located on it ({numref}`tab-scenario-exact`).
+# make the forcing repeat only after 30 mesh periods. Every branch that holds a
+# transition of the table is continued again over its whole interval on the exact map
+# (over lcm(k, 30) mesh periods), by multiple shooting with one segment per mesh period:
+# the corrector solves for the states at the start of every mesh period at once, so that
+# its matrix holds one period's derivative per block instead of their product, which past
+# the folds is too large for single shooting. Each transition is set against the exact
+# branch's nearest one of the same kind ({numref}`tab-scenario-exact`).
 
 # %% tags=["remove-output"]
 exact = scenario.exact_events(p, rows, (sc.branch,) + sc.extra)

@@ -199,3 +199,67 @@ def _monodromy_split(x, M, p, t0, h, i_start, i_end, bound, C, d, tol, w, W, J, 
         if st != OK:
             return st
     return OK
+
+
+@template(_nrt=False)
+def _advance_split(x, p, t0, h, i_start, i_end, bound, C, d, tol, w, x1, xs, side):
+    """Returns the status after advancing ``x`` alone over the steps ``[i_start, i_end)``,
+    each split at the crossings of the switching surfaces exactly as
+    :func:`_monodromy_split` splits it (the same trial, location and sub-steps, without
+    the variational equations): the map whose parameter derivative the continuation
+    takes by differences. ``x1``, ``xs`` (n,) and ``side`` (m,) are work arrays."""
+    n = x.shape[0]
+    m = C.shape[0]
+    for i in range(i_start, i_end):
+        tc = t0 + i * h
+        t_end = t0 + (i + 1) * h
+        for _split in range(17):
+            hr = t_end - tc
+            if hr <= 0.0:
+                break
+            for a in range(n):
+                x1[a] = x[a]
+            _rk4_step(tc, hr, x1, p, w)
+            tau = hr
+            hit = False
+            if _split < 16:
+                for j in range(m):
+                    g0 = _surface(C, d, j, x)
+                    g1 = _surface(C, d, j, x1)
+                    if not g0 * g1 < 0.0:
+                        continue
+                    lo = 0.0
+                    flo = g0
+                    hi = hr
+                    fhi = g1
+                    for _it in range(100):
+                        if hi - lo <= tol * h:
+                            break
+                        s = hi - fhi * (hi - lo) / (fhi - flo)
+                        if not (lo < s < hi):
+                            s = 0.5 * (lo + hi)
+                        for a in range(n):
+                            xs[a] = x[a]
+                        _rk4_step(tc, s, xs, p, w)
+                        f = _surface(C, d, j, xs)
+                        if f * g0 > 0.0:
+                            lo = s
+                            flo = f
+                            fhi *= 0.5
+                        else:
+                            hi = s
+                            fhi = f
+                            flo *= 0.5
+                    if hi < tau:
+                        tau = hi
+                        hit = True
+            if not hit:
+                for a in range(n):
+                    x[a] = x1[a]
+                break
+            _rk4_step(tc, tau, x, p, w)
+            tc = tc + tau
+        st = _check(x, bound)
+        if st != OK:
+            return st
+    return OK

@@ -36,13 +36,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import checks as a
+from ._multiple import _MultipleShooting
 from ._rk4 import OK
-from ._specialise import kernels
 from .continuation_settings import ContinuationSettings, check_settings
-from .floquet import flow, multipliers, switching_surfaces
+from .floquet import flow, multipliers, state_flow, switching_surfaces
 from .grazing import extremes
 from .integrate import BOUND, check_params, check_rhs
-from .noise import empty_block
 from .shooting import newton
 
 #: kinds of :class:`Event`
@@ -136,7 +135,6 @@ class _Problem:
         self.p_of, self.period_of = p_of, period_of
         self.n_steps, self.k, self.t0, self.bound = n_steps, k, t0, bound
         self.tol, self.max_iter = tol, max_iter
-        self.advance = kernels(rhs, jac).advance
 
     def h(self, lam):
         return self.period_of(lam) / self.n_steps
@@ -147,14 +145,8 @@ class _Problem:
         split steps (an unsplit G_lam differs from the split map's derivative by O(h)
         wherever the orbit crosses a surface, and the corrector then converges only
         linearly)."""
-        if self.switch is not None:
-            y, _, st = flow(self.rhs, self.jac, x, self.p_of(lam), self.t0, self.h(lam),
-                            self.k * self.n_steps, self.bound, self.switch)
-            return y if st == OK else None
-        y = np.array(x, dtype=np.float64)
-        w = np.empty((5, y.size))
-        st = self.advance(y, self.p_of(lam), self.t0, self.h(lam), 0, self.k * self.n_steps,
-                          empty_block(), 0, self.bound, w)
+        y, st = state_flow(self.rhs, self.jac, x, self.p_of(lam), self.t0, self.h(lam),
+                           self.k * self.n_steps, self.bound, self.switch)
         return y if st == OK else None
 
     def evaluate(self, y):
@@ -189,6 +181,25 @@ class _Problem:
 
     def converged(self, G, x):
         return np.max(np.abs(G)) <= self.tol * (1.0 + np.max(np.abs(x)))
+
+    def multipliers(self, M):
+        """Returns the multipliers of the monodromy ``M`` (by modulus)."""
+        return multipliers(M)
+
+    def lift(self, x, lam):
+        """Returns the unknowns of a section point ``x`` (itself, by single shooting)."""
+        return np.array(x, dtype=np.float64)
+
+    def section(self, x):
+        """Returns the section point of the unknowns ``x`` (themselves)."""
+        return x
+
+    def fix(self, x, lam, max_iter):
+        """Returns ``(status, x)`` of Newton at the fixed parameter ``lam``."""
+        st, x, _, _, _ = newton(self.rhs, self.jac, x, self.p_of(lam), self.t0, self.h(lam),
+                                self.k * self.n_steps, self.bound, self.tol, max_iter,
+                                self.switch)
+        return st, x
 
     def correct(self, y_pred, tau):
         """Returns ``(y, M, G_lam, iterations)`` of Newton on the pseudo-arclength system
@@ -286,7 +297,8 @@ def _empty(n, k, status):
 
 
 def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k=1,
-                 t0=0.0, settings=ContinuationSettings(), bound=BOUND, switch=None):
+                 t0=0.0, settings=ContinuationSettings(), bound=BOUND, switch=None,
+                 segments=1):
     """Returns a :class:`Branch`: the k-periodic orbits continued in one parameter from
     ``start`` toward ``end`` by Keller's pseudo-arclength method, with their multipliers,
     stability and bifurcation events located by the test functions of Seydel / Kuznetsov.
@@ -330,6 +342,11 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
     switch : None or ``(C, d)``, switching surfaces ``C[j] . x = d[j]`` at whose crossings
         the RK4 steps are split (see :func:`gearmodel.dynamics.monodromy`) and whose
         grazings are located (default None).
+    segments : int >= 1, a divisor of ``k``: the orbit is cut into that many segments of
+        ``k / segments`` periods, shot together (multiple shooting,
+        :mod:`gearmodel.dynamics._multiple`), so that a strongly unstable orbit, whose
+        k-period derivative single shooting cannot solve with, is still corrected; the
+        arclength then weighs every segment's state. Default 1: single shooting.
 
     Returns
     -------
@@ -347,26 +364,30 @@ def continuation(rhs, jac, x_guess, p, parameter, start, end, period, n_steps, k
         If ``parameter`` is an index outside ``0 <= i < len(p)``, ``start == end`` or
         either is not finite, ``period`` (or ``period(lam)``) or ``bound`` is not > 0,
         ``n_steps`` or ``k`` is < 1, ``t0`` is not finite, ``p`` is not 1-D, ``switch``
-        has the wrong shapes or non-finite values, or ``x_guess`` is empty or not finite
-        (the fields of ``settings`` are checked when it is made).
+        has the wrong shapes or non-finite values, ``segments`` is not a divisor of ``k``,
+        or ``x_guess`` is empty or not finite (the fields of ``settings`` are checked
+        when it is made).
     """
     x = a.vector("x_guess", x_guess)
     settings = check_settings(settings)
     prob = _problem(rhs, jac, p, parameter, period, n_steps, k, t0, settings, bound,
                     switch, x.size)
+    segments = a.integer("segments", segments, 1)
+    if prob.k % segments:
+        raise ValueError(f"segments must divide k = {prob.k}, got {segments!r}")
+    if segments > 1:
+        prob = _MultipleShooting(prob, segments)
     start, end = _interval(start, end)
     n = x.size
     # first point: Newton at the fixed parameter value
-    status, x, _, _, _ = newton(rhs, jac, x, prob.p_of(start), prob.t0, prob.h(start),
-                                prob.k * prob.n_steps, prob.bound, prob.tol, 30,
-                                prob.switch)
+    status, x = prob.fix(prob.lift(x, start), start, 30)
     y = np.append(x, start)
     r = prob.evaluate(y) if status == "converged" else None
     if r is None:
         return _empty(n, prob.k, "start not converged")
     _, M, Gl = r
-    e = np.zeros(n + 1)
-    e[n] = np.sign(end - start)
+    e = np.zeros(y.size)
+    e[-1] = np.sign(end - start)
     tau = _tangent(M, Gl, e)
     if tau is None:
         return _empty(n, prob.k, "start not converged")
@@ -485,7 +506,7 @@ def _follow(prob, y, M, Gl, tau, lo, hi, settings, ds):
     the parameter leaves ``[lo, hi]`` (see :func:`continuation`)."""
     ds_min, ds_max, max_points = settings.ds_min, settings.ds_max, settings.max_points
     event_tol, jump_tol = settings.event_tol, settings.jump_tol
-    mu = multipliers(M)
+    mu = prob.multipliers(M)
     points = [(y, mu, tau, prob.psi(y, mu))]
     events = []
     status = "max points"
@@ -510,9 +531,7 @@ def _follow(prob, y, M, Gl, tau, lo, hi, settings, ds):
             lam_b = hi if y_b[-1] > hi else lo
             f = (lam_b - y_a[-1]) / (y_b[-1] - y_a[-1])
             x_b = y_a[:-1] + f * (y_b[:-1] - y_a[:-1])
-            st, x_b, _, _, _ = newton(prob.rhs, prob.jac, x_b, prob.p_of(lam_b), prob.t0,
-                                      prob.h(lam_b), prob.k * prob.n_steps, prob.bound,
-                                      prob.tol, prob.max_iter, prob.switch)
+            st, x_b = prob.fix(x_b, lam_b, prob.max_iter)
             r = prob.evaluate(np.append(x_b, lam_b)) if st == "converged" else None
             tau_b = None if r is None else _tangent(r[1], r[2], tau_a)
             if tau_b is None:
@@ -523,7 +542,7 @@ def _follow(prob, y, M, Gl, tau, lo, hi, settings, ds):
                 continue
             y_b = np.append(x_b, lam_b)
             _, M_b, Gl_b = r
-        mu_b = multipliers(M_b)
+        mu_b = prob.multipliers(M_b)
         psi_b = prob.psi(y_b, mu_b)
         events.extend(_locate(prob, y_a, tau_a, psi_a, y_b, tau_b, psi_b, len(points) - 1,
                               event_tol))
@@ -534,7 +553,7 @@ def _follow(prob, y, M, Gl, tau, lo, hi, settings, ds):
         if it <= 3:
             ds = min(ds * 1.3, ds_max)
     values = np.array([pt[0][-1] for pt in points])
-    xs = np.array([pt[0][:-1] for pt in points])
+    xs = np.array([prob.section(pt[0][:-1]) for pt in points])
     mus = np.array([pt[1] for pt in points])
     stable = np.all(np.abs(mus) < 1.0, axis=1)
     zeros = tuple(e for e in events if e.residual <= jump_tol)
@@ -559,9 +578,11 @@ def _locate(prob, y_a, tau_a, psi_a, y_b, tau_b, psi_b, index, event_tol):
         if found is None:
             continue
         y, mu, f = found
+        s = float(tau_a @ (y - y_a))
+        x = prob.section(y[:-1]).copy()
         if j >= 3:
-            out.append(Event("grazing", float(y[-1]), y[:-1].copy(), mu, index, abs(f),
-                             (j - 3) // 2, "min" if (j - 3) % 2 == 0 else "max"))
+            out.append((s, Event("grazing", float(y[-1]), x, mu, index, abs(f),
+                                 (j - 3) // 2, "min" if (j - 3) % 2 == 0 else "max")))
             continue
         if j == 0:
             kind = "fold" if tau_a[-1] * tau_b[-1] < 0.0 else "branch-point"
@@ -571,9 +592,10 @@ def _locate(prob, y_a, tau_a, psi_a, y_b, tau_b, psi_b, index, event_tol):
             if not _is_torus(mu, 1e-6):
                 continue
             kind = "neimark-sacker"
-        out.append(Event(kind, float(y[-1]), y[:-1].copy(), mu, index, _residual(kind, mu)))
-    out.sort(key=lambda e: float(tau_a @ (np.append(e.x, e.value) - y_a)))
-    return out
+        out.append((s, Event(kind, float(y[-1]), x, mu, index, _residual(kind, mu))))
+    # in branch order: by the arclength coordinate of the step
+    out.sort(key=lambda se: se[0])
+    return [e for _, e in out]
 
 
 def _illinois(prob, y_a, tau_a, j, s0, f0, s1, f1, event_tol, max_eval=100):
@@ -589,7 +611,7 @@ def _illinois(prob, y_a, tau_a, j, s0, f0, s1, f1, event_tol, max_eval=100):
         if res is None:
             return None
         y, M, _, _ = res
-        mu = multipliers(M)
+        mu = prob.multipliers(M)
         f = prob.psi(y, mu)[j]
         best = (y, mu, f)
         if f == 0.0:

@@ -14,6 +14,7 @@ from . import _floquet  # noqa: F401  (registers the monodromy template)
 from ._rk4 import OK
 from ._specialise import kernels
 from .integrate import BOUND, check_params, check_rhs
+from .noise import empty_block
 
 
 def multipliers(M):
@@ -138,6 +139,46 @@ def flow(rhs, jac, x, p, t0, h, n_steps, bound, switch=None):
                                  J, np.empty(n), np.empty((n, n)), np.empty(n),
                                  np.empty(C.shape[0]))
     return x, M, st
+
+
+def state_flow(rhs, jac, x, p, t0, h, n_steps, bound, switch=None):
+    """Returns ``(x_end, status)``: the state of :func:`flow` without the variational
+    equations (the same steps, split at the same crossings), for maps whose derivative is
+    not needed (the continuation's differences in the parameter).
+
+    No argument checks (an inner call, as :func:`flow`).
+
+    Parameters
+    ----------
+    rhs, jac : numba ``@njit`` functions ``rhs(t, x, p, out)`` and ``jac(t, x, p, J)``
+        (``jac`` selects the compiled set of kernels; it is not called).
+    x : (n,) float64 array, finite initial state at ``t0`` (copied, not modified).
+    p : 1-D float64 parameter array, already validated.
+    t0 : float, finite initial time.
+    h : float > 0, RK4 step size.
+    n_steps : int >= 1, RK4 steps.
+    bound : float > 0, divergence bound on |x_i|.
+    switch : None or ``(C, d)``, as for :func:`flow` (default None: no splitting).
+
+    Returns
+    -------
+    x_end : (n,) float64 array
+        The state after ``n_steps`` steps (not meaningful unless ``status`` is 0).
+    status : int
+        The kernel's code: 0 (``_rk4.OK``) when the trajectory stayed finite and within
+        ``bound``, else nonzero.
+    """
+    n = x.shape[0]
+    x = np.array(x, dtype=np.float64)
+    ker = kernels(rhs, jac)
+    w = np.empty((5, n))
+    if switch is None:
+        st = ker.advance(x, p, t0, h, 0, n_steps, empty_block(), 0, bound, w)
+    else:
+        C, d = switch
+        st = ker.advance_split(x, p, t0, h, 0, n_steps, bound, C, d, SWITCH_TOL, w,
+                               np.empty(n), np.empty(n), np.empty(C.shape[0]))
+    return x, st
 
 
 def monodromy(rhs, jac, x0, p, t0, period, n_steps, bound=BOUND, switch=None):

@@ -56,7 +56,9 @@ class OrbitBranch:
     ``stable`` (n,); ``events`` tuple of :class:`BranchEvent`; ``extremes`` (n, 10, 2)
     min and max of each x_i -+ 1 along each orbit; ``status`` why it stopped (as
     :class:`gearmodel.dynamics.Branch`); ``omega`` (the fixed frequency, or NaN when
-    omega is continued); ``k``, ``periods``, ``n_steps``, ``forcing``, ``params``.
+    omega is continued); ``k``, ``periods``, ``n_steps``, ``forcing``, ``params``;
+    ``guess`` where the first Newton started: "given", "transient" (the section point
+    after the transient) or "paper's state" (the transient diverged: said, not silent).
     """
     parameter: str
     values: np.ndarray = field(repr=False)
@@ -73,6 +75,7 @@ class OrbitBranch:
     n_steps: int
     forcing: str
     params: dict = field(default_factory=dict)
+    guess: str = "given"
 
 
 def _parameter(parameter):
@@ -88,7 +91,7 @@ def _parameter(parameter):
 
 def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=None,
                  x_guess=None, h_max=0.05, forcing="mesh", n_transient=600,
-                 settings=BRANCH_SETTINGS):
+                 settings=BRANCH_SETTINGS, segments=1):
     """Returns an :class:`OrbitBranch`: the k-periodic orbits of the gear model continued
     in ``parameter`` from ``omega_start`` to ``omega_end`` (for a parameter other than
     omega these are its start and end values, at the fixed frequency ``omega``), with
@@ -101,12 +104,12 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     so that ``settings.ds`` is a fraction of the interval. The number of steps per mesh
     period is fixed along the branch: ceil(T / h_max) at the lowest frequency.
 
-    ``forcing`` defaults to "mesh" here (the first mesh period's map): single shooting
+    ``forcing`` defaults to "mesh" here (the first mesh period's map). Single shooting
     over the exact 30-period map works on stable and mildly unstable orbits but not on
-    the strongly unstable ones past the fold at omega ~ 1.806 (|mu| ~ 1e3 over 30
-    periods: the corrector converges linearly and the step falls to ``ds_min``); on the
-    stable parts the exact map's events lie within 1e-4 of the mesh map's
-    (:mod:`gearmodel.orbits.forcing`). Use "exact" on intervals without such orbits.
+    the strongly unstable ones past the branch's folds (the corrector converges linearly
+    and the step falls to ``ds_min``); with ``segments`` equal to the periods shot over
+    (one mesh period per segment, multiple shooting) the exact map is continued past
+    them (:mod:`gearmodel.dynamics._multiple`).
 
     Parameters
     ----------
@@ -135,6 +138,10 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
         Step control and tolerances of :func:`gearmodel.dynamics.continuation` (default
         :data:`BRANCH_SETTINGS`: the engine's defaults with ``max_points=2000``; e.g.
         ``BRANCH_SETTINGS.replace(ds_max=0.05)``).
+    segments : int >= 1
+        Segments of the orbit shot together (multiple shooting), a divisor of the
+        periods shot over (``lcm(k, 30)`` with ``forcing="exact"`` on the paper's
+        parameters, ``k`` with "mesh"); default 1, single shooting.
 
     Returns
     -------
@@ -145,10 +152,12 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     TypeError
         If ``settings`` is not a :class:`gearmodel.dynamics.ContinuationSettings`.
     ValueError
-        If an argument is out of its range (naming it).
+        If an argument is out of its range (naming it), or ``segments`` does not divide
+        the periods shot over.
     """
     p = _model(p)
     settings = check_settings(settings)
+    segments = v.integer("segments", segments, 1)
     if omega_end is None:
         raise ValueError("omega_end must be given (the end of the interval)")
     start = v.finite_real("omega_start", omega_start)
@@ -157,6 +166,9 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
         raise ValueError(f"omega_end must differ from omega_start, got {start!r}")
     idx = _parameter(parameter)
     k, m = _periods(p, k, forcing)
+    if m % segments:
+        raise ValueError(f"segments must divide the {m} mesh periods shot over, got "
+                         f"{segments!r}")
     if parameter == "omega":
         if min(start, end) <= 0:
             raise ValueError(f"omega_start and omega_end must be > 0, got {start!r}, "
@@ -184,10 +196,11 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     if x_guess is None:
         n_tr = -(-v.integer("n_transient", n_transient, 0) // m) * m
         x = api.poincare(base, w0, n_tr, 1, h_max=h_max)[0]
+        guess = "transient"
         if not np.all(np.isfinite(x)):
-            x = PAPER_X0.copy()
+            x, guess = PAPER_X0.copy(), "paper's state"
     else:
-        x = v.state("x_guess", x_guess, 10)
+        x, guess = v.state("x_guess", x_guess, 10), "given"
 
     def p_of(u):
         q = pk.copy()
@@ -203,7 +216,8 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
         period = 2.0 * math.pi / w0
     C, d = switching_surfaces()
     br = dyn.continuation(gear_rhs, gear_jac, x, pk, p_of, start / scale, end / scale,
-                          period, n, k=m, settings=settings, bound=p.bound, switch=(C, d))
+                          period, n, k=m, settings=settings, bound=p.bound, switch=(C, d),
+                          segments=segments)
     values = br.values * scale
     per = np.array([per_mesh_period(mu, m) for mu in br.multipliers]) if values.size \
         else np.empty((0, 10), complex)
@@ -215,4 +229,4 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     ext = br.extremes if br.extremes is not None else np.empty((0, 10, 2))
     return OrbitBranch(parameter, values, br.x, br.multipliers, per, br.stable, events,
                        ext, br.status, np.nan if parameter == "omega" else w0, k, m, n,
-                       forcing, p.to_dict())
+                       forcing, p.to_dict(), guess)

@@ -474,7 +474,7 @@ def _without(args, *names):
 
 def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=None,
                  x_guess=None, h_max=0.05, forcing="mesh", n_transient=600,
-                 settings=_orbit_module.BRANCH_SETTINGS):
+                 settings=_orbit_module.BRANCH_SETTINGS, segments=1):
     """Returns :func:`gearmodel.continuation` (same arguments), from the cache when
     stored: the branch round-trips field for field (values, x, multipliers, stable,
     extremes and every event).
@@ -484,6 +484,8 @@ def continuation(p, omega_start, omega_end=None, k=1, parameter="omega", omega=N
     p, omega_start, omega_end, k, parameter, omega, x_guess, h_max, forcing, n_transient
         As for :func:`gearmodel.continuation`; the key holds ``k`` and the others that
         differ from their defaults (the interval is the grid).
+    segments : int
+        As for :func:`gearmodel.continuation` (in the key when not 1).
     settings : gearmodel.ContinuationSettings
         The step control and tolerances (default
         :data:`gearmodel.orbits.BRANCH_SETTINGS`), keyed by the fields that differ from

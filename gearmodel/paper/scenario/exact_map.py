@@ -1,37 +1,62 @@
 """The events of the exact map against those of the one-mesh-period surrogate
 (:func:`exact_events`): the chapter's branches are continued on the first mesh
 period's map ("mesh"), while the model's forcing repeats only after lcm(k, 30) mesh
-periods ("exact", :mod:`gearmodel.orbits.forcing`). Around every event of the table of
-transitions the exact map is continued again by single shooting over a short window
-from the event's point (:func:`gearmodel.services.cache.continuation`,
-``forcing="exact"``), and the same event is located on it."""
+periods ("exact", :mod:`gearmodel.orbits.forcing`). Every branch that holds an event of
+the table of transitions is continued again over its whole interval on the exact map, by
+multiple shooting with one segment per mesh period
+(:func:`gearmodel.services.cache.continuation`, ``forcing="exact"``, ``segments`` the
+periods shot over), which passes the folds where single shooting over 30 periods stalls,
+and each event is set against the exact branch's nearest event of the same kind."""
 
 import math
 
 import numpy as np
 
-from ...orbits import BRANCH_SETTINGS
+from ...orbits import BRANCH_SETTINGS, forcing_periods
 from ...services import cache
-from .crossings import event_steps
 
-#: the half-width of the window around each event (w_h*) and the window's step
-HALF, DS = 0.004, 0.002
-
-
-def _window(br, e, i, half):
-    """The (start, end) of the window around event e (step i of br): across the event,
-    and for a fold from the side where the branch exists."""
-    if e.kind == "fold":
-        s = 1.0 if br.values[i] > e.value else -1.0
-        return e.value + s * half, e.value - s * half
-    return e.value - half, e.value + half
+#: the continuation settings of the exact branches: the book's branch settings with the
+#: arclength steps times sqrt(30) (the arclength norm weighs every segment's state, so
+#: that the steps in the parameter stay those of the mesh branches)
+STEP_SCALE = math.sqrt(30.0)
 
 
-def exact_events(p, rows, branches, half=HALF, ds=DS):
+def exact_branch(p, br, settings=None):
+    """Returns the exact map's :class:`gearmodel.orbits.OrbitBranch` over the interval of
+    the mesh-map branch ``br`` (from its first point, in its direction), continued by
+    multiple shooting with one segment per mesh period (cached).
+
+    Parameters
+    ----------
+    p : GearParams
+    br : gearmodel.orbits.OrbitBranch
+        A branch of the mesh map (``forcing="mesh"``), with at least one point.
+    settings : gearmodel.ContinuationSettings, optional
+        Default: :data:`gearmodel.orbits.BRANCH_SETTINGS` with ``ds``, ``ds_min`` and
+        ``ds_max`` times :data:`STEP_SCALE`.
+
+    Returns
+    -------
+    gearmodel.orbits.OrbitBranch
+    """
+    if br.values.size == 0:
+        raise ValueError("br must have at least one point")
+    if settings is None:
+        b = BRANCH_SETTINGS
+        settings = b.replace(ds=b.ds * STEP_SCALE, ds_min=b.ds_min * STEP_SCALE,
+                             ds_max=b.ds_max * STEP_SCALE)
+    periods = math.lcm(br.k, forcing_periods(p))
+    return cache.continuation(p, float(br.values[0]), float(br.values[-1]), k=br.k,
+                              x_guess=br.x[0], forcing="exact", segments=periods,
+                              settings=settings)
+
+
+def exact_events(p, rows, branches, settings=None):
     """Returns one dict per row of the table of transitions: its ``label``, ``kind``,
-    ``k``, ``mesh`` (w_h*, the surrogate's), ``exact`` (the exact map's nearest event of
-    the same kind in the window, NaN without one), ``status`` (the window's
-    continuation status) and ``n`` (its points).
+    ``k``, ``mesh`` (w_h*, the surrogate's), ``exact`` (the exact branch's nearest event
+    of the same kind, NaN without one), ``status`` (the exact branch's continuation
+    status), ``n`` (its points), ``folds`` (the folds it passed) and ``branch`` (the
+    index in ``branches`` of the branch the event lies on).
 
     Parameters
     ----------
@@ -40,35 +65,34 @@ def exact_events(p, rows, branches, half=HALF, ds=DS):
         From :func:`~.transitions.transitions` (``event``, ``k``, ``label``).
     branches : sequence of OrbitBranch
         The branches the rows' events lie on (the period-1 branch and the extra ones).
-    half : float > 0
-        The window's half-width (w_h*, default :data:`HALF`).
-    ds : float > 0
-        The window's continuation step (default :data:`DS`).
+    settings : gearmodel.ContinuationSettings, optional
+        As for :func:`exact_branch`.
 
     Returns
     -------
     list of dict
     """
-    if not half > 0 or not ds > 0:
-        raise ValueError(f"half and ds must be > 0, got {half!r}, {ds!r}")
     where = {}
     for br in branches:
-        for e, i in zip(br.events, event_steps(br)):
-            where.setdefault(id(e), (br, i))
-    # near a fold the state moves fast against omega: the step may grow past ds
-    settings = BRANCH_SETTINGS.replace(ds=ds, ds_max=5 * ds, max_points=120)
+        for e in br.events:
+            where.setdefault(id(e), br)
+    exact = {}
+    order = {id(br): i for i, br in enumerate(branches)}
     out = []
     for r in rows:
         e = r["event"]
-        br, i = where[id(e)]
-        a, b = _window(br, e, i, half)
-        h = 2 * math.pi / (min(a, b) * br.n_steps) * (1 - 1e-9)
-        ex = cache.continuation(p, a, b, k=br.k, x_guess=e.x, h_max=h, forcing="exact",
-                                settings=settings)
+        if id(e) not in where:
+            raise ValueError(f"the event of row {r['label']!r} lies on none of the branches")
+        br = where[id(e)]
+        if id(br) not in exact:
+            exact[id(br)] = exact_branch(p, br, settings)
+        ex = exact[id(br)]
         same = [x.value for x in ex.events if x.kind == e.kind]
         near = min(same, key=lambda v: abs(v - e.value)) if same else float("nan")
         out.append(dict(label=r["label"], kind=e.kind, k=br.k, mesh=float(e.value),
-                        exact=float(near), status=ex.status, n=int(ex.values.size)))
+                        exact=float(near), status=ex.status, n=int(ex.values.size),
+                        folds=sum(x.kind == "fold" for x in ex.events),
+                        branch=order[id(br)]))
     return out
 
 
@@ -92,14 +116,16 @@ def exact_table(found, omega_ref):
         cells.append((f["label"], f["kind"], f"period-{f['k']}", f"{f['mesh']:.6f}",
                       f"{f['exact']:.6f}" if ok else "not found",
                       f"{(f['exact'] - f['mesh']) * omega_ref:+.3f}" if ok else "—",
-                      f["status"]))
+                      f"{f['status']} ({f['n']} points)"))
     return cells, ("", "transition", "branch", "mesh map (w_h*)", "exact map (w_h*)",
-                   "difference (paper axis)", "exact window")
+                   "difference (paper axis)", "exact branch")
 
 
 def exact_text(found, omega_ref):
-    """Returns the sentence summing up the comparison: how many events the exact map
-    locates and their largest distance from the surrogate's, on the paper's axis.
+    """Returns the sentence summing up the comparison: the folds the exact branches pass,
+    how many events the exact map locates and their largest distance from the
+    surrogate's, on the paper's axis; the branches that stopped before their interval's
+    end and the events not located, when there are any.
 
     Parameters
     ----------
@@ -111,15 +137,27 @@ def exact_text(found, omega_ref):
     -------
     str
     """
+    if not found:
+        return "No transition of the table to compare."
     ok = [f for f in found if np.isfinite(f["exact"])]
     miss = [f["label"] for f in found if not np.isfinite(f["exact"])]
+    per_branch = {f["branch"]: f for f in found}
+    folds = sum(f["folds"] for f in per_branch.values())
+    passes = f"passes {folds} fold{'s' if folds != 1 else ''}" if folds else \
+        "passes no fold"
+    out = ("Continued over each branch by multiple shooting (one segment per mesh "
+           f"period), the exact map {passes}")
     if not ok:
-        return "The exact map locates none of the events in its windows."
-    worst = max(ok, key=lambda f: abs(f["exact"] - f["mesh"]))
-    gap = abs(worst["exact"] - worst["mesh"]) * omega_ref
-    out = (f"The exact map locates {len(ok)} of the {len(found)} events; the largest "
-           f"distance from the surrogate's is {gap:.2f} on the paper's axis "
-           f"({worst['label']})")
+        out += " and locates none of the events"
+    else:
+        worst = max(ok, key=lambda f: abs(f["exact"] - f["mesh"]))
+        gap = abs(worst["exact"] - worst["mesh"]) * omega_ref
+        out += (f" and locates {len(ok)} of the {len(found)} events; the largest distance "
+                f"from the surrogate's is {gap:.2f} on the paper's axis ({worst['label']})")
+    short = [f for f in per_branch.values() if f["status"] != "completed"]
+    if short:
+        out += "; stopped before the end of its interval: " + ", ".join(
+            f"the branch of {f['label']} ({f['status']})" for f in short)
     if miss:
         out += "; not located: " + ", ".join(miss)
     return out + "."
