@@ -101,14 +101,14 @@ print(f"max |RK4 (h <= 0.0125) - DOP853 (rtol 1e-10)| over 20 periods: "
 # Lorenz at $\rho = 20$ has stable fixed points.
 
 # %%
-lam_b = ver.lorenz_max_lyapunov()
+lam_b, lam_err = ver.lorenz_max_lyapunov(with_error=True)
 spec = ver.lorenz_spectrum()
 lin = ver.linear_spectrum()
 stable = ver.lorenz_max_lyapunov(ver.LORENZ_STABLE, 20000, 50000)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.textbook_text(lam_b, spec, lin, stable))
+print(ver.textbook_text(lam_b, spec, lin, stable, lam_err))
 
 # %% [markdown]
 # (sec-verification-spectrum)=
@@ -218,4 +218,4 @@ stability_report.glue_quantities()
 
 # %% tags=["remove-output"]
 glue.text("verification-opening", ver.opening(rows, dop853, lam_b, counts,
-                                              study.CHAOS_THRESHOLD))
+                                              study.CHAOS_THRESHOLD, lam_err))

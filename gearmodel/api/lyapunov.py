@@ -102,12 +102,18 @@ class LyapunovCurve:
     settings : dict
         n_transient, n_periods, h_max, renorm_periods, seed_entropy (None on the
         ensemble) and engine.
+    err : numpy.ndarray, shape (n,)
+        The standard error of each exponent by batch means: the spread of the exponents of
+        :data:`gearmodel.dynamics.blocks.N_BLOCKS` blocks of whole renormalisation
+        intervals over the square root of their number (NaN where diverged or with fewer
+        intervals than blocks; :mod:`gearmodel.dynamics.blocks`).
     """
     omega: np.ndarray
     lam: np.ndarray
     status: list
     params: dict
     settings: dict = field(default_factory=dict)
+    err: np.ndarray = None
 
 
 def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
@@ -178,11 +184,12 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
     lanes = sweep_lanes(p, engine, renorm_periods)
     if lanes is not None:
         lam, codes = np.empty(omegas.size), np.empty(omegas.size, np.int64)
+        err = np.empty(omegas.size)
         root, noises = frequency_noises(p, seed, H, omegas)
 
         def run_lanes(blk):
             # the lanes' results do not depend on which frequencies share a call (tested)
-            lam[blk], codes[blk] = lanes.max_lyapunov(
+            lam[blk], codes[blk], err[blk] = lanes.max_lyapunov(
                 p, omegas[blk], n_transient, n_periods, h_max, x, d0, p.bound,
                 None if noises is None else noises[blk], renorm_periods)
 
@@ -192,25 +199,26 @@ def lyapunov_curve(p, omegas, n_transient=2000, n_periods=2000, *, h_max=0.05, s
         return LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in codes],
                              p.to_dict(),
                              _curve_settings(n_transient, n_periods, h_max, renorm_periods,
-                                             drawn, "ensemble"))
+                                             drawn, "ensemble"), err)
     I_acc = np.rint(n_transient * nper).astype(np.int64)
     NS = np.maximum(1, np.rint(n_periods * nper)).astype(np.int64)
     R = np.maximum(1, np.rint(renorm_periods * nper)).astype(np.int64)
     P = np.stack([p.pack(w) for w in omegas])
     root, noises = frequency_noises(p, seed, H, omegas)
     n = omegas.size
-    lam, status = np.empty(n), [None] * n
+    lam, status, err = np.empty(n), [None] * n, np.empty(n)
 
     def run(blk):
-        lam[blk], status[blk] = dyn.sweep_max_lyapunov(
+        lam[blk], status[blk], err[blk] = dyn.sweep_max_lyapunov(
             gear_rhs, x, P[blk], H[blk], I_acc[blk], NS[blk], R[blk], d0=d0, bound=p.bound,
-            noises=None if noises is None else noises[blk], noise_offset=L.NOISE0)
+            noises=None if noises is None else noises[blk], noise_offset=L.NOISE0,
+            with_error=True)
 
     # two trajectories per frequency
     run_blocks(2 * (I_acc + NS), "lyapunov", run)
     return LyapunovCurve(omegas, lam, status, p.to_dict(),
                          _curve_settings(n_transient, n_periods, h_max, renorm_periods, root,
-                                         "direct"))
+                                         "direct"), err)
 
 
 def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=2000,
@@ -290,11 +298,11 @@ def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=20
     n = omegas.size
     pts = np.empty((n, n_points, x.size))
     codes, H = np.empty(n, np.int64), np.empty(n)
-    lam, lam_codes = np.empty(n), np.empty(n, np.int64)
+    lam, lam_codes, err = np.empty(n), np.empty(n, np.int64), np.empty(n)
 
     def run_lanes(blk):
         # the lanes' results do not depend on which frequencies share a call (tested)
-        pts[blk], codes[blk], H[blk], lam[blk], lam_codes[blk] = ensemble.diagram(
+        pts[blk], codes[blk], H[blk], lam[blk], lam_codes[blk], err[blk] = ensemble.diagram(
             p, omegas[blk], n_transient, n_points, lyap_transient, lyap_periods, h_max, x,
             d0, p.bound)
 
@@ -305,7 +313,7 @@ def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=20
                       bifurcation_settings(n_transient, n_points, h_max, None, "ensemble"))
     curve = LyapunovCurve(omegas, lam, [STATUS_NAMES[int(c)] for c in lam_codes],
                           p.to_dict(), _curve_settings(lyap_transient, lyap_periods, h_max,
-                                                       1, None, "ensemble"))
+                                                       1, None, "ensemble"), err)
     return bif, curve
 
 

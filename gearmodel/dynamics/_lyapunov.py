@@ -21,6 +21,7 @@ from numba import njit
 
 from ._rk4 import OK, _check, _load_noise, _rk4_step
 from ._templates import template
+from .blocks import account
 
 # bound in each compiled copy (see _specialise.kernels)
 rhs = jac = None
@@ -32,13 +33,15 @@ _FLUSH = 1e-200
 
 @template(_nrt=False)
 def _benettin(x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, noise,
-              noise_offset, bound, acc, w):
+              noise_offset, bound, acc, w, block):
     """Returns the status after advancing over the steps ``[i_start, min(i_end, i_stop))``.
 
     Steps before ``i_acc`` are transient: only ``x`` moves. At step ``i_acc`` the companion
     is placed at ``y = x + d0 / sqrt(n)`` (every component) and both move from then on.
     ``acc[0]`` accumulates sum(log(d/d0)), ``acc[1]`` the time covered by completed
-    renormalisation intervals; the exponent is ``acc[0] / acc[1]``.
+    renormalisation intervals; the exponent is ``acc[0] / acc[1]``. Rows 2-5 of ``acc``
+    (``blocks.ROWS``) hold the block sums of :func:`gearmodel.dynamics.blocks.account`,
+    a block every ``block`` intervals (0: none).
     """
     n = x.shape[0]
     e = d0 / math.sqrt(n)
@@ -78,6 +81,7 @@ def _benettin(x, y, p, t0, h, i_start, i_end, i_acc, i_stop, renorm, d0, noise,
                 for j in range(n):
                     y[j] = x[j] + e
             acc[1] += renorm * h
+            account(acc, 0, 1, (i + 1 - i_acc) // renorm, block, renorm * h)
     return OK
 
 

@@ -47,10 +47,11 @@ def _sweep_run(first, stride, X, P, t0, H, i_start, i_end, noise, noise_offset, 
 
 @template()
 def _sweep_benettin(first, stride, X, Y, P, t0, H, i_start, i_end, I_acc, I_stop, R, d0,
-                    noise, noise_offset, bound, status, acc):
+                    noise, noise_offset, bound, status, acc, B):
     """Advances the fiducial ``X[j]`` and companion ``Y[j]`` of rows ``j = first, first +
     stride, ...`` over a segment, accumulating Benettin sums into ``acc[j]``: transient
-    until ``I_acc[j]``, stop at ``I_stop[j]``, renormalise every ``R[j]`` steps."""
+    until ``I_acc[j]``, stop at ``I_stop[j]``, renormalise every ``R[j]`` steps, a block
+    every ``B[j]`` intervals."""
     nv = X.shape[0]
     n = X.shape[1]
     m = P.shape[1]
@@ -58,7 +59,7 @@ def _sweep_benettin(first, stride, X, Y, P, t0, H, i_start, i_end, I_acc, I_stop
     x = np.empty(n)
     y = np.empty(n)
     p = np.empty(m)
-    a = np.empty(2)
+    a = np.empty(acc.shape[1])
     for j in range(first, nv, stride):
         if status[j] != OK:
             continue
@@ -67,7 +68,7 @@ def _sweep_benettin(first, stride, X, Y, P, t0, H, i_start, i_end, I_acc, I_stop
         p[:] = P[j]
         a[:] = acc[j]
         status[j] = _benettin(x, y, p, t0, H[j], i_start, i_end, I_acc[j], I_stop[j], R[j],
-                              d0, noise[j], noise_offset, bound, a, w)
+                              d0, noise[j], noise_offset, bound, a, w, B[j])
         X[j] = x
         Y[j] = y
         P[j] = p

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 
+from . import blocks
 from . import checks as v
 from ._rk4 import OK
 from ._specialise import kernels
@@ -39,8 +40,10 @@ def _transient(rhs, jac, x, p, t0, h, n_transient, noise, noise_offset, bound):
 
 
 def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
-                 renorm_time=1.0, bound=BOUND, noise=None, noise_offset=0):
-    """Returns the maximal Lyapunov exponent (per unit time) of ``rhs`` from ``x0``.
+                 renorm_time=1.0, bound=BOUND, noise=None, noise_offset=0, with_error=False):
+    """Returns the maximal Lyapunov exponent (per unit time) of ``rhs`` from ``x0``, or
+    with ``with_error`` the pair (exponent, standard error by batch means,
+    :mod:`gearmodel.dynamics.blocks`; Benettin's method only).
 
     Method: Benettin et al. (1980), two nearby trajectories advanced by the same RK4 steps
     and the same noise, the separation renormalised to ``d0`` every ``renorm_time``; the
@@ -80,12 +83,17 @@ def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
         Optional perturbation seen by both trajectories (see :func:`integrate`).
     noise_offset : int, optional
         Index in ``p`` of the first noise slot (default 0).
+    with_error : bool, optional
+        Also return the standard error over
+        :data:`gearmodel.dynamics.blocks.N_BLOCKS` blocks of whole renormalisation
+        intervals (default False; Benettin's method, so ``jac`` must be None).
 
     Returns
     -------
-    float
+    float or (float, float)
         The exponent, per unit time of ``rhs``; NaN if the trajectory diverges or no
-        renormalisation interval completes within ``n_steps``.
+        renormalisation interval completes within ``n_steps``. With ``with_error``, also
+        its standard error (NaN with fewer intervals than blocks, or after a divergence).
 
     Raises
     ------
@@ -95,6 +103,8 @@ def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
         If ``p`` or ``x0`` is invalid or a scalar is outside its range.
     """
     if jac is not None:
+        if with_error:
+            raise ValueError("with_error needs Benettin's method: jac must be None")
         return float(lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=t0,
                                        k=1, renorm_time=renorm_time, bound=bound,
                                        noise=noise, noise_offset=noise_offset)[0])
@@ -109,16 +119,18 @@ def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
     bound = v.positive("bound", bound)
     renorm = _renorm_steps(h, renorm_time)
     y = np.empty_like(x)
-    acc = np.zeros(2)
+    acc = np.zeros(blocks.ROWS)
     w = np.empty((5, x.size))
     i_stop = n_transient + n_steps
+    block = blocks.block_length(n_steps // renorm)
     benettin = kernels(rhs).benettin
     for a, b, blk in _segments(noise, 0, i_stop):
         st = benettin(x, y, p, t0, h, a, b, n_transient, i_stop, renorm, d0, blk,
-                      noise_offset, bound, acc, w)
+                      noise_offset, bound, acc, w, block)
         if st != OK:
-            return math.nan
-    return acc[0] / acc[1] if acc[1] > 0 else math.nan
+            return (math.nan, math.nan) if with_error else math.nan
+    lam = acc[0] / acc[1] if acc[1] > 0 else math.nan
+    return (lam, float(blocks.standard_error(acc, 0, 1))) if with_error else lam
 
 
 def lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=0.0, k=None,

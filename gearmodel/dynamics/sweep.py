@@ -7,6 +7,7 @@ does not depend on the other rows, on their order or on the number of threads.
 
 import numpy as np
 
+from . import blocks
 from . import checks as v
 from ._rk4 import STATUS_NAMES
 from .integrate import BOUND, CHUNK, check_rhs, schedule
@@ -160,8 +161,10 @@ def sweep_stroboscopic(rhs, X0, P, periods, n_transient, n_points, h_max, mode="
 
 
 def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1e-8,
-                       bound=BOUND, noises=None, noise_offset=0):
-    """Returns ``(lam, status)``: Benettin's maximal exponent for every parameter row.
+                       bound=BOUND, noises=None, noise_offset=0, with_error=False):
+    """Returns ``(lam, status)``, or ``(lam, status, err)`` with ``with_error``:
+    Benettin's maximal exponent for every parameter row, and its standard error by batch
+    means (:mod:`gearmodel.dynamics.blocks`).
 
     Method: Benettin et al. (1980), as :func:`gearmodel.dynamics.lyapunov.max_lyapunov`
     without a Jacobian, with RK4 steps. Rows run in parallel (Python threads over GIL-free
@@ -194,6 +197,8 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
         row see the same noise.
     noise_offset : int, optional
         Index in each row of ``P`` of the first noise slot (default 0).
+    with_error : bool, optional
+        Also return the standard errors (default False).
 
     Returns
     -------
@@ -202,6 +207,10 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
         interval.
     status : list of str, length n_rows
         "ok" or why the row diverged.
+    err : numpy.ndarray, shape (n_rows,)
+        With ``with_error``: the standard error of each exponent over
+        :data:`gearmodel.dynamics.blocks.N_BLOCKS` blocks of whole renormalisation
+        intervals (NaN where a row diverged or has fewer intervals than blocks).
 
     Raises
     ------
@@ -226,20 +235,27 @@ def sweep_max_lyapunov(rhs, X0, P, H, n_transient, n_steps, renorm, t0=0.0, d0=1
     I_stop = I_acc + NS
     noises = _check_noises(noises, nv)
     Y = np.empty_like(X)
-    acc = np.zeros((nv, 2))
+    acc = np.zeros((nv, blocks.ROWS))
+    B = np.array([blocks.block_length(ns // r) for ns, r in zip(NS, R)], dtype=np.int64)
     status = np.zeros(nv, dtype=np.int64)
     i_end = int(I_stop.max())
     t0 = v.finite_real("t0", t0)
     run = kernels(rhs).sweep_benettin
     if noises is None:
         strided(run, nv, X, Y, Pm, t0, Hm, 0, i_end, I_acc, I_stop, R, d0,
-                np.zeros((nv, 0, 1)), noise_offset, bound, status, acc)
+                np.zeros((nv, 0, 1)), noise_offset, bound, status, acc, B)
     else:
         chunk = _chunk(nv, noises[0].width)
         feed = _NoiseFeed(noises, nv, min(chunk, i_end))
         for a, b in segments(0, i_end, chunk):
             strided(run, nv, X, Y, Pm, t0, Hm, a, b, I_acc, I_stop, R, d0,
-                    feed.block(a, b), noise_offset, bound, status, acc)
+                    feed.block(a, b), noise_offset, bound, status, acc, B)
+    ok = status == 0
     with np.errstate(invalid="ignore", divide="ignore"):
-        lam = np.where((status == 0) & (acc[:, 1] > 0), acc[:, 0] / acc[:, 1], np.nan)
-    return lam, [STATUS_NAMES[int(s)] for s in status]
+        lam = np.where(ok & (acc[:, 1] > 0), acc[:, 0] / acc[:, 1], np.nan)
+    names = [STATUS_NAMES[int(s)] for s in status]
+    if not with_error:
+        return lam, names
+    err = np.array([blocks.standard_error(a, 0, 1) if good else np.nan
+                    for a, good in zip(acc, ok)])
+    return lam, names, err

@@ -37,6 +37,7 @@ from numba import njit
 
 from . import layout as L
 from ..dynamics import OK, prefer_wide_vectors, restrict_arrays, step_sizes, strided
+from ..dynamics.blocks import ROWS, account, block_length, standard_error
 from ..dynamics.noise import segments
 from .ensemble.lanes import DONE, LANES, _check, _padded, _renormalise, _states
 from .perturbed_step import A_H, A_W, NA, NF, NQ, _model, _stages, _step
@@ -100,14 +101,17 @@ def _segment(i_start, i_end, total, js, first, S, NZ, pk, c, kwa, kwp, bound, ou
 
 
 @njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
-def _benettin_segment(i_start, i_end, js, first, NZ, pk, c, kwa, kwp, bound, d0, lam,
-                      status_out, X, Y, A, Q, F, I, st, scr, acc, k1, k2, k3, k4, xt):
+def _benettin_segment(i_start, i_end, js, first, NZ, pk, c, kwa, kwp, bound, d0, B,
+                      lam, err, status_out, X, Y, A, Q, F, I, st, scr, acc, k1, k2, k3, k4,
+                      xt):
     """Benettin's maximal exponent on the block's lanes over steps ``i_start .. i_end - 1``,
     as :func:`gearmodel.dynamics._lyapunov._benettin` does it for one frequency: the
     companion ``Y = X + d0 / sqrt(10)`` placed before step ``I_ACC``, both advanced with
     the same noise and forcing, renormalised after every ``I_R`` of the companion's steps,
     the lane finished after step ``I_STOP - 1`` (``lam[js[l]]`` = sum of log(d / d0) over
-    the time of the completed intervals; NaN after a divergence of the fiducial).
+    the time of the completed intervals; NaN after a divergence of the fiducial), and its
+    standard error from blocks of ``B[js[l]]`` intervals
+    (:mod:`gearmodel.dynamics.blocks`).
     Resumable, as :func:`_segment`."""
     prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
     restrict_arrays()
@@ -135,6 +139,8 @@ def _benettin_segment(i_start, i_end, js, first, NZ, pk, c, kwa, kwp, bound, d0,
             if i + 1 == I[I_REN * L8 + l]:
                 _renormalise(X, Y, l, d0, e, acc)
                 acc[L8 + l] += I[I_R * L8 + l] * A[A_H * L8 + l]
+                account(acc, l, L8, (i + 1 - I[I_ACC * L8 + l]) // I[I_R * L8 + l],
+                        B[js[l]], I[I_R * L8 + l] * A[A_H * L8 + l])
                 I[I_REN * L8 + l] += I[I_R * L8 + l]
             if i + 1 == I[I_STOP * L8 + l]:
                 if first[l]:
@@ -142,6 +148,7 @@ def _benettin_segment(i_start, i_end, js, first, NZ, pk, c, kwa, kwp, bound, d0,
                     status_out[j] = st[l]
                     ok = st[l] == OK and acc[L8 + l] > 0.0
                     lam[j] = acc[l] / acc[L8 + l] if ok else np.nan
+                    err[j] = standard_error(acc, l, L8) if ok else np.nan
                 st[l] = DONE
 
 
@@ -152,7 +159,7 @@ def _buffers():
     one segment."""
     f = _padded
     return (f(10 * L8), f(10 * L8), f(NA * L8), f(NQ * L8), f(3 * NF * L8),
-            f(NI * L8, np.int64), f(L8, np.int64), f(2 * L8), f(2 * L8), f(10 * L8),
+            f(NI * L8, np.int64), f(L8, np.int64), f(2 * L8), f(ROWS * L8), f(10 * L8),
             f(10 * L8), f(10 * L8), f(10 * L8), f(10 * L8), np.zeros((L8, SEGMENT, L.N_NOISE)))
 
 
@@ -217,8 +224,8 @@ def _run_blocks(first, stride, blk, Ws, Hs, S, X0, noises, pk, c, kwa, kwp, boun
 
 
 def _run_benettin(first, stride, blk, Ws, Hs, acc0, stop, ren, X0, noises, pk, c, kwa, kwp,
-                  bound, d0, lam, status_out, X, Y, A, Q, F, I, st, scr, acc, k1, k2, k3, k4,
-                  xt, NZ):
+                  bound, d0, block, lam, err, status_out, X, Y, A, Q, F, I, st, scr, acc, k1,
+                  k2, k3, k4, xt, NZ):
     """One thread's exponent blocks ``first, first + stride, ...`` of ``blk``, as
     :func:`_run_blocks` (both trajectories read the same noise rows)."""
     for b in range(first, blk.shape[0], stride):
@@ -235,9 +242,9 @@ def _run_benettin(first, stride, blk, Ws, Hs, acc0, stop, ren, X0, noises, pk, c
         I[I_REN * L8:(I_REN + 1) * L8] = acc0[js] + ren[js]
         for a, e in segments(0, total, SEGMENT):
             _fill(a, e, need, js, firsts, noises, NZ)
-            _benettin_segment(a, e, js, firsts, NZ, pk, c, kwa, kwp, bound, d0, lam,
-                              status_out, X, Y, A, Q, F, I, st, scr, acc, k1, k2, k3, k4,
-                              xt)
+            _benettin_segment(a, e, js, firsts, NZ, pk, c, kwa, kwp, bound, d0, block,
+                              lam, err, status_out, X, Y, A, Q, F, I, st, scr, acc, k1, k2,
+                              k3, k4, xt)
 
 
 def samples(p, omegas, n_transient, n_points, h_max):
@@ -368,6 +375,8 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, noises
         Maximal exponents per unit dimensionless time; NaN where diverged.
     status : numpy.ndarray, shape (n,), int64
         Status codes (keys of :data:`gearmodel.dynamics.STATUS_NAMES`).
+    err : numpy.ndarray, shape (n,)
+        Their standard errors by batch means (:mod:`gearmodel.dynamics.blocks`).
     """
     H, nper = step_sizes(2.0 * np.pi / omegas, h_max, p.sampling)
     acc0 = np.rint(n_transient * nper).astype(np.int64)
@@ -376,9 +385,12 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, noises
     blk = blocks(stop, lanes)
     pk, c, kwa, kwp = _model(p)
     lam = np.full(omegas.size, np.nan)
+    err = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
+    # each frequency's block length, from its own number of renormalisation intervals
+    block = np.array([block_length(n) for n in (stop - acc0) // ren], dtype=np.int64)
     strided(_run_benettin, blk.shape[0], blk, np.ascontiguousarray(omegas, dtype=np.float64),
             H, acc0, stop, ren, _states(x0, omegas.size),
             None if noises is None else list(noises), pk, c, kwa, kwp, float(bound),
-            float(d0), lam, status, buffers=_buffers)
-    return lam, status
+            float(d0), block, lam, err, status, buffers=_buffers)
+    return lam, status, err

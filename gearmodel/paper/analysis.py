@@ -291,8 +291,10 @@ def regimes_at(d, paper_omegas):
 
 
 def regime_lines(d, paper_omegas):
-    """Returns the lines "w = 110: period-1        lambda = -0.0123", one per frequency
-    of :func:`regimes_at` (the chapters print them as their checked output).
+    """Returns the lines "w = 110: period-1        lambda = -0.0123 ± 0.0004", one per
+    frequency of :func:`regimes_at`, the exponent with its standard error by batch means
+    (``d.curve.err``; the lines omit it for a curve without errors). The chapters print
+    them as their checked output.
 
     Parameters
     ----------
@@ -305,5 +307,12 @@ def regime_lines(d, paper_omegas):
     -------
     list of str
     """
-    return [f"w = {wp}: {r!s:15s} lambda = {lam:+.4f}"
-            for wp, r, lam in regimes_at(d, paper_omegas)]
+    err = getattr(d.curve, "err", None)
+    out = []
+    for wp, r, lam in regimes_at(d, paper_omegas):
+        line = f"w = {wp}: {r!s:15s} lambda = {lam:+.4f}"
+        if err is not None:
+            e = err[int(np.argmin(np.abs(d.paper_omega - wp)))]
+            line += f" ± {e:.4f}" if np.isfinite(e) else " (no error: too few blocks)"
+        out.append(line)
+    return out

@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import api
 from .. import dynamics as dyn
+from ..dynamics.blocks import N_BLOCKS
 from ..model.gear import gear_rhs
 from ..model.textbook import linear_jac, linear_rhs, lorenz_jac, lorenz_rhs
 
@@ -266,7 +267,7 @@ def dop853_difference(params, omega, x0, n_periods=20, h_max=0.0125):
     return float(np.max(np.abs(sol.y.T - ours)))
 
 
-def lorenz_max_lyapunov(params=LORENZ, n_transient=5000, n_steps=200000):
+def lorenz_max_lyapunov(params=LORENZ, n_transient=5000, n_steps=200000, with_error=False):
     """Returns the maximal Lyapunov exponent of the Lorenz system by Benettin's method
     (step 0.01, from (1, 1, 1)); 0.9056 at :data:`LORENZ` (Sprott 2003), <= 0 at
     :data:`LORENZ_STABLE`.
@@ -277,12 +278,15 @@ def lorenz_max_lyapunov(params=LORENZ, n_transient=5000, n_steps=200000):
         (sigma, rho, beta).
     n_transient, n_steps : int
         Steps discarded, and steps averaged over.
+    with_error : bool
+        Also return the standard error by batch means (default False).
 
     Returns
     -------
-    float
+    float or (float, float)
     """
-    return dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], params, 0.01, n_transient, n_steps)
+    return dyn.max_lyapunov(lorenz_rhs, [1.0, 1.0, 1.0], params, 0.01, n_transient, n_steps,
+                            with_error=with_error)
 
 
 def lorenz_spectrum(params=LORENZ, n_transient=5000, n_steps=200000):
@@ -324,7 +328,7 @@ def linear_spectrum(A=LINEAR_A, n_steps=50000):
                                  0, n_steps)
 
 
-def textbook_text(lam_b, spec, lin, stable):
+def textbook_text(lam_b, spec, lin, stable, lam_err=None):
     """Returns the lines the chapter prints on the textbook systems, each beside its
     published or exact value.
 
@@ -338,13 +342,16 @@ def textbook_text(lam_b, spec, lin, stable):
         The linear system's spectrum (:func:`linear_spectrum`).
     stable : float
         Lorenz's largest exponent at :data:`LORENZ_STABLE`.
+    lam_err : float, optional
+        The standard error of ``lam_b`` (default None: not printed).
 
     Returns
     -------
     str
         Four lines.
     """
-    return (f"Lorenz, Benettin: lambda_1 = {lam_b:.3f} (published 0.906)\n"
+    err = "" if lam_err is None else f" ± {lam_err:.3f}"
+    return (f"Lorenz, Benettin: lambda_1 = {lam_b:.3f}{err} (published 0.906)\n"
             f"Lorenz, QR: {spec[0]:.3f} {spec[1]:.3f} {spec[2]:.2f}, sum {spec.sum():.3f} "
             f"(exact -13.667)\n"
             f"linear system: {' '.join(f'{v:.3f}' for v in lin)} "
@@ -467,7 +474,7 @@ def exponent_against_diagram(d, threshold):
                 aperiodic_chaotic=int(np.sum(~periodic & (lam > threshold))))
 
 
-def opening(rows, dop853, lam_b, counts, threshold):
+def opening(rows, dop853, lam_b, counts, threshold, lam_err=None):
     """Returns the sentences chapter 7 opens with: the observed order of the scheme on
     the orbit, its agreement with an adaptive integrator, the Lorenz exponent against
     the published value, and how the exponent agrees with the diagram.
@@ -484,6 +491,8 @@ def opening(rows, dop853, lam_b, counts, threshold):
         As returned by :func:`exponent_against_diagram`.
     threshold : float
         The chaos threshold of the exponent.
+    lam_err : float, optional
+        The standard error of ``lam_b`` (default None: not given).
 
     Returns
     -------
@@ -494,8 +503,16 @@ def opening(rows, dop853, lam_b, counts, threshold):
     first = (f"Started {name}, the fixed-step RK4 scheme converges at an observed order "
              f"{np.mean(orders):.1f} and agrees with an adaptive eighth-order integrator to "
              f"{dop853:.0e} over 20 mesh periods.")
-    second = (f"It gives the Lorenz system a largest exponent of {lam_b:.4f}, against the "
-              f"published {LORENZ_LAMBDA:.4f}.")
+    if lam_err is None:
+        second = (f"It gives the Lorenz system a largest exponent of {lam_b:.4f}, against "
+                  f"the published {LORENZ_LAMBDA:.4f}.")
+    else:
+        k = abs(lam_b - LORENZ_LAMBDA) / lam_err if lam_err > 0 else np.inf
+        second = (f"It gives the Lorenz system a largest exponent of {lam_b:.4f} ± "
+                  f"{lam_err:.4f} (standard error over {N_BLOCKS} blocks), against the "
+                  f"published {LORENZ_LAMBDA:.4f}: "
+                  + (f"within {np.ceil(k):.0f} standard errors." if k <= 3 else
+                     f"{k:.1f} standard errors away."))
     third = (f"On the baseline diagram {counts['periodic_negative']} of the "
              f"{counts['periodic']} frequencies with a finite set of section points have a "
              f"negative exponent, and {counts['aperiodic_chaotic']} of the "

@@ -177,12 +177,13 @@ def _curve_key(p, n_transient, n_periods, h_max, seed, x0, renorm_periods, d0, e
 
 def _curve_arrays(c):
     return dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
-                settings=np.array(json.dumps(c.settings)))
+                settings=np.array(json.dumps(c.settings)),
+                err=np.full(c.lam.shape, np.nan) if c.err is None else c.err)
 
 
 def _curve_rebuild(p, z):
     return api.LyapunovCurve(z["omega"], z["lam"], list(z["status"]), p.to_dict(),
-                             json.loads(str(z["settings"])))
+                             json.loads(str(z["settings"])), z["err"])
 
 
 def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=2000,

@@ -169,13 +169,14 @@ def bifurcation(ax, bif, omega_ref, component=X10, color="k", size=0.15, title=N
 
 
 def lyapunov(ax, curve, omega_ref, title=None, threshold=None, top_axis=True):
-    """Plots the maximal exponent against the paper's axis (NaN = diverged, marked).
+    """Plots the maximal exponent against the paper's axis (NaN = diverged, marked), with
+    a band of two standard errors either side where the curve has them.
 
     Parameters
     ----------
     ax : matplotlib.axes.Axes
     curve : gearmodel.api.LyapunovCurve
-        ``omega`` (n,) in w_h* and ``lam`` (n,).
+        ``omega`` (n,) in w_h*, ``lam`` (n,) and ``err`` (n,) or None.
     omega_ref : float
         The paper's axis per unit w_h*.
     title : str, optional
@@ -190,6 +191,11 @@ def lyapunov(ax, curve, omega_ref, title=None, threshold=None, top_axis=True):
     None
     """
     w = curve.omega * omega_ref
+    err = getattr(curve, "err", None)
+    if err is not None and np.isfinite(err).any():
+        # two standard errors by batch means either side (gearmodel.dynamics.blocks)
+        ax.fill_between(w, curve.lam - 2 * err, curve.lam + 2 * err, color="#999999",
+                        alpha=0.5, lw=0, label=r"$\pm 2$ standard errors")
     ax.plot(w, curve.lam, "-", color="#333333", lw=0.8)
     ax.axhline(0.0, color="k", lw=0.6)
     if threshold is not None:

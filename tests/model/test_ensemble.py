@@ -209,11 +209,11 @@ def test_one_run_gives_the_section_and_the_exponents_bitwise(p, sweep, lanes):
     ntr, npt, lt, lp = sweep
     h = 0.005 if p.t_pass else 0.05
     pts, st, H = ensemble.section(p, OMS, ntr, npt, h, gm.PAPER_X0, p.bound, lanes=lanes)
-    lam, lst = ensemble.max_lyapunov(p, OMS, lt, lp, h, gm.PAPER_X0, 1e-8, p.bound,
-                                     lanes=lanes)
+    lam, lst, err = ensemble.max_lyapunov(p, OMS, lt, lp, h, gm.PAPER_X0, 1e-8, p.bound,
+                                          lanes=lanes)
     got = ensemble.diagram(p, OMS, ntr, npt, lt, lp, h, gm.PAPER_X0, 1e-8, p.bound,
                            lanes=lanes)
-    for a, b in zip((pts, st, H, lam, lst), got):
+    for a, b in zip((pts, st, H, lam, lst, err), got):
         assert np.array_equal(a, b, equal_nan=True)
     if p is LIT:
         # the case the parametrisation is for: one part fails where the other does not

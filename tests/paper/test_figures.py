@@ -151,6 +151,10 @@ def test_regimes_at_reads_the_nearest_grid_frequency():
         (104, "period-1", -0.01), (196, "chaotic", 0.05), (206, "chaotic", 0.05)]
     assert analysis.regime_lines(d, (104,)) == [
         f"w = 104: {'period-1':15s} lambda = -0.0100"]
+    d.curve.err = np.where(d.paper_omega < 200, 0.0004, np.nan)
+    assert analysis.regime_lines(d, (104, 206)) == [
+        f"w = 104: {'period-1':15s} lambda = -0.0100 ± 0.0004",
+        f"w = 206: {'chaotic':15s} lambda = +0.0500 (no error: too few blocks)"]
 
 
 # the portrait series and the drawings of given results ----------------------------------

@@ -173,6 +173,9 @@ def test_verification_texts():
         "Lorenz, QR: 0.906 0.000 -14.57, sum -13.664 (exact -13.667)\n"
         "linear system: -0.500 -1.000 -2.000 (exact -0.500 -1.000 -2.000)\n"
         "Lorenz rho = 20: lambda_max = -0.001 (<= 0)")
+    assert ver.textbook_text(0.9051, np.array([0.906, 0.0001, -14.57]),
+                             np.array([-0.5, -1.0, -2.0]), -0.0012, 0.0021).startswith(
+        "Lorenz, Benettin: lambda_1 = 0.905 ± 0.002 (published 0.906)\n")
     cmp = dict(n=351, status_equal=True, labels_differ=2, periodic=200, same=198,
                max_point_diff=1e-12, max_lam_diff=3e-9, others=[(1.5, 4, 1e-6, -0.01, -0.012)])
     assert ver.engine_text(cmp, 100.0) == (

@@ -28,3 +28,12 @@ def test_opening_changes_with_the_facts():
     assert "observed order 3.5" in text and "to 2e-07 over" in text
     assert "exponent of 0.8500" in text
     assert "4 of the 5 frequencies" in text and "0 of the 3 with a cloud one above 0.01." in text
+
+
+def test_the_lorenz_sentence_follows_its_error():
+    counts = dict(periodic=5, periodic_negative=4, aperiodic=3, aperiodic_chaotic=0)
+    near = ver.opening(_rows(4.0), 3e-9, 0.9092, counts, 0.01, lam_err=0.0023)
+    assert ("largest exponent of 0.9092 ± 0.0023 (standard error over 10 blocks), against "
+            "the published 0.9056: within 2 standard errors.") in near
+    far = ver.opening(_rows(4.0), 3e-9, 0.95, counts, 0.01, lam_err=0.001)
+    assert "0.9500 ± 0.0010" in far and "44.4 standard errors away." in far

@@ -36,6 +36,8 @@ def test_hit_equals_fresh_computation(_tmp_cache):
     c1 = cache.lyapunov_curve(P, OMS, 20, 20)
     c2 = cache.lyapunov_curve(P, OMS, 20, 20)
     assert np.array_equal(c1.lam, c2.lam)
+    # the errors round-trip with the exponents (20 intervals: blocks of 2)
+    assert np.array_equal(c1.err, c2.err, equal_nan=True) and np.isfinite(c2.err).any()
 
 
 def test_a_changed_parameter_is_a_new_entry(_tmp_cache):

@@ -12,6 +12,7 @@ import numpy as np
 from numba import njit
 
 from ...dynamics import OK, prefer_wide_vectors, restrict_arrays, strided
+from ...dynamics.blocks import ROWS, account, block_length, standard_error
 from .forcing import _advance_phase, _schedule
 from .lanes import DONE, L8, LANES, _check, _padded, _renormalise, _states
 from .layout import (A1C, A1S, A2R, AER, HR, I_K, I_N, I_NEXT, I_OFF, I_Q, I_U1, I_U2, NF,
@@ -110,32 +111,34 @@ def _section_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _conclude(blocks, b, l, st, acc, lam, status_out):
-    """Writes lane l's exponent (NaN unless its fiducial stayed OK) and status, once per
-    frequency."""
+def _conclude(blocks, b, l, st, acc, lam, err, status_out):
+    """Writes lane l's exponent and its standard error (NaN unless its fiducial stayed
+    OK) and status, once per frequency."""
     if _first(blocks, b, l):
         j = blocks[b, l]
         status_out[j] = st[l]
         lam[j] = acc[l] / acc[L8 + l] if st[l] == OK else np.nan
+        err[j] = standard_error(acc, l, L8) if st[l] == OK else np.nan
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _finish(blocks, b, l, st, acc, lam, status_out):
-    _conclude(blocks, b, l, st, acc, lam, status_out)
+def _finish(blocks, b, l, st, acc, lam, err, status_out):
+    _conclude(blocks, b, l, st, acc, lam, err, status_out)
     st[l] = DONE
 
 
 # as _section_blocks
 @njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
 def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit,
-                     z1, z2, tpass, pk, X0, n_transient, n_periods, d0, bound, lam,
-                     status_out, X, A, st, acc_s, k1, k2, k3, k4, xt, F, I, Y, acc):
+                     z1, z2, tpass, pk, X0, n_transient, n_periods, d0, bound, block, lam,
+                     err, status_out, X, A, st, acc_s, k1, k2, k3, k4, xt, F, I, Y, acc):
     """Benettin's maximal exponent of the frequencies of blocks first, first + stride, ...
     (as :func:`gearmodel.dynamics._lyapunov._benettin`: transient n_transient N steps,
     then fiducial and companion, renormalised every mesh period, over n_periods N steps).
     Lane l starts its companion after n_transient N_l steps and renormalises after every
     N_l further steps, n_periods times (I_K: 0 before the start, then 1 +
-    renormalisations)."""
+    renormalisations), a block of the error every ``block`` renormalisations
+    (:mod:`gearmodel.dynamics.blocks`)."""
     prefer_wide_vectors()      # 512-bit lane loops (dynamics.simd)
     restrict_arrays()
     for b in range(first, blocks.shape[0], stride):
@@ -176,21 +179,22 @@ def _benettin_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, 
                 _renormalise(X, Y, l, d0, e, acc)
                 N = I[I_N * L8 + l]
                 acc[L8 + l] += N * A[HR * L8 + l]
+                account(acc, l, L8, I[I_K * L8 + l], block, N * A[HR * L8 + l])
                 I[I_NEXT * L8 + l] += N
                 I[I_K * L8 + l] += 1
                 if I[I_K * L8 + l] > n_periods:
-                    _finish(blocks, b, l, st, acc, lam, status_out)
+                    _finish(blocks, b, l, st, acc, lam, err, status_out)
         for l in range(L8):
             if st[l] != DONE:
-                _finish(blocks, b, l, st, acc, lam, status_out)
+                _finish(blocks, b, l, st, acc, lam, err, status_out)
 
 
 # as _section_blocks
 @njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
 def _diagram_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c_p, lit,
                     z1, z2, tpass, pk, X0, n_transient, n_points, e_transient, n_periods,
-                    d0, bound, out, status_s, lam, status_e, X, A, st, acc_s, k1, k2, k3,
-                    k4, xt, F, I, Y, acc, J):
+                    d0, bound, block, out, status_s, lam, err, status_e, X, A, st, acc_s, k1,
+                    k2, k3, k4, xt, F, I, Y, acc, J):
     """The samples of :func:`_section_blocks` and the exponents of
     :func:`_benettin_blocks` from one fiducial trajectory per lane: the two kernels step
     the fiducial alike (same step, forcing and divergence screen from the same state), so
@@ -261,14 +265,15 @@ def _diagram_blocks(first, stride, blocks, Ns, offs, rows, g1, g2, W2s, Hs, c, c
                 _renormalise(X, Y, l, d0, e, acc)
                 N = I[I_N * L8 + l]
                 acc[L8 + l] += N * A[HR * L8 + l]
+                account(acc, l, L8, I[I_K * L8 + l], block, N * A[HR * L8 + l])
                 I[I_NEXT * L8 + l] += N
                 I[I_K * L8 + l] += 1
                 if I[I_K * L8 + l] > n_periods:
-                    _conclude(blocks, b, l, st, acc, lam, status_e)
+                    _conclude(blocks, b, l, st, acc, lam, err, status_e)
                     J[3 * L8 + l] = 1
         for l in range(L8):
             if J[3 * L8 + l] == 0:
-                _conclude(blocks, b, l, st, acc, lam, status_e)
+                _conclude(blocks, b, l, st, acc, lam, err, status_e)
 
 
 def _buffers():
@@ -278,7 +283,7 @@ def _buffers():
     f = _padded
     return (f(10 * L8), f(5 * L8), f(L8, np.int64), f(2 * L8), f(10 * L8), f(10 * L8),
             f(10 * L8), f(10 * L8), f(10 * L8), f(6 * NF * L8), f(NI * L8, np.int64),
-            f(10 * L8), f(2 * L8))
+            f(10 * L8), f(ROWS * L8))
 
 
 def _diagram_buffers():
@@ -382,6 +387,8 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, noises
         Maximal exponents per unit dimensionless time; NaN where diverged.
     status : numpy.ndarray, shape (n,), int64
         Status codes (keys of :data:`gearmodel.dynamics.STATUS_NAMES`).
+    err : numpy.ndarray, shape (n,)
+        Their standard errors by batch means (:mod:`gearmodel.dynamics.blocks`).
     """
     _unperturbed(noises)
     if renorm_periods != 1:
@@ -389,15 +396,17 @@ def max_lyapunov(p, omegas, n_transient, n_periods, h_max, x0, d0, bound, noises
                          f"{renorm_periods}")
     plan = Plan(p, omegas, h_max, lanes)
     lam = np.full(omegas.size, np.nan)
+    err = np.full(omegas.size, np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
     strided(_benettin_blocks, plan.blocks.shape[0], *plan.args(), _states(x0, omegas.size),
-            n_transient, n_periods, d0, bound, lam, status, buffers=_buffers)
-    return lam, status
+            n_transient, n_periods, d0, bound, block_length(n_periods), lam, err, status,
+            buffers=_buffers)
+    return lam, status, err
 
 
 def diagram(p, omegas, n_transient, n_points, lyap_transient, lyap_periods, h_max, x0, d0,
             bound, lanes=LANES):
-    """Returns ``(points, status, h, lam, lam_status)``: :func:`section` and
+    """Returns ``(points, status, h, lam, lam_status, lam_err)``: :func:`section` and
     :func:`max_lyapunov` (renormalising every mesh period) from one run of the lanes.
 
     The exponent's fiducial trajectory is the section's (the same initial state, steps and
@@ -446,13 +455,17 @@ def diagram(p, omegas, n_transient, n_points, lyap_transient, lyap_periods, h_ma
     lam_status : numpy.ndarray, shape (n,), int64
         The exponents' status codes, as :func:`max_lyapunov` (the fiducial may diverge
         after the samples and before the exponent's end, or the other way round).
+    lam_err : numpy.ndarray, shape (n,)
+        The exponents' standard errors, as :func:`max_lyapunov`.
     """
     plan = Plan(p, omegas, h_max, lanes)
     out = np.full((omegas.size, n_points, 10), np.nan)
     status = np.zeros(omegas.size, dtype=np.int64)
     lam = np.full(omegas.size, np.nan)
+    err = np.full(omegas.size, np.nan)
     lam_status = np.zeros(omegas.size, dtype=np.int64)
     strided(_diagram_blocks, plan.blocks.shape[0], *plan.args(), _states(x0, omegas.size),
-            n_transient, n_points, lyap_transient, lyap_periods, d0, bound, out, status,
-            lam, lam_status, buffers=_diagram_buffers)
-    return out, status, plan.H, lam, lam_status
+            n_transient, n_points, lyap_transient, lyap_periods, d0, bound,
+            block_length(lyap_periods), out, status, lam, err, lam_status,
+            buffers=_diagram_buffers)
+    return out, status, plan.H, lam, lam_status, err
