@@ -154,3 +154,19 @@ def test_monodromy_rejects_bad_arguments(kwargs, message):
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
         dyn.monodromy(mathieu_rhs, mathieu_jac, **args)
+
+
+def test_the_state_flow_is_the_flow_without_its_derivative():
+    # the same split steps: the states agree to rounding, with and without surfaces
+    from gearmodel.dynamics.floquet import flow, state_flow
+    from gearmodel.model.textbook import dead_zone_jac, dead_zone_rhs
+    switch = (np.array([[1.0, 0.0], [1.0, 0.0]]), np.array([0.5, -0.5]))
+    p = np.array([0.05, 0.5, 0.3, 0.8])
+    h = 2 * np.pi / 0.8 / 256
+    for sw in (None, switch):
+        a, _, st_a = flow(dead_zone_rhs, dead_zone_jac, np.array([1.0, 0.0]), p, 0.0, h,
+                          2560, 1e8, sw)
+        b, st_b = state_flow(dead_zone_rhs, dead_zone_jac, np.array([1.0, 0.0]), p, 0.0, h,
+                             2560, 1e8, sw)
+        assert st_a == st_b == 0
+        np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)

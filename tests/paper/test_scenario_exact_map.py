@@ -46,3 +46,10 @@ def test_an_event_off_every_branch_is_refused():
         X.exact_events(None, [dict(event=e, k=1, label="F1")], [])
     with pytest.raises(ValueError, match="at least one point"):
         X.exact_branch(None, NS(values=np.empty(0)))
+
+
+def test_the_exact_interval_follows_the_first_step_past_the_extreme():
+    down_and_back = NS(values=np.array([1.7, 1.65, 1.6, 1.62, 1.7]))
+    assert X._interval(down_and_back) == (1.7, 1.6 - X.MARGIN)
+    up = NS(values=np.array([1.0, 2.0, 3.1]))
+    assert X._interval(up) == (1.0, 3.1 + X.MARGIN)

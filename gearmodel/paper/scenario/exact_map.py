@@ -19,12 +19,26 @@ from ...services import cache
 #: arclength steps times sqrt(30) (the arclength norm weighs every segment's state, so
 #: that the steps in the parameter stay those of the mesh branches)
 STEP_SCALE = math.sqrt(30.0)
+#: how far (w_h*) the exact branch's interval reaches past the mesh branch's extreme, so
+#: that a fold of the exact map a little beyond the mesh map's is still passed
+MARGIN = 0.002
+
+
+def _interval(br):
+    """(start, end) of the exact branch: from the mesh branch's first point, in the
+    direction of its first step, to its extreme on that side plus :data:`MARGIN`."""
+    start = float(br.values[0])
+    down = br.values.size > 1 and br.values[1] < br.values[0]
+    end = float(br.values.min()) - MARGIN if down else float(br.values.max()) + MARGIN
+    return start, end
 
 
 def exact_branch(p, br, settings=None):
-    """Returns the exact map's :class:`gearmodel.orbits.OrbitBranch` over the interval of
-    the mesh-map branch ``br`` (from its first point, in its direction), continued by
-    multiple shooting with one segment per mesh period (cached).
+    """Returns the exact map's :class:`gearmodel.orbits.OrbitBranch` continued by
+    multiple shooting with one segment per mesh period (cached), from the first point of
+    the mesh-map branch ``br`` in the direction of its first step, to :data:`MARGIN` past
+    its extreme on that side (a branch that turns at a fold and comes back is followed
+    back as far as the continuation's interval allows).
 
     Parameters
     ----------
@@ -46,9 +60,9 @@ def exact_branch(p, br, settings=None):
         settings = b.replace(ds=b.ds * STEP_SCALE, ds_min=b.ds_min * STEP_SCALE,
                              ds_max=b.ds_max * STEP_SCALE)
     periods = math.lcm(br.k, forcing_periods(p))
-    return cache.continuation(p, float(br.values[0]), float(br.values[-1]), k=br.k,
-                              x_guess=br.x[0], forcing="exact", segments=periods,
-                              settings=settings)
+    start, end = _interval(br)
+    return cache.continuation(p, start, end, k=br.k, x_guess=br.x[0], forcing="exact",
+                              segments=periods, settings=settings)
 
 
 def exact_events(p, rows, branches, settings=None):
