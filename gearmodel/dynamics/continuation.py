@@ -8,7 +8,7 @@ Bifurcation Theory*, ch. 10) follows it through folds:
 from a point y = (x, lam) with unit tangent tau, predict y + ds tau and correct by Newton
 on [G(y); tau . (y - y_pred)] = 0, whose Jacobian [[M - I, G_lam], [tau^T]] stays regular
 at a fold. M is the monodromy over k periods (advanced with the state), G_lam a central
-difference in the parameter (of the state alone, :func:`gearmodel.dynamics.floquet.state_flow`).
+difference in the parameter (of the state alone: :func:`.floquet.state_flow`).
 With ``segments`` > 1 the corrector is multiple shooting (:mod:`._multiple`): the unknowns
 are the states at the starts of the segments, the Newton matrix is block-cyclic, and the
 fold and period-doubling test functions are determinants of that matrix.
