@@ -109,6 +109,50 @@ def _rk4_tangent_step_sided(t, h, x, Q, p, C, d, side, xc, w, W, J):
                                       + W[3, a, b])
 
 
+@template(inline="always")
+def _first_crossing(tc, hr, h, x, x1, p, C, d, tol, w, xs):
+    """Returns ``(tau, hit)``: the length of the sub-step from ``(tc, x)`` to just past
+    the first crossing of any switching surface inside the trial step of length ``hr``
+    that ended at ``x1`` (g_j changes sign between its ends), located by the Illinois
+    method on RK4 sub-steps from the step's start to ``tol * h``; ``(hr, False)`` when no
+    surface is crossed. ``w`` (5, n) and ``xs`` (n,) are work arrays."""
+    n = x.shape[0]
+    tau = hr
+    hit = False
+    for j in range(C.shape[0]):
+        g0 = _surface(C, d, j, x)
+        g1 = _surface(C, d, j, x1)
+        if not g0 * g1 < 0.0:
+            continue
+        # Illinois on the sub-step length s in (lo, hi), g(lo) = g0, g(hi) = g1
+        lo = 0.0
+        flo = g0
+        hi = hr
+        fhi = g1
+        for _it in range(100):
+            if hi - lo <= tol * h:
+                break
+            s = hi - fhi * (hi - lo) / (fhi - flo)
+            if not (lo < s < hi):
+                s = 0.5 * (lo + hi)
+            for a in range(n):
+                xs[a] = x[a]
+            _rk4_step(tc, s, xs, p, w)
+            f = _surface(C, d, j, xs)
+            if f * g0 > 0.0:
+                lo = s
+                flo = f
+                fhi *= 0.5
+            else:
+                hi = s
+                fhi = f
+                flo *= 0.5
+        if hi < tau:
+            tau = hi
+            hit = True
+    return tau, hit
+
+
 @template(_nrt=False)
 def _monodromy_split(x, M, p, t0, h, i_start, i_end, bound, C, d, tol, w, W, J, x1, M1,
                      xs, side):
@@ -156,37 +200,7 @@ def _monodromy_split(x, M, p, t0, h, i_start, i_end, bound, C, d, tol, w, W, J, 
             tau = hr
             hit = False
             if _split < 16:
-                for j in range(m):
-                    g0 = _surface(C, d, j, x)
-                    g1 = _surface(C, d, j, x1)
-                    if not g0 * g1 < 0.0:
-                        continue
-                    # Illinois on the sub-step length s in (lo, hi), g(lo) = g0, g(hi) = g1
-                    lo = 0.0
-                    flo = g0
-                    hi = hr
-                    fhi = g1
-                    for _it in range(100):
-                        if hi - lo <= tol * h:
-                            break
-                        s = hi - fhi * (hi - lo) / (fhi - flo)
-                        if not (lo < s < hi):
-                            s = 0.5 * (lo + hi)
-                        for a in range(n):
-                            xs[a] = x[a]
-                        _rk4_step(tc, s, xs, p, w)
-                        f = _surface(C, d, j, xs)
-                        if f * g0 > 0.0:
-                            lo = s
-                            flo = f
-                            fhi *= 0.5
-                        else:
-                            hi = s
-                            fhi = f
-                            flo *= 0.5
-                    if hi < tau:
-                        tau = hi
-                        hit = True
+                tau, hit = _first_crossing(tc, hr, h, x, x1, p, C, d, tol, w, xs)
             if not hit:
                 for a in range(n):
                     x[a] = x1[a]
@@ -202,14 +216,13 @@ def _monodromy_split(x, M, p, t0, h, i_start, i_end, bound, C, d, tol, w, W, J, 
 
 
 @template(_nrt=False)
-def _advance_split(x, p, t0, h, i_start, i_end, bound, C, d, tol, w, x1, xs, side):
+def _advance_split(x, p, t0, h, i_start, i_end, bound, C, d, tol, w, x1, xs):
     """Returns the status after advancing ``x`` alone over the steps ``[i_start, i_end)``,
     each split at the crossings of the switching surfaces exactly as
     :func:`_monodromy_split` splits it (the same trial, location and sub-steps, without
     the variational equations): the map whose parameter derivative the continuation
-    takes by differences. ``x1``, ``xs`` (n,) and ``side`` (m,) are work arrays."""
+    takes by differences. ``x1`` and ``xs`` (n,) are work arrays."""
     n = x.shape[0]
-    m = C.shape[0]
     for i in range(i_start, i_end):
         tc = t0 + i * h
         t_end = t0 + (i + 1) * h
@@ -223,36 +236,7 @@ def _advance_split(x, p, t0, h, i_start, i_end, bound, C, d, tol, w, x1, xs, sid
             tau = hr
             hit = False
             if _split < 16:
-                for j in range(m):
-                    g0 = _surface(C, d, j, x)
-                    g1 = _surface(C, d, j, x1)
-                    if not g0 * g1 < 0.0:
-                        continue
-                    lo = 0.0
-                    flo = g0
-                    hi = hr
-                    fhi = g1
-                    for _it in range(100):
-                        if hi - lo <= tol * h:
-                            break
-                        s = hi - fhi * (hi - lo) / (fhi - flo)
-                        if not (lo < s < hi):
-                            s = 0.5 * (lo + hi)
-                        for a in range(n):
-                            xs[a] = x[a]
-                        _rk4_step(tc, s, xs, p, w)
-                        f = _surface(C, d, j, xs)
-                        if f * g0 > 0.0:
-                            lo = s
-                            flo = f
-                            fhi *= 0.5
-                        else:
-                            hi = s
-                            fhi = f
-                            flo *= 0.5
-                    if hi < tau:
-                        tau = hi
-                        hit = True
+                tau, hit = _first_crossing(tc, hr, h, x, x1, p, C, d, tol, w, xs)
             if not hit:
                 for a in range(n):
                     x[a] = x1[a]

@@ -177,7 +177,7 @@ def state_flow(rhs, jac, x, p, t0, h, n_steps, bound, switch=None):
     else:
         C, d = switch
         st = ker.advance_split(x, p, t0, h, 0, n_steps, bound, C, d, SWITCH_TOL, w,
-                               np.empty(n), np.empty(n), np.empty(C.shape[0]))
+                               np.empty(n), np.empty(n))
     return x, st
 
 
