@@ -120,15 +120,16 @@ print(ver.textbook_text(lam_b, spec, lin, stable, lam_err))
 # without friction.
 
 # %%
-gspec_p = gm.lyapunov_spectrum(p, w_periodic, 300, 600)
-gspec_c = gm.lyapunov_spectrum(p, w_chaotic, 1000, 3000)
-lam_c = gm.max_lyapunov(p, w_chaotic, 1000, 3000)
+gspec_p, gerr_p = gm.lyapunov_spectrum(p, w_periodic, 300, 600, with_error=True)
+gspec_c, gerr_c = gm.lyapunov_spectrum(p, w_chaotic, 1000, 3000, with_error=True)
+lam_c, lam_c_err = gm.max_lyapunov(p, w_chaotic, 1000, 3000, with_error=True)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(f"w_h* = {w_periodic}: largest {gspec_p[0]:+.4f}, sum {gspec_p.sum():.4f}")
-print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} (QR) vs {lam_c:+.4f} (Benettin), "
-      f"sum {gspec_c.sum():.4f}")
+print(f"w_h* = {w_periodic}: largest {gspec_p[0]:+.4f} ± {gerr_p[0]:.4f}, "
+      f"sum {gspec_p.sum():.4f}")
+print(f"w_h* = {w_chaotic}: largest {gspec_c[0]:+.4f} ± {gerr_c[0]:.4f} (QR) vs "
+      f"{lam_c:+.4f} ± {lam_c_err:.4f} (Benettin), sum {gspec_c.sum():.4f}")
 glue.text("verification-trace", f"{ver.damping_trace(p):.4f}")
 
 # %% [markdown]

@@ -188,7 +188,8 @@ def test_the_pngs_carry_the_threshold_line_and_both_maps():
     assert any(np.allclose(line.get_ydata(), 2e-3) for line in ax.get_lines())
     m = maps.RegimeMap("k_w", np.array([0.0, 0.1]), np.array([1.0, 2.0]),
                        np.zeros((2, 2), dtype=np.int8), np.ones((2, 2), dtype=np.int16),
-                       np.array([[0.1, -0.1], [np.nan, 0.0]]), p.to_dict(), {})
+                       np.array([[0.1, -0.1], [np.nan, 0.0]]), np.zeros((2, 2)), p.to_dict(),
+                       {})
     fig = sweeps.map_figure(m, p, "k_w", "t")
     titles = [a.get_title() for a in fig.axes]
     assert titles[0].startswith("(a) regime") and titles[1].startswith("(b) maximal")

@@ -30,7 +30,7 @@ def _curve_settings(n_transient, n_periods, h_max, renorm_periods, root, engine)
 
 
 def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, seed=None,
-                 x0=None, renorm_periods=1, d0=1e-8):
+                 x0=None, renorm_periods=1, d0=1e-8, with_error=False):
     """Returns the maximal Lyapunov exponent (per unit dimensionless time) at ``omega``.
 
     Benettin's two-trajectory method (no Jacobian, valid for the non-smooth model); the
@@ -65,11 +65,17 @@ def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, seed
     d0 : float, optional
         Initial (and renormalised) separation of the companion, in backlash units, > 0
         (default 1e-8).
+    with_error : bool, optional
+        Also return the exponent's standard error by batch means
+        (:attr:`LyapunovCurve.err`; default False).
 
     Returns
     -------
     float
         The exponent, per unit dimensionless time; NaN if the trajectory diverges.
+    float
+        Only with ``with_error``: its standard error (NaN where diverged or with fewer
+        renormalisation intervals than blocks).
 
     Raises
     ------
@@ -81,6 +87,8 @@ def max_lyapunov(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, seed
     # one frequency: the direct engine (its reference; the lanes would gain nothing)
     curve = lyapunov_curve(p, [omega], n_transient, n_periods, h_max=h_max, seed=seed,
                            x0=x0, renorm_periods=renorm_periods, d0=d0, engine="direct")
+    if with_error:
+        return float(curve.lam[0]), float(curve.err[0])
     return float(curve.lam[0])
 
 
@@ -318,7 +326,7 @@ def bifurcation_and_lyapunov(p, omegas, n_transient, n_points, lyap_transient=20
 
 
 def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05, x0=None,
-                      renorm_periods=1):
+                      renorm_periods=1, with_error=False):
     """Returns the ten Lyapunov exponents at ``omega`` (QR method on the variational
     equations with :func:`gearmodel.model.gear.gear_jac`; unperturbed model only). Their sum
     equals the time average of the Jacobian's trace.
@@ -344,12 +352,17 @@ def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05,
     renorm_periods : float, optional
         Mesh periods between QR re-orthonormalisations, > 0 (default 1), rounded to a
         whole number of RK4 steps (at least one).
+    with_error : bool, optional
+        Also return each exponent's standard error by batch means over 10 blocks of the
+        averaging run (:mod:`gearmodel.dynamics.blocks`; default False).
 
     Returns
     -------
     numpy.ndarray, shape (10,)
         The exponents, per unit dimensionless time, largest first; NaN everywhere if
         the trajectory diverges (:func:`gearmodel.dynamics.lyapunov_spectrum`).
+    numpy.ndarray, shape (10,)
+        Only with ``with_error``: their standard errors, in the same order.
 
     Raises
     ------
@@ -372,7 +385,7 @@ def lyapunov_spectrum(p, omega, n_transient=2000, n_periods=2000, *, h_max=0.05,
                                  int(round(n_transient * nper)),
                                  int(round(n_periods * nper)),
                                  renorm_time=renorm_periods * 2 * np.pi / omega,
-                                 bound=p.bound)
+                                 bound=p.bound, with_error=bool(with_error))
 
 
 def contact_growth_rate(p, omega, n_phases=16):

@@ -147,10 +147,11 @@ def run_map(args):
     varied = ("eta_px", "eta_py", "eta_gx", "eta_gy") if axis == "bearing" else (axis,)
     title = f"over w and {axis}; other parameters: {changes(p, varied)}"
     nv, nw = m.code.shape
-    table = (["axis", "value", "omega_h", "w_paper", "regime", "period", "lambda_max"],
+    table = (["axis", "value", "omega_h", "w_paper", "regime", "period", "lambda_max",
+              "lambda_err"],
              [[axis] * (nv * nw), np.repeat(m.values, nw), np.tile(m.omega, nv),
               np.tile(m.omega * p.omega_ref, nv), [m.labels[c] for c in m.code.ravel()],
-              m.period.ravel(), m.lam.ravel()])
+              m.period.ravel(), m.lam.ravel(), m.lam_err.ravel()])
     save(out, p, dict(data, meta=meta), lambda: sweeps.map_figure(m, p, axis, title), table)
     print(", ".join(f"{k} {v}" for k, v in m.counts().items() if v))
     return 0

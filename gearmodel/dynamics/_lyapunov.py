@@ -169,12 +169,16 @@ def _gram_schmidt(Q, acc):
 
 @template(_nrt=False)
 def _qr_spectrum(x, Q, p, t0, h, i_start, i_end, renorm, noise, noise_offset,
-                 bound, acc, w, W, J):
+                 bound, acc, w, W, J, i_first, block):
     """Returns the status after a segment of the QR method.
 
-    ``acc[:m]`` accumulates the logs of R's diagonal, ``acc[m]`` the time covered.
+    ``acc`` holds the rows of :mod:`gearmodel.dynamics.blocks` with one column per
+    exponent (``m`` columns): ``acc[:m]`` accumulates the logs of R's diagonal, ``acc[m]``
+    the time covered; every ``block`` re-orthonormalisations since step ``i_first`` close a
+    block of each exponent (``block`` 0: none).
     """
     m = Q.shape[1]
+    dt = renorm * h
     for i in range(i_start, i_end):
         _load_noise(p, noise, i - i_start, noise_offset)
         _rk4_tangent_step(t0 + i * h, h, x, Q, p, w, W, J)
@@ -183,5 +187,8 @@ def _qr_spectrum(x, Q, p, t0, h, i_start, i_end, renorm, noise, noise_offset,
             return st
         if (i + 1) % renorm == 0:
             _gram_schmidt(Q, acc)
-            acc[m] += renorm * h
+            acc[m] += dt
+            done = (i + 1) // renorm - i_first // renorm
+            for b in range(m):
+                account(acc, b, m, done, block, dt)
     return OK

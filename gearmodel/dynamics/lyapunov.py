@@ -134,7 +134,8 @@ def max_lyapunov(rhs, x0, p, h, n_transient, n_steps, jac=None, t0=0.0, d0=D0,
 
 
 def lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=0.0, k=None,
-                      renorm_time=1.0, bound=BOUND, noise=None, noise_offset=0):
+                      renorm_time=1.0, bound=BOUND, noise=None, noise_offset=0,
+                      with_error=False):
     """Returns the ``k`` largest Lyapunov exponents (all by default), in decreasing order.
 
     Method: QR / Gram-Schmidt re-orthonormalisation of the tangent vectors advanced with the
@@ -170,12 +171,18 @@ def lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=0.0, k=None,
         Optional perturbation (see :func:`integrate`).
     noise_offset : int, optional
         Index in ``p`` of the first noise slot (default 0).
+    with_error : bool, optional
+        Also return each exponent's standard error by batch means
+        (:mod:`gearmodel.dynamics.blocks`; default False).
 
     Returns
     -------
     numpy.ndarray, shape (k,)
         The exponents per unit time, largest first; NaN everywhere if the trajectory diverges
         or no re-orthonormalisation interval completes.
+    numpy.ndarray, shape (k,)
+        Only with ``with_error``: the standard error of each exponent, in the same order;
+        NaN where fewer than two blocks complete.
 
     Raises
     ------
@@ -199,19 +206,25 @@ def lyapunov_spectrum(rhs, jac, x0, p, h, n_transient, n_steps, t0=0.0, k=None,
     if m > n:
         raise ValueError(f"k must be between 1 and the state dimension {n}, got {k!r}")
     renorm = _renorm_steps(h, renorm_time)
+    nan = (np.full(m, np.nan), np.full(m, np.nan)) if with_error else np.full(m, np.nan)
     if _transient(rhs, jac, x, p, t0, h, n_transient, noise, noise_offset, bound) != OK:
-        return np.full(m, np.nan)
+        return nan
     Q = np.eye(n)[:, :m].copy()
-    acc = np.zeros(m + 1)
+    acc = np.zeros(blocks.ROWS * m)
     w = np.empty((5, n))
     W = np.empty((5, n, m))
     J = np.empty((n, n))
+    block = blocks.block_length(n_steps // renorm)
     qr_spectrum = kernels(rhs, jac).qr_spectrum
     for a, b, blk in _segments(noise, n_transient, n_transient + n_steps):
         st = qr_spectrum(x, Q, p, t0, h, a, b, renorm, blk, noise_offset, bound, acc, w,
-                         W, J)
+                         W, J, n_transient, block)
         if st != OK:
-            return np.full(m, np.nan)
+            return nan
     if acc[m] <= 0:
-        return np.full(m, np.nan)
-    return np.sort(acc[:m] / acc[m])[::-1]
+        return nan
+    order = np.argsort(acc[:m])[::-1]
+    spec = acc[:m][order] / acc[m]
+    if not with_error:
+        return spec
+    return spec, np.array([blocks.standard_error(acc, b, m) for b in order])

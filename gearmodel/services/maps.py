@@ -62,15 +62,17 @@ class MapSettings:
 class RegimeMap:
     """axis (name), values (m,), omega (n,) w_h*; per point: code (m, n) index into
     :data:`gearmodel.dynamics.classify.REGIMES`, period (m, n) (0 if not periodic), lam
-    (m, n) maximal exponent (NaN where diverged); params (base parameters, dict),
-    settings (dict, with the root seed). ``rows_cached`` says how many rows came from the
-    cache (not part of the result)."""
+    (m, n) maximal exponent (NaN where diverged), lam_err (m, n) its standard error by
+    batch means (:mod:`gearmodel.dynamics.blocks`; NaN where diverged or too few blocks);
+    params (base parameters, dict), settings (dict, with the root seed). ``rows_cached``
+    says how many rows came from the cache (not part of the result)."""
     axis: str
     values: np.ndarray
     omega: np.ndarray
     code: np.ndarray
     period: np.ndarray
     lam: np.ndarray
+    lam_err: np.ndarray
     params: dict
     settings: dict
     rows_cached: int = field(default=0, compare=False)
@@ -128,12 +130,13 @@ class RegimeMap:
         Returns
         -------
         dict of str to numpy.ndarray
-            values, omega, code, period, lam, and "meta": a 0-d string array holding the
+            values, omega, code, period, lam, lam_err, and "meta": a 0-d string array
+            holding the
             JSON of axis, params, settings and the regime labels.
         """
         import json
         return dict(values=self.values, omega=self.omega, code=self.code,
-                    period=self.period, lam=self.lam,
+                    period=self.period, lam=self.lam, lam_err=self.lam_err,
                     meta=np.array(json.dumps(dict(axis=self.axis, params=self.params,
                                                   settings=self.settings,
                                                   labels=list(REGIMES)))))
@@ -188,7 +191,7 @@ def _check_axis(p, axis):
 
 
 def compute_row(p, omegas, s):
-    """Returns the arrays of one map row (code, period, lam) for parameters ``p`` over
+    """Returns the arrays of one map row (code, period, lam, lam_err) for parameters ``p`` over
     ``omegas`` with MapSettings ``s``: bifurcation samples + Benettin exponents.
 
     Parameters
@@ -209,6 +212,8 @@ def compute_row(p, omegas, s):
             The period (0 if not periodic).
         lam : numpy.ndarray, shape (n,), float64
             The maximal exponent (NaN where diverged).
+        lam_err : numpy.ndarray, shape (n,), float64
+            Its standard error by batch means (NaN where diverged).
 
     Raises
     ------
@@ -222,8 +227,9 @@ def compute_row(p, omegas, s):
     regs = bif.regimes(curve.lam, chaos_threshold=s.chaos_threshold)
     code = np.array([REGIMES.index(r.label) for r in regs], dtype=np.int8)
     lam = np.where(code == DIVERGED, np.nan, curve.lam)
+    err = np.where(code == DIVERGED, np.nan, curve.err)
     return dict(code=code, period=np.array([r.period for r in regs], dtype=np.int16),
-                lam=lam)
+                lam=lam, lam_err=err)
 
 
 def _row_settings(s):
@@ -245,7 +251,7 @@ def cached_row(p, omegas, s):
     Returns
     -------
     dict
-        code, period, lam as :func:`compute_row` returns them (kind "regime_row" in the
+        code, period, lam, lam_err as :func:`compute_row` returns them (kind "regime_row" in the
         cache).
     """
     hit = cache.lookup("regime_row", p, omegas, _row_settings(s))
@@ -365,12 +371,14 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, *, use_ca
     code = np.full((m, n), DIVERGED, dtype=np.int8)
     period = np.zeros((m, n), dtype=np.int16)
     lam = np.full((m, n), np.nan)
+    lam_err = np.full((m, n), np.nan)
     done = np.zeros(m, dtype=bool)
     st = _row_settings(s)
     for i, pr in enumerate(rows):
         hit = cache.lookup("regime_row", pr, omegas, st) if use_cache else None
         if hit is not None:
             code[i], period[i], lam[i] = hit["code"], hit["period"], hit["lam"]
+            lam_err[i] = hit["lam_err"]
             done[i] = True
     n_cached = int(done.sum())
 
@@ -380,6 +388,7 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, *, use_ca
 
     def on_result(i, out):
         code[i], period[i], lam[i] = out["code"], out["period"], out["lam"]
+        lam_err[i] = out["lam_err"]
         if use_cache and scheduler != "serial":
             # workers store their rows too (cached_row), but a remote worker's cache is
             # not ours: store each row as it arrives, so a lost client resumes from here
@@ -404,6 +413,6 @@ def regime_map(p, axis, values, omegas, settings=None, scheduler=None, *, use_ca
     finally:
         bar.close()
     settings_out = dict(st, n_omega=int(n), n_values=int(m))
-    return RegimeMap(axis, values, omegas, code, period, lam, p.to_dict(), settings_out,
-                     rows_cached=n_cached)
+    return RegimeMap(axis, values, omegas, code, period, lam, lam_err, p.to_dict(),
+                     settings_out, rows_cached=n_cached)
 

@@ -59,3 +59,33 @@ def test_every_engine_gives_the_same_errors(p):
     assert np.max(np.abs(a.err - b.err)) < 1e-6
     bif, curve = gm.bifurcation_and_lyapunov(p, om, 20, 4, 20, 40, seed=3)
     assert np.max(np.abs(curve.err - b.err)) < 1e-6
+    one = gm.max_lyapunov(p, om[0], 20, 40, seed=3, with_error=True)
+    assert one == (a.lam[0], a.err[0]) and gm.max_lyapunov(p, om[0], 20, 40, seed=3) == one[0]
+
+
+def test_the_qr_spectrum_errors_are_zero_for_constant_rates_and_follow_the_order():
+    from gearmodel.model.textbook import linear_jac
+    A = np.diag([-2.0, -0.5, -1.0])      # unsorted: the errors must follow the sort
+    spec, err = dyn.lyapunov_spectrum(linear_rhs, linear_jac, [1.0, 1.0, 1.0], A.ravel(),
+                                      0.01, 0, 20000, with_error=True)
+    np.testing.assert_allclose(spec, [-0.5, -1.0, -2.0], atol=1e-8)
+    # the variance of equal block rates is rounding (1e-16), its square root 1e-8
+    assert err.shape == (3,) and np.all(np.abs(err) < 1e-7)
+    assert np.array_equal(spec, dyn.lyapunov_spectrum(linear_rhs, linear_jac,
+                                                      [1.0, 1.0, 1.0], A.ravel(), 0.01, 0,
+                                                      20000))
+
+
+def test_the_lorenz_qr_spectrum_lies_within_three_errors_of_the_published_values():
+    # 0.9056, 0, -14.5723 (Sprott 2003, table A.1)
+    from gearmodel.model.textbook import lorenz_jac
+    spec, err = dyn.lyapunov_spectrum(lorenz_rhs, lorenz_jac, [1.0, 1.0, 1.0],
+                                      [10.0, 28.0, 8.0 / 3.0], 0.01, 2000, 100000,
+                                      with_error=True)
+    assert np.all((err > 0) & (err < 0.05))
+    published = np.array([0.9056, 0.0, -14.5723])
+    assert np.all(np.abs(spec - published) < 3 * err + 2e-3)
+    # too short a run for two blocks: no error, not a made-up one
+    _, short = dyn.lyapunov_spectrum(lorenz_rhs, lorenz_jac, [1.0, 1.0, 1.0],
+                                     [10.0, 28.0, 8.0 / 3.0], 0.01, 0, 500, with_error=True)
+    assert np.all(np.isnan(short))

@@ -108,7 +108,8 @@ def _map(values, omega, code, lam):
     from gearmodel.services.maps import RegimeMap
     code = np.asarray(code)
     return RegimeMap("k_w", np.asarray(values, float), np.asarray(omega, float), code,
-                     np.zeros_like(code), np.asarray(lam, float), {}, {})
+                     np.zeros_like(code), np.asarray(lam, float), np.zeros(np.shape(lam)), {},
+                     {})
 
 
 def test_map_figure_marks_the_onset_of_sustained_chaos_of_each_row():

@@ -12,7 +12,8 @@ NAN = float("nan")
 def _map(axis, values, rows):
     code = np.array(rows, dtype=np.int8)
     return RegimeMap(axis, np.asarray(values, float), np.linspace(1.0, 3.0, code.shape[1]),
-                     code, np.zeros(code.shape, int), np.zeros(code.shape), {}, {})
+                     code, np.zeros(code.shape, int), np.zeros(code.shape), np.zeros(code.shape),
+                     {}, {})
 
 
 def _maps(above):

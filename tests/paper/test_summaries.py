@@ -225,7 +225,7 @@ def test_map_settings_text_and_onsets():
     ch, p1 = REGIMES.index("chaotic"), REGIMES.index("period-1")
     code = np.array([[p1] * 10 + [ch] * 11, [p1] * 21])
     m = RegimeMap("k_w", np.array([0.0, 0.4]), np.linspace(1.0, 3.0, 21), code,
-                  np.zeros_like(code), np.zeros(code.shape), {}, {})
+                  np.zeros_like(code), np.zeros(code.shape), np.zeros(code.shape), {}, {})
     chaos, div = maps.onsets({"k_w": m}, np.linspace(1.0, 3.0, 21), 100.0)["k_w"]
     assert chaos[0] == 200.0 and np.isnan(chaos[1]) and np.isnan(div).all()
 

@@ -29,7 +29,8 @@ def _tmp_cache(tmp_path, monkeypatch):
 def _same(a, b):
     """Bitwise equality of two maps' arrays (NaN included)."""
     return (np.array_equal(a.code, b.code) and np.array_equal(a.period, b.period)
-            and np.array_equal(a.lam.view(np.int64), b.lam.view(np.int64)))
+            and np.array_equal(a.lam.view(np.int64), b.lam.view(np.int64))
+            and np.array_equal(a.lam_err.view(np.int64), b.lam_err.view(np.int64)))
 
 
 def test_a_row_is_the_one_dimensional_analysis():
@@ -37,11 +38,15 @@ def test_a_row_is_the_one_dimensional_analysis():
     assert m.code.shape == (3, OMS.size) and m.lam.shape == (3, OMS.size)
     pk = P.replace(k_w=0.16)
     bif = gm.bifurcation(pk, OMS, S.n_transient, S.n_points, h_max=S.h_max)
-    lam = gm.lyapunov_curve(pk, OMS, S.lyap_transient, S.lyap_periods, h_max=S.h_max).lam
+    curve = gm.lyapunov_curve(pk, OMS, S.lyap_transient, S.lyap_periods, h_max=S.h_max)
+    lam = curve.lam
     regs = bif.regimes(lam, chaos_threshold=S.chaos_threshold)
     assert [REGIMES[c] for c in m.code[1]] == [r.label for r in regs]
     assert list(m.period[1]) == [r.period for r in regs]
     assert np.array_equal(m.lam[1], lam)
+    # the error travels with the exponent, NaN only where it diverged
+    assert np.array_equal(m.lam_err[1], curve.err, equal_nan=True)
+    assert np.all(np.isnan(m.lam_err) == np.isnan(m.lam))
     assert sum(m.counts().values()) == m.code.size
     assert np.allclose(sum(m.fraction(lab) for lab in REGIMES), 1.0)
 

@@ -35,7 +35,7 @@ def _rmap():
     return maps.RegimeMap("k_w", np.array([0.0, 0.2]), np.array([1.5, 1.6, 1.7]), code,
                           np.ones((2, 3), dtype=np.int16),
                           np.array([[-0.002, 0.03, 0.05], [-0.001, -0.003, np.nan]]),
-                          P.to_dict(), {})
+                          np.zeros((2, 3)), P.to_dict(), {})
 
 
 def _basins():
