@@ -196,11 +196,17 @@ def basin_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
 
     Returns
     -------
-    basins : gearmodel.orbits.Basins
+    basins : gearmodel.orbits.Basins or None
+        None where the period-1 orbit the picture is built on is not finite (it
+        diverged at ``w_min`` or at ``omega_basins``): no picture, no branches.
     branches : tuple of gearmodel.orbits.OrbitBranch
     """
     start = cache.periodic_orbit(p, w_min)
+    if not np.all(np.isfinite(start.x)):
+        return None, ()
     lower = cache.periodic_orbit(p, omega_basins, x_guess=start.x)
+    if not np.all(np.isfinite(lower.x)):
+        return None, ()
     grid = (np.linspace(0.5, 1.6, s.grid), np.linspace(-0.6, 0.6, s.grid))
     b = cache.basins(p, omega_basins, grid, x0=lower.x, n_transient=s.basin_transient)
     out = []
@@ -232,7 +238,7 @@ def scenario_branches(p, s, w_min=1.0, omega_basins=1.7, w_max=3.1):
     return basin_branches(p, s, w_min, omega_basins, w_max)[1]
 
 
-def located(params=None, quick=False, diagram=None):
+def located(params=None, quick=False, diagram=None, grid=None):
     """Returns the :class:`AxisFit` of a model: the scale mapping the located fold where
     its period-4 orbit is born onto the paper's 163.3.
 
@@ -251,6 +257,9 @@ def located(params=None, quick=False, diagram=None):
     diagram : Diagram or callable, optional
         A diagram of ``params`` (or a function returning it, called only when needed) to
         fall back on.
+    grid : int, optional
+        The basin grid per side instead of the resolution's (the search's readings use a
+        coarser one, :data:`gearmodel.paper.readings.reading.BASINS`).
 
     Returns
     -------
@@ -261,7 +270,7 @@ def located(params=None, quick=False, diagram=None):
     if p.perturbed:
         raise ValueError("params must be an unperturbed model (the fold is a continued "
                          "orbit), got a perturbed one")
-    fit = from_branches(scenario_branches(p, settings(quick)))
+    fit = from_branches(scenario_branches(p, settings(quick, grid)))
     if not fit.found and diagram is not None:
         fit = from_diagram(p, diagram() if callable(diagram) else diagram)
     return fit

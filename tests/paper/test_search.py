@@ -363,12 +363,13 @@ def test_the_axis_line_counts_the_located_and_the_profiled():
     res.omega_ref[0] = 97.7
     assert prose.default_axis_line(res, 97.7341) == (
         "the default reading's omega_ref in the search (the located fold of its own "
-        "period-4 orbit, continued from a period-4 cell of its diagram at 300 "
-        "frequencies): 97.70; the book's, from the located fold of the period-4 orbit: "
-        "97.7341. The two folds differ (w_h* = 1.6714 in the search, 1.6709 in the book): "
-        "continued from a period-4 cell of its 300-frequency diagram, the search reaches "
-        "another fold than the one where the book's period-4 orbit is born, so it judges "
-        "the default reading on another axis than the scorecard")
+        "period-4 orbit, continued from a period-4 attractor of its basin picture or a "
+        "period-4 cell of its diagram at 300 frequencies): 97.70; the book's, from the "
+        "located fold of the period-4 orbit: 97.7341. The two folds differ (w_h* = 1.6714 "
+        "in the search, 1.6709 in the book): on its coarser basin picture or from its "
+        "300-frequency diagram, the search reaches another fold than the one where the "
+        "book's period-4 orbit is born, so it judges the default reading on another axis "
+        "than the scorecard")
     res.omega_ref[0] = 97.7341
     assert prose.default_axis_line(res, 97.7341).endswith("97.7341 (the same fold)")
     res.axis_source[0] = "profiled"
@@ -381,8 +382,8 @@ def test_the_axis_line_counts_the_located_and_the_profiled():
     committed = readings.load(readings.COMMITTED)
     assert prose.default_axis_line(committed, 97.7341).startswith(
         f"the default reading's omega_ref in the search (the located fold of its own "
-        f"period-4 orbit, continued from a period-4 cell of its diagram at 300 "
-        f"frequencies): {committed.omega_ref[0]:.2f}")
+        f"period-4 orbit, continued from a period-4 attractor of its basin picture or a "
+        f"period-4 cell of its diagram at 300 frequencies): {committed.omega_ref[0]:.2f}")
     res.axis_source[0] = "profiled"
     assert "folds" not in prose.default_axis_line(res, 97.7341)
 

@@ -103,7 +103,7 @@ class Inputs:
             v.not_run(f"{what} runs at fixed frequencies, not on a grid")
         if v.x0 is not None and not x0:
             v.not_run(f"{what} runs its noisy diagrams from the paper's state only (cost)")
-        return ps.Numerics(transient=v.transient, points=v.points, step=v.step, x0=v.x0)
+        return v.numerics()
 
     def compare_sections(self):
         """Returns :func:`gearmodel.paper.perturbation.compare_sections` (claim R1).

@@ -5,8 +5,10 @@
   mapped onto 163.3; without one the named fallback
   :data:`gearmodel.paper.study.GRID_CELL_FALLBACK` (source "fallback").
 - "located fold" (rules V2, the book's rule): the fold where the reading's own period-4
-  orbit is born, continued from its baseline diagram's first genuine period-4 cell
-  (:func:`gearmodel.paper.axis.from_diagram`), mapped onto 163.3 (source "located fold").
+  orbit is born, by the book's locator (:func:`gearmodel.paper.axis.located`: the
+  period-4 attractors of a basin picture at w_h* = 1.7, here 8 x 8, continued down to
+  their fold; without one, its baseline diagram's first genuine period-4 cell), mapped
+  onto 163.3 (source "located fold").
   Without such a fold the reading is judged at its most favourable scale of the book's
   plausible band (:func:`profile`, source "profiled"): never at a silent default.
 
@@ -156,9 +158,10 @@ _SOURCE_WORDS = {
     "grid cell": "its first period-4 grid cell at {n} frequencies",
     "fallback": "the grid-cell rule's fallback: no period-4 grid cell at {n} frequencies",
     "located fold": "the located fold of its own period-4 orbit, continued from a period-4 "
-                    "cell of its diagram at {n} frequencies",
+                    "attractor of its basin picture or a period-4 cell of its diagram at "
+                    "{n} frequencies",
     "profiled": "profiled: its most favourable scale of the band, no period-4 fold located "
-                "from its diagram at {n} frequencies",
+                "from its basin picture or its diagram at {n} frequencies",
 }
 
 
@@ -189,6 +192,7 @@ def default_axis_line(res, book_ref):
     if abs(search - book) <= 1e-4 * book:       # the folds are located to 1e-6
         return line + " (the same fold)"
     return (line + f". The two folds differ (w_h* = {search:.4f} in the search, {book:.4f} "
-            f"in the book): continued from a period-4 cell of its {n}-frequency diagram, the "
-            f"search reaches another fold than the one where the book's period-4 orbit is "
-            f"born, so it judges the default reading on another axis than the scorecard")
+            f"in the book): on its coarser basin picture or from its {n}-frequency "
+            f"diagram, the search reaches another fold than the one where the book's "
+            f"period-4 orbit is born, so it judges the default reading on another axis "
+            f"than the scorecard")

@@ -47,6 +47,9 @@ AXIS_RULE = axes.RULE_OF[RULES.version]
 #: the grid-cell rule's fallback without a period-4 grid point (the value
 #: GearParams.omega_ref had when the V1 file was judged)
 AXIS_FALLBACK = study.GRID_CELL_FALLBACK
+#: the basin grid per side of a reading's axis locator: the book's locator
+#: (:func:`gearmodel.paper.axis.located`) on a coarser basin picture than its 80 x 80
+BASINS = 8
 
 
 def _case_changes(case):
@@ -75,8 +78,9 @@ class ReadingInputs:
         :data:`AXIS_FALLBACK`).
     axis_rule : {"located fold", "grid cell"}, optional
         How the axis is fitted (:mod:`.axes`; default :data:`AXIS_RULE`). "located fold"
-        sets ``axis_fit`` (:func:`gearmodel.paper.axis.from_diagram` on the baseline
-        diagram); without a fold ``axis_source`` is "none" and ``ref`` NaN until
+        sets ``axis_fit`` (the book's locator, :func:`gearmodel.paper.axis.located`, on
+        a :data:`BASINS` x :data:`BASINS` basin picture, then the baseline diagram's
+        period-4 cells); without a fold ``axis_source`` is "none" and ``ref`` NaN until
         :meth:`set_axis` (:func:`score` profiles it). "grid cell" sets no ``axis_fit``
         (claim B1 then reads the grid-cell fit, as when the V1 file was judged).
         ``axis_source`` says which axis the reading got.
@@ -106,7 +110,7 @@ class ReadingInputs:
                                                                        omega_ref=self.ref)
         else:
             self._diagrams[("baseline", "main")] = base
-            fit = axis.from_diagram(self.case_params("baseline"), base)
+            fit = axis.located(self.case_params("baseline"), False, base, grid=BASINS)
             self.set_axis(fit)
 
     def set_axis(self, fit):

@@ -22,7 +22,7 @@ from ...model.params import GearParams
 from ...services import distributed, store
 from .. import axis, cases, claims, study
 from . import axes
-from .reading import (AXIS_FALLBACK, GRID, RULES, TPASS, CachedReadingInputs, ReadingInputs,
+from .reading import (AXIS_FALLBACK, BASINS, GRID, RULES, TPASS, CachedReadingInputs, ReadingInputs,
                       Score, _case_changes, score)
 from .result import NOT_JUDGED, SearchResult
 from .space import SPACE, _complete, design, params
@@ -60,13 +60,15 @@ def rules_version():
         claims.chaos_everywhere_claim, claims.sequence_claim, claims._nearby_band,
         claims._count_changes, claims.count_claim, claims.judge, claims.judged_on,
         study.grid_cell_omega_ref, study.step, axis.from_diagram, axis._lower_period,
+        axis.located, axis.basin_branches, axis.from_branches, axis._birth_fold,
         axes.profile, axes.favour, axes.profiled_fit, claims.ConfirmedTori,
         study.chaotic_fraction, ReadingInputs, score, params, _case_changes)]
     from .. import tori
     parts.append(inspect.getsource(tori))
     parts.append(repr((claims.REPRODUCED, claims.QUALITATIVE, claims.QUALITATIVE_INTERVAL,
                        study.CHAOS_THRESHOLD, GRID, TPASS, claims.VERSIONS, axes.RULE_OF,
-                       AXIS_FALLBACK, axis.SPAN, axis.LOWER_TOL, axis.MAX_CELLS)))
+                       AXIS_FALLBACK, axis.SPAN, axis.LOWER_TOL, axis.MAX_CELLS,
+                       BASINS, cases.scenario_settings(False, BASINS))))
     for part in parts:
         h.update(part.encode())
     _RULES_VERSION = h.hexdigest()[:16]

@@ -25,6 +25,7 @@ from ...dynamics import checks
 from ...model.params import PAPER_X0
 from ...services import cache
 from .. import study
+from ..perturbation import Numerics
 
 #: the basin box of the scenario chapter: (delta, delta') = components 8 and 9
 BOX = ((0.5, 1.6), (-0.6, 0.6))
@@ -57,21 +58,35 @@ class Variant:
     def __post_init__(self):
         if not isinstance(self.name, str) or not self.name:
             raise ValueError(f"name must be a non-empty str, got {self.name!r}")
-        for f in ("grid", "transient", "points", "step", "every"):
+        for f in ("grid", "every"):
             try:
                 checks.integer(f, getattr(self, f), 1)
             except TypeError as exc:
                 raise ValueError(str(exc)) from None
+        # the transient, points, step and x0 are validated (x0 made a tuple) once, by
+        # the Numerics they form
+        object.__setattr__(self, "x0", self.numerics().x0)
         if self.scheme not in SCHEMES:
             raise ValueError(f"scheme must be one of {', '.join(SCHEMES)}; got "
                              f"{self.scheme!r}")
-        if self.x0 is not None:
-            x = np.asarray(self.x0, dtype=float)
-            if x.shape != (10,) or not np.all(np.isfinite(x)):
-                raise ValueError(f"x0 must be None or 10 finite numbers, got {self.x0!r}")
-            object.__setattr__(self, "x0", tuple(float(v) for v in x))
         if self.every > 1 and self.grid > 1:
             raise ValueError("every and grid cannot both refine/thin the grid")
+
+    def numerics(self):
+        """Returns the variant's transient, points, step and initial state as the
+        :class:`gearmodel.paper.perturbation.Numerics` of the section-3.4 runs.
+
+        Returns
+        -------
+        gearmodel.paper.perturbation.Numerics
+
+        Raises
+        ------
+        ValueError
+            If a factor is not an integer >= 1 or ``x0`` is not None or 10 finite numbers.
+        """
+        return Numerics(transient=self.transient, points=self.points, step=self.step,
+                        x0=self.x0)
 
     @property
     def is_book(self):

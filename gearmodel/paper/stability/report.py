@@ -243,8 +243,7 @@ def glue_claims(ids, name, path=None):
     from ...viz import glue
     s = result.load(path)
     result.check_current(s)
-    stab = result.stabilities({c: s.verdicts[:, s.claims.index(c)] for c in ids},
-                              s.names, s.meta["design"])
+    stab = result.study_stabilities(s, ids)
     text = claims_text(stab, ids)
     glue.table(name, claims_markdown(s, ids))
     glue.text(name + "-text", text)

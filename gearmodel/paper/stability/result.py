@@ -176,5 +176,24 @@ def table(path=None, check=True):
     s = load(path)
     if check:
         check_current(s)
-    verdicts = {cid: s.verdicts[:, j] for j, cid in enumerate(s.claims)}
+    return study_stabilities(s)
+
+
+def study_stabilities(s, ids=None):
+    """Returns claim id -> :class:`ClaimStability` of a loaded study (:func:`stabilities`
+    of its verdicts over its design).
+
+    Parameters
+    ----------
+    s : Study
+        A study, as :func:`load` returns it.
+    ids : sequence of str, optional
+        The claims wanted, in this order (default every claim of the study).
+
+    Returns
+    -------
+    dict
+    """
+    ids = s.claims if ids is None else ids
+    verdicts = {cid: s.verdicts[:, s.claims.index(cid)] for cid in ids}
     return stabilities(verdicts, s.names, s.meta["design"])
