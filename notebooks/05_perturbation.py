@@ -45,6 +45,7 @@ from gearmodel.paper import chapters, claims, figures, model_readings, study
 from gearmodel.paper.stability import report as stability_report
 from gearmodel.viz import glue, plotting
 from gearmodel.paper import perturbation as ps
+from gearmodel.paper import perturbation_text as ptext
 
 run = chapters.check("05_perturbation", globals())
 plotting.use()
@@ -62,11 +63,12 @@ glue.text("reading-dimensionless", model_readings.ref("dimensionless"))
 # ## The paper's figures 40–44: phase trajectories and Poincaré maps with perturbation
 
 # %% tags=["remove-output"]
-ps.glue_portraits(figures.portraits(40, p, ref, S.n_transient, seed, ps.SECTION_OMEGAS, clean),
-                  "Phase trajectory (a) and Poincaré map (b) at w = {w} with random "
-                  "perturbation (red, seed {seed}{note}) and the unperturbed section "
-                  "(black +). Readings: {readings}", seed=seed,
-                  note=run.paper_note("seed"), readings=study.readings(p))
+ptext.glue_portraits(figures.portraits(40, p, ref, S.n_transient, seed, ps.SECTION_OMEGAS,
+                                       clean),
+                     "Phase trajectory (a) and Poincaré map (b) at w = {w} with random "
+                     "perturbation (red, seed {seed}{note}) and the unperturbed section "
+                     "(black +). Readings: {readings}", seed=seed,
+                     note=run.paper_note("seed"), readings=study.readings(p))
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-40
@@ -111,7 +113,7 @@ ps.glue_portraits(figures.portraits(40, p, ref, S.n_transient, seed, ps.SECTION_
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 sections = ps.compare_sections(quick, ref, seed)
-print(ps.sections_text(sections))
+print(ptext.sections_text(sections))
 
 # %% [markdown]
 # (sec-perturbation-spectra)=
@@ -124,7 +126,7 @@ print(ps.sections_text(sections))
 
 # %% tags=["remove-output"]
 sp = ps.spectra(quick, ref, seed)
-ps.glue_spectra(sp)
+ptext.glue_spectra(sp)
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-45
@@ -143,16 +145,16 @@ ps.glue_spectra(sp)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ps.spectra_text(sp))
+print(ptext.spectra_text(sp))
 
 # %% [markdown]
 # (sec-perturbation-load)=
 # ## The paper's figures 47 and 48: load perturbation $\delta_F^*$
 
 # %% tags=["remove-output"]
-ps.glue_noisy(ps.noisy_diagrams(S, ref, sigmas), sigmas, ref,
-              f" Seed {seed}{run.paper_note('sigma_F_small', 'sigma_F_large')}. "
-              "Readings: " + study.readings(ps.noisy_params(sigmas)[1], S))
+ptext.glue_noisy(ps.noisy_diagrams(S, ref, sigmas), sigmas, ref,
+                 f" Seed {seed}{run.paper_note('sigma_F_small', 'sigma_F_large')}. "
+                 "Readings: " + study.readings(ps.noisy_params(sigmas)[1], S))
 
 # %% [markdown]
 # ```{glue:figure} fig-paper-47
@@ -172,10 +174,10 @@ ps.glue_noisy(ps.noisy_diagrams(S, ref, sigmas), sigmas, ref,
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
 ratios = ps.structures(quick, sigmas, seed)
-print(ps.structure_text(quick, sigmas, seed, ratios))
+print(ptext.structure_text(quick, sigmas, seed, ratios))
 
 # %% tags=["remove-output"]
-glue.text("perturbation-opening", ps.opening(sections, sp, sigmas, ratios))
+glue.text("perturbation-opening", ptext.opening(sections, sp, sigmas, ratios))
 
 # %% [markdown]
 # (sec-perturbation-claims)=

@@ -35,6 +35,7 @@ import gearmodel as gm
 from gearmodel.paper import chapters, study
 from gearmodel.viz import glue, plotting
 from gearmodel.paper import verification as ver
+from gearmodel.paper import verification_text as vtext
 from gearmodel.paper.stability import report as stability_report
 
 run = chapters.check("07_verification", globals())
@@ -67,15 +68,15 @@ glue.figure("fig-verification-convergence", plotting.convergence_figure(ver.STEP
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.convergence_text(rows))
+print(vtext.convergence_text(rows))
 
 # %% tags=["hide-input"]
 split_rows = ver.convergence_rows(p, w_periodic, starts, split=True)
-Markdown(ver.split_text(rows, split_rows))
+Markdown(vtext.split_text(rows, split_rows))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.convergence_text(split_rows, "split steps, "))
+print(vtext.convergence_text(split_rows, "split steps, "))
 
 # %% [markdown]
 # (sec-verification-dop853)=
@@ -108,7 +109,7 @@ stable = ver.lorenz_max_lyapunov(ver.LORENZ_STABLE, 20000, 50000)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.textbook_text(lam_b, spec, lin, stable, lam_err))
+print(vtext.textbook_text(lam_b, spec, lin, stable, lam_err))
 
 # %% [markdown]
 # (sec-verification-spectrum)=
@@ -153,7 +154,7 @@ cmp = study.engine_comparison("baseline", study.settings(quick, "sensitivity"))
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.engine_text(cmp, ref))
+print(vtext.engine_text(cmp, ref))
 
 # %% [markdown]
 # The perturbed diagrams ({doc}`05_perturbation`) are compared in the same way on the case
@@ -172,7 +173,7 @@ cmp_p = study.perturbed_engine_comparison(
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.perturbed_engine_text(cmp_p))
+print(vtext.perturbed_engine_text(cmp_p))
 
 # %% [markdown]
 # (sec-verification-exponent)=
@@ -190,7 +191,7 @@ counts = ver.exponent_against_diagram(d, study.CHAOS_THRESHOLD)
 
 # %% tags=["nbval-check", "hide-input"]
 # NBVAL_CHECK_OUTPUT
-print(ver.exponent_text(counts, study.CHAOS_THRESHOLD))
+print(vtext.exponent_text(counts, study.CHAOS_THRESHOLD))
 
 # %% [markdown]
 # (sec-verification-judged)=
@@ -218,5 +219,5 @@ stability_report.glue_quantities()
 # {glue:md}`tab-verification-judged-caption:myst`
 
 # %% tags=["remove-output"]
-glue.text("verification-opening", ver.opening(rows, dop853, lam_b, counts,
+glue.text("verification-opening", vtext.opening(rows, dop853, lam_b, counts,
                                               study.CHAOS_THRESHOLD, lam_err))

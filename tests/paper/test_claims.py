@@ -490,10 +490,10 @@ def test_scorecard_caption_from_the_spans():
 
 
 def test_perturbation_opening_follows_the_facts():
-    from gearmodel.paper import perturbation as ps
+    from gearmodel.paper import perturbation_text as ptext
     rows = [dict(w_paper=110.0, shift=0.012), dict(w_paper=200.0, shift=0.034)]
     sp = dict(same_peaks=True, fluct_clean=0.10, fluct_perturbed=0.50)
-    assert ps.opening(rows, sp, (0.01, 0.12), (0.02, 0.30)) == (
+    assert ptext.opening(rows, sp, (0.01, 0.12), (0.02, 0.30)) == (
         "With the paper's random perturbations the Poincaré points stay within "
         "0.012–0.034 of the orbit size of the unperturbed section at 2 of the paper's 2 "
         "frequencies. The spectrum of $x_{10}$ at ω = 175 keeps its three peaks; the noise "
@@ -502,6 +502,6 @@ def test_perturbation_opening_follows_the_facts():
         "diagram's structure, one of 0.12 by 0.30.")
     rows[1] = dict(w_paper=200.0, shift=np.inf)
     sp = dict(same_peaks=False, fluct_clean=0.40, fluct_perturbed=0.20)
-    text = ps.opening(rows, sp, (0.01, 0.2), (0.05, 0.5))
+    text = ptext.opening(rows, sp, (0.01, 0.2), (0.05, 0.5))
     assert "at 1 of the paper's 2 frequencies (the run diverged at ω = 200)." in text
     assert "moves its peaks; the noise lowers" in text and "one of 0.2 by 0.50." in text

@@ -224,6 +224,19 @@ def test_the_committed_search_was_judged_by_todays_sources():
     assert res.meta["code"] == store.code_version()
 
 
+def test_the_search_judges_the_default_reading_on_the_books_axis():
+    # the readings' locator is the book's (axis.located) on a coarser basin picture: for
+    # the default reading it must reach the book's fold, so that the search and the
+    # scorecard judge the default reading on one axis
+    from gearmodel.paper import axis
+    from gearmodel.paper.readings import prose
+    res = readings.load(readings.COMMITTED)
+    assert res.readings[0] == readings.defaults() and res.axis_source[0] == "located fold"
+    assert res.omega_ref[0] == pytest.approx(GearParams().omega_ref, rel=1e-5)
+    assert axis.PAPER_VALUE / res.omega_ref[0] == pytest.approx(1.67086, abs=1e-5)
+    assert prose.default_axis_line(res, GearParams().omega_ref).endswith("(the same fold)")
+
+
 def test_a_reading_without_a_period_4_grid_point_gets_the_named_fallback():
     from tests.paper.test_claims import P4, paper
     from gearmodel.paper import study

@@ -9,7 +9,9 @@ from gearmodel.dynamics import Regime
 from gearmodel.model.params import GearParams
 from gearmodel.paper import captions, maps, study, summaries
 from gearmodel.paper import perturbation as ps
+from gearmodel.paper import perturbation_text as ptext
 from gearmodel.paper import verification as ver
+from gearmodel.paper import verification_text as vtext
 
 P1, P4 = Regime("period-1", 1, 1), Regime("period-n", 4, 4)
 CH, DV = Regime("chaotic", 0, 64), Regime("diverged", 0, 0)
@@ -126,18 +128,18 @@ def test_diagrams_and_descriptions(monkeypatch):
 def test_perturbation_texts():
     rows = [dict(w_paper=110.0, regime="period-1", shift=0.01234),
             dict(w_paper=285.0, regime="diverged", shift=np.inf)]
-    assert ps.sections_text(rows) == (
+    assert ptext.sections_text(rows) == (
         "w = 110: period-1        perturbed points lie 0.012 of the orbit size from the "
         "clean section\n"
         "w = 285: diverged        perturbed points lie inf of the orbit size from the "
         "clean section")
     sp = dict(peaks_clean=[0.159, 0.318], peaks_perturbed=[0.159, 1.0], fluct_clean=0.123,
               fluct_perturbed=0.456)
-    assert ps.spectra_text(sp) == ("peaks without perturbation: [0.159, 0.318]\n"
+    assert ptext.spectra_text(sp) == ("peaks without perturbation: [0.159, 0.318]\n"
                                    "peaks with perturbation:    [0.159, 1.0]\n"
                                    "fluctuation of log10 PSD: 0.12 without, 0.46 with "
                                    "perturbation")
-    assert ps.noisy_titles((0.02, 0.1)) == ["Figure 47: delta_F* ~ N(0, 0.02^2)",
+    assert ptext.noisy_titles((0.02, 0.1)) == ["Figure 47: delta_F* ~ N(0, 0.02^2)",
                                             "Figure 48: delta_F* ~ N(0, 0.1^2)"]
     assert [p.sigma_F for p in ps.noisy_params((0.02, 0.1))] == [0.02, 0.1]
 
@@ -154,7 +156,7 @@ def test_structure_text_names_each_case_by_its_sd(monkeypatch):
     seen = []
     monkeypatch.setattr(ps, "structure", lambda quick, case, p, seed:
                         seen.append((case, p.sigma_F, seed)) or 0.1234)
-    assert ps.structure_text(True, (0.02, 0.1), 7) == (
+    assert ptext.structure_text(True, (0.02, 0.1), 7) == (
         "sigmaF_0.02: noise spread / structure size = 0.123\n"
         "sigmaF_0.1: noise spread / structure size = 0.123")
     assert seen == [("sigmaF_0.01", 0.02, 7), ("sigmaF_0.12", 0.1, 7)]
@@ -164,32 +166,32 @@ def test_structure_text_names_each_case_by_its_sd(monkeypatch):
 def test_verification_texts():
     rows = [("on the orbit", np.array([1.2e-5, 8e-7]), np.array([3.9])),
             ("from the paper's x0", np.array([1e-3, 2.5e-4]), np.array([2.0]))]
-    assert ver.convergence_text(rows, "split steps, ") == (
+    assert vtext.convergence_text(rows, "split steps, ") == (
         "split steps, on the orbit           errors 1.2e-05 8.0e-07  orders 3.9\n"
         "split steps, from the paper's x0    errors 1.0e-03 2.5e-04  orders 2.0")
-    assert ver.textbook_text(0.9051, np.array([0.906, 0.0001, -14.57]),
+    assert vtext.textbook_text(0.9051, np.array([0.906, 0.0001, -14.57]),
                              np.array([-0.5, -1.0, -2.0]), -0.0012) == (
         "Lorenz, Benettin: lambda_1 = 0.905 (published 0.906)\n"
         "Lorenz, QR: 0.906 0.000 -14.57, sum -13.664 (exact -13.667)\n"
         "linear system: -0.500 -1.000 -2.000 (exact -0.500 -1.000 -2.000)\n"
         "Lorenz rho = 20: lambda_max = -0.001 (<= 0)")
-    assert ver.textbook_text(0.9051, np.array([0.906, 0.0001, -14.57]),
+    assert vtext.textbook_text(0.9051, np.array([0.906, 0.0001, -14.57]),
                              np.array([-0.5, -1.0, -2.0]), -0.0012, 0.0021).startswith(
         "Lorenz, Benettin: lambda_1 = 0.905 ± 0.002 (published 0.906)\n")
     cmp = dict(n=351, status_equal=True, labels_differ=2, periodic=200, same=198,
                max_point_diff=1e-12, max_lam_diff=3e-9, others=[(1.5, 4, 1e-6, -0.01, -0.012)])
-    assert ver.engine_text(cmp, 100.0) == (
+    assert vtext.engine_text(cmp, 100.0) == (
         "351 frequencies, statuses equal: True; regime labels that differ: 2\n"
         "periodic (direct path): 200; section points equal within 1e-8 (relative) at 198, "
         "largest difference there 1e-12, largest exponent difference 3e-09\n"
         "  w = 150.0: period-4, points differ by 1.0e-06; lambda -0.0100 (direct) vs "
         "-0.0120 (ensemble)")
-    assert ver.perturbed_engine_text(dict(n=117, status_equal=False, same=30,
+    assert vtext.perturbed_engine_text(dict(n=117, status_equal=False, same=30,
                                           spread=(0.01234, 0.01299))) == (
         "117 frequencies, statuses equal: False; section points equal within 1e-8 "
         "(relative) at 30\n"
         "median spread of x10 at the section: 0.0123 (direct) vs 0.0130 (ensemble)")
-    assert ver.exponent_text(dict(periodic=7, periodic_negative=6, aperiodic=3,
+    assert vtext.exponent_text(dict(periodic=7, periodic_negative=6, aperiodic=3,
                                   aperiodic_chaotic=2), 2e-3) == (
         "periodic frequencies: 7, of which lambda < 0: 6\n"
         "aperiodic frequencies: 3, of which lambda > 0.002: 2")
