@@ -210,10 +210,13 @@ def test_csv_export_has_the_documented_columns(tmp_path):
     r = run("lyapunov", "--n", "2", "--n-transient", "5", "--n-periods", "5", "-o", "l.csv",
             tmp_path=tmp_path)
     rows = list(csv.reader(open(tmp_path / "l.csv")))
-    assert rows[0] == ["omega_h", "w_paper", "lambda_max", "status"] and len(rows) == 3
+    assert rows[0] == ["omega_h", "w_paper", "lambda_max", "lambda_err", "status"]
+    assert len(rows) == 3
     from gearmodel import GearParams, lyapunov_curve
     ref = lyapunov_curve(GearParams.paper(), np.linspace(1.0, 3.1, 2), 5, 5)
     assert [float(x[2]) for x in rows[1:]] == ref.lam.tolist()   # every digit kept
+    # 5 periods are fewer intervals than two blocks need: no error, said as NaN
+    assert [x[3] for x in rows[1:]] == ["nan", "nan"]
 
 
 def _cpu_seconds(pid):

@@ -108,11 +108,11 @@ def run_lyapunov(args):
     with api.progress_bars():
         c = src.lyapunov_curve(p, omegas, args.n_transient, args.n_periods,
                                h_max=args.h_max, seed=args.seed, engine=args.engine)
-    save(out, p, dict(omega=c.omega, lam=c.lam, status=np.array(c.status),
+    save(out, p, dict(omega=c.omega, lam=c.lam, lam_err=c.err, status=np.array(c.status),
                       meta=dict(settings=c.settings)),
          lambda: sweeps.lyapunov_figure(c, p, title, args.chaos_threshold),
-         (["omega_h", "w_paper", "lambda_max", "status"],
-          [c.omega, c.omega * p.omega_ref, c.lam, c.status]))
+         (["omega_h", "w_paper", "lambda_max", "lambda_err", "status"],
+          [c.omega, c.omega * p.omega_ref, c.lam, c.err, c.status]))
     return 0
 
 
